@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(clshade VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# --- Dependencies (all Debian packages; scripts/setup.sh installs them) ---------------
+find_package(OpenCL REQUIRED)              # ocl-icd-opencl-dev (+ pocl-opencl-icd at run time)
+find_package(OpenCLHeadersCpp REQUIRED)    # opencl-clhpp-headers: CL/opencl.hpp
+find_package(glm REQUIRED)                 # libglm-dev
+find_package(OpenImageIO REQUIRED)         # libopenimageio-dev
+find_package(TinyGLTF REQUIRED)            # libtinygltf-dev
+find_package(CLI11 REQUIRED)               # libcli11-dev
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)               # libgtest-dev
+
+# Warnings on and fatal for project code only (dependencies come in as SYSTEM includes).
+set(CLSHADE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
+
+# --- Kernel sources embedded in the binary -------------------------------------------
+# Every file under kernels/ becomes a string in generated/embedded_kernels.cpp, so that
+# clshade runs from any folder. host/cl/kernel_sources.cpp resolves #include between them
+# and inserts #line markers so build errors name the .cl file and line.
+file(GLOB CLSHADE_KERNEL_FILES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
+set(CLSHADE_EMBEDDED_KERNELS ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
+add_custom_command(
+  OUTPUT ${CLSHADE_EMBEDDED_KERNELS}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CLSHADE_EMBEDDED_KERNELS}
+          -DSOURCE_ROOT=${CMAKE_SOURCE_DIR} "-DFILES=${CLSHADE_KERNEL_FILES}"
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
+  DEPENDS ${CLSHADE_KERNEL_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
+  COMMENT "Embedding OpenCL kernel sources")
+
+# --- Core library: everything but main() --------------------------------------------
+file(GLOB_RECURSE CLSHADE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/*.cpp)
+list(FILTER CLSHADE_CORE_SOURCES EXCLUDE REGEX "/host/cli/main\\.cpp$")
+add_library(clshade_core STATIC ${CLSHADE_CORE_SOURCES} ${CLSHADE_EMBEDDED_KERNELS})
+target_include_directories(clshade_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)
+target_compile_definitions(clshade_core PUBLIC
+  CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS
+  CL_TARGET_OPENCL_VERSION=120 GLM_FORCE_CXX17)
+target_compile_options(clshade_core PRIVATE ${CLSHADE_WARNINGS})
+target_link_libraries(clshade_core PUBLIC
+  OpenCL::OpenCL OpenCL::HeadersCpp glm::glm OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF
+  CLI11::CLI11 Threads::Threads)
+
+add_executable(clshade host/cli/main.cpp)
+target_compile_options(clshade PRIVATE ${CLSHADE_WARNINGS})
+target_link_libraries(clshade PRIVATE clshade_core)
+
+# --- Tests ----------------------------------------------------------------------------
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,62 @@
+// Linear float RGBA images, their files (EXR, PNG) and error metrics between them.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace clshade {
+
+struct Image {
+    uint32_t width = 0, height = 0;
+    std::vector<float> rgba;  // 4 floats per pixel, row-major, top row first, linear
+
+    Image() = default;
+    Image(uint32_t w, uint32_t h) : width(w), height(h), rgba(size_t(w) * h * 4, 0.0f) {}
+    float* at(uint32_t x, uint32_t y) { return &rgba[(size_t(y) * width + x) * 4]; }
+    const float* at(uint32_t x, uint32_t y) const { return &rgba[(size_t(y) * width + x) * 4]; }
+};
+
+// An extra named channel of an EXR file (an AOV such as "N.X" or "Z"), one float per pixel.
+struct NamedChannel {
+    std::string name;
+    std::vector<float> values;
+};
+
+struct WriteOptions {
+    float exposure = 0.0f;  // PNG only: scale by 2^exposure before sRGB encoding
+    std::vector<NamedChannel> extra_channels;  // EXR only; ignored for PNG
+};
+
+// Writes .exr (float RGBA + extra channels) or .png (8-bit sRGB, clamped), chosen by the
+// extension. The file is written to a temporary file in the same folder and renamed into
+// place, so a failure never leaves a half-written file nor clobbers an older one.
+// Throws InputError for an unsupported extension, RuntimeError if the write fails.
+void write_image(const std::filesystem::path& path, const Image& image,
+                 const WriteOptions& options = {});
+
+// Reads any image OpenImageIO can read as linear float RGBA (PNG/JPEG are decoded from
+// sRGB). Throws InputError if the file cannot be read.
+Image read_image(const std::filesystem::path& path);
+
+struct ChannelError {
+    double max_abs = 0;   // max |a - b|
+    double rmse = 0;      // sqrt(mean (a - b)^2)
+    double rel_rmse = 0;  // sqrt(mean ((a - b) / (|b| + eps))^2), eps in image.cpp
+    double psnr = 0;      // 20 log10(peak / rmse), peak = max |b| (1 when b is all 0); inf when equal
+};
+
+struct ImageComparison {
+    ChannelError channel[4];  // R, G, B, A
+    uint32_t worst_x = 0, worst_y = 0;  // pixel of the largest |a - b| over RGB
+};
+
+// Compares a against the reference b. Throws InputError if their sizes differ.
+ImageComparison compare_images(const Image& a, const Image& b);
+
+// A false-colour image of the per-pixel max |a - b| over RGB, scaled so that the largest
+// difference is white-hot.
+Image error_heatmap(const Image& a, const Image& b);
+
+}  // namespace clshade

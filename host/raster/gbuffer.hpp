@@ -1,0 +1,48 @@
+// The G-buffer: what the rasterizer hands to the kernels. Structure of arrays over the
+// covered pixels only, in ascending pixel order, so kernels run over exactly the pixels
+// that need shading and can load consecutive pixels as vectors.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace clshade {
+
+struct GBuffer {
+    uint32_t width = 0, height = 0;
+
+    // Sample i belongs to pixel pixel[i] = y * width + x (y = 0 is the top row).
+    std::vector<uint32_t> pixel;
+
+    std::vector<float> px, py, pz;  // world position
+    std::vector<float> nx, ny, nz;  // interpolated shading normal, unit length
+    std::vector<float> gx, gy, gz;  // geometric (face) normal, unit length
+    // Both normals face the camera side of a double-sided triangle seen from behind.
+
+    std::vector<uint32_t> material;  // index into Scene::materials
+    std::vector<uint32_t> triangle;  // index into Scene::triangles
+    // Perspective-correct barycentrics of vertices 1 and 2 of the triangle; the weight
+    // of vertex 0 is 1 - b1 - b2.
+    std::vector<float> b1, b2;
+    std::vector<float> depth;  // view-space distance along the camera axis (> 0)
+
+    size_t covered() const { return pixel.size(); }
+};
+
+struct RasterOptions {
+    unsigned threads = 0;  // 0: std::thread::hardware_concurrency()
+};
+
+// Rasterizes every triangle of the scene seen through `camera` into a width x height
+// G-buffer. Watertight (top-left fill rule on fixed-point coordinates), z-buffered,
+// clipped against the near plane; back faces are culled unless the material is
+// double-sided.
+GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint32_t height,
+                  const RasterOptions& options = {});
+
+// The camera's projection for an image of this size (aspect 0 taken from the image).
+glm::mat4 projection_matrix(const Camera& camera, uint32_t width, uint32_t height);
+
+}  // namespace clshade

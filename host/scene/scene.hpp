@@ -1,0 +1,108 @@
+// The scene as the rest of clshade sees it: world-space triangles, materials, lights
+// and a camera. Loaded from glTF 2.0 by load_scene() (gltf_loader.cpp).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace clshade {
+
+// Phong-style coefficients derived from a glTF PBR material (mapping in
+// docs/ARCHITECTURE.md, "Materials"); `extras` ka/kd/ks/ns override them.
+struct Material {
+    std::string name;
+    glm::vec3 ka{0.0f};       // ambient reflectance (defaults to kd)
+    glm::vec3 kd{0.8f};       // diffuse reflectance (baseColorFactor.rgb)
+    glm::vec3 ks{0.0f};       // specular reflectance (KHR_materials_specular)
+    float ns = 1.0f;          // specular exponent (from roughness)
+    glm::vec3 emission{0.0f}; // emissiveFactor * KHR_materials_emissive_strength
+    bool double_sided = false;
+    int base_color_texture = -1;  // glTF texture index, kept for later use (-1: none)
+};
+
+// A contiguous run of triangles that came from one glTF mesh primitive.
+struct MeshRange {
+    std::string name;
+    uint32_t first_triangle = 0;
+    uint32_t triangle_count = 0;
+};
+
+enum class LightType : uint32_t { Directional = 0, Point = 1, Spot = 2 };
+
+// KHR_lights_punctual light in world space.
+struct Light {
+    std::string name;
+    LightType type = LightType::Point;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;         // candela (point/spot) or lux (directional)
+    glm::vec3 position{0.0f};       // point, spot
+    glm::vec3 direction{0, 0, -1};  // direction the light travels (unit), directional and spot
+    float range = 0.0f;             // 0: infinite
+    float inner_cone_angle = 0.0f;  // spot, radians
+    float outer_cone_angle = 0.7853981633974483f;  // spot, radians (pi/4)
+};
+
+// Perspective camera. The view matrix maps world to camera space (camera looks down -z).
+struct Camera {
+    glm::mat4 view{1.0f};
+    glm::vec3 position{0.0f};  // world-space eye position
+    float yfov = 0.8f;         // radians
+    float aspect = 0.0f;       // width/height; 0: take it from the image size
+    float znear = 0.01f;
+    float zfar = 0.0f;         // 0: infinite
+};
+
+struct Scene {
+    std::filesystem::path source;  // file it was loaded from (empty for built-in scenes)
+
+    // World-space geometry shared by all meshes. Triangle t uses vertices
+    // triangles[t].x/y/z and material triangle_material[t]; the triangle id in the
+    // G-buffer is t.
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;    // unit, one per position
+    std::vector<glm::vec2> texcoords;  // empty, or one per position
+    std::vector<glm::uvec3> triangles;
+    std::vector<uint32_t> triangle_material;
+
+    std::vector<MeshRange> meshes;
+    std::vector<Material> materials;   // never empty once loaded
+    std::vector<Light> lights;
+    glm::vec3 ambient{0.0f};           // ambient light intensity I_a (extras or --ambient)
+
+    Camera camera;
+    bool has_camera = false;           // false: `camera` was framed from the bounds
+
+    glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
+};
+
+// What a scene needs from the kernels; kernel build options are derived from it so that
+// absent features compile out.
+struct FeatureSet {
+    uint32_t directional_lights = 0;
+    uint32_t point_lights = 0;
+    uint32_t spot_lights = 0;
+    bool ambient = false;        // any non-zero ambient term
+    bool specular = false;       // any material with ks != 0
+    bool emission = false;       // any material with emission != 0
+    bool textures = false;       // any material with a texture
+    bool double_sided = false;   // any double-sided material
+
+    uint32_t light_count() const { return directional_lights + point_lights + spot_lights; }
+    bool operator==(const FeatureSet&) const = default;
+};
+
+// Loads a .gltf or .glb file. Throws InputError naming the file and the problem for
+// anything malformed; never crashes or hangs on bad input.
+Scene load_scene(const std::filesystem::path& path);
+
+FeatureSet features_of(const Scene& scene);
+
+// A camera that looks at the bounds from the front (+z side, slightly above) and
+// frames them whole at the given aspect ratio.
+Camera frame_bounds(glm::vec3 bounds_min, glm::vec3 bounds_max, float aspect);
+
+}  // namespace clshade

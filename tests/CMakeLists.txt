@@ -1,0 +1,19 @@
+# One GoogleTest executable per file tests/*_test.cpp, registered with CTest test by test.
+include(GoogleTest)
+file(GLOB CLSHADE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB CLSHADE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(clshade_test_support STATIC ${CLSHADE_TEST_SUPPORT})
+target_include_directories(clshade_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(clshade_test_support PUBLIC clshade_core GTest::gtest)
+target_compile_options(clshade_test_support PRIVATE ${CLSHADE_WARNINGS})
+target_compile_definitions(clshade_test_support PUBLIC
+  CLSHADE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CLSHADE_BINARY="$<TARGET_FILE:clshade>")
+
+foreach(src IN LISTS CLSHADE_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${CLSHADE_WARNINGS})
+  target_link_libraries(${name} PRIVATE clshade_test_support GTest::gtest_main)
+  add_dependencies(${name} clshade)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
