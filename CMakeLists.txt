@@ -11,9 +11,20 @@ endif()
 
 # --- Dependencies (all Debian packages; scripts/setup.sh installs them) ---------------
 find_package(OpenCL REQUIRED)              # ocl-icd-opencl-dev (+ pocl-opencl-icd at run time)
+find_package(OpenCLHeaders REQUIRED)       # opencl-headers (needed by the C++ bindings' config)
 find_package(OpenCLHeadersCpp REQUIRED)    # opencl-clhpp-headers: CL/opencl.hpp
 find_package(glm REQUIRED)                 # libglm-dev
 find_package(OpenImageIO REQUIRED)         # libopenimageio-dev
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include folders even
+# when OpenCV is not installed, which CMake rejects; drop include folders that don't exist.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(_oiio_existing "")
+foreach(_dir IN LISTS _oiio_includes)
+  if(EXISTS "${_dir}")
+    list(APPEND _oiio_existing "${_dir}")
+  endif()
+endforeach()
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
 find_package(TinyGLTF REQUIRED)            # libtinygltf-dev
 find_package(CLI11 REQUIRED)               # libcli11-dev
 find_package(Threads REQUIRED)
@@ -28,14 +39,16 @@ set(CLSHADE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-co
 # and inserts #line markers so build errors name the .cl file and line.
 file(GLOB CLSHADE_KERNEL_FILES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
+string(REPLACE ";" "|" CLSHADE_KERNEL_FILE_LIST "${CLSHADE_KERNEL_FILES}")  # survives the command line
 set(CLSHADE_EMBEDDED_KERNELS ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
 add_custom_command(
   OUTPUT ${CLSHADE_EMBEDDED_KERNELS}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CLSHADE_EMBEDDED_KERNELS}
-          -DSOURCE_ROOT=${CMAKE_SOURCE_DIR} "-DFILES=${CLSHADE_KERNEL_FILES}"
+          -DSOURCE_ROOT=${CMAKE_SOURCE_DIR} "-DFILES=${CLSHADE_KERNEL_FILE_LIST}"
           -P ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
   DEPENDS ${CLSHADE_KERNEL_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
-  COMMENT "Embedding OpenCL kernel sources")
+  COMMENT "Embedding OpenCL kernel sources"
+  VERBATIM)
 
 # --- Core library: everything but main() --------------------------------------------
 file(GLOB_RECURSE CLSHADE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/*.cpp)
@@ -46,6 +59,7 @@ target_compile_definitions(clshade_core PUBLIC
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS
   CL_TARGET_OPENCL_VERSION=120 GLM_FORCE_CXX17)
 target_compile_options(clshade_core PRIVATE ${CLSHADE_WARNINGS})
+target_compile_definitions(clshade_core PRIVATE CLSHADE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(clshade_core PUBLIC
   OpenCL::OpenCL OpenCL::HeadersCpp glm::glm OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF
   CLI11::CLI11 Threads::Threads)

@@ -1,5 +1,6 @@
 # Writes OUTPUT: a C++ file defining clshade::embedded_kernel_files(), one entry per file
-# in FILES, keyed by its path relative to SOURCE_ROOT (e.g. "kernels/gbuffer_view.cl").
+# in FILES ('|'-separated), keyed by its path relative to SOURCE_ROOT (e.g. "kernels/gbuffer_view.cl").
+string(REPLACE "|" ";" FILES "${FILES}")
 set(body "")
 foreach(file IN LISTS FILES)
   file(READ "${file}" text)

@@ -1,0 +1,80 @@
+#include "cl/compute_context.hpp"
+
+#include <algorithm>
+
+#include "cl/kernel_sources.hpp"
+#include "common/error.hpp"
+
+namespace clshade {
+
+namespace {
+
+// The local size every 1-D launch uses, when the device and kernel allow it. Fixed so that
+// PoCL compiles one work-group function per kernel (each new local size costs ~0.2 s).
+constexpr size_t preferred_local_size = 64;
+
+std::string megabytes(uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
+}  // namespace
+
+ComputeContext::ComputeContext(const cl::Device& device) : device_(device), info_(describe(device)) {
+    with_cl_errors([&] {
+        context_ = cl::Context(device_);
+        queue_ = cl::CommandQueue(context_, device_);
+    });
+}
+
+cl::Program ComputeContext::program(std::string_view name, const BuildConfig& config) {
+    return program_from_text(std::string(name), assemble_kernel_source(name), config);
+}
+
+cl::Program ComputeContext::program_from_text(const std::string& name, const std::string& text,
+                                              const BuildConfig& config) {
+    const std::string options = build_options(config);
+    const std::string key = options + '\n' + text;
+    if (auto found = programs_.find(key); found != programs_.end()) return found->second;
+
+    cl::Program program = with_cl_errors([&] { return cl::Program(context_, text); });
+    try {
+        program.build(std::vector<cl::Device>{device_}, options.c_str());
+    } catch (const cl::Error& e) {
+        std::string log;
+        try {
+            log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device_);
+        } catch (const cl::Error&) {
+            log = "(the driver returned no build log)";
+        }
+        if (e.err() == CL_BUILD_PROGRAM_FAILURE || e.err() == CL_INVALID_BUILD_OPTIONS)
+            throw KernelBuildError(name, info_.name, options, log);
+        throw ClError(e.what(), e.err());
+    }
+    programs_.emplace(key, program);
+    return program;
+}
+
+cl::Buffer ComputeContext::upload_bytes(const void* data, size_t bytes, cl_mem_flags flags) {
+    if (bytes > info_.max_allocation) {
+        throw InputError("a buffer of " + megabytes(bytes) + " exceeds the " + megabytes(info_.max_allocation) +
+                         " that " + info_.name + " can allocate at once; use a smaller image");
+    }
+    // OpenCL has no empty buffers; an empty input gets a one-word buffer nobody reads.
+    const size_t size = std::max<size_t>(bytes, 4);
+    return with_cl_errors([&] {
+        if (data && bytes > 0)
+            return cl::Buffer(context_, flags | CL_MEM_COPY_HOST_PTR, size, const_cast<void*>(data));
+        return cl::Buffer(context_, flags, size);
+    });
+}
+
+void ComputeContext::launch_1d(cl::Kernel& kernel, size_t count) {
+    if (count == 0) return;
+    with_cl_errors([&] {
+        size_t local = std::min({preferred_local_size, info_.max_work_group_size,
+                                 kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device_)});
+        local = std::max<size_t>(local, 1);
+        size_t global = (count + local - 1) / local * local;
+        queue_.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(local));
+    });
+}
+
+}  // namespace clshade

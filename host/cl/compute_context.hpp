@@ -1,0 +1,58 @@
+// One device with its context, in-order queue and the programs built for it.
+#pragma once
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cl/build_options.hpp"
+#include "cl/cl_error.hpp"
+#include "cl/device.hpp"
+#include "cl/opencl.hpp"
+
+namespace clshade {
+
+class ComputeContext {
+public:
+    explicit ComputeContext(const cl::Device& device);
+
+    const cl::Device& device() const { return device_; }
+    const DeviceInfo& info() const { return info_; }
+    cl::Context& context() { return context_; }
+    cl::CommandQueue& queue() { return queue_; }
+
+    // Builds (or returns from the cache) the embedded kernel file `name`, e.g.
+    // "kernels/gbuffer_view.cl". Throws KernelBuildError with the log on failure.
+    cl::Program program(std::string_view name, const BuildConfig& config = {});
+
+    // Same, for source text that is not embedded (tests). `name` only labels errors.
+    cl::Program program_from_text(const std::string& name, const std::string& text,
+                                  const BuildConfig& config = {});
+
+    // A read-only device buffer holding `data`. Throws InputError if it exceeds what the
+    // device can allocate in one buffer, rather than letting the driver fail obscurely.
+    template <class T>
+    cl::Buffer upload(const std::vector<T>& data) {
+        return upload_bytes(data.data(), data.size() * sizeof(T), CL_MEM_READ_ONLY);
+    }
+    cl::Buffer allocate(size_t bytes, cl_mem_flags flags = CL_MEM_READ_WRITE) {
+        return upload_bytes(nullptr, bytes, flags);
+    }
+
+    // Enqueues `kernel` over `count` work-items in one dimension with a fixed local size
+    // (so the driver compiles one work-group variant), rounding the global size up; the
+    // kernel must ignore ids >= count.
+    void launch_1d(cl::Kernel& kernel, size_t count);
+
+private:
+    cl::Buffer upload_bytes(const void* data, size_t bytes, cl_mem_flags flags);
+
+    cl::Device device_;
+    DeviceInfo info_;
+    cl::Context context_;
+    cl::CommandQueue queue_;
+    std::map<std::string, cl::Program> programs_;  // key: options + '\n' + source
+};
+
+}  // namespace clshade

@@ -1,0 +1,27 @@
+// Kernel sources embedded at build time (cmake/embed_kernels.cmake) and assembled into
+// a single program text: `#include "name"` lines between embedded files are expanded in
+// place, each piece preceded by a #line marker so the OpenCL compiler reports errors as
+// kernels/<file>.cl:<line>.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace clshade {
+
+struct EmbeddedFile {
+    const char* name;  // path relative to the source root, e.g. "kernels/gbuffer_view.cl"
+    const char* text;
+};
+
+// Every file of kernels/ (generated).
+const std::vector<EmbeddedFile>& embedded_kernel_files();
+
+// Assembles `name` (e.g. "kernels/gbuffer_view.cl") and what it includes from `files`.
+// Includes resolve relative to the including file's folder; each file is included once.
+// Throws RuntimeError for an unknown name or an include cycle.
+std::string assemble_kernel_source(std::string_view name,
+                                   const std::vector<EmbeddedFile>& files = embedded_kernel_files());
+
+}  // namespace clshade

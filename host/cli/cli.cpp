@@ -1,0 +1,48 @@
+#include "cli/cli.hpp"
+
+#include <iostream>
+#include <new>
+
+#include "cli/commands.hpp"
+#include "common/error.hpp"
+
+namespace clshade {
+
+namespace {
+
+constexpr int exit_runtime_failure = 1;
+constexpr int exit_bad_input = 2;
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+    CLI::App app{"clshade: OpenCL shading kernels for glTF 2.0 scenes"};
+    app.require_subcommand(1);
+    const Command commands[] = {add_render_command(app), add_devices_command(app),
+                                add_compare_command(app)};
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // --help and friends exit 0; every malformed command line exits 2.
+        int status = app.exit(e);
+        return status == 0 ? 0 : exit_bad_input;
+    }
+
+    try {
+        for (const auto& command : commands)
+            if (command.app->parsed()) command.run();
+        return 0;
+    } catch (const InputError& e) {
+        std::cerr << "clshade: error: " << e.what() << '\n';
+        return exit_bad_input;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "clshade: error: out of host memory (try a smaller image or scene)\n";
+        return exit_runtime_failure;
+    } catch (const std::exception& e) {
+        std::cerr << "clshade: error: " << e.what() << '\n';
+        return exit_runtime_failure;
+    }
+}
+
+}  // namespace clshade

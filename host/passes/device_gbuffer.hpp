@@ -1,0 +1,27 @@
+// The G-buffer's channels as device buffers, uploaded once and shared by every pass.
+#pragma once
+
+#include "cl/compute_context.hpp"
+#include "raster/gbuffer.hpp"
+
+namespace clshade {
+
+struct DeviceGBuffer {
+    uint32_t width = 0, height = 0;
+    uint32_t count = 0;  // covered pixels
+    cl::Buffer pixel, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1, b2, depth;
+};
+
+DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& gbuffer);
+
+// A width x height float4 image buffer filled with `background` (so that pixels no pass
+// writes have a known, non-zero value).
+cl::Buffer allocate_image(ComputeContext& compute, uint32_t width, uint32_t height,
+                          const float background[4]);
+
+// Reads a float4 image buffer back into an Image (blocking).
+struct Image;
+Image read_back_image(ComputeContext& compute, const cl::Buffer& buffer, uint32_t width,
+                      uint32_t height);
+
+}  // namespace clshade
