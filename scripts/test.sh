@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Runs the whole test suite through CTest, every kernel test on every OpenCL device
+# present. PoCL exposes only its `pthread` driver unless told otherwise; its `basic`
+# driver (one work-item at a time, different code generation) is added so every kernel is
+# checked on two very different devices. Set POCL_DEVICES yourself to choose others.
+# Run scripts/setup.sh first (it installs the packages and configures build/).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+export POCL_DEVICES="${POCL_DEVICES:-pthread basic}"
+# OMP_PROC_BIND pins PoCL's worker threads to one CPU (measured 2x slower).
+unset OMP_PROC_BIND
+
+if [ ! -f build/CMakeCache.txt ]; then
+  echo "test: build/ is not configured; run scripts/setup.sh first" >&2
+  exit 1
+fi
+cmake --build build -j"$(nproc)"
+ctest --test-dir build --output-on-failure -j"$(nproc)"

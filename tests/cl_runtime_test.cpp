@@ -1,0 +1,157 @@
+// The OpenCL runtime: device enumeration and choice, build options, program assembly
+// with #line markers, and build errors that name the file and line.
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "cl/build_options.hpp"
+#include "cl/cl_error.hpp"
+#include "cl/device.hpp"
+#include "cl/kernel_sources.hpp"
+#include "common/error.hpp"
+#include "support/devices.hpp"
+
+namespace clshade {
+namespace {
+
+TEST(DevicesPresent, AtLeastOne) {
+    // CI and scripts/test.sh run with PoCL's pthread and basic drivers; a machine with no
+    // device would otherwise pass every kernel test by running none.
+    EXPECT_FALSE(test::test_devices().empty()) << "no OpenCL device found";
+}
+
+TEST(ChooseDevice, ByIndexAndByNameSubstring) {
+    auto devices = all_devices();
+    ASSERT_FALSE(devices.empty());
+    for (size_t i = 0; i < devices.size(); ++i) {
+        DeviceInfo info = describe(devices[i]);
+        EXPECT_EQ(describe(choose_device(std::to_string(i))).name, info.name);
+        // The full device name, in another case, picks a device of that name.
+        std::string upper = info.name;
+        for (auto& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        EXPECT_EQ(describe(choose_device(upper)).name, info.name);
+    }
+}
+
+TEST(ChooseDevice, UnknownSelectorListsTheDevices) {
+    try {
+        choose_device("no-such-device-anywhere");
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("no OpenCL device matches 'no-such-device-anywhere'"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("0: "), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(choose_device("999"), InputError);
+}
+
+TEST(ChooseDevice, EnvironmentVariableIsTheDefault) {
+    auto devices = all_devices();
+    ASSERT_FALSE(devices.empty());
+    const std::string last = std::to_string(devices.size() - 1);
+    setenv("CLSHADE_DEVICE", last.c_str(), 1);
+    EXPECT_EQ(describe(choose_device()).name, describe(devices.back()).name);
+    setenv("CLSHADE_DEVICE", "no-such-device-anywhere", 1);
+    EXPECT_THROW(choose_device(), InputError);
+    unsetenv("CLSHADE_DEVICE");
+    EXPECT_EQ(describe(choose_device()).name, describe(devices.front()).name);
+}
+
+TEST(BuildOptions, ExactByDefaultAndEveryOptionFromTheConfig) {
+    EXPECT_EQ(build_options({}), "-cl-std=CL1.2");
+    BuildConfig config;
+    config.accuracy = AccuracyMode::FastMath;
+    config.denormals_are_zero = true;
+    config.defines = {{"CLS_LIGHTS", 4}, {"CLS_NEG", -2}};
+    EXPECT_EQ(build_options(config),
+              "-cl-std=CL1.2 -cl-fast-relaxed-math -cl-denorms-are-zero -DCLS_LIGHTS=4 -DCLS_NEG=-2");
+}
+
+TEST(ClErrorNames, KnownAndUnknownCodes) {
+    EXPECT_EQ(cl_error_name(CL_OUT_OF_RESOURCES), "CL_OUT_OF_RESOURCES");
+    EXPECT_EQ(cl_error_name(CL_INVALID_KERNEL_NAME), "CL_INVALID_KERNEL_NAME");
+    EXPECT_EQ(cl_error_name(-9999), "CL_UNKNOWN_ERROR(-9999)");
+    ClError error("clEnqueueNDRangeKernel", CL_MEM_OBJECT_ALLOCATION_FAILURE);
+    EXPECT_NE(std::string(error.what()).find("clEnqueueNDRangeKernel"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("CL_MEM_OBJECT_ALLOCATION_FAILURE"), std::string::npos);
+}
+
+const std::vector<EmbeddedFile> fake_files = {
+    {"kernels/main.cl", "// line 1\n#include \"shared.h\"\nkernel void k() {}\n#include \"shared.h\"\n"},
+    {"kernels/shared.h", "#define SHARED 1\n"},
+    {"kernels/cycle_a.h", "#include \"cycle_b.h\"\n"},
+    {"kernels/cycle_b.h", "#include \"cycle_a.h\"\n"},
+};
+
+TEST(KernelSources, IncludesExpandOnceWithLineMarkers) {
+    std::string text = assemble_kernel_source("kernels/main.cl", fake_files);
+    EXPECT_EQ(text,
+              "#line 1 \"kernels/main.cl\"\n"
+              "// line 1\n"
+              "#line 1 \"kernels/shared.h\"\n"
+              "#define SHARED 1\n"
+              "#line 3 \"kernels/main.cl\"\n"
+              "kernel void k() {}\n"
+              "#line 5 \"kernels/main.cl\"\n");
+}
+
+TEST(KernelSources, UnknownFileAndCyclesAreErrors) {
+    EXPECT_THROW(assemble_kernel_source("kernels/missing.cl", fake_files), RuntimeError);
+    EXPECT_THROW(assemble_kernel_source("kernels/cycle_a.h", fake_files), RuntimeError);
+}
+
+TEST(KernelSources, EveryEmbeddedKernelIsPresent) {
+    std::vector<std::string> names;
+    for (const auto& f : embedded_kernel_files()) names.emplace_back(f.name);
+    for (const char* expected : {"kernels/clshade_shared.h", "kernels/gbuffer_view.cl", "kernels/layout_probe.cl"})
+        EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+}
+
+class ClRuntime : public test::OnEachDevice {};
+
+TEST_P(ClRuntime, EveryEmbeddedKernelBuilds) {
+    for (const auto& f : embedded_kernel_files()) {
+        std::string name = f.name;
+        if (name.size() < 3 || name.substr(name.size() - 3) != ".cl") continue;
+        EXPECT_NO_THROW(compute().program(name)) << name;
+    }
+}
+
+TEST_P(ClRuntime, BrokenKernelReportsItsFileAndLine) {
+    // The error sits on line 3 of the included file, which begins on line 1 of the program
+    // after a #line marker: only correct markers make the compiler name broken.h:3.
+    const std::vector<EmbeddedFile> files = {
+        {"kernels/broken.cl", "#include \"broken.h\"\nkernel void k(global float* x) { x[0] = helper(); }\n"},
+        {"kernels/broken.h", "// a helper\n\nfloat helper(void) { return undeclared_name; }\n"},
+    };
+    std::string text = assemble_kernel_source("kernels/broken.cl", files);
+    try {
+        compute().program_from_text("kernels/broken.cl", text);
+        FAIL() << "the broken kernel built";
+    } catch (const KernelBuildError& e) {
+        std::string what = e.what();
+        EXPECT_NE(what.find("kernels/broken.cl failed to build"), std::string::npos) << what;
+        EXPECT_NE(e.log().find("kernels/broken.h:3"), std::string::npos) << e.log();
+        EXPECT_NE(e.log().find("undeclared_name"), std::string::npos) << e.log();
+        EXPECT_NE(what.find(e.log()), std::string::npos) << "the message carries the whole log";
+    }
+}
+
+TEST_P(ClRuntime, ProgramsAreCachedPerOptions) {
+    cl::Program a = compute().program("kernels/gbuffer_view.cl");
+    cl::Program b = compute().program("kernels/gbuffer_view.cl");
+    BuildConfig dazed;
+    dazed.denormals_are_zero = true;
+    cl::Program c = compute().program("kernels/gbuffer_view.cl", dazed);
+    EXPECT_EQ(a(), b());
+    EXPECT_NE(a(), c());
+}
+
+TEST_P(ClRuntime, OversizedBufferIsAnInputError) {
+    EXPECT_THROW(compute().allocate(compute().info().max_allocation + 1), InputError);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, ClRuntime, testing::ValuesIn(test::test_devices()),
+                         test::device_test_name);
+
+}  // namespace
+}  // namespace clshade

@@ -1,0 +1,35 @@
+// Kernel tests run once per OpenCL device present: parameterise a suite with
+//   INSTANTIATE_TEST_SUITE_P(AllDevices, Suite, testing::ValuesIn(test_devices()), device_test_name);
+// A machine with no device fails DevicesPresent.AtLeastOne (tests/cl_runtime_test.cpp)
+// rather than passing vacuously.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cl/compute_context.hpp"
+
+namespace clshade::test {
+
+struct TestDevice {
+    size_t index;      // into all_devices()
+    std::string name;  // "platform: device"
+};
+
+std::vector<TestDevice> test_devices();
+
+// A valid GoogleTest name for the device: "basic_skylake_avx512_..." style.
+std::string device_test_name(const testing::TestParamInfo<TestDevice>& info);
+
+// Base fixture: a fresh ComputeContext on the parameter's device.
+class OnEachDevice : public testing::TestWithParam<TestDevice> {
+protected:
+    ComputeContext& compute();
+
+private:
+    std::unique_ptr<ComputeContext> compute_;
+};
+
+}  // namespace clshade::test
