@@ -29,14 +29,98 @@ typedef struct ClsViewParams {
     cls_f32 depth_far;  /* depth shown black */
 } ClsViewParams;
 
+/* ---- direct_lighting.cl ------------------------------------------------------------ */
+/* Compile-time choices (-D, from host/passes/lighting_config.cpp):
+ *   CLS_MODEL          CLS_MODEL_LAMBERT | CLS_MODEL_PHONG | CLS_MODEL_BLINN_PHONG
+ *   CLS_PHYSICAL       0: the source text's formulas; 1: normalised BRDFs x cos (docs/LIGHTING.md)
+ *   CLS_POW_FORM       CLS_POW_EXP_LOG1P | CLS_POW_POWR | CLS_POW_POW | CLS_POW_EXP2_LOG2
+ *   CLS_HAS_DIRECTIONAL, CLS_HAS_POINT, CLS_HAS_SPOT, CLS_HAS_SPECULAR, CLS_HAS_AMBIENT,
+ *   CLS_HAS_EMISSION, CLS_HAS_DOUBLE_SIDED   0 or 1: what the scene needs; 0 compiles it out */
+#define CLS_MODEL_LAMBERT 0
+#define CLS_MODEL_PHONG 1
+#define CLS_MODEL_BLINN_PHONG 2
+#define CLS_POW_POWR 0
+#define CLS_POW_POW 1
+#define CLS_POW_EXP2_LOG2 2
+#define CLS_POW_EXP_LOG1P 3
+
+/* Point and spot lights closer than this count as this far (docs/LIGHTING.md, guards). */
+#define CLS_MIN_LIGHT_DISTANCE 1e-10f
+
+typedef struct ClsLight {
+    cls_f32 r, g, b;     /* colour x intensity: candela (point, spot) or lux (directional) */
+    cls_f32 px, py, pz;  /* world position (point, spot) */
+    cls_f32 dx, dy, dz;  /* unit direction the light travels (directional, spot) */
+    cls_f32 range;       /* 0: unlimited */
+    cls_f32 spot_scale;  /* 1 / max(cos(inner) - cos(outer), 1e-3), glTF's lightAngleScale */
+    cls_f32 spot_offset; /* -cos(outer) * spot_scale, glTF's lightAngleOffset */
+    cls_u32 type;        /* CLS_LIGHT_* (lights are sorted: directional, point, spot) */
+} ClsLight;
+#define CLS_LIGHT_DIRECTIONAL 0u
+#define CLS_LIGHT_POINT 1u
+#define CLS_LIGHT_SPOT 2u
+
+typedef struct ClsMaterial {
+    cls_f32 ka_r, ka_g, ka_b;
+    cls_f32 kd_r, kd_g, kd_b;
+    cls_f32 ks_r, ks_g, ks_b;
+    cls_f32 ns;
+    cls_f32 e_r, e_g, e_b; /* emitted radiance */
+} ClsMaterial;
+
+typedef struct ClsShadeParams {
+    cls_u32 count;             /* work-items: covered pixels or vertices */
+    cls_u32 directional_count; /* lights[0 .. directional_count) */
+    cls_u32 point_count;       /* then the point lights */
+    cls_u32 spot_count;        /* then the spot lights */
+    cls_f32 eye_x, eye_y, eye_z;
+    cls_f32 ambient_r, ambient_g, ambient_b;
+} ClsShadeParams;
+
 /* Every shared struct and its fields, in declaration order: X(struct, field). */
 #define CLS_SHARED_FIELDS(X)           \
     X(ClsViewParams, count, 0)         \
     X(ClsViewParams, mode, 1)          \
     X(ClsViewParams, depth_near, 2)    \
-    X(ClsViewParams, depth_far, 3)
+    X(ClsViewParams, depth_far, 3)     \
+    X(ClsLight, r, 0)                  \
+    X(ClsLight, g, 1)                  \
+    X(ClsLight, b, 2)                  \
+    X(ClsLight, px, 3)                 \
+    X(ClsLight, py, 4)                 \
+    X(ClsLight, pz, 5)                 \
+    X(ClsLight, dx, 6)                 \
+    X(ClsLight, dy, 7)                 \
+    X(ClsLight, dz, 8)                 \
+    X(ClsLight, range, 9)              \
+    X(ClsLight, spot_scale, 10)        \
+    X(ClsLight, spot_offset, 11)       \
+    X(ClsLight, type, 12)              \
+    X(ClsMaterial, ka_r, 0)            \
+    X(ClsMaterial, ka_g, 1)            \
+    X(ClsMaterial, ka_b, 2)            \
+    X(ClsMaterial, kd_r, 3)            \
+    X(ClsMaterial, kd_g, 4)            \
+    X(ClsMaterial, kd_b, 5)            \
+    X(ClsMaterial, ks_r, 6)            \
+    X(ClsMaterial, ks_g, 7)            \
+    X(ClsMaterial, ks_b, 8)            \
+    X(ClsMaterial, ns, 9)              \
+    X(ClsMaterial, e_r, 10)            \
+    X(ClsMaterial, e_g, 11)            \
+    X(ClsMaterial, e_b, 12)            \
+    X(ClsShadeParams, count, 0)        \
+    X(ClsShadeParams, directional_count, 1) \
+    X(ClsShadeParams, point_count, 2)  \
+    X(ClsShadeParams, spot_count, 3)   \
+    X(ClsShadeParams, eye_x, 4)        \
+    X(ClsShadeParams, eye_y, 5)        \
+    X(ClsShadeParams, eye_z, 6)        \
+    X(ClsShadeParams, ambient_r, 7)    \
+    X(ClsShadeParams, ambient_g, 8)    \
+    X(ClsShadeParams, ambient_b, 9)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4)
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 13) S(ClsShadeParams, 10)
 
 #endif /* CLSHADE_SHARED_H */

@@ -1,0 +1,99 @@
+#include "passes/direct_lighting.hpp"
+
+#include "passes/scene_packing.hpp"
+
+namespace clshade {
+
+namespace {
+
+ClsShadeParams shade_params(const DeviceScene& scene, uint32_t count) {
+    ClsShadeParams p{};
+    p.count = count;
+    p.directional_count = scene.directional;
+    p.point_count = scene.point;
+    p.spot_count = scene.spot;
+    p.eye_x = scene.eye.x, p.eye_y = scene.eye.y, p.eye_z = scene.eye.z;
+    p.ambient_r = scene.ambient.r, p.ambient_g = scene.ambient.g, p.ambient_b = scene.ambient.b;
+    return p;
+}
+
+// Sets consecutive buffer arguments from index `first` on; returns the next index.
+int set_buffers(cl::Kernel& kernel, int first, std::initializer_list<const cl::Buffer*> buffers) {
+    for (const cl::Buffer* b : buffers) kernel.setArg(first++, *b);
+    return first;
+}
+
+template <class T>
+std::vector<float> flatten(const std::vector<T>& vectors) {
+    std::vector<float> out;
+    out.reserve(vectors.size() * T::length());
+    for (const auto& v : vectors)
+        for (int k = 0; k < T::length(); ++k) out.push_back(float(v[k]));
+    return out;
+}
+
+}  // namespace
+
+DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Camera& camera) {
+    DeviceScene d;
+    d.features = features_of(scene);
+    PackedLights lights = pack_lights(scene.lights);
+    d.directional = lights.directional, d.point = lights.point, d.spot = lights.spot;
+    d.vertex_count = static_cast<uint32_t>(scene.positions.size());
+    d.eye = camera.position;
+    d.ambient = scene.ambient;
+    d.materials = compute.upload(pack_materials(scene.materials));
+    d.lights = compute.upload(lights.lights);
+    d.positions = compute.upload(flatten(scene.positions));
+    d.normals = compute.upload(flatten(scene.normals));
+    std::vector<uint32_t> triangles;
+    triangles.reserve(scene.triangles.size() * 3);
+    for (const auto& t : scene.triangles) triangles.insert(triangles.end(), {t.x, t.y, t.z});
+    d.triangles = compute.upload(triangles);
+    d.vertex_material = compute.upload(vertex_materials(scene));
+    return d;
+}
+
+cl::Program build_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
+                                  const LightingSettings& settings) {
+    return compute.program("kernels/direct_lighting.cl", lighting_build_config(scene.features, settings));
+}
+
+cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
+                                   const DeviceGBuffer& g, const LightingSettings& settings) {
+    cl::Buffer image = allocate_image(compute, g.width, g.height, settings.background);
+    cl::Program program = build_direct_lighting(compute, scene, settings);
+    with_cl_errors([&] {
+        if (settings.shading == Shading::Fragment) {
+            cl::Kernel k(program, "shade_fragments");
+            k.setArg(0, shade_params(scene, g.count));
+            set_buffers(k, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz, &g.material,
+                               &scene.materials, &scene.lights, &image});
+            compute.launch_1d(k, g.count);
+            return;
+        }
+        const size_t sides = scene.features.double_sided ? 2 : 1;
+        cl::Buffer colours = compute.allocate(size_t(scene.vertex_count) * sides * sizeof(cl_float4));
+        cl::Kernel shade(program, "shade_vertices");
+        shade.setArg(0, shade_params(scene, scene.vertex_count));
+        set_buffers(shade, 1, {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials,
+                               &scene.lights, &colours});
+        compute.launch_1d(shade, scene.vertex_count);
+
+        cl::Kernel interpolate(program, "interpolate_vertex_colours");
+        interpolate.setArg(0, cl_uint(g.count));
+        interpolate.setArg(1, cl_uint(scene.vertex_count));
+        set_buffers(interpolate, 2, {&g.pixel, &g.triangle, &g.b1, &g.b2, &g.gx, &g.gy, &g.gz, &scene.triangles,
+                                     &scene.positions, &colours, &image});
+        compute.launch_1d(interpolate, g.count);
+    });
+    return image;
+}
+
+Image render_direct_lighting(ComputeContext& compute, const DeviceScene& scene, const DeviceGBuffer& gbuffer,
+                             const LightingSettings& settings) {
+    cl::Buffer image = enqueue_direct_lighting(compute, scene, gbuffer, settings);
+    return read_back_image(compute, image, gbuffer.width, gbuffer.height);
+}
+
+}  // namespace clshade

@@ -1,0 +1,35 @@
+// The direct-lighting pass (kernels/direct_lighting.cl) over a G-buffer: fragment shading,
+// or vertex shading interpolated per pixel. Its reference is reference_direct_lighting().
+#pragma once
+
+#include "cl/compute_context.hpp"
+#include "image/image.hpp"
+#include "passes/device_gbuffer.hpp"
+#include "passes/lighting_settings.hpp"
+#include "scene/scene.hpp"
+
+namespace clshade {
+
+// What the kernels need of the scene, on the device.
+struct DeviceScene {
+    FeatureSet features;
+    uint32_t vertex_count = 0;
+    uint32_t directional = 0, point = 0, spot = 0;  // lights of each kind, in that order
+    glm::vec3 eye{0.0f}, ambient{0.0f};
+    cl::Buffer materials, lights, positions, normals, triangles, vertex_material;
+};
+
+DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Camera& camera);
+
+// Builds the specialised program now (so callers can time the build apart from the run).
+cl::Program build_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
+                                  const LightingSettings& settings);
+
+// Enqueues the pass; returns the width x height float4 image it writes.
+cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
+                                   const DeviceGBuffer& gbuffer, const LightingSettings& settings);
+
+Image render_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
+                             const DeviceGBuffer& gbuffer, const LightingSettings& settings);
+
+}  // namespace clshade

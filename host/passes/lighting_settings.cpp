@@ -1,0 +1,71 @@
+#include "passes/lighting_settings.hpp"
+
+#include "clshade_shared.h"
+#include "common/error.hpp"
+
+namespace clshade {
+
+namespace {
+
+template <class Enum, size_t N>
+Enum parse(const std::string& name, const char* what, const std::pair<const char*, Enum> (&table)[N]) {
+    std::string known;
+    for (const auto& [text, value] : table) {
+        if (name == text) return value;
+        known += known.empty() ? text : std::string(", ") + text;
+    }
+    throw InputError("unknown " + std::string(what) + " '" + name + "' (known: " + known + ")");
+}
+
+template <class Enum, size_t N>
+std::string name_of(Enum value, const std::pair<const char*, Enum> (&table)[N]) {
+    for (const auto& [text, v] : table)
+        if (v == value) return text;
+    return "?";
+}
+
+const std::pair<const char*, LightingModel> models[] = {
+    {"lambert", LightingModel::Lambert}, {"phong", LightingModel::Phong}, {"blinn-phong", LightingModel::BlinnPhong}};
+const std::pair<const char*, Normalization> normalizations[] = {{"classic", Normalization::Classic},
+                                                               {"physical", Normalization::Physical}};
+const std::pair<const char*, Shading> shadings[] = {{"fragment", Shading::Fragment}, {"vertex", Shading::Vertex}};
+const std::pair<const char*, PowerForm> powers[] = {
+    {"exp-log1p", PowerForm::Exp1p}, {"powr", PowerForm::Powr}, {"pow", PowerForm::Pow}, {"exp2-log2", PowerForm::Exp2Log2}};
+
+}  // namespace
+
+LightingModel parse_model(const std::string& name) { return parse(name, "lighting model", models); }
+Normalization parse_normalization(const std::string& name) { return parse(name, "normalization", normalizations); }
+Shading parse_shading(const std::string& name) { return parse(name, "shading", shadings); }
+PowerForm parse_power(const std::string& name) { return parse(name, "power form", powers); }
+std::string to_string(LightingModel model) { return name_of(model, models); }
+std::string to_string(Normalization normalization) { return name_of(normalization, normalizations); }
+std::string to_string(Shading shading) { return name_of(shading, shadings); }
+std::string to_string(PowerForm power) { return name_of(power, powers); }
+
+BuildConfig lighting_build_config(const FeatureSet& f, const LightingSettings& s) {
+    BuildConfig config;
+    config.accuracy = s.accuracy;
+    const int64_t model = s.model == LightingModel::Lambert ? CLS_MODEL_LAMBERT
+                          : s.model == LightingModel::Phong ? CLS_MODEL_PHONG
+                                                            : CLS_MODEL_BLINN_PHONG;
+    const int64_t power = s.power == PowerForm::Powr ? CLS_POW_POWR
+                          : s.power == PowerForm::Pow ? CLS_POW_POW
+                          : s.power == PowerForm::Exp2Log2 ? CLS_POW_EXP2_LOG2
+                                                      : CLS_POW_EXP_LOG1P;
+    config.defines = {
+        {"CLS_MODEL", model},
+        {"CLS_PHYSICAL", s.normalization == Normalization::Physical},
+        {"CLS_POW_FORM", power},
+        {"CLS_HAS_DIRECTIONAL", f.directional_lights > 0},
+        {"CLS_HAS_POINT", f.point_lights > 0},
+        {"CLS_HAS_SPOT", f.spot_lights > 0},
+        {"CLS_HAS_SPECULAR", f.specular && s.model != LightingModel::Lambert},
+        {"CLS_HAS_AMBIENT", f.ambient},
+        {"CLS_HAS_EMISSION", f.emission},
+        {"CLS_HAS_DOUBLE_SIDED", f.double_sided},
+    };
+    return config;
+}
+
+}  // namespace clshade

@@ -1,0 +1,44 @@
+// What the direct-lighting pass computes: the model, the normalisation, where it is
+// evaluated, and which form of the power the kernel uses.
+#pragma once
+
+#include <string>
+
+#include "cl/build_options.hpp"
+#include "scene/scene.hpp"
+
+namespace clshade {
+
+enum class LightingModel { Lambert, Phong, BlinnPhong };
+enum class Normalization { Classic, Physical };
+enum class Shading { Fragment, Vertex };
+// The kernel's x^n (docs/PERFORMANCE.md compares them on time and error). Exp1p computes
+// exp(n log1p(-d)) from the lobe's deviation d = 1 - x; the others take x = 1 - d.
+enum class PowerForm { Exp1p, Powr, Pow, Exp2Log2 };
+
+struct LightingSettings {
+    LightingModel model = LightingModel::BlinnPhong;
+    Normalization normalization = Normalization::Classic;
+    Shading shading = Shading::Fragment;
+    PowerForm power = PowerForm::Exp1p;
+    AccuracyMode accuracy = AccuracyMode::Exact;
+    float background[4] = {0, 0, 0, 0};  // uncovered pixels
+};
+
+// "lambert", "phong", "blinn-phong" and so on, for the CLI and messages; parse_* throw
+// InputError for other names.
+LightingModel parse_model(const std::string& name);
+Normalization parse_normalization(const std::string& name);
+Shading parse_shading(const std::string& name);
+PowerForm parse_power(const std::string& name);
+std::string to_string(LightingModel model);
+std::string to_string(Normalization normalization);
+std::string to_string(Shading shading);
+std::string to_string(PowerForm power);
+
+// The build options that specialise kernels/direct_lighting.cl for this scene and setting:
+// light kinds, specular, ambient, emission and double-sided materials the scene lacks
+// compile out.
+BuildConfig lighting_build_config(const FeatureSet& features, const LightingSettings& settings);
+
+}  // namespace clshade

@@ -1,0 +1,62 @@
+#include "passes/scene_packing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace clshade {
+
+namespace {
+
+ClsLight pack(const Light& light) {
+    ClsLight out{};
+    glm::vec3 colour = light.color * light.intensity;
+    out.r = colour.r, out.g = colour.g, out.b = colour.b;
+    out.px = light.position.x, out.py = light.position.y, out.pz = light.position.z;
+    out.dx = light.direction.x, out.dy = light.direction.y, out.dz = light.direction.z;
+    out.range = light.range;
+    // KHR_lights_punctual's recommended smooth spot falloff, precomputed.
+    const float cos_outer = std::cos(light.outer_cone_angle);
+    out.spot_scale = 1.0f / std::max(std::cos(light.inner_cone_angle) - cos_outer, 1e-3f);
+    out.spot_offset = -cos_outer * out.spot_scale;
+    out.type = light.type == LightType::Directional ? CLS_LIGHT_DIRECTIONAL
+               : light.type == LightType::Point     ? CLS_LIGHT_POINT
+                                                    : CLS_LIGHT_SPOT;
+    return out;
+}
+
+}  // namespace
+
+PackedLights pack_lights(const std::vector<Light>& lights) {
+    PackedLights packed;
+    for (LightType type : {LightType::Directional, LightType::Point, LightType::Spot}) {
+        for (const auto& light : lights) {
+            if (light.type != type) continue;
+            packed.lights.push_back(pack(light));
+            (type == LightType::Directional ? packed.directional : type == LightType::Point ? packed.point : packed.spot)++;
+        }
+    }
+    return packed;
+}
+
+std::vector<ClsMaterial> pack_materials(const std::vector<Material>& materials) {
+    std::vector<ClsMaterial> packed;
+    for (const auto& m : materials) {
+        ClsMaterial out{};
+        out.ka_r = m.ka.r, out.ka_g = m.ka.g, out.ka_b = m.ka.b;
+        out.kd_r = m.kd.r, out.kd_g = m.kd.g, out.kd_b = m.kd.b;
+        out.ks_r = m.ks.r, out.ks_g = m.ks.g, out.ks_b = m.ks.b;
+        out.ns = m.ns;
+        out.e_r = m.emission.r, out.e_g = m.emission.g, out.e_b = m.emission.b;
+        packed.push_back(out);
+    }
+    return packed;
+}
+
+std::vector<uint32_t> vertex_materials(const Scene& scene) {
+    std::vector<uint32_t> result(scene.positions.size(), 0);
+    for (size_t t = 0; t < scene.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k) result[scene.triangles[t][k]] = scene.triangle_material[t];
+    return result;
+}
+
+}  // namespace clshade

@@ -1,0 +1,80 @@
+// The direct-lighting kernels against the double-precision reference over whole frames of
+// a non-trivial scene: every model x normalisation x shading, each light kind alone, mixed,
+// and 0 to 32 lights, on every OpenCL device.
+#include <gtest/gtest.h>
+
+#include "passes/direct_lighting.hpp"
+#include "raster/gbuffer.hpp"
+#include "support/devices.hpp"
+#include "support/lighting_check.hpp"
+#include "support/test_scenes.hpp"
+
+namespace clshade {
+namespace {
+
+using Param = std::tuple<test::TestDevice, LightingModel, Normalization, Shading>;
+
+struct LightSetup {
+    const char* name;
+    unsigned count, kinds;
+};
+
+const LightSetup light_setups[] = {
+    {"no lights (ambient only)", 0, test::AllKinds}, {"one directional", 1, test::Directional},
+    {"one point", 1, test::Point},       {"one spot", 1, test::Spot},
+    {"two directional", 2, test::Directional}, {"four mixed", 4, test::AllKinds},
+    {"32 mixed", 32, test::AllKinds},
+};
+
+class DirectLighting : public testing::TestWithParam<Param> {};
+
+TEST_P(DirectLighting, WholeFrameMatchesReference) {
+    const auto& [device, model, normalization, shading] = GetParam();
+    ComputeContext compute(all_devices().at(device.index));
+    Scene scene = test::lighting_test_scene();
+    // 173 x 97: no multiple of a work-group size; enough pixels for every sphere's highlight.
+    GBuffer g = rasterize(scene, scene.camera, 173, 97);
+    ASSERT_GT(g.covered(), 173u * 97u / 2);
+    DeviceGBuffer device_g = upload_gbuffer(compute, g);
+
+    LightingSettings settings;
+    settings.model = model;
+    settings.normalization = normalization;
+    settings.shading = shading;
+    // A background no lit pixel has (negative, alpha 0.5), so unwritten pixels show.
+    settings.background[0] = -1.0f, settings.background[1] = 2.0f;
+    settings.background[2] = -3.0f, settings.background[3] = 0.5f;
+
+    std::mt19937 rng(1234);
+    for (const auto& setup : light_setups) {
+        SCOPED_TRACE(setup.name);
+        scene.lights = test::random_lights(rng, setup.count, setup.kinds);
+        DeviceScene device_scene = upload_scene(compute, scene, scene.camera);
+        Image kernel = render_direct_lighting(compute, device_scene, device_g, settings);
+        ReferenceFrame reference = reference_direct_lighting(scene, scene.camera, g, settings);
+        test::LightingComparison c = test::compare_lighting(kernel, reference);
+        EXPECT_EQ(c.non_finite, 0u) << c.describe();
+        EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
+        std::printf("    %-26s %s\n", setup.name, c.describe().c_str());
+    }
+}
+
+std::string param_name(const testing::TestParamInfo<Param>& info) {
+    const auto& [device, model, normalization, shading] = info.param;
+    std::string name = test::device_test_name({device, info.index}) + "_" + to_string(model) + "_" +
+                       to_string(normalization) + "_" + to_string(shading);
+    for (auto& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, DirectLighting,
+                         testing::Combine(testing::ValuesIn(test::test_devices()),
+                                          testing::Values(LightingModel::Lambert, LightingModel::Phong,
+                                                          LightingModel::BlinnPhong),
+                                          testing::Values(Normalization::Classic, Normalization::Physical),
+                                          testing::Values(Shading::Fragment, Shading::Vertex)),
+                         param_name);
+
+}  // namespace
+}  // namespace clshade

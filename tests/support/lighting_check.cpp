@@ -1,0 +1,44 @@
+#include "support/lighting_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace clshade::test {
+
+LightingComparison compare_lighting(const Image& kernel, const ReferenceFrame& reference) {
+    LightingComparison result;
+    const auto& r = reference.image.rgba;
+    float frame_max = 0;
+    for (size_t i = 0; i < r.size(); ++i)
+        if (i % 4 != 3) frame_max = std::max(frame_max, std::fabs(r[i]));
+    for (size_t i = 0; i < r.size(); ++i) {
+        const double k = kernel.rgba[i], ref = r[i];
+        ++result.values;
+        if (!std::isfinite(k)) {
+            ++result.non_finite;
+            continue;
+        }
+        const double bound = lighting_relative_tolerance * std::fabs(ref) +
+                             lighting_direction_tolerance * reference.error_scale[i / 4] + lighting_subnormal_floor;
+        const double error = std::fabs(k - ref);
+        if (error > bound) ++result.over_tolerance;
+        if (error / bound > result.worst_ratio) {
+            result.worst_ratio = error / bound;
+            result.worst_index = i;
+        }
+        if (std::fabs(ref) >= 1e-3 * frame_max && ref != 0)
+            result.max_relative = std::max(result.max_relative, error / std::fabs(ref));
+    }
+    return result;
+}
+
+std::string LightingComparison::describe() const {
+    std::ostringstream out;
+    out << over_tolerance << " of " << values << " values over the bound, " << non_finite
+        << " non-finite; worst error/bound " << worst_ratio << " at pixel " << worst_index / 4 << " channel "
+        << worst_index % 4 << "; max relative error " << max_relative;
+    return out.str();
+}
+
+}  // namespace clshade::test

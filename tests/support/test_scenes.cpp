@@ -1,0 +1,178 @@
+#include "support/test_scenes.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace clshade::test {
+
+namespace {
+
+constexpr float pi = std::numbers::pi_v<float>;
+
+void add_triangle(Scene& s, uint32_t a, uint32_t b, uint32_t c, uint32_t material) {
+    s.triangles.emplace_back(a, b, c);
+    s.triangle_material.push_back(material);
+}
+
+Material material(glm::vec3 kd, glm::vec3 ks, float ns, bool double_sided = false) {
+    Material m;
+    m.kd = kd;
+    m.ka = kd;
+    m.ks = ks;
+    m.ns = ns;
+    m.double_sided = double_sided;
+    return m;
+}
+
+}  // namespace
+
+void append_uv_sphere(Scene& s, glm::vec3 centre, float radius, uint32_t segments, uint32_t rings, uint32_t mat) {
+    const auto first = static_cast<uint32_t>(s.positions.size());
+    const auto first_triangle = static_cast<uint32_t>(s.triangles.size());
+    for (uint32_t r = 0; r <= rings; ++r) {
+        const float theta = pi * float(r) / float(rings);
+        for (uint32_t k = 0; k <= segments; ++k) {
+            const float phi = 2 * pi * float(k) / float(segments);
+            glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
+            s.positions.push_back(centre + radius * n);
+            s.normals.push_back(n);
+        }
+    }
+    const uint32_t row = segments + 1;
+    for (uint32_t r = 0; r < rings; ++r) {
+        for (uint32_t k = 0; k < segments; ++k) {
+            uint32_t a = first + r * row + k, b = a + 1, c = a + row, d = c + 1;
+            if (r != 0) add_triangle(s, a, c, b, mat);
+            if (r != rings - 1) add_triangle(s, b, c, d, mat);
+        }
+    }
+    s.meshes.push_back({"sphere", first_triangle, static_cast<uint32_t>(s.triangles.size()) - first_triangle});
+}
+
+void append_grid(Scene& s, glm::vec3 origin, glm::vec3 u, glm::vec3 v, uint32_t cells, uint32_t mat) {
+    const auto first = static_cast<uint32_t>(s.positions.size());
+    const auto first_triangle = static_cast<uint32_t>(s.triangles.size());
+    const glm::vec3 n = glm::normalize(glm::cross(u, v));
+    for (uint32_t j = 0; j <= cells; ++j)
+        for (uint32_t i = 0; i <= cells; ++i) {
+            s.positions.push_back(origin + u * (float(i) / float(cells)) + v * (float(j) / float(cells)));
+            s.normals.push_back(n);
+        }
+    for (uint32_t j = 0; j < cells; ++j)
+        for (uint32_t i = 0; i < cells; ++i) {
+            uint32_t a = first + j * (cells + 1) + i, b = a + 1, c = a + cells + 1, d = c + 1;
+            add_triangle(s, a, b, d, mat);
+            add_triangle(s, a, d, c, mat);
+        }
+    s.meshes.push_back({"grid", first_triangle, static_cast<uint32_t>(s.triangles.size()) - first_triangle});
+}
+
+void finish_scene(Scene& s, glm::vec3 eye, glm::vec3 target, float yfov) {
+    s.bounds_min = s.bounds_max = s.positions.empty() ? glm::vec3(0) : s.positions[0];
+    for (const auto& p : s.positions) {
+        s.bounds_min = glm::min(s.bounds_min, p);
+        s.bounds_max = glm::max(s.bounds_max, p);
+    }
+    s.camera.position = eye;
+    s.camera.view = glm::lookAt(eye, target, glm::vec3(0, 1, 0));
+    s.camera.yfov = yfov;
+    s.camera.znear = 0.05f;
+    s.camera.zfar = 0.0f;
+    s.has_camera = true;
+}
+
+Scene lighting_test_scene() {
+    Scene s;
+    s.materials = {
+        material({0.8f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 0.0f),   // 0: n = 0, a constant lobe
+        material({0.2f, 0.6f, 0.3f}, {0.3f, 0.3f, 0.3f}, 1.0f),   // 1
+        material({0.3f, 0.3f, 0.9f}, {0.6f, 0.6f, 0.6f}, 20.0f),  // 2
+        material({0.9f, 0.8f, 0.2f}, {0.9f, 0.9f, 0.9f}, 1000.0f),  // 3
+        material({0.1f, 0.1f, 0.1f}, {1.0f, 1.0f, 1.0f}, 1e6f),   // 4: a mirror-like lobe
+        material({0.7f, 0.7f, 0.7f}, {0.0f, 0.0f, 0.0f}, 1.0f),   // 5: matte ground
+        material({0.5f, 0.2f, 0.6f}, {0.4f, 0.2f, 0.1f}, 50.0f, true),  // 6: double-sided panel
+    };
+    s.materials[3].emission = {0.05f, 0.02f, 0.0f};
+    for (uint32_t i = 0; i < 5; ++i)
+        append_uv_sphere(s, {-4.0f + 2.0f * float(i), 1.0f, 0.0f}, 0.9f, 48, 24, i);
+    append_grid(s, {-8, 0, 6}, {16, 0, 0}, {0, 0, -16}, 8, 5);
+    // Its front faces away from the camera: only double-sidedness makes it visible.
+    append_grid(s, {-3, 0.2f, -3}, {0, 3, 0}, {6, 0, 0}, 4, 6);
+    s.ambient = {0.03f, 0.04f, 0.05f};
+    finish_scene(s, {0.5f, 4.0f, 9.0f}, {0.0f, 0.8f, 0.0f});
+    return s;
+}
+
+std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kinds) {
+    std::vector<LightType> allowed;
+    if (kinds & Directional) allowed.push_back(LightType::Directional);
+    if (kinds & Point) allowed.push_back(LightType::Point);
+    if (kinds & Spot) allowed.push_back(LightType::Spot);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f), centred(-1.0f, 1.0f);
+    std::vector<Light> lights;
+    for (unsigned i = 0; i < count; ++i) {
+        Light l;
+        l.type = allowed[i % allowed.size()];
+        l.name = "light" + std::to_string(i);
+        l.color = {0.3f + 0.7f * unit(rng), 0.3f + 0.7f * unit(rng), 0.3f + 0.7f * unit(rng)};
+        // Below the ground (y < 0) one time in five: those light surfaces from behind.
+        l.position = {6 * centred(rng), unit(rng) < 0.2f ? -2.0f * unit(rng) : 0.5f + 5 * unit(rng), 6 * centred(rng)};
+        if (i % 7 == 3) l.position = {0.0f, 1.0f, 0.0f};  // inside the middle sphere
+        glm::vec3 target(2 * centred(rng), 0.5f * unit(rng), 2 * centred(rng));
+        l.direction = glm::normalize(target - l.position);
+        if (l.type == LightType::Directional) {
+            l.direction = glm::normalize(glm::vec3(centred(rng), -0.2f - unit(rng), centred(rng)));
+            if (i % 5 == 4) l.direction.y = -l.direction.y;  // from below the ground
+            l.intensity = 0.2f + 2.0f * unit(rng);
+        } else {
+            l.intensity = 2.0f + 40.0f * unit(rng);
+            if (i % 3 == 1) l.range = 3.0f + 6.0f * unit(rng);
+        }
+        if (l.type == LightType::Spot) {
+            l.outer_cone_angle = 0.2f + 1.2f * unit(rng);
+            l.inner_cone_angle = l.outer_cone_angle * unit(rng) * 0.9f;
+        }
+        lights.push_back(l);
+    }
+    return lights;
+}
+
+Camera origin_camera(float yfov) {
+    Camera c;
+    c.view = glm::mat4(1.0f);
+    c.position = glm::vec3(0.0f);
+    c.yfov = yfov;
+    c.znear = 0.01f;
+    return c;
+}
+
+GBuffer analytic_sphere_gbuffer(uint32_t width, uint32_t height, float yfov, glm::vec3 centre, float radius) {
+    GBuffer g;
+    g.width = width;
+    g.height = height;
+    const double tan_half = std::tan(double(yfov) / 2), aspect = double(width) / height;
+    const glm::dvec3 c(centre);
+    for (uint32_t y = 0; y < height; ++y)
+        for (uint32_t x = 0; x < width; ++x) {
+            glm::dvec3 d((2 * (x + 0.5) / width - 1) * tan_half * aspect, (1 - 2 * (y + 0.5) / height) * tan_half, -1);
+            d = glm::normalize(d);
+            // |t d - c|^2 = r^2, nearest root
+            const double b = glm::dot(d, c), disc = b * b - glm::dot(c, c) + double(radius) * radius;
+            if (disc <= 0) continue;
+            const double t = b - std::sqrt(disc);
+            const glm::dvec3 P = t * d, N = (P - c) / double(radius);
+            g.pixel.push_back(y * width + x);
+            g.px.push_back(float(P.x)), g.py.push_back(float(P.y)), g.pz.push_back(float(P.z));
+            g.nx.push_back(float(N.x)), g.ny.push_back(float(N.y)), g.nz.push_back(float(N.z));
+            g.gx.push_back(float(N.x)), g.gy.push_back(float(N.y)), g.gz.push_back(float(N.z));
+            g.material.push_back(0);
+            g.triangle.push_back(0);
+            g.b1.push_back(0.0f), g.b2.push_back(0.0f);
+            g.depth.push_back(float(-P.z));
+        }
+    return g;
+}
+
+}  // namespace clshade::test

@@ -1,0 +1,41 @@
+// Procedural scenes and G-buffers for kernel tests: built in code, so every test states
+// exactly what it renders.
+#pragma once
+
+#include <random>
+
+#include "raster/gbuffer.hpp"
+#include "scene/scene.hpp"
+
+namespace clshade::test {
+
+// Appends a UV sphere (segments around, rings from pole to pole) with exact vertex normals.
+void append_uv_sphere(Scene& scene, glm::vec3 centre, float radius, uint32_t segments, uint32_t rings,
+                      uint32_t material);
+
+// Appends a quad split into cells x cells pairs of triangles, counter-clockwise seen from
+// `normal`'s side, with corner at `origin` and edges `u`, `v`.
+void append_grid(Scene& scene, glm::vec3 origin, glm::vec3 u, glm::vec3 v, uint32_t cells, uint32_t material);
+
+// Sets normals' size, bounds and a camera at `eye` looking at `target` (no other state).
+void finish_scene(Scene& scene, glm::vec3 eye, glm::vec3 target, float yfov = 0.8f);
+
+// A scene for lighting tests: five spheres with specular exponents 0, 1, 20, 1000 and
+// 1e6, glossy and matte materials, a ground plane, and a double-sided panel seen from behind.
+Scene lighting_test_scene();
+
+enum LightKinds : unsigned { Directional = 1, Point = 2, Spot = 4, AllKinds = 7 };
+
+// `count` random lights of the given kinds around lighting_test_scene(): colours and
+// intensities varied, some below the ground and inside spheres (lighting surfaces from behind),
+// some with a range window, spot cones of varied width.
+std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kinds);
+
+// A G-buffer computed analytically by ray-sphere intersection (no rasterizer involved),
+// for a camera at the origin looking down -z: exact positions and normals. Material 0.
+GBuffer analytic_sphere_gbuffer(uint32_t width, uint32_t height, float yfov, glm::vec3 centre, float radius);
+
+// The camera analytic_sphere_gbuffer() assumes.
+Camera origin_camera(float yfov);
+
+}  // namespace clshade::test
