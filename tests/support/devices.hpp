@@ -20,6 +20,9 @@ struct TestDevice {
 
 std::vector<TestDevice> test_devices();
 
+// How GoogleTest prints a device parameter in failure messages.
+inline void PrintTo(const TestDevice& device, std::ostream* out) { *out << device.index << ": " << device.name; }
+
 // A valid GoogleTest name for the device: "basic_skylake_avx512_..." style.
 std::string device_test_name(const testing::TestParamInfo<TestDevice>& info);
 
