@@ -53,7 +53,15 @@ TEST(ChooseDevice, EnvironmentVariableIsTheDefault) {
     setenv("CLSHADE_DEVICE", "no-such-device-anywhere", 1);
     EXPECT_THROW(choose_device(), InputError);
     unsetenv("CLSHADE_DEVICE");
-    EXPECT_EQ(describe(choose_device()).name, describe(devices.front()).name);
+    // Without a choice: a GPU if any, else the device with the most compute units.
+    DeviceInfo chosen = describe(choose_device());
+    for (const auto& device : devices) {
+        DeviceInfo other = describe(device);
+        if (chosen.type != "GPU") {
+            EXPECT_NE(other.type, "GPU");
+            EXPECT_LE(other.compute_units, chosen.compute_units);
+        }
+    }
 }
 
 TEST(BuildOptions, ExactByDefaultAndEveryOptionFromTheConfig) {

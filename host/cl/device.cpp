@@ -94,7 +94,15 @@ cl::Device choose_device(std::string_view selector) {
     if (chosen.empty()) {
         if (const char* env = std::getenv("CLSHADE_DEVICE")) chosen = env;
     }
-    if (chosen.empty()) return devices.front();
+    if (chosen.empty()) {
+        // The likely fastest: a GPU if there is one, else the device with most compute units
+        // (PoCL's pthread driver rather than its one-core basic driver); ties keep the order.
+        size_t best = 0;
+        auto rank = [](const DeviceInfo& d) { return std::make_pair(d.type == "GPU", d.compute_units); };
+        for (size_t i = 1; i < devices.size(); ++i)
+            if (rank(describe(devices[i])) > rank(describe(devices[best]))) best = i;
+        return devices[best];
+    }
 
     size_t index = 0;
     auto [end, ec] = std::from_chars(chosen.data(), chosen.data() + chosen.size(), index);

@@ -34,7 +34,7 @@ DeviceInfo describe(const cl::Device& device);
 
 // Chooses a device: `selector` is an index into all_devices() or a case-insensitive
 // substring of "platform: name"; an empty selector falls back to $CLSHADE_DEVICE, then to
-// the first device. Throws RuntimeError when there is no device at all, InputError when
+// the first GPU, else the device with the most compute units. Throws RuntimeError when there is no device at all, InputError when
 // the selector matches nothing (the message lists the devices).
 cl::Device choose_device(std::string_view selector = {});
 

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -10,7 +12,9 @@
 #include "image/image.hpp"
 #include "passes/aov_channels.hpp"
 #include "passes/device_gbuffer.hpp"
+#include "passes/direct_lighting.hpp"
 #include "passes/gbuffer_view.hpp"
+#include "reference/direct_lighting_reference.hpp"
 #include "raster/gbuffer.hpp"
 #include "scene/scene.hpp"
 
@@ -26,7 +30,10 @@ struct RenderOptions {
     std::vector<std::string> outputs;
     uint32_t width = 1280, height = 720;
     std::string device;
-    std::string view = "normal";
+    std::string view = "lit";
+    std::string model = "blinn-phong", shading = "fragment", normalization = "classic", power = "exp-log1p";
+    bool fast_math = false;
+    bool reference = false;
     std::vector<std::string> aovs;
     float exposure = 0;
     std::vector<float> ambient;
@@ -50,6 +57,32 @@ void check_outputs(const std::vector<std::string>& outputs) {
         if (!std::filesystem::is_directory(folder))
             throw InputError("output " + output + ": folder " + folder.string() + " does not exist");
     }
+}
+
+std::string describe_pass(const RenderOptions& o) {
+    if (o.view != "lit") return o.view + " view";
+    return o.model + ", " + o.shading + " shading, " + o.normalization + (o.fast_math ? ", fast math" : "");
+}
+
+// Error of the kernel's frame against the double-precision reference, over covered pixels.
+void print_reference_error(const Image& kernel, const Image& reference) {
+    double max_relative = 0, sum_squared = 0, worst = -1;
+    size_t count = 0, worst_pixel = 0;
+    for (size_t p = 0; p < reference.rgba.size() / 4; ++p) {
+        if (reference.rgba[p * 4 + 3] == 0) continue;  // uncovered
+        for (int c = 0; c < 3; ++c) {
+            const double k = kernel.rgba[p * 4 + c], r = reference.rgba[p * 4 + c];
+            const double error = std::abs(k - r);
+            sum_squared += error * error;
+            ++count;
+            if (r > 0) max_relative = std::max(max_relative, error / r);
+            if (error > worst) worst = error, worst_pixel = p;
+        }
+    }
+    const double rmse = count ? std::sqrt(sum_squared / double(count)) : 0;
+    std::cout << "error against the double-precision reference: max relative " << max_relative << ", RMSE " << rmse
+              << ", worst pixel (" << worst_pixel % reference.width << ", " << worst_pixel / reference.width
+              << ") off by " << std::max(worst, 0.0) << '\n';
 }
 
 void run_render(const RenderOptions& options) {
@@ -78,19 +111,42 @@ void run_render(const RenderOptions& options) {
         compute.queue().finish();
         return uploaded;
     });
-    timer.time("build", [&] { compute.program("kernels/gbuffer_view.cl"); });
+    LightingSettings lighting;
+    lighting.model = parse_model(options.model);
+    lighting.shading = parse_shading(options.shading);
+    lighting.normalization = parse_normalization(options.normalization);
+    lighting.power = parse_power(options.power);
+    lighting.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
+    const bool lit = options.view == "lit";
+    DeviceScene device_scene;
+    if (lit) device_scene = timer.time("upload scene", [&] { return upload_scene(compute, scene, scene.camera); });
 
-    ViewSettings settings;
-    settings.view = options.view == "depth" ? GBufferView::Depth : GBufferView::Normal;
-    settings.depth = depth_range(gbuffer);
+    timer.time("build", [&] {
+        if (lit) build_direct_lighting(compute, device_scene, lighting);
+        else compute.program("kernels/gbuffer_view.cl");
+    });
     cl::Buffer device_image = timer.time("kernel", [&] {
-        auto image = enqueue_gbuffer_view(compute, device_gbuffer, settings);
+        cl::Buffer image;
+        if (lit) {
+            image = enqueue_direct_lighting(compute, device_scene, device_gbuffer, lighting);
+        } else {
+            ViewSettings settings;
+            settings.view = options.view == "depth" ? GBufferView::Depth : GBufferView::Normal;
+            settings.depth = depth_range(gbuffer);
+            image = enqueue_gbuffer_view(compute, device_gbuffer, settings);
+        }
         with_cl_errors([&] { compute.queue().finish(); });
         return image;
     });
     Image image = timer.time("readback", [&] {
         return read_back_image(compute, device_image, options.width, options.height);
     });
+    if (options.reference) {
+        if (!lit) throw InputError("--reference compares the lighting pass; use it with --view lit");
+        ReferenceFrame reference =
+            timer.time("reference", [&] { return reference_direct_lighting(scene, scene.camera, gbuffer, lighting); });
+        print_reference_error(image, reference.image);
+    }
 
     WriteOptions write_options;
     write_options.exposure = options.exposure;
@@ -99,7 +155,7 @@ void run_render(const RenderOptions& options) {
         for (const auto& output : options.outputs) write_image(output, image, write_options);
     });
 
-    std::cout << "rendered " << scene.source.filename().string() << " at " << options.width << "x"
+    std::cout << "rendered " << scene.source.filename().string() << " (" << describe_pass(options) << ") at " << options.width << "x"
               << options.height << " on " << compute.info().name << ": " << gbuffer.covered()
               << " covered pixels, " << scene.triangles.size() << " triangles\n";
     for (const auto& output : options.outputs) std::cout << "wrote " << output << '\n';
@@ -115,11 +171,30 @@ Command add_render_command(CLI::App& app) {
     render->add_option("scene", options->scene, "A .gltf or .glb file")->check(CLI::ExistingFile);
     render->add_option("-o,--output", options->outputs, "Output image, .png or .exr (repeatable)")
         ->required()
-        ->expected(1);
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     render->add_option("--width", options->width, "Image width in pixels")->check(CLI::Range(1u, 65536u))->capture_default_str();
     render->add_option("--height", options->height, "Image height in pixels")->check(CLI::Range(1u, 65536u))->capture_default_str();
     render->add_option("--device", options->device, "OpenCL device: index or name substring (default: $CLSHADE_DEVICE, else the first)");
-    render->add_option("--view", options->view, "What to show")->check(CLI::IsMember({"normal", "depth"}))->capture_default_str();
+    render->add_option("--view", options->view, "What to show: lit (the lighting pass) or a G-buffer view")
+        ->check(CLI::IsMember({"lit", "normal", "depth"}))
+        ->capture_default_str();
+    render->add_option("--model", options->model, "Lighting model")
+        ->check(CLI::IsMember({"lambert", "phong", "blinn-phong"}))
+        ->capture_default_str();
+    render->add_option("--shading", options->shading, "Evaluate the model per fragment or per vertex (Gouraud)")
+        ->check(CLI::IsMember({"fragment", "vertex"}))
+        ->capture_default_str();
+    render->add_option("--normalization", options->normalization,
+                       "classic: the textbook formulas; physical: normalised BRDFs in glTF light units")
+        ->check(CLI::IsMember({"classic", "physical"}))
+        ->capture_default_str();
+    render->add_option("--power", options->power, "Form of the specular power in the kernel (see docs/PERFORMANCE.md)")
+        ->check(CLI::IsMember({"exp-log1p", "powr", "pow", "exp2-log2"}))
+        ->capture_default_str();
+    render->add_flag("--fast-math", options->fast_math, "Build kernels with -cl-fast-relaxed-math (less accurate)");
+    render->add_flag("--reference", options->reference,
+                     "Also render with the scalar double-precision reference and print the error");
     render->add_option("--aov", options->aovs, "G-buffer channels added to EXR outputs")
         ->delimiter(',')
         ->check(CLI::IsMember({"normal", "depth", "position"}));
