@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Regenerates the pictures in docs/images from the scenes in scenes/ (run after
+# scripts/setup.sh). Each picture is one `clshade render` command, listed here.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export POCL_DEVICES="${POCL_DEVICES:-pthread}"
+clshade=./build/clshade
+[ -x "$clshade" ] || { echo "build clshade first (scripts/setup.sh)" >&2; exit 1; }
+img=docs/images
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# The default scene, as README.md shows it.
+$clshade render -o $img/default.png --width 960 --height 540
+
+# The three models of the source text on the default scene.
+for model in lambert phong blinn-phong; do
+  $clshade render --model $model -o "$tmp/$model.png" --width 480 --height 270
+done
+oiiotool "$tmp/lambert.png" "$tmp/phong.png" "$tmp/blinn-phong.png" --mosaic 3x1 -o $img/models.png
+
+# Vertex against fragment shading, coarse and fine tessellation (the source text's horse).
+for detail in low high; do
+  for shading in vertex fragment; do
+    $clshade render scenes/torus_$detail.gltf --model phong --shading $shading \
+      -o "$tmp/torus_${detail}_$shading.png" --width 400 --height 300
+  done
+done
+oiiotool "$tmp/torus_low_vertex.png" "$tmp/torus_low_fragment.png" \
+         "$tmp/torus_high_vertex.png" "$tmp/torus_high_fragment.png" --mosaic 2x2 -o $img/vertex_vs_fragment.png
+echo "wrote $img/default.png $img/models.png $img/vertex_vs_fragment.png"
