@@ -77,6 +77,24 @@ typedef struct ClsShadeParams {
     cls_f32 ambient_r, ambient_g, ambient_b;
 } ClsShadeParams;
 
+/* ---- BVH (host/bvh builds it, kernels/bvh_traverse.h walks it) ----------------------- */
+/* Depth-first layout: an inner node's left child is the next node, its right child is at
+ * `first`; a leaf holds triangles[first .. first + count). */
+typedef struct ClsBvhNode {
+    cls_f32 min_x, min_y, min_z;
+    cls_f32 max_x, max_y, max_z;
+    cls_u32 first; /* leaf: first triangle; inner node: index of the right child */
+    cls_u32 count; /* leaf: number of triangles (> 0); inner node: 0 */
+} ClsBvhNode;
+
+/* A triangle in BVH order, with its index into Scene::triangles. */
+typedef struct ClsTriangle {
+    cls_f32 v0_x, v0_y, v0_z;
+    cls_f32 v1_x, v1_y, v1_z;
+    cls_f32 v2_x, v2_y, v2_z;
+    cls_u32 id;
+} ClsTriangle;
+
 /* Every shared struct and its fields, in declaration order: X(struct, field). */
 #define CLS_SHARED_FIELDS(X)           \
     X(ClsViewParams, count, 0)         \
@@ -118,9 +136,28 @@ typedef struct ClsShadeParams {
     X(ClsShadeParams, eye_z, 6)        \
     X(ClsShadeParams, ambient_r, 7)    \
     X(ClsShadeParams, ambient_g, 8)    \
-    X(ClsShadeParams, ambient_b, 9)
+    X(ClsShadeParams, ambient_b, 9)    \
+    X(ClsBvhNode, min_x, 0)            \
+    X(ClsBvhNode, min_y, 1)            \
+    X(ClsBvhNode, min_z, 2)            \
+    X(ClsBvhNode, max_x, 3)            \
+    X(ClsBvhNode, max_y, 4)            \
+    X(ClsBvhNode, max_z, 5)            \
+    X(ClsBvhNode, first, 6)            \
+    X(ClsBvhNode, count, 7)            \
+    X(ClsTriangle, v0_x, 0)            \
+    X(ClsTriangle, v0_y, 1)            \
+    X(ClsTriangle, v0_z, 2)            \
+    X(ClsTriangle, v1_x, 3)            \
+    X(ClsTriangle, v1_y, 4)            \
+    X(ClsTriangle, v1_z, 5)            \
+    X(ClsTriangle, v2_x, 6)            \
+    X(ClsTriangle, v2_y, 7)            \
+    X(ClsTriangle, v2_z, 8)            \
+    X(ClsTriangle, id, 9)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 13) S(ClsShadeParams, 10)
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 13) S(ClsShadeParams, 10) \
+    S(ClsBvhNode, 8) S(ClsTriangle, 10)
 
 #endif /* CLSHADE_SHARED_H */
