@@ -1,0 +1,90 @@
+// Cameras: glTF perspective cameras placed by their node, and the framing camera used
+// when a scene has none.
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <numbers>
+#include <string>
+
+#include "scene/gltf_internal.hpp"
+
+namespace clshade {
+
+Camera frame_bounds(glm::vec3 bounds_min, glm::vec3 bounds_max, float aspect) {
+    const glm::dvec3 lo(bounds_min), hi(bounds_max);
+    const glm::dvec3 centre = 0.5 * (lo + hi);
+    // The bounding sphere of the box. A point (or tiny box) still needs a radius so the
+    // camera sits at a positive distance; scale it with the coordinates so the eye stays
+    // distinguishable from the centre in float.
+    const double extent =
+        std::max({std::fabs(centre.x), std::fabs(centre.y), std::fabs(centre.z), 1.0});
+    const double radius = std::max(0.5 * glm::length(hi - lo), 1e-4 * extent);
+
+    Camera cam;
+    cam.yfov = 0.8f;
+    cam.aspect = aspect > 0.0f ? aspect : 0.0f;
+    // aspect 0 ("take it from the image") frames for a square image: wider images then
+    // only see more at the sides; taller ones would crop the top and bottom.
+    const double framing_aspect = aspect > 0.0f ? static_cast<double>(aspect) : 1.0;
+    const double half_v = 0.5 * static_cast<double>(cam.yfov);
+    const double half_h = std::atan(std::tan(half_v) * framing_aspect);
+    const double half = std::min(half_v, half_h);
+    // The sphere is tangent to the view cone at distance r / sin(half fov); 10 % margin.
+    const double distance = 1.1 * radius / std::sin(half);
+
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(0.0, 0.35, 1.0));
+    const glm::dvec3 eye = centre + dir * distance;
+    cam.position = glm::vec3(eye);
+    cam.view = glm::mat4(glm::lookAt(eye, centre, glm::dvec3(0.0, 1.0, 0.0)));
+    cam.znear = static_cast<float>(0.5 * std::max(distance - radius, distance * 1e-3));
+    cam.zfar = 0.0f;
+    return cam;
+}
+
+namespace gltf {
+
+Camera convert_camera(const tinygltf::Camera& src, const glm::dmat4& world, const Context& ctx,
+                      const std::string& what) {
+    const tinygltf::PerspectiveCamera& p = src.perspective;
+    Camera cam;
+    cam.yfov = to_finite_float(p.yfov, ctx, what + " yfov");
+    if (!(cam.yfov > 0.0f && cam.yfov < std::numbers::pi_v<float>)) {
+        ctx.fail(what + " yfov must be in (0, pi)");
+    }
+    cam.aspect = to_finite_float(p.aspectRatio, ctx, what + " aspectRatio");
+    if (cam.aspect < 0.0f) ctx.fail(what + " aspectRatio must not be negative");
+    cam.znear = to_finite_float(p.znear, ctx, what + " znear");
+    if (!(cam.znear > 0.0f)) ctx.fail(what + " znear must be greater than 0");
+    cam.zfar = to_finite_float(p.zfar, ctx, what + " zfar");
+    if (cam.zfar != 0.0f && !(cam.zfar > cam.znear)) {
+        ctx.fail(what + " zfar must be greater than znear");
+    }
+
+    // The view matrix inverts the node's rigid part: scale (and shear) are removed by
+    // orthonormalising the axes, keeping the node's -z as the viewing direction.
+    const glm::dvec3 origin(world[3]);
+    glm::dvec3 x(world[0]), y(world[1]), z(world[2]);
+    const double lz = glm::length(z);
+    if (!(lz > 1e-12) || !std::isfinite(lz))
+        ctx.fail(what + ": its node's transform is degenerate");
+    z /= lz;
+    y -= glm::dot(y, z) * z;
+    const double ly = glm::length(y);
+    if (!(ly > 1e-12) || !std::isfinite(ly))
+        ctx.fail(what + ": its node's transform is degenerate");
+    y /= ly;
+    x = glm::cross(y, z);
+    glm::dmat4 rigid(1.0);
+    rigid[0] = glm::dvec4(x, 0.0);
+    rigid[1] = glm::dvec4(y, 0.0);
+    rigid[2] = glm::dvec4(z, 0.0);
+    rigid[3] = glm::dvec4(origin, 1.0);
+    for (int i = 0; i < 3; ++i) {
+        cam.position[i] = to_finite_float(origin[i], ctx, what + " position");
+    }
+    cam.view = glm::mat4(glm::inverse(rigid));
+    return cam;
+}
+
+}  // namespace gltf
+}  // namespace clshade

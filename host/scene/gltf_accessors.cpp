@@ -1,0 +1,156 @@
+// Typed reads of glTF accessors. validate_model() has already proven that every element
+// lies inside its buffer, so these only decode: component type, normalisation, byteStride,
+// accessors without a bufferView (zeros, per the spec) and sparse substitution.
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "scene/gltf_internal.hpp"
+
+namespace clshade::gltf {
+namespace {
+
+double read_component(const unsigned char* p, int component_type, bool normalized) {
+    switch (component_type) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+            std::int8_t v;
+            std::memcpy(&v, p, 1);
+            return normalized ? std::fmax(v / 127.0, -1.0) : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+            std::uint8_t v;
+            std::memcpy(&v, p, 1);
+            return normalized ? v / 255.0 : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            std::int16_t v;
+            std::memcpy(&v, p, 2);
+            return normalized ? std::fmax(v / 32767.0, -1.0) : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            std::uint16_t v;
+            std::memcpy(&v, p, 2);
+            return normalized ? v / 65535.0 : v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_INT: {
+            std::int32_t v;
+            std::memcpy(&v, p, 4);
+            return v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+            std::uint32_t v;
+            std::memcpy(&v, p, 4);
+            return v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+            float v;
+            std::memcpy(&v, p, 4);
+            return v;
+        }
+        case TINYGLTF_COMPONENT_TYPE_DOUBLE: {
+            double v;
+            std::memcpy(&v, p, 8);
+            return v;
+        }
+        default:
+            return 0.0;  // unreachable: validate_model() rejected unknown types
+    }
+}
+
+// Start of the data a bufferView-relative offset points at.
+const unsigned char* view_data(const tinygltf::Model& m, int view, std::uint64_t offset) {
+    const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(view)];
+    const tinygltf::Buffer& b = m.buffers[static_cast<std::size_t>(v.buffer)];
+    return b.data.data() + v.byteOffset + offset;
+}
+
+// All components of a vector/scalar accessor, element-major (count * components).
+std::vector<double> read_accessor(const tinygltf::Model& m, int index, int components,
+                                  const Context& ctx, const std::string& what) {
+    const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
+    const auto n = static_cast<std::size_t>(components);
+    const auto cs = static_cast<std::size_t>(
+        tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType)));
+    std::vector<double> out(a.count * n, 0.0);
+    if (a.bufferView >= 0 && a.count > 0) {
+        const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
+        const std::size_t stride = v.byteStride == 0 ? cs * n : v.byteStride;
+        const unsigned char* base = view_data(m, a.bufferView, a.byteOffset);
+        for (std::size_t i = 0; i < a.count; ++i) {
+            for (std::size_t c = 0; c < n; ++c) {
+                out[i * n + c] =
+                    read_component(base + i * stride + c * cs, a.componentType, a.normalized);
+            }
+        }
+    }
+    if (a.sparse.isSparse) {
+        const auto& s = a.sparse;
+        const auto ics = static_cast<std::size_t>(
+            tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(s.indices.componentType)));
+        const unsigned char* indices =
+            view_data(m, s.indices.bufferView, static_cast<std::uint64_t>(s.indices.byteOffset));
+        const unsigned char* values =
+            view_data(m, s.values.bufferView, static_cast<std::uint64_t>(s.values.byteOffset));
+        for (std::size_t k = 0; k < static_cast<std::size_t>(s.count); ++k) {
+            const double target = read_component(indices + k * ics, s.indices.componentType, false);
+            if (!(target < static_cast<double>(a.count))) {
+                ctx.fail(what + ": sparse index " +
+                         std::to_string(static_cast<std::uint64_t>(target)) +
+                         " out of range (count " + std::to_string(a.count) + ")");
+            }
+            const auto t = static_cast<std::size_t>(target);
+            for (std::size_t c = 0; c < n; ++c) {
+                out[t * n + c] =
+                    read_component(values + (k * n + c) * cs, a.componentType, a.normalized);
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<glm::dvec3> read_float_vec3(const tinygltf::Model& model, int accessor,
+                                        const Context& ctx, const std::string& what) {
+    const std::vector<double> raw = read_accessor(model, accessor, 3, ctx, what);
+    std::vector<glm::dvec3> out(raw.size() / 3);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+            const double v = raw[i * 3 + static_cast<std::size_t>(c)];
+            if (!std::isfinite(v)) {
+                ctx.fail(what + " element " + std::to_string(i) + " is not finite (NaN or inf)");
+            }
+            out[i][c] = v;
+        }
+    }
+    return out;
+}
+
+std::vector<glm::vec2> read_texcoords(const tinygltf::Model& model, int accessor,
+                                      const Context& ctx, const std::string& what) {
+    const std::vector<double> raw = read_accessor(model, accessor, 2, ctx, what);
+    std::vector<glm::vec2> out(raw.size() / 2);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        for (int c = 0; c < 2; ++c) {
+            const double v = raw[i * 2 + static_cast<std::size_t>(c)];
+            if (!std::isfinite(v)) {
+                ctx.fail(what + " element " + std::to_string(i) + " is not finite (NaN or inf)");
+            }
+            out[i][c] = static_cast<float>(v);
+        }
+    }
+    return out;
+}
+
+std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor,
+                                        const Context& ctx, const std::string& what) {
+    const std::vector<double> raw = read_accessor(model, accessor, 1, ctx, what);
+    std::vector<std::uint32_t> out(raw.size());
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+        out[i] = static_cast<std::uint32_t>(raw[i]);  // exact: unsigned types up to 32 bits
+    }
+    return out;
+}
+
+}  // namespace clshade::gltf

@@ -1,0 +1,92 @@
+// Internal interface between the files of the glTF loader (host/scene/*.cpp). Nothing
+// outside host/scene includes this: the rest of clshade sees only scene.hpp.
+#pragma once
+
+#include <tiny_gltf.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace clshade::gltf {
+
+// Limits that keep a hostile file from making us allocate without bound. Real scenes are
+// far below them; the file itself is bounded by what tinygltf can address (32-bit sizes).
+inline constexpr std::uint64_t kMaxFileBytes = 0x7fffffffull;       // 2 GiB - 1
+inline constexpr std::uint64_t kMaxVertices = 1ull << 27;           // 134 M, whole scene
+inline constexpr std::uint64_t kMaxTriangles = 1ull << 27;          // 134 M, whole scene
+inline constexpr std::uint64_t kMaxZeroAccessorCount = 1ull << 20;  // accessor w/o bufferView
+inline constexpr std::size_t kMaxJsonDepth = 128;                   // nesting of [ and {
+
+// Names the file in every message: "<file>: <problem>".
+struct Context {
+    std::string file;
+    [[noreturn]] void fail(const std::string& problem) const;
+};
+
+// The parsed file: tinygltf's model plus the raw JSON, which keeps things tinygltf drops
+// (whether an optional property was present at all, e.g. a light's `range`).
+struct LoadedFile {
+    tinygltf::Model model;
+    nlohmann::json json;
+};
+
+// gltf_read.cpp: reads .gltf/.glb with external files confined to the scene's folder.
+LoadedFile read_gltf(const std::filesystem::path& path, const Context& ctx);
+
+// gltf_validate.cpp: every structural check tinygltf does not do (indices in range,
+// buffers big enough, node graph a forest, finite numbers, supported primitive modes).
+void validate_model(const LoadedFile& file, const Context& ctx);
+
+// Bytes per element of an accessor, including the column padding glTF requires for
+// small-component matrices; 0 for an unknown component type or type.
+std::uint64_t accessor_element_size(int component_type, int type);
+
+// gltf_accessors.cpp: typed reads of validated accessors (byteStride, byteOffset, sparse
+// substitution and bufferView-less accessors handled). `what` names the data in messages.
+std::vector<glm::dvec3> read_float_vec3(const tinygltf::Model& model, int accessor,
+                                        const Context& ctx, const std::string& what);
+std::vector<glm::vec2> read_texcoords(const tinygltf::Model& model, int accessor,
+                                      const Context& ctx, const std::string& what);
+std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor,
+                                        const Context& ctx, const std::string& what);
+
+// primitives.cpp: index lists of any triangle mode to triangle lists, and normals.
+std::vector<glm::uvec3> triangulate(int mode, const std::vector<std::uint32_t>& indices,
+                                    const Context& ctx, const std::string& what);
+// Area-weighted smooth normals of `triangles` (indices into `positions`), unit length.
+std::vector<glm::vec3> generate_normals(const std::vector<glm::vec3>& positions,
+                                        const std::vector<glm::uvec3>& triangles);
+
+// materials.cpp: PBR metallic-roughness to Phong coefficients (mapping documented there).
+Material convert_material(const tinygltf::Model& model, int index, const Context& ctx);
+Material default_material();
+
+// lights.cpp: KHR_lights_punctual light `index` placed by the node's world matrix.
+Light convert_light(const LoadedFile& file, int index, const glm::dmat4& world,
+                    const std::string& node_name, const Context& ctx);
+// Index of the light a node carries, or -1.
+int node_light_index(const tinygltf::Node& node);
+
+// camera.cpp: a glTF perspective camera placed by the node's world matrix.
+Camera convert_camera(const tinygltf::Camera& camera, const glm::dmat4& world, const Context& ctx,
+                      const std::string& what);
+
+// Reads a number or a 3-array from an extras-style value; false when absent. Throws (via
+// ctx) when present but malformed, non-finite or negative.
+bool read_extras_vec3(const tinygltf::Value& extras, const std::string& key, glm::vec3& out,
+                      const Context& ctx, const std::string& what);
+bool read_extras_number(const tinygltf::Value& extras, const std::string& key, float& out,
+                        const Context& ctx, const std::string& what);
+
+// Converts a double to float, failing when the result is not finite (NaN, inf, or a value
+// that overflows float).
+float to_finite_float(double v, const Context& ctx, const std::string& what);
+
+}  // namespace clshade::gltf

@@ -1,0 +1,305 @@
+// load_scene(): glTF file -> world-space Scene. Reading and validation live in
+// gltf_read.cpp and gltf_validate.cpp; this file walks the node forest of the chosen scene
+// and flattens every mesh primitive into the Scene's shared arrays.
+//
+// Conventions:
+//  - The scene drawn is `scene` (defaultScene) if given, else scenes[0], else every root
+//    node (a node nobody lists as a child).
+//  - Ambient light comes from that glTF scene's `extras.ambient` (a number or a 3-array);
+//    absent means 0.
+//  - The camera is the first perspective camera met in a depth-first walk (roots in scene
+//    order, children in order). Orthographic cameras are ignored; with no perspective
+//    camera, has_camera is false and the camera frames the bounds (frame_bounds, aspect 0).
+//  - Skins and morph targets are ignored: meshes are drawn in their base pose.
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+#include "scene/gltf_internal.hpp"
+
+namespace clshade {
+namespace {
+
+using gltf::Context;
+using gltf::LoadedFile;
+
+glm::dmat4 local_matrix(const tinygltf::Node& node) {
+    if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());  // column-major
+    glm::dmat4 m(1.0);
+    if (node.translation.size() == 3) {
+        m = glm::translate(
+            m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+    }
+    if (node.rotation.size() == 4) {
+        // glTF stores (x, y, z, w); glm's constructor takes w first. Normalised because
+        // a slightly non-unit quaternion would otherwise add scale and shear.
+        const glm::dquat q = glm::normalize(
+            glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+        m = m * glm::mat4_cast(q);
+    }
+    if (node.scale.size() == 3) {
+        m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
+    }
+    return m;
+}
+
+bool finite(const glm::dmat4& m) {
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            if (!std::isfinite(m[c][r]) || std::fabs(m[c][r]) > 3.4e38) return false;
+        }
+    }
+    return true;
+}
+
+class SceneBuilder {
+public:
+    SceneBuilder(const LoadedFile& file, const Context& ctx)
+        : file_(file), m_(file.model), ctx_(ctx) {}
+
+    Scene build(const std::filesystem::path& path);
+
+private:
+    void visit(int node, const glm::dmat4& world);
+    void add_primitive(int mesh, int prim, const glm::dmat4& world);
+    std::uint32_t material_for(int gltf_material);
+    std::vector<int> root_nodes(int& scene_index) const;
+
+    const LoadedFile& file_;
+    const tinygltf::Model& m_;
+    const Context& ctx_;
+    Scene scene_;
+    int default_material_ = -1;
+    bool any_texcoords_ = false;
+};
+
+std::vector<int> SceneBuilder::root_nodes(int& scene_index) const {
+    scene_index = m_.defaultScene >= 0 ? m_.defaultScene : (m_.scenes.empty() ? -1 : 0);
+    if (scene_index >= 0) return m_.scenes[static_cast<std::size_t>(scene_index)].nodes;
+    std::vector<bool> is_child(m_.nodes.size(), false);
+    for (const tinygltf::Node& n : m_.nodes) {
+        for (int c : n.children) is_child[static_cast<std::size_t>(c)] = true;
+    }
+    std::vector<int> roots;
+    for (std::size_t i = 0; i < m_.nodes.size(); ++i) {
+        if (!is_child[i]) roots.push_back(static_cast<int>(i));
+    }
+    return roots;
+}
+
+std::uint32_t SceneBuilder::material_for(int gltf_material) {
+    if (gltf_material >= 0) return static_cast<std::uint32_t>(gltf_material);
+    if (default_material_ < 0) {
+        default_material_ = static_cast<int>(scene_.materials.size());
+        scene_.materials.push_back(gltf::default_material());
+    }
+    return static_cast<std::uint32_t>(default_material_);
+}
+
+void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat4& world) {
+    const tinygltf::Mesh& mesh = m_.meshes[static_cast<std::size_t>(mesh_index)];
+    const tinygltf::Primitive& prim = mesh.primitives[static_cast<std::size_t>(prim_index)];
+    const std::string mesh_name =
+        mesh.name.empty() ? "mesh" + std::to_string(mesh_index) : mesh.name;
+    const std::string what = "mesh " + std::to_string(mesh_index) + " '" + mesh_name +
+                             "' primitive " + std::to_string(prim_index);
+
+    const int pos_accessor = prim.attributes.at("POSITION");
+    const std::size_t count = m_.accessors[static_cast<std::size_t>(pos_accessor)].count;
+    if (scene_.positions.size() + count > gltf::kMaxVertices) {
+        ctx_.fail("scene has more than " + std::to_string(gltf::kMaxVertices) + " vertices");
+    }
+
+    // Positions to world space.
+    const std::vector<glm::dvec3> local =
+        gltf::read_float_vec3(m_, pos_accessor, ctx_, what + " POSITION");
+    std::vector<glm::vec3> positions(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const glm::dvec3 p = glm::dvec3(world * glm::dvec4(local[i], 1.0));
+        for (int c = 0; c < 3; ++c) {
+            positions[i][c] = gltf::to_finite_float(p[c], ctx_, what + " world-space position");
+        }
+    }
+
+    // Triangles, in primitive-local vertex numbers.
+    std::vector<std::uint32_t> indices;
+    if (prim.indices >= 0) {
+        indices = gltf::read_indices(m_, prim.indices, ctx_, what + " indices");
+        for (std::uint32_t i : indices) {
+            if (i >= count) {
+                ctx_.fail(what + ": index " + std::to_string(i) + " out of range (" +
+                          std::to_string(count) + " vertices)");
+            }
+        }
+    } else {
+        indices.resize(count);
+        std::iota(indices.begin(), indices.end(), 0u);
+    }
+    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    std::vector<glm::uvec3> triangles = gltf::triangulate(mode, indices, ctx_, what);
+    if (scene_.triangles.size() + triangles.size() > gltf::kMaxTriangles) {
+        ctx_.fail("scene has more than " + std::to_string(gltf::kMaxTriangles) + " triangles");
+    }
+
+    // A mirroring transform turns counter-clockwise into clockwise: swap two vertices so
+    // front faces stay front.
+    const glm::dmat3 linear(world);
+    const double det = glm::determinant(linear);
+    if (det < 0.0) {
+        for (glm::uvec3& t : triangles) std::swap(t.y, t.z);
+    }
+
+    // Normals: by the inverse transpose, computed as the cofactor matrix (= det · M^-T)
+    // times sign(det), which needs no division and stays defined for singular M.
+    std::vector<glm::vec3> normals;
+    bool need_generated = true;
+    auto normal_it = prim.attributes.find("NORMAL");
+    if (normal_it != prim.attributes.end()) {
+        const std::vector<glm::dvec3> n_local =
+            gltf::read_float_vec3(m_, normal_it->second, ctx_, what + " NORMAL");
+        const glm::dmat3 cof(glm::cross(linear[1], linear[2]), glm::cross(linear[2], linear[0]),
+                             glm::cross(linear[0], linear[1]));
+        const double sign = det < 0.0 ? -1.0 : 1.0;
+        normals.resize(count);
+        need_generated = false;
+        for (std::size_t i = 0; i < count; ++i) {
+            const glm::dvec3 n = sign * (cof * n_local[i]);
+            const double len = glm::length(n);
+            if (len > 0.0 && std::isfinite(len)) {
+                normals[i] = glm::vec3(n / len);
+            } else {
+                normals[i] = glm::vec3(0.0f);  // zero-length normal: replaced below
+                need_generated = true;
+            }
+        }
+    }
+    if (need_generated) {
+        const std::vector<glm::vec3> generated = gltf::generate_normals(positions, triangles);
+        if (normals.empty()) {
+            normals = generated;
+        } else {
+            for (std::size_t i = 0; i < count; ++i) {
+                if (normals[i] == glm::vec3(0.0f)) normals[i] = generated[i];
+            }
+        }
+    }
+
+    std::vector<glm::vec2> texcoords(count, glm::vec2(0.0f));
+    auto uv_it = prim.attributes.find("TEXCOORD_0");
+    if (uv_it != prim.attributes.end()) {
+        texcoords = gltf::read_texcoords(m_, uv_it->second, ctx_, what + " TEXCOORD_0");
+        any_texcoords_ = true;
+    }
+
+    const auto base = static_cast<std::uint32_t>(scene_.positions.size());
+    const std::uint32_t material = material_for(prim.material);
+    MeshRange range;
+    range.name = mesh_name + "[" + std::to_string(prim_index) + "]";
+    range.first_triangle = static_cast<std::uint32_t>(scene_.triangles.size());
+    range.triangle_count = static_cast<std::uint32_t>(triangles.size());
+    scene_.meshes.push_back(range);
+    scene_.positions.insert(scene_.positions.end(), positions.begin(), positions.end());
+    scene_.normals.insert(scene_.normals.end(), normals.begin(), normals.end());
+    scene_.texcoords.insert(scene_.texcoords.end(), texcoords.begin(), texcoords.end());
+    for (const glm::uvec3& t : triangles) scene_.triangles.push_back(t + glm::uvec3(base));
+    scene_.triangle_material.insert(scene_.triangle_material.end(), triangles.size(), material);
+}
+
+void SceneBuilder::visit(int node_index, const glm::dmat4& world) {
+    const tinygltf::Node& node = m_.nodes[static_cast<std::size_t>(node_index)];
+    const std::string what = "node " + std::to_string(node_index);
+    if (!finite(world)) ctx_.fail(what + " world transform is not finite");
+    if (node.mesh >= 0) {
+        const auto& mesh = m_.meshes[static_cast<std::size_t>(node.mesh)];
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+            add_primitive(node.mesh, static_cast<int>(p), world);
+        }
+    }
+    if (node.camera >= 0 && !scene_.has_camera) {
+        const tinygltf::Camera& cam = m_.cameras[static_cast<std::size_t>(node.camera)];
+        if (cam.type == "perspective") {
+            scene_.camera =
+                gltf::convert_camera(cam, world, ctx_, "camera " + std::to_string(node.camera));
+            scene_.has_camera = true;
+        }
+    }
+    const int light = gltf::node_light_index(node);
+    if (light >= 0)
+        scene_.lights.push_back(gltf::convert_light(file_, light, world, node.name, ctx_));
+}
+
+Scene SceneBuilder::build(const std::filesystem::path& path) {
+    scene_.source = path;
+    for (std::size_t i = 0; i < m_.materials.size(); ++i) {
+        scene_.materials.push_back(gltf::convert_material(m_, static_cast<int>(i), ctx_));
+    }
+
+    int scene_index = -1;
+    const std::vector<int> roots = root_nodes(scene_index);
+    if (scene_index >= 0) {
+        const tinygltf::Scene& s = m_.scenes[static_cast<std::size_t>(scene_index)];
+        gltf::read_extras_vec3(s.extras, "ambient", scene_.ambient, ctx_,
+                               "scene " + std::to_string(scene_index));
+    }
+
+    // Depth-first, iteratively: validation proved the graph is a forest, and an explicit
+    // stack keeps a deep chain of nodes from overflowing the call stack.
+    struct Item {
+        int node;
+        glm::dmat4 parent;
+    };
+    std::vector<Item> stack;
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it)
+        stack.push_back({*it, glm::dmat4(1.0)});
+    while (!stack.empty()) {
+        const Item item = stack.back();
+        stack.pop_back();
+        const tinygltf::Node& node = m_.nodes[static_cast<std::size_t>(item.node)];
+        const glm::dmat4 world = item.parent * local_matrix(node);
+        visit(item.node, world);
+        for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) {
+            stack.push_back({*it, world});
+        }
+    }
+
+    if (scene_.triangles.empty()) ctx_.fail("no triangles to render");
+    if (!any_texcoords_) scene_.texcoords.clear();
+    if (scene_.materials.empty()) scene_.materials.push_back(gltf::default_material());
+
+    scene_.bounds_min = scene_.bounds_max = scene_.positions.front();
+    for (const glm::vec3& p : scene_.positions) {
+        scene_.bounds_min = glm::min(scene_.bounds_min, p);
+        scene_.bounds_max = glm::max(scene_.bounds_max, p);
+    }
+    if (!scene_.has_camera)
+        scene_.camera = frame_bounds(scene_.bounds_min, scene_.bounds_max, 0.0f);
+    return std::move(scene_);
+}
+
+}  // namespace
+
+Scene load_scene(const std::filesystem::path& path) {
+    const Context ctx{path.string()};
+    try {
+        const LoadedFile file = gltf::read_gltf(path, ctx);
+        gltf::validate_model(file, ctx);
+        return SceneBuilder(file, ctx).build(path);
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        ctx.fail("out of memory while loading (scene too large)");
+    } catch (const std::length_error&) {
+        ctx.fail("scene too large");
+    } catch (const std::exception& e) {
+        // Nothing below should throw anything else; if it does, it is still bad input.
+        ctx.fail(std::string("unexpected error while loading: ") + e.what());
+    }
+}
+
+}  // namespace clshade

@@ -1,0 +1,390 @@
+// Structural validation of a parsed glTF model: everything tinygltf accepts without
+// checking. After validate_model() returns, every index the loader follows is in range,
+// every accessor lies inside its buffer, the node graph is a forest, and the numbers the
+// loader turns into floats are finite. Reads of the data itself (index values, NaN in
+// vertex data) are checked where they are read (gltf_accessors.cpp).
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scene/gltf_internal.hpp"
+
+namespace clshade::gltf {
+namespace {
+
+using tinygltf::Model;
+
+// 64-bit arithmetic that reports overflow instead of wrapping.
+bool checked_add(std::uint64_t a, std::uint64_t b, std::uint64_t& out) {
+    return !__builtin_add_overflow(a, b, &out);
+}
+bool checked_mul(std::uint64_t a, std::uint64_t b, std::uint64_t& out) {
+    return !__builtin_mul_overflow(a, b, &out);
+}
+
+std::string accessor_name(int index) {
+    return "accessor " + std::to_string(index);
+}
+
+bool in_range(int index, std::size_t size) {
+    return index >= 0 && static_cast<std::size_t>(index) < size;
+}
+
+// offset + length <= limit, without overflow.
+bool fits(std::uint64_t offset, std::uint64_t length, std::uint64_t limit) {
+    std::uint64_t end = 0;
+    return checked_add(offset, length, end) && end <= limit;
+}
+
+void validate_buffer_views(const Model& m, const Context& ctx) {
+    for (std::size_t i = 0; i < m.bufferViews.size(); ++i) {
+        const tinygltf::BufferView& v = m.bufferViews[i];
+        const std::string what = "bufferView " + std::to_string(i);
+        if (!in_range(v.buffer, m.buffers.size())) {
+            ctx.fail(what + ": buffer index " + std::to_string(v.buffer) + " out of range");
+        }
+        const std::uint64_t size = m.buffers[static_cast<std::size_t>(v.buffer)].data.size();
+        if (!fits(v.byteOffset, v.byteLength, size)) {
+            ctx.fail(what + " (offset " + std::to_string(v.byteOffset) + ", length " +
+                     std::to_string(v.byteLength) + ") runs past the end of buffer " +
+                     std::to_string(v.buffer) + " (" + std::to_string(size) + " bytes)");
+        }
+    }
+}
+
+// Bytes `count` elements of `element` bytes spaced `stride` apart occupy from the first
+// element's start: stride*(count-1) + element, or 0 for no elements.
+bool span_bytes(std::uint64_t count, std::uint64_t stride, std::uint64_t element,
+                std::uint64_t& out) {
+    if (count == 0) {
+        out = 0;
+        return true;
+    }
+    std::uint64_t steps = 0;
+    return checked_mul(stride, count - 1, steps) && checked_add(steps, element, out);
+}
+
+void validate_sparse(const Model& m, const tinygltf::Accessor& a, std::uint64_t element,
+                     const std::string& what, const Context& ctx) {
+    const auto& s = a.sparse;
+    if (s.count <= 0 || static_cast<std::uint64_t>(s.count) > a.count) {
+        ctx.fail(what + ": sparse count " + std::to_string(s.count) + " must be in 1.." +
+                 std::to_string(a.count));
+    }
+    const int ic = s.indices.componentType;
+    if (ic != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        ic != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        ic != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+        ctx.fail(what + ": sparse indices must be unsigned byte, short or int");
+    }
+    struct Part {
+        int view;
+        int offset;
+        std::uint64_t element;
+        const char* name;
+    };
+    const Part parts[] = {
+        {s.indices.bufferView, s.indices.byteOffset,
+         static_cast<std::uint64_t>(
+             tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(ic))),
+         "sparse indices"},
+        {s.values.bufferView, s.values.byteOffset, element, "sparse values"},
+    };
+    for (const Part& p : parts) {
+        if (!in_range(p.view, m.bufferViews.size())) {
+            ctx.fail(what + ": " + p.name + " bufferView " + std::to_string(p.view) +
+                     " out of range");
+        }
+        if (p.offset < 0) ctx.fail(what + ": " + p.name + " byteOffset is negative");
+        std::uint64_t bytes = 0;
+        const auto& view = m.bufferViews[static_cast<std::size_t>(p.view)];
+        if (!checked_mul(static_cast<std::uint64_t>(s.count), p.element, bytes) ||
+            !fits(static_cast<std::uint64_t>(p.offset), bytes, view.byteLength)) {
+            ctx.fail(what + ": " + p.name + " run past the end of bufferView " +
+                     std::to_string(p.view));
+        }
+    }
+}
+
+void validate_accessors(const Model& m, const Context& ctx) {
+    for (std::size_t i = 0; i < m.accessors.size(); ++i) {
+        const tinygltf::Accessor& a = m.accessors[i];
+        const std::string what = accessor_name(static_cast<int>(i));
+        const std::uint64_t element = accessor_element_size(a.componentType, a.type);
+        if (element == 0) ctx.fail(what + ": unknown component type or type");
+        if (a.bufferView < 0) {
+            // Spec: an accessor without a bufferView reads as zeros (sparse may add values).
+            if (a.count > kMaxZeroAccessorCount) {
+                ctx.fail(what + ": count " + std::to_string(a.count) +
+                         " without a bufferView exceeds the limit of " +
+                         std::to_string(kMaxZeroAccessorCount));
+            }
+        } else {
+            if (!in_range(a.bufferView, m.bufferViews.size())) {
+                ctx.fail(what + ": bufferView index " + std::to_string(a.bufferView) +
+                         " out of range");
+            }
+            const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
+            const std::uint64_t stride = v.byteStride == 0 ? element : v.byteStride;
+            if (stride < element) {
+                ctx.fail(what + ": byteStride " + std::to_string(stride) +
+                         " is smaller than the element size " + std::to_string(element));
+            }
+            std::uint64_t span = 0;
+            if (!span_bytes(a.count, stride, element, span) ||
+                !fits(a.byteOffset, span, v.byteLength)) {
+                ctx.fail(what + " (offset " + std::to_string(a.byteOffset) + ", count " +
+                         std::to_string(a.count) + ", stride " + std::to_string(stride) +
+                         ") runs past the end of bufferView " + std::to_string(a.bufferView) +
+                         " (" + std::to_string(v.byteLength) + " bytes)");
+            }
+        }
+        if (a.sparse.isSparse) validate_sparse(m, a, element, what, ctx);
+    }
+}
+
+const char* mode_name(int mode) {
+    switch (mode) {
+        case TINYGLTF_MODE_POINTS:
+            return "points";
+        case TINYGLTF_MODE_LINE:
+            return "lines";
+        case TINYGLTF_MODE_LINE_LOOP:
+            return "line loops";
+        case TINYGLTF_MODE_LINE_STRIP:
+            return "line strips";
+        default:
+            return nullptr;
+    }
+}
+
+void expect_accessor(const Model& m, int index, const std::string& what, const Context& ctx) {
+    if (!in_range(index, m.accessors.size())) {
+        ctx.fail(what + ": accessor index " + std::to_string(index) + " out of range");
+    }
+}
+
+void validate_meshes(const Model& m, const Context& ctx) {
+    for (std::size_t mi = 0; mi < m.meshes.size(); ++mi) {
+        const tinygltf::Mesh& mesh = m.meshes[mi];
+        const std::string mesh_what =
+            "mesh " + std::to_string(mi) + (mesh.name.empty() ? "" : " '" + mesh.name + "'");
+        for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+            const tinygltf::Primitive& p = mesh.primitives[pi];
+            const std::string what = mesh_what + " primitive " + std::to_string(pi);
+            const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+            if (const char* name = mode_name(mode)) {
+                ctx.fail(what + ": " + name +
+                         " are not supported (only triangles, strips and fans)");
+            }
+            if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+                mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+                ctx.fail(what + ": invalid primitive mode " + std::to_string(mode));
+            }
+            if (p.material != -1 && !in_range(p.material, m.materials.size())) {
+                ctx.fail(what + ": material index " + std::to_string(p.material) + " out of range");
+            }
+            auto pos = p.attributes.find("POSITION");
+            if (pos == p.attributes.end()) ctx.fail(what + ": no POSITION attribute");
+            for (const auto& [name, index] : p.attributes) {
+                expect_accessor(m, index, what + " attribute " + name, ctx);
+            }
+            for (const auto& target : p.targets) {
+                for (const auto& [name, index] : target) {
+                    expect_accessor(m, index, what + " morph target " + name, ctx);
+                }
+            }
+            const tinygltf::Accessor& pa = m.accessors[static_cast<std::size_t>(pos->second)];
+            for (const auto& [name, index] : p.attributes) {
+                const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
+                if (a.count != pa.count) {
+                    ctx.fail(what + ": attribute " + name + " has " + std::to_string(a.count) +
+                             " elements but POSITION has " + std::to_string(pa.count));
+                }
+                const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+                if ((name == "POSITION" || name == "NORMAL") &&
+                    (!is_float || a.type != TINYGLTF_TYPE_VEC3)) {
+                    ctx.fail(what + ": attribute " + name +
+                             " must be float VEC3 (wrong component type or type)");
+                }
+                if (name == "TEXCOORD_0") {
+                    const bool normalized_int =
+                        a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                         a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+                    if (a.type != TINYGLTF_TYPE_VEC2 || !(is_float || normalized_int)) {
+                        ctx.fail(what +
+                                 ": attribute TEXCOORD_0 must be VEC2 of float or "
+                                 "normalized unsigned byte/short (wrong component type)");
+                    }
+                }
+            }
+            if (p.indices != -1) {
+                expect_accessor(m, p.indices, what + " indices", ctx);
+                const tinygltf::Accessor& ia = m.accessors[static_cast<std::size_t>(p.indices)];
+                const int ct = ia.componentType;
+                if (ia.type != TINYGLTF_TYPE_SCALAR ||
+                    (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                     ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                     ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+                    ctx.fail(what +
+                             ": indices must be SCALAR unsigned byte, short or int "
+                             "(wrong component type or type)");
+                }
+            }
+        }
+    }
+}
+
+void check_finite(const std::vector<double>& values, std::size_t expected, const std::string& what,
+                  const Context& ctx) {
+    if (values.empty()) return;
+    if (values.size() != expected) {
+        ctx.fail(what + " must have " + std::to_string(expected) + " numbers, not " +
+                 std::to_string(values.size()));
+    }
+    for (double v : values) to_finite_float(v, ctx, what);
+}
+
+void validate_nodes(const LoadedFile& file, const Context& ctx) {
+    const Model& m = file.model;
+    const std::size_t n = m.nodes.size();
+    std::vector<int> parent(n, -1);
+    for (std::size_t i = 0; i < n; ++i) {
+        const tinygltf::Node& node = m.nodes[i];
+        const std::string what = "node " + std::to_string(i);
+        if (node.mesh != -1 && !in_range(node.mesh, m.meshes.size())) {
+            ctx.fail(what + ": mesh index " + std::to_string(node.mesh) + " out of range");
+        }
+        if (node.camera != -1 && !in_range(node.camera, m.cameras.size())) {
+            ctx.fail(what + ": camera index " + std::to_string(node.camera) + " out of range");
+        }
+        if (node.skin != -1 && !in_range(node.skin, m.skins.size())) {
+            ctx.fail(what + ": skin index " + std::to_string(node.skin) + " out of range");
+        }
+        auto ext = node.extensions.find("KHR_lights_punctual");
+        if (ext != node.extensions.end()) {
+            const tinygltf::Value& v = ext->second;
+            if (!v.IsObject() || !v.Get("light").IsInt() ||
+                !in_range(v.Get("light").GetNumberAsInt(), m.lights.size())) {
+                ctx.fail(what + ": KHR_lights_punctual light index out of range");
+            }
+        }
+        check_finite(node.matrix, 16, what + " matrix", ctx);
+        check_finite(node.translation, 3, what + " translation", ctx);
+        check_finite(node.rotation, 4, what + " rotation", ctx);
+        check_finite(node.scale, 3, what + " scale", ctx);
+        if (node.matrix.size() == 16) {
+            // glTF requires a TRS-decomposable matrix: its bottom row is (0, 0, 0, 1).
+            const double* r = node.matrix.data();
+            if (std::fabs(r[3]) > 1e-6 || std::fabs(r[7]) > 1e-6 || std::fabs(r[11]) > 1e-6 ||
+                std::fabs(r[15] - 1.0) > 1e-6) {
+                ctx.fail(what + " matrix is not affine (bottom row must be 0 0 0 1)");
+            }
+        }
+        if (node.rotation.size() == 4) {
+            const double len2 =
+                node.rotation[0] * node.rotation[0] + node.rotation[1] * node.rotation[1] +
+                node.rotation[2] * node.rotation[2] + node.rotation[3] * node.rotation[3];
+            if (!(len2 > 1e-12)) ctx.fail(what + " rotation is a zero quaternion");
+        }
+        for (int c : node.children) {
+            if (!in_range(c, n)) {
+                ctx.fail(what + ": child index " + std::to_string(c) + " out of range");
+            }
+            const auto child = static_cast<std::size_t>(c);
+            if (child == i) ctx.fail(what + " is its own child (node cycle)");
+            if (parent[child] != -1) {
+                ctx.fail("node " + std::to_string(c) + " has two parents (nodes " +
+                         std::to_string(parent[child]) + " and " + std::to_string(i) +
+                         "); glTF nodes form a tree");
+            }
+            parent[child] = static_cast<int>(i);
+        }
+    }
+    // With one parent each, a cycle is a parent chain that comes back to itself. Colours:
+    // 0 not seen, 1 on the chain being walked, 2 known to reach a root.
+    std::vector<unsigned char> colour(n, 0);
+    std::vector<std::size_t> chain;
+    for (std::size_t start = 0; start < n; ++start) {
+        chain.clear();
+        int x = static_cast<int>(start);
+        while (x != -1 && colour[static_cast<std::size_t>(x)] == 0) {
+            colour[static_cast<std::size_t>(x)] = 1;
+            chain.push_back(static_cast<std::size_t>(x));
+            x = parent[static_cast<std::size_t>(x)];
+        }
+        if (x != -1 && colour[static_cast<std::size_t>(x)] == 1) {
+            ctx.fail("node cycle through node " + std::to_string(x));
+        }
+        for (std::size_t c : chain) colour[c] = 2;
+    }
+    // Scenes list roots only.
+    if (m.defaultScene < -1 ||
+        (m.defaultScene >= 0 && !in_range(m.defaultScene, m.scenes.size()))) {
+        ctx.fail("default scene index " + std::to_string(m.defaultScene) + " out of range");
+    }
+    for (std::size_t s = 0; s < m.scenes.size(); ++s) {
+        std::vector<unsigned char> listed(n, 0);
+        const std::string what = "scene " + std::to_string(s);
+        for (int r : m.scenes[s].nodes) {
+            if (!in_range(r, n)) {
+                ctx.fail(what + ": node index " + std::to_string(r) + " out of range");
+            }
+            const auto root = static_cast<std::size_t>(r);
+            if (parent[root] != -1) {
+                ctx.fail(what + " lists node " + std::to_string(r) + ", which is a child of node " +
+                         std::to_string(parent[root]));
+            }
+            if (listed[root]) ctx.fail(what + " lists node " + std::to_string(r) + " twice");
+            listed[root] = 1;
+        }
+    }
+}
+
+void validate_textures(const Model& m, const Context& ctx) {
+    for (std::size_t i = 0; i < m.textures.size(); ++i) {
+        const tinygltf::Texture& t = m.textures[i];
+        const std::string what = "texture " + std::to_string(i);
+        if (t.source != -1 && !in_range(t.source, m.images.size())) {
+            ctx.fail(what + ": image index " + std::to_string(t.source) + " out of range");
+        }
+        if (t.sampler != -1 && !in_range(t.sampler, m.samplers.size())) {
+            ctx.fail(what + ": sampler index " + std::to_string(t.sampler) + " out of range");
+        }
+    }
+}
+
+}  // namespace
+
+std::uint64_t accessor_element_size(int component_type, int type) {
+    const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(component_type));
+    const int count = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(type));
+    if (size <= 0 || count <= 0) return 0;
+    const auto cs = static_cast<std::uint64_t>(size);
+    // Matrix columns start on 4-byte boundaries (glTF 2.0, "Data Alignment").
+    std::uint64_t rows = 0;
+    if (type == TINYGLTF_TYPE_MAT2) rows = 2;
+    if (type == TINYGLTF_TYPE_MAT3) rows = 3;
+    if (rows != 0) return rows * ((rows * cs + 3) / 4 * 4);
+    return cs * static_cast<std::uint64_t>(count);
+}
+
+void validate_model(const LoadedFile& file, const Context& ctx) {
+    const Model& m = file.model;
+    validate_buffer_views(m, ctx);
+    validate_accessors(m, ctx);
+    validate_meshes(m, ctx);
+    validate_nodes(file, ctx);
+    validate_textures(m, ctx);
+    for (std::size_t i = 0; i < m.lights.size(); ++i) {
+        convert_light(file, static_cast<int>(i), glm::dmat4(1.0), "", ctx);
+    }
+    for (std::size_t i = 0; i < m.cameras.size(); ++i) {
+        if (m.cameras[i].type == "perspective") {
+            convert_camera(m.cameras[i], glm::dmat4(1.0), ctx, "camera " + std::to_string(i));
+        }
+    }
+}
+
+}  // namespace clshade::gltf

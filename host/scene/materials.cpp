@@ -1,0 +1,182 @@
+// glTF PBR metallic-roughness material -> clshade::Material (Phong-style coefficients).
+//
+// Mapping (all factors only; textures are kept as indices and not sampled yet):
+//
+//   kd       = baseColorFactor.rgb                       (alpha is ignored; metallic does
+//                                                         not dim it, so a metal with glTF's
+//                                                         default metallic 1 has kd = ks)
+//   ka       = kd                                        (the source text uses k_d for k_a)
+//   ks       = mix(F0_dielectric, baseColorFactor.rgb, metallic)
+//              F0_dielectric = min(F0_ior * specularColorFactor, 1) * specularFactor
+//              F0_ior        = ((ior - 1) / (ior + 1))^2
+//              specularFactor, specularColorFactor from KHR_materials_specular (defaults 1
+//              and [1,1,1]); ior from KHR_materials_ior (default 1.5, so F0_ior = 0.04).
+//              This is the glTF F0 (reflectance at normal incidence): without either
+//              extension ks = 0.04·(1 - metallic) + baseColor·metallic.
+//   ns       = 2/α² - 2 with α = roughness² (the Blinn-Phong exponent whose lobe matches a
+//              Beckmann distribution of roughness α).
+//   emission = emissiveFactor * KHR_materials_emissive_strength.emissiveStrength (default 1)
+//   double_sided       = doubleSided
+//   base_color_texture = pbrMetallicRoughness.baseColorTexture.index (-1: none)
+//
+// Clamps and checks:
+//   - metallicFactor and roughnessFactor are clamped to [0, 1] (their glTF range).
+//   - ns is clamped to [0, 1e6]: roughness 1 gives ns = 0 (a flat lobe; kernels must use
+//     pow, for which pow(0, 0) = 1, not powr, which gives NaN) and roughness at
+//     or below (2 / (1e6 + 2))^(1/4) ≈ 0.0376 gives ns = 1e6 (a mirror-like highlight that
+//     float pow() still evaluates without overflow trouble).
+//   - F0_dielectric is clamped to at most 1 per channel, as KHR_materials_specular says.
+//   - ior must be 0 or >= 1 (KHR_materials_ior); every factor must be finite, and colour,
+//     emissive and specular factors must not be negative; anything else is an InputError.
+//
+// `extras` overrides (applied last, each a number or, for colours, a 3-array, finite and
+// non-negative): "kd", "ka", "ks" and "ns". ka follows an overridden kd unless "ka" is
+// given too. An "ns" above 1e6 is clamped to 1e6 like a derived one.
+//
+// A primitive without a material uses default_material(): kd 0.8, ka = kd, ks 0, ns 1.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "scene/gltf_internal.hpp"
+
+namespace clshade::gltf {
+namespace {
+
+constexpr float kMaxNs = 1e6f;
+
+// Blinn-Phong exponent for a glTF roughness, clamped as documented above.
+float roughness_to_ns(float roughness) {
+    const double r = std::clamp(static_cast<double>(roughness), 0.0, 1.0);
+    const double alpha2 = (r * r) * (r * r);
+    if (alpha2 <= 2.0 / (static_cast<double>(kMaxNs) + 2.0)) return kMaxNs;
+    return static_cast<float>(std::clamp(2.0 / alpha2 - 2.0, 0.0, static_cast<double>(kMaxNs)));
+}
+
+float factor(double v, bool non_negative, const Context& ctx, const std::string& what) {
+    const float f = to_finite_float(v, ctx, what);
+    if (non_negative && f < 0.0f) ctx.fail(what + " must not be negative");
+    return f;
+}
+
+glm::vec3 colour(const std::vector<double>& v, std::size_t expected, glm::vec3 fallback,
+                 const Context& ctx, const std::string& what) {
+    if (v.empty()) return fallback;
+    if (v.size() != expected) {
+        ctx.fail(what + " must have " + std::to_string(expected) + " numbers");
+    }
+    glm::vec3 out;
+    for (int i = 0; i < 3; ++i) out[i] = factor(v[static_cast<std::size_t>(i)], true, ctx, what);
+    return out;
+}
+
+// Number-valued member of an extension object, or `fallback` when absent.
+float ext_number(const tinygltf::Value& ext, const char* key, float fallback, const Context& ctx,
+                 const std::string& what) {
+    if (!ext.IsObject() || !ext.Has(key)) return fallback;
+    const tinygltf::Value& v = ext.Get(key);
+    if (!v.IsNumber()) ctx.fail(what + "." + key + " must be a number");
+    return factor(v.GetNumberAsDouble(), false, ctx, what + "." + key);
+}
+
+const tinygltf::Value& extension(const tinygltf::Material& m, const char* name) {
+    static const tinygltf::Value none;
+    auto it = m.extensions.find(name);
+    return it == m.extensions.end() ? none : it->second;
+}
+
+void check_texture(int index, const tinygltf::Model& model, const Context& ctx,
+                   const std::string& what) {
+    if (index != -1 && (index < 0 || static_cast<std::size_t>(index) >= model.textures.size())) {
+        ctx.fail(what + ": texture index " + std::to_string(index) + " out of range");
+    }
+}
+
+}  // namespace
+
+Material default_material() {
+    Material m;
+    m.name = "default";
+    m.kd = glm::vec3(0.8f);
+    m.ka = m.kd;
+    m.ks = glm::vec3(0.0f);
+    m.ns = 1.0f;
+    return m;
+}
+
+Material convert_material(const tinygltf::Model& model, int index, const Context& ctx) {
+    const tinygltf::Material& src = model.materials[static_cast<std::size_t>(index)];
+    const std::string what =
+        "material " + std::to_string(index) + (src.name.empty() ? "" : " '" + src.name + "'");
+    const tinygltf::PbrMetallicRoughness& pbr = src.pbrMetallicRoughness;
+
+    Material m;
+    m.name = src.name.empty() ? "material" + std::to_string(index) : src.name;
+    const glm::vec3 base =
+        colour(pbr.baseColorFactor, 4, glm::vec3(1.0f), ctx, what + " baseColorFactor");
+    if (pbr.baseColorFactor.size() == 4) {
+        factor(pbr.baseColorFactor[3], true, ctx, what + " baseColorFactor");
+    }
+    const float metallic =
+        std::clamp(factor(pbr.metallicFactor, false, ctx, what + " metallicFactor"), 0.0f, 1.0f);
+    const float roughness = factor(pbr.roughnessFactor, false, ctx, what + " roughnessFactor");
+
+    const tinygltf::Value& spec = extension(src, "KHR_materials_specular");
+    const std::string spec_what = what + " KHR_materials_specular";
+    const float specular = ext_number(spec, "specularFactor", 1.0f, ctx, spec_what);
+    if (specular < 0.0f) ctx.fail(spec_what + ".specularFactor must not be negative");
+    glm::vec3 specular_colour(1.0f);
+    if (spec.IsObject() && spec.Has("specularColorFactor")) {
+        const tinygltf::Value& c = spec.Get("specularColorFactor");
+        if (!c.IsArray() || c.ArrayLen() != 3) {
+            ctx.fail(spec_what + ".specularColorFactor must be an array of 3 numbers");
+        }
+        for (int i = 0; i < 3; ++i) {
+            if (!c.Get(i).IsNumber()) ctx.fail(spec_what + ".specularColorFactor must be numbers");
+            specular_colour[i] =
+                factor(c.Get(i).GetNumberAsDouble(), true, ctx, spec_what + ".specularColorFactor");
+        }
+    }
+    const std::string ior_what = what + " KHR_materials_ior";
+    const float ior = ext_number(extension(src, "KHR_materials_ior"), "ior", 1.5f, ctx, ior_what);
+    if (!(ior == 0.0f || ior >= 1.0f)) ctx.fail(ior_what + ".ior must be 0 or at least 1");
+    const float f0_ior = ((ior - 1.0f) / (ior + 1.0f)) * ((ior - 1.0f) / (ior + 1.0f));
+    const glm::vec3 f0_dielectric =
+        glm::min(glm::vec3(f0_ior) * specular_colour, glm::vec3(1.0f)) * specular;
+
+    m.kd = base;
+    m.ka = base;
+    m.ks = glm::mix(f0_dielectric, base, metallic);
+    m.ns = roughness_to_ns(roughness);
+
+    const glm::vec3 emissive =
+        colour(src.emissiveFactor, 3, glm::vec3(0.0f), ctx, what + " emissiveFactor");
+    const std::string es_what = what + " KHR_materials_emissive_strength";
+    const float strength = ext_number(extension(src, "KHR_materials_emissive_strength"),
+                                      "emissiveStrength", 1.0f, ctx, es_what);
+    if (strength < 0.0f) ctx.fail(es_what + ".emissiveStrength must not be negative");
+    m.emission = emissive * strength;
+    if (!std::isfinite(m.emission.x) || !std::isfinite(m.emission.y) ||
+        !std::isfinite(m.emission.z)) {
+        ctx.fail(what + " emission is not finite");
+    }
+    m.double_sided = src.doubleSided;
+
+    check_texture(pbr.baseColorTexture.index, model, ctx, what + " baseColorTexture");
+    check_texture(pbr.metallicRoughnessTexture.index, model, ctx,
+                  what + " metallicRoughnessTexture");
+    check_texture(src.normalTexture.index, model, ctx, what + " normalTexture");
+    check_texture(src.occlusionTexture.index, model, ctx, what + " occlusionTexture");
+    check_texture(src.emissiveTexture.index, model, ctx, what + " emissiveTexture");
+    m.base_color_texture = pbr.baseColorTexture.index;
+
+    // extras overrides.
+    if (read_extras_vec3(src.extras, "kd", m.kd, ctx, what)) m.ka = m.kd;
+    read_extras_vec3(src.extras, "ka", m.ka, ctx, what);
+    read_extras_vec3(src.extras, "ks", m.ks, ctx, what);
+    float ns = 0.0f;
+    if (read_extras_number(src.extras, "ns", ns, ctx, what)) m.ns = std::min(ns, kMaxNs);
+    return m;
+}
+
+}  // namespace clshade::gltf

@@ -1,0 +1,1275 @@
+// Tests of the glTF loader (host/scene): transforms, primitive assembly, materials, lights,
+// cameras, the default scene, and one test per kind of malformed file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+#include "scene/scene.hpp"
+#include "support/temp_dir.hpp"
+
+namespace clshade {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test::TempDir;
+
+constexpr int kUByte = 5121, kUShort = 5123, kUInt = 5125, kFloat = 5126;
+
+std::string base64(const std::string& in) {
+    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    std::size_t i = 0;
+    for (; i + 2 < in.size(); i += 3) {
+        const auto n = (static_cast<unsigned char>(in[i]) << 16) |
+                       (static_cast<unsigned char>(in[i + 1]) << 8) |
+                       static_cast<unsigned char>(in[i + 2]);
+        out += table[(n >> 18) & 63];
+        out += table[(n >> 12) & 63];
+        out += table[(n >> 6) & 63];
+        out += table[n & 63];
+    }
+    if (i + 1 == in.size()) {
+        const auto n = static_cast<unsigned char>(in[i]) << 16;
+        out += table[(n >> 18) & 63];
+        out += table[(n >> 12) & 63];
+        out += "==";
+    } else if (i + 2 == in.size()) {
+        const auto n = (static_cast<unsigned char>(in[i]) << 16) |
+                       (static_cast<unsigned char>(in[i + 1]) << 8);
+        out += table[(n >> 18) & 63];
+        out += table[(n >> 12) & 63];
+        out += table[(n >> 6) & 63];
+        out += '=';
+    }
+    return out;
+}
+
+// Builds small glTF documents: binary data goes into one buffer, written as a data: URI
+// (gltf()), as a side file, or as the BIN chunk of a .glb (glb()).
+class Gltf {
+public:
+    json doc;
+    std::string bin;
+
+    Gltf() {
+        doc["asset"] = {{"version", "2.0"}};
+        doc["accessors"] = json::array();
+        doc["bufferViews"] = json::array();
+        doc["meshes"] = json::array();
+        doc["nodes"] = json::array();
+    }
+
+    template <typename T>
+    int view(const std::vector<T>& data, int stride = 0) {
+        while (bin.size() % 4) bin.push_back('\0');
+        json v = {
+            {"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", data.size() * sizeof(T)}};
+        if (stride) v["byteStride"] = stride;
+        bin.append(reinterpret_cast<const char*>(data.data()), data.size() * sizeof(T));
+        doc["bufferViews"].push_back(v);
+        return static_cast<int>(doc["bufferViews"].size()) - 1;
+    }
+
+    int accessor(json a) {
+        doc["accessors"].push_back(std::move(a));
+        return static_cast<int>(doc["accessors"].size()) - 1;
+    }
+
+    int vec3(const std::vector<glm::vec3>& v) {
+        std::vector<float> flat;
+        for (const auto& p : v) flat.insert(flat.end(), {p.x, p.y, p.z});
+        return accessor({{"bufferView", view(flat)},
+                         {"componentType", kFloat},
+                         {"count", v.size()},
+                         {"type", "VEC3"}});
+    }
+
+    int indices(const std::vector<std::uint32_t>& idx, int component_type = kUInt) {
+        int bv = -1;
+        if (component_type == kUByte) {
+            bv = view(std::vector<std::uint8_t>(idx.begin(), idx.end()));
+        } else if (component_type == kUShort) {
+            bv = view(std::vector<std::uint16_t>(idx.begin(), idx.end()));
+        } else {
+            bv = view(idx);
+        }
+        return accessor({{"bufferView", bv},
+                         {"componentType", component_type},
+                         {"count", idx.size()},
+                         {"type", "SCALAR"}});
+    }
+
+    int mesh(json primitive, const std::string& name = "") {
+        json m = {{"primitives", json::array({std::move(primitive)})}};
+        if (!name.empty()) m["name"] = name;
+        doc["meshes"].push_back(std::move(m));
+        return static_cast<int>(doc["meshes"].size()) - 1;
+    }
+
+    int node(json n) {
+        doc["nodes"].push_back(std::move(n));
+        return static_cast<int>(doc["nodes"].size()) - 1;
+    }
+
+    // A mesh with one triangle-list primitive over `positions` (+ optional indices).
+    int triangle_mesh(const std::vector<glm::vec3>& positions,
+                      const std::vector<std::uint32_t>& idx = {}, int material = -1,
+                      const std::string& name = "") {
+        json prim = {{"attributes", {{"POSITION", vec3(positions)}}}};
+        if (!idx.empty()) prim["indices"] = indices(idx);
+        if (material >= 0) prim["material"] = material;
+        return mesh(prim, name);
+    }
+
+    void scene(const std::vector<int>& roots, json extras = nullptr) {
+        json s = {{"nodes", roots}};
+        if (!extras.is_null()) s["extras"] = extras;
+        doc["scenes"] = json::array({s});
+        doc["scene"] = 0;
+    }
+
+    int light(json l) {
+        doc["extensions"]["KHR_lights_punctual"]["lights"].push_back(std::move(l));
+        return static_cast<int>(doc["extensions"]["KHR_lights_punctual"]["lights"].size()) - 1;
+    }
+
+    std::string gltf() const {
+        json d = doc;
+        if (bin.empty()) return d.dump();  // glTF forbids empty buffers
+        d["buffers"] =
+            json::array({{{"byteLength", bin.size()},
+                          {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
+        return d.dump();
+    }
+
+    std::string glb() const {
+        json d = doc;
+        d["buffers"] = json::array({{{"byteLength", bin.size()}}});
+        std::string text = d.dump();
+        while (text.size() % 4) text.push_back(' ');
+        std::string data = bin;
+        while (data.size() % 4) data.push_back('\0');
+        std::string out;
+        auto u32 = [&out](std::uint32_t v) {
+            for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+        };
+        out += "glTF";
+        u32(2);
+        u32(static_cast<std::uint32_t>(12 + 8 + text.size() + 8 + data.size()));
+        u32(static_cast<std::uint32_t>(text.size()));
+        u32(0x4E4F534Au);
+        out += text;
+        u32(static_cast<std::uint32_t>(data.size()));
+        u32(0x004E4942u);
+        out += data;
+        return out;
+    }
+};
+
+const std::vector<glm::vec3> kTriangle = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+
+// A single-triangle scene under one node carrying `node_extra` properties.
+Gltf one_triangle(json node_extra = json::object()) {
+    Gltf g;
+    json n = {{"mesh", g.triangle_mesh(kTriangle, {}, -1, "tri")}};
+    n.update(node_extra);
+    g.scene({g.node(n)});
+    return g;
+}
+
+Scene load_text(const TempDir& dir, const std::string& text, const std::string& name = "s.gltf") {
+    return load_scene(dir.write(name, text));
+}
+
+// Expects load_scene(file) to throw InputError "<file>: ...<needle>...".
+void expect_error(const fs::path& file, const std::string& needle) {
+    try {
+        load_scene(file);
+        ADD_FAILURE() << "no error loading " << file << " (expected '" << needle << "')";
+    } catch (const InputError& e) {
+        const std::string msg = e.what();
+        EXPECT_EQ(msg.rfind(file.string() + ": ", 0), 0u) << msg;
+        EXPECT_NE(msg.find(needle), std::string::npos) << "'" << needle << "' not in: " << msg;
+        EXPECT_EQ(msg.find('\n'), std::string::npos) << "message spans lines: " << msg;
+    }
+}
+
+void expect_error_text(const std::string& text, const std::string& needle) {
+    TempDir dir;
+    expect_error(dir.write("bad.gltf", text), needle);
+}
+
+void expect_near(glm::vec3 a, glm::vec3 b, float tol = 1e-5f) {
+    EXPECT_NEAR(a.x, b.x, tol) << "x";
+    EXPECT_NEAR(a.y, b.y, tol) << "y";
+    EXPECT_NEAR(a.z, b.z, tol) << "z";
+}
+
+glm::vec3 geometric_normal(const Scene& s, std::size_t t) {
+    const glm::uvec3 tri = s.triangles[t];
+    return glm::normalize(glm::cross(s.positions[tri.y] - s.positions[tri.x],
+                                     s.positions[tri.z] - s.positions[tri.x]));
+}
+
+// ---- Geometry and transforms -------------------------------------------------------
+
+TEST(SceneLoader, LoadsOneTriangleWithDefaults) {
+    TempDir dir;
+    const Scene s = load_text(dir, one_triangle().gltf());
+    ASSERT_EQ(s.positions.size(), 3u);
+    ASSERT_EQ(s.triangles.size(), 1u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    ASSERT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.meshes[0].name, "tri[0]");
+    EXPECT_EQ(s.meshes[0].first_triangle, 0u);
+    EXPECT_EQ(s.meshes[0].triangle_count, 1u);
+    ASSERT_EQ(s.materials.size(), 1u);
+    EXPECT_EQ(s.materials[0].name, "default");
+    expect_near(s.materials[0].kd, glm::vec3(0.8f));
+    expect_near(s.materials[0].ka, glm::vec3(0.8f));
+    expect_near(s.materials[0].ks, glm::vec3(0.0f));
+    EXPECT_EQ(s.materials[0].ns, 1.0f);
+    EXPECT_EQ(s.triangle_material, std::vector<uint32_t>{0});
+    EXPECT_TRUE(s.texcoords.empty());
+    EXPECT_TRUE(s.lights.empty());
+    EXPECT_FALSE(s.has_camera);
+    expect_near(s.bounds_min, glm::vec3(0, 0, 0));
+    expect_near(s.bounds_max, glm::vec3(1, 1, 0));
+    expect_near(s.ambient, glm::vec3(0.0f));
+    for (const auto& n : s.normals) expect_near(n, glm::vec3(0, 0, 1));
+}
+
+TEST(SceneLoader, TrsComposesTranslateRotateScale) {
+    // T * R * S: scale x by 2, rotate 90° about z (x -> y), then translate.
+    const double h = std::sqrt(0.5);
+    TempDir dir;
+    const Scene s = load_text(
+        dir, one_triangle(
+                 {{"translation", {10, 20, 30}}, {"rotation", {0, 0, h, h}}, {"scale", {2, 1, 1}}})
+                 .gltf());
+    expect_near(s.positions[0], glm::vec3(10, 20, 30));
+    expect_near(s.positions[1], glm::vec3(10, 22, 30));  // (1,0,0) -> (2,0,0) -> (0,2,0)
+    expect_near(s.positions[2], glm::vec3(9, 20, 30));   // (0,1,0) -> (-1,0,0)
+}
+
+TEST(SceneLoader, MatrixIsColumnMajor) {
+    // Translation (5, 6, 7) lives in elements 12..14 of a column-major matrix.
+    TempDir dir;
+    const Scene s = load_text(
+        dir, one_triangle({{"matrix", {2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 5, 6, 7, 1}}}).gltf());
+    expect_near(s.positions[0], glm::vec3(5, 6, 7));
+    expect_near(s.positions[1], glm::vec3(7, 6, 7));
+    expect_near(s.positions[2], glm::vec3(5, 9, 7));
+}
+
+TEST(SceneLoader, HierarchyComposesParentTimesChild) {
+    Gltf g;
+    const int mesh = g.triangle_mesh(kTriangle);
+    const int child = g.node({{"mesh", mesh}, {"translation", {1, 0, 0}}});
+    const int parent =
+        g.node({{"children", {child}}, {"translation", {10, 0, 0}}, {"scale", {2, 2, 2}}});
+    g.scene({parent});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    // parent * child: the child's translation is scaled by the parent.
+    expect_near(s.positions[0], glm::vec3(12, 0, 0));
+    expect_near(s.positions[1], glm::vec3(14, 0, 0));
+    expect_near(s.positions[2], glm::vec3(12, 2, 0));
+}
+
+TEST(SceneLoader, SceneWithoutScenesUsesAllRootNodes) {
+    Gltf g;
+    const int mesh = g.triangle_mesh(kTriangle);
+    const int child = g.node({{"mesh", mesh}, {"translation", {0, 0, 1}}});
+    g.node({{"children", {child}}});
+    g.node({{"mesh", mesh}, {"translation", {0, 0, 5}}});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.triangles.size(), 2u);  // the child once, the second root once
+    EXPECT_FLOAT_EQ(s.positions[0].z, 1.0f);
+    EXPECT_FLOAT_EQ(s.positions[3].z, 5.0f);
+}
+
+TEST(SceneLoader, NormalsUseInverseTranspose) {
+    Gltf g;
+    const float r = std::sqrt(0.5f);
+    const int pos = g.vec3(kTriangle);
+    const int nrm = g.vec3({{r, r, 0}, {r, r, 0}, {r, r, 0}});
+    const int mesh = g.mesh({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}});
+    g.scene({g.node({{"mesh", mesh}, {"scale", {2, 1, 1}}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    // M^-T = diag(1/2, 1, 1): (1,1,0) -> (0.5,1,0), renormalised. Transforming the normal
+    // by M itself would give (2,1,0) instead.
+    for (const auto& n : s.normals) {
+        expect_near(n, glm::normalize(glm::vec3(0.5f, 1, 0)));
+        EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
+    }
+}
+
+TEST(SceneLoader, NegativeDeterminantFlipsWinding) {
+    Gltf g;
+    const int pos = g.vec3(kTriangle);
+    const int nrm = g.vec3({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}});
+    const int mesh = g.mesh({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}});
+    g.scene({g.node({{"mesh", mesh}, {"scale", {-1, 1, 1}}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 2, 1));
+    // Front faces stay front: the winding's normal agrees with the shading normal.
+    expect_near(geometric_normal(s, 0), glm::vec3(0, 0, 1));
+    expect_near(s.normals[0], glm::vec3(0, 0, 1));
+    expect_near(s.positions[1], glm::vec3(-1, 0, 0));
+}
+
+TEST(SceneLoader, GeneratesAreaWeightedUnitNormals) {
+    // Vertex 0 is shared by a large triangle facing +z (area 8) and a small one facing
+    // +x (area 0.5): its normal is the area-weighted sum.
+    Gltf g;
+    const int mesh = g.triangle_mesh({{0, 0, 0}, {4, 0, 0}, {0, 4, 0}, {0, 1, 0}, {0, 0, 1}},
+                                     {0, 1, 2, 0, 3, 4});
+    g.scene({g.node({{"mesh", mesh}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.normals.size(), 5u);
+    expect_near(s.normals[0], glm::normalize(glm::vec3(1, 0, 16)));
+    expect_near(s.normals[1], glm::vec3(0, 0, 1));
+    expect_near(s.normals[4], glm::vec3(1, 0, 0));
+    for (const auto& n : s.normals) EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
+}
+
+TEST(SceneLoader, GeneratedNormalsFollowMirroredWinding) {
+    TempDir dir;
+    const Scene s = load_text(dir, one_triangle({{"scale", {1, 1, -1}}}).gltf());
+    // No NORMAL: normals come from the (flipped) world-space winding.
+    expect_near(geometric_normal(s, 0), s.normals[0]);
+}
+
+TEST(SceneLoader, ConvertsStripsWithAlternatingWinding) {
+    Gltf g;
+    // A zig-zag strip in the xy plane: every triangle must face +z.
+    const std::vector<glm::vec3> p = {{0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}, {2, 0, 0}};
+    const int mesh = g.mesh({{"attributes", {{"POSITION", g.vec3(p)}}}, {"mode", 5}});
+    g.scene({g.node({{"mesh", mesh}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.triangles.size(), 3u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    EXPECT_EQ(s.triangles[1], glm::uvec3(1, 3, 2));
+    EXPECT_EQ(s.triangles[2], glm::uvec3(2, 3, 4));
+    for (std::size_t t = 0; t < 3; ++t) {
+        expect_near(geometric_normal(s, t), glm::vec3(0, 0, -1));  // clockwise from +z
+    }
+}
+
+TEST(SceneLoader, ConvertsFans) {
+    Gltf g;
+    const std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {-1, 1, 0}};
+    const int mesh = g.mesh({{"attributes", {{"POSITION", g.vec3(p)}}},
+                             {"mode", 6},
+                             {"indices", g.indices({0, 1, 2, 3, 4}, kUShort)}});
+    g.scene({g.node({{"mesh", mesh}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.triangles.size(), 3u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(1, 2, 0));
+    EXPECT_EQ(s.triangles[1], glm::uvec3(2, 3, 0));
+    EXPECT_EQ(s.triangles[2], glm::uvec3(3, 4, 0));
+    for (std::size_t t = 0; t < 3; ++t) expect_near(geometric_normal(s, t), glm::vec3(0, 0, 1));
+}
+
+TEST(SceneLoader, NonIndexedTriangleList) {
+    Gltf g;
+    const int mesh =
+        g.triangle_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}});
+    g.scene({g.node({{"mesh", mesh}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.triangles.size(), 2u);
+    EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2));
+    EXPECT_EQ(s.triangles[1], glm::uvec3(3, 4, 5));
+}
+
+TEST(SceneLoader, KeepsDegenerateTriangles) {
+    Gltf g;
+    const int mesh = g.triangle_mesh(kTriangle, {0, 1, 2, 1, 1, 2});
+    g.scene({g.node({{"mesh", mesh}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.triangles.size(), 2u);
+    EXPECT_EQ(s.triangles[1], glm::uvec3(1, 1, 2));
+    for (const auto& n : s.normals) EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
+}
+
+TEST(SceneLoader, ReadsEveryIndexComponentType) {
+    for (int type : {kUByte, kUShort, kUInt}) {
+        Gltf g;
+        const int pos = g.vec3({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}});
+        const int mesh = g.mesh({{"attributes", {{"POSITION", pos}}},
+                                 {"indices", g.indices({0, 1, 2, 2, 1, 3}, type)}});
+        g.scene({g.node({{"mesh", mesh}})});
+        TempDir dir;
+        const Scene s = load_text(dir, g.gltf());
+        ASSERT_EQ(s.triangles.size(), 2u) << type;
+        EXPECT_EQ(s.triangles[0], glm::uvec3(0, 1, 2)) << type;
+        EXPECT_EQ(s.triangles[1], glm::uvec3(2, 1, 3)) << type;
+    }
+}
+
+TEST(SceneLoader, SharedArraysAndRangesAcrossPrimitives) {
+    Gltf g;
+    const int m0 = g.triangle_mesh(kTriangle, {}, -1, "a");
+    const int m1 =
+        g.triangle_mesh({{0, 0, 2}, {1, 0, 2}, {0, 1, 2}, {1, 1, 2}}, {0, 1, 2, 2, 1, 3}, -1, "b");
+    g.scene({g.node({{"mesh", m0}}), g.node({{"mesh", m1}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.meshes.size(), 2u);
+    EXPECT_EQ(s.meshes[1].name, "b[0]");
+    EXPECT_EQ(s.meshes[1].first_triangle, 1u);
+    EXPECT_EQ(s.meshes[1].triangle_count, 2u);
+    EXPECT_EQ(s.triangles[1], glm::uvec3(3, 4, 5));  // offset by the first mesh's vertices
+    EXPECT_EQ(s.positions.size(), s.normals.size());
+    EXPECT_EQ(s.triangle_material.size(), s.triangles.size());
+    expect_near(s.bounds_max, glm::vec3(1, 1, 2));
+}
+
+TEST(SceneLoader, StrideOffsetSparseAndZeroAccessors) {
+    Gltf g;
+    // Interleaved: position (3 floats) + 1 float padding, stride 16, starting at element 1.
+    const std::vector<float> data = {9, 9, 9, 9, 0, 0, 0, 7, 2, 0, 0, 7, 0, 2, 0, 7};
+    const int bv = g.view(data, 16);
+    const int pos = g.accessor({{"bufferView", bv},
+                                {"byteOffset", 16},
+                                {"componentType", kFloat},
+                                {"count", 3},
+                                {"type", "VEC3"}});
+    // NORMAL: no bufferView (zeros), with sparse values replacing all three.
+    const int sparse_idx = g.view(std::vector<std::uint8_t>{0, 1, 2, 0});
+    const int sparse_val = g.view(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1});
+    const int nrm =
+        g.accessor({{"componentType", kFloat},
+                    {"count", 3},
+                    {"type", "VEC3"},
+                    {"sparse",
+                     {{"count", 3},
+                      {"indices", {{"bufferView", sparse_idx}, {"componentType", kUByte}}},
+                      {"values", {{"bufferView", sparse_val}}}}}});
+    const int mesh = g.mesh({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}});
+    g.scene({g.node({{"mesh", mesh}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    expect_near(s.positions[0], glm::vec3(0, 0, 0));
+    expect_near(s.positions[1], glm::vec3(2, 0, 0));
+    expect_near(s.positions[2], glm::vec3(0, 2, 0));
+    for (const auto& n : s.normals) expect_near(n, glm::vec3(0, 0, 1));
+}
+
+TEST(SceneLoader, TexcoordsForAllVerticesWhenAnyPrimitiveHasThem) {
+    Gltf g;
+    const int m0 = g.triangle_mesh(kTriangle);
+    const int uv =
+        g.accessor({{"bufferView", g.view(std::vector<std::uint8_t>{0, 0, 255, 0, 0, 255})},
+                    {"componentType", kUByte},
+                    {"normalized", true},
+                    {"count", 3},
+                    {"type", "VEC2"}});
+    const int m1 = g.mesh({{"attributes", {{"POSITION", g.vec3(kTriangle)}, {"TEXCOORD_0", uv}}}});
+    g.scene({g.node({{"mesh", m0}}), g.node({{"mesh", m1}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.texcoords.size(), 6u);
+    EXPECT_EQ(s.texcoords[0], glm::vec2(0, 0));  // first mesh has none: zeros
+    EXPECT_EQ(s.texcoords[4], glm::vec2(1, 0));
+    EXPECT_EQ(s.texcoords[5], glm::vec2(0, 1));
+}
+
+TEST(SceneLoader, EmptyPrimitiveIsAllowedBesideRealOnes) {
+    Gltf g;
+    const int empty = g.accessor({{"componentType", kFloat}, {"count", 0}, {"type", "VEC3"}});
+    const int m0 = g.mesh({{"attributes", {{"POSITION", empty}}}}, "empty");
+    g.scene({g.node({{"mesh", m0}}), g.node({{"mesh", g.triangle_mesh(kTriangle)}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    EXPECT_EQ(s.triangles.size(), 1u);
+    ASSERT_EQ(s.meshes.size(), 2u);
+    EXPECT_EQ(s.meshes[0].triangle_count, 0u);
+}
+
+TEST(SceneLoader, LoadsGlb) {
+    Gltf g = one_triangle({{"translation", {0, 0, 3}}});
+    TempDir dir;
+    const Scene s = load_text(dir, g.glb(), "s.glb");
+    ASSERT_EQ(s.triangles.size(), 1u);
+    expect_near(s.positions[1], glm::vec3(1, 0, 3));
+}
+
+TEST(SceneLoader, LoadsBufferFromSideFile) {
+    Gltf g = one_triangle();
+    json d = g.doc;
+    d["buffers"] = json::array({{{"byteLength", g.bin.size()}, {"uri", "data/tri%20angle.bin"}}});
+    TempDir dir;
+    dir.write("data/tri angle.bin", g.bin);
+    const Scene s = load_text(dir, d.dump());
+    EXPECT_EQ(s.triangles.size(), 1u);
+}
+
+// ---- Materials ------------------------------------------------------------------------
+
+Scene load_with_material(const TempDir& dir, json material) {
+    Gltf g;
+    g.doc["materials"] = json::array({std::move(material)});
+    g.scene({g.node({{"mesh", g.triangle_mesh(kTriangle, {}, 0)}})});
+    return load_text(dir, g.gltf());
+}
+
+TEST(SceneLoader, MapsDielectricPbrToPhong) {
+    TempDir dir;
+    const Scene s = load_with_material(dir, {{"name", "paint"},
+                                             {"pbrMetallicRoughness",
+                                              {{"baseColorFactor", {0.5, 0.25, 0.125, 1.0}},
+                                               {"metallicFactor", 0.0},
+                                               {"roughnessFactor", 0.5}}},
+                                             {"emissiveFactor", {0.1, 0.2, 0.3}},
+                                             {"doubleSided", true}});
+    ASSERT_EQ(s.materials.size(), 1u);  // no default appended: the primitive has one
+    const Material& m = s.materials[0];
+    EXPECT_EQ(m.name, "paint");
+    expect_near(m.kd, glm::vec3(0.5f, 0.25f, 0.125f));
+    expect_near(m.ka, m.kd);
+    expect_near(m.ks, glm::vec3(0.04f));
+    EXPECT_NEAR(m.ns, 30.0f, 1e-3f);  // alpha = 0.25, 2/alpha^2 - 2
+    expect_near(m.emission, glm::vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_TRUE(m.double_sided);
+    EXPECT_EQ(m.base_color_texture, -1);
+}
+
+TEST(SceneLoader, MapsMetalAndExtensions) {
+    TempDir dir;
+    Gltf g;
+    g.doc["images"] = json::array({{{"uri", "missing.png"}}});  // never decoded
+    g.doc["textures"] = json::array({{{"source", 0}}});
+    g.doc["materials"] =
+        json::array({{{"pbrMetallicRoughness",
+                       {{"baseColorFactor", {0.9, 0.6, 0.3, 1.0}},
+                        {"baseColorTexture", {{"index", 0}}}}}},  // metallic 1
+                     {{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.0}}},
+                      {"emissiveFactor", {1.0, 0.5, 0.0}},
+                      {"extensions",
+                       {{"KHR_materials_specular",
+                         {{"specularFactor", 0.5}, {"specularColorFactor", {1.0, 0.5, 0.25}}}},
+                        {"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}}});
+    const int m0 = g.triangle_mesh(kTriangle, {}, 0);
+    const int m1 = g.triangle_mesh(kTriangle, {}, 1);
+    g.scene({g.node({{"mesh", m0}}), g.node({{"mesh", m1}})});
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.materials.size(), 2u);
+    const Material& metal = s.materials[0];
+    expect_near(metal.ks, glm::vec3(0.9f, 0.6f, 0.3f));  // metal F0 = base colour
+    EXPECT_EQ(metal.ns, 0.0f);                           // roughness 1 (default)
+    EXPECT_EQ(metal.base_color_texture, 0);
+    const Material& coated = s.materials[1];
+    expect_near(coated.ks, glm::vec3(0.02f, 0.01f, 0.005f));  // 0.04 * colour * factor
+    EXPECT_EQ(coated.ns, 1e6f);                               // roughness 0: clamped
+    expect_near(coated.emission, glm::vec3(4.0f, 2.0f, 0.0f));
+    const FeatureSet f = features_of(s);
+    EXPECT_TRUE(f.textures);
+    EXPECT_TRUE(f.emission);
+    EXPECT_TRUE(f.specular);
+    EXPECT_FALSE(f.double_sided);
+}
+
+TEST(SceneLoader, ExtrasOverrideMaterial) {
+    TempDir dir;
+    const Scene s = load_with_material(
+        dir, {{"pbrMetallicRoughness", {{"baseColorFactor", {0.1, 0.1, 0.1, 1.0}}}},
+              {"extras", {{"kd", 0.7}, {"ks", {0.2, 0.3, 0.4}}, {"ns", 64}}}});
+    const Material& m = s.materials[0];
+    expect_near(m.kd, glm::vec3(0.7f));
+    expect_near(m.ka, glm::vec3(0.7f));  // follows kd
+    expect_near(m.ks, glm::vec3(0.2f, 0.3f, 0.4f));
+    EXPECT_EQ(m.ns, 64.0f);
+
+    TempDir dir2;
+    const Scene s2 = load_with_material(dir2, {{"extras", {{"ka", {0.0, 0.5, 1.0}}}}});
+    expect_near(s2.materials[0].ka, glm::vec3(0.0f, 0.5f, 1.0f));
+    expect_near(s2.materials[0].kd, glm::vec3(1.0f));
+}
+
+TEST(SceneLoader, DefaultMaterialAppendedOnceAfterGltfMaterials) {
+    Gltf g;
+    g.doc["materials"] = json::array({{{"name", "m"}}});
+    const int with = g.triangle_mesh(kTriangle, {}, 0);
+    const int without1 = g.triangle_mesh(kTriangle);
+    const int without2 = g.triangle_mesh(kTriangle);
+    g.scene({g.node({{"mesh", without1}}), g.node({{"mesh", with}}), g.node({{"mesh", without2}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.materials.size(), 2u);
+    EXPECT_EQ(s.materials[0].name, "m");
+    EXPECT_EQ(s.materials[1].name, "default");
+    EXPECT_EQ(s.triangle_material, (std::vector<uint32_t>{1, 0, 1}));
+}
+
+// ---- Lights, cameras, ambient -----------------------------------------------------------
+
+TEST(SceneLoader, LightsOfEveryKindInWorldSpace) {
+    Gltf g = one_triangle();
+    const int sun =
+        g.light({{"type", "directional"}, {"color", {1.0, 0.5, 0.25}}, {"intensity", 3.0}});
+    const int bulb = g.light({{"type", "point"}, {"intensity", 40.0}, {"range", 12.0}});
+    const int spot =
+        g.light({{"type", "spot"}, {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.6}}}});
+    const int spot_default = g.light({{"type", "spot"}, {"spot", json::object()}});
+    const double h = std::sqrt(0.5);
+    // Rotating -90° about x turns -z into -y: the sun shines straight down.
+    const int n_sun = g.node(
+        {{"rotation", {-h, 0, 0, h}}, {"extensions", {{"KHR_lights_punctual", {{"light", sun}}}}}});
+    const int n_bulb = g.node(
+        {{"translation", {1, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", bulb}}}}}});
+    // The spot sits under a translated parent and is turned 90° about y (-z -> -x).
+    const int n_spot = g.node({{"translation", {0, 1, 0}},
+                               {"rotation", {0, h, 0, h}},
+                               {"extensions", {{"KHR_lights_punctual", {{"light", spot}}}}}});
+    const int n_parent = g.node({{"translation", {5, 0, 0}}, {"children", {n_spot}}});
+    const int n_sd = g.node({{"extensions", {{"KHR_lights_punctual", {{"light", spot_default}}}}}});
+    g.doc["scenes"][0]["nodes"] = {0, n_sun, n_bulb, n_parent, n_sd};
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.lights.size(), 4u);
+    EXPECT_EQ(s.lights[0].type, LightType::Directional);
+    expect_near(s.lights[0].direction, glm::vec3(0, -1, 0));
+    expect_near(s.lights[0].color, glm::vec3(1.0f, 0.5f, 0.25f));
+    EXPECT_EQ(s.lights[0].intensity, 3.0f);
+    EXPECT_EQ(s.lights[0].range, 0.0f);
+    EXPECT_EQ(s.lights[1].type, LightType::Point);
+    expect_near(s.lights[1].position, glm::vec3(1, 2, 3));
+    EXPECT_EQ(s.lights[1].intensity, 40.0f);
+    EXPECT_EQ(s.lights[1].range, 12.0f);
+    EXPECT_EQ(s.lights[2].type, LightType::Spot);
+    expect_near(s.lights[2].position, glm::vec3(5, 1, 0));
+    expect_near(s.lights[2].direction, glm::vec3(-1, 0, 0));
+    EXPECT_FLOAT_EQ(s.lights[2].inner_cone_angle, 0.2f);
+    EXPECT_FLOAT_EQ(s.lights[2].outer_cone_angle, 0.6f);
+    EXPECT_FLOAT_EQ(s.lights[3].inner_cone_angle, 0.0f);
+    EXPECT_NEAR(s.lights[3].outer_cone_angle, std::numbers::pi_v<float> / 4, 1e-6f);
+    const FeatureSet f = features_of(s);
+    EXPECT_EQ(f.directional_lights, 1u);
+    EXPECT_EQ(f.point_lights, 1u);
+    EXPECT_EQ(f.spot_lights, 2u);
+    EXPECT_EQ(f.light_count(), 4u);
+    EXPECT_FALSE(f.ambient);
+    EXPECT_FALSE(f.specular);  // only the default material (ks 0) is used
+}
+
+TEST(SceneLoader, AmbientFromSceneExtras) {
+    Gltf g = one_triangle();
+    g.doc["scenes"][0]["extras"] = {{"ambient", {0.1, 0.2, 0.3}}};
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    expect_near(s.ambient, glm::vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_TRUE(features_of(s).ambient);
+
+    g.doc["scenes"][0]["extras"] = {{"ambient", 0.05}};
+    const Scene s2 = load_text(dir, g.gltf(), "s2.gltf");
+    expect_near(s2.ambient, glm::vec3(0.05f));
+}
+
+TEST(SceneLoader, CameraFromNodeIgnoresScale) {
+    Gltf g = one_triangle();
+    g.doc["cameras"] = json::array(
+        {{{"type", "orthographic"},
+          {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}},
+         {{"type", "perspective"},
+          {"perspective", {{"yfov", 0.6}, {"aspectRatio", 1.5}, {"znear", 0.2}, {"zfar", 50}}}},
+         {{"type", "perspective"}, {"perspective", {{"yfov", 0.9}, {"znear", 0.3}}}}});
+    const int ortho = g.node({{"camera", 0}});
+    const int cam = g.node({{"camera", 1}, {"translation", {0, 0, 5}}, {"scale", {3, 3, 3}}});
+    const int later = g.node({{"camera", 2}});
+    g.doc["scenes"][0]["nodes"] = {ortho, 0, cam, later};
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_TRUE(s.has_camera);
+    EXPECT_FLOAT_EQ(s.camera.yfov, 0.6f);
+    EXPECT_FLOAT_EQ(s.camera.aspect, 1.5f);
+    EXPECT_FLOAT_EQ(s.camera.znear, 0.2f);
+    EXPECT_FLOAT_EQ(s.camera.zfar, 50.0f);
+    expect_near(s.camera.position, glm::vec3(0, 0, 5));
+    const glm::mat4 expected = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -5));
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) EXPECT_NEAR(s.camera.view[c][r], expected[c][r], 1e-5f);
+    }
+
+    // Absent aspectRatio and zfar read as 0.
+    g.doc["scenes"][0]["nodes"] = {0, later};
+    const Scene s2 = load_text(dir, g.gltf(), "s2.gltf");
+    ASSERT_TRUE(s2.has_camera);
+    EXPECT_EQ(s2.camera.aspect, 0.0f);
+    EXPECT_EQ(s2.camera.zfar, 0.0f);
+    EXPECT_FLOAT_EQ(s2.camera.yfov, 0.9f);
+}
+
+// True when every corner of the box projects inside the camera's view at `aspect`.
+void expect_frames(const Camera& cam, glm::vec3 lo, glm::vec3 hi, float aspect) {
+    const glm::mat4 proj = glm::perspective(cam.yfov, aspect, cam.znear, 1e6f);
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 corner((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
+        const glm::vec4 eye = cam.view * glm::vec4(corner, 1.0f);
+        EXPECT_LT(eye.z, -cam.znear) << "corner " << i << " in front of the near plane";
+        const glm::vec4 clip = proj * eye;
+        EXPECT_LE(std::fabs(clip.x / clip.w), 1.0f) << "corner " << i;
+        EXPECT_LE(std::fabs(clip.y / clip.w), 1.0f) << "corner " << i;
+    }
+}
+
+TEST(SceneLoader, DefaultCameraFramesTheBounds) {
+    Gltf g;
+    const int mesh = g.triangle_mesh({{-3, 0, -1}, {4, 0, -1}, {0, 2, 5}});
+    g.scene({g.node({{"mesh", mesh}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_FALSE(s.has_camera);
+    EXPECT_EQ(s.camera.aspect, 0.0f);
+    EXPECT_GT(s.camera.znear, 0.0f);
+    EXPECT_EQ(s.camera.zfar, 0.0f);
+    expect_frames(s.camera, s.bounds_min, s.bounds_max, 1.0f);
+    expect_frames(s.camera, s.bounds_min, s.bounds_max, 16.0f / 9.0f);
+    // The eye is in front (+z) and above the centre.
+    const glm::vec3 centre = 0.5f * (s.bounds_min + s.bounds_max);
+    EXPECT_GT(s.camera.position.z, centre.z);
+    EXPECT_GT(s.camera.position.y, centre.y);
+}
+
+TEST(FrameBounds, FitsTallAndWideImagesAndDegenerateBoxes) {
+    const glm::vec3 lo(-10, -1, -1), hi(10, 1, 1);
+    for (float aspect : {0.25f, 1.0f, 3.0f}) {
+        const Camera cam = frame_bounds(lo, hi, aspect);
+        EXPECT_EQ(cam.aspect, aspect);
+        expect_frames(cam, lo, hi, aspect);
+    }
+    const Camera point = frame_bounds(glm::vec3(2, 3, 4), glm::vec3(2, 3, 4), 0.0f);
+    EXPECT_GT(point.znear, 0.0f);
+    EXPECT_GT(glm::length(point.position - glm::vec3(2, 3, 4)), 0.0f);
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) EXPECT_TRUE(std::isfinite(point.view[c][r]));
+    }
+    const glm::vec4 centre = point.view * glm::vec4(2, 3, 4, 1);
+    EXPECT_NEAR(centre.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(centre.y, 0.0f, 1e-5f);
+    EXPECT_LT(centre.z, 0.0f);
+}
+
+TEST(SceneLoader, DefaultSceneLoads) {
+    const Scene s = load_scene(fs::path(CLSHADE_SOURCE_DIR) / "scenes" / "default.gltf");
+    EXPECT_GE(s.materials.size(), 5u);
+    ASSERT_EQ(s.lights.size(), 2u);
+    EXPECT_TRUE(s.has_camera);
+    EXPECT_NEAR(s.camera.aspect, 16.0f / 9.0f, 1e-4f);
+    expect_near(s.ambient, glm::vec3(0.05f));
+    EXPECT_GE(s.meshes.size(), 6u);
+    EXPECT_GT(s.triangles.size(), 5u * 2000u);
+    const FeatureSet f = features_of(s);
+    EXPECT_EQ(f.directional_lights, 1u);
+    EXPECT_EQ(f.point_lights, 1u);
+    EXPECT_TRUE(f.specular);
+    EXPECT_TRUE(f.ambient);
+    // The shininess increases from sphere to sphere.
+    float previous = 0.0f;
+    for (std::size_t i = 1; i < s.materials.size(); ++i) {
+        EXPECT_GT(s.materials[i].ns, previous) << s.materials[i].name;
+        previous = s.materials[i].ns;
+    }
+    EXPECT_GE(previous, 500.0f);
+    // The sun shines down; the camera sees the spheres' centre in front of it.
+    EXPECT_LT(s.lights[0].direction.y, -0.5f);
+    const glm::mat4 proj = glm::perspective(s.camera.yfov, s.camera.aspect, s.camera.znear,
+                                            s.camera.zfar);
+    for (float x : {-2.9f, 2.9f}) {  // the outer spheres' outer edges
+        const glm::vec4 c = proj * s.camera.view * glm::vec4(x, 0.5f, 0, 1);
+        EXPECT_GT(c.w, 1.0f);
+        EXPECT_LT(std::fabs(c.x / c.w), 0.95f) << x;
+        EXPECT_LT(std::fabs(c.y / c.w), 0.95f) << x;
+    }
+    for (const auto& n : s.normals) EXPECT_NEAR(glm::length(n), 1.0f, 1e-4f);
+}
+
+// ---- Malformed input: each gives an InputError naming the file and the problem ---------
+
+TEST(SceneLoaderErrors, MissingFile) {
+    TempDir dir;
+    expect_error(dir / "nope.gltf", "file not found");
+}
+
+TEST(SceneLoaderErrors, UnsupportedExtension) {
+    TempDir dir;
+    expect_error(dir.write("s.obj", "v 0 0 0"), "unsupported file type");
+}
+
+TEST(SceneLoaderErrors, EmptyFile) {
+    TempDir dir;
+    expect_error(dir.write("s.gltf", ""), "empty");
+}
+
+TEST(SceneLoaderErrors, NotJson) {
+    expect_error_text("this is not json at all", "not valid JSON");
+    expect_error_text("[1, 2, 3]", "not an object");
+}
+
+TEST(SceneLoaderErrors, MissingAsset) {
+    expect_error_text(R"({"nodes": []})", "asset");
+}
+
+TEST(SceneLoaderErrors, DeepNesting) {
+    const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+    expect_error_text(R"({"asset": {"version": "2.0"}, "extras": )" + deep + "}", "nested");
+}
+
+TEST(SceneLoaderErrors, JsonNumberOverflow) {
+    Gltf g = one_triangle();
+    std::string text = g.gltf();
+    const std::string from = R"("mesh":0)";
+    text.replace(text.find(from), from.size(), R"("mesh":0,"translation":[1e999,0,0])");
+    expect_error_text(text, "not valid JSON");
+}
+
+TEST(SceneLoaderErrors, NoTriangles) {
+    Gltf g;
+    g.scene({g.node({{"name", "empty"}})});
+    expect_error_text(g.gltf(), "no triangles to render");
+    // A mesh that is only defined, never placed by a node, draws nothing either.
+    Gltf g2;
+    g2.triangle_mesh(kTriangle);
+    g2.scene({});
+    expect_error_text(g2.gltf(), "no triangles to render");
+}
+
+TEST(SceneLoaderErrors, AccessorPastBufferEnd) {
+    Gltf g = one_triangle();
+    g.doc["accessors"][0]["count"] = 4;
+    g.doc["meshes"][0]["primitives"][0]["indices"] = g.indices({0, 1, 2});
+    expect_error_text(g.gltf(), "runs past the end of bufferView");
+    Gltf g2 = one_triangle();
+    g2.doc["accessors"][0]["byteOffset"] = 4;
+    expect_error_text(g2.gltf(), "accessor 0");
+}
+
+TEST(SceneLoaderErrors, BufferViewPastBufferEnd) {
+    Gltf g = one_triangle();
+    g.doc["bufferViews"][0]["byteLength"] = 400;
+    expect_error_text(g.gltf(), "runs past the end of buffer 0");
+}
+
+TEST(SceneLoaderErrors, HugeCountsOverflow64Bit) {
+    Gltf g = one_triangle();
+    g.doc["accessors"][0]["count"] = std::numeric_limits<std::uint64_t>::max();
+    expect_error_text(g.gltf(), "runs past the end");
+    Gltf g2 = one_triangle();
+    g2.doc["accessors"][0]["byteOffset"] = std::numeric_limits<std::uint64_t>::max() - 4;
+    expect_error_text(g2.gltf(), "runs past the end");
+    Gltf g3 = one_triangle();
+    g3.doc["bufferViews"][0]["byteOffset"] = std::numeric_limits<std::uint64_t>::max() - 4;
+    expect_error_text(g3.gltf(), "runs past the end of buffer");
+    Gltf g4 = one_triangle();
+    g4.doc["accessors"][0].erase("bufferView");
+    g4.doc["accessors"][0]["count"] = 1ull << 40;
+    expect_error_text(g4.gltf(), "exceeds the limit");
+}
+
+TEST(SceneLoaderErrors, StrideSmallerThanElement) {
+    Gltf g = one_triangle();
+    g.doc["bufferViews"][0]["byteStride"] = 8;
+    expect_error_text(g.gltf(), "byteStride 8 is smaller than the element size 12");
+}
+
+TEST(SceneLoaderErrors, IndexOutOfRange) {
+    Gltf g;
+    const int mesh = g.triangle_mesh(kTriangle, {0, 1, 7}, -1, "bad");
+    g.scene({g.node({{"mesh", mesh}})});
+    expect_error_text(g.gltf(), "index 7 out of range (3 vertices)");
+}
+
+TEST(SceneLoaderErrors, TriangleListNotMultipleOfThree) {
+    Gltf g;
+    const int mesh = g.triangle_mesh(kTriangle, {0, 1, 2, 0});
+    g.scene({g.node({{"mesh", mesh}})});
+    expect_error_text(g.gltf(), "not a multiple of 3");
+}
+
+TEST(SceneLoaderErrors, BadIndices) {
+    {
+        Gltf g = one_triangle();
+        g.doc["scenes"][0]["nodes"] = {5};
+        expect_error_text(g.gltf(), "scene 0: node index 5 out of range");
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["nodes"][0]["mesh"] = 3;
+        expect_error_text(g.gltf(), "node 0: mesh index 3 out of range");
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["meshes"][0]["primitives"][0]["material"] = 2;
+        expect_error_text(g.gltf(), "material index 2 out of range");
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 9;
+        expect_error_text(g.gltf(), "accessor index 9 out of range");
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["nodes"][0]["children"] = {4};
+        expect_error_text(g.gltf(), "child index 4 out of range");
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["nodes"][0]["camera"] = 0;
+        expect_error_text(g.gltf(), "camera index 0 out of range");
+    }
+    {
+        Gltf g = one_triangle({{"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
+        expect_error_text(g.gltf(), "light index out of range");
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["accessors"][0]["bufferView"] = 6;
+        expect_error_text(g.gltf(), "accessor 0: bufferView index 6 out of range");
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["bufferViews"][0]["buffer"] = 1;
+        expect_error_text(g.gltf(), "buffer index 1 out of range");
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["scene"] = 2;
+        expect_error_text(g.gltf(), "default scene index 2 out of range");
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["materials"] =
+            json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 3}}}}}}});
+        expect_error_text(g.gltf(), "texture index 3 out of range");
+    }
+}
+
+TEST(SceneLoaderErrors, NodeCycle) {
+    Gltf g = one_triangle();
+    g.node({{"children", {2}}});
+    g.node({{"children", {1}}});
+    expect_error_text(g.gltf(), "node cycle");
+    Gltf g2 = one_triangle();
+    g2.doc["nodes"][0]["children"] = {0};
+    expect_error_text(g2.gltf(), "node cycle");
+}
+
+TEST(SceneLoaderErrors, NodeWithTwoParents) {
+    Gltf g = one_triangle();
+    g.node({{"children", {0}}});
+    g.node({{"children", {0}}});
+    expect_error_text(g.gltf(), "node 0 has two parents");
+}
+
+TEST(SceneLoaderErrors, SceneListsChildNode) {
+    Gltf g = one_triangle();
+    const int parent = g.node({{"children", {0}}});
+    g.doc["scenes"][0]["nodes"] = {parent, 0};
+    expect_error_text(g.gltf(), "which is a child of node");
+}
+
+// A one-triangle scene whose position bytes hold `value` in vertex 1.
+std::string triangle_with_position(float value) {
+    Gltf g = one_triangle();
+    std::memcpy(g.bin.data() + 12, &value, sizeof value);
+    return g.gltf();
+}
+
+TEST(SceneLoaderErrors, NonFinitePositions) {
+    expect_error_text(triangle_with_position(std::numeric_limits<float>::quiet_NaN()),
+                      "POSITION element 1 is not finite");
+    expect_error_text(triangle_with_position(std::numeric_limits<float>::infinity()),
+                      "POSITION element 1 is not finite");
+    // Finite in the file, but not after the transform (overflows float).
+    Gltf g = one_triangle({{"scale", {1e30, 1e30, 1e30}}});
+    g.node({{"children", {0}}, {"scale", {1e30, 1e30, 1e30}}});
+    g.doc["scenes"][0]["nodes"] = {1};
+    expect_error_text(g.gltf(), "not finite");
+}
+
+TEST(SceneLoaderErrors, NonFiniteNormals) {
+    Gltf g;
+    const int pos = g.vec3(kTriangle);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const int nrm = g.vec3({{0, 0, 1}, {0, nan, 1}, {0, 0, 1}});
+    g.scene({g.node({{"mesh", g.mesh({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}}})}})});
+    expect_error_text(g.gltf(), "NORMAL element 1 is not finite");
+}
+
+TEST(SceneLoaderErrors, NonFiniteTransforms) {
+    // JSON cannot spell NaN; a double beyond float range is how non-finite values arrive.
+    expect_error_text(
+        one_triangle({{"matrix", {1e300, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}).gltf(),
+        "node 0 matrix is not finite");
+    expect_error_text(one_triangle({{"translation", {0, -1e39, 0}}}).gltf(),
+                      "node 0 translation is not finite");
+    expect_error_text(one_triangle({{"rotation", {0, 0, 0, 0}}}).gltf(), "zero quaternion");
+    expect_error_text(one_triangle({{"scale", {1, 1}}}).gltf(), "scale must have 3 numbers");
+    expect_error_text(
+        one_triangle({{"matrix", {1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}).gltf(),
+        "not affine");
+}
+
+TEST(SceneLoaderErrors, BadLights) {
+    auto with_light = [](json light) {
+        Gltf g = one_triangle({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+        g.light(std::move(light));
+        return g.gltf();
+    };
+    expect_error_text(with_light({{"type", "point"}, {"intensity", 1e300}}),
+                      "light 0 intensity is not finite");
+    expect_error_text(with_light({{"type", "point"}, {"intensity", -1}}),
+                      "intensity must not be negative");
+    expect_error_text(with_light({{"type", "point"}, {"color", {1, 1e300, 1}}}),
+                      "color is not finite");
+    expect_error_text(with_light({{"type", "point"}, {"range", 0}}),
+                      "range must be greater than 0");
+    expect_error_text(with_light({{"type", "area"}}), "unknown type 'area'");
+    expect_error_text(with_light({{"type", "spot"},
+                                  {"spot", {{"innerConeAngle", 0.5}, {"outerConeAngle", 0.5}}}}),
+                      "cone angles");
+    expect_error_text(with_light({{"type", "spot"}, {"spot", {{"outerConeAngle", 2.0}}}}),
+                      "cone angles");
+}
+
+TEST(SceneLoaderErrors, BadCamera) {
+    Gltf g = one_triangle({{"camera", 0}});
+    g.doc["cameras"] =
+        json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 4.0}, {"znear", 0.1}}}}});
+    expect_error_text(g.gltf(), "yfov must be in (0, pi)");
+    g.doc["cameras"][0]["perspective"] = {{"yfov", 0.5}, {"znear", 1.0}, {"zfar", 0.5}};
+    expect_error_text(g.gltf(), "zfar must be greater than znear");
+}
+
+TEST(SceneLoaderErrors, BadMaterialValues) {
+    auto with_material = [](json material) {
+        Gltf g;
+        g.doc["materials"] = json::array({std::move(material)});
+        g.scene({g.node({{"mesh", g.triangle_mesh(kTriangle, {}, 0)}})});
+        return g.gltf();
+    };
+    expect_error_text(with_material({{"extras", {{"ks", -0.5}}}}),
+                      "extras.ks must not be negative");
+    expect_error_text(with_material({{"extras", {{"kd", {1, 2}}}}}),
+                      "extras.kd must be a number or");
+    expect_error_text(with_material({{"extras", {{"ns", 1e300}}}}), "extras.ns is not finite");
+    expect_error_text(with_material({{"emissiveFactor", {1, -1, 0}}}),
+                      "emissiveFactor must not be negative");
+    expect_error_text(
+        with_material({{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1e300, 1}}}}}),
+        "baseColorFactor is not finite");
+}
+
+TEST(SceneLoaderErrors, WrongComponentTypes) {
+    {
+        Gltf g;
+        const int pos = g.accessor({{"bufferView", g.view(std::vector<std::uint16_t>(9, 0))},
+                                    {"componentType", kUShort},
+                                    {"count", 3},
+                                    {"type", "VEC3"}});
+        g.scene({g.node({{"mesh", g.mesh({{"attributes", {{"POSITION", pos}}}})}})});
+        expect_error_text(g.gltf(), "attribute POSITION must be float VEC3");
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["accessors"][0]["type"] = "VEC2";
+        expect_error_text(g.gltf(), "attribute POSITION must be float VEC3");
+    }
+    {
+        Gltf g = one_triangle();
+        const int idx = g.accessor({{"bufferView", g.view(std::vector<float>{0, 1, 2})},
+                                    {"componentType", kFloat},
+                                    {"count", 3},
+                                    {"type", "SCALAR"}});
+        g.doc["meshes"][0]["primitives"][0]["indices"] = idx;
+        expect_error_text(g.gltf(), "indices must be SCALAR unsigned");
+    }
+    {
+        Gltf g = one_triangle();
+        const int uv = g.accessor({{"bufferView", g.view(std::vector<std::uint8_t>(8, 0))},
+                                   {"componentType", kUByte},
+                                   {"count", 3},
+                                   {"type", "VEC2"}});
+        g.doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = uv;
+        expect_error_text(g.gltf(), "TEXCOORD_0 must be VEC2");  // not normalized
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = g.vec3({{0, 0, 1}});
+        expect_error_text(g.gltf(), "attribute NORMAL has 1 elements but POSITION has 3");
+    }
+    {
+        Gltf g = one_triangle();
+        g.doc["meshes"][0]["primitives"][0]["attributes"].erase("POSITION");
+        g.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 0;
+        expect_error_text(g.gltf(), "no POSITION attribute");
+    }
+}
+
+TEST(SceneLoaderErrors, NonTrianglePrimitivesNameTheMesh) {
+    const std::pair<int, const char*> modes[] = {
+        {0, "points"}, {1, "lines"}, {2, "line loops"}, {3, "line strips"}};
+    for (const auto& [mode, name] : modes) {
+        Gltf g;
+        const int mesh =
+            g.mesh({{"attributes", {{"POSITION", g.vec3(kTriangle)}}}, {"mode", mode}}, "wire");
+        g.scene({g.node({{"mesh", mesh}})});
+        expect_error_text(g.gltf(),
+                          std::string("mesh 0 'wire' primitive 0: ") + name + " are not supported");
+    }
+    Gltf g = one_triangle();
+    g.doc["meshes"][0]["primitives"][0]["mode"] = 9;
+    expect_error_text(g.gltf(), "invalid primitive mode 9");
+}
+
+TEST(SceneLoaderErrors, UrisMustStayInsideTheFolder) {
+    TempDir dir;
+    Gltf g = one_triangle();
+    dir.write("secret.bin", g.bin);
+    auto scene_with_uri = [&](const std::string& uri) {
+        json d = g.doc;
+        d["buffers"] = json::array({{{"byteLength", g.bin.size()}, {"uri", uri}}});
+        return dir.write("sub/s.gltf", d.dump());
+    };
+    expect_error(scene_with_uri("../secret.bin"), "contains '..'");
+    expect_error(scene_with_uri("%2E%2E/secret.bin"), "contains '..'");
+    expect_error(scene_with_uri("a/../../secret.bin"), "contains '..'");
+    expect_error(scene_with_uri((dir / "secret.bin").string()), "absolute path");
+    expect_error(scene_with_uri("file:///etc/hostname"), "only data: URIs and relative paths");
+    // A symbolic link inside the folder that points outside is refused too.
+    fs::create_symlink(dir / "secret.bin", dir / "sub" / "link.bin");
+    expect_error(scene_with_uri("link.bin"), "'link.bin' is outside the scene's folder");
+    // Images are checked the same way, though never decoded.
+    json d = g.doc;
+    d["buffers"] =
+        json::array({{{"byteLength", g.bin.size()},
+                      {"uri", "data:application/octet-stream;base64," + base64(g.bin)}}});
+    d["images"] = json::array({{{"uri", "../secret.png"}}});
+    expect_error(dir.write("sub/img.gltf", d.dump()), "image 0 URI '../secret.png' contains '..'");
+}
+
+TEST(SceneLoaderErrors, MissingExternalBuffer) {
+    Gltf g = one_triangle();
+    json d = g.doc;
+    d["buffers"] = json::array({{{"byteLength", g.bin.size()}, {"uri", "absent.bin"}}});
+    expect_error_text(d.dump(), "absent.bin");
+}
+
+TEST(SceneLoaderErrors, BufferLengthMismatch) {
+    Gltf g = one_triangle();
+    std::string text = g.gltf();
+    json d = json::parse(text);
+    d["buffers"][0]["byteLength"] = g.bin.size() + 100;
+    expect_error_text(d.dump(), "Failed to decode 'uri'");
+    // The message quotes the data: URI only in part.
+    Gltf big = one_triangle();
+    big.bin.append(30000, '\0');
+    json d2 = json::parse(big.gltf());
+    d2["buffers"][0]["byteLength"] = big.bin.size() + 1;
+    TempDir dir;
+    const fs::path file = dir.write("big.gltf", d2.dump());
+    try {
+        load_scene(file);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_LT(std::string(e.what()).size(), 400u) << e.what();
+    }
+}
+
+// Random byte corruption of valid files: every outcome is a Scene or an InputError (run
+// under AddressSanitizer to catch out-of-bounds reads that happen not to crash).
+TEST(SceneLoaderErrors, CorruptedFilesNeverCrash) {
+    Gltf g;
+    const int pos = g.vec3({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}});
+    const int nrm = g.vec3({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}});
+    const int mesh = g.mesh({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}},
+                             {"indices", g.indices({0, 1, 2, 2, 1, 3}, kUShort)}});
+    g.scene({g.node({{"mesh", mesh}, {"translation", {0, 0, 1}}})});
+    const std::string originals[] = {g.glb(), g.gltf()};
+    const char* names[] = {"c.glb", "c.gltf"};
+    std::uint32_t state = 12345;
+    auto next = [&state] {
+        state = state * 1664525u + 1013904223u;
+        return state >> 8;
+    };
+    TempDir dir;
+    int loaded = 0, rejected = 0;
+    for (int k = 0; k < 2; ++k) {
+        for (int trial = 0; trial < 200; ++trial) {
+            std::string bytes = originals[k];
+            const int flips = 1 + static_cast<int>(next() % 4);
+            for (int f = 0; f < flips; ++f) {
+                bytes[next() % bytes.size()] = static_cast<char>(next() & 0xff);
+            }
+            if (next() % 8 == 0) bytes.resize(next() % bytes.size());
+            const fs::path file = dir.write(names[k], bytes);
+            try {
+                const Scene s = load_scene(file);
+                ++loaded;
+                EXPECT_FALSE(s.triangles.empty());
+                for (const glm::uvec3& t : s.triangles) {
+                    ASSERT_LT(std::max({t.x, t.y, t.z}), s.positions.size());
+                }
+            } catch (const InputError& e) {
+                ++rejected;
+                EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": ", 0), 0u) << e.what();
+            }
+        }
+    }
+    EXPECT_GT(rejected, 0);
+    EXPECT_EQ(loaded + rejected, 400);
+}
+
+TEST(SceneLoaderErrors, TruncatedGlb) {
+    const std::string glb = one_triangle().glb();
+    TempDir dir;
+    expect_error(dir.write("cut.glb", glb.substr(0, glb.size() - 10)), "truncated .glb");
+    expect_error(dir.write("tiny.glb", glb.substr(0, 7)), "truncated .glb");
+    expect_error(dir.write("header.glb", glb.substr(0, 24)), "truncated .glb");
+    std::string bad_magic = glb;
+    bad_magic[0] = 'x';
+    expect_error(dir.write("magic.glb", bad_magic), "bad magic");
+    expect_error(dir.write("glb-as.gltf", glb), "binary glTF");
+    // The JSON chunk claims more bytes than the container holds.
+    std::string long_json = glb;
+    long_json[12] = '\xff';
+    long_json[13] = '\xff';
+    expect_error(dir.write("json.glb", long_json), "truncated .glb: JSON chunk");
+}
+
+TEST(SceneLoaderErrors, SparseIndexOutOfRange) {
+    Gltf g = one_triangle();
+    const int idx = g.view(std::vector<std::uint8_t>{5, 0, 0, 0});
+    const int val = g.view(std::vector<float>{0, 0, 0});
+    g.doc["accessors"][0]["sparse"] = {
+        {"count", 1},
+        {"indices", {{"bufferView", idx}, {"componentType", kUByte}}},
+        {"values", {{"bufferView", val}}}};
+    expect_error_text(g.gltf(), "sparse index 5 out of range");
+    g.doc["accessors"][0]["sparse"]["count"] = 4;
+    expect_error_text(g.gltf(), "sparse count 4 must be in 1..3");
+}
+
+}  // namespace
+}  // namespace clshade
