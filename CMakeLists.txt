@@ -28,6 +28,7 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRE
 find_package(TinyGLTF REQUIRED)            # libtinygltf-dev
 find_package(CLI11 REQUIRED)               # libcli11-dev
 find_package(Threads REQUIRED)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)  # librandom123-dev (header only)
 find_package(GTest REQUIRED)               # libgtest-dev
 
 # Warnings on and fatal for project code only (dependencies come in as SYSTEM includes).
@@ -37,16 +38,24 @@ set(CLSHADE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-co
 # Every file under kernels/ becomes a string in generated/embedded_kernels.cpp, so that
 # clshade runs from any folder. host/cl/kernel_sources.cpp resolves #include between them
 # and inserts #line markers so build errors name the .cl file and line.
+# Random123's Philox (the stochastic pass's generator) is embedded too, as
+# kernels/Random123/..., so that kernel and host draw the same numbers from the same library
+# without the OpenCL compiler needing the package's include folder at run time.
 file(GLOB CLSHADE_KERNEL_FILES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
+file(GLOB CLSHADE_RANDOM123_FILES ${RANDOM123_INCLUDE_DIR}/Random123/philox.h
+     ${RANDOM123_INCLUDE_DIR}/Random123/array.h ${RANDOM123_INCLUDE_DIR}/Random123/features/*.h)
 string(REPLACE ";" "|" CLSHADE_KERNEL_FILE_LIST "${CLSHADE_KERNEL_FILES}")  # survives the command line
+string(REPLACE ";" "|" CLSHADE_RANDOM123_FILE_LIST "${CLSHADE_RANDOM123_FILES}")
 set(CLSHADE_EMBEDDED_KERNELS ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
 add_custom_command(
   OUTPUT ${CLSHADE_EMBEDDED_KERNELS}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CLSHADE_EMBEDDED_KERNELS}
           -DSOURCE_ROOT=${CMAKE_SOURCE_DIR} "-DFILES=${CLSHADE_KERNEL_FILE_LIST}"
+          -DEXTERNAL_ROOT=${RANDOM123_INCLUDE_DIR} -DEXTERNAL_PREFIX=kernels/
+          "-DEXTERNAL_FILES=${CLSHADE_RANDOM123_FILE_LIST}"
           -P ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
-  DEPENDS ${CLSHADE_KERNEL_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
+  DEPENDS ${CLSHADE_KERNEL_FILES} ${CLSHADE_RANDOM123_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
   COMMENT "Embedding OpenCL kernel sources"
   VERBATIM)
 
@@ -55,6 +64,7 @@ file(GLOB_RECURSE CLSHADE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/hos
 list(FILTER CLSHADE_CORE_SOURCES EXCLUDE REGEX "/host/cli/main\\.cpp$")
 add_library(clshade_core STATIC ${CLSHADE_CORE_SOURCES} ${CLSHADE_EMBEDDED_KERNELS})
 target_include_directories(clshade_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels)
+target_include_directories(clshade_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
 target_compile_definitions(clshade_core PUBLIC
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS
   CL_TARGET_OPENCL_VERSION=120 GLM_FORCE_CXX17)

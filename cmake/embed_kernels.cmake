@@ -1,10 +1,25 @@
 # Writes OUTPUT: a C++ file defining clshade::embedded_kernel_files(), one entry per file
-# in FILES ('|'-separated), keyed by its path relative to SOURCE_ROOT (e.g. "kernels/gbuffer_view.cl").
+# in FILES ('|'-separated), keyed by its path relative to SOURCE_ROOT (e.g.
+# "kernels/gbuffer_view.cl"), and one per file in EXTERNAL_FILES, keyed by EXTERNAL_PREFIX and
+# its path relative to EXTERNAL_ROOT (e.g. "kernels/Random123/philox.h").
 string(REPLACE "|" ";" FILES "${FILES}")
-set(body "")
+string(REPLACE "|" ";" EXTERNAL_FILES "${EXTERNAL_FILES}")
+set(entries "")
 foreach(file IN LISTS FILES)
-  file(READ "${file}" text)
   file(RELATIVE_PATH name "${SOURCE_ROOT}" "${file}")
+  list(APPEND entries "${name}=${file}")
+endforeach()
+foreach(file IN LISTS EXTERNAL_FILES)
+  file(RELATIVE_PATH name "${EXTERNAL_ROOT}" "${file}")
+  list(APPEND entries "${EXTERNAL_PREFIX}${name}=${file}")
+endforeach()
+set(body "")
+foreach(entry IN LISTS entries)
+  string(FIND "${entry}" "=" split)
+  string(SUBSTRING "${entry}" 0 ${split} name)
+  math(EXPR start "${split} + 1")
+  string(SUBSTRING "${entry}" ${start} -1 file)
+  file(READ "${file}" text)
   string(FIND "${text}" ")clshade_src\"" clash)
   if(NOT clash EQUAL -1)
     message(FATAL_ERROR "${name} contains the raw-string delimiter )clshade_src\"")

@@ -177,8 +177,8 @@ def build():
         "asset": {"version": "2.0", "generator": "clshade scripts/make_default_scene.py"},
         "extensionsUsed": ["KHR_lights_punctual"],
         "extensions": {"KHR_lights_punctual": {"lights": [
-            {"name": "sun", "type": "directional", "color": [1.0, 0.96, 0.9], "intensity": 0.8},
-            {"name": "lamp", "type": "point", "color": [1.0, 1.0, 1.0], "intensity": 30.0},
+            {"name": "sun", "type": "directional", "color": [1.0, 0.96, 0.9], "intensity": 0.55},
+            {"name": "lamp", "type": "point", "color": [1.0, 1.0, 1.0], "intensity": 14.0},
         ]}},
         "scene": 0,
         "scenes": [{"name": "default", "nodes": list(range(len(nodes))),

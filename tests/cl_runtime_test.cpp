@@ -90,8 +90,10 @@ const std::vector<EmbeddedFile> fake_files = {
     {"kernels/cycle_b.h", "#include \"cycle_a.h\"\n"},
 };
 
-TEST(KernelSources, IncludesExpandOnceWithLineMarkers) {
+TEST(KernelSources, IncludesExpandInPlaceWithLineMarkers) {
     std::string text = assemble_kernel_source("kernels/main.cl", fake_files);
+    // Like the preprocessor: each #include expands where it stands (guards are the header's
+    // business), and a #line marker after it restores the includer's numbering.
     EXPECT_EQ(text,
               "#line 1 \"kernels/main.cl\"\n"
               "// line 1\n"
@@ -99,7 +101,20 @@ TEST(KernelSources, IncludesExpandOnceWithLineMarkers) {
               "#define SHARED 1\n"
               "#line 3 \"kernels/main.cl\"\n"
               "kernel void k() {}\n"
+              "#line 1 \"kernels/shared.h\"\n"
+              "#define SHARED 1\n"
               "#line 5 \"kernels/main.cl\"\n");
+}
+
+TEST(KernelSources, IncludesResolveRelativeToTheIncludingFile) {
+    const std::vector<EmbeddedFile> files = {
+        {"kernels/a.cl", "#include \"lib/b.h\"\n"},
+        {"kernels/lib/b.h", "#include \"sub/c.h\"\n#include <stdint.h>\n"},
+        {"kernels/lib/sub/c.h", "int c;\n"},
+    };
+    std::string text = assemble_kernel_source("kernels/a.cl", files);
+    EXPECT_NE(text.find("#line 1 \"kernels/lib/sub/c.h\"\nint c;\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("#include <stdint.h>"), std::string::npos) << "angle includes stay for the compiler";
 }
 
 TEST(KernelSources, UnknownFileAndCyclesAreErrors) {
@@ -110,7 +125,8 @@ TEST(KernelSources, UnknownFileAndCyclesAreErrors) {
 TEST(KernelSources, EveryEmbeddedKernelIsPresent) {
     std::vector<std::string> names;
     for (const auto& f : embedded_kernel_files()) names.emplace_back(f.name);
-    for (const char* expected : {"kernels/clshade_shared.h", "kernels/gbuffer_view.cl", "kernels/layout_probe.cl"})
+    for (const char* expected : {"kernels/clshade_shared.h", "kernels/gbuffer_view.cl", "kernels/layout_probe.cl",
+                                 "kernels/Random123/philox.h", "kernels/Random123/features/openclfeatures.h"})
         EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
 }
 

@@ -1,6 +1,5 @@
 #include "cl/kernel_sources.hpp"
 
-#include <set>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -35,13 +34,11 @@ bool parse_include(const std::string& line, std::string& included) {
 }
 
 void append_file(std::string_view name, const std::vector<EmbeddedFile>& files,
-                 std::set<std::string>& included, std::vector<std::string>& stack,
-                 std::string& out) {
+                 std::vector<std::string>& stack, std::string& out) {
     const EmbeddedFile* file = find_file(name, files);
     if (!file) throw RuntimeError("kernel source " + std::string(name) + " is not embedded");
     for (const auto& open : stack)
         if (open == name) throw RuntimeError("kernel source include cycle at " + std::string(name));
-    if (!included.insert(std::string(name)).second) return;  // each file once
     stack.emplace_back(name);
 
     out += "#line 1 \"" + std::string(name) + "\"\n";
@@ -51,7 +48,7 @@ void append_file(std::string_view name, const std::vector<EmbeddedFile>& files,
     while (std::getline(lines, line)) {
         ++number;
         if (parse_include(line, target)) {
-            append_file(folder_of(name) + target, files, included, stack, out);
+            append_file(folder_of(name) + target, files, stack, out);
             out += "#line " + std::to_string(number + 1) + " \"" + std::string(name) + "\"\n";
         } else {
             out += line;
@@ -64,10 +61,9 @@ void append_file(std::string_view name, const std::vector<EmbeddedFile>& files,
 }  // namespace
 
 std::string assemble_kernel_source(std::string_view name, const std::vector<EmbeddedFile>& files) {
-    std::set<std::string> included;
     std::vector<std::string> stack;
     std::string out;
-    append_file(name, files, included, stack, out);
+    append_file(name, files, stack, out);
     return out;
 }
 
