@@ -1,0 +1,21 @@
+// Input checks of the rasterizer: everything it is given must be usable, or it throws
+// InputError saying what is wrong (it never reads out of bounds on a malformed scene).
+#pragma once
+
+#include <cstdint>
+
+#include "scene/scene.hpp"
+
+namespace clshade::raster {
+
+// Largest accepted image: 65536 pixels on a side and 2^28 pixels in all (the G-buffer of
+// such an image already takes about 14 GiB).
+constexpr uint32_t kMaxImageSide = 65536;
+constexpr uint64_t kMaxImagePixels = uint64_t(1) << 28;
+
+void validate_target(uint32_t width, uint32_t height);
+void validate_camera(const Camera& camera);
+// Index ranges: vertex indices, one material per triangle, material indices.
+void validate_scene(const Scene& scene);
+
+}  // namespace clshade::raster
