@@ -19,8 +19,20 @@ int run_cli(int argc, char** argv) {
     CLI::App app{"clshade: OpenCL shading kernels for glTF 2.0 scenes"};
     app.require_subcommand(1);
     const Command commands[] = {add_render_command(app), add_devices_command(app),
-                                add_compare_command(app)};
+                                add_compare_command(app), add_bench_command(app)};
 
+    if (argc > 1 && argv[1][0] != '-') {
+        std::string known;
+        bool found = false;
+        for (const auto& command : commands) {
+            found = found || command.app->get_name() == argv[1];
+            known += (known.empty() ? "" : ", ") + command.app->get_name();
+        }
+        if (!found) {
+            std::cerr << "clshade: error: unknown command '" << argv[1] << "' (commands: " << known << ")\n";
+            return exit_bad_input;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

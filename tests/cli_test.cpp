@@ -1,0 +1,130 @@
+// The clshade command line end to end: the default render gives a PNG and an EXR of the
+// right size with no NaN; bad arguments and bad scenes exit 2 with a message and leave
+// existing outputs alone.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "image/image.hpp"
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+namespace clshade {
+namespace {
+
+using test::run_clshade;
+
+std::string quoted(const std::filesystem::path& p) {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, PR 105329) on "'" + string.
+    std::string text = "'";
+    text += p.string();
+    text += '\'';
+    return text;
+}
+
+std::string read_file(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(Cli, DefaultRenderWritesPngAndExrOfTheRightSize) {
+    test::TempDir dir;
+    auto png = dir / "default.png", exr = dir / "default.exr";
+    auto r = run_clshade("render --width 160 --height 90 --aov normal,depth -o " + quoted(png) + " -o " + quoted(exr));
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (const char* stage : {"load", "raster", "upload", "build", "kernel", "readback", "write"})
+        EXPECT_NE(r.output.find(std::string(stage) + " "), std::string::npos) << "stage " << stage << ":\n" << r.output;
+    for (const auto& file : {png, exr}) {
+        Image image = read_image(file);
+        EXPECT_EQ(image.width, 160u);
+        EXPECT_EQ(image.height, 90u);
+        size_t lit = 0;
+        for (size_t i = 0; i < image.rgba.size(); ++i) {
+            ASSERT_FALSE(std::isnan(image.rgba[i])) << file << " value " << i;
+            lit += i % 4 == 3 && image.rgba[i] > 0;
+        }
+        // The default scene fills most of the frame.
+        EXPECT_GT(lit, 160u * 90u / 3) << file;
+    }
+    // No temporary files are left behind.
+    size_t files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path())) files += entry.is_regular_file();
+    EXPECT_EQ(files, 2u);
+}
+
+TEST(Cli, ReferenceOptionReportsTheError) {
+    test::TempDir dir;
+    auto r = run_clshade("render --width 64 --height 36 --reference --model phong -o " + quoted(dir / "a.exr"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("error against the double-precision reference: max relative"), std::string::npos) << r.output;
+}
+
+TEST(Cli, DevicesListsEachDevice) {
+    auto r = run_clshade("devices");
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (const char* field : {"0: ", "compute units", "max work-group size", "local memory", "global memory", "fp64",
+                              "OpenCL C"})
+        EXPECT_NE(r.output.find(field), std::string::npos) << field << "\n" << r.output;
+}
+
+TEST(Cli, CompareReportsMetricsAndWritesAHeatmap) {
+    test::TempDir dir;
+    ASSERT_EQ(run_clshade("render --width 48 --height 27 --model lambert -o " + quoted(dir / "a.exr")).status, 0);
+    ASSERT_EQ(run_clshade("render --width 48 --height 27 --model phong -o " + quoted(dir / "b.exr")).status, 0);
+    auto r = run_clshade("compare " + quoted(dir / "a.exr") + " " + quoted(dir / "b.exr") + " --heatmap " +
+                         quoted(dir / "heat.png"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (const char* field : {"max abs", "RMSE", "rel. RMSE", "PSNR", "worst pixel"})
+        EXPECT_NE(r.output.find(field), std::string::npos) << field << "\n" << r.output;
+    EXPECT_EQ(read_image(dir / "heat.png").width, 48u);
+}
+
+struct BadCase {
+    const char* name;
+    std::string arguments;  // "%s" stands for the temporary folder
+    const char* message;    // expected in the output
+};
+
+TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
+    test::TempDir dir;
+    const auto old_output = dir.write("keep.png", "an older file that must survive");
+    dir.write("broken.gltf", "{ this is not json");
+    dir.write("escape.gltf", R"({"asset":{"version":"2.0"},"buffers":[{"uri":"../../etc/passwd","byteLength":4}]})");
+    const std::string keep = " -o " + quoted(old_output);
+    auto in_dir = [&](const char* name) { return quoted(dir / name); };
+    const BadCase cases[] = {
+        {"zero width", "render --width 0" + keep, "--width"},
+        {"huge width", "render --width 100000" + keep, "--width"},
+        {"unknown model", "render --model toon" + keep, "--model"},
+        {"missing scene", "render " + in_dir("missing.gltf") + keep, "missing.gltf"},
+        {"malformed scene", "render " + in_dir("broken.gltf") + keep, "broken.gltf"},
+        {"scene escaping its folder", "render " + in_dir("escape.gltf") + keep, "escape.gltf"},
+        {"unsupported output format", "render -o " + in_dir("out.bmp"), "unsupported format"},
+        {"missing output folder", "render -o " + in_dir("no/such/folder/out.png"), "does not exist"},
+        {"no such device", "render --device no-such-device" + keep, "no OpenCL device matches"},
+        {"more than the device holds", "render --width 65536 --height 65536" + keep, "device memory"},
+        {"no output", "render", "--output"},
+        {"unknown command", "paint", "paint"},
+        {"compare with a missing file", "compare " + in_dir("nothing.exr") + " " + in_dir("keep.png"), "nothing.exr"},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.name);
+        auto r = run_clshade(c.arguments);
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
+        EXPECT_EQ(read_file(old_output), "an older file that must survive");
+    }
+}
+
+TEST(Cli, HelpExitsZero) {
+    for (const char* command : {"--help", "render --help", "devices --help", "compare --help"}) {
+        auto r = run_clshade(command);
+        EXPECT_EQ(r.status, 0) << command << "\n" << r.output;
+        EXPECT_NE(r.output.find("Usage"), std::string::npos) << command;
+    }
+}
+
+}  // namespace
+}  // namespace clshade

@@ -1,0 +1,24 @@
+#include "support/run_command.hpp"
+
+#include <array>
+#include <cstdio>
+#include <sys/wait.h>
+
+namespace clshade::test {
+
+CommandResult run_clshade(const std::string& arguments) {
+    CommandResult result;
+    std::string command = "'";
+    command += CLSHADE_BINARY;
+    command += "' " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return result;
+    std::array<char, 4096> buffer;
+    size_t n;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+    int status = pclose(pipe);
+    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
+}  // namespace clshade::test

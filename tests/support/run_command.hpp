@@ -1,0 +1,16 @@
+// Runs the clshade executable as a user would, capturing what it prints.
+#pragma once
+
+#include <string>
+
+namespace clshade::test {
+
+struct CommandResult {
+    int status = -1;     // exit status
+    std::string output;  // stdout and stderr together
+};
+
+// Runs `CLSHADE_BINARY arguments` through the shell (arguments are passed as written).
+CommandResult run_clshade(const std::string& arguments);
+
+}  // namespace clshade::test
