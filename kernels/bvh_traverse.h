@@ -1,0 +1,206 @@
+/* Closest-hit and any-hit ray queries over the BVH of host/bvh (layout: ClsBvhNode in
+ * clshade_shared.h; method and citations: docs/BVH.md).
+ *
+ *   int cls_trace_closest(global const ClsBvhNode* nodes, global const ClsTriangle* tris,
+ *                         float3 origin, float3 dir, float tmax,
+ *                         float* t, uint* triangle_index, float* b1, float* b2);
+ *   int cls_trace_any(global const ClsBvhNode* nodes, global const ClsTriangle* tris,
+ *                     float3 origin, float3 dir, float tmax);
+ *
+ * A hit is a point origin + t dir with 0 < t < tmax (tmax may be +inf; dir need not be unit,
+ * t is in units of |dir|). triangle_index is into `tris` (tris[i].id is the scene's index);
+ * b1, b2 are the barycentric weights of vertices 1 and 2. A ray with a NaN or infinite origin
+ * or direction component, a zero direction or a NaN or non-positive tmax misses. Both loops
+ * end for any input: each node is entered at most once (the hierarchy is a tree), so they
+ * run at most `node count` iterations, whatever the ray. */
+#ifndef CLSHADE_BVH_TRAVERSE_H
+#define CLSHADE_BVH_TRAVERSE_H
+
+#include "clshade_shared.h"
+
+/* Private stack depth: host/bvh/bvh.hpp's kBvhMaxDepth, which the builder guarantees
+ * (checked against each other by tests/bvh_test.cpp on every device). */
+#ifndef CLS_BVH_STACK_SIZE
+#define CLS_BVH_STACK_SIZE 64
+#endif
+
+/* 1 + 2 gamma(3), gamma(n) = n u / (1 - n u), u = 2^-24, rounded up: the factor that makes a
+ * float slab test conservative (Ize 2013, "Robust BVH Ray Traversal", JCGT 2(2)). */
+#define CLS_SLAB_ROUNDING 1.0000003576278687f
+
+typedef struct ClsRay {
+    float3 o;      /* origin */
+    float3 inv;    /* 1 / dir, with IEEE infinities for +-0 components */
+    int3 neg;      /* -1 where inv < 0 (sign bit of dir, so -0 counts as negative) */
+    float3 shear0, shear1, shear2; /* rows of the Woop et al. shear-and-scale transform */
+} ClsRay;
+
+inline float3 cls_unit_axis(int k) { return (float3)(k == 0 ? 1.0f : 0.0f, k == 1 ? 1.0f : 0.0f, k == 2 ? 1.0f : 0.0f); }
+
+/* Woop, Benthin and Wald 2013, "Watertight Ray/Triangle Intersection", JCGT 2(1): the ray
+ * becomes the +z axis through a permutation (kz: the largest |dir| component, kx, ky the next
+ * two, swapped when dir[kz] < 0 to keep the winding) and a shear; written here as three rows
+ * of a matrix so that no vector component is indexed at run time. */
+inline int cls_make_ray(float3 origin, float3 dir, float tmax, ClsRay* r)
+{
+    if (!all(isfinite(origin)) || !all(isfinite(dir)) || !(tmax > 0.0f)) return 0;
+    const float3 a = fabs(dir);
+    if (!(a.x > 0.0f || a.y > 0.0f || a.z > 0.0f)) return 0;
+    const int kz = a.x >= a.y ? (a.x >= a.z ? 0 : 2) : (a.y >= a.z ? 1 : 2);
+    int kx = kz == 2 ? 0 : kz + 1;
+    int ky = kx == 2 ? 0 : kx + 1;
+    const float dz = kz == 0 ? dir.x : (kz == 1 ? dir.y : dir.z);
+    if (dz < 0.0f) {
+        const int k = kx;
+        kx = ky;
+        ky = k;
+    }
+    const float dx = kx == 0 ? dir.x : (kx == 1 ? dir.y : dir.z);
+    const float dy = ky == 0 ? dir.x : (ky == 1 ? dir.y : dir.z);
+    const float sx = dx / dz, sy = dy / dz, sz = 1.0f / dz;
+    const float3 ex = cls_unit_axis(kx), ey = cls_unit_axis(ky), ez = cls_unit_axis(kz);
+    r->shear0 = ex - sx * ez; /* x' = v[kx] - sx v[kz] */
+    r->shear1 = ey - sy * ez; /* y' = v[ky] - sy v[kz] */
+    r->shear2 = sz * ez;      /* z' = sz v[kz] */
+    r->o = origin;
+    r->inv = 1.0f / dir;
+    r->neg = signbit(dir);
+    return 1;
+}
+
+/* Row times vector, written out: whatever rounding it does is the same for every triangle
+ * that shares the vertex, which is all watertightness needs of the transform. */
+inline float cls_row(float3 m, float3 v) { return v.x * m.x + v.y * m.y + v.z * m.z; }
+
+/* a*d - b*c with the sign of the exact value (0 only when it is exactly 0, barring underflow):
+ * Kahan's algorithm with fma, relative error below 2 ulp (Jeannerod, Louvet and Muller 2013).
+ * It stands in for the paper's double-precision fallback, which needs fp64. */
+inline float cls_exact_sign_det(float a, float b, float c, float d)
+{
+    const float w = b * c;
+    const float e = fma(-b, c, w); /* w - b c, exactly */
+    const float f = fma(a, d, -w);
+    return f + e;
+}
+
+/* Intersects triangle `tri`; on a hit with 0 < t < *t_best updates *t_best, *b1, *b2. */
+inline int cls_intersect_triangle(const ClsRay* r, global const ClsTriangle* tri, float* t_best, float* b1,
+                                  float* b2)
+{
+    /* The edge functions below must be computed as written: a contracted a*b - c*d is no
+     * longer the exact negation of the same edge seen from the neighbouring triangle. */
+#pragma OPENCL FP_CONTRACT OFF
+    const float3 A = (float3)(tri->v0_x, tri->v0_y, tri->v0_z) - r->o;
+    const float3 B = (float3)(tri->v1_x, tri->v1_y, tri->v1_z) - r->o;
+    const float3 C = (float3)(tri->v2_x, tri->v2_y, tri->v2_z) - r->o;
+    const float ax = cls_row(r->shear0, A), ay = cls_row(r->shear1, A);
+    const float bx = cls_row(r->shear0, B), by = cls_row(r->shear1, B);
+    const float cx = cls_row(r->shear0, C), cy = cls_row(r->shear1, C);
+    float u = cx * by - cy * bx;
+    float v = ax * cy - ay * cx;
+    float w = bx * ay - by * ax;
+    /* A rounded zero has an unknown sign; recompute all three with an exact sign (the paper
+     * does this in double). Without it a ray through a vertex can see 0, 0, 0 and miss. */
+    if (u == 0.0f || v == 0.0f || w == 0.0f) {
+        u = cls_exact_sign_det(cx, cy, bx, by);
+        v = cls_exact_sign_det(ax, ay, cx, cy);
+        w = cls_exact_sign_det(bx, by, ax, ay);
+    }
+    if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return 0;
+    const float det = u + v + w;
+    if (det == 0.0f) return 0;
+    const float az = cls_row(r->shear2, A), bz = cls_row(r->shear2, B), cz = cls_row(r->shear2, C);
+    const float T = u * az + v * bz + w * cz;
+    /* 0 < T/det < t_best without dividing: compare with det's sign folded in. */
+    const float sdet = fabs(det), sT = det < 0.0f ? -T : T;
+    if (!(sT > 0.0f) || !(sT < *t_best * sdet)) return 0;
+    const float inv = 1.0f / det;
+    const float t = T * inv;
+    if (!(t < *t_best)) return 0; /* the division rounded up onto the bound */
+    *t_best = t;
+    *b1 = v * inv;
+    *b2 = w * inv;
+    return 1;
+}
+
+/* Entry distance of the ray into node `n` if it enters before t_max, else +inf. The planes
+ * are chosen by direction sign, so a ray parallel to a slab gives 0 * inf = NaN only for a
+ * plane it lies in; fmin/fmax return their other operand for one NaN, and the ray's own
+ * bounds (0, t_max: never NaN) come last, so such a slab is ignored, not a miss. */
+inline float cls_enter_box(const ClsRay* r, global const ClsBvhNode* n, float t_max)
+{
+    const float3 lo = (float3)(n->min_x, n->min_y, n->min_z), hi = (float3)(n->max_x, n->max_y, n->max_z);
+    const float3 tn = (select(lo, hi, r->neg) - r->o) * r->inv;
+    const float3 tf = (select(hi, lo, r->neg) - r->o) * r->inv;
+    const float t0 = fmax(fmax(tn.x, tn.y), fmax(tn.z, 0.0f));
+    const float t1 = fmin(fmin(tf.x, tf.y), fmin(tf.z, t_max)) * CLS_SLAB_ROUNDING;
+    return t0 <= t1 ? t0 : INFINITY;
+}
+
+/* The shared loop: `any` stops at the first hit. */
+inline int cls_trace(global const ClsBvhNode* nodes, global const ClsTriangle* tris, float3 origin, float3 dir,
+                     float tmax, int any, float* t, uint* triangle_index, float* b1, float* b2)
+{
+    ClsRay r;
+    if (!cls_make_ray(origin, dir, tmax, &r)) return 0;
+    if (nodes[0].count == 0 && nodes[0].first == 0) return 0; /* the empty BVH */
+    if (!(cls_enter_box(&r, &nodes[0], tmax) < INFINITY)) return 0;
+    float t_best = tmax;
+    int hit = 0;
+    /* Deferred far children with their entry distances, skipped once a closer hit is known. */
+    uint stack[CLS_BVH_STACK_SIZE];
+    float entry[CLS_BVH_STACK_SIZE];
+    uint sp = 0, node = 0;
+    for (;;) {
+        global const ClsBvhNode* n = &nodes[node];
+        if (n->count > 0) {
+            for (uint i = n->first; i < n->first + n->count; ++i) {
+                if (cls_intersect_triangle(&r, &tris[i], &t_best, b1, b2)) {
+                    hit = 1;
+                    *triangle_index = i;
+                    if (any) {
+                        *t = t_best;
+                        return 1;
+                    }
+                }
+            }
+        } else {
+            const uint left = node + 1, right = n->first;
+            const float tl = cls_enter_box(&r, &nodes[left], t_best);
+            const float tr = cls_enter_box(&r, &nodes[right], t_best);
+            if (tl < INFINITY || tr < INFINITY) {
+                const int left_first = tl <= tr;
+                node = left_first ? left : right;
+                /* The builder bounds the depth so the stack cannot fill; the test keeps a broken
+                 * BVH from writing past it (it would only lose nodes). */
+                if (tl < INFINITY && tr < INFINITY && sp < CLS_BVH_STACK_SIZE) {
+                    stack[sp] = left_first ? right : left;
+                    entry[sp++] = left_first ? tr : tl;
+                }
+                continue;
+            }
+        }
+        /* The entry distance carries the slab test's rounding: compare it as the test does. */
+        while (sp > 0 && !(entry[sp - 1] <= t_best * CLS_SLAB_ROUNDING)) --sp;
+        if (sp == 0) break;
+        node = stack[--sp];
+    }
+    if (hit) *t = t_best;
+    return hit;
+}
+
+inline int cls_trace_closest(global const ClsBvhNode* nodes, global const ClsTriangle* tris, float3 origin,
+                             float3 dir, float tmax, float* t, uint* triangle_index, float* b1, float* b2)
+{
+    return cls_trace(nodes, tris, origin, dir, tmax, 0, t, triangle_index, b1, b2);
+}
+
+inline int cls_trace_any(global const ClsBvhNode* nodes, global const ClsTriangle* tris, float3 origin, float3 dir,
+                         float tmax)
+{
+    float t, b1, b2;
+    uint i;
+    return cls_trace(nodes, tris, origin, dir, tmax, 1, &t, &i, &b1, &b2);
+}
+
+#endif /* CLSHADE_BVH_TRAVERSE_H */

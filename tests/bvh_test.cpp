@@ -1,0 +1,183 @@
+// The BVH builder: structure valid for random soups, tessellated spheres and degenerate
+// sets; depth bounded whatever the input; deterministic; SAH better than a median split;
+// the kernel's stack as deep as the builder's bound on every device.
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "bvh/bvh.hpp"
+#include "bvh/bvh_validate.hpp"
+#include "bvh/ray_tracer.hpp"
+#include "common/error.hpp"
+#include "support/devices.hpp"
+#include "support/test_scenes.hpp"
+
+namespace clshade {
+namespace {
+
+void add_triangle(Scene& s, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    const auto first = static_cast<uint32_t>(s.positions.size());
+    s.positions.insert(s.positions.end(), {a, b, c});
+    s.triangles.emplace_back(first, first + 1, first + 2);
+    s.triangle_material.push_back(0);
+}
+
+// Triangles of random size (1e-4 to 1 of the box) and orientation in [-10, 10]^3.
+Scene random_soup(uint32_t count, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> pos(-10.0f, 10.0f), dir(-1.0f, 1.0f), lg(-4.0f, 0.0f);
+    Scene s;
+    for (uint32_t i = 0; i < count; ++i) {
+        const glm::vec3 c(pos(rng), pos(rng), pos(rng));
+        const float size = 20.0f * std::pow(10.0f, lg(rng));
+        add_triangle(s, c, c + size * glm::vec3(dir(rng), dir(rng), dir(rng)),
+                     c + size * glm::vec3(dir(rng), dir(rng), dir(rng)));
+    }
+    return s;
+}
+
+void expect_valid(const Bvh& bvh, const Scene& scene) {
+    const auto problems = bvh_problems(bvh, scene);
+    for (const auto& p : problems) ADD_FAILURE() << p;
+    EXPECT_LE(bvh_stats(bvh).depth, kBvhMaxDepth);
+}
+
+bool same_bytes(const Bvh& a, const Bvh& b) {
+    return a.nodes.size() == b.nodes.size() && a.triangles.size() == b.triangles.size() &&
+           std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(ClsBvhNode)) == 0 &&
+           std::memcmp(a.triangles.data(), b.triangles.data(), a.triangles.size() * sizeof(ClsTriangle)) == 0;
+}
+
+TEST(Bvh, RandomSoupsAreValid) {
+    for (uint32_t count : {2u, 3u, 5u, 17u, 100u, 1000u, 20000u}) {
+        SCOPED_TRACE(count);
+        const Scene s = random_soup(count, count);
+        const Bvh bvh = build_bvh(s);
+        expect_valid(bvh, s);
+        EXPECT_LE(bvh_stats(bvh).max_leaf_size, BvhOptions{}.max_leaf_size);
+    }
+}
+
+TEST(Bvh, SpheresAndLightingSceneAreValid) {
+    const Scene s = test::lighting_test_scene();
+    expect_valid(build_bvh(s), s);
+    Scene spheres;
+    for (int i = 0; i < 4; ++i) test::append_uv_sphere(spheres, glm::vec3(3.0f * float(i), 0, 0), 1.0f, 64, 32, 0);
+    expect_valid(build_bvh(spheres), spheres);
+}
+
+TEST(Bvh, EmptySceneGivesOneNodeThatEveryRayMisses) {
+    const Scene s;
+    const Bvh bvh = build_bvh(s);
+    ASSERT_EQ(bvh.nodes.size(), 1u);
+    EXPECT_TRUE(is_empty(bvh));
+    EXPECT_EQ(bvh.nodes[0].count, 0u);
+    EXPECT_EQ(bvh.nodes[0].first, 0u);
+    EXPECT_GT(bvh.nodes[0].min_x, bvh.nodes[0].max_x);
+    expect_valid(bvh, s);
+}
+
+TEST(Bvh, OneTriangleIsOneLeaf) {
+    Scene s;
+    add_triangle(s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+    const Bvh bvh = build_bvh(s);
+    ASSERT_EQ(bvh.nodes.size(), 1u);
+    EXPECT_EQ(bvh.nodes[0].count, 1u);
+    expect_valid(bvh, s);
+}
+
+TEST(Bvh, IdenticalCentroidsSplitByIndex) {
+    // 1000 copies of one triangle (and of one point): no plane separates them, so nodes
+    // over max_leaf_size are halved by index until they fit.
+    for (bool point : {false, true}) {
+        Scene s;
+        for (int i = 0; i < 1000; ++i)
+            point ? add_triangle(s, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}) : add_triangle(s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+        const Bvh bvh = build_bvh(s);
+        expect_valid(bvh, s);
+        const BvhStats st = bvh_stats(bvh);
+        EXPECT_LE(st.max_leaf_size, BvhOptions{}.max_leaf_size);
+        EXPECT_LE(st.depth, 10u);  // halving 1000 to <= 16 takes 6 levels
+    }
+}
+
+TEST(Bvh, ZeroAreaTrianglesAreKept) {
+    Scene s = random_soup(500, 7);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> pos(-5.0f, 5.0f);
+    for (int i = 0; i < 300; ++i) {
+        const glm::vec3 a(pos(rng), pos(rng), pos(rng)), b(pos(rng), pos(rng), pos(rng));
+        add_triangle(s, a, a, a);                   // a point
+        add_triangle(s, a, b, 0.5f * (a + b));      // a segment
+    }
+    expect_valid(build_bvh(s), s);
+}
+
+TEST(Bvh, DepthStaysBoundedForAdversarialInput) {
+    // Triangles at x = 2^i: each SAH split peels off the largest, which would make a chain
+    // 3000 deep; the builder must switch to halving in time.
+    Scene s;
+    for (int i = 0; i < 3000; ++i) {
+        const float x = std::ldexp(1.0f, i % 250 - 125) * (1.0f + float(i / 250) * 1e-3f);
+        add_triangle(s, {x, 0, 0}, {x * 1.0001f, 1e-30f, 0}, {x, 0, 1e-30f});
+    }
+    const Bvh bvh = build_bvh(s);
+    expect_valid(bvh, s);
+    EXPECT_LE(bvh_stats(bvh).depth, kBvhMaxDepth);
+}
+
+TEST(Bvh, DeterministicAndTheSameOnOneOrTwoThreads) {
+    const Scene s = random_soup(100000, 11);  // above the parallel threshold
+    BvhOptions serial;
+    serial.parallel = false;
+    const Bvh a = build_bvh(s), b = build_bvh(s), c = build_bvh(s, serial);
+    EXPECT_TRUE(same_bytes(a, b));
+    EXPECT_TRUE(same_bytes(a, c));
+    expect_valid(a, s);
+}
+
+TEST(Bvh, SahCostsLessThanMedianSplit) {
+    const Scene s = test::lighting_test_scene();
+    BvhOptions median;
+    median.split = BvhSplit::Median;
+    const BvhStats sah = bvh_stats(build_bvh(s)), med = bvh_stats(build_bvh(s, median));
+    EXPECT_LT(sah.sah_cost, med.sah_cost);
+    std::cout << "SAH cost: binned SAH " << sah.sah_cost << ", median split " << med.sah_cost << '\n';
+}
+
+TEST(Bvh, RejectsBadInput) {
+    Scene s;
+    add_triangle(s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+    Scene out_of_range = s;
+    out_of_range.triangles[0].z = 7;
+    EXPECT_THROW(build_bvh(out_of_range), InputError);
+    Scene nan = s;
+    nan.positions[1].y = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_THROW(build_bvh(nan), InputError);
+    Scene inf = s;
+    inf.positions[2].x = std::numeric_limits<float>::infinity();
+    EXPECT_THROW(build_bvh(inf), InputError);
+    BvhOptions bad;
+    bad.bins = 1;
+    EXPECT_THROW(build_bvh(s, bad), InputError);
+    bad = {};
+    bad.max_leaf_size = 2;  // below leaf_size
+    EXPECT_THROW(build_bvh(s, bad), InputError);
+}
+
+class BvhOnDevice : public test::OnEachDevice {};
+
+TEST_P(BvhOnDevice, KernelStackHoldsTheDeepestTree) {
+    Scene s;
+    add_triangle(s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+    RayTracer tracer(compute(), build_bvh(s));
+    EXPECT_EQ(tracer.device_stack_size(), kBvhMaxDepth);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, BvhOnDevice, testing::ValuesIn(test::test_devices()), test::device_test_name);
+
+}  // namespace
+}  // namespace clshade

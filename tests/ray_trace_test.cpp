@@ -1,0 +1,264 @@
+// The ray-tracing kernels against the double-precision reference (host/reference/
+// ray_reference.cpp) on thousands of rays in lighting-like scenes: the same hit or miss
+// (apart from a counted, bounded number of rays that graze an edge), the same triangle
+// (apart from exact ties on shared edges), t and barycentrics within named tolerances, and
+// any-hit in agreement with closest-hit.
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "bvh/bvh.hpp"
+#include "bvh/ray_offset.hpp"
+#include "bvh/ray_tracer.hpp"
+#include "reference/ray_reference.hpp"
+#include "support/devices.hpp"
+#include "support/test_scenes.hpp"
+
+namespace clshade {
+namespace {
+
+// A disagreement about hit or miss is allowed only for a ray the reference sees pass within
+// this barycentric distance of the hit triangle's boundary (float rounding of the sheared
+// vertex coordinates moves edges by ~1e-7 of the coordinates' size, ~1e-5 of a triangle of
+// these scenes; ten times that covers it), or at a grazing angle (below).
+constexpr double kNearEdgeBarycentric = 1e-4;
+// |cos| between ray and triangle normal below which the float test may decide either way.
+constexpr double kGrazingCos = 1e-3;
+// At most this fraction of the rays may be near-edge disagreements; in practice far fewer.
+constexpr double kMaxDisagreementFraction = 2e-3;
+// t error of the float kernel: the vertex coordinates relative to the origin are rounded to
+// float (2^-24 of the largest of |origin|, |vertices|), the shear and edge functions add a
+// few more roundings; 64 ulps of that scale, over |cos| for the stretching at grazing
+// incidence, bounds it with room to spare.
+constexpr double kTUlps = 64.0;
+// Barycentric error: the same rounding, relative to the triangle's size rather than to t.
+constexpr double kBarycentricTolerance = 1e-3;
+
+double max_abs(glm::dvec3 v) {
+    return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+}
+
+struct Triangle {
+    glm::dvec3 a, b, c;
+};
+
+Triangle triangle_of(const Scene& s, uint32_t t) {
+    const glm::uvec3 v = s.triangles[t];
+    return {glm::dvec3(s.positions[v.x]), glm::dvec3(s.positions[v.y]), glm::dvec3(s.positions[v.z])};
+}
+
+// Barycentric distance to the boundary (negative outside) and |cos| of the ray's plane
+// crossing with triangle t, in double.
+void grazing_measures(const Scene& s, uint32_t t, const Ray& ray, double& edge, double& cosine) {
+    const Triangle tri = triangle_of(s, t);
+    const glm::dvec3 o(ray.origin), d(ray.direction);
+    const glm::dvec3 n = glm::cross(tri.b - tri.a, tri.c - tri.a);
+    const double dn = glm::dot(d, n);
+    cosine = std::fabs(dn) / (glm::length(d) * glm::length(n));
+    if (dn == 0.0) {
+        edge = 0.0;
+        return;
+    }
+    const double t_plane = glm::dot(tri.a - o, n) / dn;
+    const glm::dvec3 p = o + t_plane * d;
+    const double area = glm::dot(n, n);
+    const double l1 = glm::dot(glm::cross(tri.c - tri.a, p - tri.a), n) / -area;
+    const double l2 = glm::dot(glm::cross(tri.b - tri.a, p - tri.a), n) / area;
+    edge = std::min({1.0 - l1 - l2, l1, l2});
+}
+
+bool near_grazing(const Scene& s, uint32_t t, const Ray& ray) {
+    double edge = 0, cosine = 0;
+    grazing_measures(s, t, ray, edge, cosine);
+    return std::fabs(edge) < kNearEdgeBarycentric || cosine < kGrazingCos;
+}
+
+glm::vec3 random_unit(std::mt19937& rng) {
+    std::normal_distribution<float> g;
+    for (;;) {
+        const glm::vec3 v(g(rng), g(rng), g(rng));
+        const float l = glm::length(v);
+        if (l > 1e-3f) return v / l;
+    }
+}
+
+// Rays of four kinds: camera rays, rays between random points in and around the scene,
+// the same with finite tmax, and diffuse bounces off the reference's camera hits.
+std::vector<Ray> lighting_rays(const Scene& s, const Bvh& bvh, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<Ray> rays;
+    const glm::mat4 to_world = glm::inverse(s.camera.view);
+    const uint32_t side = 48;
+    for (uint32_t y = 0; y < side; ++y)
+        for (uint32_t x = 0; x < side; ++x) {
+            const float fx = (2.0f * (float(x) + unit(rng)) / float(side) - 1.0f) * std::tan(0.5f * s.camera.yfov);
+            const float fy = (2.0f * (float(y) + unit(rng)) / float(side) - 1.0f) * std::tan(0.5f * s.camera.yfov);
+            rays.push_back({s.camera.position, glm::vec3(to_world * glm::vec4(fx, fy, -1.0f, 0.0f))});
+        }
+    const glm::vec3 lo = s.bounds_min - 1.0f, hi = s.bounds_max + 1.0f;
+    auto point = [&] { return lo + (hi - lo) * glm::vec3(unit(rng), unit(rng), unit(rng)); };
+    for (int i = 0; i < 3000; ++i) rays.push_back({point(), random_unit(rng)});
+    for (int i = 0; i < 2000; ++i) {
+        const glm::vec3 a = point(), b = point();
+        rays.push_back({a, b - a, 1.0f});  // a segment: tmax 1 in units of b - a
+    }
+    const size_t camera_rays = side * side;
+    for (size_t i = 0; i < camera_rays; ++i) {
+        const ReferenceHit h = reference_closest_hit(s, bvh, rays[i]);
+        if (!h.hit) continue;
+        const Triangle tri = triangle_of(s, h.triangle);
+        const glm::vec3 p(tri.a * (1.0 - h.b1 - h.b2) + tri.b * h.b1 + tri.c * h.b2);
+        glm::vec3 n = glm::normalize(glm::vec3(glm::cross(tri.b - tri.a, tri.c - tri.a)));
+        if (glm::dot(n, rays[i].direction) > 0) n = -n;
+        glm::vec3 d = random_unit(rng);
+        if (glm::dot(d, n) < 0) d = -d;
+        rays.push_back({offset_ray_origin(p, n), d});
+    }
+    return rays;
+}
+
+struct Agreement {
+    size_t rays = 0, hits = 0, near_edge = 0, ties = 0;
+    double worst_t_ulps = 0, worst_barycentric = 0;
+};
+
+Agreement compare(const Scene& s, const Bvh& bvh, const std::vector<Ray>& rays, const std::vector<RayHit>& kernel) {
+    Agreement a;
+    a.rays = rays.size();
+    for (size_t i = 0; i < rays.size(); ++i) {
+        const Ray& ray = rays[i];
+        const ReferenceHit ref = reference_closest_hit(s, bvh, ray);
+        const RayHit& k = kernel[i];
+        if (ref.hit != k.hit()) {
+            const uint32_t t = ref.hit ? ref.triangle : k.triangle;
+            if (near_grazing(s, t, ray)) {
+                ++a.near_edge;
+                continue;
+            }
+            ADD_FAILURE() << "ray " << i << ": reference " << (ref.hit ? "hits" : "misses") << ", kernel "
+                          << (k.hit() ? "hits" : "misses") << " triangle " << t;
+            continue;
+        }
+        if (!ref.hit) continue;
+        ++a.hits;
+        ReferenceHit same = ref;
+        if (k.triangle != ref.triangle) {
+            // Allowed when the kernel's triangle is hit at the same distance (a shared edge or
+            // vertex, or coplanar overlap) or the choice is made at an edge or grazing angle.
+            same = reference_intersect_triangle(s, k.triangle, ray, std::numeric_limits<double>::infinity());
+            const bool tie = same.hit && std::fabs(same.t - ref.t) <= 1e-6 * ref.t;
+            if (!tie && !near_grazing(s, k.triangle, ray) && !near_grazing(s, ref.triangle, ray)) {
+                ADD_FAILURE() << "ray " << i << ": reference triangle " << ref.triangle << " at t " << ref.t
+                              << ", kernel triangle " << k.triangle << " at t " << k.t;
+                continue;
+            }
+            ++a.ties;
+            if (!same.hit) continue;
+        }
+        double edge = 0, cosine = 0;
+        grazing_measures(s, same.triangle, ray, edge, cosine);
+        const Triangle tri = triangle_of(s, same.triangle);
+        const glm::dvec3 o(ray.origin);
+        const double scale = std::max({max_abs(o), max_abs(tri.a), max_abs(tri.b), max_abs(tri.c)}) /
+                             glm::length(glm::dvec3(ray.direction));
+        const double ulp = 0x1p-24 * scale / std::max(cosine, kGrazingCos);
+        const double t_ulps = std::fabs(double(k.t) - same.t) / ulp;
+        a.worst_t_ulps = std::max(a.worst_t_ulps, t_ulps);
+        EXPECT_LE(t_ulps, kTUlps) << "ray " << i << ": kernel t " << k.t << ", reference " << same.t;
+        const double db = std::max(std::fabs(k.b1 - same.b1), std::fabs(k.b2 - same.b2));
+        a.worst_barycentric = std::max(a.worst_barycentric, db);
+        EXPECT_LE(db, kBarycentricTolerance) << "ray " << i;
+    }
+    return a;
+}
+
+class RayTrace : public test::OnEachDevice {};
+
+TEST_P(RayTrace, ClosestHitMatchesReferenceOnLightingScene) {
+    const Scene s = test::lighting_test_scene();
+    const Bvh bvh = build_bvh(s);
+    const std::vector<Ray> rays = lighting_rays(s, bvh, 1);
+    RayTracer tracer(compute(), bvh);
+    const Agreement a = compare(s, bvh, rays, tracer.closest(rays));
+    EXPECT_LE(double(a.near_edge), kMaxDisagreementFraction * double(a.rays));
+    EXPECT_GT(a.hits, a.rays / 3);  // the rays do test hits, not only misses
+    std::cout << a.rays << " rays, " << a.hits << " hits, " << a.near_edge << " near-edge disagreements, " << a.ties
+              << " ties, worst t error " << a.worst_t_ulps << " scaled ulps, worst barycentric error "
+              << a.worst_barycentric << '\n';
+}
+
+TEST_P(RayTrace, ClosestHitMatchesReferenceOnDenseSpheres) {
+    // Many small triangles (about 1e-2 of the scene): deeper trees, more shared edges.
+    Scene s;
+    for (int i = 0; i < 9; ++i)
+        test::append_uv_sphere(s, glm::vec3(float(i % 3) * 2.2f, float(i / 3) * 2.2f, 0.0f), 1.0f, 96, 48, 0);
+    test::append_grid(s, {-2, -2, -1.2f}, {8, 0, 0}, {0, 8, 0}, 16, 0);
+    test::finish_scene(s, {2.2f, 2.2f, 9.0f}, {2.2f, 2.2f, 0.0f});
+    const Bvh bvh = build_bvh(s);
+    const std::vector<Ray> rays = lighting_rays(s, bvh, 2);
+    RayTracer tracer(compute(), bvh);
+    const Agreement a = compare(s, bvh, rays, tracer.closest(rays));
+    EXPECT_LE(double(a.near_edge), kMaxDisagreementFraction * double(a.rays));
+    std::cout << a.rays << " rays, " << a.hits << " hits, " << a.near_edge << " near-edge disagreements, " << a.ties
+              << " ties, worst t error " << a.worst_t_ulps << " scaled ulps\n";
+}
+
+TEST_P(RayTrace, AnyHitAgreesWithClosestHit) {
+    const Scene s = test::lighting_test_scene();
+    const Bvh bvh = build_bvh(s);
+    std::vector<Ray> rays = lighting_rays(s, bvh, 3);
+    RayTracer tracer(compute(), bvh);
+    const std::vector<RayHit> closest = tracer.closest(rays);
+    // Each ray three times: as given, cut at half its closest hit (nothing nearer, so
+    // unoccluded), and cut just beyond it (occluded).
+    std::vector<Ray> shadow;
+    std::vector<uint8_t> expected;
+    for (size_t i = 0; i < rays.size(); ++i) {
+        shadow.push_back(rays[i]);
+        expected.push_back(closest[i].hit());
+        if (!closest[i].hit()) continue;
+        Ray r = rays[i];
+        r.tmax = 0.5f * closest[i].t;
+        shadow.push_back(r);
+        expected.push_back(0);
+        r.tmax = 1.01f * closest[i].t;
+        shadow.push_back(r);
+        expected.push_back(1);
+    }
+    const std::vector<uint8_t> any = tracer.any(shadow);
+    size_t reference_disagreements = 0;
+    for (size_t i = 0; i < shadow.size(); ++i) {
+        EXPECT_EQ(any[i], expected[i]) << "ray " << i;
+        if (bool(any[i]) != reference_any_hit(s, bvh, shadow[i])) ++reference_disagreements;
+    }
+    // The reference may differ only where closest-hit did (near-edge rays).
+    EXPECT_LE(double(reference_disagreements), kMaxDisagreementFraction * double(shadow.size()));
+}
+
+TEST_P(RayTrace, EmptyBvhAndOneTriangle) {
+    const Scene empty;
+    RayTracer none(compute(), build_bvh(empty));
+    const std::vector<Ray> rays = {{{0, 0, 1}, {0, 0, -1}}, {{0.2f, 0.2f, 1}, {0, 0, -1}}, {{0, 0, 0}, {0, 0, 0.0f}}};
+    for (const RayHit& h : none.closest(rays)) EXPECT_FALSE(h.hit());
+    for (uint8_t o : none.any(rays)) EXPECT_EQ(o, 0);
+
+    Scene one;
+    one.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    one.triangles = {{0, 1, 2}};
+    RayTracer tracer(compute(), build_bvh(one));
+    const std::vector<RayHit> h = tracer.closest(rays);
+    ASSERT_TRUE(h[1].hit());
+    EXPECT_EQ(h[1].triangle, 0u);
+    EXPECT_FLOAT_EQ(h[1].t, 1.0f);
+    EXPECT_FLOAT_EQ(h[1].b1, 0.2f);
+    EXPECT_FLOAT_EQ(h[1].b2, 0.2f);
+    EXPECT_FALSE(h[2].hit());  // zero direction
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, RayTrace, testing::ValuesIn(test::test_devices()), test::device_test_name);
+
+}  // namespace
+}  // namespace clshade
