@@ -95,6 +95,33 @@ typedef struct ClsTriangle {
     cls_u32 id;
 } ClsTriangle;
 
+/* ---- path_trace.cl ------------------------------------------------------------------ */
+/* An emissive triangle, sampled as an area light in proportion to its power. */
+typedef struct ClsEmitter {
+    cls_f32 v0_x, v0_y, v0_z;
+    cls_f32 e1_x, e1_y, e1_z; /* v1 - v0 */
+    cls_f32 e2_x, e2_y, e2_z; /* v2 - v0 */
+    cls_f32 le_r, le_g, le_b; /* emitted radiance */
+    cls_f32 area;
+    cls_f32 pick;             /* probability of choosing this emitter */
+    cls_f32 cdf;              /* sum of `pick` over this and the emitters before it */
+    cls_u32 two_sided;        /* emits from the back too (double-sided material) */
+} ClsEmitter;
+#define CLS_NO_EMITTER 0xffffffffu
+
+typedef struct ClsTraceParams {
+    cls_u32 count;        /* covered pixels */
+    cls_u32 seed;
+    cls_u32 sample_begin; /* first sample index of this pass */
+    cls_u32 sample_count; /* samples per pixel in this pass */
+    cls_u32 max_bounces;  /* 0: emission only; 1: direct light; n: paths of n segments */
+    cls_u32 rr_depth;     /* Russian roulette from this bounce on */
+    cls_u32 directional_count, point_count, spot_count;
+    cls_u32 emitter_count;
+    cls_f32 env_r, env_g, env_b; /* uniform environment radiance */
+    cls_f32 eye_x, eye_y, eye_z; /* the camera, which sees the G-buffer's first hits */
+} ClsTraceParams;
+
 /* Every shared struct and its fields, in declaration order: X(struct, field). */
 #define CLS_SHARED_FIELDS(X)           \
     X(ClsViewParams, count, 0)         \
@@ -154,10 +181,42 @@ typedef struct ClsTriangle {
     X(ClsTriangle, v2_x, 6)            \
     X(ClsTriangle, v2_y, 7)            \
     X(ClsTriangle, v2_z, 8)            \
-    X(ClsTriangle, id, 9)
+    X(ClsTriangle, id, 9)              \
+    X(ClsEmitter, v0_x, 0)             \
+    X(ClsEmitter, v0_y, 1)             \
+    X(ClsEmitter, v0_z, 2)             \
+    X(ClsEmitter, e1_x, 3)             \
+    X(ClsEmitter, e1_y, 4)             \
+    X(ClsEmitter, e1_z, 5)             \
+    X(ClsEmitter, e2_x, 6)             \
+    X(ClsEmitter, e2_y, 7)             \
+    X(ClsEmitter, e2_z, 8)             \
+    X(ClsEmitter, le_r, 9)             \
+    X(ClsEmitter, le_g, 10)            \
+    X(ClsEmitter, le_b, 11)            \
+    X(ClsEmitter, area, 12)            \
+    X(ClsEmitter, pick, 13)            \
+    X(ClsEmitter, cdf, 14)             \
+    X(ClsEmitter, two_sided, 15)       \
+    X(ClsTraceParams, count, 0)        \
+    X(ClsTraceParams, seed, 1)         \
+    X(ClsTraceParams, sample_begin, 2) \
+    X(ClsTraceParams, sample_count, 3) \
+    X(ClsTraceParams, max_bounces, 4)  \
+    X(ClsTraceParams, rr_depth, 5)     \
+    X(ClsTraceParams, directional_count, 6) \
+    X(ClsTraceParams, point_count, 7)  \
+    X(ClsTraceParams, spot_count, 8)   \
+    X(ClsTraceParams, emitter_count, 9) \
+    X(ClsTraceParams, env_r, 10)       \
+    X(ClsTraceParams, env_g, 11)       \
+    X(ClsTraceParams, env_b, 12)       \
+    X(ClsTraceParams, eye_x, 13)       \
+    X(ClsTraceParams, eye_y, 14)       \
+    X(ClsTraceParams, eye_z, 15)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
 #define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 13) S(ClsShadeParams, 10) \
-    S(ClsBvhNode, 8) S(ClsTriangle, 10)
+    S(ClsBvhNode, 8) S(ClsTriangle, 10) S(ClsEmitter, 16) S(ClsTraceParams, 16)
 
 #endif /* CLSHADE_SHARED_H */

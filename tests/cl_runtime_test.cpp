@@ -122,6 +122,11 @@ TEST(KernelSources, UnknownFileAndCyclesAreErrors) {
     EXPECT_THROW(assemble_kernel_source("kernels/cycle_a.h", fake_files), RuntimeError);
 }
 
+TEST(KernelSources, AnIncludeNotEmbeddedIsLeftForTheCompiler) {
+    const std::vector<EmbeddedFile> files = {{"kernels/a.cl", "#if 0\n#include \"absent.h\"\n#endif\n"}};
+    EXPECT_NE(assemble_kernel_source("kernels/a.cl", files).find("#include \"absent.h\""), std::string::npos);
+}
+
 TEST(KernelSources, EveryEmbeddedKernelIsPresent) {
     std::vector<std::string> names;
     for (const auto& f : embedded_kernel_files()) names.emplace_back(f.name);

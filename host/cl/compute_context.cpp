@@ -77,4 +77,11 @@ void ComputeContext::launch_1d(cl::Kernel& kernel, size_t count) {
     });
 }
 
+int set_buffer_args(cl::Kernel& kernel, int first, std::initializer_list<const cl::Buffer*> buffers) {
+    with_cl_errors([&] {
+        for (const cl::Buffer* b : buffers) kernel.setArg(first++, *b);
+    });
+    return first;
+}
+
 }  // namespace clshade

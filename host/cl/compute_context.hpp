@@ -55,4 +55,7 @@ private:
     std::map<std::string, cl::Program> programs_;  // key: options + '\n' + source
 };
 
+// Sets consecutive buffer arguments of `kernel` from index `first` on; returns the next index.
+int set_buffer_args(cl::Kernel& kernel, int first, std::initializer_list<const cl::Buffer*> buffers);
+
 }  // namespace clshade

@@ -47,7 +47,9 @@ void append_file(std::string_view name, const std::vector<EmbeddedFile>& files,
     int number = 0;
     while (std::getline(lines, line)) {
         ++number;
-        if (parse_include(line, target)) {
+        // An include that is not embedded stays for the OpenCL compiler: Random123 names
+        // headers for compilers Debian does not ship, inside #if branches never taken.
+        if (parse_include(line, target) && find_file(folder_of(name) + target, files)) {
             append_file(folder_of(name) + target, files, stack, out);
             out += "#line " + std::to_string(number + 1) + " \"" + std::string(name) + "\"\n";
         } else {

@@ -21,8 +21,9 @@ const std::vector<EmbeddedFile>& embedded_kernel_files();
 // Assembles `name` (e.g. "kernels/gbuffer_view.cl") and what it includes from `files`.
 // Includes resolve relative to the including file's folder and expand wherever they stand,
 // as the preprocessor would (so an include inside an inactive #if stays inactive); include
-// guards keep headers single. Angle-bracket includes are left to the OpenCL compiler.
-// Throws RuntimeError for an unknown name or an include cycle.
+// guards keep headers single. Angle-bracket includes, and quoted ones naming no embedded
+// file, are left to the OpenCL compiler (which fails on them only in an active branch).
+// Throws RuntimeError for an unknown `name` or an include cycle.
 std::string assemble_kernel_source(std::string_view name,
                                    const std::vector<EmbeddedFile>& files = embedded_kernel_files());
 

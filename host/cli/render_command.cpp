@@ -7,6 +7,7 @@
 #include "cl/compute_context.hpp"
 #include "cli/commands.hpp"
 #include "cli/default_scene.hpp"
+#include "cli/interrupt.hpp"
 #include "common/error.hpp"
 #include "common/stage_timer.hpp"
 #include "image/image.hpp"
@@ -14,6 +15,7 @@
 #include "passes/device_gbuffer.hpp"
 #include "passes/direct_lighting.hpp"
 #include "passes/gbuffer_view.hpp"
+#include "passes/progressive.hpp"
 #include "reference/direct_lighting_reference.hpp"
 #include "raster/gbuffer.hpp"
 #include "scene/scene.hpp"
@@ -34,6 +36,10 @@ struct RenderOptions {
     std::string model = "blinn-phong", shading = "fragment", normalization = "classic", power = "exp-log1p";
     bool fast_math = false;
     bool reference = false;
+    std::string method = "direct";
+    uint32_t spp = 64, seed = 1, bounces = 5;
+    double time_limit = 0;
+    std::vector<float> environment;
     std::vector<std::string> aovs;
     float exposure = 0;
     std::vector<float> ambient;
@@ -61,6 +67,9 @@ void check_outputs(const std::vector<std::string>& outputs) {
 
 std::string describe_pass(const RenderOptions& o) {
     if (o.view != "lit") return o.view + " view";
+    if (o.method == "path")
+        return "path tracing, " + o.model + ", " + std::to_string(o.spp) + " spp, " + std::to_string(o.bounces) +
+               " bounces, seed " + std::to_string(o.seed);
     return o.model + ", " + o.shading + " shading, " + o.normalization + (o.fast_math ? ", fast math" : "");
 }
 
@@ -83,6 +92,37 @@ void print_reference_error(const Image& kernel, const Image& reference) {
     std::cout << "error against the double-precision reference: max relative " << max_relative << ", RMSE " << rmse
               << ", worst pixel (" << worst_pixel % reference.width << ", " << worst_pixel / reference.width
               << ") off by " << std::max(worst, 0.0) << '\n';
+}
+
+// The stochastic pass, progressively, until --spp samples, --time-limit or Ctrl-C.
+Image render_path_traced(const RenderOptions& options, const Scene& scene, ComputeContext& compute,
+                         const DeviceGBuffer& gbuffer, StageTimer& timer) {
+    PathTraceSettings settings;
+    settings.model = parse_model(options.model);
+    settings.seed = options.seed;
+    settings.bounces = options.bounces;
+    settings.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
+    if (options.environment.size() == 1) settings.environment = glm::vec3(options.environment[0]);
+    if (options.environment.size() == 3)
+        settings.environment = {options.environment[0], options.environment[1], options.environment[2]};
+    TraceScene trace = timer.time("bvh", [&] { return prepare_trace_scene(scene); });
+    PathTracer tracer = timer.time("upload scene", [&] {
+        return PathTracer(compute, scene, trace, scene.camera, gbuffer, settings);
+    });
+    timer.time("build", [&] { tracer.build(); });
+    ProgressiveOptions progressive;
+    progressive.samples = options.spp;
+    progressive.time_limit = options.time_limit;
+    ProgressiveResult result = timer.time("kernel", [&] {
+        InterruptGuard interrupt;
+        return render_progressive(tracer, progressive, InterruptGuard::requested());
+    });
+    if (result.stopped)
+        std::cout << "interrupted: writing the " << result.samples << " samples per pixel accumulated so far\n";
+    else if (result.out_of_time)
+        std::cout << "time limit reached: writing " << result.samples << " samples per pixel\n";
+    const float background[4] = {0, 0, 0, 0};
+    return timer.time("readback", [&] { return tracer.mean(background); });
 }
 
 void run_render(const RenderOptions& options) {
@@ -118,31 +158,36 @@ void run_render(const RenderOptions& options) {
     lighting.power = parse_power(options.power);
     lighting.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
     const bool lit = options.view == "lit";
-    DeviceScene device_scene;
-    if (lit) device_scene = timer.time("upload scene", [&] { return upload_scene(compute, scene, scene.camera); });
-
-    timer.time("build", [&] {
-        if (lit) build_direct_lighting(compute, device_scene, lighting);
-        else compute.program("kernels/gbuffer_view.cl");
-    });
-    cl::Buffer device_image = timer.time("kernel", [&] {
-        cl::Buffer image;
-        if (lit) {
-            image = enqueue_direct_lighting(compute, device_scene, device_gbuffer, lighting);
-        } else {
-            ViewSettings settings;
-            settings.view = options.view == "depth" ? GBufferView::Depth : GBufferView::Normal;
-            settings.depth = depth_range(gbuffer);
-            image = enqueue_gbuffer_view(compute, device_gbuffer, settings);
-        }
-        with_cl_errors([&] { compute.queue().finish(); });
-        return image;
-    });
-    Image image = timer.time("readback", [&] {
-        return read_back_image(compute, device_image, options.width, options.height);
-    });
+    Image image;
+    if (lit && options.method == "path") {
+        image = render_path_traced(options, scene, compute, device_gbuffer, timer);
+    } else {
+        DeviceScene device_scene;
+        if (lit) device_scene = timer.time("upload scene", [&] { return upload_scene(compute, scene, scene.camera); });
+        timer.time("build", [&] {
+            if (lit) build_direct_lighting(compute, device_scene, lighting);
+            else compute.program("kernels/gbuffer_view.cl");
+        });
+        cl::Buffer device_image = timer.time("kernel", [&] {
+            cl::Buffer result;
+            if (lit) {
+                result = enqueue_direct_lighting(compute, device_scene, device_gbuffer, lighting);
+            } else {
+                ViewSettings settings;
+                settings.view = options.view == "depth" ? GBufferView::Depth : GBufferView::Normal;
+                settings.depth = depth_range(gbuffer);
+                result = enqueue_gbuffer_view(compute, device_gbuffer, settings);
+            }
+            with_cl_errors([&] { compute.queue().finish(); });
+            return result;
+        });
+        image = timer.time("readback", [&] {
+            return read_back_image(compute, device_image, options.width, options.height);
+        });
+    }
     if (options.reference) {
-        if (!lit) throw InputError("--reference compares the lighting pass; use it with --view lit");
+        if (!lit || options.method != "direct")
+            throw InputError("--reference compares the direct-lighting pass; use it with --view lit --method direct");
         ReferenceFrame reference =
             timer.time("reference", [&] { return reference_direct_lighting(scene, scene.camera, gbuffer, lighting); });
         print_reference_error(image, reference.image);
@@ -192,6 +237,25 @@ Command add_render_command(CLI::App& app) {
     render->add_option("--power", options->power, "Form of the specular power in the kernel (see docs/PERFORMANCE.md)")
         ->check(CLI::IsMember({"exp-log1p", "powr", "pow", "exp2-log2"}))
         ->capture_default_str();
+    render->add_option("--method", options->method,
+                       "direct: the direct-lighting pass; path: Monte Carlo path tracing (physical BRDFs)")
+        ->check(CLI::IsMember({"direct", "path"}))
+        ->capture_default_str();
+    render->add_option("--spp", options->spp, "Path tracing: samples per pixel")
+        ->check(CLI::Range(1u, 1u << 24))
+        ->capture_default_str();
+    render->add_option("--seed", options->seed, "Path tracing: random seed")->capture_default_str();
+    render->add_option("--bounces", options->bounces,
+                       "Path tracing: path segments (0 emission only, 1 direct light only)")
+        ->check(CLI::Range(0u, 1024u))
+        ->capture_default_str();
+    render->add_option("--time-limit", options->time_limit, "Path tracing: stop after this many seconds (0: none)")
+        ->check(CLI::NonNegativeNumber);
+    render->add_option("--environment", options->environment,
+                       "Path tracing: uniform environment radiance, one value or R,G,B")
+        ->delimiter(',')
+        ->expected(1, 3)
+        ->check(CLI::NonNegativeNumber);
     render->add_flag("--fast-math", options->fast_math, "Build kernels with -cl-fast-relaxed-math (less accurate)");
     render->add_flag("--reference", options->reference,
                      "Also render with the scalar double-precision reference and print the error");
@@ -207,6 +271,7 @@ Command add_render_command(CLI::App& app) {
     render->add_option("--threads", options->threads, "Rasterizer threads (0: all cores)")->check(CLI::Range(0u, 1024u));
     return {render, [options] {
         if (options->ambient.size() == 2) throw InputError("--ambient takes one value or three (R,G,B)");
+        if (options->environment.size() == 2) throw InputError("--environment takes one value or three (R,G,B)");
         run_render(*options);
     }};
 }

@@ -17,12 +17,6 @@ ClsShadeParams shade_params(const DeviceScene& scene, uint32_t count) {
     return p;
 }
 
-// Sets consecutive buffer arguments from index `first` on; returns the next index.
-int set_buffers(cl::Kernel& kernel, int first, std::initializer_list<const cl::Buffer*> buffers) {
-    for (const cl::Buffer* b : buffers) kernel.setArg(first++, *b);
-    return first;
-}
-
 template <class T>
 std::vector<float> flatten(const std::vector<T>& vectors) {
     std::vector<float> out;
@@ -67,7 +61,7 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
         if (settings.shading == Shading::Fragment) {
             cl::Kernel k(program, "shade_fragments");
             k.setArg(0, shade_params(scene, g.count));
-            set_buffers(k, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz, &g.material,
+            set_buffer_args(k, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz, &g.material,
                                &scene.materials, &scene.lights, &image});
             compute.launch_1d(k, g.count);
             return;
@@ -76,14 +70,14 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
         cl::Buffer colours = compute.allocate(size_t(scene.vertex_count) * sides * sizeof(cl_float4));
         cl::Kernel shade(program, "shade_vertices");
         shade.setArg(0, shade_params(scene, scene.vertex_count));
-        set_buffers(shade, 1, {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials,
+        set_buffer_args(shade, 1, {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials,
                                &scene.lights, &colours});
         compute.launch_1d(shade, scene.vertex_count);
 
         cl::Kernel interpolate(program, "interpolate_vertex_colours");
         interpolate.setArg(0, cl_uint(g.count));
         interpolate.setArg(1, cl_uint(scene.vertex_count));
-        set_buffers(interpolate, 2, {&g.pixel, &g.triangle, &g.b1, &g.b2, &g.gx, &g.gy, &g.gz, &scene.triangles,
+        set_buffer_args(interpolate, 2, {&g.pixel, &g.triangle, &g.b1, &g.b2, &g.gx, &g.gy, &g.gz, &scene.triangles,
                                      &scene.positions, &colours, &image});
         compute.launch_1d(interpolate, g.count);
     });
