@@ -1,0 +1,66 @@
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/bench_report.hpp"
+#include "bench/copy_pass.hpp"
+#include "common/error.hpp"
+
+namespace clshade {
+
+namespace {
+
+using nlohmann::json;
+
+json timing_json(const Timing& t, size_t covered) {
+    return {{"median_ms", t.median_ms}, {"samples_ms", t.samples_ms},
+            {"mpixels_per_s", mpixels_per_s(covered, t.median_ms)}};
+}
+
+json case_json(const LightingCase& c, const LightingBenchResult& r) {
+    json j = {{"model", to_string(c.model)},
+              {"shading", to_string(c.shading)},
+              {"lights", c.lights},
+              {"power", to_string(c.power)},
+              {"accuracy", c.accuracy == AccuracyMode::FastMath ? "fast-math" : "exact"},
+              {"kernel", timing_json(c.kernel, r.covered)},
+              {"copy", timing_json(c.copy, r.covered)},
+              {"kernel_over_copy", c.kernel.median_ms / c.copy.median_ms}};
+    if (c.reference) {
+        j["reference"] = timing_json(*c.reference, r.covered);
+        j["reference_over_kernel"] = c.reference->median_ms / c.kernel.median_ms;
+    }
+    // Infinite errors (a non-finite pixel) become null: JSON has no infinity.
+    if (c.error) j["error"] = {{"max_relative", c.error->max_relative}, {"rmse", c.error->rmse}};
+    return j;
+}
+
+}  // namespace
+
+void write_lighting_json(const std::filesystem::path& path, const LightingBenchResult& r, const std::string& command) {
+    json j = {{"benchmark", "lighting"},
+              {"command", command},
+              {"device", r.device},
+              {"scene", r.scene},
+              {"triangles", r.triangles},
+              {"width", r.width},
+              {"height", r.height},
+              {"covered_pixels", r.covered},
+              {"repeats", r.repeats},
+              {"reference_repeats", r.reference_repeats},
+              {"relative_error_floor", relative_floor},
+              {"copy_bytes_per_pixel", {{"read", copy_bytes_read}, {"written", copy_bytes_written}}},
+              {"copy", timing_json(r.copy, r.covered)},
+              {"copy_kernel_only", timing_json(r.copy_kernel_only, r.covered)}};
+    j["cases"] = json::array();
+    for (const auto& c : r.cases) j["cases"].push_back(case_json(c, r));
+    j["power_forms"] = json::array();
+    for (const auto& c : r.power_forms) j["power_forms"].push_back(case_json(c, r));
+
+    std::ofstream out(path);
+    out << j.dump(2) << '\n';
+    out.close();
+    if (!out) throw RuntimeError("could not write " + path.string());
+}
+
+}  // namespace clshade

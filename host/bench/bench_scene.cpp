@@ -1,0 +1,154 @@
+#include "bench/bench_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace clshade {
+
+namespace {
+
+constexpr float pi = std::numbers::pi_v<float>;
+
+void add_triangle(Scene& s, uint32_t a, uint32_t b, uint32_t c, uint32_t material) {
+    s.triangles.emplace_back(a, b, c);
+    s.triangle_material.push_back(material);
+}
+
+// Counter-clockwise seen from above (+y), exact vertex normals.
+void append_uv_sphere(Scene& s, glm::vec3 centre, float radius, uint32_t segments, uint32_t rings,
+                      uint32_t material) {
+    const auto first = static_cast<uint32_t>(s.positions.size());
+    const auto first_triangle = static_cast<uint32_t>(s.triangles.size());
+    for (uint32_t r = 0; r <= rings; ++r) {
+        const float theta = pi * float(r) / float(rings);
+        for (uint32_t k = 0; k <= segments; ++k) {
+            const float phi = 2 * pi * float(k) / float(segments);
+            const glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
+            s.positions.push_back(centre + radius * n);
+            s.normals.push_back(n);
+        }
+    }
+    const uint32_t row = segments + 1;
+    for (uint32_t r = 0; r < rings; ++r)
+        for (uint32_t k = 0; k < segments; ++k) {
+            const uint32_t a = first + r * row + k, b = a + 1, c = a + row, d = c + 1;
+            if (r != 0) add_triangle(s, a, c, b, material);  // the poles' rows are fans
+            if (r != rings - 1) add_triangle(s, b, c, d, material);
+        }
+    s.meshes.push_back({"sphere", first_triangle, static_cast<uint32_t>(s.triangles.size()) - first_triangle});
+}
+
+// The plane y = 0 over [x0, x1] x [z0, z1], facing +y, in cells x cells squares (so that
+// vertex shading has vertices to interpolate between, not four far corners).
+void append_ground(Scene& s, float x0, float x1, float z0, float z1, uint32_t cells, uint32_t material) {
+    const auto first = static_cast<uint32_t>(s.positions.size());
+    const auto first_triangle = static_cast<uint32_t>(s.triangles.size());
+    for (uint32_t j = 0; j <= cells; ++j)
+        for (uint32_t i = 0; i <= cells; ++i) {
+            const float u = float(i) / float(cells), v = float(j) / float(cells);
+            s.positions.emplace_back(x0 + (x1 - x0) * u, 0.0f, z1 + (z0 - z1) * v);
+            s.normals.emplace_back(0.0f, 1.0f, 0.0f);
+        }
+    for (uint32_t j = 0; j < cells; ++j)
+        for (uint32_t i = 0; i < cells; ++i) {
+            const uint32_t a = first + j * (cells + 1) + i, b = a + 1, c = a + cells + 1, d = c + 1;
+            add_triangle(s, a, b, d, material);
+            add_triangle(s, a, d, c, material);
+        }
+    s.meshes.push_back({"ground", first_triangle, static_cast<uint32_t>(s.triangles.size()) - first_triangle});
+}
+
+Material material(glm::vec3 kd, glm::vec3 ks, float ns) {
+    Material m;
+    m.kd = kd;
+    m.ka = kd;
+    m.ks = ks;
+    m.ns = ns;
+    return m;
+}
+
+}  // namespace
+
+BenchScene bench_scene() {
+    BenchScene bench;
+    Scene& s = bench.scene;
+    s.materials = {
+        material({0.45f, 0.42f, 0.38f}, {0.25f, 0.25f, 0.25f}, 16.0f),  // 0: glossy ground
+        material({0.80f, 0.20f, 0.15f}, {0.50f, 0.50f, 0.50f}, 2.0f),
+        material({0.20f, 0.65f, 0.30f}, {0.40f, 0.40f, 0.40f}, 8.0f),
+        material({0.25f, 0.30f, 0.85f}, {0.60f, 0.60f, 0.60f}, 32.0f),
+        material({0.85f, 0.75f, 0.20f}, {0.80f, 0.70f, 0.50f}, 128.0f),
+        material({0.60f, 0.25f, 0.70f}, {0.90f, 0.90f, 0.90f}, 512.0f),
+        material({0.10f, 0.10f, 0.10f}, {1.00f, 1.00f, 1.00f}, 2048.0f),  // near mirror: a tight lobe
+    };
+    // Seen from (0, 9, 9) towards (0, 0, -1) with a vertical field of view of 0.8 rad, the top
+    // corners of a 16:9 frame meet the ground at x = +-19, z = -17 and the bottom ones at
+    // x = +-7, z = 5: this ground covers them with a margin.
+    append_ground(s, -26.0f, 26.0f, -24.0f, 14.0f, 64, 0);
+    constexpr int columns = 9, rows = 6;
+    for (int j = 0; j < rows; ++j)
+        for (int i = 0; i < columns; ++i) {
+            const glm::vec3 centre(2.6f * (float(i) - 0.5f * (columns - 1)), 1.0f, 1.5f - 3.0f * float(j));
+            append_uv_sphere(s, centre, 1.0f, 48, 24, static_cast<uint32_t>(1 + (i + 2 * j) % 6));
+        }
+    bench.focus_min = {-11.4f, 0.0f, -16.5f};
+    bench.focus_max = {11.4f, 2.0f, 2.5f};
+
+    s.ambient = {0.02f, 0.02f, 0.025f};
+    s.bounds_min = s.bounds_max = s.positions[0];
+    for (const auto& p : s.positions) {
+        s.bounds_min = glm::min(s.bounds_min, p);
+        s.bounds_max = glm::max(s.bounds_max, p);
+    }
+    const glm::vec3 eye(0.0f, 9.0f, 9.0f);
+    s.camera.position = eye;
+    s.camera.view = glm::lookAt(eye, glm::vec3(0.0f, 0.0f, -1.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    s.camera.yfov = 0.8f;
+    s.camera.znear = 0.05f;
+    s.has_camera = true;
+    return bench;
+}
+
+std::vector<Light> bench_lights(unsigned count, glm::vec3 focus_min, glm::vec3 focus_max) {
+    const glm::vec3 centre = 0.5f * (focus_min + focus_max);
+    const glm::vec3 extent = focus_max - focus_min;
+    const float size = std::max({extent.x, extent.y, extent.z, 1e-3f});
+    const float height = focus_max.y + 0.4f * size;  // above everything of interest
+    const float golden_angle = pi * (3.0f - std::sqrt(5.0f));
+    constexpr LightType kinds[] = {LightType::Point, LightType::Directional, LightType::Spot};
+
+    std::vector<Light> lights;
+    for (unsigned i = 0; i < count; ++i) {
+        Light l;
+        l.type = kinds[i % 3];
+        l.name = "bench" + std::to_string(i);
+        const float angle = golden_angle * float(i);
+        const float radius = 0.35f * size * std::sqrt((float(i) + 0.5f) / float(count));
+        l.position = {centre.x + radius * std::cos(angle), height, centre.z + radius * std::sin(angle)};
+        const float hue = 2 * pi * float(i) / float(std::max(count, 1u)) + 0.5f;
+        l.color = {0.65f + 0.35f * std::cos(hue), 0.65f + 0.35f * std::cos(hue - 2.094f),
+                   0.65f + 0.35f * std::cos(hue - 4.189f)};
+        const float distance = height - centre.y;
+        if (l.type == LightType::Directional) {
+            // Steeply down, so the whole ground faces it.
+            l.direction = glm::normalize(glm::vec3(0.4f * std::cos(angle), -1.0f, 0.4f * std::sin(angle)));
+            l.intensity = 1.2f / float(count);
+        } else {
+            // About 1.2 / count of irradiance at the focus centre.
+            l.intensity = 1.2f * distance * distance / float(count);
+            l.direction = glm::normalize(centre - l.position);
+        }
+        if (l.type == LightType::Spot) {
+            l.outer_cone_angle = 0.9f;
+            l.inner_cone_angle = 0.5f;
+        }
+        lights.push_back(l);
+    }
+    return lights;
+}
+
+}  // namespace clshade

@@ -1,0 +1,78 @@
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "bench/bench_report.hpp"
+#include "bench/copy_pass.hpp"
+
+namespace clshade {
+
+namespace {
+
+// printf-style formatting into a string (libstdc++ 12 has no std::format).
+template <class... Args>
+std::string format(const char* pattern, Args... args) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer, pattern, args...);
+    return buffer;
+}
+
+std::string error_text(const std::optional<FrameError>& e) {
+    if (!e) return format("%10s %10s", "-", "-");
+    return format("%10.2e %10.2e", e->max_relative, e->rmse);
+}
+
+std::string power_name(const LightingCase& c) {
+    return c.accuracy == AccuracyMode::FastMath ? to_string(c.power) + " +fast-math" : to_string(c.power);
+}
+
+}  // namespace
+
+void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
+    const size_t pixels = size_t(r.width) * r.height;
+    out << "direct lighting on " << r.device << "\n"
+        << "scene: " << r.scene << ", " << r.triangles << " triangles, " << r.width << "x" << r.height << ", "
+        << r.covered << " covered pixels (" << format("%.1f", 100.0 * double(r.covered) / double(pixels)) << "%)\n"
+        << "kernel and copy: median of " << r.repeats << "; reference: " << r.reference_repeats
+        << (r.reference_repeats == 1 ? " run" : " runs") << ", double precision, all cores\n\n";
+
+    const double moved = double(r.covered * (copy_bytes_read + copy_bytes_written));
+    out << format("copy baseline (%zu B in + %zu B out per covered pixel), median:\n", copy_bytes_read,
+                  copy_bytes_written)
+        << format("  with image fill, as the pass  %8.2f ms  %8.1f Mpixel/s  %6.1f GB/s (all %zu samples)\n",
+                  r.copy.median_ms,
+                  mpixels_per_s(r.covered, r.copy.median_ms),
+                  (moved + double(pixels * 16)) / (r.copy.median_ms * 1e6), r.copy.samples_ms.size())
+        << format("  kernel only                   %8.2f ms  %8.1f Mpixel/s  %6.1f GB/s\n\n",
+                  r.copy_kernel_only.median_ms, mpixels_per_s(r.covered, r.copy_kernel_only.median_ms),
+                  moved / (r.copy_kernel_only.median_ms * 1e6));
+
+    out << format("%-12s %-9s %6s %10s %10s %8s %8s %10s %10s %8s %10s %10s\n", "model", "shading", "lights",
+                  "kernel ms", "Mpixel/s", "copy ms", "k/copy", "ref ms", "ref Mpx/s", "ref/k", "max rel", "RMSE");
+    for (const auto& c : r.cases) {
+        const double ref_ms = c.reference ? c.reference->median_ms : NAN;
+        out << format("%-12s %-9s %6u %10.2f %10.1f %8.2f %8.2f %10.1f %10.2f %8.2f ", to_string(c.model).c_str(),
+                      to_string(c.shading).c_str(), c.lights, c.kernel.median_ms,
+                      mpixels_per_s(r.covered, c.kernel.median_ms), c.copy.median_ms,
+                      c.kernel.median_ms / c.copy.median_ms, ref_ms, mpixels_per_s(r.covered, ref_ms),
+                      ref_ms / c.kernel.median_ms)
+            << error_text(c.error) << '\n';
+    }
+    out << "copy ms: the copy with fill, run just before each kernel repeat; k/copy: kernel / that copy;\n"
+        << "ref/k: reference / kernel time; max rel: largest relative error where the reference is\n"
+        << ">= 1e-3 x the frame's largest value; RMSE over the colour channels of covered pixels\n\n";
+
+    if (r.power_forms.empty()) return;
+    const double base_ms = r.power_forms.front().kernel.median_ms;
+    out << "power forms (blinn-phong, " << r.power_forms.front().lights << " lights, fragment):\n"
+        << format("%-22s %10s %10s %8s %10s %10s %10s\n", "form", "kernel ms", "Mpixel/s", "k/copy", "vs default",
+                  "max rel", "RMSE");
+    for (const auto& c : r.power_forms) {
+        out << format("%-22s %10.2f %10.1f %8.2f %10.2f ", power_name(c).c_str(), c.kernel.median_ms,
+                      mpixels_per_s(r.covered, c.kernel.median_ms), c.kernel.median_ms / c.copy.median_ms,
+                      c.kernel.median_ms / base_ms)
+            << error_text(c.error) << '\n';
+    }
+}
+
+}  // namespace clshade

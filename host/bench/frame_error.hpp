@@ -1,0 +1,26 @@
+// How far a kernel's frame is from the double-precision reference, in the two figures the
+// benchmark reports for every accuracy choice (power forms, fast math).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "image/image.hpp"
+
+namespace clshade {
+
+struct FrameError {
+    // Largest |kernel - reference| / reference over the colour channels of covered pixels
+    // whose reference value is at least relative_floor x the frame's largest channel value:
+    // below that a relative error says more about a near-black pixel than about the kernel.
+    double max_relative = 0;
+    double rmse = 0;  // over all colour channels of covered pixels, in the image's units
+};
+
+inline constexpr double relative_floor = 1e-3;
+
+// `pixels`: the covered pixels (GBuffer::pixel). A non-finite kernel value counts as an
+// infinite error.
+FrameError frame_error(const Image& kernel, const Image& reference, const std::vector<uint32_t>& pixels);
+
+}  // namespace clshade

@@ -1,0 +1,221 @@
+#include "bench/lighting_bench.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "bench/bench_scene.hpp"
+#include "bench/copy_pass.hpp"
+#include "cl/compute_context.hpp"
+#include "common/error.hpp"
+#include "passes/device_gbuffer.hpp"
+#include "passes/direct_lighting.hpp"
+#include "raster/gbuffer.hpp"
+#include "reference/direct_lighting_reference.hpp"
+
+namespace clshade {
+
+namespace {
+
+constexpr unsigned light_counts[] = {1, 4, 16};
+constexpr LightingModel models[] = {LightingModel::Lambert, LightingModel::Phong, LightingModel::BlinnPhong};
+constexpr Shading shadings[] = {Shading::Fragment, Shading::Vertex};
+constexpr PowerForm power_forms[] = {PowerForm::Exp1p, PowerForm::Powr, PowerForm::Pow, PowerForm::Exp2Log2};
+constexpr unsigned power_form_lights = 4;
+
+// What every measurement of one light count shares.
+struct Frame {
+    ComputeContext& compute;
+    const Scene& scene;
+    const GBuffer& gbuffer;
+    const DeviceGBuffer& device_gbuffer;
+    const DeviceScene& device_scene;
+    unsigned repeats;
+};
+
+void finish(ComputeContext& compute) {
+    with_cl_errors([&] { compute.queue().finish(); });
+}
+
+std::string describe(const LightingSettings& s, unsigned lights) {
+    std::string text = to_string(s.model) + ", " + std::to_string(lights) + (lights == 1 ? " light, " : " lights, ") +
+                       to_string(s.shading);
+    if (s.power != PowerForm::Exp1p) text += ", " + to_string(s.power);
+    if (s.accuracy == AccuracyMode::FastMath) text += ", fast math";
+    return text;
+}
+
+// The copy as the pass runs: a fresh image, filled with the background, then the kernel.
+double time_copy_with_fill(ComputeContext& compute, const DeviceGBuffer& g) {
+    const float background[4] = {0, 0, 0, 0};
+    return time_once([&] {
+        cl::Buffer image = allocate_image(compute, g.width, g.height, background);
+        enqueue_copy_gbuffer(compute, g, image);
+        finish(compute);
+    });
+}
+
+// The copy kernel alone, into an image allocated and filled beforehand: with the copy
+// above, it tells how much of the floor is the image's allocation and fill.
+void measure_copy(ComputeContext& compute, const DeviceGBuffer& g, unsigned repeats, LightingBenchResult& r) {
+    const float background[4] = {0, 0, 0, 0};
+    cl::Buffer image = allocate_image(compute, g.width, g.height, background);
+    enqueue_copy_gbuffer(compute, g, image);  // builds the program and compiles the work-group
+    finish(compute);
+    r.copy_kernel_only = time_repeats(repeats, [&] {
+        enqueue_copy_gbuffer(compute, g, image);
+        finish(compute);
+    });
+}
+
+// Work-items of the warm-up launch: PoCL compiles a kernel's work-group function on its first
+// launch with a given local size, whatever the global size, so a few work-groups trigger it
+// as well as a whole frame (which would take seconds at 16 lights).
+constexpr uint32_t warm_up_items = 1024;
+
+// One case being measured: its settings, its samples so far, the image of its last launch.
+struct Trial {
+    LightingSettings settings;
+    LightingCase result;
+    cl::Buffer image;
+};
+
+// Prepares a case as a caller runs the pass: the program is built and one (small) launch
+// done first, so neither the build nor PoCL's work-group compile is timed.
+Trial prepare(const Frame& f, const LightingSettings& settings, unsigned lights) {
+    Trial t;
+    t.settings = settings;
+    t.result.model = settings.model;
+    t.result.shading = settings.shading;
+    t.result.power = settings.power;
+    t.result.accuracy = settings.accuracy;
+    t.result.lights = lights;
+    build_direct_lighting(f.compute, f.device_scene, settings);
+    DeviceGBuffer warm_up = f.device_gbuffer;
+    warm_up.count = std::min(warm_up.count, warm_up_items);
+    t.image = enqueue_direct_lighting(f.compute, f.device_scene, warm_up, settings);
+    finish(f.compute);
+    return t;
+}
+
+// One repeat: the copy baseline, then the pass, back to back, so that both see the same
+// load on a shared machine and their ratio means something even when absolute times drift.
+void sample(const Frame& f, Trial& t) {
+    t.result.copy.samples_ms.push_back(time_copy_with_fill(f.compute, f.device_gbuffer));
+    t.result.kernel.samples_ms.push_back(time_once([&] {
+        t.image = enqueue_direct_lighting(f.compute, f.device_scene, f.device_gbuffer, t.settings);
+        finish(f.compute);
+    }));
+}
+
+// Medians, and the last frame read back for the error.
+Image conclude(const Frame& f, Trial& t) {
+    t.result.copy.median_ms = median(t.result.copy.samples_ms);
+    t.result.kernel.median_ms = median(t.result.kernel.samples_ms);
+    return read_back_image(f.compute, t.image, f.gbuffer.width, f.gbuffer.height);
+}
+
+Image time_reference(const Frame& f, const LightingSettings& settings, unsigned repeats, LightingCase& c) {
+    Image image;
+    c.reference = time_repeats(repeats, [&] {
+        image = reference_direct_lighting(f.scene, f.scene.camera, f.gbuffer, settings).image;
+    });
+    return image;
+}
+
+// Every model and shading at this light count; with power_form_lights also the power forms
+// and fast math, against the blinn-phong fragment reference computed here anyway.
+void measure_light_count(const Frame& f, unsigned lights, unsigned reference_repeats, std::ostream& progress,
+                         LightingBenchResult& r) {
+    Image blinn_phong_reference;
+    for (LightingModel model : models)
+        for (Shading shading : shadings) {
+            LightingSettings settings;
+            settings.model = model;
+            settings.shading = shading;
+            progress << "bench: " << describe(settings, lights) << " ..." << std::endl;
+            Trial trial = prepare(f, settings, lights);
+            for (unsigned k = 0; k < f.repeats; ++k) sample(f, trial);
+            const Image kernel_image = conclude(f, trial);
+            LightingCase& c = trial.result;
+            progress << "bench: " << describe(settings, lights) << ", reference ..." << std::endl;
+            Image reference = time_reference(f, settings, reference_repeats, c);
+            c.error = frame_error(kernel_image, reference, f.gbuffer.pixel);
+            r.cases.push_back(c);
+            if (model == LightingModel::BlinnPhong && shading == Shading::Fragment)
+                blinn_phong_reference = std::move(reference);
+        }
+    if (lights != power_form_lights) return;
+
+    std::vector<LightingSettings> variants;
+    for (PowerForm power : power_forms) {
+        LightingSettings s;
+        s.power = power;
+        variants.push_back(s);
+    }
+    LightingSettings fast;  // the default power form, built with -cl-fast-relaxed-math
+    fast.accuracy = AccuracyMode::FastMath;
+    variants.push_back(fast);
+    // Round robin over the variants, repeat by repeat: they are compared with each other, so
+    // each should see the same drift in the machine's load.
+    progress << "bench: blinn-phong, " << lights << " lights: power forms and fast math ..." << std::endl;
+    std::vector<Trial> trials;
+    for (const auto& settings : variants) trials.push_back(prepare(f, settings, lights));
+    for (unsigned k = 0; k < f.repeats; ++k)
+        for (auto& trial : trials) sample(f, trial);
+    for (auto& trial : trials) {
+        const Image kernel_image = conclude(f, trial);
+        trial.result.error = frame_error(kernel_image, blinn_phong_reference, f.gbuffer.pixel);
+        r.power_forms.push_back(trial.result);
+    }
+}
+
+}  // namespace
+
+double mpixels_per_s(size_t covered, double ms) { return ms > 0 ? double(covered) / (ms * 1e3) : 0; }
+
+LightingBenchResult run_lighting_bench(const LightingBenchOptions& o, std::ostream& progress) {
+    if (o.repeats == 0 || o.reference_repeats == 0) throw InputError("bench: repeats must be at least 1");
+    LightingBenchResult r;
+    r.width = o.width, r.height = o.height;
+    r.repeats = o.repeats, r.reference_repeats = o.reference_repeats;
+
+    BenchScene bench;
+    if (o.scene.empty()) {
+        bench = bench_scene();
+        r.scene = "procedural: ground plane and 9 x 6 UV spheres";
+    } else {
+        bench.scene = load_scene(std::filesystem::path(o.scene));
+        bench.focus_min = bench.scene.bounds_min;
+        bench.focus_max = bench.scene.bounds_max;
+        r.scene = o.scene;
+    }
+    Scene& scene = bench.scene;
+    r.triangles = scene.triangles.size();
+
+    ComputeContext compute(choose_device(o.device));
+    r.device = compute.info().platform + ": " + compute.info().name;
+    progress << "bench: rasterizing " << r.triangles << " triangles at " << o.width << "x" << o.height << " ..."
+             << std::endl;
+    const GBuffer gbuffer = rasterize(scene, scene.camera, o.width, o.height);
+    r.covered = gbuffer.covered();
+    if (r.covered == 0) throw InputError("the scene covers no pixel of the frame: nothing to benchmark");
+    const DeviceGBuffer device_gbuffer = upload_gbuffer(compute, gbuffer);
+    finish(compute);
+
+    progress << "bench: copy kernel (bandwidth floor) ..." << std::endl;
+    measure_copy(compute, device_gbuffer, o.repeats, r);
+
+    for (unsigned lights : light_counts) {
+        scene.lights = bench_lights(lights, bench.focus_min, bench.focus_max);
+        const DeviceScene device_scene = upload_scene(compute, scene, scene.camera);
+        const Frame frame{compute, scene, gbuffer, device_gbuffer, device_scene, o.repeats};
+        measure_light_count(frame, lights, o.reference_repeats, progress, r);
+    }
+    for (const auto* cases : {&r.cases, &r.power_forms})
+        for (const auto& c : *cases)
+            r.copy.samples_ms.insert(r.copy.samples_ms.end(), c.copy.samples_ms.begin(), c.copy.samples_ms.end());
+    r.copy.median_ms = median(r.copy.samples_ms);
+    return r;
+}
+
+}  // namespace clshade

@@ -1,0 +1,57 @@
+// `clshade bench lighting`: throughput of the direct-lighting pass for every model, light
+// count and shading, and time against error for the specular power's forms and fast math,
+// beside two baselines measured in the same run on the same G-buffer: the copy kernel (the
+// bandwidth floor) and the scalar double-precision reference.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "bench/bench_timing.hpp"
+#include "bench/frame_error.hpp"
+#include "cl/build_options.hpp"
+#include "passes/lighting_settings.hpp"
+
+namespace clshade {
+
+struct LightingBenchOptions {
+    uint32_t width = 1920, height = 1080;
+    unsigned repeats = 5;            // kernel and copy timings: median of this many
+    unsigned reference_repeats = 1;  // the reference takes seconds a frame
+    std::string device;              // choose_device() selector
+    std::string scene;               // glTF file; empty: bench_scene()
+};
+
+struct LightingCase {
+    LightingModel model = LightingModel::BlinnPhong;
+    Shading shading = Shading::Fragment;
+    PowerForm power = PowerForm::Exp1p;
+    AccuracyMode accuracy = AccuracyMode::Exact;
+    unsigned lights = 0;
+    Timing kernel;                   // enqueue_direct_lighting + finish
+    Timing copy;                     // the copy with fill, each sample just before a kernel one
+    std::optional<Timing> reference; // reference_direct_lighting on all cores
+    std::optional<FrameError> error; // kernel against that reference
+};
+
+struct LightingBenchResult {
+    std::string device, scene;
+    uint32_t width = 0, height = 0;
+    size_t covered = 0, triangles = 0;
+    unsigned repeats = 0, reference_repeats = 0;
+    Timing copy;              // image allocation and fill + copy kernel, as the pass does it (every case's samples)
+    Timing copy_kernel_only;  // the copy kernel into an image allocated beforehand
+    std::vector<LightingCase> cases;        // every model x light count x shading, default power
+    std::vector<LightingCase> power_forms;  // blinn-phong, 4 lights, fragment: each form, then fast math
+};
+
+// Measures everything; writes one progress line per step to `progress`.
+LightingBenchResult run_lighting_bench(const LightingBenchOptions& options, std::ostream& progress);
+
+// Megapixels per second over the covered pixels.
+double mpixels_per_s(size_t covered, double ms);
+
+}  // namespace clshade

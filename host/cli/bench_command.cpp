@@ -1,0 +1,75 @@
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "bench/bench_report.hpp"
+#include "bench/lighting_bench.hpp"
+#include "cli/commands.hpp"
+#include "common/error.hpp"
+
+namespace clshade {
+
+namespace {
+
+struct BenchCommandOptions {
+    LightingBenchOptions lighting;
+    std::string json;
+};
+
+// The command line as the JSON records it (options in canonical form, defaults included),
+// so a result file says how to reproduce it.
+std::string command_line(const BenchCommandOptions& o) {
+    const auto& l = o.lighting;
+    std::string text = "clshade bench lighting --width " + std::to_string(l.width) + " --height " +
+                       std::to_string(l.height) + " --repeats " + std::to_string(l.repeats);
+    if (!l.device.empty()) text += " --device '" + l.device + "'";
+    if (!l.scene.empty()) text += " --scene '" + l.scene + "'";
+    if (!o.json.empty()) text += " --json '" + o.json + "'";
+    return text;
+}
+
+// Fails before minutes of measuring when the JSON could not be written afterwards.
+void check_json_path(const std::string& json) {
+    if (json.empty()) return;
+    const std::filesystem::path path(json);
+    const auto folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+    if (!std::filesystem::is_directory(folder))
+        throw InputError("--json " + json + ": folder " + folder.string() + " does not exist");
+}
+
+void run_lighting(const BenchCommandOptions& o) {
+    check_json_path(o.json);
+    LightingBenchResult result = run_lighting_bench(o.lighting, std::cerr);
+    print_lighting_table(std::cout, result);
+    if (!o.json.empty()) {
+        write_lighting_json(o.json, result, command_line(o));
+        std::cout << "wrote " << o.json << '\n';
+    }
+}
+
+}  // namespace
+
+Command add_bench_command(CLI::App& app) {
+    auto options = std::make_shared<BenchCommandOptions>();
+    CLI::App* bench = app.add_subcommand("bench", "Measure kernels against baselines measured in the same run");
+    bench->require_subcommand(1);
+    CLI::App* lighting = bench->add_subcommand(
+        "lighting", "Direct lighting: Mpixel/s per model, light count and shading beside a copy kernel and the "
+                    "reference; time and error of each power form and of fast math");
+    auto& l = options->lighting;
+    lighting->add_option("--width", l.width, "Image width in pixels")->check(CLI::Range(1u, 65536u))->capture_default_str();
+    lighting->add_option("--height", l.height, "Image height in pixels")->check(CLI::Range(1u, 65536u))->capture_default_str();
+    lighting->add_option("--repeats", l.repeats, "Timed launches per case (the median is reported)")
+        ->check(CLI::Range(1u, 1000u))
+        ->capture_default_str();
+    lighting->add_option("--device", l.device, "OpenCL device: index or name substring (default: $CLSHADE_DEVICE, else the widest)");
+    lighting->add_option("--scene", l.scene, "A .gltf or .glb file instead of the built-in scene (its lights are replaced)")
+        ->check(CLI::ExistingFile);
+    lighting->add_option("--json", options->json, "Also write the results as JSON (for scripts/plot_bench.py)");
+    return {bench, [options, lighting] {
+        if (lighting->parsed()) run_lighting(*options);
+    }};
+}
+
+}  // namespace clshade
