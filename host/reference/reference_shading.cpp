@@ -1,0 +1,100 @@
+#include "reference/reference_shading.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <numbers>
+
+namespace clshade::ref {
+
+using glm::dvec3;
+
+
+namespace {
+
+constexpr double float_max = FLT_MAX;
+constexpr double min_light_distance = 1e-10;  // CLS_MIN_LIGHT_DISTANCE
+
+}  // namespace
+
+dvec3 clamp_finite(dvec3 v) { return {std::fmin(v.x, float_max), std::fmin(v.y, float_max), std::fmin(v.z, float_max)}; }
+
+// Normalises by the largest component first (the kernel's rule); false for zero/inf/NaN.
+bool normalize(dvec3 v, dvec3& unit, double& length) {
+    double m = std::fmax(std::fmax(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
+    if (!(m > 0.0) || !std::isfinite(m)) return false;
+    dvec3 s = v / m;
+    double l = std::sqrt(glm::dot(s, s));
+    unit = s / l;
+    length = m * l;
+    return true;
+}
+
+double pow01(double x, double n) {
+    if (n == 0.0) return 1.0;  // 0^0 := 1, a constant lobe
+    if (x <= 0.0) return 0.0;
+    return std::pow(x, n);
+}
+
+bool light_at(const Light& light, dvec3 P, Incident& in) {
+    dvec3 colour = dvec3(light.color) * double(light.intensity);
+    if (light.type == LightType::Directional) {
+        in.L = -dvec3(light.direction);
+        in.E = colour;
+        return true;
+    }
+    double d;
+    if (!normalize(dvec3(light.position) - P, in.L, d)) return false;
+    d = std::max(d, min_light_distance);
+    double attenuation = 1.0 / (d * d);
+    if (light.range > 0) attenuation *= std::clamp(1.0 - std::pow(d / light.range, 4.0), 0.0, 1.0);
+    if (light.type == LightType::Spot) {
+        // KHR_lights_punctual: smooth step between the outer and inner cone, squared.
+        double cos_outer = std::cos(double(light.outer_cone_angle));
+        double scale = 1.0 / std::max(std::cos(double(light.inner_cone_angle)) - cos_outer, 1e-3);
+        double a = std::clamp(-glm::dot(dvec3(light.direction), in.L) * scale - cos_outer * scale, 0.0, 1.0);
+        attenuation *= a * a;
+    }
+    if (!(attenuation > 0)) return false;
+    in.E = clamp_finite(colour * attenuation);
+    return true;
+}
+
+ShadedPoint reflect_light(const LightingSettings& s, const Material& m, dvec3 N, dvec3 V, bool has_view,
+                          const Incident& in) {
+    const bool physical = s.normalization == Normalization::Physical;
+    const double pi = std::numbers::pi;
+    const dvec3 diffuse_scale = dvec3(m.kd) * (physical ? 1.0 / pi : 1.0) * in.E;
+    ShadedPoint out;
+    // Even an unlit side can be lit by the float kernel's cosine being a hair above 0.
+    out.error_scale = diffuse_scale;
+    double cos_theta = glm::dot(N, in.L);
+    if (!(cos_theta > 0)) return out;
+    cos_theta = std::min(cos_theta, 1.0);
+    out.colour = clamp_finite(diffuse_scale * cos_theta);
+    const dvec3 ks(m.ks);
+    // No highlight for a viewer behind the shading surface (this also keeps L + V from 0).
+    if (s.model == LightingModel::Lambert || !has_view || !(glm::dot(N, V) > 0) || ks == dvec3(0.0)) return out;
+
+    const double n = m.ns;
+    double x, norm, conditioning = 1.0;
+    if (s.model == LightingModel::Phong) {
+        dvec3 R = 2.0 * cos_theta * N - in.L;
+        x = std::clamp(glm::dot(V, R), 0.0, 1.0);
+        norm = (n + 2.0) / (2.0 * pi);
+    } else {
+        dvec3 H;
+        double length = 0;
+        x = normalize(in.L + V, H, length) ? std::clamp(glm::dot(N, H), 0.0, 1.0) : 0.0;
+        conditioning = 2.0 / std::max(length, 1e-300);
+        norm = (n + 8.0) / (8.0 * pi);
+    }
+    const dvec3 specular_scale = physical ? ks * norm * in.E : ks * in.E;  // before cosine and lobe
+    const double specular_cos = physical ? cos_theta : 1.0;  // classic Phong has no cosine
+    out.colour = clamp_finite(out.colour + clamp_finite(specular_scale * (pow01(x, n) * specular_cos)));
+    out.error_scale += specular_scale * ((1.0 + 0.61 * std::sqrt(n)) * conditioning);
+    return out;
+}
+
+
+}  // namespace clshade::ref

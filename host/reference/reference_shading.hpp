@@ -1,0 +1,35 @@
+// The double-precision shading the references share: scale-safe normalisation, punctual
+// lights, and the BRDF terms of the three models with the guards of docs/LIGHTING.md.
+// Written apart from kernels/lighting.h, so a bug in either cannot hide in shared code.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "passes/lighting_settings.hpp"
+#include "reference/direct_lighting_reference.hpp"
+#include "scene/scene.hpp"
+
+namespace clshade::ref {
+
+// Normalises by the largest component first (the kernel's rule); false for zero/inf/NaN.
+bool normalize(glm::dvec3 v, glm::dvec3& unit, double& length);
+
+// Each channel at most FLT_MAX: the kernel's saturation.
+glm::dvec3 clamp_finite(glm::dvec3 v);
+
+// x^n with 0^0 := 1.
+double pow01(double x, double n);
+
+struct Incident {
+    glm::dvec3 L, E;  // unit direction to the light; colour x intensity x attenuation
+};
+
+// False when the light cannot reach P (zero distance, outside cone or range).
+bool light_at(const Light& light, glm::dvec3 P, Incident& incident);
+
+// Reflected light (diffuse + specular, times the cosine in the physical normalisation) and
+// its error scale.
+ShadedPoint reflect_light(const LightingSettings& settings, const Material& material, glm::dvec3 N, glm::dvec3 V,
+                          bool has_view, const Incident& incident);
+
+}  // namespace clshade::ref

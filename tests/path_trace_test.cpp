@@ -1,0 +1,141 @@
+// The stochastic pass: sample-exact agreement with the double-precision reference, and
+// agreement with the direct pass where the two must be equal.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "passes/direct_lighting.hpp"
+#include "passes/path_tracing.hpp"
+#include "reference/path_trace_reference.hpp"
+#include "support/devices.hpp"
+#include "support/test_scenes.hpp"
+
+namespace clshade {
+namespace {
+
+// A pixel agrees when kernel and reference means are this close, relative to the larger of
+// the reference and 1e-3 of the frame's brightest pixel. Paths that take the same branches
+// differ by float rounding along up to 4 segments (directions to ~1e-6, throughput products
+// to ~1e-5); 1e-3 leaves room for the lobe's amplification of direction errors at n = 1000.
+constexpr double sample_exact_tolerance = 1e-3;
+// Pixels where float and double paths take different branches (a hit on one side of an edge
+// or not, a roulette or lobe choice at its threshold) differ by a whole sample; with 4 spp
+// over ~1300 pixels we allow this fraction of them.
+constexpr double divergent_pixel_fraction = 0.02;
+
+Scene stochastic_test_scene(unsigned lights) {
+    Scene s = test::lighting_test_scene();
+    std::mt19937 rng(99);
+    s.lights = test::random_lights(rng, lights, test::AllKinds);
+    // An emissive panel above the spheres, facing down: an area light.
+    Material lamp;
+    lamp.kd = lamp.ka = glm::vec3(0.5f);
+    lamp.emission = {6.0f, 5.0f, 4.0f};
+    s.materials.push_back(lamp);
+    test::append_grid(s, {-2, 4, 1}, {0, 0, -2}, {4, 0, 0}, 2, uint32_t(s.materials.size() - 1));
+    test::finish_scene(s, {0.5f, 4.0f, 9.0f}, {0.0f, 0.8f, 0.0f});
+    return s;
+}
+
+using Param = std::tuple<test::TestDevice, LightingModel>;
+class PathTrace : public testing::TestWithParam<Param> {};
+
+TEST_P(PathTrace, MatchesReferenceSampleForSample) {
+    const auto& [device, model] = GetParam();
+    ComputeContext compute(all_devices().at(device.index));
+    Scene scene = stochastic_test_scene(3);
+    GBuffer g = rasterize(scene, scene.camera, 48, 27);
+    TraceScene trace = prepare_trace_scene(scene);
+    ASSERT_FALSE(trace.emitters.emitters.empty());
+    DeviceGBuffer dg = upload_gbuffer(compute, g);
+    PathTraceSettings settings;
+    settings.model = model;
+    settings.bounces = 4;
+    settings.seed = 7;
+    PathTracer tracer(compute, scene, trace, scene.camera, dg, settings);
+    tracer.add_samples(2);
+    tracer.add_samples(2);  // two passes: the counter continues where the first stopped
+    const float background[4] = {-1, -1, -1, 0};
+    Image kernel = tracer.mean(background);
+    ReferencePathFrame reference = reference_path_trace(scene, trace, scene.camera, g, settings, 0, 4);
+
+    double frame_max = 0;
+    for (size_t i = 0; i < g.covered(); ++i)
+        for (int c = 0; c < 3; ++c) frame_max = std::max<double>(frame_max, reference.mean.rgba[g.pixel[i] * 4 + c]);
+    ASSERT_GT(frame_max, 0.1);
+    size_t divergent = 0, lit = 0;
+    for (size_t i = 0; i < g.covered(); ++i) {
+        const float* k = &kernel.rgba[g.pixel[i] * 4];
+        const float* r = &reference.mean.rgba[g.pixel[i] * 4];
+        bool differs = false;
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_TRUE(std::isfinite(k[c]));
+            differs |= std::fabs(k[c] - r[c]) > sample_exact_tolerance * std::max<double>(r[c], 1e-3 * frame_max);
+        }
+        divergent += differs;
+        lit += r[0] + r[1] + r[2] > 0;
+    }
+    std::printf("    %zu of %zu pixels diverge (%zu lit)\n", divergent, g.covered(), lit);
+    EXPECT_GT(lit, g.covered() / 2);
+    EXPECT_LE(double(divergent), divergent_pixel_fraction * double(g.covered()));
+    // Uncovered pixels keep the background.
+    for (uint32_t p = 0; p < g.width * g.height; ++p)
+        if (reference.mean.rgba[p * 4 + 3] == 0) {
+            ASSERT_EQ(kernel.rgba[p * 4], -1.0f);
+        }
+}
+
+TEST_P(PathTrace, OneBounceWithPointLightsEqualsTheDirectPass) {
+    const auto& [device, model] = GetParam();
+    ComputeContext compute(all_devices().at(device.index));
+    // An analytic sphere G-buffer (exact normals, no tessellation) and no triangles to cast
+    // shadows: with point lights only, next-event estimation is deterministic and the
+    // BSDF-sampled ray finds no emitter, so every sample must equal the direct pass with
+    // physical normalisation.
+    Scene scene;
+    scene.materials = {test::lighting_test_scene().materials[2]};  // glossy, n = 20
+    scene.camera = test::origin_camera(0.6f);
+    std::mt19937 rng(5);
+    scene.lights = test::random_lights(rng, 4, test::Point);
+    for (auto& light : scene.lights) light.position += glm::vec3(0, 0, -5);  // around the sphere
+    GBuffer g = test::analytic_sphere_gbuffer(64, 48, 0.6f, {0, 0, -5}, 1.5f);
+    DeviceGBuffer dg = upload_gbuffer(compute, g);
+    TraceScene trace = prepare_trace_scene(scene);
+    PathTraceSettings settings;
+    settings.model = model;
+    settings.bounces = 1;
+    PathTracer tracer(compute, scene, trace, scene.camera, dg, settings);
+    tracer.add_samples(3);
+    const float background[4] = {0, 0, 0, 0};
+    Image stochastic = tracer.mean(background);
+    LightingSettings direct;
+    direct.model = model;
+    direct.normalization = Normalization::Physical;
+    Image deterministic = render_direct_lighting(compute, upload_scene(compute, scene, scene.camera), dg, direct);
+    // The same float computation on both sides; the mean of 3 equal samples rounds by a few ulp.
+    constexpr double same_value_tolerance = 1e-6;
+    size_t lit = 0;
+    for (uint32_t p : g.pixel)
+        for (int c = 0; c < 3; ++c) {
+            const double a = stochastic.rgba[p * 4 + c], b = deterministic.rgba[p * 4 + c];
+            ASSERT_NEAR(a, b, same_value_tolerance * std::max(1e-3, b)) << "pixel " << p << " channel " << c;
+            lit += b > 0;
+        }
+    EXPECT_GT(lit, g.covered());
+}
+
+std::string param_name(const testing::TestParamInfo<Param>& info) {
+    std::string name = test::device_test_name({std::get<0>(info.param), info.index}) + "_" + to_string(std::get<1>(info.param));
+    for (auto& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, PathTrace,
+                         testing::Combine(testing::ValuesIn(test::test_devices()),
+                                          testing::Values(LightingModel::Lambert, LightingModel::Phong,
+                                                          LightingModel::BlinnPhong)),
+                         param_name);
+
+}  // namespace
+}  // namespace clshade
