@@ -1,0 +1,51 @@
+/* Runs the stochastic pass's sampling routines on given uniforms, for the chi-square and
+ * pdf tests of tests/sampling_test.cpp. Model-independent: built with the default defines. */
+#ifndef CLS_MODEL
+#define CLS_MODEL CLS_MODEL_BLINN_PHONG
+#endif
+#ifndef CLS_POW_FORM
+#define CLS_POW_FORM CLS_POW_EXP_LOG1P
+#endif
+#include "sampling.h"
+
+kernel void probe_cosine(uint count, global const float* u, global const float* v, global float* out)
+{
+    const uint i = get_global_id(0);
+    if (i < count) vstore3(cls_sample_cosine(u[i], v[i]), i, out);
+}
+
+kernel void probe_lobe(uint count, float n, global const float* u, global const float* v, global float* out)
+{
+    const uint i = get_global_id(0);
+    if (i < count) vstore3(cls_sample_lobe(u[i], v[i], n), i, out);
+}
+
+kernel void probe_lobe_pdf(uint count, float n, global const float* d, global float* out)
+{
+    const uint i = get_global_id(0);
+    if (i < count) out[i] = cls_lobe_pdf(d[i], n);
+}
+
+kernel void probe_triangle(uint count, global const float* u, global const float* v, global float* out)
+{
+    const uint i = get_global_id(0);
+    if (i < count) vstore2(cls_sample_triangle(u[i], v[i]), i, out);
+}
+
+kernel void probe_pick(uint count, uint emitters_count, global const ClsEmitter* emitters, global const float* u,
+                       global uint* out)
+{
+    const uint i = get_global_id(0);
+    if (i < count) out[i] = cls_pick_emitter(emitters, emitters_count, u[i]);
+}
+
+/* The world-space frame: out holds t, b for each axis n (6 floats). */
+kernel void probe_basis(uint count, global const float* n, global float* out)
+{
+    const uint i = get_global_id(0);
+    if (i >= count) return;
+    float3 t, b;
+    cls_basis(vload3(i, n), &t, &b);
+    vstore3(t, 2 * i, out);
+    vstore3(b, 2 * i + 1, out);
+}

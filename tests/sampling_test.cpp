@@ -1,0 +1,212 @@
+// The stochastic pass's sampling routines (kernels/sampling.h) on every device: chi-square
+// goodness of fit against their pdfs, each pdf integrating to 1, and the shading frame.
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include <glm/glm.hpp>
+
+#include "cl/shared_layout.hpp"
+#include "support/chi_square.hpp"
+#include "support/devices.hpp"
+
+namespace clshade {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr uint32_t sample_count = 400000;
+
+std::vector<float> uniforms(uint32_t n, uint32_t seed) {
+    std::mt19937 rng(seed);
+    // [0, 1) with 24 bits, like the kernels' own conversion.
+    std::vector<float> u(n);
+    for (auto& x : u) x = float(rng() >> 8) * 0x1.0p-24f;
+    return u;
+}
+
+class Sampling : public test::OnEachDevice {
+protected:
+    // Runs probe `name` over (u, v) (and the scalar n, if given) and returns `width` floats each.
+    std::vector<float> run(const char* name, const std::vector<float>& u, const std::vector<float>* v, int width,
+                           const float* n = nullptr) {
+        std::vector<float> out(u.size() * size_t(width));
+        cl::Buffer bu = compute().upload(u), bout = compute().allocate(out.size() * sizeof(float));
+        cl::Buffer bv = v ? compute().upload(*v) : bu;
+        with_cl_errors([&] {
+            cl::Kernel k(compute().program("kernels/sampling_probe.cl"), name);
+            int a = 0;
+            k.setArg(a++, cl_uint(u.size()));
+            if (n) k.setArg(a++, *n);
+            k.setArg(a++, bu);
+            if (v) k.setArg(a++, bv);
+            k.setArg(a++, bout);
+            compute().launch_1d(k, u.size());
+            compute().queue().enqueueReadBuffer(bout, CL_TRUE, 0, out.size() * sizeof(float), out.data());
+        });
+        return out;
+    }
+};
+
+// Counts directions in bands of d = 1 - cos(theta) (edges increasing from 0) x phi_bins,
+// against the expected probability of each band (the pdfs are symmetric about z: phi is
+// uniform). d is computed as (x^2 + y^2)/(1 + z), exact where z itself rounds to 1.
+test::ChiSquareResult direction_chi_square(const std::vector<float>& dirs, const std::vector<double>& d_edges,
+                                           const std::vector<double>& band_probability, int phi_bins) {
+    const size_t bands = band_probability.size();
+    std::vector<double> observed(bands * size_t(phi_bins), 0.0), expected(observed.size());
+    const size_t n = dirs.size() / 3;
+    for (size_t i = 0; i < n; ++i) {
+        const double x = dirs[3 * i], y = dirs[3 * i + 1], z = dirs[3 * i + 2];
+        const double d = (x * x + y * y) / (1 + z);
+        size_t band = bands - 1;
+        for (size_t b = 0; b + 1 < d_edges.size(); ++b)
+            if (d >= d_edges[b] && d < d_edges[b + 1]) band = b;
+        double phi = std::atan2(y, x);
+        if (phi < 0) phi += 2 * pi;
+        const auto p = std::min<size_t>(size_t(phi / (2 * pi) * phi_bins), size_t(phi_bins - 1));
+        observed[band * size_t(phi_bins) + p] += 1;
+    }
+    for (size_t b = 0; b < bands; ++b)
+        for (int p = 0; p < phi_bins; ++p) expected[b * size_t(phi_bins) + size_t(p)] = band_probability[b] * double(n) / phi_bins;
+    return test::chi_square(observed, expected);
+}
+
+TEST_P(Sampling, CosineHemisphereFitsItsPdf) {
+    auto u = uniforms(sample_count, 1), v = uniforms(sample_count, 2);
+    auto dirs = run("probe_cosine", u, &v, 3);
+    // d bands over [0, 1]; P(z in [z1, z0]) for pdf cos(theta)/pi is z0^2 - z1^2.
+    std::vector<double> edges, probability;
+    const int bands = 24;
+    for (int b = 0; b <= bands; ++b) edges.push_back(double(b) / bands);
+    for (int b = 0; b < bands; ++b) {
+        const double z0 = 1 - edges[b], z1 = 1 - edges[b + 1];
+        probability.push_back(z0 * z0 - z1 * z1);
+    }
+    auto r = direction_chi_square(dirs, edges, probability, 16);
+    EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic << " with " << r.degrees_of_freedom << " dof";
+    for (size_t i = 0; i < sample_count; ++i) {
+        const double len = std::sqrt(dirs[3 * i] * dirs[3 * i] + dirs[3 * i + 1] * dirs[3 * i + 1] +
+                                     dirs[3 * i + 2] * dirs[3 * i + 2]);
+        ASSERT_NEAR(len, 1.0, 1e-6) << i;  // unit to float rounding
+        ASSERT_GE(dirs[3 * i + 2], 0.0f);
+    }
+}
+
+TEST_P(Sampling, PowerCosineLobesFitTheirPdf) {
+    for (float n : {0.0f, 1.0f, 20.0f, 1000.0f, 1e6f}) {
+        SCOPED_TRACE("n = " + std::to_string(n));
+        auto u = uniforms(sample_count, 3), v = uniforms(sample_count, 4);
+        auto dirs = run("probe_lobe", u, &v, 3, &n);
+        // Bands in d = 1 - z spaced quadratically over where the lobe lives (d < 12/(n+1)),
+        // then one band for the rest. P(z > z0) = 1 - z0^(n+1).
+        const double d_max = std::min(1.0, 12.0 / (n + 1.0));
+        std::vector<double> edges, probability;
+        const int bands = 24;
+        for (int b = 0; b <= bands; ++b) edges.push_back(d_max * (double(b) / bands) * (double(b) / bands));
+        if (d_max < 1.0) edges.push_back(1.0);
+        // P(d < x) = 1 - (1 - x)^(n+1)
+        auto cdf = [&](double x) { return 1.0 - std::exp((n + 1.0) * std::log1p(-x)); };
+        for (size_t b = 0; b + 1 < edges.size(); ++b) probability.push_back(cdf(edges[b + 1]) - cdf(edges[b]));
+        auto r = direction_chi_square(dirs, edges, probability, 8);
+        EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic << " with " << r.degrees_of_freedom << " dof";
+    }
+}
+
+TEST_P(Sampling, LobePdfIntegratesToOne) {
+    // Over the hemisphere in d = 1 - cos(theta): dw = 2 pi dd. A log-spaced grid resolves the
+    // n = 1e6 lobe (width 1e-6 in d); trapezoid error and float pdf values stay under 1e-4.
+    constexpr double integral_tolerance = 1e-4;
+    const int points = 6000;
+    std::vector<float> d(points);
+    for (int i = 0; i < points; ++i) d[i] = float(i == 0 ? 0.0 : std::pow(10.0, -12.0 + 12.0 * i / (points - 1)));
+    for (float n : {0.0f, 1.0f, 20.0f, 1000.0f, 1e6f}) {
+        auto pdf = run("probe_lobe_pdf", d, nullptr, 1, &n);
+        double integral = 0;
+        for (int i = 0; i + 1 < points; ++i) integral += 0.5 * (pdf[i] + pdf[i + 1]) * (double(d[i + 1]) - d[i]) * 2 * pi;
+        EXPECT_NEAR(integral, 1.0, integral_tolerance) << "n = " << n;
+    }
+}
+
+TEST_P(Sampling, TrianglePointsAreUniform) {
+    auto u = uniforms(sample_count, 5), v = uniforms(sample_count, 6);
+    auto b = run("probe_triangle", u, &v, 2);
+    // (b1 + b2)^2 and b2 / (b1 + b2) are uniform on [0, 1)^2 for a uniform point.
+    const int bins = 20;
+    std::vector<double> observed(bins * bins, 0.0), expected(bins * bins, double(sample_count) / (bins * bins));
+    for (size_t i = 0; i < sample_count; ++i) {
+        const double s = double(b[2 * i]) + b[2 * i + 1];
+        ASSERT_LE(s, 1.0 + 1e-6);
+        ASSERT_GE(b[2 * i], 0.0f);
+        ASSERT_GE(b[2 * i + 1], 0.0f);
+        const double t = s > 0 ? b[2 * i + 1] / s : 0;
+        observed[std::min(int(s * s * bins), bins - 1) * bins + std::min(int(t * bins), bins - 1)] += 1;
+    }
+    auto r = test::chi_square(observed, expected);
+    EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic;
+}
+
+TEST_P(Sampling, EmittersArePickedInProportionToPower) {
+    std::vector<ClsEmitter> emitters(7);
+    const double power[7] = {1, 0.5, 8, 0.01, 3, 3, 0.2};
+    double total = 0, running = 0;
+    for (double p : power) total += p;
+    for (size_t i = 0; i < 7; ++i) {
+        emitters[i] = {};
+        emitters[i].pick = float(power[i] / total);
+        running += power[i] / total;
+        emitters[i].cdf = float(running);
+    }
+    emitters.back().cdf = 1.0f;
+    auto u = uniforms(sample_count, 7);
+    std::vector<cl_uint> picked(sample_count);
+    cl::Buffer be = compute().upload(emitters), bu = compute().upload(u), bout = compute().allocate(sample_count * 4);
+    with_cl_errors([&] {
+        cl::Kernel k(compute().program("kernels/sampling_probe.cl"), "probe_pick");
+        k.setArg(0, cl_uint(sample_count));
+        k.setArg(1, cl_uint(emitters.size()));
+        k.setArg(2, be);
+        k.setArg(3, bu);
+        k.setArg(4, bout);
+        compute().launch_1d(k, sample_count);
+        compute().queue().enqueueReadBuffer(bout, CL_TRUE, 0, sample_count * 4, picked.data());
+    });
+    std::vector<double> observed(7, 0.0), expected(7);
+    for (auto p : picked) {
+        ASSERT_LT(p, 7u);
+        observed[p] += 1;
+    }
+    for (size_t i = 0; i < 7; ++i) expected[i] = power[i] / total * sample_count;
+    auto r = test::chi_square(observed, expected);
+    EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic;
+}
+
+TEST_P(Sampling, ShadingFrameIsOrthonormal) {
+    std::mt19937 rng(8);
+    std::normal_distribution<float> g;
+    std::vector<float> normals;
+    for (int i = 0; i < 1000; ++i) {
+        glm::vec3 n = glm::normalize(glm::vec3(g(rng), g(rng), g(rng)));
+        if (i == 0) n = {0, 0, 1};
+        if (i == 1) n = {0, 0, -1};
+        if (i == 2) n = {1, 0, 0};
+        normals.insert(normals.end(), {n.x, n.y, n.z});
+    }
+    auto frame = run("probe_basis", normals, nullptr, 2);  // count = normals.size(): only the first 1000 used
+    constexpr double orthonormal_tolerance = 1e-6;  // a few roundings of unit-sized values
+    for (int i = 0; i < 1000; ++i) {
+        glm::dvec3 n(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
+        glm::dvec3 t(frame[6 * i], frame[6 * i + 1], frame[6 * i + 2]), b(frame[6 * i + 3], frame[6 * i + 4], frame[6 * i + 5]);
+        ASSERT_NEAR(glm::length(t), 1.0, orthonormal_tolerance) << i;
+        ASSERT_NEAR(glm::length(b), 1.0, orthonormal_tolerance) << i;
+        ASSERT_NEAR(glm::dot(t, b), 0.0, orthonormal_tolerance) << i;
+        ASSERT_NEAR(glm::dot(t, n), 0.0, orthonormal_tolerance) << i;
+        ASSERT_NEAR(glm::dot(b, n), 0.0, orthonormal_tolerance) << i;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, Sampling, testing::ValuesIn(test::test_devices()), test::device_test_name);
+
+}  // namespace
+}  // namespace clshade
