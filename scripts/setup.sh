@@ -13,6 +13,7 @@ PACKAGES=(
   libglm-dev libopenimageio-dev openimageio-tools libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libgmock-dev libcli11-dev librandom123-dev
   libbenchmark-dev python3 python3-matplotlib
+  libembree-dev
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

@@ -5,6 +5,7 @@
 
 #include "bench/bench_report.hpp"
 #include "bench/lighting_bench.hpp"
+#include "bench/ray_bench.hpp"
 #include "cli/commands.hpp"
 #include "common/error.hpp"
 
@@ -14,6 +15,7 @@ namespace {
 
 struct BenchCommandOptions {
     LightingBenchOptions lighting;
+    RayBenchOptions rays;
     std::string json;
 };
 
@@ -67,8 +69,23 @@ Command add_bench_command(CLI::App& app) {
     lighting->add_option("--scene", l.scene, "A .gltf or .glb file instead of the built-in scene (its lights are replaced)")
         ->check(CLI::ExistingFile);
     lighting->add_option("--json", options->json, "Also write the results as JSON (for scripts/plot_bench.py)");
-    return {bench, [options, lighting] {
+    CLI::App* rays = bench->add_subcommand(
+        "rays", "Rays/s of the BVH kernels (camera and diffuse bounce rays, closest and any hit) on a Cornell box "
+                "and a ~1M-triangle scene beside Embree and the double reference; BVH build time");
+    auto& r = options->rays;
+    rays->add_option("--width", r.width, "Camera rays across")->check(CLI::Range(1u, 16384u))->capture_default_str();
+    rays->add_option("--height", r.height, "Camera rays down")->check(CLI::Range(1u, 16384u))->capture_default_str();
+    rays->add_option("--repeats", r.repeats, "Timed runs per case (the median is reported)")
+        ->check(CLI::Range(1u, 1000u))
+        ->capture_default_str();
+    rays->add_option("--spheres", r.spheres_per_side, "Large scene: this many spheres a side (9800 triangles each)")
+        ->check(CLI::Range(1u, 40u))
+        ->capture_default_str();
+    rays->add_option("--device", r.device, "OpenCL device: index or name substring (default: $CLSHADE_DEVICE, else the widest)");
+    rays->add_flag("!--no-reference", r.reference, "Skip the double-precision reference");
+    return {bench, [options, lighting, rays] {
         if (lighting->parsed()) run_lighting(*options);
+        if (rays->parsed()) print_ray_table(std::cout, run_ray_benchmark(options->rays, std::cerr));
     }};
 }
 
