@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
@@ -116,6 +117,49 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
         EXPECT_EQ(read_file(old_output), "an older file that must survive");
     }
+}
+
+TEST(Cli, PathTracingReportsProgressAndWritesTheImage) {
+    test::TempDir dir;
+    auto r = run_clshade("render " + quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf") + " --method path --model lambert --spp 8 --width 40 --height 40 -o " +
+                         quoted(dir / "cornell.exr"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("samples: 8/8 (100%)"), std::string::npos) << r.output;  // not a terminal: plain lines
+    Image image = read_image(dir / "cornell.exr");
+    double sum = 0;
+    for (size_t i = 0; i < image.rgba.size(); i += 4) sum += image.rgba[i];
+    EXPECT_GT(sum, 0.0);
+}
+
+TEST(Cli, InterruptWritesTheSamplesSoFar) {
+    test::TempDir dir;
+    // A script starts clshade in the background, waits until it reports progress (so the
+    // handler is installed: before that, a background job ignores SIGINT), interrupts it and
+    // waits. The loop gives up after 60 s rather than hang.
+    const auto log = dir / "render.log";
+    const auto script = dir.write("interrupt.sh", "'" + std::string(CLSHADE_BINARY) + "' render " +
+                                                      quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf") +
+                                                      " --method path --spp 16000000 --width 32 --height 32 -o " +
+                                                      quoted(dir / "partial.exr") + " > " + quoted(log) + " 2>&1 &\n"
+                                                      "pid=$!\n"
+                                                      "i=0\n"
+                                                      "while ! grep -q 'samples:' " + quoted(log) + " && [ $i -lt 300 ]; do sleep 0.2; i=$((i+1)); done\n"
+                                                      "kill -INT $pid\n"
+                                                      "wait $pid\n"
+                                                      "status=$?\n"
+                                                      "cat " + quoted(log) + "\n"
+                                                      "exit $status\n");
+    const std::string command = "sh " + quoted(script) + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string output;
+    char buffer[4096];
+    size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
+    const int status = pclose(pipe);
+    EXPECT_EQ(WEXITSTATUS(status), 0) << output;
+    EXPECT_NE(output.find("interrupted: writing the"), std::string::npos) << output;
+    EXPECT_EQ(read_image(dir / "partial.exr").width, 32u);
 }
 
 TEST(Cli, HelpExitsZero) {

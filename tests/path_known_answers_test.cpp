@@ -1,0 +1,201 @@
+// Known answers of the rendering equation, each checked against a confidence interval from
+// the estimator's own per-pixel variance (not a loose constant):
+//   a convex object of albedo a under a uniform environment L gives a L;
+//   a closed sphere of k_d = 0.5 with a point light of intensity pi at its centre gives 1;
+//   a closed furnace of albedo a and emission E gives E / (1 - a);
+//   a square emitter above a Lambertian plane gives Lambert's closed-form polygon irradiance.
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "passes/path_tracing.hpp"
+#include "support/devices.hpp"
+#include "support/test_scenes.hpp"
+
+namespace clshade {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+// Confidence interval half-width in standard errors: a correct estimator is outside it
+// about once in 16 000 runs (two-sided normal tail at 4 sigma).
+constexpr double z_limit = 4.0;
+
+Material lambert(float albedo, glm::vec3 emission = glm::vec3(0)) {
+    Material m;
+    m.kd = m.ka = glm::vec3(albedo);
+    m.ks = glm::vec3(0);
+    m.emission = emission;
+    return m;
+}
+
+// A sphere whose front faces point inwards, for a camera inside it.
+void append_inward_sphere(Scene& s, float radius, uint32_t segments, uint32_t material) {
+    const size_t first_vertex = s.positions.size(), first_triangle = s.triangles.size();
+    test::append_uv_sphere(s, glm::vec3(0), radius, segments, segments / 2, material);
+    for (size_t v = first_vertex; v < s.normals.size(); ++v) s.normals[v] = -s.normals[v];
+    for (size_t t = first_triangle; t < s.triangles.size(); ++t) std::swap(s.triangles[t].y, s.triangles[t].z);
+}
+
+struct Estimate {
+    double mean = 0, standard_error = 0;
+    size_t pixels = 0;
+};
+
+// The mean over all covered pixels, and its standard error from the per-pixel variances.
+Estimate frame_estimate(const PathTracer& tracer, const GBuffer& g, int channel) {
+    const float background[4] = {0, 0, 0, 0};
+    Image mean = tracer.mean(background), variance = tracer.sample_variance();
+    Estimate e;
+    double variance_sum = 0;
+    for (uint32_t p : g.pixel) {
+        e.mean += mean.rgba[p * 4 + channel];
+        variance_sum += variance.rgba[p * 4 + channel];
+    }
+    e.pixels = g.covered();
+    e.mean /= double(e.pixels);
+    e.standard_error = std::sqrt(variance_sum / tracer.samples_done()) / double(e.pixels);
+    return e;
+}
+
+class PathKnownAnswers : public test::OnEachDevice {};
+
+TEST_P(PathKnownAnswers, ConvexObjectUnderUniformEnvironmentReflectsAlbedoTimesRadiance) {
+    // Analytic sphere (exact normals) and no triangles: every BSDF-sampled ray escapes, and
+    // f cos / pdf = k_d exactly for cosine sampling, so each sample is a L to float rounding.
+    constexpr double albedo = 0.6, environment = 1.7;
+    constexpr double rounding_tolerance = 1e-6;  // k_d/pi cos / (cos/pi) and one product: a few ulp
+    Scene scene;
+    scene.materials = {lambert(float(albedo))};
+    scene.camera = test::origin_camera(0.6f);
+    GBuffer g = test::analytic_sphere_gbuffer(40, 30, 0.6f, {0, 0, -5}, 1.5f);
+    DeviceGBuffer dg = upload_gbuffer(compute(), g);
+    TraceScene trace = prepare_trace_scene(scene);
+    PathTraceSettings settings;
+    settings.model = LightingModel::Lambert;
+    settings.environment = glm::vec3(float(environment));
+    PathTracer tracer(compute(), scene, trace, scene.camera, dg, settings);
+    tracer.add_samples(16);
+    const float background[4] = {0, 0, 0, 0};
+    Image mean = tracer.mean(background), variance = tracer.sample_variance();
+    for (uint32_t p : g.pixel) {
+        ASSERT_NEAR(mean.rgba[p * 4], albedo * environment, rounding_tolerance) << "pixel " << p;
+        ASSERT_LT(variance.rgba[p * 4], 1e-10) << "pixel " << p;
+    }
+}
+
+TEST_P(PathKnownAnswers, ClosedFurnaceGivesEmissionOverOneMinusAlbedo) {
+    // Inside any closed enclosure of uniform albedo a and emission E, radiance is E/(1 - a)
+    // everywhere: the tessellation does not matter.
+    constexpr double albedo = 0.5, emission = 1.0;
+    Scene scene;
+    scene.materials = {lambert(float(albedo), glm::vec3(float(emission)))};
+    append_inward_sphere(scene, 2.0f, 24, 0);
+    test::finish_scene(scene, glm::vec3(0), {0, 0, -1}, 1.2f);
+    GBuffer g = rasterize(scene, scene.camera, 24, 24);
+    ASSERT_EQ(g.covered(), 24u * 24u);
+    DeviceGBuffer dg = upload_gbuffer(compute(), g);
+    TraceScene trace = prepare_trace_scene(scene);
+    PathTraceSettings settings;
+    settings.model = LightingModel::Lambert;
+    settings.bounces = 60;  // the truncated series misses a^61 E/(1-a) ~ 1e-18
+    PathTracer tracer(compute(), scene, trace, scene.camera, dg, settings);
+    tracer.add_samples(64);
+    const double expected = emission / (1 - albedo);
+    for (int c = 0; c < 3; ++c) {
+        Estimate e = frame_estimate(tracer, g, c);
+        EXPECT_GT(e.standard_error, 0.0);
+        std::printf("    channel %d: %.5f +- %.5f (expected %.5f)\n", c, e.mean, e.standard_error, expected);
+        EXPECT_LT(std::fabs(e.mean - expected), z_limit * e.standard_error)
+            << "mean " << e.mean << " +- " << e.standard_error << ", expected " << expected;
+    }
+}
+
+TEST_P(PathKnownAnswers, PointLightInsideClosedSphereGivesRadianceOne) {
+    // k_d = 0.5, intensity pi at the centre of a unit sphere: direct radiance k_d/pi * pi / r^2
+    // = 0.5, and the interreflections double it: L = 0.5 + 0.5 L, L = 1.
+    Scene scene;
+    scene.materials = {lambert(0.5f)};
+    constexpr uint32_t segments = 96;
+    append_inward_sphere(scene, 1.0f, segments, 0);
+    Light light;
+    light.type = LightType::Point;
+    light.position = glm::vec3(0);
+    light.intensity = float(pi);
+    scene.lights = {light};
+    test::finish_scene(scene, glm::vec3(0), {0.3f, 0.2f, -1}, 1.2f);
+    // The facets are nearer the centre than the sphere (and tilted off the radius), which
+    // brightens the direct term by up to 1/cos^2 of half a facet's angle; bound that bias.
+    const double half_facet = pi / segments;
+    const double tessellation_bias = 1.0 / (std::cos(half_facet) * std::cos(half_facet)) - 1.0;
+    GBuffer g = rasterize(scene, scene.camera, 24, 24);
+    DeviceGBuffer dg = upload_gbuffer(compute(), g);
+    TraceScene trace = prepare_trace_scene(scene);
+    PathTraceSettings settings;
+    settings.model = LightingModel::Lambert;
+    settings.bounces = 60;
+    PathTracer tracer(compute(), scene, trace, scene.camera, dg, settings);
+    tracer.add_samples(64);
+    Estimate e = frame_estimate(tracer, g, 0);
+    std::printf("    %.5f +- %.5f (expected 1, tessellation bias up to %.5f)\n", e.mean, e.standard_error, tessellation_bias);
+    EXPECT_LT(std::fabs(e.mean - 1.0), z_limit * e.standard_error + tessellation_bias)
+        << "mean " << e.mean << " +- " << e.standard_error << ", bias bound " << tessellation_bias;
+}
+
+// Irradiance at x (normal n) from a polygon of uniform radiance le (Lambert 1760): E = le/2
+// sum_i beta_i (n . unit(a_i x b_i)), a_i, b_i the unit vectors to consecutive corners.
+double polygon_irradiance(glm::dvec3 x, glm::dvec3 n, const std::vector<glm::dvec3>& corners, double le) {
+    double sum = 0;
+    for (size_t i = 0; i < corners.size(); ++i) {
+        glm::dvec3 a = glm::normalize(corners[i] - x), b = glm::normalize(corners[(i + 1) % corners.size()] - x);
+        sum += std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)) * glm::dot(n, glm::normalize(glm::cross(a, b)));
+    }
+    return le / 2 * std::fabs(sum);
+}
+
+TEST_P(PathKnownAnswers, SquareEmitterAbovePlaneMatchesLambertsPolygonFormula) {
+    constexpr double albedo = 0.8, radiance = 3.0;
+    Scene scene;
+    scene.materials = {lambert(float(albedo)), lambert(0.0f, glm::vec3(float(radiance)))};
+    test::append_grid(scene, {-3, 0, 3}, {6, 0, 0}, {0, 0, -6}, 6, 0);  // the plane, facing up
+    // The emitter, 1 x 1 at height 1, facing down (its back faces the camera above and is
+    // culled, so the camera sees the plane through it).
+    const std::vector<glm::dvec3> corners = {{-0.5, 1, -0.5}, {0.5, 1, -0.5}, {0.5, 1, 0.5}, {-0.5, 1, 0.5}};
+    test::append_grid(scene, glm::vec3(corners[0]), {1, 0, 0}, {0, 0, 1}, 1, 1);
+    test::finish_scene(scene, {0.0f, 4.0f, 0.01f}, glm::vec3(0), 1.0f);
+    GBuffer g = rasterize(scene, scene.camera, 32, 32);
+    DeviceGBuffer dg = upload_gbuffer(compute(), g);
+    TraceScene trace = prepare_trace_scene(scene);
+    PathTraceSettings settings;
+    settings.model = LightingModel::Lambert;
+    settings.bounces = 1;  // direct light only: what the formula gives
+    PathTracer tracer(compute(), scene, trace, scene.camera, dg, settings);
+    tracer.add_samples(256);
+    const float background[4] = {0, 0, 0, 0};
+    Image mean = tracer.mean(background), variance = tracer.sample_variance();
+    size_t outside = 0, tested = 0;
+    double z_sum_squares = 0;
+    for (size_t i = 0; i < g.covered(); ++i) {
+        if (g.material[i] != 0) continue;
+        const glm::dvec3 x(g.px[i], g.py[i], g.pz[i]);
+        const double expected = albedo / pi * polygon_irradiance(x, {0, 1, 0}, corners, radiance);
+        const double m = mean.rgba[g.pixel[i] * 4], se = std::sqrt(variance.rgba[g.pixel[i] * 4] / 256.0);
+        if (!(se > 0)) continue;
+        const double z = (m - expected) / se;
+        outside += std::fabs(z) > 5.0;  // per-pixel 5 sigma: ~6e-7 each, so none expected
+        z_sum_squares += z * z;
+        ++tested;
+    }
+    std::printf("    %zu pixels, mean z^2 %.3f\n", tested, z_sum_squares / double(tested));
+    ASSERT_GT(tested, g.covered() / 2);
+    EXPECT_EQ(outside, 0u);
+    // The z values of a correct estimator have unit variance: their mean square is 1 with a
+    // standard error of sqrt(2/tested) (~0.07 here); 0.5 is far outside for a biased one.
+    EXPECT_NEAR(z_sum_squares / double(tested), 1.0, 0.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, PathKnownAnswers, testing::ValuesIn(test::test_devices()),
+                         test::device_test_name);
+
+}  // namespace
+}  // namespace clshade
