@@ -15,5 +15,7 @@ foreach(src IN LISTS CLSHADE_TEST_SOURCES)
   target_compile_options(${name} PRIVATE ${CLSHADE_WARNINGS})
   target_link_libraries(${name} PRIVATE clshade_test_support GTest::gtest_main)
   add_dependencies(${name} clshade)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Discovered when ctest runs, not at build time: the device-parameterised test names depend
+  # on the OpenCL devices present then (POCL_DEVICES set by scripts/test.sh).
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()

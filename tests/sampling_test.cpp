@@ -28,21 +28,23 @@ std::vector<float> uniforms(uint32_t n, uint32_t seed) {
 
 class Sampling : public test::OnEachDevice {
 protected:
-    // Runs probe `name` over (u, v) (and the scalar n, if given) and returns `width` floats each.
+    // Runs probe `name` over `count` items (default: one per element of u) of input u (and v
+    // and the scalar n, if given) and returns `width` floats per item.
     std::vector<float> run(const char* name, const std::vector<float>& u, const std::vector<float>* v, int width,
-                           const float* n = nullptr) {
-        std::vector<float> out(u.size() * size_t(width));
+                           const float* n = nullptr, size_t count = 0) {
+        if (count == 0) count = u.size();
+        std::vector<float> out(count * size_t(width));
         cl::Buffer bu = compute().upload(u), bout = compute().allocate(out.size() * sizeof(float));
         cl::Buffer bv = v ? compute().upload(*v) : bu;
         with_cl_errors([&] {
             cl::Kernel k(compute().program("kernels/sampling_probe.cl"), name);
             int a = 0;
-            k.setArg(a++, cl_uint(u.size()));
+            k.setArg(a++, cl_uint(count));
             if (n) k.setArg(a++, *n);
             k.setArg(a++, bu);
             if (v) k.setArg(a++, bv);
             k.setArg(a++, bout);
-            compute().launch_1d(k, u.size());
+            compute().launch_1d(k, count);
             compute().queue().enqueueReadBuffer(bout, CL_TRUE, 0, out.size() * sizeof(float), out.data());
         });
         return out;
@@ -193,7 +195,7 @@ TEST_P(Sampling, ShadingFrameIsOrthonormal) {
         if (i == 2) n = {1, 0, 0};
         normals.insert(normals.end(), {n.x, n.y, n.z});
     }
-    auto frame = run("probe_basis", normals, nullptr, 2);  // count = normals.size(): only the first 1000 used
+    auto frame = run("probe_basis", normals, nullptr, 6, nullptr, 1000);  // t and b per normal
     constexpr double orthonormal_tolerance = 1e-6;  // a few roundings of unit-sized values
     for (int i = 0; i < 1000; ++i) {
         glm::dvec3 n(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
