@@ -2,7 +2,71 @@
  *   shade_fragments   per covered pixel, with the interpolated normal (fragment shading)
  *   shade_vertices    per vertex, front and (for double-sided scenes) back side
  *   interpolate_vertex_colours  per covered pixel, from the vertex colours (Gouraud) */
+#include "bvh_traverse.h"
 #include "lighting.h"
+#include "ray_offset.h"
+
+/* The scene's BVH, for shadow rays when CLS_SHADOWS is 1 (otherwise unused). */
+typedef struct ClsOccluders {
+    global const ClsBvhNode* nodes;
+    global const ClsTriangle* tris;
+} ClsOccluders;
+
+/* Whether `light` (unit direction L from P) reaches P: always without CLS_SHADOWS; else a
+ * shadow ray from P, offset to the light's side of the surface (normal G), up to the light. */
+inline int cls_unoccluded(const ClsOccluders* occluders, global const ClsLight* light, float3 P, float3 G, float3 L)
+{
+#if CLS_SHADOWS
+    const float3 origin = cls_offset_ray_origin(P, dot(L, G) >= 0.0f ? G : -G);
+    float distance = INFINITY;
+    if (light->type != CLS_LIGHT_DIRECTIONAL) distance = length((float3)(light->px, light->py, light->pz) - origin);
+    return !cls_trace_any(occluders->nodes, occluders->tris, origin, L, distance);
+#else
+    return 1;
+#endif
+}
+
+
+/* Outgoing light at P with shading normal N (fallback G) seen from `eye`. */
+inline float3 cls_shade_point(float3 P, float3 N_in, float3 G_in, float3 eye,
+                              global const ClsMaterial* m, global const ClsLight* lights,
+                              const ClsShadeParams* params, const ClsOccluders* occluders)
+{
+    float3 colour = (float3)(0.0f);
+#if CLS_HAS_EMISSION
+    colour += (float3)(m->e_r, m->e_g, m->e_b);
+#endif
+#if CLS_HAS_AMBIENT
+    colour = cls_clamp_finite(colour + (float3)(m->ka_r, m->ka_g, m->ka_b) *
+                              (float3)(params->ambient_r, params->ambient_g, params->ambient_b));
+#endif
+    float3 N = (float3)(0.0f), V = (float3)(0.0f); /* V stays unused when there is no view direction */
+    float length;
+    if (!cls_normalize(N_in, &N, &length) && !cls_normalize(G_in, &N, &length))
+        return colour;  /* no usable normal: ambient and emission only */
+    const int has_view = cls_normalize(eye - P, &V, &length);
+    float3 G;
+    if (!cls_normalize(G_in, &G, &length)) G = N;  /* vertices have no geometric normal */
+
+    uint first = 0;
+#if CLS_HAS_DIRECTIONAL
+    for (uint i = 0; i < params->directional_count; ++i) {
+        float3 L, E;
+        if (cls_light_at(&lights[i], P, &L, &E) && cls_unoccluded(occluders, &lights[i], P, G, L))
+            colour = cls_clamp_finite(colour + cls_reflect_light(N, V, L, E, has_view, m));
+    }
+#endif
+    first += params->directional_count;
+#if CLS_HAS_POINT || CLS_HAS_SPOT
+    const uint end = first + params->point_count + params->spot_count;
+    for (uint i = first; i < end; ++i) {
+        float3 L, E;
+        if (cls_light_at(&lights[i], P, &L, &E) && cls_unoccluded(occluders, &lights[i], P, G, L))
+            colour = cls_clamp_finite(colour + cls_reflect_light(N, V, L, E, has_view, m));
+    }
+#endif
+    return colour;
+}
 
 kernel void shade_fragments(const ClsShadeParams params,
                             global const uint* restrict pixel,
@@ -15,14 +79,17 @@ kernel void shade_fragments(const ClsShadeParams params,
                             global const uint* restrict material,
                             global const ClsMaterial* restrict materials,
                             global const ClsLight* restrict lights,
+                            global const ClsBvhNode* restrict nodes,
+                            global const ClsTriangle* restrict tris,
                             global float4* restrict image)
 {
     const uint i = get_global_id(0);
     if (i >= params.count) return;
+    const ClsOccluders occluders = {nodes, tris};
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
     const float3 colour = cls_shade_point((float3)(px[i], py[i], pz[i]), (float3)(nx[i], ny[i], nz[i]),
                                           (float3)(gx[i], gy[i], gz[i]), eye, &materials[material[i]],
-                                          lights, &params);
+                                          lights, &params, &occluders);
     image[pixel[i]] = (float4)(colour, 1.0f);
 }
 
@@ -34,16 +101,19 @@ kernel void shade_vertices(const ClsShadeParams params,
                            global const uint* restrict vertex_material,
                            global const ClsMaterial* restrict materials,
                            global const ClsLight* restrict lights,
+                           global const ClsBvhNode* restrict nodes,
+                           global const ClsTriangle* restrict tris,
                            global float4* restrict colours)
 {
     const uint v = get_global_id(0);
     if (v >= params.count) return;
+    const ClsOccluders occluders = {nodes, tris};
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
     const float3 P = vload3(v, positions), N = vload3(v, normals);
     global const ClsMaterial* m = &materials[vertex_material[v]];
-    colours[v] = (float4)(cls_shade_point(P, N, (float3)(0.0f), eye, m, lights, &params), 1.0f);
+    colours[v] = (float4)(cls_shade_point(P, N, (float3)(0.0f), eye, m, lights, &params, &occluders), 1.0f);
 #if CLS_HAS_DOUBLE_SIDED
-    colours[params.count + v] = (float4)(cls_shade_point(P, -N, (float3)(0.0f), eye, m, lights, &params), 1.0f);
+    colours[params.count + v] = (float4)(cls_shade_point(P, -N, (float3)(0.0f), eye, m, lights, &params, &occluders), 1.0f);
 #endif
 }
 

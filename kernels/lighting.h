@@ -130,43 +130,4 @@ inline float3 cls_reflect_light(float3 N, float3 V, float3 L, float3 E, int has_
     return result;
 }
 
-/* Outgoing light at P with shading normal N (fallback G) seen from `eye`. */
-inline float3 cls_shade_point(float3 P, float3 N_in, float3 G_in, float3 eye,
-                              global const ClsMaterial* m, global const ClsLight* lights,
-                              const ClsShadeParams* params)
-{
-    float3 colour = (float3)(0.0f);
-#if CLS_HAS_EMISSION
-    colour += (float3)(m->e_r, m->e_g, m->e_b);
-#endif
-#if CLS_HAS_AMBIENT
-    colour = cls_clamp_finite(colour + (float3)(m->ka_r, m->ka_g, m->ka_b) *
-                              (float3)(params->ambient_r, params->ambient_g, params->ambient_b));
-#endif
-    float3 N = (float3)(0.0f), V = (float3)(0.0f); /* V stays unused when there is no view direction */
-    float length;
-    if (!cls_normalize(N_in, &N, &length) && !cls_normalize(G_in, &N, &length))
-        return colour;  /* no usable normal: ambient and emission only */
-    const int has_view = cls_normalize(eye - P, &V, &length);
-
-    uint first = 0;
-#if CLS_HAS_DIRECTIONAL
-    for (uint i = 0; i < params->directional_count; ++i) {
-        float3 L, E;
-        if (cls_light_at(&lights[i], P, &L, &E))
-            colour = cls_clamp_finite(colour + cls_reflect_light(N, V, L, E, has_view, m));
-    }
-#endif
-    first += params->directional_count;
-#if CLS_HAS_POINT || CLS_HAS_SPOT
-    const uint end = first + params->point_count + params->spot_count;
-    for (uint i = first; i < end; ++i) {
-        float3 L, E;
-        if (cls_light_at(&lights[i], P, &L, &E))
-            colour = cls_clamp_finite(colour + cls_reflect_light(N, V, L, E, has_view, m));
-    }
-#endif
-    return colour;
-}
-
 #endif /* CLSHADE_LIGHTING_H */

@@ -3,6 +3,7 @@
 // and 0 to 32 lights, on every OpenCL device.
 #include <gtest/gtest.h>
 
+#include "bvh/bvh.hpp"
 #include "passes/direct_lighting.hpp"
 #include "raster/gbuffer.hpp"
 #include "support/devices.hpp"
@@ -57,6 +58,37 @@ TEST_P(DirectLighting, WholeFrameMatchesReference) {
         EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
         std::printf("    %-26s %s\n", setup.name, c.describe().c_str());
     }
+}
+
+TEST_P(DirectLighting, WithShadowsMatchesReference) {
+    const auto& [device, model, normalization, shading] = GetParam();
+    ComputeContext compute(all_devices().at(device.index));
+    Scene scene = test::lighting_test_scene();
+    std::mt19937 rng(4321);
+    scene.lights = test::random_lights(rng, 6, test::AllKinds);
+    GBuffer g = rasterize(scene, scene.camera, 173, 97);
+    Bvh bvh = build_bvh(scene);
+    LightingSettings settings;
+    settings.model = model;
+    settings.normalization = normalization;
+    settings.shading = shading;
+    settings.shadows = true;
+    Image kernel = render_direct_lighting(compute, upload_scene(compute, scene, scene.camera, &bvh),
+                                          upload_gbuffer(compute, g), settings);
+    ReferenceFrame reference = reference_direct_lighting(scene, scene.camera, g, settings, 0, &bvh);
+    test::LightingComparison c = test::compare_lighting(kernel, reference);
+    settings.shadows = false;
+    ReferenceFrame unshadowed = reference_direct_lighting(scene, scene.camera, g, settings);
+    size_t darker = 0;
+    for (size_t i = 0; i < reference.image.rgba.size(); ++i) darker += reference.image.rgba[i] < unshadowed.image.rgba[i];
+    // Shadow rays from the same float origin, traced in float by the kernel and in double by
+    // the reference, can disagree where they graze an occluder's silhouette: each such pixel
+    // is off by a whole light. Allow them up to this fraction of the values.
+    constexpr double shadow_edge_fraction = 0.005;
+    std::printf("    %s; %zu values darkened by shadows\n", c.describe().c_str(), darker);
+    EXPECT_EQ(c.non_finite, 0u);
+    EXPECT_LE(double(c.over_tolerance), shadow_edge_fraction * double(c.values)) << c.describe();
+    EXPECT_GT(darker, c.values / 50) << "the scene should have shadows";
 }
 
 std::string param_name(const testing::TestParamInfo<Param>& info) {

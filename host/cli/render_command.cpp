@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "bvh/bvh.hpp"
 #include "cl/compute_context.hpp"
 #include "cli/commands.hpp"
 #include "cli/default_scene.hpp"
@@ -36,6 +37,7 @@ struct RenderOptions {
     std::string model = "blinn-phong", shading = "fragment", normalization = "classic", power = "exp-log1p";
     bool fast_math = false;
     bool reference = false;
+    bool shadows = false;
     std::string method = "direct";
     uint32_t spp = 64, seed = 1, bounces = 5;
     double time_limit = 0;
@@ -70,7 +72,8 @@ std::string describe_pass(const RenderOptions& o) {
     if (o.method == "path")
         return "path tracing, " + o.model + ", " + std::to_string(o.spp) + " spp, " + std::to_string(o.bounces) +
                " bounces, seed " + std::to_string(o.seed);
-    return o.model + ", " + o.shading + " shading, " + o.normalization + (o.fast_math ? ", fast math" : "");
+    return o.model + ", " + o.shading + " shading, " + o.normalization + (o.shadows ? ", shadows" : "") +
+           (o.fast_math ? ", fast math" : "");
 }
 
 // Error of the kernel's frame against the double-precision reference, over covered pixels.
@@ -157,13 +160,19 @@ void run_render(const RenderOptions& options) {
     lighting.normalization = parse_normalization(options.normalization);
     lighting.power = parse_power(options.power);
     lighting.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
+    lighting.shadows = options.shadows;
+    Bvh bvh;
+    if (options.shadows && options.method == "direct") bvh = timer.time("bvh", [&] { return build_bvh(scene); });
     const bool lit = options.view == "lit";
     Image image;
     if (lit && options.method == "path") {
         image = render_path_traced(options, scene, compute, device_gbuffer, timer);
     } else {
         DeviceScene device_scene;
-        if (lit) device_scene = timer.time("upload scene", [&] { return upload_scene(compute, scene, scene.camera); });
+        if (lit)
+            device_scene = timer.time("upload scene", [&] {
+                return upload_scene(compute, scene, scene.camera, options.shadows ? &bvh : nullptr);
+            });
         timer.time("build", [&] {
             if (lit) build_direct_lighting(compute, device_scene, lighting);
             else compute.program("kernels/gbuffer_view.cl");
@@ -189,7 +198,9 @@ void run_render(const RenderOptions& options) {
         if (!lit || options.method != "direct")
             throw InputError("--reference compares the direct-lighting pass; use it with --view lit --method direct");
         ReferenceFrame reference =
-            timer.time("reference", [&] { return reference_direct_lighting(scene, scene.camera, gbuffer, lighting); });
+            timer.time("reference", [&] {
+                return reference_direct_lighting(scene, scene.camera, gbuffer, lighting, 0, options.shadows ? &bvh : nullptr);
+            });
         print_reference_error(image, reference.image);
     }
 
@@ -256,6 +267,7 @@ Command add_render_command(CLI::App& app) {
         ->delimiter(',')
         ->expected(1, 3)
         ->check(CLI::NonNegativeNumber);
+    render->add_flag("--shadows", options->shadows, "Direct lighting: shadow rays through a BVH of the scene");
     render->add_flag("--fast-math", options->fast_math, "Build kernels with -cl-fast-relaxed-math (less accurate)");
     render->add_flag("--reference", options->reference,
                      "Also render with the scalar double-precision reference and print the error");

@@ -1,5 +1,6 @@
 #include "passes/direct_lighting.hpp"
 
+#include "common/error.hpp"
 #include "passes/scene_packing.hpp"
 
 namespace clshade {
@@ -28,7 +29,7 @@ std::vector<float> flatten(const std::vector<T>& vectors) {
 
 }  // namespace
 
-DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Camera& camera) {
+DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Camera& camera, const Bvh* bvh) {
     DeviceScene d;
     d.features = features_of(scene);
     PackedLights lights = pack_lights(scene.lights);
@@ -45,6 +46,9 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     for (const auto& t : scene.triangles) triangles.insert(triangles.end(), {t.x, t.y, t.z});
     d.triangles = compute.upload(triangles);
     d.vertex_material = compute.upload(vertex_materials(scene));
+    d.has_bvh = bvh != nullptr;
+    d.bvh_nodes = bvh ? compute.upload(bvh->nodes) : compute.allocate(sizeof(ClsBvhNode));
+    d.bvh_triangles = bvh ? compute.upload(bvh->triangles) : compute.allocate(sizeof(ClsTriangle));
     return d;
 }
 
@@ -55,6 +59,8 @@ cl::Program build_direct_lighting(ComputeContext& compute, const DeviceScene& sc
 
 cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
                                    const DeviceGBuffer& g, const LightingSettings& settings) {
+    if (settings.shadows && !scene.has_bvh)
+        throw RuntimeError("shadows need the scene uploaded with its BVH (upload_scene(..., &bvh))");
     cl::Buffer image = allocate_image(compute, g.width, g.height, settings.background);
     cl::Program program = build_direct_lighting(compute, scene, settings);
     with_cl_errors([&] {
@@ -62,7 +68,7 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
             cl::Kernel k(program, "shade_fragments");
             k.setArg(0, shade_params(scene, g.count));
             set_buffer_args(k, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz, &g.material,
-                               &scene.materials, &scene.lights, &image});
+                               &scene.materials, &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &image});
             compute.launch_1d(k, g.count);
             return;
         }
@@ -71,7 +77,7 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
         cl::Kernel shade(program, "shade_vertices");
         shade.setArg(0, shade_params(scene, scene.vertex_count));
         set_buffer_args(shade, 1, {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials,
-                               &scene.lights, &colours});
+                                   &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &colours});
         compute.launch_1d(shade, scene.vertex_count);
 
         cl::Kernel interpolate(program, "interpolate_vertex_colours");

@@ -2,6 +2,7 @@
 // or vertex shading interpolated per pixel. Its reference is reference_direct_lighting().
 #pragma once
 
+#include "bvh/bvh.hpp"
 #include "cl/compute_context.hpp"
 #include "image/image.hpp"
 #include "passes/device_gbuffer.hpp"
@@ -17,9 +18,13 @@ struct DeviceScene {
     uint32_t directional = 0, point = 0, spot = 0;  // lights of each kind, in that order
     glm::vec3 eye{0.0f}, ambient{0.0f};
     cl::Buffer materials, lights, positions, normals, triangles, vertex_material;
+    bool has_bvh = false;
+    cl::Buffer bvh_nodes, bvh_triangles;  // the occluders, when given (else placeholders)
 };
 
-DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Camera& camera);
+// `bvh`, if given, is uploaded for shadow rays (LightingSettings::shadows).
+DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Camera& camera,
+                         const Bvh* bvh = nullptr);
 
 // Builds the specialised program now (so callers can time the build apart from the run).
 cl::Program build_direct_lighting(ComputeContext& compute, const DeviceScene& scene,

@@ -64,6 +64,7 @@ BuildConfig lighting_build_config(const FeatureSet& f, const LightingSettings& s
         {"CLS_HAS_AMBIENT", f.ambient},
         {"CLS_HAS_EMISSION", f.emission},
         {"CLS_HAS_DOUBLE_SIDED", f.double_sided},
+        {"CLS_SHADOWS", s.shadows},
     };
     return config;
 }

@@ -22,6 +22,8 @@ struct LightingSettings {
     Shading shading = Shading::Fragment;
     PowerForm power = PowerForm::Exp1p;
     AccuracyMode accuracy = AccuracyMode::Exact;
+    // Shadow rays through the scene's BVH (upload_scene must have been given one).
+    bool shadows = false;
     float background[4] = {0, 0, 0, 0};  // uncovered pixels
 };
 

@@ -1,5 +1,8 @@
 #include "reference/direct_lighting_reference.hpp"
 
+#include "bvh/ray_offset.hpp"
+#include "common/error.hpp"
+#include "reference/ray_reference.hpp"
 #include "reference/reference_shading.hpp"
 
 #include <algorithm>
@@ -23,7 +26,8 @@ constexpr double float_max = FLT_MAX;
 }  // namespace
 
 ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s, dvec3 P, dvec3 N_in, dvec3 G_in,
-                                  dvec3 eye, uint32_t material) {
+                                  dvec3 eye, uint32_t material, const Bvh* bvh) {
+    if (s.shadows && !bvh) throw RuntimeError("reference shadows need the scene's BVH");
     const Material& m = scene.materials[material];
     ShadedPoint out;
     out.colour = clamp_finite(dvec3(m.emission) + dvec3(m.ka) * dvec3(scene.ambient));
@@ -32,11 +36,22 @@ ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s,
     double length;
     if (!normalize(N_in, N, length) && !normalize(G_in, N, length)) return out;
     bool has_view = normalize(eye - P, V, length);
+    dvec3 G;
+    if (!normalize(G_in, G, length)) G = N;
+    // A shadow ray from the same float origin as the kernel's, traced in double.
+    auto unoccluded = [&](const Light& light, dvec3 L) {
+        if (!s.shadows) return true;
+        const glm::vec3 origin = offset_ray_origin(glm::vec3(P), glm::vec3(glm::dot(L, G) >= 0 ? G : -G));
+        const float distance = light.type == LightType::Directional
+                                   ? INFINITY
+                                   : float(glm::length(dvec3(light.position) - dvec3(origin)));
+        return !reference_any_hit(scene, *bvh, Ray{origin, glm::vec3(L), distance});
+    };
     // Lights in the kernel's order (directional, point, spot), so sums round alike.
     for (LightType type : {LightType::Directional, LightType::Point, LightType::Spot}) {
         for (const Light& light : scene.lights) {
             Incident in;
-            if (light.type != type || !ref::light_at(light, P, in)) continue;
+            if (light.type != type || !ref::light_at(light, P, in) || !unoccluded(light, in.L)) continue;
             ShadedPoint term = ref::reflect_light(s, m, N, V, has_view, in);
             out.colour = clamp_finite(out.colour + term.colour);
             out.error_scale += term.error_scale;
@@ -46,7 +61,8 @@ ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s,
 }
 
 ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camera, const GBuffer& g,
-                                         const LightingSettings& s, unsigned threads) {
+                                         const LightingSettings& s, unsigned threads, const Bvh* bvh) {
+    if (s.shadows && !bvh) throw RuntimeError("reference shadows need the scene's BVH");  // before any thread
     ReferenceFrame frame{Image(g.width, g.height), std::vector<float>(size_t(g.width) * g.height, 0.0f)};
     Image& image = frame.image;
     for (size_t p = 0; p < image.rgba.size(); ++p) image.rgba[p] = s.background[p % 4];
@@ -62,8 +78,8 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
         back.resize(scene.positions.size());
         for (size_t v = 0; v < scene.positions.size(); ++v) {
             dvec3 P(scene.positions[v]), N(scene.normals[v]);
-            front[v] = reference_shade_point(scene, s, P, N, dvec3(0.0), eye, vertex_material[v]);
-            back[v] = reference_shade_point(scene, s, P, -N, dvec3(0.0), eye, vertex_material[v]);
+            front[v] = reference_shade_point(scene, s, P, N, dvec3(0.0), eye, vertex_material[v], bvh);
+            back[v] = reference_shade_point(scene, s, P, -N, dvec3(0.0), eye, vertex_material[v], bvh);
         }
     }
 
@@ -72,7 +88,7 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
             ShadedPoint c;
             if (s.shading == Shading::Fragment) {
                 c = reference_shade_point(scene, s, {g.px[i], g.py[i], g.pz[i]}, {g.nx[i], g.ny[i], g.nz[i]},
-                                          {g.gx[i], g.gy[i], g.gz[i]}, eye, g.material[i]);
+                                          {g.gx[i], g.gy[i], g.gz[i]}, eye, g.material[i], bvh);
             } else {
                 const glm::uvec3 tri = scene.triangles[g.triangle[i]];
                 const dvec3 p0(scene.positions[tri.x]);

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "bvh/bvh.hpp"
 #include "image/image.hpp"
 #include "passes/lighting_settings.hpp"
 #include "raster/gbuffer.hpp"
@@ -25,9 +26,11 @@ struct ShadedPoint {
 };
 
 // Outgoing light at one point: P position, N shading normal, G fallback normal, `eye` the
-// viewer, `material` index into scene.materials.
+// viewer, `material` index into scene.materials. With settings.shadows, `bvh` gives the
+// occluders (reference_any_hit: the reference's own traversal).
 ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& settings, glm::dvec3 P,
-                                  glm::dvec3 N, glm::dvec3 G, glm::dvec3 eye, uint32_t material);
+                                  glm::dvec3 N, glm::dvec3 G, glm::dvec3 eye, uint32_t material,
+                                  const Bvh* bvh = nullptr);
 
 struct ReferenceFrame {
     Image image;                     // what the kernel should produce
@@ -37,6 +40,7 @@ struct ReferenceFrame {
 // The whole frame, as the kernel computes it (fragment or vertex shading), on `threads`
 // threads (0: all cores).
 ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camera, const GBuffer& gbuffer,
-                                         const LightingSettings& settings, unsigned threads = 0);
+                                         const LightingSettings& settings, unsigned threads = 0,
+                                         const Bvh* bvh = nullptr);
 
 }  // namespace clshade
