@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export POCL_DEVICES="${POCL_DEVICES:-pthread}"
-clshade=./build/clshade
+clshade=${CLSHADE:-./build/clshade}
 [ -x "$clshade" ] || { echo "build clshade first (scripts/setup.sh)" >&2; exit 1; }
 img=docs/images
 tmp=$(mktemp -d)
@@ -28,4 +28,13 @@ for detail in low high; do
 done
 oiiotool "$tmp/torus_low_vertex.png" "$tmp/torus_low_fragment.png" \
          "$tmp/torus_high_vertex.png" "$tmp/torus_high_fragment.png" --mosaic 2x2 -o $img/vertex_vs_fragment.png
-echo "wrote $img/default.png $img/models.png $img/vertex_vs_fragment.png"
+# The Cornell box by path tracing: 16, 256 and 4096 samples per pixel, and direct light only
+# (one bounce) beside full global illumination at 256.
+size="--width 192 --height 192"
+for spp in 16 256 4096; do
+  $clshade render scenes/cornell.gltf --method path --model lambert --spp $spp $size -o "$tmp/cornell_$spp.png"
+done
+$clshade render scenes/cornell.gltf --method path --model lambert --spp 256 --bounces 1 $size -o "$tmp/cornell_direct.png"
+oiiotool "$tmp/cornell_16.png" "$tmp/cornell_256.png" "$tmp/cornell_4096.png" --mosaic 3x1 -o $img/cornell_spp.png
+oiiotool "$tmp/cornell_direct.png" "$tmp/cornell_256.png" --mosaic 2x1 -o $img/cornell_direct_vs_gi.png
+echo "wrote $img/default.png $img/models.png $img/vertex_vs_fragment.png $img/cornell_spp.png $img/cornell_direct_vs_gi.png"

@@ -1,5 +1,7 @@
 #include "bench/bench_scene.hpp"
 
+#include "scene/procedural.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,55 +14,6 @@ namespace clshade {
 namespace {
 
 constexpr float pi = std::numbers::pi_v<float>;
-
-void add_triangle(Scene& s, uint32_t a, uint32_t b, uint32_t c, uint32_t material) {
-    s.triangles.emplace_back(a, b, c);
-    s.triangle_material.push_back(material);
-}
-
-// Counter-clockwise seen from above (+y), exact vertex normals.
-void append_uv_sphere(Scene& s, glm::vec3 centre, float radius, uint32_t segments, uint32_t rings,
-                      uint32_t material) {
-    const auto first = static_cast<uint32_t>(s.positions.size());
-    const auto first_triangle = static_cast<uint32_t>(s.triangles.size());
-    for (uint32_t r = 0; r <= rings; ++r) {
-        const float theta = pi * float(r) / float(rings);
-        for (uint32_t k = 0; k <= segments; ++k) {
-            const float phi = 2 * pi * float(k) / float(segments);
-            const glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
-            s.positions.push_back(centre + radius * n);
-            s.normals.push_back(n);
-        }
-    }
-    const uint32_t row = segments + 1;
-    for (uint32_t r = 0; r < rings; ++r)
-        for (uint32_t k = 0; k < segments; ++k) {
-            const uint32_t a = first + r * row + k, b = a + 1, c = a + row, d = c + 1;
-            if (r != 0) add_triangle(s, a, c, b, material);  // the poles' rows are fans
-            if (r != rings - 1) add_triangle(s, b, c, d, material);
-        }
-    s.meshes.push_back({"sphere", first_triangle, static_cast<uint32_t>(s.triangles.size()) - first_triangle});
-}
-
-// The plane y = 0 over [x0, x1] x [z0, z1], facing +y, in cells x cells squares (so that
-// vertex shading has vertices to interpolate between, not four far corners).
-void append_ground(Scene& s, float x0, float x1, float z0, float z1, uint32_t cells, uint32_t material) {
-    const auto first = static_cast<uint32_t>(s.positions.size());
-    const auto first_triangle = static_cast<uint32_t>(s.triangles.size());
-    for (uint32_t j = 0; j <= cells; ++j)
-        for (uint32_t i = 0; i <= cells; ++i) {
-            const float u = float(i) / float(cells), v = float(j) / float(cells);
-            s.positions.emplace_back(x0 + (x1 - x0) * u, 0.0f, z1 + (z0 - z1) * v);
-            s.normals.emplace_back(0.0f, 1.0f, 0.0f);
-        }
-    for (uint32_t j = 0; j < cells; ++j)
-        for (uint32_t i = 0; i < cells; ++i) {
-            const uint32_t a = first + j * (cells + 1) + i, b = a + 1, c = a + cells + 1, d = c + 1;
-            add_triangle(s, a, b, d, material);
-            add_triangle(s, a, d, c, material);
-        }
-    s.meshes.push_back({"ground", first_triangle, static_cast<uint32_t>(s.triangles.size()) - first_triangle});
-}
 
 Material material(glm::vec3 kd, glm::vec3 ks, float ns) {
     Material m;
@@ -88,7 +41,7 @@ BenchScene bench_scene() {
     // Seen from (0, 9, 9) towards (0, 0, -1) with a vertical field of view of 0.8 rad, the top
     // corners of a 16:9 frame meet the ground at x = +-19, z = -17 and the bottom ones at
     // x = +-7, z = 5: this ground covers them with a margin.
-    append_ground(s, -26.0f, 26.0f, -24.0f, 14.0f, 64, 0);
+    append_grid(s, {-26.0f, 0.0f, 14.0f}, {52.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -38.0f}, 64, 0);  // the ground
     constexpr int columns = 9, rows = 6;
     for (int j = 0; j < rows; ++j)
         for (int i = 0; i < columns; ++i) {

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "bvh/ray_offset.hpp"
+#include "scene/procedural.hpp"
 
 namespace clshade {
 
@@ -15,6 +16,8 @@ namespace {
 void quad(Scene& s, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
     const auto i = static_cast<uint32_t>(s.positions.size());
     s.positions.insert(s.positions.end(), {a, b, c, d});
+    const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+    s.normals.insert(s.normals.end(), {n, n, n, n});
     s.triangles.emplace_back(i, i + 1, i + 2);
     s.triangles.emplace_back(i, i + 2, i + 3);
 }
@@ -33,7 +36,6 @@ void block(Scene& s, glm::vec3 lo, glm::vec3 hi) {
 void finish(Scene& s, glm::vec3 eye, glm::vec3 target, float yfov) {
     s.triangle_material.assign(s.triangles.size(), 0);
     s.materials.resize(1);
-    s.normals.assign(s.positions.size(), glm::vec3(0, 1, 0));
     s.bounds_min = s.bounds_max = s.positions.at(0);
     for (auto p : s.positions) {
         s.bounds_min = glm::min(s.bounds_min, p);
@@ -63,39 +65,12 @@ Scene cornell_box_scene() {
 
 Scene sphere_grid_scene(uint32_t side) {
     Scene s;
-    constexpr float pi = std::numbers::pi_v<float>;
-    constexpr uint32_t segments = 100, rings = 50;
     for (uint32_t gy = 0; gy < side; ++gy)
-        for (uint32_t gx = 0; gx < side; ++gx) {
-            const glm::vec3 centre(2.5f * float(gx), 1.0f, -2.5f * float(gy));
-            const auto first = static_cast<uint32_t>(s.positions.size());
-            for (uint32_t r = 0; r <= rings; ++r)
-                for (uint32_t k = 0; k <= segments; ++k) {
-                    const float theta = pi * float(r) / float(rings), phi = 2 * pi * float(k) / float(segments);
-                    s.positions.push_back(centre + glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta),
-                                                             -std::sin(theta) * std::sin(phi)));
-                }
-            const uint32_t row = segments + 1;
-            for (uint32_t r = 0; r < rings; ++r)
-                for (uint32_t k = 0; k < segments; ++k) {
-                    const uint32_t a = first + r * row + k, b = a + 1, c = a + row, d = c + 1;
-                    if (r != 0) s.triangles.emplace_back(a, c, b);
-                    if (r != rings - 1) s.triangles.emplace_back(b, c, d);
-                }
-        }
+        for (uint32_t gx = 0; gx < side; ++gx)
+            append_uv_sphere(s, {2.5f * float(gx), 1.0f, -2.5f * float(gy)}, 1.0f, 100, 50, 0);
     // The floor: 100 x 100 cells.
     const float extent = 2.5f * float(side) + 2.0f;
-    const auto first = static_cast<uint32_t>(s.positions.size());
-    constexpr uint32_t cells = 100;
-    for (uint32_t j = 0; j <= cells; ++j)
-        for (uint32_t i = 0; i <= cells; ++i)
-            s.positions.push_back({-2.0f + extent * float(i) / cells, 0.0f, 2.0f - extent * float(j) / cells});
-    for (uint32_t j = 0; j < cells; ++j)
-        for (uint32_t i = 0; i < cells; ++i) {
-            const uint32_t a = first + j * (cells + 1) + i, b = a + 1, c = a + cells + 1, d = c + 1;
-            s.triangles.emplace_back(a, b, d);
-            s.triangles.emplace_back(a, d, c);
-        }
+    append_grid(s, {-2.0f, 0.0f, 2.0f}, {extent, 0.0f, 0.0f}, {0.0f, 0.0f, -extent}, 100, 0);
     const float mid = 1.25f * float(side - 1);
     finish(s, {mid, 0.45f * extent, 0.35f * extent}, {mid, 0.0f, -mid}, 0.9f);
     return s;

@@ -5,6 +5,7 @@
 
 #include "bench/bench_report.hpp"
 #include "bench/lighting_bench.hpp"
+#include "bench/path_bench.hpp"
 #include "bench/ray_bench.hpp"
 #include "cli/commands.hpp"
 #include "common/error.hpp"
@@ -16,6 +17,7 @@ namespace {
 struct BenchCommandOptions {
     LightingBenchOptions lighting;
     RayBenchOptions rays;
+    PathBenchOptions paths;
     std::string json;
 };
 
@@ -83,9 +85,24 @@ Command add_bench_command(CLI::App& app) {
         ->capture_default_str();
     rays->add_option("--device", r.device, "OpenCL device: index or name substring (default: $CLSHADE_DEVICE, else the widest)");
     rays->add_flag("!--no-reference", r.reference, "Skip the double-precision reference");
-    return {bench, [options, lighting, rays] {
+    CLI::App* paths = bench->add_subcommand(
+        "paths", "Path tracing: camera paths/s (Cornell box, ~1M triangles) beside the reference; RMSE as samples grow");
+    auto& p = options->paths;
+    paths->add_option("--width", p.width, "Image width")->check(CLI::Range(2u, 4096u))->capture_default_str();
+    paths->add_option("--height", p.height, "Image height")->check(CLI::Range(2u, 4096u))->capture_default_str();
+    paths->add_option("--spp", p.samples, "Samples per pixel timed")->check(CLI::Range(1u, 65536u))->capture_default_str();
+    paths->add_option("--bounces", p.bounces, "Path segments")->check(CLI::Range(1u, 64u))->capture_default_str();
+    paths->add_option("--spheres", p.spheres_per_side, "Large scene: this many spheres a side")
+        ->check(CLI::Range(1u, 64u))
+        ->capture_default_str();
+    paths->add_option("--truth-spp", p.convergence_reference_spp, "Samples of the convergence curve's reference image")
+        ->check(CLI::Range(16u, 1u << 20))
+        ->capture_default_str();
+    paths->add_option("--device", p.device, "OpenCL device: index or name substring");
+    return {bench, [options, lighting, rays, paths] {
         if (lighting->parsed()) run_lighting(*options);
         if (rays->parsed()) print_ray_table(std::cout, run_ray_benchmark(options->rays, std::cerr));
+        if (paths->parsed()) print_path_table(std::cout, run_path_benchmark(options->paths, std::cerr));
     }};
 }
 

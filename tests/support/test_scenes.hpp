@@ -5,20 +5,15 @@
 #include <random>
 
 #include "raster/gbuffer.hpp"
+#include "scene/procedural.hpp"
 #include "scene/scene.hpp"
 
 namespace clshade::test {
 
-// Appends a UV sphere (segments around, rings from pole to pole) with exact vertex normals.
-void append_uv_sphere(Scene& scene, glm::vec3 centre, float radius, uint32_t segments, uint32_t rings,
-                      uint32_t material);
-
-// Appends a quad split into cells x cells pairs of triangles, counter-clockwise seen from
-// `normal`'s side, with corner at `origin` and edges `u`, `v`.
-void append_grid(Scene& scene, glm::vec3 origin, glm::vec3 u, glm::vec3 v, uint32_t cells, uint32_t material);
-
-// Sets normals' size, bounds and a camera at `eye` looking at `target` (no other state).
-void finish_scene(Scene& scene, glm::vec3 eye, glm::vec3 target, float yfov = 0.8f);
+// The procedural builders of host/scene/procedural.hpp, as the tests call them.
+using clshade::append_grid;
+using clshade::append_uv_sphere;
+using clshade::finish_scene;
 
 // A scene for lighting tests: five spheres with specular exponents 0, 1, 20, 1000 and
 // 1e6, glossy and matte materials, a ground plane, and a double-sided panel seen from behind.
