@@ -198,11 +198,21 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
     return L;
 }
 
-/* Kahan-compensated accumulation: the running error stays at a float's rounding of the sum,
- * whatever the number of passes (1e5 samples per pixel lose nothing to the 24-bit mantissa). */
-inline void cls_accumulate(global float4* sum, global float4* compensation, uint i, float4 x)
+/* Kahan-compensated sums: the running error stays at a float's rounding of the sum, however
+ * many terms (1e5 samples per pixel lose nothing to the 24-bit mantissa). `c` holds the
+ * negated low-order part lost so far. */
+inline void cls_kahan_add(float3* sum, float3* c, float3 x)
 {
-    const float4 y = x - compensation[i];
+    const float3 y = x - *c;
+    const float3 t = *sum + y;
+    *c = (t - *sum) - y;
+    *sum = t;
+}
+
+/* Adds a pass's compensated sum (x, with its compensation xc) to the device's. */
+inline void cls_accumulate(global float4* sum, global float4* compensation, uint i, float4 x, float4 xc)
+{
+    const float4 y = x - (compensation[i] + xc);
     const float4 t = sum[i] + y;
     compensation[i] = (t - sum[i]) - y;
     sum[i] = t;
@@ -240,14 +250,17 @@ kernel void path_trace(const ClsTraceParams params,
     float3 V;
     if (!cls_normalize((float3)(params.eye_x, params.eye_y, params.eye_z) - first.P, &V, &length)) V = first.N;
 
-    float3 total = (float3)(0.0f), total_squares = (float3)(0.0f);
+    /* The pass's own sums are compensated too (a pass can hold hundreds of samples), and their
+     * compensation is carried into the device sums. */
+    float3 total = (float3)(0.0f), total_c = (float3)(0.0f);
+    float3 squares_total = (float3)(0.0f), squares_c = (float3)(0.0f);
     for (uint k = 0; k < params.sample_count; ++k) {
         float3 L = cls_path(&params, pixel[i], params.sample_begin + k, first, V, materials, lights, emitters,
                             triangle_emitter, nodes, tris, normals, triangles, triangle_material);
         if (!all(isfinite(L))) L = (float3)(0.0f);  /* a failed sample counts as black, never NaN */
-        total += L;
-        total_squares += L * L;
+        cls_kahan_add(&total, &total_c, L);
+        cls_kahan_add(&squares_total, &squares_c, L * L);
     }
-    cls_accumulate(sum, sum_compensation, i, (float4)(total, 0.0f));
-    cls_accumulate(squares, squares_compensation, i, (float4)(total_squares, 0.0f));
+    cls_accumulate(sum, sum_compensation, i, (float4)(total, 0.0f), (float4)(total_c, 0.0f));
+    cls_accumulate(squares, squares_compensation, i, (float4)(squares_total, 0.0f), (float4)(squares_c, 0.0f));
 }

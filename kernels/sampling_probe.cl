@@ -49,3 +49,21 @@ kernel void probe_basis(uint count, global const float* n, global float* out)
     vstore3(t, 2 * i, out);
     vstore3(b, 2 * i + 1, out);
 }
+
+#include "rng.h"
+
+/* cls_random4 for (seed, pixel, sample, bounce, block) given as 5 uints per item. */
+kernel void probe_random(uint count, global const uint* keys, global float* out)
+{
+    const uint i = get_global_id(0);
+    if (i >= count) return;
+    global const uint* k = keys + 5 * i;
+    vstore4(cls_random4(k[0], k[1], k[2], k[3], k[4]), i, out);
+}
+
+/* cls_u01 of given 32-bit words. */
+kernel void probe_u01(uint count, global const uint* words, global float* out)
+{
+    const uint i = get_global_id(0);
+    if (i < count) out[i] = cls_u01(words[i]);
+}

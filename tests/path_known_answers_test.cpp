@@ -37,6 +37,24 @@ void append_inward_sphere(Scene& s, float radius, uint32_t segments, uint32_t ma
     for (size_t t = first_triangle; t < s.triangles.size(); ++t) std::swap(s.triangles[t].y, s.triangles[t].z);
 }
 
+// Gives every triangle its own vertices with the face normal: a flat-shaded mesh, whose
+// shading normals equal its geometric ones (smooth normals on a coarse mesh would send some
+// sampled directions below the facet, ending those paths and losing energy).
+void flatten_normals(Scene& s) {
+    Scene flat = s;
+    flat.positions.clear();
+    flat.normals.clear();
+    for (auto& t : flat.triangles) {
+        const glm::vec3 a = s.positions[t.x], b = s.positions[t.y], c = s.positions[t.z];
+        const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+        const auto first = static_cast<uint32_t>(flat.positions.size());
+        flat.positions.insert(flat.positions.end(), {a, b, c});
+        flat.normals.insert(flat.normals.end(), {n, n, n});
+        t = {first, first + 1, first + 2};
+    }
+    s = std::move(flat);
+}
+
 struct Estimate {
     double mean = 0, standard_error = 0;
     size_t pixels = 0;
@@ -84,13 +102,37 @@ TEST_P(PathKnownAnswers, ConvexObjectUnderUniformEnvironmentReflectsAlbedoTimesR
     }
 }
 
+TEST_P(PathKnownAnswers, AccumulationLosesNothingAtOneHundredThousandSamples) {
+    // Every sample of the environment-lit convex object is the same float a L; after 1e5
+    // samples in many passes, a plain float sum would have drifted by ~1e5 x 2^-24 relative
+    // (its rounding grows with the sum); the compensated sum keeps the mean to float rounding.
+    constexpr double albedo = 0.6, environment = 1.7;
+    constexpr double rounding_tolerance = 1e-6;
+    Scene scene;
+    scene.materials = {lambert(float(albedo))};
+    scene.camera = test::origin_camera(0.6f);
+    GBuffer g = test::analytic_sphere_gbuffer(8, 6, 0.6f, {0, 0, -5}, 1.5f);
+    DeviceGBuffer dg = upload_gbuffer(compute(), g);
+    TraceScene trace = prepare_trace_scene(scene);
+    PathTraceSettings settings;
+    settings.model = LightingModel::Lambert;
+    settings.environment = glm::vec3(float(environment));
+    PathTracer tracer(compute(), scene, trace, scene.camera, dg, settings);
+    for (int pass = 0; pass < 100; ++pass) tracer.add_samples(1000);
+    ASSERT_EQ(tracer.samples_done(), 100000u);
+    const float background[4] = {0, 0, 0, 0};
+    Image mean = tracer.mean(background);
+    for (uint32_t p : g.pixel) ASSERT_NEAR(mean.rgba[p * 4], albedo * environment, rounding_tolerance) << "pixel " << p;
+}
+
 TEST_P(PathKnownAnswers, ClosedFurnaceGivesEmissionOverOneMinusAlbedo) {
     // Inside any closed enclosure of uniform albedo a and emission E, radiance is E/(1 - a)
-    // everywhere: the tessellation does not matter.
+    // everywhere: the tessellation does not matter (flat-shaded, so nothing is lost below facets).
     constexpr double albedo = 0.5, emission = 1.0;
     Scene scene;
     scene.materials = {lambert(float(albedo), glm::vec3(float(emission)))};
     append_inward_sphere(scene, 2.0f, 24, 0);
+    flatten_normals(scene);
     test::finish_scene(scene, glm::vec3(0), {0, 0, -1}, 1.2f);
     GBuffer g = rasterize(scene, scene.camera, 24, 24);
     ASSERT_EQ(g.covered(), 24u * 24u);

@@ -10,6 +10,7 @@
 
 #include "cl/shared_layout.hpp"
 #include "support/chi_square.hpp"
+#include "stochastic/random.hpp"
 #include "support/devices.hpp"
 
 namespace clshade {
@@ -206,6 +207,54 @@ TEST_P(Sampling, ShadingFrameIsOrthonormal) {
         ASSERT_NEAR(glm::dot(t, n), 0.0, orthonormal_tolerance) << i;
         ASSERT_NEAR(glm::dot(b, n), 0.0, orthonormal_tolerance) << i;
     }
+}
+
+TEST_P(Sampling, KernelAndHostDrawTheSameRandomNumbers) {
+    // Awkward counters: zero, the largest values, and ordinary ones.
+    std::vector<cl_uint> keys;
+    std::mt19937 rng(9);
+    for (int i = 0; i < 2000; ++i) {
+        auto next = [&](uint32_t modulo) { return cl_uint(modulo ? rng() % modulo : rng()); };
+        cl_uint k[5] = {next(0), next(4096), next(100000), next(64), next(2)};
+        if (i == 0) k[0] = k[1] = k[2] = k[3] = k[4] = 0;
+        if (i == 1) k[0] = k[1] = k[2] = k[3] = k[4] = 0xffffffffu;
+        keys.insert(keys.end(), k, k + 5);
+    }
+    const size_t n = keys.size() / 5;
+    std::vector<float> device(n * 4);
+    cl::Buffer bk = compute().upload(keys), bout = compute().allocate(device.size() * sizeof(float));
+    with_cl_errors([&] {
+        cl::Kernel k(compute().program("kernels/sampling_probe.cl"), "probe_random");
+        k.setArg(0, cl_uint(n));
+        k.setArg(1, bk);
+        k.setArg(2, bout);
+        compute().launch_1d(k, n);
+        compute().queue().enqueueReadBuffer(bout, CL_TRUE, 0, device.size() * sizeof(float), device.data());
+    });
+    for (size_t i = 0; i < n; ++i) {
+        auto host = random4(keys[5 * i], keys[5 * i + 1], keys[5 * i + 2], keys[5 * i + 3], keys[5 * i + 4]);
+        for (int c = 0; c < 4; ++c) ASSERT_EQ(double(device[4 * i + c]), host[c]) << "item " << i << " number " << c;
+    }
+}
+
+TEST_P(Sampling, UniformsNeverReachOne) {
+    const std::vector<cl_uint> words = {0u, 1u, 0xffu, 0x100u, 0x7fffffffu, 0xfffffeffu, 0xffffff00u, 0xffffffffu};
+    std::vector<float> device(words.size());
+    cl::Buffer bw = compute().upload(words), bout = compute().allocate(device.size() * sizeof(float));
+    with_cl_errors([&] {
+        cl::Kernel k(compute().program("kernels/sampling_probe.cl"), "probe_u01");
+        k.setArg(0, cl_uint(words.size()));
+        k.setArg(1, bw);
+        k.setArg(2, bout);
+        compute().launch_1d(k, words.size());
+        compute().queue().enqueueReadBuffer(bout, CL_TRUE, 0, device.size() * sizeof(float), device.data());
+    });
+    for (size_t i = 0; i < words.size(); ++i) {
+        EXPECT_LT(device[i], 1.0f) << words[i];
+        EXPECT_EQ(double(device[i]), u01(words[i])) << words[i];
+    }
+    EXPECT_EQ(u01(0xffffffffu), 1.0 - 0x1.0p-24);  // the largest, exactly
+    EXPECT_EQ(u01(0u), 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, Sampling, testing::ValuesIn(test::test_devices()), test::device_test_name);
