@@ -121,7 +121,7 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
 
 TEST(Cli, PathTracingReportsProgressAndWritesTheImage) {
     test::TempDir dir;
-    auto r = run_clshade("render " + quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf") + " --method path --model lambert --spp 8 --width 40 --height 40 -o " +
+    auto r = run_clshade("render " + quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf") + " --method path --model lambert --spp 8 --width 40 --height 40 --aov variance,depth -o " +
                          quoted(dir / "cornell.exr"));
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("samples: 8/8 (100%)"), std::string::npos) << r.output;  // not a terminal: plain lines

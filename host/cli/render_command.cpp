@@ -99,7 +99,7 @@ void print_reference_error(const Image& kernel, const Image& reference) {
 
 // The stochastic pass, progressively, until --spp samples, --time-limit or Ctrl-C.
 Image render_path_traced(const RenderOptions& options, const Scene& scene, ComputeContext& compute,
-                         const DeviceGBuffer& gbuffer, StageTimer& timer) {
+                         const DeviceGBuffer& gbuffer, StageTimer& timer, Image& variance) {
     PathTraceSettings settings;
     settings.model = parse_model(options.model);
     settings.seed = options.seed;
@@ -125,7 +125,10 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     else if (result.out_of_time)
         std::cout << "time limit reached: writing " << result.samples << " samples per pixel\n";
     const float background[4] = {0, 0, 0, 0};
-    return timer.time("readback", [&] { return tracer.mean(background); });
+    return timer.time("readback", [&] {
+        variance = tracer.sample_variance();
+        return tracer.mean(background);
+    });
 }
 
 void run_render(const RenderOptions& options) {
@@ -164,9 +167,9 @@ void run_render(const RenderOptions& options) {
     Bvh bvh;
     if (options.shadows && options.method == "direct") bvh = timer.time("bvh", [&] { return build_bvh(scene); });
     const bool lit = options.view == "lit";
-    Image image;
+    Image image, variance;
     if (lit && options.method == "path") {
-        image = render_path_traced(options, scene, compute, device_gbuffer, timer);
+        image = render_path_traced(options, scene, compute, device_gbuffer, timer, variance);
     } else {
         DeviceScene device_scene;
         if (lit)
@@ -206,7 +209,24 @@ void run_render(const RenderOptions& options) {
 
     WriteOptions write_options;
     write_options.exposure = options.exposure;
-    write_options.extra_channels = aov_channels(gbuffer, options.aovs);
+    std::vector<std::string> gbuffer_aovs;
+    for (const auto& aov : options.aovs) {
+        if (aov != "variance") {
+            gbuffer_aovs.push_back(aov);
+            continue;
+        }
+        if (variance.rgba.empty()) throw InputError("--aov variance needs --method path");
+        // The variance of one sample; that of the pixel's mean is this over the sample count.
+        const char* names[3] = {"variance.R", "variance.G", "variance.B"};
+        for (int c = 0; c < 3; ++c) {
+            NamedChannel channel{names[c], std::vector<float>(variance.rgba.size() / 4)};
+            for (size_t p = 0; p < channel.values.size(); ++p) channel.values[p] = variance.rgba[p * 4 + size_t(c)];
+            write_options.extra_channels.push_back(std::move(channel));
+        }
+    }
+    auto gbuffer_channels = aov_channels(gbuffer, gbuffer_aovs);
+    write_options.extra_channels.insert(write_options.extra_channels.begin(), gbuffer_channels.begin(),
+                                        gbuffer_channels.end());
     timer.time("write", [&] {
         for (const auto& output : options.outputs) write_image(output, image, write_options);
     });
@@ -271,9 +291,11 @@ Command add_render_command(CLI::App& app) {
     render->add_flag("--fast-math", options->fast_math, "Build kernels with -cl-fast-relaxed-math (less accurate)");
     render->add_flag("--reference", options->reference,
                      "Also render with the scalar double-precision reference and print the error");
-    render->add_option("--aov", options->aovs, "G-buffer channels added to EXR outputs")
+    render->add_option("--aov", options->aovs,
+                       "Channels added to EXR outputs: G-buffer normal, depth, position; with --method path, "
+                       "the per-pixel variance of one sample")
         ->delimiter(',')
-        ->check(CLI::IsMember({"normal", "depth", "position"}));
+        ->check(CLI::IsMember({"normal", "depth", "position", "variance"}));
     render->add_option("--exposure", options->exposure, "PNG exposure in stops (scale by 2^E)")
         ->check(CLI::Range(-64.0f, 64.0f))->capture_default_str();
     render->add_option("--ambient", options->ambient, "Ambient light intensity: one value or R,G,B (overrides the scene)")
@@ -284,6 +306,9 @@ Command add_render_command(CLI::App& app) {
     return {render, [options] {
         if (options->ambient.size() == 2) throw InputError("--ambient takes one value or three (R,G,B)");
         if (options->environment.size() == 2) throw InputError("--environment takes one value or three (R,G,B)");
+        const auto& aovs = options->aovs;
+        if (std::find(aovs.begin(), aovs.end(), "variance") != aovs.end() && options->method != "path")
+            throw InputError("--aov variance needs --method path");
         run_render(*options);
     }};
 }
