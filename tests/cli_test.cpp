@@ -16,6 +16,7 @@ namespace clshade {
 namespace {
 
 using test::run_clshade;
+using test::run_clshade_with;
 
 std::string quoted(const std::filesystem::path& p) {
     // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, PR 105329) on "'" + string.
@@ -160,6 +161,15 @@ TEST(Cli, InterruptWritesTheSamplesSoFar) {
     EXPECT_EQ(WEXITSTATUS(status), 0) << output;
     EXPECT_NE(output.find("interrupted: writing the"), std::string::npos) << output;
     EXPECT_EQ(read_image(dir / "partial.exr").width, 32u);
+}
+
+TEST(Cli, NoOpenClDeviceIsAClearError) {
+    test::TempDir dir;  // an ICD vendor folder with no driver in it
+    for (const char* command : {"devices", "render -o out.png"}) {
+        auto r = run_clshade_with("OCL_ICD_VENDORS=" + quoted(dir.path()), command);
+        EXPECT_EQ(r.status, 1) << command << "\n" << r.output;
+        EXPECT_NE(r.output.find("no OpenCL device found"), std::string::npos) << command << "\n" << r.output;
+    }
 }
 
 TEST(Cli, HelpExitsZero) {

@@ -48,8 +48,13 @@ std::vector<cl::Device> all_devices() {
     std::vector<cl::Platform> platforms;
     // clGetPlatformIDs reports CL_PLATFORM_NOT_FOUND_KHR (-1001) when no ICD is installed:
     // that means "no devices", not a failure.
-    cl_int status = cl::Platform::get(&platforms);
-    if (status != CL_SUCCESS && status != -1001) throw ClError("clGetPlatformIDs", status);
+    try {
+        cl_int status = cl::Platform::get(&platforms);
+        if (status != CL_SUCCESS && status != -1001) throw ClError("clGetPlatformIDs", status);
+    } catch (const cl::Error& e) {
+        if (e.err() != -1001) throw ClError(e.what(), e.err());
+        platforms.clear();
+    }
     std::vector<cl::Device> devices;
     for (const auto& platform : platforms) {
         std::vector<cl::Device> found;

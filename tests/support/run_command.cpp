@@ -6,9 +6,12 @@
 
 namespace clshade::test {
 
-CommandResult run_clshade(const std::string& arguments) {
+CommandResult run_clshade(const std::string& arguments) { return run_clshade_with("", arguments); }
+
+CommandResult run_clshade_with(const std::string& environment, const std::string& arguments) {
     CommandResult result;
-    std::string command = "'";
+    std::string command = environment.empty() ? std::string() : "env " + environment + " ";
+    command += "'";
     command += CLSHADE_BINARY;
     command += "' " + arguments + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");

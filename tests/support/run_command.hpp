@@ -13,4 +13,7 @@ struct CommandResult {
 // Runs `CLSHADE_BINARY arguments` through the shell (arguments are passed as written).
 CommandResult run_clshade(const std::string& arguments);
 
+// The same with `environment` ("NAME=value ...") set for that command only.
+CommandResult run_clshade_with(const std::string& environment, const std::string& arguments);
+
 }  // namespace clshade::test
