@@ -50,15 +50,17 @@ std::vector<Sample> awkward_samples() {
     };
 }
 
-GBuffer gbuffer_of(const std::vector<Sample>& samples, uint32_t materials) {
+GBuffer gbuffer_of(const std::vector<Sample>& samples, uint32_t materials, bool gaps = true) {
     GBuffer g;
-    // One row per material, one column per sample, with an uncovered column in between.
-    g.width = uint32_t(samples.size()) * 2;
+    // One row per material, one column per sample, with an uncovered column in between
+    // (or none: then every pixel is covered, and the pass skips the background fill).
+    const uint32_t stride = gaps ? 2 : 1;
+    g.width = uint32_t(samples.size()) * stride;
     g.height = materials;
     for (uint32_t m = 0; m < materials; ++m)
         for (size_t s = 0; s < samples.size(); ++s) {
             const Sample& x = samples[s];
-            g.pixel.push_back(m * g.width + uint32_t(2 * s));
+            g.pixel.push_back(m * g.width + uint32_t(stride * s));
             g.px.push_back(x.P.x), g.py.push_back(x.P.y), g.pz.push_back(x.P.z);
             g.nx.push_back(x.N.x), g.ny.push_back(x.N.y), g.nz.push_back(x.N.z);
             g.gx.push_back(x.G.x), g.gy.push_back(x.G.y), g.gz.push_back(x.G.z);
@@ -150,6 +152,23 @@ TEST_P(LightingStress, GuardsMatchReferenceAndNothingIsNonFinite) {
                 }
             }
     }
+}
+
+TEST_P(LightingStress, FullyCoveredFrameIsWrittenEverywhere) {
+    // With every pixel covered the pass does not fill the background first, so every value
+    // must come from the kernel: compare them all with the reference.
+    Scene scene;
+    scene.materials = exponent_materials(0.7f, 0.5f);
+    scene.lights = lights_of_every_kind(3.0f);
+    scene.camera.position = eye;
+    GBuffer g = gbuffer_of(awkward_samples(), uint32_t(scene.materials.size()), false);
+    ASSERT_EQ(g.covered(), size_t(g.width) * g.height);
+    LightingSettings settings;
+    Image kernel = render_direct_lighting(compute(), upload_scene(compute(), scene, scene.camera),
+                                          upload_gbuffer(compute(), g), settings);
+    test::LightingComparison c = test::compare_lighting(kernel, reference_direct_lighting(scene, scene.camera, g, settings));
+    EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
+    EXPECT_EQ(c.non_finite, 0u) << c.describe();
 }
 
 TEST_P(LightingStress, ZeroExponentIsAConstantLobe) {

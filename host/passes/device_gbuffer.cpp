@@ -28,9 +28,10 @@ DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& g) {
 }
 
 cl::Buffer allocate_image(ComputeContext& compute, uint32_t width, uint32_t height,
-                          const float background[4]) {
+                          const float background[4], bool every_pixel_covered) {
     const size_t pixels = size_t(width) * height;
     cl::Buffer image = compute.allocate(pixels * sizeof(cl_float4), CL_MEM_READ_WRITE);
+    if (every_pixel_covered) return image;
     with_cl_errors([&] {
         cl_float4 fill = {{background[0], background[1], background[2], background[3]}};
         compute.queue().enqueueFillBuffer(image, fill, 0, pixels * sizeof(cl_float4));

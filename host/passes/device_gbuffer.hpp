@@ -17,7 +17,7 @@ DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& gbuffer);
 // A width x height float4 image buffer filled with `background` (so that pixels no pass
 // writes have a known, non-zero value).
 cl::Buffer allocate_image(ComputeContext& compute, uint32_t width, uint32_t height,
-                          const float background[4]);
+                          const float background[4], bool every_pixel_covered = false);
 
 // Reads a float4 image buffer back into an Image (blocking).
 struct Image;

@@ -101,15 +101,20 @@ void PathTracer::read_sums(std::vector<cl_float4>& sum, std::vector<cl_float4>& 
     });
 }
 
-Image PathTracer::mean(const float background[4]) const {
-    std::vector<cl_float4> sum, squares;
-    read_sums(sum, squares);
-    // The pixel list lives on the device; the host keeps no copy, so read it back once.
+// The pixel list lives on the device (the host's G-buffer may be gone by now).
+std::vector<uint32_t> PathTracer::read_pixels() const {
     std::vector<uint32_t> pixel(gbuffer_.count);
     if (gbuffer_.count)
         with_cl_errors([&] {
             compute_.queue().enqueueReadBuffer(gbuffer_.pixel, CL_TRUE, 0, pixel.size() * 4, pixel.data());
         });
+    return pixel;
+}
+
+Image PathTracer::mean(const float background[4]) const {
+    std::vector<cl_float4> sum, squares;
+    read_sums(sum, squares);
+    const std::vector<uint32_t> pixel = read_pixels();
     Image image(gbuffer_.width, gbuffer_.height);
     for (size_t p = 0; p < image.rgba.size(); ++p) image.rgba[p] = background[p % 4];
     const double n = samples_done_ ? double(samples_done_) : 1.0;
@@ -124,11 +129,7 @@ Image PathTracer::mean(const float background[4]) const {
 Image PathTracer::sample_variance() const {
     std::vector<cl_float4> sum, squares;
     read_sums(sum, squares);
-    std::vector<uint32_t> pixel(gbuffer_.count);
-    if (gbuffer_.count)
-        with_cl_errors([&] {
-            compute_.queue().enqueueReadBuffer(gbuffer_.pixel, CL_TRUE, 0, pixel.size() * 4, pixel.data());
-        });
+    const std::vector<uint32_t> pixel = read_pixels();
     Image image(gbuffer_.width, gbuffer_.height);
     const double n = samples_done_;
     for (size_t i = 0; i < pixel.size() && n > 1; ++i) {

@@ -52,6 +52,7 @@ public:
 
 private:
     void read_sums(std::vector<cl_float4>& sum, std::vector<cl_float4>& squares) const;
+    std::vector<uint32_t> read_pixels() const;
 
     ComputeContext& compute_;
     const DeviceGBuffer& gbuffer_;
