@@ -78,51 +78,60 @@ Estimate frame_estimate(const PathTracer& tracer, const GBuffer& g, int channel)
 
 class PathKnownAnswers : public test::OnEachDevice {};
 
-TEST_P(PathKnownAnswers, ConvexObjectUnderUniformEnvironmentReflectsAlbedoTimesRadiance) {
-    // Analytic sphere (exact normals) and no triangles: every BSDF-sampled ray escapes, and
-    // f cos / pdf = k_d exactly for cosine sampling, so each sample is a L to float rounding.
-    constexpr double albedo = 0.6, environment = 1.7;
-    constexpr double rounding_tolerance = 1e-6;  // k_d/pi cos / (cos/pi) and one product: a few ulp
+// A convex object of albedo a under a uniform environment L: an analytic sphere (exact
+// normals) and no triangles, so every BSDF-sampled ray escapes, and f cos / pdf = k_d exactly
+// for cosine sampling: each sample is a L to float rounding.
+constexpr double convex_albedo = 0.6, convex_environment = 1.7;
+constexpr double convex_rounding_tolerance = 1e-6;  // k_d/pi cos / (cos/pi) and one product: a few ulp
+
+struct ConvexUnderEnvironment {
     Scene scene;
-    scene.materials = {lambert(float(albedo))};
-    scene.camera = test::origin_camera(0.6f);
-    GBuffer g = test::analytic_sphere_gbuffer(40, 30, 0.6f, {0, 0, -5}, 1.5f);
-    DeviceGBuffer dg = upload_gbuffer(compute(), g);
-    TraceScene trace = prepare_trace_scene(scene);
-    PathTraceSettings settings;
-    settings.model = LightingModel::Lambert;
-    settings.environment = glm::vec3(float(environment));
-    PathTracer tracer(compute(), scene, trace, scene.camera, dg, settings);
-    tracer.add_samples(16);
+    GBuffer g;
+    TraceScene trace;
+    DeviceGBuffer dg;
+    PathTracer tracer;
+
+    ConvexUnderEnvironment(ComputeContext& compute, uint32_t width, uint32_t height)
+        : scene(make_scene()), g(test::analytic_sphere_gbuffer(width, height, 0.6f, {0, 0, -5}, 1.5f)),
+          trace(prepare_trace_scene(scene)), dg(upload_gbuffer(compute, g)),
+          tracer(compute, scene, trace, scene.camera, dg, settings()) {}
+
+    static Scene make_scene() {
+        Scene s;
+        s.materials = {lambert(float(convex_albedo))};
+        s.camera = test::origin_camera(0.6f);
+        return s;
+    }
+    static PathTraceSettings settings() {
+        PathTraceSettings s;
+        s.model = LightingModel::Lambert;
+        s.environment = glm::vec3(float(convex_environment));
+        return s;
+    }
+};
+
+TEST_P(PathKnownAnswers, ConvexObjectUnderUniformEnvironmentReflectsAlbedoTimesRadiance) {
+    ConvexUnderEnvironment setup(compute(), 40, 30);
+    setup.tracer.add_samples(16);
     const float background[4] = {0, 0, 0, 0};
-    Image mean = tracer.mean(background), variance = tracer.sample_variance();
-    for (uint32_t p : g.pixel) {
-        ASSERT_NEAR(mean.rgba[p * 4], albedo * environment, rounding_tolerance) << "pixel " << p;
+    Image mean = setup.tracer.mean(background), variance = setup.tracer.sample_variance();
+    for (uint32_t p : setup.g.pixel) {
+        ASSERT_NEAR(mean.rgba[p * 4], convex_albedo * convex_environment, convex_rounding_tolerance) << "pixel " << p;
         ASSERT_LT(variance.rgba[p * 4], 1e-10) << "pixel " << p;
     }
 }
 
 TEST_P(PathKnownAnswers, AccumulationLosesNothingAtOneHundredThousandSamples) {
-    // Every sample of the environment-lit convex object is the same float a L; after 1e5
-    // samples in many passes, a plain float sum would have drifted by ~1e5 x 2^-24 relative
-    // (its rounding grows with the sum); the compensated sum keeps the mean to float rounding.
-    constexpr double albedo = 0.6, environment = 1.7;
-    constexpr double rounding_tolerance = 1e-6;
-    Scene scene;
-    scene.materials = {lambert(float(albedo))};
-    scene.camera = test::origin_camera(0.6f);
-    GBuffer g = test::analytic_sphere_gbuffer(8, 6, 0.6f, {0, 0, -5}, 1.5f);
-    DeviceGBuffer dg = upload_gbuffer(compute(), g);
-    TraceScene trace = prepare_trace_scene(scene);
-    PathTraceSettings settings;
-    settings.model = LightingModel::Lambert;
-    settings.environment = glm::vec3(float(environment));
-    PathTracer tracer(compute(), scene, trace, scene.camera, dg, settings);
-    for (int pass = 0; pass < 100; ++pass) tracer.add_samples(1000);
-    ASSERT_EQ(tracer.samples_done(), 100000u);
+    // Every sample is the same float a L; after 1e5 samples in 100 passes, a plain float sum
+    // would have drifted (its rounding grows with the sum: 7e-6 was measured); the compensated
+    // sums keep the mean to float rounding.
+    ConvexUnderEnvironment setup(compute(), 8, 6);
+    for (int pass = 0; pass < 100; ++pass) setup.tracer.add_samples(1000);
+    ASSERT_EQ(setup.tracer.samples_done(), 100000u);
     const float background[4] = {0, 0, 0, 0};
-    Image mean = tracer.mean(background);
-    for (uint32_t p : g.pixel) ASSERT_NEAR(mean.rgba[p * 4], albedo * environment, rounding_tolerance) << "pixel " << p;
+    Image mean = setup.tracer.mean(background);
+    for (uint32_t p : setup.g.pixel)
+        ASSERT_NEAR(mean.rgba[p * 4], convex_albedo * convex_environment, convex_rounding_tolerance) << "pixel " << p;
 }
 
 TEST_P(PathKnownAnswers, ClosedFurnaceGivesEmissionOverOneMinusAlbedo) {
