@@ -54,6 +54,22 @@ std::string lower_extension(const std::filesystem::path& path) {
     return ext;
 }
 
+// A colour given as one value (grey) or three (R,G,B).
+glm::vec3 colour_of(const std::vector<float>& values) {
+    return values.size() == 3 ? glm::vec3(values[0], values[1], values[2]) : glm::vec3(values.at(0));
+}
+
+LightingSettings lighting_settings_of(const RenderOptions& options) {
+    LightingSettings lighting;
+    lighting.model = parse_model(options.model);
+    lighting.shading = parse_shading(options.shading);
+    lighting.normalization = parse_normalization(options.normalization);
+    lighting.power = parse_power(options.power);
+    lighting.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
+    lighting.shadows = options.shadows;
+    return lighting;
+}
+
 // Fails before any work is done when an output could not be written.
 void check_outputs(const std::vector<std::string>& outputs) {
     for (const auto& output : outputs) {
@@ -105,9 +121,7 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     settings.seed = options.seed;
     settings.bounces = options.bounces;
     settings.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
-    if (options.environment.size() == 1) settings.environment = glm::vec3(options.environment[0]);
-    if (options.environment.size() == 3)
-        settings.environment = {options.environment[0], options.environment[1], options.environment[2]};
+    if (!options.environment.empty()) settings.environment = colour_of(options.environment);
     TraceScene trace = timer.time("bvh", [&] { return prepare_trace_scene(scene); });
     PathTracer tracer = timer.time("upload scene", [&] {
         return PathTracer(compute, scene, trace, scene.camera, gbuffer, settings);
@@ -131,6 +145,52 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     });
 }
 
+// The direct-lighting pass, or a G-buffer view.
+Image render_direct_or_view(const RenderOptions& options, const Scene& scene, const GBuffer& gbuffer,
+                            ComputeContext& compute, const DeviceGBuffer& device_gbuffer,
+                            const LightingSettings& lighting, const Bvh* occluders, StageTimer& timer) {
+    const bool lit = options.view == "lit";
+    DeviceScene device_scene;
+    if (lit)
+        device_scene = timer.time("upload scene", [&] { return upload_scene(compute, scene, scene.camera, occluders); });
+    timer.time("build", [&] {
+        if (lit) build_direct_lighting(compute, device_scene, lighting);
+        else compute.program("kernels/gbuffer_view.cl");
+    });
+    cl::Buffer device_image = timer.time("kernel", [&] {
+        cl::Buffer result;
+        if (lit) {
+            result = enqueue_direct_lighting(compute, device_scene, device_gbuffer, lighting);
+        } else {
+            ViewSettings settings;
+            settings.view = options.view == "depth" ? GBufferView::Depth : GBufferView::Normal;
+            settings.depth = depth_range(gbuffer);
+            result = enqueue_gbuffer_view(compute, device_gbuffer, settings);
+        }
+        with_cl_errors([&] { compute.queue().finish(); });
+        return result;
+    });
+    return timer.time("readback", [&] { return read_back_image(compute, device_image, options.width, options.height); });
+}
+
+// The EXR channels --aov asks for: G-buffer channels, then the path tracer's variance.
+std::vector<NamedChannel> extra_channels(const GBuffer& gbuffer, const std::vector<std::string>& aovs,
+                                         const Image& variance) {
+    std::vector<std::string> gbuffer_aovs;
+    for (const auto& aov : aovs)
+        if (aov != "variance") gbuffer_aovs.push_back(aov);
+    std::vector<NamedChannel> channels = aov_channels(gbuffer, gbuffer_aovs);
+    if (gbuffer_aovs.size() == aovs.size()) return channels;
+    // The variance of one sample; that of the pixel's mean is this over the sample count.
+    const char* names[3] = {"variance.R", "variance.G", "variance.B"};
+    for (int c = 0; c < 3; ++c) {
+        NamedChannel channel{names[c], std::vector<float>(variance.rgba.size() / 4)};
+        for (size_t p = 0; p < channel.values.size(); ++p) channel.values[p] = variance.rgba[p * 4 + size_t(c)];
+        channels.push_back(std::move(channel));
+    }
+    return channels;
+}
+
 void run_render(const RenderOptions& options) {
     check_outputs(options.outputs);
     StageTimer timer;
@@ -138,8 +198,7 @@ void run_render(const RenderOptions& options) {
     Scene scene = timer.time("load", [&] {
         return load_scene(options.scene.empty() ? default_scene_path() : std::filesystem::path(options.scene));
     });
-    if (options.ambient.size() == 1) scene.ambient = glm::vec3(options.ambient[0]);
-    if (options.ambient.size() == 3) scene.ambient = {options.ambient[0], options.ambient[1], options.ambient[2]};
+    if (!options.ambient.empty()) scene.ambient = colour_of(options.ambient);
 
     ComputeContext compute(choose_device(options.device));
     const uint64_t needed = uint64_t(options.width) * options.height * device_bytes_per_pixel;
@@ -157,76 +216,25 @@ void run_render(const RenderOptions& options) {
         compute.queue().finish();
         return uploaded;
     });
-    LightingSettings lighting;
-    lighting.model = parse_model(options.model);
-    lighting.shading = parse_shading(options.shading);
-    lighting.normalization = parse_normalization(options.normalization);
-    lighting.power = parse_power(options.power);
-    lighting.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
-    lighting.shadows = options.shadows;
+    const LightingSettings lighting = lighting_settings_of(options);
     Bvh bvh;
     if (options.shadows && options.method == "direct") bvh = timer.time("bvh", [&] { return build_bvh(scene); });
-    const bool lit = options.view == "lit";
+    const Bvh* occluders = options.shadows ? &bvh : nullptr;
     Image image, variance;
-    if (lit && options.method == "path") {
+    if (options.view == "lit" && options.method == "path")
         image = render_path_traced(options, scene, compute, device_gbuffer, timer, variance);
-    } else {
-        DeviceScene device_scene;
-        if (lit)
-            device_scene = timer.time("upload scene", [&] {
-                return upload_scene(compute, scene, scene.camera, options.shadows ? &bvh : nullptr);
-            });
-        timer.time("build", [&] {
-            if (lit) build_direct_lighting(compute, device_scene, lighting);
-            else compute.program("kernels/gbuffer_view.cl");
-        });
-        cl::Buffer device_image = timer.time("kernel", [&] {
-            cl::Buffer result;
-            if (lit) {
-                result = enqueue_direct_lighting(compute, device_scene, device_gbuffer, lighting);
-            } else {
-                ViewSettings settings;
-                settings.view = options.view == "depth" ? GBufferView::Depth : GBufferView::Normal;
-                settings.depth = depth_range(gbuffer);
-                result = enqueue_gbuffer_view(compute, device_gbuffer, settings);
-            }
-            with_cl_errors([&] { compute.queue().finish(); });
-            return result;
-        });
-        image = timer.time("readback", [&] {
-            return read_back_image(compute, device_image, options.width, options.height);
-        });
-    }
+    else
+        image = render_direct_or_view(options, scene, gbuffer, compute, device_gbuffer, lighting, occluders, timer);
     if (options.reference) {
-        if (!lit || options.method != "direct")
-            throw InputError("--reference compares the direct-lighting pass; use it with --view lit --method direct");
-        ReferenceFrame reference =
-            timer.time("reference", [&] {
-                return reference_direct_lighting(scene, scene.camera, gbuffer, lighting, 0, options.shadows ? &bvh : nullptr);
-            });
+        ReferenceFrame reference = timer.time("reference", [&] {
+            return reference_direct_lighting(scene, scene.camera, gbuffer, lighting, 0, occluders);
+        });
         print_reference_error(image, reference.image);
     }
 
     WriteOptions write_options;
     write_options.exposure = options.exposure;
-    std::vector<std::string> gbuffer_aovs;
-    for (const auto& aov : options.aovs) {
-        if (aov != "variance") {
-            gbuffer_aovs.push_back(aov);
-            continue;
-        }
-        if (variance.rgba.empty()) throw InputError("--aov variance needs --method path");
-        // The variance of one sample; that of the pixel's mean is this over the sample count.
-        const char* names[3] = {"variance.R", "variance.G", "variance.B"};
-        for (int c = 0; c < 3; ++c) {
-            NamedChannel channel{names[c], std::vector<float>(variance.rgba.size() / 4)};
-            for (size_t p = 0; p < channel.values.size(); ++p) channel.values[p] = variance.rgba[p * 4 + size_t(c)];
-            write_options.extra_channels.push_back(std::move(channel));
-        }
-    }
-    auto gbuffer_channels = aov_channels(gbuffer, gbuffer_aovs);
-    write_options.extra_channels.insert(write_options.extra_channels.begin(), gbuffer_channels.begin(),
-                                        gbuffer_channels.end());
+    write_options.extra_channels = extra_channels(gbuffer, options.aovs, variance);
     timer.time("write", [&] {
         for (const auto& output : options.outputs) write_image(output, image, write_options);
     });
@@ -307,8 +315,11 @@ Command add_render_command(CLI::App& app) {
         if (options->ambient.size() == 2) throw InputError("--ambient takes one value or three (R,G,B)");
         if (options->environment.size() == 2) throw InputError("--environment takes one value or three (R,G,B)");
         const auto& aovs = options->aovs;
-        if (std::find(aovs.begin(), aovs.end(), "variance") != aovs.end() && options->method != "path")
+        const bool path = options->view == "lit" && options->method == "path";
+        if (std::find(aovs.begin(), aovs.end(), "variance") != aovs.end() && !path)
             throw InputError("--aov variance needs --method path");
+        if (options->reference && (options->view != "lit" || options->method != "direct"))
+            throw InputError("--reference compares the direct-lighting pass; use it with --view lit --method direct");
         run_render(*options);
     }};
 }
