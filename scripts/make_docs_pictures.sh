@@ -13,6 +13,9 @@ trap 'rm -rf "$tmp"' EXIT
 # The default scene, as README.md shows it.
 $clshade render -o $img/default.png --width 960 --height 540
 
+# Shadow rays through the BVH (--shadows).
+$clshade render --shadows -o $img/default_shadows.png --width 640 --height 360
+
 # The three models of the source text on the default scene.
 for model in lambert phong blinn-phong; do
   $clshade render --model $model -o "$tmp/$model.png" --width 480 --height 270
@@ -37,4 +40,4 @@ done
 $clshade render scenes/cornell.gltf --method path --model lambert --spp 256 --bounces 1 $size -o "$tmp/cornell_direct.png"
 oiiotool "$tmp/cornell_16.png" "$tmp/cornell_256.png" "$tmp/cornell_4096.png" --mosaic 3x1 -o $img/cornell_spp.png
 oiiotool "$tmp/cornell_direct.png" "$tmp/cornell_256.png" --mosaic 2x1 -o $img/cornell_direct_vs_gi.png
-echo "wrote $img/default.png $img/models.png $img/vertex_vs_fragment.png $img/cornell_spp.png $img/cornell_direct_vs_gi.png"
+echo "wrote $img/default.png $img/default_shadows.png $img/models.png $img/vertex_vs_fragment.png $img/cornell_spp.png $img/cornell_direct_vs_gi.png"
