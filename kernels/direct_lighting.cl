@@ -4,6 +4,7 @@
  *   interpolate_vertex_colours  per covered pixel, from the vertex colours (Gouraud) */
 #include "bvh_traverse.h"
 #include "lighting.h"
+#include "lighting8.h"
 #include "ray_offset.h"
 
 /* The scene's BVH, for shadow rays when CLS_SHADOWS is 1 (otherwise unused). */
@@ -91,6 +92,38 @@ kernel void shade_fragments(const ClsShadeParams params,
                                           (float3)(gx[i], gy[i], gz[i]), eye, &materials[material[i]],
                                           lights, &params, &occluders);
     image[pixel[i]] = (float4)(colour, 1.0f);
+}
+
+/* Fragment shading of covered pixels 8 i .. 8 i + 7 in float8 lanes (lighting8.h), for
+ * 8 i + 7 < params.count; the host shades the remainder, and every frame with shadows, with
+ * shade_fragments. */
+kernel void shade_fragments8(const ClsShadeParams params,
+                             global const uint* restrict pixel,
+                             global const float* restrict px, global const float* restrict py,
+                             global const float* restrict pz,
+                             global const float* restrict nx, global const float* restrict ny,
+                             global const float* restrict nz,
+                             global const float* restrict gx, global const float* restrict gy,
+                             global const float* restrict gz,
+                             global const uint* restrict material,
+                             global const ClsMaterial* restrict materials,
+                             global const ClsLight* restrict lights,
+                             global float4* restrict image)
+{
+    const uint i = get_global_id(0);
+    if (8 * i + 7 >= params.count) return;
+    global const ClsMaterial* m[8];
+    for (int k = 0; k < 8; ++k) m[k] = &materials[material[8 * i + k]];
+    const ClsMaterial8 m8 = cls8_materials(m);
+    const ClsVec8 P = cls8(vload8(i, px), vload8(i, py), vload8(i, pz));
+    const ClsVec8 N = cls8(vload8(i, nx), vload8(i, ny), vload8(i, nz));
+    const ClsVec8 G = cls8(vload8(i, gx), vload8(i, gy), vload8(i, gz));
+    const ClsVec8 c = cls8_shade(P, N, G, (float3)(params.eye_x, params.eye_y, params.eye_z), &m8, lights, &params);
+    float r[8], g[8], b[8];
+    vstore8(c.x, 0, r);
+    vstore8(c.y, 0, g);
+    vstore8(c.z, 0, b);
+    for (int k = 0; k < 8; ++k) image[pixel[8 * i + k]] = (float4)(r[k], g[k], b[k], 1.0f);
 }
 
 /* colours[v] is the front side of vertex v; with CLS_HAS_DOUBLE_SIDED, colours[count + v]

@@ -66,14 +66,17 @@ cl::Buffer ComputeContext::upload_bytes(const void* data, size_t bytes, cl_mem_f
     });
 }
 
-void ComputeContext::launch_1d(cl::Kernel& kernel, size_t count) {
+void ComputeContext::launch_1d(cl::Kernel& kernel, size_t count) { launch_1d(kernel, count, 0); }
+
+void ComputeContext::launch_1d(cl::Kernel& kernel, size_t count, size_t first) {
     if (count == 0) return;
     with_cl_errors([&] {
         size_t local = std::min({preferred_local_size, info_.max_work_group_size,
                                  kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device_)});
         local = std::max<size_t>(local, 1);
         size_t global = (count + local - 1) / local * local;
-        queue_.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(local));
+        queue_.enqueueNDRangeKernel(kernel, first ? cl::NDRange(first) : cl::NullRange, cl::NDRange(global),
+                                    cl::NDRange(local));
     });
 }
 

@@ -44,6 +44,8 @@ public:
     // (so the driver compiles one work-group variant), rounding the global size up; the
     // kernel must ignore ids >= count.
     void launch_1d(cl::Kernel& kernel, size_t count);
+    // Same over ids [first, first + count) (a global offset; OpenCL 1.1+).
+    void launch_1d(cl::Kernel& kernel, size_t count, size_t first);
 
 private:
     cl::Buffer upload_bytes(const void* data, size_t bytes, cl_mem_flags flags);

@@ -66,11 +66,20 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
     cl::Program program = build_direct_lighting(compute, scene, settings);
     with_cl_errors([&] {
         if (settings.shading == Shading::Fragment) {
+            // Groups of 8 pixels in float8 lanes, the rest (and shadowed frames) one by one.
+            const size_t vector_groups = settings.shadows ? 0 : g.count / 8;
+            if (vector_groups > 0) {
+                cl::Kernel k8(program, "shade_fragments8");
+                k8.setArg(0, shade_params(scene, g.count));
+                set_buffer_args(k8, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz,
+                                        &g.material, &scene.materials, &scene.lights, &image});
+                compute.launch_1d(k8, vector_groups);
+            }
             cl::Kernel k(program, "shade_fragments");
             k.setArg(0, shade_params(scene, g.count));
             set_buffer_args(k, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz, &g.material,
                                &scene.materials, &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &image});
-            compute.launch_1d(k, g.count);
+            compute.launch_1d(k, g.count - 8 * vector_groups, 8 * vector_groups);
             return;
         }
         const size_t sides = scene.features.double_sided ? 2 : 1;
