@@ -6,8 +6,10 @@
 
 #include "passes/direct_lighting.hpp"
 #include "passes/path_tracing.hpp"
+#include "reference/direct_lighting_reference.hpp"
 #include "reference/path_trace_reference.hpp"
 #include "support/devices.hpp"
+#include "support/lighting_check.hpp"
 #include "support/test_scenes.hpp"
 
 namespace clshade {
@@ -112,15 +114,17 @@ TEST_P(PathTrace, OneBounceWithPointLightsEqualsTheDirectPass) {
     direct.model = model;
     direct.normalization = Normalization::Physical;
     Image deterministic = render_direct_lighting(compute, upload_scene(compute, scene, scene.camera), dg, direct);
-    // The same float computation on both sides; the mean of 3 equal samples rounds by a few ulp.
-    constexpr double same_value_tolerance = 1e-6;
+    // Both are float computations of the same sum (the direct pass in float8 lanes, the path
+    // tracer one pixel at a time): each must lie within the float error bound of the
+    // double-precision direct reference, and so they agree with each other to twice that.
+    ReferenceFrame reference = reference_direct_lighting(scene, scene.camera, g, direct);
+    test::LightingComparison stochastic_error = test::compare_lighting(stochastic, reference);
+    test::LightingComparison direct_error = test::compare_lighting(deterministic, reference);
+    EXPECT_EQ(stochastic_error.over_tolerance, 0u) << stochastic_error.describe();
+    EXPECT_EQ(direct_error.over_tolerance, 0u) << direct_error.describe();
     size_t lit = 0;
     for (uint32_t p : g.pixel)
-        for (int c = 0; c < 3; ++c) {
-            const double a = stochastic.rgba[p * 4 + c], b = deterministic.rgba[p * 4 + c];
-            ASSERT_NEAR(a, b, same_value_tolerance * std::max(1e-3, b)) << "pixel " << p << " channel " << c;
-            lit += b > 0;
-        }
+        for (int c = 0; c < 3; ++c) lit += reference.image.rgba[p * 4 + c] > 0;
     EXPECT_GT(lit, g.covered());
 }
 
