@@ -56,6 +56,12 @@ void write_lighting_json(const std::filesystem::path& path, const LightingBenchR
     for (const auto& c : r.cases) j["cases"].push_back(case_json(c, r));
     j["power_forms"] = json::array();
     for (const auto& c : r.power_forms) j["power_forms"].push_back(case_json(c, r));
+    j["skips"] = json::array();
+    for (const auto& c : r.skips) {
+        json k = case_json(c, r);
+        k["specialized"] = c.specialized;
+        j["skips"].push_back(k);
+    }
 
     std::ofstream out(path);
     out << j.dump(2) << '\n';

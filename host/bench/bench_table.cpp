@@ -62,6 +62,19 @@ void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
         << "ref/k: reference / kernel time; max rel: largest relative error where the reference is\n"
         << ">= 1e-3 x the frame's largest value; RMSE over the colour channels of covered pixels\n\n";
 
+    if (!r.skips.empty()) {
+        const double base = r.skips.front().kernel.median_ms;
+        out << "skips (blinn-phong, fragment, matte scene under " << r.skips.front().lights
+            << " point lights, no ambient):\n"
+            << format("%-34s %10s %10s %10s %10s %10s\n", "build", "kernel ms", "Mpixel/s", "vs built", "max rel",
+                      "RMSE");
+        for (const auto& c : r.skips)
+            out << format("%-34s %10.2f %10.1f %10.2f ",
+                          c.specialized ? "for the scene's FeatureSet" : "every feature built in", c.kernel.median_ms,
+                          mpixels_per_s(r.covered, c.kernel.median_ms), c.kernel.median_ms / base)
+                << error_text(c.error) << '\n';
+        out << '\n';
+    }
     if (r.power_forms.empty()) return;
     const double base_ms = r.power_forms.front().kernel.median_ms;
     out << "power forms (blinn-phong, " << r.power_forms.front().lights << " lights, fragment):\n"

@@ -88,6 +88,7 @@ Trial prepare(const Frame& f, const LightingSettings& settings, unsigned lights)
     t.result.shading = settings.shading;
     t.result.power = settings.power;
     t.result.accuracy = settings.accuracy;
+    t.result.specialized = settings.specialize;
     t.result.lights = lights;
     build_direct_lighting(f.compute, f.device_scene, settings);
     DeviceGBuffer warm_up = f.device_gbuffer;
@@ -169,6 +170,26 @@ void measure_light_count(const Frame& f, unsigned lights, unsigned reference_rep
     }
 }
 
+// What compiling out absent features saves: the scene made matte under point lights only,
+// Blinn-Phong fragment shading built for that, and built with everything in, round robin.
+void measure_skips(const Frame& f, std::ostream& progress, LightingBenchResult& r) {
+    progress << "bench: skips: matte scene, 4 point lights, specialised and generic ..." << std::endl;
+    std::vector<Trial> trials;
+    for (bool specialize : {true, false}) {
+        LightingSettings s;
+        s.specialize = specialize;
+        trials.push_back(prepare(f, s, unsigned(f.scene.lights.size())));
+    }
+    for (unsigned k = 0; k < f.repeats; ++k)
+        for (auto& trial : trials) sample(f, trial);
+    const Image reference = reference_direct_lighting(f.scene, f.scene.camera, f.gbuffer, trials[0].settings).image;
+    for (auto& trial : trials) {
+        const Image kernel_image = conclude(f, trial);
+        trial.result.error = frame_error(kernel_image, reference, f.gbuffer.pixel);
+        r.skips.push_back(trial.result);
+    }
+}
+
 }  // namespace
 
 double mpixels_per_s(size_t covered, double ms) { return ms > 0 ? double(covered) / (ms * 1e3) : 0; }
@@ -211,7 +232,16 @@ LightingBenchResult run_lighting_bench(const LightingBenchOptions& o, std::ostre
         const Frame frame{compute, scene, gbuffer, device_gbuffer, device_scene, o.repeats};
         measure_light_count(frame, lights, o.reference_repeats, progress, r);
     }
-    for (const auto* cases : {&r.cases, &r.power_forms})
+    {
+        Scene matte = scene;
+        for (auto& m : matte.materials) m.ks = glm::vec3(0.0f);
+        matte.ambient = glm::vec3(0.0f);
+        matte.lights = bench_lights(4, bench.focus_min, bench.focus_max);
+        for (auto& light : matte.lights) light.type = LightType::Point;
+        const DeviceScene device_scene = upload_scene(compute, matte, matte.camera);
+        measure_skips({compute, matte, gbuffer, device_gbuffer, device_scene, o.repeats}, progress, r);
+    }
+    for (const auto* cases : {&r.cases, &r.power_forms, &r.skips})
         for (const auto& c : *cases)
             r.copy.samples_ms.insert(r.copy.samples_ms.end(), c.copy.samples_ms.begin(), c.copy.samples_ms.end());
     r.copy.median_ms = median(r.copy.samples_ms);

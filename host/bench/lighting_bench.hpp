@@ -30,6 +30,7 @@ struct LightingCase {
     Shading shading = Shading::Fragment;
     PowerForm power = PowerForm::Exp1p;
     AccuracyMode accuracy = AccuracyMode::Exact;
+    bool specialized = true;         // built for the scene's FeatureSet (else every feature in)
     unsigned lights = 0;
     Timing kernel;                   // enqueue_direct_lighting + finish
     Timing copy;                     // the copy with fill, each sample just before a kernel one
@@ -46,6 +47,9 @@ struct LightingBenchResult {
     Timing copy_kernel_only;  // the copy kernel into an image allocated beforehand
     std::vector<LightingCase> cases;        // every model x light count x shading, default power
     std::vector<LightingCase> power_forms;  // blinn-phong, 4 lights, fragment: each form, then fast math
+    // blinn-phong, fragment, on the scene made matte (k_s = 0) under 4 point lights and no
+    // ambient: built for that scene's FeatureSet, then with every feature built in.
+    std::vector<LightingCase> skips;
 };
 
 // Measures everything; writes one progress line per step to `progress`.

@@ -53,17 +53,18 @@ BuildConfig lighting_build_config(const FeatureSet& f, const LightingSettings& s
                           : s.power == PowerForm::Pow ? CLS_POW_POW
                           : s.power == PowerForm::Exp2Log2 ? CLS_POW_EXP2_LOG2
                                                       : CLS_POW_EXP_LOG1P;
+    const bool all = !s.specialize;
     config.defines = {
         {"CLS_MODEL", model},
         {"CLS_PHYSICAL", s.normalization == Normalization::Physical},
         {"CLS_POW_FORM", power},
-        {"CLS_HAS_DIRECTIONAL", f.directional_lights > 0},
-        {"CLS_HAS_POINT", f.point_lights > 0},
-        {"CLS_HAS_SPOT", f.spot_lights > 0},
-        {"CLS_HAS_SPECULAR", f.specular && s.model != LightingModel::Lambert},
-        {"CLS_HAS_AMBIENT", f.ambient},
-        {"CLS_HAS_EMISSION", f.emission},
-        {"CLS_HAS_DOUBLE_SIDED", f.double_sided},
+        {"CLS_HAS_DIRECTIONAL", all || f.directional_lights > 0},
+        {"CLS_HAS_POINT", all || f.point_lights > 0},
+        {"CLS_HAS_SPOT", all || f.spot_lights > 0},
+        {"CLS_HAS_SPECULAR", (all || f.specular) && s.model != LightingModel::Lambert},
+        {"CLS_HAS_AMBIENT", all || f.ambient},
+        {"CLS_HAS_EMISSION", all || f.emission},
+        {"CLS_HAS_DOUBLE_SIDED", all || f.double_sided},
         {"CLS_SHADOWS", s.shadows},
     };
     return config;

@@ -24,6 +24,9 @@ struct LightingSettings {
     AccuracyMode accuracy = AccuracyMode::Exact;
     // Shadow rays through the scene's BVH (upload_scene must have been given one).
     bool shadows = false;
+    // Compile out what the scene lacks (light kinds, specular, ambient, emission, double-sided
+    // materials). Off builds every feature in, to measure what the skips save.
+    bool specialize = true;
     float background[4] = {0, 0, 0, 0};  // uncovered pixels
 };
 
