@@ -83,6 +83,8 @@ class PathKnownAnswers : public test::OnEachDevice {};
 // for cosine sampling: each sample is a L to float rounding.
 constexpr double convex_albedo = 0.6, convex_environment = 1.7;
 constexpr double convex_rounding_tolerance = 1e-6;  // k_d/pi cos / (cos/pi) and one product: a few ulp
+// Every sample is the same value up to those ulps, so the sample variance is their square at most.
+constexpr double convex_variance_limit = convex_rounding_tolerance * convex_rounding_tolerance * 100;
 
 struct ConvexUnderEnvironment {
     Scene scene;
@@ -117,7 +119,7 @@ TEST_P(PathKnownAnswers, ConvexObjectUnderUniformEnvironmentReflectsAlbedoTimesR
     Image mean = setup.tracer.mean(background), variance = setup.tracer.sample_variance();
     for (uint32_t p : setup.g.pixel) {
         ASSERT_NEAR(mean.rgba[p * 4], convex_albedo * convex_environment, convex_rounding_tolerance) << "pixel " << p;
-        ASSERT_LT(variance.rgba[p * 4], 1e-10) << "pixel " << p;
+        ASSERT_LT(variance.rgba[p * 4], convex_variance_limit) << "pixel " << p;
     }
 }
 
@@ -241,8 +243,11 @@ TEST_P(PathKnownAnswers, SquareEmitterAbovePlaneMatchesLambertsPolygonFormula) {
     ASSERT_GT(tested, g.covered() / 2);
     EXPECT_EQ(outside, 0u);
     // The z values of a correct estimator have unit variance: their mean square is 1 with a
-    // standard error of sqrt(2/tested) (~0.07 here); 0.5 is far outside for a biased one.
-    EXPECT_NEAR(z_sum_squares / double(tested), 1.0, 0.5);
+    // standard error of sqrt(2/tested) (~0.07 here), and the per-pixel variance estimates from
+    // 256 samples add their own spread; 0.5 is about 7 standard errors, far outside for an
+    // estimator biased by more than its noise.
+    constexpr double mean_square_z_tolerance = 0.5;
+    EXPECT_NEAR(z_sum_squares / double(tested), 1.0, mean_square_z_tolerance);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, PathKnownAnswers, testing::ValuesIn(test::test_devices()),

@@ -24,6 +24,9 @@ constexpr double sample_exact_tolerance = 1e-3;
 // or not, a roulette or lobe choice at its threshold) differ by a whole sample; with 4 spp
 // over ~1300 pixels we allow this fraction of them.
 constexpr double divergent_pixel_fraction = 0.02;
+// Pixels darker than this fraction of the frame's brightest are compared absolutely, at the
+// same tolerance: their relative error says nothing about the estimator.
+constexpr double dark_pixel_fraction = 1e-3;
 
 Scene stochastic_test_scene(unsigned lights) {
     Scene s = test::lighting_test_scene();
@@ -72,7 +75,7 @@ TEST_P(PathTrace, MatchesReferenceSampleForSample) {
         bool differs = false;
         for (int c = 0; c < 3; ++c) {
             ASSERT_TRUE(std::isfinite(k[c]));
-            differs |= std::fabs(k[c] - r[c]) > sample_exact_tolerance * std::max<double>(r[c], 1e-3 * frame_max);
+            differs |= std::fabs(k[c] - r[c]) > sample_exact_tolerance * std::max<double>(r[c], dark_pixel_fraction * frame_max);
         }
         divergent += differs;
         lit += r[0] + r[1] + r[2] > 0;

@@ -18,6 +18,8 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 constexpr uint32_t sample_count = 400000;
+// Unit vectors and barycentric sums from a few float roundings of unit-sized values.
+constexpr double unit_rounding_tolerance = 1e-6;
 
 std::vector<float> uniforms(uint32_t n, uint32_t seed) {
     std::mt19937 rng(seed);
@@ -92,7 +94,7 @@ TEST_P(Sampling, CosineHemisphereFitsItsPdf) {
     for (size_t i = 0; i < sample_count; ++i) {
         const double len = std::sqrt(dirs[3 * i] * dirs[3 * i] + dirs[3 * i + 1] * dirs[3 * i + 1] +
                                      dirs[3 * i + 2] * dirs[3 * i + 2]);
-        ASSERT_NEAR(len, 1.0, 1e-6) << i;  // unit to float rounding
+        ASSERT_NEAR(len, 1.0, unit_rounding_tolerance) << i;
         ASSERT_GE(dirs[3 * i + 2], 0.0f);
     }
 }
@@ -140,7 +142,7 @@ TEST_P(Sampling, TrianglePointsAreUniform) {
     std::vector<double> observed(bins * bins, 0.0), expected(bins * bins, double(sample_count) / (bins * bins));
     for (size_t i = 0; i < sample_count; ++i) {
         const double s = double(b[2 * i]) + b[2 * i + 1];
-        ASSERT_LE(s, 1.0 + 1e-6);
+        ASSERT_LE(s, 1.0 + unit_rounding_tolerance);
         ASSERT_GE(b[2 * i], 0.0f);
         ASSERT_GE(b[2 * i + 1], 0.0f);
         const double t = s > 0 ? b[2 * i + 1] / s : 0;
