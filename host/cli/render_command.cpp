@@ -86,7 +86,7 @@ void check_outputs(const std::vector<std::string>& outputs) {
 std::string describe_pass(const RenderOptions& o) {
     if (o.view != "lit") return o.view + " view";
     if (o.method == "path")
-        return "path tracing, " + o.model + ", " + std::to_string(o.spp) + " spp, " + std::to_string(o.bounces) +
+        return "path tracing, " + o.model + ", up to " + std::to_string(o.spp) + " spp, " + std::to_string(o.bounces) +
                " bounces, seed " + std::to_string(o.seed);
     return o.model + ", " + o.shading + " shading, " + o.normalization + (o.shadows ? ", shadows" : "") +
            (o.fast_math ? ", fast math" : "");
