@@ -15,28 +15,19 @@ namespace {
 
 constexpr float pi = std::numbers::pi_v<float>;
 
-Material material(glm::vec3 kd, glm::vec3 ks, float ns) {
-    Material m;
-    m.kd = kd;
-    m.ka = kd;
-    m.ks = ks;
-    m.ns = ns;
-    return m;
-}
-
 }  // namespace
 
 BenchScene bench_scene() {
     BenchScene bench;
     Scene& s = bench.scene;
     s.materials = {
-        material({0.45f, 0.42f, 0.38f}, {0.25f, 0.25f, 0.25f}, 16.0f),  // 0: glossy ground
-        material({0.80f, 0.20f, 0.15f}, {0.50f, 0.50f, 0.50f}, 2.0f),
-        material({0.20f, 0.65f, 0.30f}, {0.40f, 0.40f, 0.40f}, 8.0f),
-        material({0.25f, 0.30f, 0.85f}, {0.60f, 0.60f, 0.60f}, 32.0f),
-        material({0.85f, 0.75f, 0.20f}, {0.80f, 0.70f, 0.50f}, 128.0f),
-        material({0.60f, 0.25f, 0.70f}, {0.90f, 0.90f, 0.90f}, 512.0f),
-        material({0.10f, 0.10f, 0.10f}, {1.00f, 1.00f, 1.00f}, 2048.0f),  // near mirror: a tight lobe
+        phong_material({0.45f, 0.42f, 0.38f}, {0.25f, 0.25f, 0.25f}, 16.0f),  // 0: glossy ground
+        phong_material({0.80f, 0.20f, 0.15f}, {0.50f, 0.50f, 0.50f}, 2.0f),
+        phong_material({0.20f, 0.65f, 0.30f}, {0.40f, 0.40f, 0.40f}, 8.0f),
+        phong_material({0.25f, 0.30f, 0.85f}, {0.60f, 0.60f, 0.60f}, 32.0f),
+        phong_material({0.85f, 0.75f, 0.20f}, {0.80f, 0.70f, 0.50f}, 128.0f),
+        phong_material({0.60f, 0.25f, 0.70f}, {0.90f, 0.90f, 0.90f}, 512.0f),
+        phong_material({0.10f, 0.10f, 0.10f}, {1.00f, 1.00f, 1.00f}, 2048.0f),  // near mirror: a tight lobe
     };
     // Seen from (0, 9, 9) towards (0, 0, -1) with a vertical field of view of 0.8 rad, the top
     // corners of a 16:9 frame meet the ground at x = +-19, z = -17 and the bottom ones at

@@ -18,6 +18,16 @@ void add_triangle(Scene& s, uint32_t a, uint32_t b, uint32_t c, uint32_t materia
 
 }  // namespace
 
+Material phong_material(glm::vec3 kd, glm::vec3 ks, float ns, bool double_sided) {
+    Material m;
+    m.kd = kd;
+    m.ka = kd;
+    m.ks = ks;
+    m.ns = ns;
+    m.double_sided = double_sided;
+    return m;
+}
+
 void append_uv_sphere(Scene& s, glm::vec3 centre, float radius, uint32_t segments, uint32_t rings, uint32_t mat) {
     const auto first = static_cast<uint32_t>(s.positions.size());
     const auto first_triangle = static_cast<uint32_t>(s.triangles.size());

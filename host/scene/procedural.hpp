@@ -15,6 +15,9 @@ void append_uv_sphere(Scene& scene, glm::vec3 centre, float radius, uint32_t seg
 // counter-clockwise seen from the side u x v points to.
 void append_grid(Scene& scene, glm::vec3 origin, glm::vec3 u, glm::vec3 v, uint32_t cells, uint32_t material);
 
+// A Phong material with k_a = k_d.
+Material phong_material(glm::vec3 kd, glm::vec3 ks, float ns, bool double_sided = false);
+
 // Sets the bounds and a perspective camera at `eye` looking at `target` (y up).
 void finish_scene(Scene& scene, glm::vec3 eye, glm::vec3 target, float yfov = 0.8f);
 

@@ -7,30 +7,16 @@
 
 namespace clshade::test {
 
-namespace {
-
-Material material(glm::vec3 kd, glm::vec3 ks, float ns, bool double_sided = false) {
-    Material m;
-    m.kd = kd;
-    m.ka = kd;
-    m.ks = ks;
-    m.ns = ns;
-    m.double_sided = double_sided;
-    return m;
-}
-
-}  // namespace
-
 Scene lighting_test_scene() {
     Scene s;
     s.materials = {
-        material({0.8f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 0.0f),   // 0: n = 0, a constant lobe
-        material({0.2f, 0.6f, 0.3f}, {0.3f, 0.3f, 0.3f}, 1.0f),   // 1
-        material({0.3f, 0.3f, 0.9f}, {0.6f, 0.6f, 0.6f}, 20.0f),  // 2
-        material({0.9f, 0.8f, 0.2f}, {0.9f, 0.9f, 0.9f}, 1000.0f),  // 3
-        material({0.1f, 0.1f, 0.1f}, {1.0f, 1.0f, 1.0f}, 1e6f),   // 4: a mirror-like lobe
-        material({0.7f, 0.7f, 0.7f}, {0.0f, 0.0f, 0.0f}, 1.0f),   // 5: matte ground
-        material({0.5f, 0.2f, 0.6f}, {0.4f, 0.2f, 0.1f}, 50.0f, true),  // 6: double-sided panel
+        phong_material({0.8f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 0.0f),   // 0: n = 0, a constant lobe
+        phong_material({0.2f, 0.6f, 0.3f}, {0.3f, 0.3f, 0.3f}, 1.0f),   // 1
+        phong_material({0.3f, 0.3f, 0.9f}, {0.6f, 0.6f, 0.6f}, 20.0f),  // 2
+        phong_material({0.9f, 0.8f, 0.2f}, {0.9f, 0.9f, 0.9f}, 1000.0f),  // 3
+        phong_material({0.1f, 0.1f, 0.1f}, {1.0f, 1.0f, 1.0f}, 1e6f),   // 4: a mirror-like lobe
+        phong_material({0.7f, 0.7f, 0.7f}, {0.0f, 0.0f, 0.0f}, 1.0f),   // 5: matte ground
+        phong_material({0.5f, 0.2f, 0.6f}, {0.4f, 0.2f, 0.1f}, 50.0f, true),  // 6: double-sided panel
     };
     s.materials[3].emission = {0.05f, 0.02f, 0.0f};
     for (uint32_t i = 0; i < 5; ++i)
