@@ -120,6 +120,15 @@ typedef struct ClsTraceParams {
     cls_u32 emitter_count;
     cls_f32 env_r, env_g, env_b; /* uniform environment radiance */
     cls_f32 eye_x, eye_y, eye_z; /* the camera, which sees the G-buffer's first hits */
+    /* Camera rays (CLS_CAMERA_RAYS=1, antialiasing): the ray through image point (sx, sy),
+     * in pixels from the top-left corner, has direction corner + sx step_x + sy step_y, a
+     * vector of unit depth along the viewing axis. */
+    cls_u32 width;        /* image width: pixel p is at (p % width, p / width) */
+    cls_u32 filter_knots; /* entries of the pixel filter's inverse CDF */
+    cls_f32 corner_x, corner_y, corner_z;
+    cls_f32 step_x_x, step_x_y, step_x_z;
+    cls_f32 step_y_x, step_y_y, step_y_z;
+    cls_f32 znear, zfar;  /* zfar 0: none */
 } ClsTraceParams;
 
 /* Every shared struct and its fields, in declaration order: X(struct, field). */
@@ -213,10 +222,23 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, env_b, 12)       \
     X(ClsTraceParams, eye_x, 13)       \
     X(ClsTraceParams, eye_y, 14)       \
-    X(ClsTraceParams, eye_z, 15)
+    X(ClsTraceParams, eye_z, 15)       \
+    X(ClsTraceParams, width, 16)       \
+    X(ClsTraceParams, filter_knots, 17) \
+    X(ClsTraceParams, corner_x, 18)    \
+    X(ClsTraceParams, corner_y, 19)    \
+    X(ClsTraceParams, corner_z, 20)    \
+    X(ClsTraceParams, step_x_x, 21)    \
+    X(ClsTraceParams, step_x_y, 22)    \
+    X(ClsTraceParams, step_x_z, 23)    \
+    X(ClsTraceParams, step_y_x, 24)    \
+    X(ClsTraceParams, step_y_y, 25)    \
+    X(ClsTraceParams, step_y_z, 26)    \
+    X(ClsTraceParams, znear, 27)       \
+    X(ClsTraceParams, zfar, 28)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
 #define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 13) S(ClsShadeParams, 10) \
-    S(ClsBvhNode, 8) S(ClsTriangle, 10) S(ClsEmitter, 16) S(ClsTraceParams, 16)
+    S(ClsBvhNode, 8) S(ClsTriangle, 10) S(ClsEmitter, 16) S(ClsTraceParams, 29)
 
 #endif /* CLSHADE_SHARED_H */

@@ -9,7 +9,7 @@
 #include "bvh_traverse.h"
 #include "lighting.h"
 #include "ray_offset.h"
-#include "rng.h"
+#include "sampler.h"
 #include "sampling.h"
 
 /* Probability of sampling the specular lobe rather than the diffuse one. */
@@ -63,6 +63,15 @@ inline float3 cls_f_cos(float3 N, float3 V, float3 wi, global const ClsMaterial*
     return cls_reflect_light(N, V, wi, (float3)(1.0f), 1, m);
 }
 
+/* The filter's inverse CDF (host/stochastic/pixel_filter.hpp), interpolated linearly
+ * between its `knots` entries: the offset from the pixel centre, in pixels, for u in [0, 1). */
+inline float cls_filter_offset(global const float* table, uint knots, float u)
+{
+    const float x = u * (float)(knots - 1u);
+    const uint k = min((uint)x, knots - 2u);
+    return mix(table[k], table[k + 1u], x - (float)k);
+}
+
 inline float cls_max3(float3 v) { return fmax(v.x, fmax(v.y, v.z)); }
 
 /* A surface point: position, shading normal and geometric normal on the side the path
@@ -79,6 +88,34 @@ inline float cls_light_pdf(global const ClsEmitter* e, float t, float cos_l)
     return e->pick * t * t / (e->area * cos_l);
 }
 
+/* The surface point a ray along `dir` hit at barycentrics (b1, b2) of `tri`: its shading
+ * and geometric normals turned to the side the ray arrives from, and whether that is the
+ * front (counter-clockwise) side. Ng_front is the unturned face normal. */
+inline void cls_surface_at(global const ClsTriangle* tri, float b1, float b2, float3 dir, global const float* normals,
+                           global const uint* triangles, global const uint* triangle_material, ClsVertex* x,
+                           int* front, float3* Ng_front)
+{
+    const float3 v0 = (float3)(tri->v0_x, tri->v0_y, tri->v0_z);
+    const float3 e1 = (float3)(tri->v1_x, tri->v1_y, tri->v1_z) - v0;
+    const float3 e2 = (float3)(tri->v2_x, tri->v2_y, tri->v2_z) - v0;
+    float3 Ng = normalize(cross(e1, e2));
+    *Ng_front = Ng;
+    *front = dot(Ng, dir) < 0.0f;
+    const uint3 v = vload3(tri->id, triangles);
+    const float w0 = 1.0f - b1 - b2;
+    float3 N = w0 * vload3(v.x, normals) + b1 * vload3(v.y, normals) + b2 * vload3(v.z, normals);
+    if (!*front) {
+        Ng = -Ng;
+        N = -N;
+    }
+    float n_length;
+    if (!cls_normalize(N, &N, &n_length)) N = Ng;
+    x->P = v0 + b1 * e1 + b2 * e2;
+    x->N = N;
+    x->Ng = Ng;
+    x->material = triangle_material[tri->id];
+}
+
 inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, float3 V,
                        global const ClsMaterial* materials, global const ClsLight* lights,
                        global const ClsEmitter* emitters, global const uint* triangle_emitter,
@@ -88,12 +125,9 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
 {
     float3 L = (float3)(0.0f), beta = (float3)(1.0f);
     global const ClsMaterial* m = &materials[x.material];
-#if CLS_HAS_EMISSION
-    L += (float3)(m->e_r, m->e_g, m->e_b);  /* a first hit always faces the camera */
-#endif
     const uint light_count = p->directional_count + p->point_count + p->spot_count;
     for (uint bounce = 0; bounce < p->max_bounces; ++bounce) {
-        const float4 rb = cls_random4(p->seed, pix, s, bounce, CLS_BLOCK_BSDF);
+        const float4 rb = cls_sample4(p->seed, pix, s, bounce, CLS_BLOCK_BSDF);
         const float p_spec = cls_specular_weight(m);
         const float3 origin = cls_offset_ray_origin(x.P, x.Ng);
 
@@ -112,7 +146,7 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
 #if CLS_HAS_EMISSION
         /* One emitter sample, weighted against BSDF sampling by the power heuristic. */
         if (p->emitter_count > 0) {
-            const float4 rl = cls_random4(p->seed, pix, s, bounce, CLS_BLOCK_LIGHT);
+            const float4 rl = cls_sample4(p->seed, pix, s, bounce, CLS_BLOCK_LIGHT);
             global const ClsEmitter* e = &emitters[cls_pick_emitter(emitters, p->emitter_count, rl.x)];
             const float3 e1 = (float3)(e->e1_x, e->e1_y, e->e1_z), e2 = (float3)(e->e2_x, e->e2_y, e->e2_z);
             const float2 b = cls_sample_triangle(rl.y, rl.z);
@@ -153,20 +187,15 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
             L += beta * (float3)(p->env_r, p->env_g, p->env_b);
             break;
         }
-        global const ClsTriangle* tri = &tris[hit];
-        const float3 v0 = (float3)(tri->v0_x, tri->v0_y, tri->v0_z);
-        const float3 e1 = (float3)(tri->v1_x, tri->v1_y, tri->v1_z) - v0;
-        const float3 e2 = (float3)(tri->v2_x, tri->v2_y, tri->v2_z) - v0;
-        float3 Ng = normalize(cross(e1, e2));
-        const int front = dot(Ng, wi) < 0.0f;
-        const uint id = tri->id;
-        const uint next_material = triangle_material[id];
-        global const ClsMaterial* next = &materials[next_material];
+        int front;
+        float3 Ng_front;
+        cls_surface_at(&tris[hit], b1, b2, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
+        global const ClsMaterial* next = &materials[x.material];
 
 #if CLS_HAS_EMISSION
-        const uint emitter = triangle_emitter[id];
+        const uint emitter = triangle_emitter[tris[hit].id];
         if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided)) {
-            const float pdf_l = cls_light_pdf(&emitters[emitter], t, fabs(dot(Ng, wi)));
+            const float pdf_l = cls_light_pdf(&emitters[emitter], t, fabs(dot(Ng_front, wi)));
             const float w = pdf_b * pdf_b / (pdf_b * pdf_b + pdf_l * pdf_l);
             L += beta * (float3)(next->e_r, next->e_g, next->e_b) * w;
         }
@@ -177,21 +206,6 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
             if (!(rb.w < q)) break;
             beta /= q;
         }
-
-        /* The next vertex, its normals turned to the side the path arrives from. */
-        const uint3 v = vload3(id, triangles);
-        const float w0 = 1.0f - b1 - b2;
-        float3 N = w0 * vload3(v.x, normals) + b1 * vload3(v.y, normals) + b2 * vload3(v.z, normals);
-        if (!front) {
-            Ng = -Ng;
-            N = -N;
-        }
-        float n_length;
-        if (!cls_normalize(N, &N, &n_length)) N = Ng;
-        x.P = v0 + b1 * e1 + b2 * e2;
-        x.N = N;
-        x.Ng = Ng;
-        x.material = next_material;
         m = next;
         V = -wi;
     }
@@ -201,10 +215,10 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
 /* Kahan-compensated sums: the running error stays at a float's rounding of the sum, however
  * many terms (1e5 samples per pixel lose nothing to the 24-bit mantissa). `c` holds the
  * negated low-order part lost so far. */
-inline void cls_kahan_add(float3* sum, float3* c, float3 x)
+inline void cls_kahan_add(float4* sum, float4* c, float4 x)
 {
-    const float3 y = x - *c;
-    const float3 t = *sum + y;
+    const float4 y = x - *c;
+    const float4 t = *sum + y;
     *c = (t - *sum) - y;
     *sum = t;
 }
@@ -218,7 +232,53 @@ inline void cls_accumulate(global float4* sum, global float4* compensation, uint
     sum[i] = t;
 }
 
+/* Sample s of a pixel through the filter: a camera ray at the sampled sub-pixel position
+ * (offsets drawn from the filter's inverse CDF, filter importance sampling), started on the
+ * near plane as the rasterizer clips there. Returns 0 when it leaves the scene; else the
+ * first vertex, the direction to the eye and the emission seen there. */
+inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global const float* filter,
+                             global const ClsBvhNode* nodes, global const ClsTriangle* tris,
+                             global const float* normals, global const uint* triangles,
+                             global const uint* triangle_material, global const ClsMaterial* materials,
+                             global const ClsEmitter* emitters, global const uint* triangle_emitter,
+                             ClsVertex* x, float3* V, float3* Le)
+{
+    const float4 u = cls_sample4(p->seed, pixel, s, 0u, CLS_BLOCK_CAMERA);
+    const float sx = (float)(pixel % p->width) + 0.5f + cls_filter_offset(filter, p->filter_knots, u.x);
+    const float sy = (float)(pixel / p->width) + 0.5f + cls_filter_offset(filter, p->filter_knots, u.y);
+    const float3 d = (float3)(p->corner_x, p->corner_y, p->corner_z) + sx * (float3)(p->step_x_x, p->step_x_y, p->step_x_z) +
+                     sy * (float3)(p->step_y_x, p->step_y_y, p->step_y_z);
+    const float3 eye = (float3)(p->eye_x, p->eye_y, p->eye_z);
+    float3 dir;
+    float d_length;
+    if (!cls_normalize(d, &dir, &d_length)) return 0;
+    /* d has unit depth along the viewing axis: z_near d is on the near plane. */
+    const float tmax = p->zfar > 0.0f ? (p->zfar - p->znear) * d_length : INFINITY;
+    float t, b1, b2;
+    uint hit;
+    if (!cls_trace_closest(nodes, tris, eye + p->znear * d, dir, tmax, &t, &hit, &b1, &b2)) return 0;
+    int front;
+    float3 Ng_front;
+    cls_surface_at(&tris[hit], b1, b2, dir, normals, triangles, triangle_material, x, &front, &Ng_front);
+    *V = -dir;
+    *Le = (float3)(0.0f);
+#if CLS_HAS_EMISSION
+    const uint emitter = triangle_emitter[tris[hit].id];
+    global const ClsMaterial* m = &materials[x->material];
+    if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided)) *Le = (float3)(m->e_r, m->e_g, m->e_b);
+#endif
+    return 1;
+}
+
+/* Luminance (Rec. 709), the quantity adaptive sampling tests. */
+inline float cls_luminance(float3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+
+/* One pass: params.sample_count samples, from params.sample_begin on, for each pixel of the
+ * work list `live` (indices into the tracer's pixel list: all pixels, or the pixels adaptive
+ * sampling has not yet stopped). The device sums per pixel: radiance and coverage (alpha) in
+ * `sum`, squared radiance and squared luminance in `squares`. */
 kernel void path_trace(const ClsTraceParams params,
+                       global const uint* restrict live,
                        global const uint* restrict pixel,
                        global const float* restrict px, global const float* restrict py,
                        global const float* restrict pz,
@@ -227,6 +287,7 @@ kernel void path_trace(const ClsTraceParams params,
                        global const float* restrict gx, global const float* restrict gy,
                        global const float* restrict gz,
                        global const uint* restrict material,
+                       global const float* restrict filter,
                        global const ClsMaterial* restrict materials,
                        global const ClsLight* restrict lights,
                        global const ClsEmitter* restrict emitters,
@@ -239,8 +300,10 @@ kernel void path_trace(const ClsTraceParams params,
                        global float4* restrict sum, global float4* restrict sum_compensation,
                        global float4* restrict squares, global float4* restrict squares_compensation)
 {
-    const uint i = get_global_id(0);
-    if (i >= params.count) return;
+    const uint work = get_global_id(0);
+    if (work >= params.count) return;
+    const uint i = live[work];
+#if !CLS_CAMERA_RAYS
     ClsVertex first;
     first.P = (float3)(px[i], py[i], pz[i]);
     first.Ng = (float3)(gx[i], gy[i], gz[i]);
@@ -249,18 +312,31 @@ kernel void path_trace(const ClsTraceParams params,
     first.material = material[i];
     float3 V;
     if (!cls_normalize((float3)(params.eye_x, params.eye_y, params.eye_z) - first.P, &V, &length)) V = first.N;
+#endif
 
     /* The pass's own sums are compensated too (a pass can hold hundreds of samples), and their
      * compensation is carried into the device sums. */
-    float3 total = (float3)(0.0f), total_c = (float3)(0.0f);
-    float3 squares_total = (float3)(0.0f), squares_c = (float3)(0.0f);
+    float4 total = (float4)(0.0f), total_c = (float4)(0.0f);
+    float4 squares_total = (float4)(0.0f), squares_c = (float4)(0.0f);
     for (uint k = 0; k < params.sample_count; ++k) {
-        float3 L = cls_path(&params, pixel[i], params.sample_begin + k, first, V, materials, lights, emitters,
-                            triangle_emitter, nodes, tris, normals, triangles, triangle_material);
+        const uint s = params.sample_begin + k;
+#if CLS_CAMERA_RAYS
+        ClsVertex first;
+        float3 V, L;
+        if (!cls_camera_vertex(&params, pixel[i], s, filter, nodes, tris, normals, triangles, triangle_material,
+                               materials, emitters, triangle_emitter, &first, &V, &L))
+            continue;  /* nothing seen: no radiance, no coverage */
+#else
+        /* a G-buffer first hit faces the camera: its emission is seen */
+        float3 L = (float3)(materials[first.material].e_r, materials[first.material].e_g, materials[first.material].e_b);
+#endif
+        L += cls_path(&params, pixel[i], s, first, V, materials, lights, emitters, triangle_emitter, nodes, tris,
+                      normals, triangles, triangle_material);
         if (!all(isfinite(L))) L = (float3)(0.0f);  /* a failed sample counts as black, never NaN */
-        cls_kahan_add(&total, &total_c, L);
-        cls_kahan_add(&squares_total, &squares_c, L * L);
+        const float Y = cls_luminance(L);
+        cls_kahan_add(&total, &total_c, (float4)(L, 1.0f));
+        cls_kahan_add(&squares_total, &squares_c, (float4)(L * L, Y * Y));
     }
-    cls_accumulate(sum, sum_compensation, i, (float4)(total, 0.0f), (float4)(total_c, 0.0f));
-    cls_accumulate(squares, squares_compensation, i, (float4)(squares_total, 0.0f), (float4)(squares_c, 0.0f));
+    cls_accumulate(sum, sum_compensation, i, total, total_c);
+    cls_accumulate(squares, squares_compensation, i, squares_total, squares_c);
 }

@@ -61,7 +61,7 @@ struct Estimate {
 };
 
 // The mean over all covered pixels, and its standard error from the per-pixel variances.
-Estimate frame_estimate(const PathTracer& tracer, const GBuffer& g, int channel) {
+Estimate frame_estimate(PathTracer& tracer, const GBuffer& g, int channel) {
     const float background[4] = {0, 0, 0, 0};
     Image mean = tracer.mean(background), variance = tracer.sample_variance();
     Estimate e;
@@ -206,48 +206,108 @@ double polygon_irradiance(glm::dvec3 x, glm::dvec3 n, const std::vector<glm::dve
     return le / 2 * std::fabs(sum);
 }
 
-TEST_P(PathKnownAnswers, SquareEmitterAbovePlaneMatchesLambertsPolygonFormula) {
-    constexpr double albedo = 0.8, radiance = 3.0;
-    Scene scene;
-    scene.materials = {lambert(float(albedo)), lambert(0.0f, glm::vec3(float(radiance)))};
-    test::append_grid(scene, {-3, 0, 3}, {6, 0, 0}, {0, 0, -6}, 6, 0);  // the plane, facing up
+// A plane under a 1 x 1 emitter, direct light only: the irradiance has a closed form.
+struct SquareEmitterAbovePlane {
+    static constexpr double albedo = 0.8, radiance = 3.0;
     // The emitter, 1 x 1 at height 1, facing down (its back faces the camera above and is
     // culled, so the camera sees the plane through it).
     const std::vector<glm::dvec3> corners = {{-0.5, 1, -0.5}, {0.5, 1, -0.5}, {0.5, 1, 0.5}, {-0.5, 1, 0.5}};
-    test::append_grid(scene, glm::vec3(corners[0]), {1, 0, 0}, {0, 0, 1}, 1, 1);
-    test::finish_scene(scene, {0.0f, 4.0f, 0.01f}, glm::vec3(0), 1.0f);
-    GBuffer g = rasterize(scene, scene.camera, 32, 32);
-    DeviceGBuffer dg = upload_gbuffer(compute(), g);
-    TraceScene trace = prepare_trace_scene(scene);
-    PathTraceSettings settings;
-    settings.model = LightingModel::Lambert;
-    settings.bounces = 1;  // direct light only: what the formula gives
-    PathTracer tracer(compute(), scene, trace, scene.camera, dg, settings);
-    tracer.add_samples(256);
-    const float background[4] = {0, 0, 0, 0};
-    Image mean = tracer.mean(background), variance = tracer.sample_variance();
+    Scene scene;
+    GBuffer g;
+    TraceScene trace;
+
+    SquareEmitterAbovePlane() {
+        scene.materials = {lambert(float(albedo)), lambert(0.0f, glm::vec3(float(radiance)))};
+        test::append_grid(scene, {-3, 0, 3}, {6, 0, 0}, {0, 0, -6}, 6, 0);  // the plane, facing up
+        test::append_grid(scene, glm::vec3(corners[0]), {1, 0, 0}, {0, 0, 1}, 1, 1);
+        test::finish_scene(scene, {0.0f, 4.0f, 0.01f}, glm::vec3(0), 1.0f);
+        g = rasterize(scene, scene.camera, 32, 32);
+        trace = prepare_trace_scene(scene);
+    }
+    PathTraceSettings settings(SamplerKind sampler, uint32_t seed) const {
+        PathTraceSettings s;
+        s.model = LightingModel::Lambert;
+        s.bounces = 1;  // direct light only: what the formula gives
+        s.sampler = sampler;
+        s.seed = seed;
+        return s;
+    }
+    double expected(size_t i) const {
+        const glm::dvec3 x(g.px[i], g.py[i], g.pz[i]);
+        return albedo / pi * polygon_irradiance(x, {0, 1, 0}, corners, radiance);
+    }
+};
+
+// Per-pixel z = (estimate - expected) / standard error over the plane's pixels: none beyond
+// 5 sigma (~6e-7 each, so none expected), and their mean square near its expectation.
+void expect_z_scores(const SquareEmitterAbovePlane& s, const std::vector<double>& estimate,
+                     const std::vector<double>& standard_error, double expected_mean_square) {
     size_t outside = 0, tested = 0;
     double z_sum_squares = 0;
-    for (size_t i = 0; i < g.covered(); ++i) {
-        if (g.material[i] != 0) continue;
-        const glm::dvec3 x(g.px[i], g.py[i], g.pz[i]);
-        const double expected = albedo / pi * polygon_irradiance(x, {0, 1, 0}, corners, radiance);
-        const double m = mean.rgba[g.pixel[i] * 4], se = std::sqrt(variance.rgba[g.pixel[i] * 4] / 256.0);
-        if (!(se > 0)) continue;
-        const double z = (m - expected) / se;
-        outside += std::fabs(z) > 5.0;  // per-pixel 5 sigma: ~6e-7 each, so none expected
+    for (size_t i = 0; i < s.g.covered(); ++i) {
+        if (s.g.material[i] != 0 || !(standard_error[i] > 0)) continue;
+        const double z = (estimate[i] - s.expected(i)) / standard_error[i];
+        outside += std::fabs(z) > 5.0;
         z_sum_squares += z * z;
         ++tested;
     }
-    std::printf("    %zu pixels, mean z^2 %.3f\n", tested, z_sum_squares / double(tested));
-    ASSERT_GT(tested, g.covered() / 2);
+    std::printf("    %zu pixels, mean z^2 %.3f (expected %.3f)\n", tested, z_sum_squares / double(tested),
+                expected_mean_square);
+    ASSERT_GT(tested, s.g.covered() / 2);
     EXPECT_EQ(outside, 0u);
-    // The z values of a correct estimator have unit variance: their mean square is 1 with a
-    // standard error of sqrt(2/tested) (~0.07 here), and the per-pixel variance estimates from
-    // 256 samples add their own spread; 0.5 is about 7 standard errors, far outside for an
+    // The mean square of the z values of a correct estimator is expected_mean_square with a
+    // standard error of about sqrt(2/tested) (~0.07 here), and the per-pixel variance
+    // estimates add their own spread; 0.5 is about 7 standard errors, far outside for an
     // estimator biased by more than its noise.
     constexpr double mean_square_z_tolerance = 0.5;
-    EXPECT_NEAR(z_sum_squares / double(tested), 1.0, mean_square_z_tolerance);
+    EXPECT_NEAR(z_sum_squares / double(tested), expected_mean_square, mean_square_z_tolerance);
+}
+
+TEST_P(PathKnownAnswers, SquareEmitterAbovePlaneMatchesLambertsPolygonFormula) {
+    // Independent samples: the standard error of each pixel's mean from its sample variance.
+    SquareEmitterAbovePlane s;
+    DeviceGBuffer dg = upload_gbuffer(compute(), s.g);
+    PathTracer tracer(compute(), s.scene, s.trace, s.scene.camera, dg, s.settings(SamplerKind::Independent, 1));
+    constexpr uint32_t samples = 256;
+    tracer.add_samples(samples);
+    const float background[4] = {0, 0, 0, 0};
+    Image mean = tracer.mean(background), variance = tracer.sample_variance();
+    std::vector<double> estimate(s.g.covered()), standard_error(s.g.covered());
+    for (size_t i = 0; i < s.g.covered(); ++i) {
+        estimate[i] = mean.rgba[s.g.pixel[i] * 4];
+        standard_error[i] = std::sqrt(variance.rgba[s.g.pixel[i] * 4] / samples);
+    }
+    expect_z_scores(s, estimate, standard_error, 1.0);
+}
+
+TEST_P(PathKnownAnswers, SquareEmitterAbovePlaneMatchesLambertsPolygonFormulaWithSobolSamples) {
+    // Stratified samples are not independent, so a pixel's sample variance overstates the
+    // error of its mean (here ~3x). Owen scrambling with another seed gives an independent,
+    // unbiased replicate: the spread of R replicates' means is an honest standard error, and
+    // z then follows Student's t with R - 1 degrees of freedom, whose mean square is
+    // (R - 1) / (R - 3).
+    SquareEmitterAbovePlane s;
+    DeviceGBuffer dg = upload_gbuffer(compute(), s.g);
+    constexpr uint32_t replicates = 16, samples = 16;
+    std::vector<double> sum(s.g.covered()), squares(s.g.covered());
+    for (uint32_t r = 0; r < replicates; ++r) {
+        PathTracer tracer(compute(), s.scene, s.trace, s.scene.camera, dg, s.settings(SamplerKind::Sobol, 100 + r));
+        tracer.add_samples(samples);
+        const float background[4] = {0, 0, 0, 0};
+        Image mean = tracer.mean(background);
+        for (size_t i = 0; i < s.g.covered(); ++i) {
+            const double m = mean.rgba[s.g.pixel[i] * 4];
+            sum[i] += m;
+            squares[i] += m * m;
+        }
+    }
+    std::vector<double> estimate(s.g.covered()), standard_error(s.g.covered());
+    for (size_t i = 0; i < s.g.covered(); ++i) {
+        estimate[i] = sum[i] / replicates;
+        const double spread = (squares[i] - sum[i] * estimate[i]) / (replicates - 1);
+        standard_error[i] = std::sqrt(std::max(0.0, spread) / replicates);
+    }
+    expect_z_scores(s, estimate, standard_error, double(replicates - 1) / double(replicates - 3));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, PathKnownAnswers, testing::ValuesIn(test::test_devices()),

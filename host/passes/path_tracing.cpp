@@ -1,5 +1,8 @@
 #include "passes/path_tracing.hpp"
 
+#include <cmath>
+#include <numeric>
+
 #include "passes/scene_packing.hpp"
 
 namespace clshade {
@@ -20,18 +23,35 @@ BuildConfig trace_build_config(const FeatureSet& features, const PathTraceSettin
     lighting.normalization = Normalization::Physical;  // the rendering equation's BRDFs
     lighting.accuracy = settings.accuracy;
     BuildConfig config = lighting_build_config(features, lighting);
+    config.defines.emplace_back("CLS_SAMPLER", settings.sampler == SamplerKind::Sobol ? 1 : 0);
+    config.defines.emplace_back("CLS_CAMERA_RAYS", settings.filter ? 1 : 0);
     return config;
 }
 
-}  // namespace
+// The camera-ray fields of ClsTraceParams: the direction through image point (sx, sy) is
+// corner + sx step_x + sy step_y, with unit depth along the viewing axis, matching the
+// rasterizer's projection (pixel x spans [x, x + 1), y = 0 is the top row).
+void set_camera_rays(ClsTraceParams& p, const Camera& camera, uint32_t width, uint32_t height) {
+    const glm::dmat4 to_world = glm::inverse(glm::dmat4(camera.view));
+    const glm::dvec3 right(to_world[0]), up(to_world[1]), forward = -glm::dvec3(to_world[2]);
+    const double aspect = camera.aspect > 0.0f ? double(camera.aspect) : double(width) / double(height);
+    const double half_height = std::tan(0.5 * double(camera.yfov)), half_width = half_height * aspect;
+    const glm::dvec3 corner = forward - half_width * right + half_height * up;
+    const glm::dvec3 step_x = (2 * half_width / width) * right, step_y = (-2 * half_height / height) * up;
+    p.width = width;
+    p.corner_x = float(corner.x), p.corner_y = float(corner.y), p.corner_z = float(corner.z);
+    p.step_x_x = float(step_x.x), p.step_x_y = float(step_x.y), p.step_x_z = float(step_x.z);
+    p.step_y_x = float(step_y.x), p.step_y_y = float(step_y.y), p.step_y_z = float(step_y.z);
+    p.znear = camera.znear;
+    p.zfar = camera.zfar;
+}
 
-TraceScene prepare_trace_scene(const Scene& scene) { return {build_bvh(scene), build_emitters(scene)}; }
+}  // namespace
 
 PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceScene& trace, const Camera& camera,
                        const DeviceGBuffer& gbuffer, const PathTraceSettings& settings)
     : compute_(compute), gbuffer_(gbuffer), settings_(settings), features_(features_of(scene)) {
     PackedLights lights = pack_lights(scene.lights);
-    params_.count = gbuffer.count;
     params_.seed = settings.seed;
     params_.max_bounces = settings.bounces;
     params_.rr_depth = settings.russian_roulette_depth;
@@ -42,8 +62,33 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     params_.env_r = settings.environment.r, params_.env_g = settings.environment.g;
     params_.env_b = settings.environment.b;
     params_.eye_x = camera.position.x, params_.eye_y = camera.position.y, params_.eye_z = camera.position.z;
+    set_camera_rays(params_, camera, gbuffer.width, gbuffer.height);
     // Emission compiles in whenever a material emits (first hits show it) or emitters exist.
     features_.emission = features_.emission || params_.emitter_count > 0;
+
+    statistics_.width = gbuffer.width;
+    statistics_.height = gbuffer.height;
+    if (settings.filter) {
+        validate_filter(*settings.filter);
+        std::vector<float> table = filter_inverse_cdf(*settings.filter);
+        params_.filter_knots = static_cast<uint32_t>(table.size());
+        filter_ = compute.upload(table);
+        statistics_.pixel.resize(size_t(gbuffer.width) * gbuffer.height);
+        std::iota(statistics_.pixel.begin(), statistics_.pixel.end(), 0u);
+        pixel_ = compute.upload(statistics_.pixel);
+    } else {
+        filter_ = compute.allocate(4);
+        // The pixel list lives on the device (the host's G-buffer may be gone by now).
+        statistics_.pixel.resize(gbuffer.count);
+        if (gbuffer.count)
+            with_cl_errors([&] {
+                compute.queue().enqueueReadBuffer(gbuffer.pixel, CL_TRUE, 0, gbuffer.count * 4u,
+                                                  statistics_.pixel.data());
+            });
+        pixel_ = gbuffer.pixel;
+    }
+    const size_t slots = statistics_.pixel.size();
+    statistics_.samples.assign(slots, 0);
 
     materials_ = compute.upload(pack_materials(scene.materials));
     lights_ = compute.upload(lights.lights);
@@ -58,11 +103,15 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     triangles_ = compute.upload(indices);
     triangle_material_ = compute.upload(scene.triangle_material);
 
-    const size_t bytes = size_t(std::max<uint32_t>(gbuffer.count, 1)) * sizeof(cl_float4);
+    const size_t bytes = std::max<size_t>(slots, 1) * sizeof(cl_float4);
     for (cl::Buffer* b : {&sum_, &sum_compensation_, &squares_, &squares_compensation_}) {
         *b = compute.allocate(bytes);
         with_cl_errors([&] { compute.queue().enqueueFillBuffer(*b, cl_float4{{0, 0, 0, 0}}, 0, bytes); });
     }
+    live_ = compute.allocate(std::max<size_t>(slots, 1) * sizeof(uint32_t));
+    std::vector<uint32_t> every(slots);
+    std::iota(every.begin(), every.end(), 0u);
+    set_live(every);
 }
 
 void PathTracer::build() {
@@ -70,20 +119,34 @@ void PathTracer::build() {
     cl::Program program = compute_.program("kernels/path_trace.cl", trace_build_config(features_, settings_));
     with_cl_errors([&] {
         kernel_ = cl::Kernel(program, "path_trace");
-        set_buffer_args(kernel_, 1, {&gbuffer_.pixel, &gbuffer_.px, &gbuffer_.py, &gbuffer_.pz, &gbuffer_.nx,
+        set_buffer_args(kernel_, 1, {&live_, &pixel_, &gbuffer_.px, &gbuffer_.py, &gbuffer_.pz, &gbuffer_.nx,
                                     &gbuffer_.ny, &gbuffer_.nz, &gbuffer_.gx, &gbuffer_.gy, &gbuffer_.gz,
-                                    &gbuffer_.material, &materials_, &lights_, &emitters_, &triangle_emitter_, &nodes_,
-                                    &triangles_bvh_, &normals_, &triangles_, &triangle_material_, &sum_,
-                                    &sum_compensation_, &squares_, &squares_compensation_});
+                                    &gbuffer_.material, &filter_, &materials_, &lights_, &emitters_,
+                                    &triangle_emitter_, &nodes_, &triangles_bvh_, &normals_, &triangles_,
+                                    &triangle_material_, &sum_, &sum_compensation_, &squares_,
+                                    &squares_compensation_});
     });
+}
+
+void PathTracer::set_live(const std::vector<uint32_t>& slots) {
+    live_slots_ = slots;
+    live_count_ = slots.size();
+    if (!slots.empty())
+        with_cl_errors([&] {
+            compute_.queue().enqueueWriteBuffer(live_, CL_TRUE, 0, slots.size() * sizeof(uint32_t), slots.data());
+        });
 }
 
 void PathTracer::add_samples(uint32_t samples) {
     build();
+    if (live_count_ == 0 || samples == 0) return;
+    params_.count = static_cast<uint32_t>(live_count_);
     params_.sample_begin = samples_done_;
     params_.sample_count = samples;
     with_cl_errors([&] { kernel_.setArg(0, params_); });
-    compute_.launch_1d(kernel_, gbuffer_.count);
+    compute_.launch_1d(kernel_, live_count_);
+    // Every live pixel has had the same samples so far: those stopped earlier stay behind.
+    for (uint32_t slot : live_slots_) statistics_.samples[slot] += samples;
     samples_done_ += samples;
 }
 
@@ -91,54 +154,45 @@ void PathTracer::finish() {
     with_cl_errors([&] { compute_.queue().finish(); });
 }
 
-void PathTracer::read_sums(std::vector<cl_float4>& sum, std::vector<cl_float4>& squares) const {
-    sum.resize(gbuffer_.count);
-    squares.resize(gbuffer_.count);
-    if (gbuffer_.count == 0) return;
-    with_cl_errors([&] {
-        compute_.queue().enqueueReadBuffer(sum_, CL_TRUE, 0, sum.size() * sizeof(cl_float4), sum.data());
-        compute_.queue().enqueueReadBuffer(squares_, CL_TRUE, 0, squares.size() * sizeof(cl_float4), squares.data());
-    });
-}
-
-// The pixel list lives on the device (the host's G-buffer may be gone by now).
-std::vector<uint32_t> PathTracer::read_pixels() const {
-    std::vector<uint32_t> pixel(gbuffer_.count);
-    if (gbuffer_.count)
+const PixelStatistics& PathTracer::statistics() {
+    const size_t slots = statistics_.size();
+    statistics_.sum.resize(slots);
+    statistics_.squares.resize(slots);
+    if (slots)
         with_cl_errors([&] {
-            compute_.queue().enqueueReadBuffer(gbuffer_.pixel, CL_TRUE, 0, pixel.size() * 4, pixel.data());
+            compute_.queue().enqueueReadBuffer(sum_, CL_FALSE, 0, slots * sizeof(cl_float4), statistics_.sum.data());
+            compute_.queue().enqueueReadBuffer(squares_, CL_TRUE, 0, slots * sizeof(cl_float4),
+                                               statistics_.squares.data());
         });
-    return pixel;
+    return statistics_;
 }
 
-Image PathTracer::mean(const float background[4]) const {
-    std::vector<cl_float4> sum, squares;
-    read_sums(sum, squares);
-    const std::vector<uint32_t> pixel = read_pixels();
-    Image image(gbuffer_.width, gbuffer_.height);
+Image PathTracer::mean(const float background[4]) {
+    const PixelStatistics& s = statistics();
+    Image image(s.width, s.height);
     for (size_t p = 0; p < image.rgba.size(); ++p) image.rgba[p] = background[p % 4];
-    const double n = samples_done_ ? double(samples_done_) : 1.0;
-    for (size_t i = 0; i < pixel.size(); ++i) {
-        float* out = &image.rgba[size_t(pixel[i]) * 4];
-        for (int c = 0; c < 3; ++c) out[c] = float(double(sum[i].s[c]) / n);
-        out[3] = 1.0f;
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (s.samples[i] == 0) continue;
+        float* out = &image.rgba[size_t(s.pixel[i]) * 4];
+        for (int c = 0; c < 4; ++c) out[c] = float(s.mean(i, c));
     }
     return image;
 }
 
-Image PathTracer::sample_variance() const {
-    std::vector<cl_float4> sum, squares;
-    read_sums(sum, squares);
-    const std::vector<uint32_t> pixel = read_pixels();
-    Image image(gbuffer_.width, gbuffer_.height);
-    const double n = samples_done_;
-    for (size_t i = 0; i < pixel.size() && n > 1; ++i) {
-        float* out = &image.rgba[size_t(pixel[i]) * 4];
-        for (int c = 0; c < 3; ++c) {
-            const double mean = sum[i].s[c] / n;
-            out[c] = float(std::max(0.0, (squares[i].s[c] / n - mean * mean) * n / (n - 1)));
-        }
+Image PathTracer::sample_variance() {
+    const PixelStatistics& s = statistics();
+    Image image(s.width, s.height);
+    for (size_t i = 0; i < s.size(); ++i) {
+        float* out = &image.rgba[size_t(s.pixel[i]) * 4];
+        for (int c = 0; c < 3; ++c) out[c] = float(s.variance(i, c));
     }
+    return image;
+}
+
+Image PathTracer::sample_counts() {
+    Image image(statistics_.width, statistics_.height);
+    for (size_t i = 0; i < statistics_.size(); ++i)
+        for (int c = 0; c < 4; ++c) image.rgba[size_t(statistics_.pixel[i]) * 4 + c] = float(statistics_.samples[i]);
     return image;
 }
 

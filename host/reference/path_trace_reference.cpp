@@ -9,7 +9,8 @@
 #include "bvh/ray_offset.hpp"
 #include "reference/ray_reference.hpp"
 #include "reference/reference_shading.hpp"
-#include "stochastic/random.hpp"
+#include "raster/gbuffer.hpp"
+#include "stochastic/sampler.hpp"
 
 namespace clshade {
 
@@ -88,14 +89,30 @@ struct Vertex {
     uint32_t material;
 };
 
+// The surface a ray along `dir` hit: normals turned to the side it arrives from.
+Vertex surface_at(const Scene& scene, const ReferenceHit& hit, dvec3 dir, bool& front, dvec3& Ng_front) {
+    const glm::uvec3 tri = scene.triangles[hit.triangle];
+    const dvec3 v0(scene.positions[tri.x]), v1(scene.positions[tri.y]), v2(scene.positions[tri.z]);
+    dvec3 Ng = glm::normalize(glm::cross(v1 - v0, v2 - v0));
+    Ng_front = Ng;
+    front = glm::dot(Ng, dir) < 0;
+    const double w0 = 1 - hit.b1 - hit.b2;
+    dvec3 N = w0 * dvec3(scene.normals[tri.x]) + hit.b1 * dvec3(scene.normals[tri.y]) +
+              hit.b2 * dvec3(scene.normals[tri.z]);
+    if (!front) Ng = -Ng, N = -N;
+    double length;
+    if (!ref::normalize(N, N, length)) N = Ng;
+    return {v0 + hit.b1 * (v1 - v0) + hit.b2 * (v2 - v0), N, Ng, scene.triangle_material[hit.triangle]};
+}
+
 dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V) {
     const Scene& scene = c.scene;
     const auto& emitters = c.trace.emitters.emitters;
     const uint32_t seed = c.settings.seed;
-    dvec3 L = dvec3(scene.materials[x.material].emission), beta(1.0);
+    dvec3 L(0.0), beta(1.0);
     for (uint32_t bounce = 0; bounce < c.settings.bounces; ++bounce) {
         const Material& m = scene.materials[x.material];
-        const auto rb = random4(seed, pixel, sample, bounce, block_bsdf);
+        const auto rb = sample4(c.settings.sampler, seed, pixel, sample, bounce, block_bsdf);
         const double p_spec = specular_weight(c, m);
         const dvec3 origin(offset_ray_origin(glm::vec3(x.P), glm::vec3(x.Ng)));
 
@@ -112,7 +129,7 @@ dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V)
             }
 
         if (!emitters.empty()) {
-            const auto rl = random4(seed, pixel, sample, bounce, block_light);
+            const auto rl = sample4(c.settings.sampler, seed, pixel, sample, bounce, block_light);
             size_t k = 0;
             while (k + 1 < emitters.size() && !(rl[0] < emitters[k].cdf)) ++k;  // linear, not binary: own code
             const ClsEmitter& e = emitters[k];
@@ -157,29 +174,20 @@ dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V)
             L += beta * dvec3(c.settings.environment);
             break;
         }
-        const glm::uvec3 tri = scene.triangles[hit.triangle];
-        const dvec3 v0(scene.positions[tri.x]), v1(scene.positions[tri.y]), v2(scene.positions[tri.z]);
-        dvec3 Ng = glm::normalize(glm::cross(v1 - v0, v2 - v0));
-        const bool front = glm::dot(Ng, wi) < 0;
-        const uint32_t next = scene.triangle_material[hit.triangle];
+        bool front;
+        dvec3 Ng_front;
+        x = surface_at(scene, hit, wi, front, Ng_front);
         const uint32_t emitter = c.trace.emitters.triangle_emitter[hit.triangle];
         if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided)) {
             const ClsEmitter& e = emitters[emitter];
-            const double pdf_l = e.pick * hit.t * hit.t / (e.area * std::fabs(glm::dot(Ng, wi)));
-            L += beta * dvec3(scene.materials[next].emission) * (pdf_b * pdf_b / (pdf_b * pdf_b + pdf_l * pdf_l));
+            const double pdf_l = e.pick * hit.t * hit.t / (e.area * std::fabs(glm::dot(Ng_front, wi)));
+            L += beta * dvec3(scene.materials[x.material].emission) * (pdf_b * pdf_b / (pdf_b * pdf_b + pdf_l * pdf_l));
         }
         if (bounce + 1 >= c.settings.russian_roulette_depth) {
             const double q = std::min(max3(beta), 0.95);
             if (!(rb[3] < q)) break;
             beta /= q;
         }
-        const double w0 = 1 - hit.b1 - hit.b2;
-        dvec3 N = w0 * dvec3(scene.normals[tri.x]) + hit.b1 * dvec3(scene.normals[tri.y]) +
-                  hit.b2 * dvec3(scene.normals[tri.z]);
-        if (!front) Ng = -Ng, N = -N;
-        double length;
-        if (!ref::normalize(N, N, length)) N = Ng;
-        x = {v0 + hit.b1 * (v1 - v0) + hit.b2 * (v2 - v0), N, Ng, next};
         V = -wi;
     }
     return L;
@@ -192,15 +200,60 @@ Context context_for(const Scene& scene, const TraceScene& trace, const PathTrace
     return c;
 }
 
-dvec3 sample_at(const Context& c, const Camera& camera, const GBuffer& g, size_t i, uint32_t sample) {
+struct Sample {
+    dvec3 L{0.0};
+    double coverage = 0;
+};
+
+Sample finite(Sample s) {
+    if (!std::isfinite(s.L.x) || !std::isfinite(s.L.y) || !std::isfinite(s.L.z)) s.L = dvec3(0.0);
+    return s;
+}
+
+// A sample from the G-buffer's pixel-centre first hit (which faces the camera).
+Sample gbuffer_sample(const Context& c, const Camera& camera, const GBuffer& g, size_t i, uint32_t sample) {
     Vertex first{{g.px[i], g.py[i], g.pz[i]}, {}, {g.gx[i], g.gy[i], g.gz[i]}, g.material[i]};
     double length;
     if (!ref::normalize({g.nx[i], g.ny[i], g.nz[i]}, first.N, length)) first.N = first.Ng;
     dvec3 V;
     if (!ref::normalize(dvec3(camera.position) - first.P, V, length)) V = first.N;
-    dvec3 L = path(c, g.pixel[i], sample, first, V);
-    if (!std::isfinite(L.x) || !std::isfinite(L.y) || !std::isfinite(L.z)) L = dvec3(0.0);
-    return L;
+    return finite({dvec3(c.scene.materials[first.material].emission) + path(c, g.pixel[i], sample, first, V), 1.0});
+}
+
+// Where the filter puts sample u's offset: the inverse CDF table, interpolated linearly.
+double filter_offset(const std::vector<float>& table, double u) {
+    const double x = u * double(table.size() - 1);
+    const size_t k = std::min(size_t(x), table.size() - 2);
+    return table[k] + (double(table[k + 1]) - table[k]) * (x - double(k));
+}
+
+// A sample through the pixel filter: the camera ray by unprojecting the sub-pixel point
+// from the near plane (and to the far plane, if any) through the inverse view-projection.
+Sample camera_sample(const Context& c, const Camera& camera, const std::vector<float>& filter, uint32_t width,
+                     uint32_t height, uint32_t pixel, uint32_t sample) {
+    const auto u = sample4(c.settings.sampler, c.settings.seed, pixel, sample, 0, block_camera);
+    const double sx = double(pixel % width) + 0.5 + filter_offset(filter, u[0]);
+    const double sy = double(pixel / width) + 0.5 + filter_offset(filter, u[1]);
+    const glm::dmat4 unproject =
+        glm::inverse(glm::dmat4(projection_matrix(camera, width, height)) * glm::dmat4(camera.view));
+    const double ndc_x = 2 * sx / width - 1, ndc_y = 1 - 2 * sy / height;
+    auto at_depth = [&](double ndc_z) {
+        const glm::dvec4 p = unproject * glm::dvec4(ndc_x, ndc_y, ndc_z, 1.0);
+        return dvec3(p) / p.w;
+    };
+    const dvec3 origin = at_depth(-1.0);
+    const dvec3 dir = glm::normalize(origin - dvec3(camera.position));
+    const double tmax = camera.zfar > 0 ? glm::length(at_depth(1.0) - origin) : INFINITY;
+    const ReferenceHit hit = reference_closest_hit(c.scene, c.trace.bvh, ray_from(origin, dir, tmax));
+    if (!hit.hit) return {};
+    bool front;
+    dvec3 Ng_front;
+    const Vertex first = surface_at(c.scene, hit, dir, front, Ng_front);
+    const uint32_t emitter = c.trace.emitters.triangle_emitter[hit.triangle];
+    dvec3 L(0.0);
+    if (emitter != CLS_NO_EMITTER && (front || c.trace.emitters.emitters[emitter].two_sided))
+        L = dvec3(c.scene.materials[first.material].emission);
+    return finite({L + path(c, pixel, sample, first, -dir), 1.0});
 }
 
 }  // namespace
@@ -208,37 +261,45 @@ dvec3 sample_at(const Context& c, const Camera& camera, const GBuffer& g, size_t
 glm::dvec3 reference_path_sample(const Scene& scene, const TraceScene& trace, const Camera& camera,
                                  const GBuffer& gbuffer, const PathTraceSettings& settings, size_t i,
                                  uint32_t sample) {
-    return sample_at(context_for(scene, trace, settings), camera, gbuffer, i, sample);
+    return gbuffer_sample(context_for(scene, trace, settings), camera, gbuffer, i, sample).L;
 }
 
 ReferencePathFrame reference_path_trace(const Scene& scene, const TraceScene& trace, const Camera& camera,
                                         const GBuffer& g, const PathTraceSettings& settings,
                                         uint32_t first_sample, uint32_t samples, unsigned threads) {
     const Context c = context_for(scene, trace, settings);
+    const std::vector<float> filter = settings.filter ? filter_inverse_cdf(*settings.filter) : std::vector<float>{};
+    // With a filter every pixel of the frame is sampled, else the G-buffer's covered ones.
+    const size_t slots = settings.filter ? size_t(g.width) * g.height : g.covered();
     ReferencePathFrame frame{Image(g.width, g.height), Image(g.width, g.height)};
     auto shade_range = [&](size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i) {
+            const uint32_t pixel = settings.filter ? uint32_t(i) : g.pixel[i];
             dvec3 sum(0.0), squares(0.0);
+            double coverage = 0;
             for (uint32_t s = 0; s < samples; ++s) {
-                const dvec3 L = sample_at(c, camera, g, i, first_sample + s);
-                sum += L;
-                squares += L * L;
+                const Sample x = settings.filter
+                                     ? camera_sample(c, camera, filter, g.width, g.height, pixel, first_sample + s)
+                                     : gbuffer_sample(c, camera, g, i, first_sample + s);
+                sum += x.L;
+                squares += x.L * x.L;
+                coverage += x.coverage;
             }
             const double n = samples;
-            float* mean = frame.mean.at(g.pixel[i] % g.width, g.pixel[i] / g.width);
-            float* variance = frame.variance.at(g.pixel[i] % g.width, g.pixel[i] / g.width);
+            float* mean = frame.mean.at(pixel % g.width, pixel / g.width);
+            float* variance = frame.variance.at(pixel % g.width, pixel / g.width);
             for (int k = 0; k < 3; ++k) {
                 mean[k] = float(sum[k] / n);
                 variance[k] = n > 1 ? float(std::max(0.0, (squares[k] / n - (sum[k] / n) * (sum[k] / n)) * n / (n - 1))) : 0;
             }
-            mean[3] = 1.0f;
+            mean[3] = float(coverage / n);
         }
     };
     const unsigned n = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
     std::vector<std::thread> pool;
-    const size_t chunk = (g.covered() + n - 1) / n;
+    const size_t chunk = (slots + n - 1) / n;
     for (unsigned t = 0; t < n; ++t) {
-        const size_t begin = std::min(g.covered(), t * chunk), end = std::min(g.covered(), begin + chunk);
+        const size_t begin = std::min(slots, t * chunk), end = std::min(slots, begin + chunk);
         pool.emplace_back(shade_range, begin, end);
     }
     for (auto& th : pool) th.join();

@@ -7,24 +7,25 @@
 #include <vector>
 
 #include "image/image.hpp"
-#include "passes/path_tracing.hpp"
+#include "stochastic/trace_settings.hpp"
 #include "raster/gbuffer.hpp"
 #include "scene/scene.hpp"
 
 namespace clshade {
 
 struct ReferencePathFrame {
-    Image mean;                    // per-pixel mean over the samples (background where uncovered)
+    Image mean;                    // per-pixel mean over the samples, alpha the coverage (0 where unsampled)
     Image variance;                // per-pixel variance of one sample
 };
 
-// Samples [first_sample, first_sample + samples) of every covered pixel, on `threads`
-// threads (0: all cores).
+// Samples [first_sample, first_sample + samples) of every covered pixel (with a pixel
+// filter in the settings: of every pixel of the G-buffer's frame, by camera rays), on
+// `threads` threads (0: all cores).
 ReferencePathFrame reference_path_trace(const Scene& scene, const TraceScene& trace, const Camera& camera,
                                         const GBuffer& gbuffer, const PathTraceSettings& settings,
                                         uint32_t first_sample, uint32_t samples, unsigned threads = 0);
 
-// One sample's radiance at covered pixel i of the G-buffer.
+// One sample's radiance at covered pixel i of the G-buffer (its pixel-centre first hit).
 glm::dvec3 reference_path_sample(const Scene& scene, const TraceScene& trace, const Camera& camera,
                                  const GBuffer& gbuffer, const PathTraceSettings& settings, size_t i,
                                  uint32_t sample);

@@ -1,0 +1,31 @@
+// Per-pixel running sums of the stochastic pass, with the estimates made from them: the
+// mean, the variance of one sample, and the standard error of the mean. The kernel's pass
+// and the reference both produce them; adaptive sampling reads them.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace clshade {
+
+struct PixelStatistics {
+    uint32_t width = 0, height = 0;
+    std::vector<uint32_t> pixel;    // image index per slot
+    std::vector<uint32_t> samples;  // samples taken per slot
+    // Per slot: sum of radiance (RGB) and of coverage (A); sum of squared radiance (RGB) and
+    // of squared luminance (A).
+    std::vector<std::array<float, 4>> sum, squares;
+
+    size_t size() const { return pixel.size(); }
+    double mean(size_t slot, int channel) const;
+    // Unbiased variance of one sample, channel 0-2 (RGB) or 3 (luminance); 0 below 2 samples.
+    double variance(size_t slot, int channel) const;
+    double mean_luminance(size_t slot) const;
+};
+
+// Rec. 709 luminance, as the kernel computes it.
+inline double luminance(double r, double g, double b) { return 0.2126 * r + 0.7152 * g + 0.0722 * b; }
+
+}  // namespace clshade
