@@ -1,6 +1,7 @@
 // The stochastic pass: sample-exact agreement with the double-precision reference, and
 // agreement with the direct pass where the two must be equal.
 #include <cmath>
+#include <numeric>
 
 #include <gtest/gtest.h>
 
@@ -42,11 +43,17 @@ Scene stochastic_test_scene(unsigned lights) {
     return s;
 }
 
+// How each sample finds its first hit: the G-buffer's pixel centre, or a camera ray through
+// a Gaussian pixel filter (offsets up to 1.5 px, so neighbours' geometry is seen too).
+enum class FirstHit { PixelCentre, FilteredCameraRay };
+
 using Param = std::tuple<test::TestDevice, LightingModel>;
 class PathTrace : public testing::TestWithParam<Param> {};
+using ExactParam = std::tuple<test::TestDevice, LightingModel, SamplerKind, FirstHit>;
+class PathTraceSampleExact : public testing::TestWithParam<ExactParam> {};
 
-TEST_P(PathTrace, MatchesReferenceSampleForSample) {
-    const auto& [device, model] = GetParam();
+TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
+    const auto& [device, model, sampler, first_hit] = GetParam();
     ComputeContext compute(all_devices().at(device.index));
     Scene scene = stochastic_test_scene(3);
     GBuffer g = rasterize(scene, scene.camera, 48, 27);
@@ -57,6 +64,8 @@ TEST_P(PathTrace, MatchesReferenceSampleForSample) {
     settings.model = model;
     settings.bounces = 4;
     settings.seed = 7;
+    settings.sampler = sampler;
+    if (first_hit == FirstHit::FilteredCameraRay) settings.filter = PixelFilter{PixelFilterKind::Gaussian, 3.0};
     PathTracer tracer(compute, scene, trace, scene.camera, dg, settings);
     tracer.add_samples(2);
     tracer.add_samples(2);  // two passes: the counter continues where the first stopped
@@ -64,30 +73,42 @@ TEST_P(PathTrace, MatchesReferenceSampleForSample) {
     Image kernel = tracer.mean(background);
     ReferencePathFrame reference = reference_path_trace(scene, trace, scene.camera, g, settings, 0, 4);
 
+    // The pixels sampled: the covered ones, or with a filter every pixel of the frame.
+    std::vector<uint32_t> pixels = g.pixel;
+    if (settings.filter) {
+        pixels.resize(size_t(g.width) * g.height);
+        std::iota(pixels.begin(), pixels.end(), 0u);
+    }
     double frame_max = 0;
-    for (size_t i = 0; i < g.covered(); ++i)
-        for (int c = 0; c < 3; ++c) frame_max = std::max<double>(frame_max, reference.mean.rgba[g.pixel[i] * 4 + c]);
+    for (uint32_t p : pixels)
+        for (int c = 0; c < 3; ++c) frame_max = std::max<double>(frame_max, reference.mean.rgba[p * 4 + c]);
     ASSERT_GT(frame_max, 0.1);
-    size_t divergent = 0, lit = 0;
-    for (size_t i = 0; i < g.covered(); ++i) {
-        const float* k = &kernel.rgba[g.pixel[i] * 4];
-        const float* r = &reference.mean.rgba[g.pixel[i] * 4];
+    size_t divergent = 0, lit = 0, partial = 0;
+    for (uint32_t p : pixels) {
+        const float* k = &kernel.rgba[p * 4];
+        const float* r = &reference.mean.rgba[p * 4];
         bool differs = false;
         for (int c = 0; c < 3; ++c) {
             ASSERT_TRUE(std::isfinite(k[c]));
             differs |= std::fabs(k[c] - r[c]) > sample_exact_tolerance * std::max<double>(r[c], dark_pixel_fraction * frame_max);
         }
+        differs |= k[3] != r[3];  // coverage: a count of hits over the sample count
         divergent += differs;
         lit += r[0] + r[1] + r[2] > 0;
+        partial += r[3] > 0 && r[3] < 1;
     }
-    std::printf("    %zu of %zu pixels diverge (%zu lit)\n", divergent, g.covered(), lit);
-    EXPECT_GT(lit, g.covered() / 2);
-    EXPECT_LE(double(divergent), divergent_pixel_fraction * double(g.covered()));
-    // Uncovered pixels keep the background.
-    for (uint32_t p = 0; p < g.width * g.height; ++p)
-        if (reference.mean.rgba[p * 4 + 3] == 0) {
-            ASSERT_EQ(kernel.rgba[p * 4], -1.0f);
-        }
+    std::printf("    %zu of %zu pixels diverge (%zu lit, %zu partly covered)\n", divergent, pixels.size(), lit, partial);
+    EXPECT_GT(lit, pixels.size() / 2);
+    EXPECT_LE(double(divergent), divergent_pixel_fraction * double(pixels.size()));
+    if (settings.filter) {
+        EXPECT_GT(partial, 0u);  // the frame has edges: some pixels must be partly covered
+    } else {
+        // Uncovered pixels keep the background.
+        for (uint32_t p = 0; p < g.width * g.height; ++p)
+            if (reference.mean.rgba[p * 4 + 3] == 0) {
+                ASSERT_EQ(kernel.rgba[p * 4], -1.0f);
+            }
+    }
 }
 
 TEST_P(PathTrace, OneBounceWithPointLightsEqualsTheDirectPass) {
@@ -137,6 +158,23 @@ std::string param_name(const testing::TestParamInfo<Param>& info) {
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
 }
+
+std::string exact_param_name(const testing::TestParamInfo<ExactParam>& info) {
+    const auto& [device, model, sampler, first_hit] = info.param;
+    std::string name = param_name({{device, model}, info.index}) + "_" + to_string(sampler) +
+                       (first_hit == FirstHit::PixelCentre ? "_pixel_centre" : "_camera_rays");
+    for (auto& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, PathTraceSampleExact,
+                         testing::Combine(testing::ValuesIn(test::test_devices()),
+                                          testing::Values(LightingModel::Lambert, LightingModel::Phong,
+                                                          LightingModel::BlinnPhong),
+                                          testing::Values(SamplerKind::Independent, SamplerKind::Sobol),
+                                          testing::Values(FirstHit::PixelCentre, FirstHit::FilteredCameraRay)),
+                         exact_param_name);
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, PathTrace,
                          testing::Combine(testing::ValuesIn(test::test_devices()),

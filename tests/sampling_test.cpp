@@ -11,6 +11,7 @@
 #include "cl/shared_layout.hpp"
 #include "support/chi_square.hpp"
 #include "stochastic/random.hpp"
+#include "stochastic/sampler.hpp"
 #include "support/devices.hpp"
 
 namespace clshade {
@@ -28,6 +29,18 @@ std::vector<float> uniforms(uint32_t n, uint32_t seed) {
     for (auto& x : u) x = float(rng() >> 8) * 0x1.0p-24f;
     return u;
 }
+
+// The same n uniforms from either sampler: independent (mt19937, as above), or one pixel's
+// stream of a Sobol' decision (dimension `component` of its 2D points), so that every
+// routine is also checked on the stratified values the path tracer now draws by default.
+std::vector<float> uniforms(SamplerKind kind, uint32_t n, uint32_t seed, int component) {
+    if (kind == SamplerKind::Independent) return uniforms(n, seed * 2 + uint32_t(component));
+    std::vector<float> u(n);
+    const uint32_t key = sobol::decision_key(seed, 17, 0, uint32_t(sobol::Decision::Bsdf));
+    for (uint32_t i = 0; i < n; ++i) u[i] = float(u01(sobol::word_2d(key, i)[size_t(component)]));
+    return u;
+}
+constexpr SamplerKind both_samplers[] = {SamplerKind::Independent, SamplerKind::Sobol};
 
 class Sampling : public test::OnEachDevice {
 protected:
@@ -79,43 +92,49 @@ test::ChiSquareResult direction_chi_square(const std::vector<float>& dirs, const
 }
 
 TEST_P(Sampling, CosineHemisphereFitsItsPdf) {
-    auto u = uniforms(sample_count, 1), v = uniforms(sample_count, 2);
-    auto dirs = run("probe_cosine", u, &v, 3);
-    // d bands over [0, 1]; P(z in [z1, z0]) for pdf cos(theta)/pi is z0^2 - z1^2.
-    std::vector<double> edges, probability;
-    const int bands = 24;
-    for (int b = 0; b <= bands; ++b) edges.push_back(double(b) / bands);
-    for (int b = 0; b < bands; ++b) {
-        const double z0 = 1 - edges[b], z1 = 1 - edges[b + 1];
-        probability.push_back(z0 * z0 - z1 * z1);
-    }
-    auto r = direction_chi_square(dirs, edges, probability, 16);
-    EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic << " with " << r.degrees_of_freedom << " dof";
-    for (size_t i = 0; i < sample_count; ++i) {
-        const double len = std::sqrt(dirs[3 * i] * dirs[3 * i] + dirs[3 * i + 1] * dirs[3 * i + 1] +
-                                     dirs[3 * i + 2] * dirs[3 * i + 2]);
-        ASSERT_NEAR(len, 1.0, unit_rounding_tolerance) << i;
-        ASSERT_GE(dirs[3 * i + 2], 0.0f);
+    for (SamplerKind kind : both_samplers) {
+        SCOPED_TRACE(to_string(kind));
+        auto u = uniforms(kind, sample_count, 1, 0), v = uniforms(kind, sample_count, 1, 1);
+        auto dirs = run("probe_cosine", u, &v, 3);
+        // d bands over [0, 1]; P(z in [z1, z0]) for pdf cos(theta)/pi is z0^2 - z1^2.
+        std::vector<double> edges, probability;
+        const int bands = 24;
+        for (int b = 0; b <= bands; ++b) edges.push_back(double(b) / bands);
+        for (int b = 0; b < bands; ++b) {
+            const double z0 = 1 - edges[b], z1 = 1 - edges[b + 1];
+            probability.push_back(z0 * z0 - z1 * z1);
+        }
+        auto r = direction_chi_square(dirs, edges, probability, 16);
+        EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic << " with " << r.degrees_of_freedom << " dof";
+        for (size_t i = 0; i < sample_count; ++i) {
+            const double len = std::sqrt(dirs[3 * i] * dirs[3 * i] + dirs[3 * i + 1] * dirs[3 * i + 1] +
+                                         dirs[3 * i + 2] * dirs[3 * i + 2]);
+            ASSERT_NEAR(len, 1.0, unit_rounding_tolerance) << i;
+            ASSERT_GE(dirs[3 * i + 2], 0.0f);
+        }
     }
 }
 
 TEST_P(Sampling, PowerCosineLobesFitTheirPdf) {
-    for (float n : {0.0f, 1.0f, 20.0f, 1000.0f, 1e6f}) {
-        SCOPED_TRACE("n = " + std::to_string(n));
-        auto u = uniforms(sample_count, 3), v = uniforms(sample_count, 4);
-        auto dirs = run("probe_lobe", u, &v, 3, &n);
-        // Bands in d = 1 - z spaced quadratically over where the lobe lives (d < 12/(n+1)),
-        // then one band for the rest. P(z > z0) = 1 - z0^(n+1).
-        const double d_max = std::min(1.0, 12.0 / (n + 1.0));
-        std::vector<double> edges, probability;
-        const int bands = 24;
-        for (int b = 0; b <= bands; ++b) edges.push_back(d_max * (double(b) / bands) * (double(b) / bands));
-        if (d_max < 1.0) edges.push_back(1.0);
-        // P(d < x) = 1 - (1 - x)^(n+1)
-        auto cdf = [&](double x) { return 1.0 - std::exp((n + 1.0) * std::log1p(-x)); };
-        for (size_t b = 0; b + 1 < edges.size(); ++b) probability.push_back(cdf(edges[b + 1]) - cdf(edges[b]));
-        auto r = direction_chi_square(dirs, edges, probability, 8);
-        EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic << " with " << r.degrees_of_freedom << " dof";
+    for (SamplerKind kind : both_samplers) {
+        SCOPED_TRACE(to_string(kind));
+        for (float n : {0.0f, 1.0f, 20.0f, 1000.0f, 1e6f}) {
+            SCOPED_TRACE("n = " + std::to_string(n));
+            auto u = uniforms(kind, sample_count, 3, 0), v = uniforms(kind, sample_count, 3, 1);
+            auto dirs = run("probe_lobe", u, &v, 3, &n);
+            // Bands in d = 1 - z spaced quadratically over where the lobe lives (d < 12/(n+1)),
+            // then one band for the rest. P(z > z0) = 1 - z0^(n+1).
+            const double d_max = std::min(1.0, 12.0 / (n + 1.0));
+            std::vector<double> edges, probability;
+            const int bands = 24;
+            for (int b = 0; b <= bands; ++b) edges.push_back(d_max * (double(b) / bands) * (double(b) / bands));
+            if (d_max < 1.0) edges.push_back(1.0);
+            // P(d < x) = 1 - (1 - x)^(n+1)
+            auto cdf = [&](double x) { return 1.0 - std::exp((n + 1.0) * std::log1p(-x)); };
+            for (size_t b = 0; b + 1 < edges.size(); ++b) probability.push_back(cdf(edges[b + 1]) - cdf(edges[b]));
+            auto r = direction_chi_square(dirs, edges, probability, 8);
+            EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic << " with " << r.degrees_of_freedom << " dof";
+        }
     }
 }
 
@@ -135,56 +154,62 @@ TEST_P(Sampling, LobePdfIntegratesToOne) {
 }
 
 TEST_P(Sampling, TrianglePointsAreUniform) {
-    auto u = uniforms(sample_count, 5), v = uniforms(sample_count, 6);
-    auto b = run("probe_triangle", u, &v, 2);
-    // (b1 + b2)^2 and b2 / (b1 + b2) are uniform on [0, 1)^2 for a uniform point.
-    const int bins = 20;
-    std::vector<double> observed(bins * bins, 0.0), expected(bins * bins, double(sample_count) / (bins * bins));
-    for (size_t i = 0; i < sample_count; ++i) {
-        const double s = double(b[2 * i]) + b[2 * i + 1];
-        ASSERT_LE(s, 1.0 + unit_rounding_tolerance);
-        ASSERT_GE(b[2 * i], 0.0f);
-        ASSERT_GE(b[2 * i + 1], 0.0f);
-        const double t = s > 0 ? b[2 * i + 1] / s : 0;
-        observed[std::min(int(s * s * bins), bins - 1) * bins + std::min(int(t * bins), bins - 1)] += 1;
+    for (SamplerKind kind : both_samplers) {
+        SCOPED_TRACE(to_string(kind));
+        auto u = uniforms(kind, sample_count, 5, 0), v = uniforms(kind, sample_count, 5, 1);
+        auto b = run("probe_triangle", u, &v, 2);
+        // (b1 + b2)^2 and b2 / (b1 + b2) are uniform on [0, 1)^2 for a uniform point.
+        const int bins = 20;
+        std::vector<double> observed(bins * bins, 0.0), expected(bins * bins, double(sample_count) / (bins * bins));
+        for (size_t i = 0; i < sample_count; ++i) {
+            const double s = double(b[2 * i]) + b[2 * i + 1];
+            ASSERT_LE(s, 1.0 + unit_rounding_tolerance);
+            ASSERT_GE(b[2 * i], 0.0f);
+            ASSERT_GE(b[2 * i + 1], 0.0f);
+            const double t = s > 0 ? b[2 * i + 1] / s : 0;
+            observed[std::min(int(s * s * bins), bins - 1) * bins + std::min(int(t * bins), bins - 1)] += 1;
+        }
+        auto r = test::chi_square(observed, expected);
+        EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic;
     }
-    auto r = test::chi_square(observed, expected);
-    EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic;
 }
 
 TEST_P(Sampling, EmittersArePickedInProportionToPower) {
-    std::vector<ClsEmitter> emitters(7);
-    const double power[7] = {1, 0.5, 8, 0.01, 3, 3, 0.2};
-    double total = 0, running = 0;
-    for (double p : power) total += p;
-    for (size_t i = 0; i < 7; ++i) {
-        emitters[i] = {};
-        emitters[i].pick = float(power[i] / total);
-        running += power[i] / total;
-        emitters[i].cdf = float(running);
+    for (SamplerKind kind : both_samplers) {
+        SCOPED_TRACE(to_string(kind));
+        std::vector<ClsEmitter> emitters(7);
+        const double power[7] = {1, 0.5, 8, 0.01, 3, 3, 0.2};
+        double total = 0, running = 0;
+        for (double p : power) total += p;
+        for (size_t i = 0; i < 7; ++i) {
+            emitters[i] = {};
+            emitters[i].pick = float(power[i] / total);
+            running += power[i] / total;
+            emitters[i].cdf = float(running);
+        }
+        emitters.back().cdf = 1.0f;
+        auto u = uniforms(kind, sample_count, 7, 0);
+        std::vector<cl_uint> picked(sample_count);
+        cl::Buffer be = compute().upload(emitters), bu = compute().upload(u), bout = compute().allocate(sample_count * 4);
+        with_cl_errors([&] {
+            cl::Kernel k(compute().program("kernels/sampling_probe.cl"), "probe_pick");
+            k.setArg(0, cl_uint(sample_count));
+            k.setArg(1, cl_uint(emitters.size()));
+            k.setArg(2, be);
+            k.setArg(3, bu);
+            k.setArg(4, bout);
+            compute().launch_1d(k, sample_count);
+            compute().queue().enqueueReadBuffer(bout, CL_TRUE, 0, sample_count * 4, picked.data());
+        });
+        std::vector<double> observed(7, 0.0), expected(7);
+        for (auto p : picked) {
+            ASSERT_LT(p, 7u);
+            observed[p] += 1;
+        }
+        for (size_t i = 0; i < 7; ++i) expected[i] = power[i] / total * sample_count;
+        auto r = test::chi_square(observed, expected);
+        EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic;
     }
-    emitters.back().cdf = 1.0f;
-    auto u = uniforms(sample_count, 7);
-    std::vector<cl_uint> picked(sample_count);
-    cl::Buffer be = compute().upload(emitters), bu = compute().upload(u), bout = compute().allocate(sample_count * 4);
-    with_cl_errors([&] {
-        cl::Kernel k(compute().program("kernels/sampling_probe.cl"), "probe_pick");
-        k.setArg(0, cl_uint(sample_count));
-        k.setArg(1, cl_uint(emitters.size()));
-        k.setArg(2, be);
-        k.setArg(3, bu);
-        k.setArg(4, bout);
-        compute().launch_1d(k, sample_count);
-        compute().queue().enqueueReadBuffer(bout, CL_TRUE, 0, sample_count * 4, picked.data());
-    });
-    std::vector<double> observed(7, 0.0), expected(7);
-    for (auto p : picked) {
-        ASSERT_LT(p, 7u);
-        observed[p] += 1;
-    }
-    for (size_t i = 0; i < 7; ++i) expected[i] = power[i] / total * sample_count;
-    auto r = test::chi_square(observed, expected);
-    EXPECT_LT(r.z, test::chi_square_z_limit) << "chi2 " << r.statistic;
 }
 
 TEST_P(Sampling, ShadingFrameIsOrthonormal) {

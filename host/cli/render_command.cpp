@@ -25,8 +25,10 @@ namespace clshade {
 
 namespace {
 
-// Device memory per pixel: the float4 image plus the G-buffer's 15 four-byte channels.
+// Device memory per pixel: the float4 image plus the G-buffer's 15 four-byte channels; the
+// path tracer adds four float4 sums and its pixel and work lists.
 constexpr uint64_t device_bytes_per_pixel = 16 + 15 * 4;
+constexpr uint64_t path_bytes_per_pixel = 4 * 16 + 2 * 4;
 
 struct RenderOptions {
     std::string scene;
@@ -41,6 +43,10 @@ struct RenderOptions {
     std::string method = "direct";
     uint32_t spp = 64, seed = 1, bounces = 5;
     double time_limit = 0;
+    std::string sampler = "sobol", filter = "box";
+    double filter_width = 0;  // 0: the filter's default
+    double noise_threshold = 0, noise_floor = 1.0, target_error = 0;
+    uint32_t min_spp = 16;
     std::vector<float> environment;
     std::vector<std::string> aovs;
     float exposure = 0;
@@ -85,9 +91,14 @@ void check_outputs(const std::vector<std::string>& outputs) {
 
 std::string describe_pass(const RenderOptions& o) {
     if (o.view != "lit") return o.view + " view";
-    if (o.method == "path")
-        return "path tracing, " + o.model + ", up to " + std::to_string(o.spp) + " spp, " + std::to_string(o.bounces) +
-               " bounces, seed " + std::to_string(o.seed);
+    if (o.method == "path") {
+        std::string d = "path tracing, " + o.model + ", up to " + std::to_string(o.spp) + " spp, " +
+                        std::to_string(o.bounces) + " bounces, " + o.sampler + " sampler, seed " + std::to_string(o.seed);
+        d += o.filter == "none" ? ", pixel centres" : ", " + o.filter + " filter";
+        if (o.noise_threshold > 0) d += ", adaptive (noise threshold " + std::to_string(o.noise_threshold) + ")";
+        if (o.target_error > 0) d += ", target error " + std::to_string(o.target_error);
+        return d;
+    }
     return o.model + ", " + o.shading + " shading, " + o.normalization + (o.shadows ? ", shadows" : "") +
            (o.fast_math ? ", fast math" : "");
 }
@@ -115,13 +126,21 @@ void print_reference_error(const Image& kernel, const Image& reference) {
 
 // The stochastic pass, progressively, until --spp samples, --time-limit or Ctrl-C.
 Image render_path_traced(const RenderOptions& options, const Scene& scene, ComputeContext& compute,
-                         const DeviceGBuffer& gbuffer, StageTimer& timer, Image& variance) {
+                         const DeviceGBuffer& gbuffer, StageTimer& timer, Image& variance, Image& samples) {
     PathTraceSettings settings;
     settings.model = parse_model(options.model);
     settings.seed = options.seed;
     settings.bounces = options.bounces;
     settings.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
     if (!options.environment.empty()) settings.environment = colour_of(options.environment);
+    settings.sampler = parse_sampler(options.sampler);
+    if (options.filter != "none") {
+        PixelFilter filter;
+        filter.kind = parse_filter(options.filter);
+        filter.width = options.filter_width > 0 ? options.filter_width : default_filter_width(filter.kind);
+        validate_filter(filter);
+        settings.filter = filter;
+    }
     TraceScene trace = timer.time("bvh", [&] { return prepare_trace_scene(scene); });
     PathTracer tracer = timer.time("upload scene", [&] {
         return PathTracer(compute, scene, trace, scene.camera, gbuffer, settings);
@@ -130,6 +149,10 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     ProgressiveOptions progressive;
     progressive.samples = options.spp;
     progressive.time_limit = options.time_limit;
+    progressive.target_error = options.target_error;
+    progressive.adaptive.noise_threshold = options.noise_threshold;
+    progressive.adaptive.noise_floor = options.noise_floor;
+    progressive.adaptive.min_samples = options.min_spp;
     ProgressiveResult result = timer.time("kernel", [&] {
         InterruptGuard interrupt;
         return render_progressive(tracer, progressive, InterruptGuard::requested());
@@ -138,9 +161,17 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
         std::cout << "interrupted: writing the " << result.samples << " samples per pixel accumulated so far\n";
     else if (result.out_of_time)
         std::cout << "time limit reached: writing " << result.samples << " samples per pixel\n";
+    else if (result.reached_target)
+        std::cout << "target error reached after " << result.samples << " samples per pixel\n";
+    else if (result.converged)
+        std::cout << "every pixel converged after at most " << result.samples << " samples per pixel\n";
+    if (result.estimated_error >= 0)
+        std::cout << "estimated relative RMSE " << result.estimated_error << ", " << result.live_pixels << " of "
+                  << tracer.pixels().size() << " pixels still live\n";
     const float background[4] = {0, 0, 0, 0};
     return timer.time("readback", [&] {
         variance = tracer.sample_variance();
+        samples = tracer.sample_counts();
         return tracer.mean(background);
     });
 }
@@ -173,21 +204,29 @@ Image render_direct_or_view(const RenderOptions& options, const Scene& scene, co
     return timer.time("readback", [&] { return read_back_image(compute, device_image, options.width, options.height); });
 }
 
-// The EXR channels --aov asks for: G-buffer channels, then the path tracer's variance.
+bool has(const std::vector<std::string>& list, const std::string& item) {
+    return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+// The EXR channels --aov asks for: G-buffer channels, then the path tracer's variance and
+// sample counts.
 std::vector<NamedChannel> extra_channels(const GBuffer& gbuffer, const std::vector<std::string>& aovs,
-                                         const Image& variance) {
+                                         const Image& variance, const Image& samples) {
     std::vector<std::string> gbuffer_aovs;
     for (const auto& aov : aovs)
-        if (aov != "variance") gbuffer_aovs.push_back(aov);
+        if (aov != "variance" && aov != "samples") gbuffer_aovs.push_back(aov);
     std::vector<NamedChannel> channels = aov_channels(gbuffer, gbuffer_aovs);
-    if (gbuffer_aovs.size() == aovs.size()) return channels;
-    // The variance of one sample; that of the pixel's mean is this over the sample count.
-    const char* names[3] = {"variance.R", "variance.G", "variance.B"};
-    for (int c = 0; c < 3; ++c) {
-        NamedChannel channel{names[c], std::vector<float>(variance.rgba.size() / 4)};
-        for (size_t p = 0; p < channel.values.size(); ++p) channel.values[p] = variance.rgba[p * 4 + size_t(c)];
+    auto add = [&](const char* name, const Image& image, int c) {
+        NamedChannel channel{name, std::vector<float>(image.rgba.size() / 4)};
+        for (size_t p = 0; p < channel.values.size(); ++p) channel.values[p] = image.rgba[p * 4 + size_t(c)];
         channels.push_back(std::move(channel));
+    };
+    // The variance of one sample; that of the pixel's mean is this over the sample count.
+    if (has(aovs, "variance")) {
+        const char* names[3] = {"variance.R", "variance.G", "variance.B"};
+        for (int c = 0; c < 3; ++c) add(names[c], variance, c);
     }
+    if (has(aovs, "samples")) add("samples", samples, 0);
     return channels;
 }
 
@@ -201,7 +240,9 @@ void run_render(const RenderOptions& options) {
     if (!options.ambient.empty()) scene.ambient = colour_of(options.ambient);
 
     ComputeContext compute(choose_device(options.device));
-    const uint64_t needed = uint64_t(options.width) * options.height * device_bytes_per_pixel;
+    const bool path = options.view == "lit" && options.method == "path";
+    const uint64_t needed =
+        uint64_t(options.width) * options.height * (device_bytes_per_pixel + (path ? path_bytes_per_pixel : 0));
     if (needed > compute.info().global_memory) {
         throw InputError(std::to_string(options.width) + "x" + std::to_string(options.height) + " needs " +
                          std::to_string(needed >> 20) + " MiB of device memory but " + compute.info().name +
@@ -220,9 +261,9 @@ void run_render(const RenderOptions& options) {
     Bvh bvh;
     if (options.shadows && options.method == "direct") bvh = timer.time("bvh", [&] { return build_bvh(scene); });
     const Bvh* occluders = options.shadows ? &bvh : nullptr;
-    Image image, variance;
-    if (options.view == "lit" && options.method == "path")
-        image = render_path_traced(options, scene, compute, device_gbuffer, timer, variance);
+    Image image, variance, samples;
+    if (path)
+        image = render_path_traced(options, scene, compute, device_gbuffer, timer, variance, samples);
     else
         image = render_direct_or_view(options, scene, gbuffer, compute, device_gbuffer, lighting, occluders, timer);
     if (options.reference) {
@@ -234,7 +275,7 @@ void run_render(const RenderOptions& options) {
 
     WriteOptions write_options;
     write_options.exposure = options.exposure;
-    write_options.extra_channels = extra_channels(gbuffer, options.aovs, variance);
+    write_options.extra_channels = extra_channels(gbuffer, options.aovs, variance, samples);
     timer.time("write", [&] {
         for (const auto& output : options.outputs) write_image(output, image, write_options);
     });
@@ -295,15 +336,42 @@ Command add_render_command(CLI::App& app) {
         ->delimiter(',')
         ->expected(1, 3)
         ->check(CLI::NonNegativeNumber);
+    render->add_option("--sampler", options->sampler,
+                       "Path tracing: sobol (Owen-scrambled, stratified) or independent (Philox) sample values")
+        ->check(CLI::IsMember({"sobol", "independent"}))
+        ->capture_default_str();
+    render->add_option("--filter", options->filter,
+                       "Path tracing: pixel filter for antialiasing (sub-pixel positions, camera rays), or none for "
+                       "the G-buffer's pixel centres")
+        ->check(CLI::IsMember({"none", "box", "gaussian", "blackman-harris"}))
+        ->capture_default_str();
+    render->add_option("--filter-width", options->filter_width,
+                       "Pixel filter support in pixels (default: box 1, gaussian 3, blackman-harris 1.5)")
+        ->check(CLI::Range(0.0, 16.0));
+    render->add_option("--noise-threshold", options->noise_threshold,
+                       "Path tracing, adaptive sampling: a pixel stops once the relative standard error of its "
+                       "luminance is below this (0: off; 0.01-0.05 are typical)")
+        ->check(CLI::Range(0.0, 1.0));
+    render->add_option("--noise-floor", options->noise_floor,
+                       "Adaptive sampling: pixels darker than this fraction of the image's mean luminance are judged "
+                       "by absolute error")
+        ->check(CLI::Range(0.0, 1e6))
+        ->capture_default_str();
+    render->add_option("--min-spp", options->min_spp, "Adaptive sampling: samples before a pixel's first test")
+        ->check(CLI::Range(2u, 1u << 24))
+        ->capture_default_str();
+    render->add_option("--target-error", options->target_error,
+                       "Path tracing: stop once the image's estimated RMSE relative to its mean is below this (0: off)")
+        ->check(CLI::Range(0.0, 1.0));
     render->add_flag("--shadows", options->shadows, "Direct lighting: shadow rays through a BVH of the scene");
     render->add_flag("--fast-math", options->fast_math, "Build kernels with -cl-fast-relaxed-math (less accurate)");
     render->add_flag("--reference", options->reference,
                      "Also render with the scalar double-precision reference and print the error");
     render->add_option("--aov", options->aovs,
                        "Channels added to EXR outputs: G-buffer normal, depth, position; with --method path, "
-                       "the per-pixel variance of one sample")
+                       "the per-pixel variance of one sample and the per-pixel sample count")
         ->delimiter(',')
-        ->check(CLI::IsMember({"normal", "depth", "position", "variance"}));
+        ->check(CLI::IsMember({"normal", "depth", "position", "variance", "samples"}));
     render->add_option("--exposure", options->exposure, "PNG exposure in stops (scale by 2^E)")
         ->check(CLI::Range(-64.0f, 64.0f))->capture_default_str();
     render->add_option("--ambient", options->ambient, "Ambient light intensity: one value or R,G,B (overrides the scene)")
@@ -316,8 +384,13 @@ Command add_render_command(CLI::App& app) {
         if (options->environment.size() == 2) throw InputError("--environment takes one value or three (R,G,B)");
         const auto& aovs = options->aovs;
         const bool path = options->view == "lit" && options->method == "path";
-        if (std::find(aovs.begin(), aovs.end(), "variance") != aovs.end() && !path)
-            throw InputError("--aov variance needs --method path");
+        if ((has(aovs, "variance") || has(aovs, "samples")) && !path)
+            throw InputError("--aov variance and --aov samples need --method path");
+        const bool adaptive = options->noise_threshold > 0 || options->target_error > 0;
+        if (!path && (adaptive || options->filter_width > 0))
+            throw InputError("--noise-threshold, --target-error and --filter-width need --method path");
+        if (options->filter_width > 0 && options->filter == "none")
+            throw InputError("--filter-width needs a pixel filter (--filter box, gaussian or blackman-harris)");
         if (options->reference && (options->view != "lit" || options->method != "direct"))
             throw InputError("--reference compares the direct-lighting pass; use it with --view lit --method direct");
         run_render(*options);

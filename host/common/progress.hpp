@@ -12,8 +12,9 @@ class Progress {
 public:
     Progress(std::string what, uint64_t total, bool enabled = true);
     // `done` out of total; `time_fraction` in [0, 1] is how much of a time limit is used
-    // (the larger of the two fractions drives the estimate of the time left).
-    void update(uint64_t done, double time_fraction = 0.0);
+    // (the larger of the two fractions drives the estimate of the time left); `detail` is
+    // shown after the count (e.g. how many pixels are still live).
+    void update(uint64_t done, double time_fraction = 0.0, const std::string& detail = {});
     void finish(const std::string& note = {});
 
 private:

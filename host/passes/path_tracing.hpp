@@ -33,6 +33,7 @@ public:
     // Only these slots (indices into pixels()) get further samples; all do at first.
     void set_live(const std::vector<uint32_t>& slots);
     size_t live_count() const { return live_count_; }
+    const std::vector<uint32_t>& live() const { return live_slots_; }
 
     // The device's running sums with each pixel's sample count (reads them back).
     const PixelStatistics& statistics();

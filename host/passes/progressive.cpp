@@ -10,7 +10,8 @@ namespace clshade {
 namespace {
 
 // A pass should take about this long: short enough for a prompt stop and a live progress
-// bar, long enough that launch overhead (~0.1 ms) is noise.
+// bar, long enough that launch overhead (~0.1 ms) and the convergence test (a read of the
+// sums and one look at each pixel) are noise.
 constexpr double target_pass_seconds = 0.25;
 constexpr uint32_t max_pass_samples = 256;
 
@@ -20,8 +21,11 @@ ProgressiveResult render_progressive(PathTracer& tracer, const ProgressiveOption
                                      const std::atomic<bool>& stop_requested) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
-    auto seconds_since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+    double excluded = 0;  // seconds spent in after_pass
+    auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count() - excluded; };
     Progress progress("samples", options.samples, options.show_progress);
+    const bool adaptive = options.adaptive.noise_threshold > 0;
+    const bool judge = adaptive || options.target_error > 0;
     ProgressiveResult result;
     uint32_t pass = 1;
     while (tracer.samples_done() < options.samples) {
@@ -29,21 +33,52 @@ ProgressiveResult render_progressive(PathTracer& tracer, const ProgressiveOption
             result.stopped = true;
             break;
         }
-        const double elapsed = seconds_since(start);
-        if (options.time_limit > 0 && elapsed >= options.time_limit) {
+        if (options.time_limit > 0 && elapsed() >= options.time_limit) {
             result.out_of_time = true;
             break;
         }
-        const auto pass_start = clock::now();
-        tracer.add_samples(std::min(pass, options.samples - tracer.samples_done()));
+        const double pass_start = elapsed();
+        uint32_t samples = std::min(pass, options.samples - tracer.samples_done());
+        // Land on the first test exactly: a power-of-two count keeps Sobol' nets whole.
+        if (judge && tracer.samples_done() < options.adaptive.min_samples)
+            samples = std::min(samples, options.adaptive.min_samples - tracer.samples_done());
+        tracer.add_samples(samples);
         tracer.finish();
-        const double pass_seconds = seconds_since(pass_start);
+        const double pass_seconds = elapsed() - pass_start;
         if (pass_seconds < target_pass_seconds / 2) pass = std::min(pass * 2, max_pass_samples);
         if (pass_seconds > target_pass_seconds * 2 && pass > 1) pass /= 2;
-        progress.update(tracer.samples_done(), options.time_limit > 0 ? seconds_since(start) / options.time_limit : 0);
+
+        std::string detail;
+        if (judge && tracer.samples_done() >= options.adaptive.min_samples) {
+            const PixelStatistics& statistics = tracer.statistics();
+            if (adaptive) {
+                ConvergenceReport report = assess_convergence(statistics, options.adaptive, tracer.live());
+                tracer.set_live(report.live);
+                result.estimated_error = report.relative_rmse;
+            } else {
+                result.estimated_error = estimated_relative_rmse(statistics);
+            }
+            detail = std::to_string(tracer.live_count()) + " pixels live, error " +
+                     std::to_string(result.estimated_error);
+        }
+        if (options.after_pass) {
+            const auto observer_start = clock::now();
+            options.after_pass(tracer, elapsed());
+            excluded += std::chrono::duration<double>(clock::now() - observer_start).count();
+        }
+        progress.update(tracer.samples_done(), options.time_limit > 0 ? elapsed() / options.time_limit : 0, detail);
+        if (options.target_error > 0 && result.estimated_error >= 0 && result.estimated_error < options.target_error) {
+            result.reached_target = true;
+            break;
+        }
+        if (adaptive && tracer.live_count() == 0) {
+            result.converged = true;
+            break;
+        }
     }
     result.samples = tracer.samples_done();
-    result.seconds = seconds_since(start);
+    result.live_pixels = tracer.live_count();
+    result.seconds = elapsed();
     progress.finish();
     return result;
 }

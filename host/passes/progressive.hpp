@@ -1,25 +1,38 @@
-// Progressive rendering: passes of k samples per pixel until the target is reached, the
-// time limit passes, or a stop is requested (Ctrl-C); the pass size grows while passes are
-// short, so the device stays busy and a stop is honoured within a fraction of a second.
+// Progressive rendering: passes of k samples per pixel until the sample count is reached,
+// the time limit passes, the image's estimated error falls below a target, every pixel has
+// converged (adaptive sampling), or a stop is requested (Ctrl-C). The pass size grows while
+// passes are short, so the device stays busy and a stop is honoured within a fraction of a
+// second.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 
 #include "passes/path_tracing.hpp"
+#include "stochastic/adaptive_sampling.hpp"
 
 namespace clshade {
 
 struct ProgressiveOptions {
-    uint32_t samples = 64;
-    double time_limit = 0;  // seconds; 0: none
+    uint32_t samples = 64;       // per pixel, at most
+    double time_limit = 0;       // seconds; 0: none
+    double target_error = 0;     // stop once the estimated relative RMSE is below this; 0: none
+    AdaptiveSettings adaptive;   // noise_threshold 0: no adaptive sampling
     bool show_progress = true;
+    // Called after every pass with the seconds of rendering so far; its own time is not
+    // counted (benchmarks measure the image there).
+    std::function<void(PathTracer&, double seconds)> after_pass;
 };
 
 struct ProgressiveResult {
-    uint32_t samples = 0;
-    bool stopped = false;        // by a stop request
-    bool out_of_time = false;    // by the time limit
+    uint32_t samples = 0;            // of the pixels sampled longest
+    bool stopped = false;            // by a stop request
+    bool out_of_time = false;        // by the time limit
+    bool reached_target = false;     // by target_error
+    bool converged = false;          // adaptive sampling stopped every pixel
+    double estimated_error = -1;     // relative RMSE, when adaptive sampling or a target asked for it
+    size_t live_pixels = 0;          // pixels still sampling at the end
     double seconds = 0;
 };
 

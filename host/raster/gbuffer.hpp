@@ -33,6 +33,12 @@ struct GBuffer {
 
 struct RasterOptions {
     unsigned threads = 0;  // 0: std::thread::hardware_concurrency()
+    // Where in its pixel each pixel is sampled, in pixels from the centre: pixel (x, y) sees
+    // the screen point (x + 0.5 + offset.x, y + 0.5 + offset.y), y down, as if every vertex
+    // moved by -offset. Coverage, depth and interpolation all move with it (a jittered
+    // projection, as multi-sampling and temporal antialiasing use). Finite, each component
+    // at most raster::kMaxSubpixelOffset pixels; {0, 0} gives bit for bit the unjittered image.
+    glm::vec2 subpixel_offset{0.0f, 0.0f};
 };
 
 // Rasterizes every triangle of the scene seen through `camera` into a width x height

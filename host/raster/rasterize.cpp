@@ -50,6 +50,7 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
                   const RasterOptions& options) {
     validate_target(width, height);
     validate_camera(camera);
+    validate_subpixel_offset(options.subpixel_offset);
     validate_scene(scene);
     const unsigned threads = thread_count(options.threads);
 
@@ -59,8 +60,19 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
     frame.guard_x = 2.0 * kGuardBandPixels / double(width);
     frame.guard_y = 2.0 * kGuardBandPixels / double(height);
     frame.has_far = camera.zfar > 0.0f;
-    const glm::dmat4 view_projection =
+    glm::dmat4 view_projection =
         glm::dmat4(projection_matrix(camera, width, height)) * glm::dmat4(camera.view);
+    // Sub-pixel offset: translate NDC after the projection so that screen positions move by
+    // -offset (sx = (ndc_x / 2 + 1/2) W, sy = (1/2 - ndc_y / 2) H), i.e. pixel centre x + 1/2
+    // sees the point x + 1/2 + offset.x. Done in clip space, before snapping and before the
+    // interpolation planes, so coverage, depth and barycentrics stay consistent with each
+    // other. Skipped at zero so that the unjittered image stays bit for bit what it was.
+    if (options.subpixel_offset != glm::vec2(0.0f)) {
+        glm::dmat4 jitter(1.0);
+        jitter[3][0] = -2.0 * double(options.subpixel_offset.x) / double(width);  // x += t w
+        jitter[3][1] = 2.0 * double(options.subpixel_offset.y) / double(height);
+        view_projection = jitter * view_projection;
+    }
 
     // 1. Vertices to clip space, with their outcodes.
     const size_t vertex_count = scene.positions.size();

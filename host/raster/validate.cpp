@@ -36,6 +36,15 @@ void validate_camera(const Camera& camera) {
                 throw InputError("camera view matrix is not finite");
 }
 
+void validate_subpixel_offset(glm::vec2 offset) {
+    // Written as !(ok) so that NaN fails too; infinity fails the bound.
+    for (int k = 0; k < 2; ++k)
+        if (!(std::fabs(offset[k]) <= kMaxSubpixelOffset))
+            throw InputError(std::string("sub-pixel offset ") + (k == 0 ? "x " : "y ") +
+                             std::to_string(offset[k]) + " must be finite and at most " +
+                             std::to_string(int(kMaxSubpixelOffset)) + " pixels from the pixel centre");
+}
+
 void validate_scene(const Scene& scene) {
     size_t vertices = scene.positions.size();
     if (scene.triangle_material.size() != scene.triangles.size())

@@ -12,9 +12,14 @@ namespace clshade::raster {
 // such an image already takes about 14 GiB).
 constexpr uint32_t kMaxImageSide = 65536;
 constexpr uint64_t kMaxImagePixels = uint64_t(1) << 28;
+// Largest |RasterOptions::subpixel_offset| component, in pixels: half the widest pixel
+// filter (16 px, host/stochastic/pixel_filter.cpp). Anything further is a different view,
+// not a sample of this pixel. (The guard band would allow far more.)
+constexpr float kMaxSubpixelOffset = 8.0f;
 
 void validate_target(uint32_t width, uint32_t height);
 void validate_camera(const Camera& camera);
+void validate_subpixel_offset(glm::vec2 offset);
 // Index ranges: vertex indices, one material per triangle, material indices.
 void validate_scene(const Scene& scene);
 

@@ -1,0 +1,75 @@
+#include "passes/antialiased_direct.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "common/error.hpp"
+#include "passes/device_gbuffer.hpp"
+#include "passes/direct_lighting.hpp"
+#include "raster/gbuffer.hpp"
+#include "stochastic/sampler.hpp"
+
+namespace clshade {
+
+namespace {
+
+// Any fixed value: the pattern is the same in every pixel and every frame, so that --aa N
+// renders deterministically.
+constexpr uint32_t pattern_seed = 0x41413031u;
+
+// The filter's inverse CDF at u, interpolated linearly between its knots (pixel_filter.hpp).
+double filter_offset(const std::vector<float>& table, double u) {
+    const double x = u * double(table.size() - 1);
+    const size_t k = std::min(size_t(x), table.size() - 2);
+    return double(table[k]) + (double(table[k + 1]) - double(table[k])) * (x - double(k));
+}
+
+}  // namespace
+
+void validate_antialiasing(uint32_t samples, const PixelFilter& filter) {
+    if (samples < 1 || samples > max_antialiasing_samples)
+        throw InputError("--aa must be 1 to " + std::to_string(max_antialiasing_samples) + " samples per pixel, not " +
+                         std::to_string(samples));
+    validate_filter(filter);
+}
+
+std::vector<glm::vec2> antialiasing_offsets(uint32_t samples, const PixelFilter& filter) {
+    validate_antialiasing(samples, filter);
+    if (samples == 1) return {glm::vec2(0.0f)};
+    const std::vector<float> table = filter_inverse_cdf(filter);
+    const uint32_t key = sobol::decision_key(pattern_seed, 0, 0, uint32_t(sobol::Decision::Camera));
+    std::vector<glm::vec2> offsets(samples);
+    for (uint32_t k = 0; k < samples; ++k) {
+        const auto w = sobol::word_2d(key, k);
+        offsets[k] = glm::vec2(float(filter_offset(table, u01(w[0]))), float(filter_offset(table, u01(w[1]))));
+    }
+    return offsets;
+}
+
+Image render_direct_antialiased(ComputeContext& compute, const Scene& scene, const Camera& camera, uint32_t width,
+                                uint32_t height, const LightingSettings& settings, const Bvh* occluders,
+                                uint32_t samples, const PixelFilter& filter, unsigned raster_threads) {
+    const std::vector<glm::vec2> offsets = antialiasing_offsets(samples, filter);
+    // Before the first rasterisation rather than in the first sample's enqueue.
+    if (settings.shadows && !occluders) throw RuntimeError("antialiased shadows need the scene's BVH (occluders)");
+    const DeviceScene device_scene = upload_scene(compute, scene, camera, occluders);
+    // Every sample's enqueue finds this program in the context's cache.
+    build_direct_lighting(compute, device_scene, settings);
+
+    // Sums in double, so that the mean's only noticeable rounding is the final one to float
+    // (and samples == 1 returns the plain pass's floats unchanged).
+    std::vector<double> sum(size_t(width) * height * 4, 0.0);
+    for (const glm::vec2& offset : offsets) {
+        RasterOptions options;
+        options.threads = raster_threads;
+        options.subpixel_offset = offset;
+        const GBuffer g = rasterize(scene, camera, width, height, options);
+        const Image image = render_direct_lighting(compute, device_scene, upload_gbuffer(compute, g), settings);
+        for (size_t i = 0; i < sum.size(); ++i) sum[i] += double(image.rgba[i]);
+    }
+    Image mean(width, height);
+    for (size_t i = 0; i < sum.size(); ++i) mean.rgba[i] = float(sum[i] / double(samples));
+    return mean;
+}
+
+}  // namespace clshade

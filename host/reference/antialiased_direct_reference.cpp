@@ -1,0 +1,59 @@
+#include "reference/antialiased_direct_reference.hpp"
+
+#include <algorithm>
+
+#include "common/error.hpp"
+#include "raster/gbuffer.hpp"
+#include "stochastic/sampler.hpp"
+
+namespace clshade {
+
+namespace {
+
+// The pass's pattern seed (passes/antialiased_direct.cpp), which this file may not include.
+constexpr uint32_t pattern_seed = 0x41413031u;
+
+double interpolate_table(const std::vector<float>& table, double u) {
+    const double position = u * double(table.size() - 1);
+    const size_t knot = std::min(size_t(position), table.size() - 2);
+    const double lo = table[knot], hi = table[knot + 1];
+    return lo + (hi - lo) * (position - double(knot));
+}
+
+}  // namespace
+
+std::vector<glm::vec2> reference_antialiasing_offsets(uint32_t samples, const PixelFilter& filter) {
+    if (samples == 0) throw InputError("antialiasing needs at least one sample per pixel");
+    if (samples == 1) return {glm::vec2(0.0f)};
+    const std::vector<float> table = filter_inverse_cdf(filter);
+    std::vector<glm::vec2> offsets;
+    for (uint32_t k = 0; k < samples; ++k) {
+        const auto u = sample4(SamplerKind::Sobol, pattern_seed, 0, k, 0, block_camera);
+        offsets.emplace_back(float(interpolate_table(table, u[0])), float(interpolate_table(table, u[1])));
+    }
+    return offsets;
+}
+
+ReferenceFrame reference_direct_antialiased(const Scene& scene, const Camera& camera, uint32_t width, uint32_t height,
+                                            const LightingSettings& settings, const Bvh* occluders, uint32_t samples,
+                                            const PixelFilter& filter, unsigned threads) {
+    const std::vector<glm::vec2> offsets = reference_antialiasing_offsets(samples, filter);
+    const size_t pixels = size_t(width) * height;
+    std::vector<double> colour(pixels * 4, 0.0), error(pixels, 0.0);
+    for (const glm::vec2& offset : offsets) {
+        RasterOptions options;
+        options.threads = threads;
+        options.subpixel_offset = offset;
+        const GBuffer g = rasterize(scene, camera, width, height, options);
+        const ReferenceFrame frame = reference_direct_lighting(scene, camera, g, settings, threads, occluders);
+        for (size_t i = 0; i < colour.size(); ++i) colour[i] += frame.image.rgba[i];
+        for (size_t p = 0; p < pixels; ++p) error[p] += frame.error_scale[p];
+    }
+    ReferenceFrame mean{Image(width, height), std::vector<float>(pixels)};
+    const double n = double(offsets.size());
+    for (size_t i = 0; i < colour.size(); ++i) mean.image.rgba[i] = float(colour[i] / n);
+    for (size_t p = 0; p < pixels; ++p) mean.error_scale[p] = float(error[p] / n);
+    return mean;
+}
+
+}  // namespace clshade
