@@ -67,3 +67,15 @@ kernel void probe_u01(uint count, global const uint* words, global float* out)
     const uint i = get_global_id(0);
     if (i < count) out[i] = cls_u01(words[i]);
 }
+
+#include "sampler.h"
+
+/* cls_sample4 (of the sampler CLS_SAMPLER selects) for (seed, pixel, sample, bounce, block)
+ * given as 5 uints per item. */
+kernel void probe_sample4(uint count, global const uint* keys, global float* out)
+{
+    const uint i = get_global_id(0);
+    if (i >= count) return;
+    global const uint* k = keys + 5 * i;
+    vstore4(cls_sample4(k[0], k[1], k[2], k[3], k[4]), i, out);
+}

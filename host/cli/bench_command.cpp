@@ -4,6 +4,7 @@
 #include <string>
 
 #include "bench/bench_report.hpp"
+#include "bench/convergence_bench.hpp"
 #include "bench/lighting_bench.hpp"
 #include "bench/path_bench.hpp"
 #include "bench/ray_bench.hpp"
@@ -18,7 +19,8 @@ struct BenchCommandOptions {
     LightingBenchOptions lighting;
     RayBenchOptions rays;
     PathBenchOptions paths;
-    std::string json;
+    ConvergenceBenchOptions convergence;
+    std::string json, convergence_json;
 };
 
 // The command line as the JSON records it (options in canonical form, defaults included),
@@ -49,6 +51,26 @@ void run_lighting(const BenchCommandOptions& o) {
     if (!o.json.empty()) {
         write_lighting_json(o.json, result, command_line(o));
         std::cout << "wrote " << o.json << '\n';
+    }
+}
+
+std::string convergence_command_line(const ConvergenceBenchOptions& c, const std::string& json) {
+    std::string text = "clshade bench convergence --width " + std::to_string(c.width) + " --height " +
+                       std::to_string(c.height) + " --bounces " + std::to_string(c.bounces) + " --truth-spp " +
+                       std::to_string(c.truth_spp) + " --seconds " + std::to_string(c.seconds_per_mode) +
+                       " --noise-threshold " + std::to_string(c.noise_threshold);
+    for (const auto& s : c.scenes) text += " --scene " + s;
+    if (!json.empty()) text += " --json '" + json + "'";
+    return text;
+}
+
+void run_convergence(const BenchCommandOptions& o) {
+    check_json_path(o.convergence_json);
+    ConvergenceBenchResult result = run_convergence_benchmark(o.convergence, std::cerr);
+    print_convergence_table(std::cout, result);
+    if (!o.convergence_json.empty()) {
+        write_convergence_json(o.convergence_json, result, convergence_command_line(o.convergence, o.convergence_json));
+        std::cout << "wrote " << o.convergence_json << '\n';
     }
 }
 
@@ -99,7 +121,30 @@ Command add_bench_command(CLI::App& app) {
         ->check(CLI::Range(16u, 1u << 20))
         ->capture_default_str();
     paths->add_option("--device", p.device, "OpenCL device: index or name substring");
-    return {bench, [options, lighting, rays, paths] {
+    CLI::App* convergence = bench->add_subcommand(
+        "convergence", "Path tracing: RMSE against a long render versus wall-clock time, independent vs Sobol' "
+                       "samples, uniform vs adaptive sampling; time to reach each target RMSE");
+    auto& c = options->convergence;
+    convergence->add_option("--width", c.width, "Image width")->check(CLI::Range(2u, 4096u))->capture_default_str();
+    convergence->add_option("--height", c.height, "Image height")->check(CLI::Range(2u, 4096u))->capture_default_str();
+    convergence->add_option("--bounces", c.bounces, "Path segments")->check(CLI::Range(1u, 64u))->capture_default_str();
+    convergence->add_option("--truth-spp", c.truth_spp, "Independent samples of the truth image")
+        ->check(CLI::Range(16u, 1u << 20))
+        ->capture_default_str();
+    convergence->add_option("--seconds", c.seconds_per_mode, "Longest render of each mode")
+        ->check(CLI::Range(0.1, 3600.0))
+        ->capture_default_str();
+    convergence->add_option("--noise-threshold", c.noise_threshold, "Adaptive modes' per-pixel threshold")
+        ->check(CLI::Range(1e-4, 1.0))
+        ->capture_default_str();
+    convergence->add_option("--target", c.targets, "RMSEs whose times are reported (repeatable)")
+        ->check(CLI::Range(1e-6, 1.0));
+    convergence->add_option("--scene", c.scenes, "cornell and/or glossy (repeatable)")
+        ->check(CLI::IsMember({"cornell", "glossy"}));
+    convergence->add_option("--device", c.device, "OpenCL device: index or name substring");
+    convergence->add_option("--json", options->convergence_json, "Also write the curves as JSON (scripts/plot_bench.py)");
+    return {bench, [options, lighting, rays, paths, convergence] {
+        if (convergence->parsed()) run_convergence(*options);
         if (lighting->parsed()) run_lighting(*options);
         if (rays->parsed()) print_ray_table(std::cout, run_ray_benchmark(options->rays, std::cerr));
         if (paths->parsed()) print_path_table(std::cout, run_path_benchmark(options->paths, std::cerr));

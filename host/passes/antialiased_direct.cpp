@@ -28,8 +28,8 @@ double filter_offset(const std::vector<float>& table, double u) {
 
 void validate_antialiasing(uint32_t samples, const PixelFilter& filter) {
     if (samples < 1 || samples > max_antialiasing_samples)
-        throw InputError("--aa must be 1 to " + std::to_string(max_antialiasing_samples) + " samples per pixel, not " +
-                         std::to_string(samples));
+        throw InputError("--aa must be 1 to " + std::to_string(max_antialiasing_samples) +
+                         " samples per pixel, not " + std::to_string(samples));
     validate_filter(filter);
 }
 
@@ -41,30 +41,37 @@ std::vector<glm::vec2> antialiasing_offsets(uint32_t samples, const PixelFilter&
     std::vector<glm::vec2> offsets(samples);
     for (uint32_t k = 0; k < samples; ++k) {
         const auto w = sobol::word_2d(key, k);
-        offsets[k] = glm::vec2(float(filter_offset(table, u01(w[0]))), float(filter_offset(table, u01(w[1]))));
+        offsets[k] =
+            glm::vec2(float(filter_offset(table, u01(w[0]))), float(filter_offset(table, u01(w[1]))));
     }
     return offsets;
 }
 
-Image render_direct_antialiased(ComputeContext& compute, const Scene& scene, const Camera& camera, uint32_t width,
-                                uint32_t height, const LightingSettings& settings, const Bvh* occluders,
-                                uint32_t samples, const PixelFilter& filter, unsigned raster_threads) {
+Image render_direct_antialiased(ComputeContext& compute, const Scene& scene, const Camera& camera,
+                                uint32_t width, uint32_t height, const LightingSettings& settings,
+                                const Bvh* occluders, uint32_t samples, const PixelFilter& filter,
+                                unsigned raster_threads) {
     const std::vector<glm::vec2> offsets = antialiasing_offsets(samples, filter);
     // Before the first rasterisation rather than in the first sample's enqueue.
-    if (settings.shadows && !occluders) throw RuntimeError("antialiased shadows need the scene's BVH (occluders)");
+    if (settings.shadows && !occluders)
+        throw RuntimeError("antialiased shadows need the scene's BVH (occluders)");
     const DeviceScene device_scene = upload_scene(compute, scene, camera, occluders);
     // Every sample's enqueue finds this program in the context's cache.
     build_direct_lighting(compute, device_scene, settings);
 
-    // Sums in double, so that the mean's only noticeable rounding is the final one to float
-    // (and samples == 1 returns the plain pass's floats unchanged).
-    std::vector<double> sum(size_t(width) * height * 4, 0.0);
-    for (const glm::vec2& offset : offsets) {
+    auto shade = [&](glm::vec2 offset) {
         RasterOptions options;
         options.threads = raster_threads;
         options.subpixel_offset = offset;
         const GBuffer g = rasterize(scene, camera, width, height, options);
-        const Image image = render_direct_lighting(compute, device_scene, upload_gbuffer(compute, g), settings);
+        return render_direct_lighting(compute, device_scene, upload_gbuffer(compute, g), settings);
+    };
+    if (samples == 1) return shade(offsets[0]);  // nothing to average: the plain pass itself
+
+    // Sums in double, so that the mean's only noticeable rounding is the final one to float.
+    std::vector<double> sum(size_t(width) * height * 4, 0.0);
+    for (const glm::vec2& offset : offsets) {
+        const Image image = shade(offset);
         for (size_t i = 0; i < sum.size(); ++i) sum[i] += double(image.rgba[i]);
     }
     Image mean(width, height);

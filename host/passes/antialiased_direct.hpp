@@ -6,9 +6,8 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "bvh/bvh.hpp"
 #include "cl/compute_context.hpp"
@@ -42,8 +41,9 @@ std::vector<glm::vec2> antialiasing_offsets(uint32_t samples, const PixelFilter&
 // `occluders` is needed for settings.shadows. The scene is uploaded and the program built
 // once; each sample rasterises (on raster_threads threads, 0: all cores), uploads and shades.
 // samples == 1 gives bit for bit render_direct_lighting() on rasterize()'s G-buffer.
-Image render_direct_antialiased(ComputeContext& compute, const Scene& scene, const Camera& camera, uint32_t width,
-                                uint32_t height, const LightingSettings& settings, const Bvh* occluders,
-                                uint32_t samples, const PixelFilter& filter, unsigned raster_threads = 0);
+Image render_direct_antialiased(ComputeContext& compute, const Scene& scene, const Camera& camera,
+                                uint32_t width, uint32_t height, const LightingSettings& settings,
+                                const Bvh* occluders, uint32_t samples, const PixelFilter& filter,
+                                unsigned raster_threads = 0);
 
 }  // namespace clshade

@@ -38,7 +38,12 @@ ProgressiveResult render_progressive(PathTracer& tracer, const ProgressiveOption
             break;
         }
         const double pass_start = elapsed();
-        uint32_t samples = std::min(pass, options.samples - tracer.samples_done());
+        // Each pass a power of two that divides the samples done, so every count reached is a
+        // whole number of aligned power-of-two blocks (1, 2, 4, 8, ... then multiples of the
+        // pass): Sobol' nets stay whole whenever the image is looked at.
+        uint32_t samples = pass;
+        while (samples > 1 && tracer.samples_done() % samples != 0) samples /= 2;
+        samples = std::min(samples, options.samples - tracer.samples_done());
         // Land on the first test exactly: a power-of-two count keeps Sobol' nets whole.
         if (judge && tracer.samples_done() < options.adaptive.min_samples)
             samples = std::min(samples, options.adaptive.min_samples - tracer.samples_done());

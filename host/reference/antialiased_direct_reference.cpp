@@ -34,9 +34,10 @@ std::vector<glm::vec2> reference_antialiasing_offsets(uint32_t samples, const Pi
     return offsets;
 }
 
-ReferenceFrame reference_direct_antialiased(const Scene& scene, const Camera& camera, uint32_t width, uint32_t height,
-                                            const LightingSettings& settings, const Bvh* occluders, uint32_t samples,
-                                            const PixelFilter& filter, unsigned threads) {
+ReferenceFrame reference_direct_antialiased(const Scene& scene, const Camera& camera, uint32_t width,
+                                            uint32_t height, const LightingSettings& settings,
+                                            const Bvh* occluders, uint32_t samples, const PixelFilter& filter,
+                                            unsigned threads) {
     const std::vector<glm::vec2> offsets = reference_antialiasing_offsets(samples, filter);
     const size_t pixels = size_t(width) * height;
     std::vector<double> colour(pixels * 4, 0.0), error(pixels, 0.0);
@@ -45,7 +46,8 @@ ReferenceFrame reference_direct_antialiased(const Scene& scene, const Camera& ca
         options.threads = threads;
         options.subpixel_offset = offset;
         const GBuffer g = rasterize(scene, camera, width, height, options);
-        const ReferenceFrame frame = reference_direct_lighting(scene, camera, g, settings, threads, occluders);
+        const ReferenceFrame frame =
+            reference_direct_lighting(scene, camera, g, settings, threads, occluders);
         for (size_t i = 0; i < colour.size(); ++i) colour[i] += frame.image.rgba[i];
         for (size_t p = 0; p < pixels; ++p) error[p] += frame.error_scale[p];
     }

@@ -4,9 +4,8 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "bvh/bvh.hpp"
 #include "passes/lighting_settings.hpp"
@@ -26,8 +25,9 @@ std::vector<glm::vec2> reference_antialiasing_offsets(uint32_t samples, const Pi
 // offsets (rasterize() on `threads` threads too). Uncovered samples contribute
 // settings.background, as in the pass. error_scale is the mean of the frames' error scales:
 // the mean of per-sample errors bounds the error of the mean.
-ReferenceFrame reference_direct_antialiased(const Scene& scene, const Camera& camera, uint32_t width, uint32_t height,
-                                            const LightingSettings& settings, const Bvh* occluders, uint32_t samples,
-                                            const PixelFilter& filter, unsigned threads = 0);
+ReferenceFrame reference_direct_antialiased(const Scene& scene, const Camera& camera, uint32_t width,
+                                            uint32_t height, const LightingSettings& settings,
+                                            const Bvh* occluders, uint32_t samples, const PixelFilter& filter,
+                                            unsigned threads = 0);
 
 }  // namespace clshade
