@@ -27,6 +27,7 @@ ProgressiveResult render_progressive(PathTracer& tracer, const ProgressiveOption
     const bool adaptive = options.adaptive.noise_threshold > 0;
     const bool judge = adaptive || options.target_error > 0;
     ProgressiveResult result;
+    std::vector<uint32_t> passes;  // per slot: consecutive convergence tests passed
     uint32_t pass = 1;
     while (tracer.samples_done() < options.samples) {
         if (stop_requested.load()) {
@@ -57,7 +58,7 @@ ProgressiveResult render_progressive(PathTracer& tracer, const ProgressiveOption
         if (judge && tracer.samples_done() >= options.adaptive.min_samples) {
             const PixelStatistics& statistics = tracer.statistics();
             if (adaptive) {
-                ConvergenceReport report = assess_convergence(statistics, options.adaptive, tracer.live());
+                ConvergenceReport report = assess_convergence(statistics, options.adaptive, tracer.live(), passes);
                 tracer.set_live(report.live);
                 result.estimated_error = report.relative_rmse;
             } else {

@@ -29,7 +29,7 @@ double estimated_relative_rmse(const PixelStatistics& s) {
 }
 
 ConvergenceReport assess_convergence(const PixelStatistics& s, const AdaptiveSettings& settings,
-                                     const std::vector<uint32_t>& live) {
+                                     const std::vector<uint32_t>& live, std::vector<uint32_t>& passes) {
     ConvergenceReport report;
     report.relative_rmse = estimated_relative_rmse(s);
     double image_luminance = 0;
@@ -40,14 +40,18 @@ ConvergenceReport assess_convergence(const PixelStatistics& s, const AdaptiveSet
     // Slots by image position, to find neighbours.
     std::vector<uint32_t> slot_at(size_t(s.width) * s.height, no_slot);
     for (size_t i = 0; i < s.size(); ++i) slot_at[s.pixel[i]] = uint32_t(i);
+    passes.resize(s.size(), 0);
+    // Stopped pixels count as converged; live ones are tested.
     std::vector<uint8_t> noisy(s.size(), 0);
-    for (size_t i = 0; i < s.size(); ++i) {
+    for (uint32_t i : live) {
         if (s.samples[i] < std::max<uint32_t>(settings.min_samples, 2)) {
             noisy[i] = 1;
             continue;
         }
         const double standard_error = std::sqrt(s.variance(i, 3) / s.samples[i]);
-        noisy[i] = !(standard_error / std::max(s.mean_luminance(i), floor) < settings.noise_threshold);
+        const bool passed = standard_error / std::max(s.mean_luminance(i), floor) < settings.noise_threshold;
+        passes[i] = passed ? passes[i] + 1 : 0;
+        noisy[i] = passes[i] < std::max<uint32_t>(settings.confirmations, 1);
     }
     for (uint32_t i : live) {
         const int x = int(s.pixel[i] % s.width), y = int(s.pixel[i] / s.width);

@@ -27,6 +27,10 @@ struct AdaptiveSettings {
     double noise_threshold = 0;  // per-pixel relative error; 0: every pixel gets every sample
     double noise_floor = 1.0;    // fraction of the image's mean luminance below which error is absolute
     uint32_t min_samples = 16;   // before the first test
+    // Consecutive tests a pixel must pass before it stops: a pixel whose rare bright samples
+    // have not come yet looks both darker and less noisy than it is, and the next test sees
+    // mostly new samples (passes double). docs/PATH_TRACING.md gives the bias measured.
+    uint32_t confirmations = 2;
 };
 
 struct ConvergenceReport {
@@ -35,9 +39,10 @@ struct ConvergenceReport {
 };
 
 // Which of the `live` slots of `s` go on (a stopped pixel never resumes, so every live
-// pixel has had the same samples, with consecutive sample indices).
+// pixel has had the same samples, with consecutive sample indices). `passes` counts each
+// slot's consecutive passed tests (kept by the caller between calls; sized here).
 ConvergenceReport assess_convergence(const PixelStatistics& s, const AdaptiveSettings& settings,
-                                     const std::vector<uint32_t>& live);
+                                     const std::vector<uint32_t>& live, std::vector<uint32_t>& passes);
 
 // The image's estimated relative RMSE alone.
 double estimated_relative_rmse(const PixelStatistics& s);
