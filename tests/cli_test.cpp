@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
+#include <OpenImageIO/imageio.h>
 
 #include "image/image.hpp"
 #include "support/run_command.hpp"
@@ -109,6 +110,15 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         {"more than the device holds", "render --width 65536 --height 65536" + keep, "device memory"},
         {"no output", "render", "--output"},
         {"unknown command", "paint", "paint"},
+        {"unknown sampler", "render --method path --sampler halton" + keep, "--sampler"},
+        {"unknown filter", "render --method path --filter mitchell" + keep, "--filter"},
+        {"filter too wide", "render --method path --filter-width 40" + keep, "--filter-width"},
+        {"noise threshold without path tracing", "render --noise-threshold 0.05" + keep, "--method path"},
+        {"negative target error", "render --method path --target-error -1" + keep, "--target-error"},
+        {"filter width without a filter", "render --method path --filter none --filter-width 2" + keep, "pixel filter"},
+        {"antialiasing for the path tracer", "render --method path --aa 4" + keep, "--aa"},
+        {"too many sub-pixel positions", "render --aa 100000" + keep, "--aa"},
+        {"sample counts without path tracing", "render --aov samples" + keep, "--method path"},
         {"compare with a missing file", "compare " + in_dir("nothing.exr") + " " + in_dir("keep.png"), "nothing.exr"},
     };
     for (const auto& c : cases) {
@@ -130,6 +140,52 @@ TEST(Cli, PathTracingReportsProgressAndWritesTheImage) {
     double sum = 0;
     for (size_t i = 0; i < image.rgba.size(); i += 4) sum += image.rgba[i];
     EXPECT_GT(sum, 0.0);
+}
+
+// One named channel of an EXR file (empty if it is not there).
+std::vector<float> read_exr_channel(const std::filesystem::path& path, const std::string& name) {
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) return {};
+    const OIIO::ImageSpec& spec = in->spec();
+    const size_t pixels = size_t(spec.width) * size_t(spec.height), channels = size_t(spec.nchannels);
+    std::vector<float> all(pixels * channels), values;
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data())) return {};
+    for (size_t c = 0; c < channels; ++c)
+        if (spec.channelnames[c] == name)
+            for (size_t p = 0; p < pixels; ++p) values.push_back(all[p * channels + c]);
+    return values;
+}
+
+TEST(Cli, AdaptiveSamplingReportsLivePixelsAndWritesSampleCounts) {
+    test::TempDir dir;
+    auto r = run_clshade("render " + quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf") +
+                         " --method path --model lambert --spp 256 --width 32 --height 32 --noise-threshold 0.2 "
+                         "--min-spp 8 --filter gaussian --aov samples -o " + quoted(dir / "adaptive.exr"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("pixels live"), std::string::npos) << r.output;  // in the progress lines
+    EXPECT_NE(r.output.find("estimated relative RMSE"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("sobol sampler"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("gaussian filter"), std::string::npos) << r.output;
+    // The sample-count AOV: every pixel between the minimum and the maximum, and not all equal
+    // (a loose threshold stops the smooth pixels early).
+    std::vector<float> counts = read_exr_channel(dir / "adaptive.exr", "samples");
+    ASSERT_EQ(counts.size(), 32u * 32u);
+    float lo = counts[0], hi = counts[0];
+    for (float c : counts) lo = std::min(lo, c), hi = std::max(hi, c);
+    EXPECT_GE(lo, 8.0f);
+    EXPECT_LE(hi, 256.0f);
+    EXPECT_LT(lo, hi);
+}
+
+TEST(Cli, DirectPassAntialiasingGivesEdgesFractionalAlpha) {
+    test::TempDir dir;
+    auto r = run_clshade("render --width 64 --height 36 --aa 8 -o " + quoted(dir / "aa.exr"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("8 sub-pixel positions"), std::string::npos) << r.output;
+    Image image = read_image(dir / "aa.exr");
+    size_t partial = 0;
+    for (size_t i = 3; i < image.rgba.size(); i += 4) partial += image.rgba[i] > 0 && image.rgba[i] < 1;
+    EXPECT_GT(partial, 0u);
 }
 
 TEST(Cli, InterruptWritesTheSamplesSoFar) {

@@ -90,6 +90,14 @@ double seconds_to(const std::vector<ConvergenceSample>& curve, double target) {
     return -1;
 }
 
+// Not reached in time: the time at which an unbiased estimator's RMSE, falling as
+// 1/sqrt(time) from the last point, would reach it (reported as extrapolated).
+double extrapolated_seconds_to(const std::vector<ConvergenceSample>& curve, double target) {
+    if (curve.empty() || !(curve.back().rmse > 0)) return -1;
+    const double ratio = curve.back().rmse / target;
+    return curve.back().seconds * ratio * ratio;
+}
+
 }  // namespace
 
 ConvergenceBenchResult run_convergence_benchmark(const ConvergenceBenchOptions& o, std::ostream& log) {
@@ -125,7 +133,11 @@ ConvergenceBenchResult run_convergence_benchmark(const ConvergenceBenchOptions& 
                     if (rmse < 0.8 * smallest_target) reached = true;  // past every target: enough
                 };
                 render_progressive(tracer, p, reached);
-                for (double target : o.targets) mode.seconds_to_target.push_back(seconds_to(mode.curve, target));
+                for (double target : o.targets) {
+                    const double seconds = seconds_to(mode.curve, target);
+                    mode.extrapolated.push_back(seconds < 0);
+                    mode.seconds_to_target.push_back(seconds < 0 ? extrapolated_seconds_to(mode.curve, target) : seconds);
+                }
                 result.modes.push_back(std::move(mode));
             }
     }
@@ -153,15 +165,18 @@ void print_convergence_table(std::ostream& out, const ConvergenceBenchResult& r)
         out << line;
         for (size_t k = 0; k < m.seconds_to_target.size(); ++k) {
             const double s = m.seconds_to_target[k], b = base ? base->seconds_to_target[k] : -1;
+            const char* mark = m.extrapolated[k] ? "~" : " ";
             if (s < 0) std::snprintf(line, sizeof line, " %11s %7s", "not reached", "");
-            else if (b < 0) std::snprintf(line, sizeof line, " %10.2fs %7s", s, "");
-            else std::snprintf(line, sizeof line, " %10.2fs %6.2fx", s, b / s);
+            else if (b < 0) std::snprintf(line, sizeof line, " %s%9.2fs %7s", mark, s, "");
+            else std::snprintf(line, sizeof line, " %s%9.2fs %6.2fx", mark, s, b / s);
             out << line;
         }
         if (!m.curve.empty())
             std::snprintf(line, sizeof line, "   %.5f, %u\n", m.curve.back().rmse, m.curve.back().samples);
         out << line;
     }
+    out << "~: not reached in " << r.options.seconds_per_mode
+        << " s; extrapolated from the last point as RMSE ~ 1/sqrt(time)\n";
     for (size_t k = 0; k < r.truth_noise.size(); ++k)
         out << "truth of " << r.options.scenes[k] << ": its own RMSE ~" << r.truth_noise[k] << " (subtracted)\n";
 }
@@ -179,7 +194,8 @@ void write_convergence_json(const std::filesystem::path& path, const Convergence
         for (const auto& c : m.curve)
             curve.push_back({{"seconds", c.seconds}, {"rmse", c.rmse}, {"spp", c.samples}, {"live", c.live}});
         j["modes"].push_back({{"scene", m.scene}, {"sampler", m.sampler}, {"adaptive", m.adaptive},
-                              {"seconds_to_target", m.seconds_to_target}, {"curve", curve}});
+                              {"seconds_to_target", m.seconds_to_target},
+                              {"extrapolated", m.extrapolated}, {"curve", curve}});
     }
     std::ofstream out(path);
     out << j.dump(2) << '\n';

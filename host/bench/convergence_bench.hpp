@@ -34,7 +34,8 @@ struct ConvergenceMode {
     std::string scene, sampler;
     bool adaptive = false;
     std::vector<ConvergenceSample> curve;
-    std::vector<double> seconds_to_target;  // per target; < 0: not reached in time
+    std::vector<double> seconds_to_target;  // per target (extrapolated where not reached)
+    std::vector<bool> extrapolated;         // per target: not reached in seconds_per_mode
 };
 
 struct ConvergenceBenchResult {

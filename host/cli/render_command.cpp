@@ -12,6 +12,7 @@
 #include "common/error.hpp"
 #include "common/stage_timer.hpp"
 #include "image/image.hpp"
+#include "passes/antialiased_direct.hpp"
 #include "passes/aov_channels.hpp"
 #include "passes/device_gbuffer.hpp"
 #include "passes/direct_lighting.hpp"
@@ -47,6 +48,7 @@ struct RenderOptions {
     double filter_width = 0;  // 0: the filter's default
     double noise_threshold = 0, noise_floor = 1.0, target_error = 0;
     uint32_t min_spp = 16;
+    uint32_t aa = 1;  // direct pass: sub-pixel positions averaged
     std::vector<float> environment;
     std::vector<std::string> aovs;
     float exposure = 0;
@@ -100,7 +102,8 @@ std::string describe_pass(const RenderOptions& o) {
         return d;
     }
     return o.model + ", " + o.shading + " shading, " + o.normalization + (o.shadows ? ", shadows" : "") +
-           (o.fast_math ? ", fast math" : "");
+           (o.fast_math ? ", fast math" : "") +
+           (o.aa > 1 ? ", " + std::to_string(o.aa) + " sub-pixel positions, " + o.filter + " filter" : "");
 }
 
 // Error of the kernel's frame against the double-precision reference, over covered pixels.
@@ -124,6 +127,15 @@ void print_reference_error(const Image& kernel, const Image& reference) {
               << ") off by " << std::max(worst, 0.0) << '\n';
 }
 
+// The pixel filter of --filter and --filter-width (box for --filter none: --aa needs one).
+PixelFilter filter_of(const RenderOptions& o) {
+    PixelFilter filter;
+    filter.kind = parse_filter(o.filter == "none" ? "box" : o.filter);
+    filter.width = o.filter_width > 0 ? o.filter_width : default_filter_width(filter.kind);
+    validate_filter(filter);
+    return filter;
+}
+
 // The stochastic pass, progressively, until --spp samples, --time-limit or Ctrl-C.
 Image render_path_traced(const RenderOptions& options, const Scene& scene, ComputeContext& compute,
                          const DeviceGBuffer& gbuffer, StageTimer& timer, Image& variance, Image& samples) {
@@ -134,13 +146,7 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     settings.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
     if (!options.environment.empty()) settings.environment = colour_of(options.environment);
     settings.sampler = parse_sampler(options.sampler);
-    if (options.filter != "none") {
-        PixelFilter filter;
-        filter.kind = parse_filter(options.filter);
-        filter.width = options.filter_width > 0 ? options.filter_width : default_filter_width(filter.kind);
-        validate_filter(filter);
-        settings.filter = filter;
-    }
+    if (options.filter != "none") settings.filter = filter_of(options);
     TraceScene trace = timer.time("bvh", [&] { return prepare_trace_scene(scene); });
     PathTracer tracer = timer.time("upload scene", [&] {
         return PathTracer(compute, scene, trace, scene.camera, gbuffer, settings);
@@ -181,6 +187,11 @@ Image render_direct_or_view(const RenderOptions& options, const Scene& scene, co
                             ComputeContext& compute, const DeviceGBuffer& device_gbuffer,
                             const LightingSettings& lighting, const Bvh* occluders, StageTimer& timer) {
     const bool lit = options.view == "lit";
+    if (lit && options.aa > 1)
+        return timer.time("kernel", [&] {
+            return render_direct_antialiased(compute, scene, scene.camera, options.width, options.height, lighting,
+                                             occluders, options.aa, filter_of(options), options.threads);
+        });
     DeviceScene device_scene;
     if (lit)
         device_scene = timer.time("upload scene", [&] { return upload_scene(compute, scene, scene.camera, occluders); });
@@ -363,6 +374,11 @@ Command add_render_command(CLI::App& app) {
     render->add_option("--target-error", options->target_error,
                        "Path tracing: stop once the image's estimated RMSE relative to its mean is below this (0: off)")
         ->check(CLI::Range(0.0, 1.0));
+    render->add_option("--aa", options->aa,
+                       "Direct lighting: average this many stratified sub-pixel positions through --filter "
+                       "(1: pixel centres; each position costs one rasterisation and one pass)")
+        ->check(CLI::Range(1u, max_antialiasing_samples))
+        ->capture_default_str();
     render->add_flag("--shadows", options->shadows, "Direct lighting: shadow rays through a BVH of the scene");
     render->add_flag("--fast-math", options->fast_math, "Build kernels with -cl-fast-relaxed-math (less accurate)");
     render->add_flag("--reference", options->reference,
@@ -387,8 +403,13 @@ Command add_render_command(CLI::App& app) {
         if ((has(aovs, "variance") || has(aovs, "samples")) && !path)
             throw InputError("--aov variance and --aov samples need --method path");
         const bool adaptive = options->noise_threshold > 0 || options->target_error > 0;
-        if (!path && (adaptive || options->filter_width > 0))
-            throw InputError("--noise-threshold, --target-error and --filter-width need --method path");
+        if (!path && adaptive) throw InputError("--noise-threshold and --target-error need --method path");
+        if (!path && options->filter_width > 0 && options->aa < 2)
+            throw InputError("--filter-width needs --method path or --aa N (N > 1)");
+        if (options->aa > 1 && (path || options->view != "lit"))
+            throw InputError("--aa antialiases the direct-lighting pass; path tracing takes --filter instead");
+        if (options->aa > 1 && options->reference)
+            throw InputError("--reference compares the plain direct pass; leave out --aa");
         if (options->filter_width > 0 && options->filter == "none")
             throw InputError("--filter-width needs a pixel filter (--filter box, gaussian or blackman-harris)");
         if (options->reference && (options->view != "lit" || options->method != "direct"))
