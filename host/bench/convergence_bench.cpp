@@ -116,7 +116,7 @@ ConvergenceBenchResult run_convergence_benchmark(const ConvergenceBenchOptions& 
         result.truth_noise.push_back(std::sqrt(truth.noise_mse));
         for (SamplerKind sampler : {SamplerKind::Independent, SamplerKind::Sobol})
             for (bool adaptive : {false, true}) {
-                ConvergenceMode mode{name, to_string(sampler), adaptive, {}, {}};
+                ConvergenceMode mode{name, to_string(sampler), adaptive, {}, {}, {}};
                 log << "bench: " << name << ", " << mode.sampler << (adaptive ? ", adaptive" : ", uniform") << '\n';
                 PathTracer tracer(compute, scene, trace, scene.camera, dg, settings_for(o, sampler, 1));
                 tracer.build();
