@@ -7,7 +7,12 @@
   right: time against error (max relative and RMSE) of the specular power's forms and of
          fast math, for blinn-phong with 4 lights.
 
+Or the JSON of `clshade bench convergence --json FILE` (one or more files, one panel each):
+RMSE against the truth versus wall-clock seconds, log-log, per sampler and sampling mode,
+with the target RMSEs as horizontal lines.
+
 Usage: /usr/bin/python3 scripts/plot_bench.py bench.json docs/images/bench_lighting.png
+       /usr/bin/python3 scripts/plot_bench.py cornell.json glossy.json docs/images/convergence.png
 (Debian's python3-matplotlib; a pyenv python3 may not have it.)
 """
 import argparse
@@ -86,15 +91,58 @@ def power_panel(ax, data):
     ax.grid(which="both", alpha=0.3)
 
 
+STYLES = {("independent", False): ("#999999", "-"), ("independent", True): ("#999999", "--"),
+          ("sobol", False): ("#1f77b4", "-"), ("sobol", True): ("#1f77b4", "--")}
+
+
+def convergence_panel(ax, data):
+    for mode in data["modes"]:
+        curve = [c for c in mode["curve"] if c["rmse"] > 0]
+        colour, line = STYLES[(mode["sampler"], mode["adaptive"])]
+        label = f"{mode['sampler']}, {'adaptive' if mode['adaptive'] else 'uniform'}"
+        ax.plot([c["seconds"] for c in curve], [c["rmse"] for c in curve], line, color=colour, label=label)
+    for target in data["targets"]:
+        ax.axhline(target, color="#d62728", linewidth=0.8, alpha=0.6)
+        ax.annotate(f"RMSE {target}", (ax.get_xlim()[0], target), fontsize=7, color="#d62728",
+                    xytext=(3, 2), textcoords="offset points")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall-clock seconds")
+    ax.set_ylabel("RMSE against the truth")
+    scene = data["modes"][0]["scene"] if data["modes"] else "?"
+    ax.set_title(f"{scene}, {data['width']}x{data['height']}, {data['bounces']} bounces, "
+                 f"adaptive threshold {data['noise_threshold']}", fontsize=9)
+    ax.legend(fontsize=7)
+    ax.grid(which="both", alpha=0.3)
+
+
+def plot_convergence(files, png):
+    panels = []
+    for name in files:
+        with open(name) as f:
+            panels.append(json.load(f))
+        if panels[-1].get("benchmark") != "convergence":
+            sys.exit(f"{name}: not a `clshade bench convergence` result")
+    fig, axes = plt.subplots(1, len(panels), figsize=(6.5 * len(panels), 4.8), squeeze=False)
+    for ax, data in zip(axes[0], panels):
+        convergence_panel(ax, data)
+    fig.suptitle(panels[0]["device"], fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=80)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("json", help="output of clshade bench lighting --json")
+    parser.add_argument("json", nargs="+", help="output of clshade bench lighting --json (or convergence)")
     parser.add_argument("png", help="image to write")
     args = parser.parse_args()
-    with open(args.json) as f:
+    with open(args.json[0]) as f:
         data = json.load(f)
-    if data.get("benchmark") != "lighting":
-        sys.exit(f"{args.json}: not a `clshade bench lighting` result")
+    if data.get("benchmark") == "convergence":
+        plot_convergence(args.json, args.png)
+        return
+    if data.get("benchmark") != "lighting" or len(args.json) != 1:
+        sys.exit(f"{args.json[0]}: not one `clshade bench lighting` result")
     fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.0), gridspec_kw={"width_ratios": [2.2, 1]})
     throughput_panel(left, data)
     power_panel(right, data)

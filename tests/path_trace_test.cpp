@@ -46,6 +46,7 @@ Scene stochastic_test_scene(unsigned lights) {
 // How each sample finds its first hit: the G-buffer's pixel centre, or a camera ray through
 // a Gaussian pixel filter (offsets up to 1.5 px, so neighbours' geometry is seen too).
 enum class FirstHit { PixelCentre, FilteredCameraRay };
+void PrintTo(FirstHit v, std::ostream* out) { *out << (v == FirstHit::PixelCentre ? "pixel centre" : "camera rays"); }
 
 using Param = std::tuple<test::TestDevice, LightingModel>;
 class PathTrace : public testing::TestWithParam<Param> {};

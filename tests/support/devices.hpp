@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "cl/compute_context.hpp"
+#include "support/print_settings.hpp"
 
 namespace clshade::test {
 
