@@ -2,8 +2,10 @@
 // stopping rule on made-up statistics; on every device, the estimated image error against
 // the true error, a small bright feature that must not stop early, and the converged images
 // of every sampling mode against independent uniform sampling (no bias).
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -244,52 +246,106 @@ TEST_P(Adaptive, ASmallBrightFeatureIsNotStoppedEarly) {
     }
 }
 
-// Each mode's converged image against independent uniform sampling: per-pixel z-scores of
-// the difference, with the standard errors of both (a stratified mode's own sample
-// variance overstates its error, so its z-scores come out smaller: on the safe side).
+// Each mode's converged image against independent uniform sampling, from independent
+// replicates (runs with seeds of their own), at two scales:
+// - per pixel, z-scores of the difference of the replicates' pooled means, with the standard
+//   errors of both from the runs' own sample variances (a stratified mode's sample variance
+//   overstates its error, so its z-scores come out smaller: on the safe side);
+// - the whole image, where a small bias in every pixel adds up: Welch's t on the replicates'
+//   whole-image means, with their spread measured across replicates. The runs' own variances
+//   cannot be trusted here: on this scene (light sampled next to the emitter, a heavy tail)
+//   the whole-image mean of independent uniform runs spreads 1.5x wider than their summed
+//   per-pixel standard errors say (measured over 24 seeds; docs/PATH_TRACING.md).
 TEST_P(Adaptive, EveryModeConvergesToTheSameImage) {
     const Scene scene = convergence_scene("cornell");
     GBuffer g = rasterize(scene, scene.camera, 16, 16);
     DeviceGBuffer dg = upload_gbuffer(compute(), g);
     TraceScene trace = prepare_trace_scene(scene);
-    PixelStatistics base;
-    render(scene, trace, dg, settings(SamplerKind::Independent, 11), 8192, &base);
+    constexpr uint32_t replicates = 8;
     struct Mode {
         SamplerKind sampler;
         bool adaptive;
+        uint32_t samples;  // uniform: every pixel; adaptive: at most
     };
-    for (Mode mode : {Mode{SamplerKind::Sobol, false}, Mode{SamplerKind::Independent, true}, Mode{SamplerKind::Sobol, true}}) {
-        SCOPED_TRACE(to_string(mode.sampler) + (mode.adaptive ? " adaptive" : " uniform"));
-        PathTracer tracer(compute(), scene, trace, scene.camera, dg, settings(mode.sampler, 12));
-        ProgressiveOptions options;
-        options.samples = 4096;
-        options.show_progress = false;
-        if (mode.adaptive) options.adaptive.noise_threshold = 0.02;
-        std::atomic<bool> never{false};
-        render_progressive(tracer, options, never);
-        const PixelStatistics& s = tracer.statistics();
-        double z_squares = 0, difference = 0, variance = 0;
-        size_t outside = 0, terms = 0;
-        for (size_t i = 0; i < s.size(); ++i)
-            for (int c = 0; c < 3; ++c) {
-                const double v = base.variance(i, c) / base.samples[i] + s.variance(i, c) / s.samples[i];
-                const double d = s.mean(i, c) - base.mean(i, c);
-                difference += d;
-                variance += v;
-                if (!(v > 0)) continue;
-                z_squares += d * d / v;
-                outside += d * d / v > 25;  // 5 sigma
-                ++terms;
+    // Pooled per-pixel means and standard errors, and each replicate's whole-image mean.
+    struct Result {
+        std::vector<double> mean, variance_of_mean;  // by slot x 3 channels
+        std::vector<std::array<double, 3>> image_means;
+        uint32_t mean_samples = 0;
+    };
+    auto run = [&](const Mode& mode, uint32_t first_seed) {
+        Result result;
+        const size_t terms = size_t(g.width) * g.height * 3;
+        result.mean.assign(terms, 0.0);
+        result.variance_of_mean.assign(terms, 0.0);
+        double samples = 0;
+        for (uint32_t r = 0; r < replicates; ++r) {
+            PathTracer tracer(compute(), scene, trace, scene.camera, dg, settings(mode.sampler, first_seed + r));
+            ProgressiveOptions options;
+            options.samples = mode.samples;
+            options.show_progress = false;
+            if (mode.adaptive) options.adaptive.noise_threshold = 0.04;
+            std::atomic<bool> never{false};
+            render_progressive(tracer, options, never);
+            const PixelStatistics& s = tracer.statistics();
+            std::array<double, 3> image{};
+            for (size_t i = 0; i < s.size(); ++i) {
+                samples += s.samples[i];
+                for (int c = 0; c < 3; ++c) {
+                    const size_t k = s.pixel[i] * 3 + size_t(c);
+                    result.mean[k] += s.mean(i, c) / replicates;
+                    result.variance_of_mean[k] += s.variance(i, c) / s.samples[i] / (replicates * replicates);
+                    image[size_t(c)] += s.mean(i, c) / double(s.size());
+                }
             }
-        std::printf("    mean z^2 %.3f over %zu, whole-image z %.2f\n", z_squares / double(terms), terms,
-                    difference / std::sqrt(variance));
+            result.image_means.push_back(image);
+        }
+        result.mean_samples = uint32_t(samples / double(terms / 3) / replicates);
+        return result;
+    };
+    const Result base = run({SamplerKind::Independent, false, 1024}, 1000);
+    for (Mode mode : {Mode{SamplerKind::Sobol, false, 512}, Mode{SamplerKind::Independent, true, 1024},
+                      Mode{SamplerKind::Sobol, true, 1024}}) {
+        const std::string name = to_string(mode.sampler) + (mode.adaptive ? " adaptive" : " uniform");
+        SCOPED_TRACE(name);
+        const Result x = run(mode, 2000 + 100 * uint32_t(mode.sampler) + 10 * uint32_t(mode.adaptive));
+        double z_squares = 0;
+        size_t outside = 0, terms = 0;
+        for (size_t k = 0; k < x.mean.size(); ++k) {
+            const double v = base.variance_of_mean[k] + x.variance_of_mean[k];
+            if (!(v > 0)) continue;
+            const double z_square = (x.mean[k] - base.mean[k]) * (x.mean[k] - base.mean[k]) / v;
+            z_squares += z_square;
+            outside += z_square > 25;  // 5 sigma
+            ++terms;
+        }
         EXPECT_EQ(outside, 0u);
         // Unit for independent samples, below for stratified ones; 0.3 is ~6 standard errors
         // of the mean of ~700 squared z-scores.
         constexpr double mean_square_z_limit = 1.3;
         EXPECT_LT(z_squares / double(terms), mean_square_z_limit);
-        constexpr double whole_image_sigmas = 4.0;
-        EXPECT_LT(std::fabs(difference) / std::sqrt(variance), whole_image_sigmas);
+
+        // Welch's t of the whole-image means, per channel, with at least replicates - 1 = 7
+        // degrees of freedom: |t| > 5 has probability < 2e-3 for unbiased modes. The eight
+        // replicates' mean spreads by 0.36-0.44 % (relative), so a whole-image bias of ~2.5 %
+        // fails; docs/PATH_TRACING.md gives a tighter bound measured over 24 seeds.
+        constexpr double whole_image_t_limit = 5.0;
+        auto moments = [](const std::vector<std::array<double, 3>>& v, size_t c) {
+            double m = 0, q = 0;
+            for (const auto& e : v) m += e[c] / double(v.size());
+            for (const auto& e : v) q += (e[c] - m) * (e[c] - m) / double(v.size() - 1);
+            return std::pair{m, q / double(v.size())};  // mean and its variance
+        };
+        std::printf("    %s (%u samples per pixel per run): mean z^2 %.3f over %zu; whole-image t", name.c_str(),
+                    x.mean_samples, z_squares / double(terms), terms);
+        for (size_t c = 0; c < 3; ++c) {
+            const auto [mx, vx] = moments(x.image_means, c);
+            const auto [mb, vb] = moments(base.image_means, c);
+            const double t = (mx - mb) / std::sqrt(vx + vb);
+            std::printf(" %.2f", t);
+            EXPECT_LT(std::fabs(t), whole_image_t_limit) << "channel " << c;
+        }
+        std::printf("\n");
     }
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -98,6 +99,20 @@ double extrapolated_seconds_to(const std::vector<ConvergenceSample>& curve, doub
     return curve.back().seconds * ratio * ratio;
 }
 
+// RMSE ~ spp^k: k by least squares over the points from 16 samples on that stand clear of the
+// truth's own error (below twice it, the subtraction dominates the measured error).
+double rmse_spp_slope(const std::vector<ConvergenceSample>& curve, double truth_noise) {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (const auto& c : curve) {
+        if (c.samples < 16 || !(c.rmse > 2 * truth_noise)) continue;
+        const double x = std::log(double(c.samples)), y = std::log(c.rmse);
+        n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    const double spread = n * sxx - sx * sx;
+    if (n < 3 || !(spread > 0)) return std::numeric_limits<double>::quiet_NaN();
+    return (n * sxy - sx * sy) / spread;
+}
+
 }  // namespace
 
 ConvergenceBenchResult run_convergence_benchmark(const ConvergenceBenchOptions& o, std::ostream& log) {
@@ -138,6 +153,8 @@ ConvergenceBenchResult run_convergence_benchmark(const ConvergenceBenchOptions& 
                     mode.extrapolated.push_back(seconds < 0);
                     mode.seconds_to_target.push_back(seconds < 0 ? extrapolated_seconds_to(mode.curve, target) : seconds);
                 }
+                mode.rmse_spp_slope = adaptive ? std::numeric_limits<double>::quiet_NaN()
+                                               : rmse_spp_slope(mode.curve, result.truth_noise.back());
                 result.modes.push_back(std::move(mode));
             }
     }
@@ -155,7 +172,7 @@ void print_convergence_table(std::ostream& out, const ConvergenceBenchResult& r)
         std::snprintf(line, sizeof line, " %11s %7s", ("RMSE " + std::to_string(t).substr(0, 5)).c_str(), "speedup");
         out << line;
     }
-    out << "   final RMSE, spp\n";
+    out << "   final RMSE, spp   RMSE ~ spp^k\n";
     for (const auto& m : r.modes) {
         const ConvergenceMode* base = nullptr;  // independent, uniform, same scene
         for (const auto& b : r.modes)
@@ -171,8 +188,12 @@ void print_convergence_table(std::ostream& out, const ConvergenceBenchResult& r)
             else std::snprintf(line, sizeof line, " %s%9.2fs %6.2fx", mark, s, b / s);
             out << line;
         }
-        if (!m.curve.empty())
-            std::snprintf(line, sizeof line, "   %.5f, %u\n", m.curve.back().rmse, m.curve.back().samples);
+        if (!m.curve.empty()) {
+            std::snprintf(line, sizeof line, "   %.5f, %-6u", m.curve.back().rmse, m.curve.back().samples);
+            out << line;
+        }
+        if (std::isnan(m.rmse_spp_slope)) std::snprintf(line, sizeof line, "   %s\n", m.adaptive ? "-" : "too few points");
+        else std::snprintf(line, sizeof line, "   k = %.2f\n", m.rmse_spp_slope);
         out << line;
     }
     out << "~: not reached in " << r.options.seconds_per_mode
@@ -195,7 +216,9 @@ void write_convergence_json(const std::filesystem::path& path, const Convergence
             curve.push_back({{"seconds", c.seconds}, {"rmse", c.rmse}, {"spp", c.samples}, {"live", c.live}});
         j["modes"].push_back({{"scene", m.scene}, {"sampler", m.sampler}, {"adaptive", m.adaptive},
                               {"seconds_to_target", m.seconds_to_target},
-                              {"extrapolated", m.extrapolated}, {"curve", curve}});
+                              {"extrapolated", m.extrapolated},
+                              {"rmse_spp_slope", std::isnan(m.rmse_spp_slope) ? json(nullptr) : json(m.rmse_spp_slope)},
+                              {"curve", curve}});
     }
     std::ofstream out(path);
     out << j.dump(2) << '\n';

@@ -36,6 +36,10 @@ struct ConvergenceMode {
     std::vector<ConvergenceSample> curve;
     std::vector<double> seconds_to_target;  // per target (extrapolated where not reached)
     std::vector<bool> extrapolated;         // per target: not reached in seconds_per_mode
+    // Uniform modes: the exponent k of RMSE ~ spp^k, fitted (least squares in log-log) to the
+    // points from 16 samples on whose RMSE is over twice the truth's own; -0.5 is plain Monte
+    // Carlo. NaN for adaptive modes and for too few points.
+    double rmse_spp_slope = 0;
 };
 
 struct ConvergenceBenchResult {
