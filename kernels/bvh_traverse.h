@@ -1,10 +1,10 @@
-/* Closest-hit and any-hit ray queries over the BVH of host/bvh (layout: ClsBvhNode in
- * clshade_shared.h; method and citations: docs/BVH.md).
+/* Closest-hit and any-hit ray queries over the BVH of host/bvh (layouts: ClsBvhNode, binary,
+ * and ClsWideNode, 8-wide, in clshade_shared.h; method and citations: docs/BVH.md).
  *
- *   int cls_trace_closest(global const ClsBvhNode* nodes, global const ClsTriangle* tris,
+ *   int cls_trace_closest(global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris,
  *                         float3 origin, float3 dir, float tmax,
  *                         float* t, uint* triangle_index, float* b1, float* b2);
- *   int cls_trace_any(global const ClsBvhNode* nodes, global const ClsTriangle* tris,
+ *   int cls_trace_any(global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris,
  *                     float3 origin, float3 dir, float tmax);
  *
  * A hit is a point origin + t dir with 0 < t < tmax (tmax may be +inf; dir need not be unit,
@@ -189,18 +189,33 @@ inline int cls_trace(global const ClsBvhNode* nodes, global const ClsTriangle* t
     return hit;
 }
 
-inline int cls_trace_closest(global const ClsBvhNode* nodes, global const ClsTriangle* tris, float3 origin,
+#include "bvh_traverse_wide.h"
+
+/* CLS_BVH_WIDE (host/bvh/wide_bvh.hpp, BvhLayout) picks the hierarchy the two queries walk:
+ * 1 the 8-wide one (ClsWideNode), 0 (unset) the binary one (ClsBvhNode). */
+#ifndef CLS_BVH_WIDE
+#define CLS_BVH_WIDE 0
+#endif
+#if CLS_BVH_WIDE
+#define CLS_BVH_NODE ClsWideNode
+#define CLS_TRACE cls_trace_wide
+#else
+#define CLS_BVH_NODE ClsBvhNode
+#define CLS_TRACE cls_trace
+#endif
+
+inline int cls_trace_closest(global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris, float3 origin,
                              float3 dir, float tmax, float* t, uint* triangle_index, float* b1, float* b2)
 {
-    return cls_trace(nodes, tris, origin, dir, tmax, 0, t, triangle_index, b1, b2);
+    return CLS_TRACE(nodes, tris, origin, dir, tmax, 0, t, triangle_index, b1, b2);
 }
 
-inline int cls_trace_any(global const ClsBvhNode* nodes, global const ClsTriangle* tris, float3 origin, float3 dir,
+inline int cls_trace_any(global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris, float3 origin, float3 dir,
                          float tmax)
 {
     float t, b1, b2;
     uint i;
-    return cls_trace(nodes, tris, origin, dir, tmax, 1, &t, &i, &b1, &b2);
+    return CLS_TRACE(nodes, tris, origin, dir, tmax, 1, &t, &i, &b1, &b2);
 }
 
 #endif /* CLSHADE_BVH_TRAVERSE_H */

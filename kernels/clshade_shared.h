@@ -1,7 +1,7 @@
 /* Plain-C structs shared by the host (C++) and the kernels (OpenCL C).
  *
  * Layout rule, checked on both sides: every struct is a sequence of 4-byte scalars
- * (cls_u32 / cls_f32) with no padding, listed in CLS_SHARED_FIELDS below. The host checks
+ * (cls_u32 / cls_f32, or fixed arrays of them) with no padding, listed in CLS_SHARED_FIELDS below. The host checks
  * each offset with static_assert (host/cl/shared_layout.hpp) and tests/shared_layout_test
  * checks that every OpenCL device computes the same sizes and offsets. No vector types
  * (float3 is 16 bytes in OpenCL C and 12 on the host) and no bool.
@@ -86,6 +86,18 @@ typedef struct ClsBvhNode {
     cls_u32 first; /* leaf: first triangle; inner node: index of the right child */
     cls_u32 count; /* leaf: number of triangles (> 0); inner node: 0 */
 } ClsBvhNode;
+
+/* A node of the 8-wide BVH (host/bvh/wide_bvh.hpp), collapsed from the binary one: the boxes
+ * of its up to 8 children in structure-of-arrays order, so that one vector operation per
+ * plane tests them all (kernels/bvh_traverse_wide.h). The root is node 0. */
+#define CLS_WIDE_ARITY 8
+#define CLS_WIDE_EMPTY 0xffffffffu
+typedef struct ClsWideNode {
+    cls_f32 lo_x[8], lo_y[8], lo_z[8]; /* child boxes; an empty slot has lo = +inf, hi = -inf */
+    cls_f32 hi_x[8], hi_y[8], hi_z[8];
+    cls_u32 first[8]; /* inner child: its node; leaf child: its first triangle; empty: CLS_WIDE_EMPTY */
+    cls_u32 count[8]; /* leaf child: its triangles (> 0); inner child and empty slot: 0 */
+} ClsWideNode;
 
 /* A triangle in BVH order, with its index into Scene::triangles. */
 typedef struct ClsTriangle {
@@ -181,6 +193,14 @@ typedef struct ClsTraceParams {
     X(ClsBvhNode, max_z, 5)            \
     X(ClsBvhNode, first, 6)            \
     X(ClsBvhNode, count, 7)            \
+    X(ClsWideNode, lo_x, 0)            \
+    X(ClsWideNode, lo_y, 8)            \
+    X(ClsWideNode, lo_z, 16)           \
+    X(ClsWideNode, hi_x, 24)           \
+    X(ClsWideNode, hi_y, 32)           \
+    X(ClsWideNode, hi_z, 40)           \
+    X(ClsWideNode, first, 48)          \
+    X(ClsWideNode, count, 56)          \
     X(ClsTriangle, v0_x, 0)            \
     X(ClsTriangle, v0_y, 1)            \
     X(ClsTriangle, v0_z, 2)            \
@@ -239,6 +259,6 @@ typedef struct ClsTraceParams {
 
 /* Every shared struct with its number of fields: S(struct, fields). */
 #define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 13) S(ClsShadeParams, 10) \
-    S(ClsBvhNode, 8) S(ClsTriangle, 10) S(ClsEmitter, 16) S(ClsTraceParams, 29)
+    S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangle, 10) S(ClsEmitter, 16) S(ClsTraceParams, 29)
 
 #endif /* CLSHADE_SHARED_H */

@@ -119,7 +119,7 @@ inline void cls_surface_at(global const ClsTriangle* tri, float b1, float b2, fl
 inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, float3 V,
                        global const ClsMaterial* materials, global const ClsLight* lights,
                        global const ClsEmitter* emitters, global const uint* triangle_emitter,
-                       global const ClsBvhNode* nodes, global const ClsTriangle* tris,
+                       global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris,
                        global const float* normals, global const uint* triangles,
                        global const uint* triangle_material)
 {
@@ -237,7 +237,7 @@ inline void cls_accumulate(global float4* sum, global float4* compensation, uint
  * near plane as the rasterizer clips there. Returns 0 when it leaves the scene; else the
  * first vertex, the direction to the eye and the emission seen there. */
 inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global const float* filter,
-                             global const ClsBvhNode* nodes, global const ClsTriangle* tris,
+                             global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris,
                              global const float* normals, global const uint* triangles,
                              global const uint* triangle_material, global const ClsMaterial* materials,
                              global const ClsEmitter* emitters, global const uint* triangle_emitter,
@@ -292,7 +292,7 @@ kernel void path_trace(const ClsTraceParams params,
                        global const ClsLight* restrict lights,
                        global const ClsEmitter* restrict emitters,
                        global const uint* restrict triangle_emitter,
-                       global const ClsBvhNode* restrict nodes,
+                       global const CLS_BVH_NODE* restrict nodes,
                        global const ClsTriangle* restrict tris,
                        global const float* restrict normals,
                        global const uint* restrict triangles,

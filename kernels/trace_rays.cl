@@ -10,7 +10,7 @@
 kernel void trace_closest_rays(const uint count,
                                global const float4* restrict origin_tmax,
                                global const float4* restrict direction,
-                               global const ClsBvhNode* restrict nodes,
+                               global const CLS_BVH_NODE* restrict nodes,
                                global const ClsTriangle* restrict tris,
                                global float4* restrict hit,      /* (t, b1, b2, 0) */
                                global uint* restrict triangle)   /* scene index or CLS_NO_HIT */
@@ -32,7 +32,7 @@ kernel void trace_closest_rays(const uint count,
 kernel void trace_any_rays(const uint count,
                            global const float4* restrict origin_tmax,
                            global const float4* restrict direction,
-                           global const ClsBvhNode* restrict nodes,
+                           global const CLS_BVH_NODE* restrict nodes,
                            global const ClsTriangle* restrict tris,
                            global uchar* restrict occluded)
 {

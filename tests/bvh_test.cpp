@@ -2,6 +2,7 @@
 // sets; depth bounded whatever the input; deterministic; SAH better than a median split;
 // the kernel's stack as deep as the builder's bound on every device.
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -11,6 +12,8 @@
 #include "bvh/bvh.hpp"
 #include "bvh/bvh_validate.hpp"
 #include "bvh/ray_tracer.hpp"
+#include "bvh/wide_bvh.hpp"
+#include "bvh/wide_bvh_validate.hpp"
 #include "common/error.hpp"
 #include "support/devices.hpp"
 #include "support/test_scenes.hpp"
@@ -127,6 +130,68 @@ TEST(Bvh, DepthStaysBoundedForAdversarialInput) {
     const Bvh bvh = build_bvh(s);
     expect_valid(bvh, s);
     EXPECT_LE(bvh_stats(bvh).depth, kBvhMaxDepth);
+    // Its wide collapse stays within the depth the wide kernel's stack is sized for.
+    const WideBvh wide = collapse_bvh(bvh);
+    for (const auto& p : wide_bvh_problems(wide, bvh)) ADD_FAILURE() << p;
+    EXPECT_LE(wide.depth, kBvhMaxDepth);
+}
+
+// ---- the 8-wide collapse -------------------------------------------------------------------
+
+void expect_valid_wide(const Bvh& bvh) {
+    const WideBvh wide = collapse_bvh(bvh);
+    for (const auto& p : wide_bvh_problems(wide, bvh)) ADD_FAILURE() << p;
+}
+
+TEST(WideBvh, CollapsesRandomSoupsAndSpheres) {
+    for (uint32_t count : {2u, 3u, 5u, 17u, 100u, 1000u, 20000u}) {
+        SCOPED_TRACE(count);
+        expect_valid_wide(build_bvh(random_soup(count, count)));
+    }
+    Scene spheres;
+    for (int i = 0; i < 4; ++i) test::append_uv_sphere(spheres, glm::vec3(3.0f * float(i), 0, 0), 1.0f, 64, 32, 0);
+    const Bvh bvh = build_bvh(spheres);
+    expect_valid_wide(bvh);
+    // The greedy rule fills a node to 8 children unless every child is a leaf; the tree is
+    // far shallower than the binary one.
+    const WideBvh wide = collapse_bvh(bvh);
+    size_t slots = 0;
+    for (const ClsWideNode& n : wide.nodes) {
+        int used = 0, inner = 0;
+        for (int k = 0; k < CLS_WIDE_ARITY; ++k) {
+            used += n.first[k] != CLS_WIDE_EMPTY;
+            inner += n.first[k] != CLS_WIDE_EMPTY && n.count[k] == 0;
+        }
+        slots += size_t(used);
+        if (inner > 0) {
+            EXPECT_EQ(used, CLS_WIDE_ARITY);
+        }
+    }
+    std::printf("    %zu wide nodes, %.2f children each, depth %u (binary %u)\n", wide.nodes.size(),
+                double(slots) / double(wide.nodes.size()), wide.depth, bvh_stats(bvh).depth);
+    EXPECT_LT(wide.depth, bvh_stats(bvh).depth / 2);
+}
+
+TEST(WideBvh, EmptySceneAndOneTriangle) {
+    const Bvh none = build_bvh(Scene{});
+    const WideBvh empty = collapse_bvh(none);
+    ASSERT_EQ(empty.nodes.size(), 1u);
+    for (int k = 0; k < CLS_WIDE_ARITY; ++k) EXPECT_EQ(empty.nodes[0].first[k], CLS_WIDE_EMPTY);
+    expect_valid_wide(none);
+    Scene s;
+    add_triangle(s, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+    const Bvh one = build_bvh(s);
+    const WideBvh wide = collapse_bvh(one);
+    ASSERT_EQ(wide.nodes.size(), 1u);  // the root holds the single leaf
+    EXPECT_EQ(wide.nodes[0].count[0], 1u);
+    expect_valid_wide(one);
+}
+
+TEST(WideBvh, Deterministic) {
+    const Bvh bvh = build_bvh(random_soup(5000, 9));
+    const WideBvh a = collapse_bvh(bvh), b = collapse_bvh(bvh);
+    ASSERT_EQ(a.nodes.size(), b.nodes.size());
+    EXPECT_EQ(std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(ClsWideNode)), 0);
 }
 
 TEST(Bvh, DeterministicAndTheSameOnOneOrTwoThreads) {

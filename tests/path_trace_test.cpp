@@ -50,11 +50,11 @@ void PrintTo(FirstHit v, std::ostream* out) { *out << (v == FirstHit::PixelCentr
 
 using Param = std::tuple<test::TestDevice, LightingModel>;
 class PathTrace : public testing::TestWithParam<Param> {};
-using ExactParam = std::tuple<test::TestDevice, LightingModel, SamplerKind, FirstHit>;
+using ExactParam = std::tuple<test::TestDevice, LightingModel, SamplerKind, FirstHit, BvhLayout>;
 class PathTraceSampleExact : public testing::TestWithParam<ExactParam> {};
 
 TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
-    const auto& [device, model, sampler, first_hit] = GetParam();
+    const auto& [device, model, sampler, first_hit, layout] = GetParam();
     ComputeContext compute(all_devices().at(device.index));
     Scene scene = stochastic_test_scene(3);
     GBuffer g = rasterize(scene, scene.camera, 48, 27);
@@ -66,6 +66,7 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
     settings.bounces = 4;
     settings.seed = 7;
     settings.sampler = sampler;
+    settings.bvh = layout;
     if (first_hit == FirstHit::FilteredCameraRay) settings.filter = PixelFilter{PixelFilterKind::Gaussian, 3.0};
     PathTracer tracer(compute, scene, trace, scene.camera, dg, settings);
     tracer.add_samples(2);
@@ -161,9 +162,10 @@ std::string param_name(const testing::TestParamInfo<Param>& info) {
 }
 
 std::string exact_param_name(const testing::TestParamInfo<ExactParam>& info) {
-    const auto& [device, model, sampler, first_hit] = info.param;
+    const auto& [device, model, sampler, first_hit, layout] = info.param;
     std::string name = param_name({{device, model}, info.index}) + "_" + to_string(sampler) +
-                       (first_hit == FirstHit::PixelCentre ? "_pixel_centre" : "_camera_rays");
+                       (first_hit == FirstHit::PixelCentre ? "_pixel_centre" : "_camera_rays") + "_" +
+                       to_string(layout);
     for (auto& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
@@ -174,7 +176,14 @@ INSTANTIATE_TEST_SUITE_P(AllDevices, PathTraceSampleExact,
                                           testing::Values(LightingModel::Lambert, LightingModel::Phong,
                                                           LightingModel::BlinnPhong),
                                           testing::Values(SamplerKind::Independent, SamplerKind::Sobol),
-                                          testing::Values(FirstHit::PixelCentre, FirstHit::FilteredCameraRay)),
+                                          testing::Values(FirstHit::PixelCentre, FirstHit::FilteredCameraRay),
+                                          testing::Values(BvhLayout::Wide)),
+                         exact_param_name);
+// The binary BVH, still selectable (--bvh binary), on the case that traces the most rays.
+INSTANTIATE_TEST_SUITE_P(BinaryBvh, PathTraceSampleExact,
+                         testing::Combine(testing::ValuesIn(test::test_devices()), testing::Values(LightingModel::BlinnPhong),
+                                          testing::Values(SamplerKind::Sobol), testing::Values(FirstHit::FilteredCameraRay),
+                                          testing::Values(BvhLayout::Binary)),
                          exact_param_name);
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, PathTrace,

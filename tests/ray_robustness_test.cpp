@@ -91,11 +91,11 @@ Scene cube() {
     return s;
 }
 
-class RayRobustness : public test::OnEachDevice {};
+class RayRobustness : public test::OnEachDeviceAndLayout {};
 
 // Rays from inside at every vertex and at points along every edge; from outside at every
 // vertex, continuing inward; and in random directions from inside. None may miss, on the kernel or the reference.
-void expect_watertight(ComputeContext& compute, const Scene& s, glm::vec3 inside, float outside_radius) {
+void expect_watertight(ComputeContext& compute, BvhLayout layout, const Scene& s, glm::vec3 inside, float outside_radius) {
     const Bvh bvh = build_bvh(s);
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
@@ -118,7 +118,7 @@ void expect_watertight(ComputeContext& compute, const Scene& s, glm::vec3 inside
             }
         }
     for (int i = 0; i < 20000; ++i) rays.push_back({inside, random_unit(rng)});
-    RayTracer tracer(compute, bvh);
+    RayTracer tracer(compute, bvh, {}, layout);
     const std::vector<RayHit> hits = tracer.closest(rays);
     const std::vector<uint8_t> any = tracer.any(rays);
     size_t kernel_misses = 0, any_misses = 0, reference_misses = 0;
@@ -136,14 +136,14 @@ TEST_P(RayRobustness, IcosphereIsWatertight) {
     for (float scale : {1.0f, 1e5f}) {
         SCOPED_TRACE(scale);
         const glm::vec3 centre = scale * glm::vec3(0.31f, -0.17f, 0.23f);
-        expect_watertight(compute(), icosphere(centre, scale, 3), centre + scale * glm::vec3(0.01f, 0.02f, -0.03f),
+        expect_watertight(compute(), layout(), icosphere(centre, scale, 3), centre + scale * glm::vec3(0.01f, 0.02f, -0.03f),
                           3.0f * scale);
     }
 }
 
 TEST_P(RayRobustness, CubeIsWatertight) {
-    expect_watertight(compute(), cube(), glm::vec3(0.0f), 4.0f);
-    expect_watertight(compute(), cube(), glm::vec3(0.123f, -0.456f, 0.789f), 4.0f);
+    expect_watertight(compute(), layout(), cube(), glm::vec3(0.0f), 4.0f);
+    expect_watertight(compute(), layout(), cube(), glm::vec3(0.123f, -0.456f, 0.789f), 4.0f);
 }
 
 TEST_P(RayRobustness, AxisAlignedRaysWithSignedZeros) {
@@ -172,7 +172,7 @@ TEST_P(RayRobustness, AxisAlignedRaysWithSignedZeros) {
                         rays.push_back({o, d});
                         expected_t.push_back(4.0f);
                     }
-    RayTracer tracer(compute(), bvh);
+    RayTracer tracer(compute(), bvh, {}, layout());
     const std::vector<RayHit> hits = tracer.closest(rays);
     const std::vector<uint8_t> any = tracer.any(rays);
     for (size_t i = 0; i < rays.size(); ++i) {
@@ -223,7 +223,7 @@ TEST_P(RayRobustness, BadRaysMissAndTheKernelFinishes) {
         rays.push_back({good_o, 1e-30f * good_d, inf});  // tiny but valid direction (t ~ 4e30)
         should_hit.push_back(true);
     }
-    RayTracer tracer(compute(), bvh);
+    RayTracer tracer(compute(), bvh, {}, layout());
     const auto start = std::chrono::steady_clock::now();
     const std::vector<RayHit> hits = tracer.closest(rays);
     const std::vector<uint8_t> any = tracer.any(rays);
@@ -278,7 +278,7 @@ glm::vec3 leaving_direction(glm::vec3 n, std::mt19937& rng) {
     }
 }
 
-void expect_no_self_hits(ComputeContext& compute, float scale, glm::vec3 where) {
+void expect_no_self_hits(ComputeContext& compute, BvhLayout layout, float scale, glm::vec3 where) {
     SCOPED_TRACE(testing::Message() << "scale " << scale << ", placed at " << where.x << ", " << where.y << ", " << where.z);
     const OffsetScene o = offset_scene(scale, where);
     const Scene& s = o.scene;
@@ -310,7 +310,7 @@ void expect_no_self_hits(ComputeContext& compute, float scale, glm::vec3 where) 
         kinds.push_back(kind);
         source.push_back(t);
     }
-    RayTracer tracer(compute, bvh);
+    RayTracer tracer(compute, bvh, {}, layout);
     const std::vector<RayHit> hits = tracer.closest(rays);
     size_t self = 0, sphere_hits_from_outside = 0, missed_plane = 0, counted_plane = 0;
     for (size_t i = 0; i < rays.size(); ++i) {
@@ -348,10 +348,10 @@ void expect_no_self_hits(ComputeContext& compute, float scale, glm::vec3 where) 
 
 TEST_P(RayRobustness, OffsetRaysNeverHitTheirOwnSurface) {
     for (float scale : {1e-3f, 1.0f, 1e5f}) {
-        expect_no_self_hits(compute(), scale, glm::vec3(1.3f, 0.7f, -2.1f));  // off the origin
+        expect_no_self_hits(compute(), layout(), scale, glm::vec3(1.3f, 0.7f, -2.1f));  // off the origin
     }
     // Across the origin: coordinates near 0 take the float-offset branch.
-    for (float scale : {1e-3f, 1.0f, 1e5f}) expect_no_self_hits(compute(), scale, glm::vec3(0.0f));
+    for (float scale : {1e-3f, 1.0f, 1e5f}) expect_no_self_hits(compute(), layout(), scale, glm::vec3(0.0f));
 }
 
 TEST_P(RayRobustness, DeviceOffsetEqualsHostOffset) {
@@ -384,7 +384,7 @@ TEST_P(RayRobustness, DeviceOffsetEqualsHostOffset) {
             ASSERT_EQ(std::bit_cast<uint32_t>(got[i].s[a]), std::bit_cast<uint32_t>(expected[i][a])) << "point " << i;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllDevices, RayRobustness, testing::ValuesIn(test::test_devices()), test::device_test_name);
+INSTANTIATE_TEST_SUITE_P(AllDevices, RayRobustness, test::devices_and_layouts(), test::device_layout_test_name);
 
 }  // namespace
 }  // namespace clshade

@@ -175,13 +175,13 @@ Agreement compare(const Scene& s, const Bvh& bvh, const std::vector<Ray>& rays, 
     return a;
 }
 
-class RayTrace : public test::OnEachDevice {};
+class RayTrace : public test::OnEachDeviceAndLayout {};
 
 TEST_P(RayTrace, ClosestHitMatchesReferenceOnLightingScene) {
     const Scene s = test::lighting_test_scene();
     const Bvh bvh = build_bvh(s);
     const std::vector<Ray> rays = lighting_rays(s, bvh, 1);
-    RayTracer tracer(compute(), bvh);
+    RayTracer tracer(compute(), bvh, {}, layout());
     const Agreement a = compare(s, bvh, rays, tracer.closest(rays));
     EXPECT_LE(double(a.near_edge), kMaxDisagreementFraction * double(a.rays));
     EXPECT_GT(a.hits, a.rays / 3);  // the rays do test hits, not only misses
@@ -199,7 +199,7 @@ TEST_P(RayTrace, ClosestHitMatchesReferenceOnDenseSpheres) {
     test::finish_scene(s, {2.2f, 2.2f, 9.0f}, {2.2f, 2.2f, 0.0f});
     const Bvh bvh = build_bvh(s);
     const std::vector<Ray> rays = lighting_rays(s, bvh, 2);
-    RayTracer tracer(compute(), bvh);
+    RayTracer tracer(compute(), bvh, {}, layout());
     const Agreement a = compare(s, bvh, rays, tracer.closest(rays));
     EXPECT_LE(double(a.near_edge), kMaxDisagreementFraction * double(a.rays));
     std::cout << a.rays << " rays, " << a.hits << " hits, " << a.near_edge << " near-edge disagreements, " << a.ties
@@ -210,7 +210,7 @@ TEST_P(RayTrace, AnyHitAgreesWithClosestHit) {
     const Scene s = test::lighting_test_scene();
     const Bvh bvh = build_bvh(s);
     std::vector<Ray> rays = lighting_rays(s, bvh, 3);
-    RayTracer tracer(compute(), bvh);
+    RayTracer tracer(compute(), bvh, {}, layout());
     const std::vector<RayHit> closest = tracer.closest(rays);
     // Each ray three times: as given, cut at half its closest hit (nothing nearer, so
     // unoccluded), and cut just beyond it (occluded).
@@ -240,7 +240,7 @@ TEST_P(RayTrace, AnyHitAgreesWithClosestHit) {
 
 TEST_P(RayTrace, EmptyBvhAndOneTriangle) {
     const Scene empty;
-    RayTracer none(compute(), build_bvh(empty));
+    RayTracer none(compute(), build_bvh(empty), {}, layout());
     const std::vector<Ray> rays = {{{0, 0, 1}, {0, 0, -1}}, {{0.2f, 0.2f, 1}, {0, 0, -1}}, {{0, 0, 0}, {0, 0, 0.0f}}};
     for (const RayHit& h : none.closest(rays)) EXPECT_FALSE(h.hit());
     for (uint8_t o : none.any(rays)) EXPECT_EQ(o, 0);
@@ -248,7 +248,7 @@ TEST_P(RayTrace, EmptyBvhAndOneTriangle) {
     Scene one;
     one.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     one.triangles = {{0, 1, 2}};
-    RayTracer tracer(compute(), build_bvh(one));
+    RayTracer tracer(compute(), build_bvh(one), {}, layout());
     const std::vector<RayHit> h = tracer.closest(rays);
     ASSERT_TRUE(h[1].hit());
     EXPECT_EQ(h[1].triangle, 0u);
@@ -258,7 +258,7 @@ TEST_P(RayTrace, EmptyBvhAndOneTriangle) {
     EXPECT_FALSE(h[2].hit());  // zero direction
 }
 
-INSTANTIATE_TEST_SUITE_P(AllDevices, RayTrace, testing::ValuesIn(test::test_devices()), test::device_test_name);
+INSTANTIATE_TEST_SUITE_P(AllDevices, RayTrace, test::devices_and_layouts(), test::device_layout_test_name);
 
 }  // namespace
 }  // namespace clshade

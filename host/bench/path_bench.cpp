@@ -30,21 +30,27 @@ PathTraceSettings settings_for(const PathBenchOptions& o, uint32_t seed) {
     return s;
 }
 
-PathThroughput measure(ComputeContext& compute, const std::string& name, const Scene& scene,
-                       const PathBenchOptions& o, std::ostream& log) {
+// The kernel on each BVH layout, and the reference once (its rate is given on every row).
+std::vector<PathThroughput> measure(ComputeContext& compute, const std::string& name, const Scene& scene,
+                                    const PathBenchOptions& o, std::ostream& log) {
     log << "bench: " << name << ", " << scene.triangles.size() << " triangles: raster, BVH\n";
     GBuffer g = rasterize(scene, scene.camera, o.width, o.height);
     TraceScene trace = prepare_trace_scene(scene);
     DeviceGBuffer dg = upload_gbuffer(compute, g);
     PathTraceSettings settings = settings_for(o, 1);
-    PathTracer tracer(compute, scene, trace, scene.camera, dg, settings);
-    tracer.add_samples(1);  // builds the program and compiles the work-group function: untimed
-    tracer.finish();
-    log << "bench: " << name << ": kernel, " << o.samples << " spp\n";
-    auto start = clock_type::now();
-    tracer.add_samples(o.samples);
-    tracer.finish();
-    PathThroughput t{name, scene.triangles.size(), double(g.covered()) * o.samples / seconds_since(start), 0};
+    std::vector<PathThroughput> rows;
+    for (BvhLayout layout : {BvhLayout::Wide, BvhLayout::Binary}) {
+        settings.bvh = layout;
+        PathTracer tracer(compute, scene, trace, scene.camera, dg, settings);
+        tracer.add_samples(1);  // builds the program and compiles the work-group function: untimed
+        tracer.finish();
+        log << "bench: " << name << ": kernel (" << to_string(layout) << " BVH), " << o.samples << " spp\n";
+        const auto start = clock_type::now();
+        tracer.add_samples(o.samples);
+        tracer.finish();
+        rows.push_back({name, to_string(layout), scene.triangles.size(),
+                        double(g.covered()) * o.samples / seconds_since(start), 0});
+    }
 
     // The reference over an evenly spread subset of the covered pixels (one sample each).
     GBuffer subset = g;
@@ -60,10 +66,11 @@ PathThroughput measure(ComputeContext& compute, const std::string& name, const S
         pick(*c);
     pick(subset.pixel), pick(subset.material), pick(subset.triangle);
     log << "bench: " << name << ": reference, " << subset.covered() << " paths\n";
-    start = clock_type::now();
+    const auto start = clock_type::now();
     reference_path_trace(scene, trace, scene.camera, subset, settings, 0, 1);
-    t.reference_paths_per_second = double(subset.covered()) / seconds_since(start);
-    return t;
+    const double reference_rate = double(subset.covered()) / seconds_since(start);
+    for (PathThroughput& t : rows) t.reference_paths_per_second = reference_rate;
+    return rows;
 }
 
 // The benchmark's large scene: the ray benchmark's sphere grid, lit by a point light and an
@@ -93,8 +100,9 @@ PathBenchResult run_path_benchmark(const PathBenchOptions& o, std::ostream& log)
     ComputeContext compute(choose_device(o.device));
     PathBenchResult result;
     result.device = compute.info().name;
-    result.throughput.push_back(measure(compute, "cornell", cornell_scene(), o, log));
-    result.throughput.push_back(measure(compute, "spheres", lit_sphere_grid(o.spheres_per_side), o, log));
+    for (PathThroughput& t : measure(compute, "cornell", cornell_scene(), o, log)) result.throughput.push_back(t);
+    for (PathThroughput& t : measure(compute, "spheres", lit_sphere_grid(o.spheres_per_side), o, log))
+        result.throughput.push_back(t);
 
     // Convergence on the Cornell box: independent seeds, so the error is the estimator's.
     Scene cornell = cornell_scene();
@@ -126,11 +134,11 @@ PathBenchResult run_path_benchmark(const PathBenchOptions& o, std::ostream& log)
 void print_path_table(std::ostream& out, const PathBenchResult& r) {
     char line[256];
     out << "Path tracing (Lambert, " << "bounces as given) on " << r.device << "\n";
-    std::snprintf(line, sizeof line, "%-10s %10s %16s %16s %8s\n", "scene", "triangles", "kernel paths/s",
+    std::snprintf(line, sizeof line, "%-10s %-7s %10s %16s %16s %8s\n", "scene", "BVH", "triangles", "kernel paths/s",
                   "reference p/s", "ratio");
     out << line;
     for (const auto& t : r.throughput) {
-        std::snprintf(line, sizeof line, "%-10s %10llu %16.3g %16.3g %8.1f\n", t.scene.c_str(),
+        std::snprintf(line, sizeof line, "%-10s %-7s %10llu %16.3g %16.3g %8.1f\n", t.scene.c_str(), t.bvh.c_str(),
                       (unsigned long long)t.triangles, t.kernel_paths_per_second, t.reference_paths_per_second,
                       t.kernel_paths_per_second / t.reference_paths_per_second);
         out << line;

@@ -21,7 +21,7 @@ struct PathBenchOptions {
 };
 
 struct PathThroughput {
-    std::string scene;
+    std::string scene, bvh;  // the kernel's BVH layout
     uint64_t triangles = 0;
     double kernel_paths_per_second = 0, reference_paths_per_second = 0;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iomanip>
+#include <memory>
 #include <thread>
 
 #include "bench/ray_bench_embree.hpp"
@@ -72,11 +73,14 @@ struct Bench {
         result.cases.push_back(c);
     }
 
-    // Every tracer over the same rays; returns the kernel's closest hits (for bounces).
-    std::vector<RayHit> run(const std::string& name, const Scene& scene, const Bvh& bvh, RayTracer& tracer,
-                            const EmbreeTracer* embree, const std::vector<Ray>& rays, const std::string& kind) {
-        const std::string device = "kernel (" + result.device + ")";
-        const DeviceRays d = tracer.upload(rays);
+    // A kernel variant: a traversal and the build flags it was compiled with.
+    struct KernelVariant {
+        std::string label;
+        std::unique_ptr<RayTracer> tracer;
+    };
+
+    void time_kernel(const std::string& name, const std::string& kind, const std::string& label, RayTracer& tracer,
+                     const DeviceRays& d, size_t count, std::vector<RayHit>* hits_out) {
         tracer.launch_closest(d);  // warm-up: the first launch compiles the work-group
         compute.queue().finish();
         double ms = median_ms(options.repeats, [&] {
@@ -84,15 +88,27 @@ struct Bench {
             compute.queue().finish();
         });
         std::vector<RayHit> kernel_hits = tracer.read_closest(d);
-        add(name, kind, "closest", device, rays.size(), 0, ms, count_hits(kernel_hits));
+        add(name, kind, "closest", label, count, 0, ms, count_hits(kernel_hits));
         tracer.launch_any(d);
         compute.queue().finish();
         ms = median_ms(options.repeats, [&] {
             tracer.launch_any(d);
             compute.queue().finish();
         });
-        add(name, kind, "any", device, rays.size(), 0, ms, count_hits(tracer.read_any(d)));
+        add(name, kind, "any", label, count, 0, ms, count_hits(tracer.read_any(d)));
+        if (hits_out) *hits_out = std::move(kernel_hits);
+    }
 
+    // Every tracer over the same rays; returns the first kernel's closest hits (for bounces).
+    std::vector<RayHit> run(const std::string& name, const Scene& scene, const Bvh& bvh,
+                            std::vector<KernelVariant>& kernels, const EmbreeTracer* embree,
+                            const std::vector<Ray>& rays, const std::string& kind) {
+        std::vector<RayHit> kernel_hits;
+        for (KernelVariant& k : kernels) {
+            const DeviceRays d = k.tracer->upload(rays);
+            time_kernel(name, kind, k.label, *k.tracer, d, rays.size(), kernel_hits.empty() ? &kernel_hits : nullptr);
+        }
+        double ms = 0;
         if (embree) {
             std::vector<RayHit> hits(rays.size());
             std::vector<uint8_t> occluded(rays.size());
@@ -127,14 +143,27 @@ struct Bench {
 
     void scene(const std::string& name, const Scene& scene, const Bvh& bvh) {
         log << name << ": " << scene.triangles.size() << " triangles\n";
-        RayTracer tracer(compute, bvh);
+        const std::string device = "kernel (" + result.device + ")";
+        std::vector<KernelVariant> kernels;
+        kernels.push_back({device + " wide8", std::make_unique<RayTracer>(compute, bvh, BuildConfig{}, BvhLayout::Wide)});
+        kernels.push_back({device + " binary", std::make_unique<RayTracer>(compute, bvh, BuildConfig{}, BvhLayout::Binary)});
+        if (options.build_option_variants) {
+            BuildConfig daz, mad, nsz;
+            daz.denormals_are_zero = true;
+            mad.mad_enable = true;
+            nsz.no_signed_zeros = true;
+            for (const auto& [flag, config] : {std::pair{"-cl-denorms-are-zero", daz}, std::pair{"-cl-mad-enable", mad},
+                                               std::pair{"-cl-no-signed-zeros", nsz}})
+                kernels.push_back({device + " wide8 " + flag,
+                                   std::make_unique<RayTracer>(compute, bvh, config, BvhLayout::Wide)});
+        }
         std::string why_not;
         const std::unique_ptr<EmbreeTracer> embree = EmbreeTracer::open(scene, why_not);
         result.embree = embree ? embree->version() + " (libembree3.so.3, loaded at run time)" : why_not;
         const std::vector<Ray> primary = camera_rays(scene, options.width, options.height);
-        const std::vector<RayHit> hits = run(name, scene, bvh, tracer, embree.get(), primary, "camera");
+        const std::vector<RayHit> hits = run(name, scene, bvh, kernels, embree.get(), primary, "camera");
         const std::vector<Ray> bounce = diffuse_bounce_rays(scene, primary, hits, 1);
-        run(name, scene, bvh, tracer, embree.get(), bounce, "diffuse bounce");
+        run(name, scene, bvh, kernels, embree.get(), bounce, "diffuse bounce");
     }
 };
 

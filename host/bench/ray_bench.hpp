@@ -17,6 +17,7 @@ struct RayBenchOptions {
     std::string device;                  // choose_device() selector
     uint32_t spheres_per_side = 10;      // large scene: this^2 spheres of ~9800 triangles each
     bool reference = true;               // also time the double-precision reference (slow)
+    bool build_option_variants = false;  // also time the wide kernel under each optional build flag
 };
 
 struct RayBenchCase {

@@ -12,10 +12,13 @@ constexpr const char* kSource = "kernels/trace_rays.cl";
 
 }  // namespace
 
-RayTracer::RayTracer(ComputeContext& compute, const Bvh& bvh, const BuildConfig& config) : compute_(compute) {
-    nodes_ = compute.upload(bvh.nodes);
+RayTracer::RayTracer(ComputeContext& compute, const Bvh& bvh, const BuildConfig& config, BvhLayout layout)
+    : compute_(compute) {
+    nodes_ = layout == BvhLayout::Wide ? compute.upload(collapse_bvh(bvh).nodes) : compute.upload(bvh.nodes);
     triangles_ = compute.upload(bvh.triangles);
-    cl::Program program = compute.program(kSource, config);
+    BuildConfig with_layout = config;
+    with_layout.defines.emplace_back("CLS_BVH_WIDE", layout == BvhLayout::Wide ? 1 : 0);
+    cl::Program program = compute.program(kSource, with_layout);
     with_cl_errors([&] {
         closest_ = cl::Kernel(program, "trace_closest_rays");
         any_ = cl::Kernel(program, "trace_any_rays");

@@ -7,6 +7,7 @@
 
 #include "bvh/bvh.hpp"
 #include "bvh/ray.hpp"
+#include "bvh/wide_bvh.hpp"
 #include "cl/compute_context.hpp"
 
 namespace clshade {
@@ -19,9 +20,10 @@ struct DeviceRays {
 
 class RayTracer {
 public:
-    // Uploads `bvh` and builds the kernels. Throws KernelBuildError or InputError (too large
-    // for the device).
-    RayTracer(ComputeContext& compute, const Bvh& bvh, const BuildConfig& config = {});
+    // Uploads `bvh` (collapsed to 8 wide first for BvhLayout::Wide) and builds the kernels.
+    // Throws KernelBuildError or InputError (too large for the device).
+    RayTracer(ComputeContext& compute, const Bvh& bvh, const BuildConfig& config = {},
+              BvhLayout layout = BvhLayout::Wide);
 
     std::vector<RayHit> closest(const std::vector<Ray>& rays);
     std::vector<uint8_t> any(const std::vector<Ray>& rays);  // 1: something within (0, tmax)

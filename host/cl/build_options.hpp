@@ -18,8 +18,14 @@ enum class AccuracyMode {
 
 struct BuildConfig {
     AccuracyMode accuracy = AccuracyMode::Exact;
-    // -cl-denorms-are-zero: faster on PoCL; results that would be subnormal become 0.
+    // Optimisation options OpenCL defines as changing results only in documented ways; each
+    // is measured (clshade bench rays --build-options) before anything turns it on.
+    // -cl-denorms-are-zero: results that would be subnormal become 0.
     bool denormals_are_zero = false;
+    // -cl-mad-enable: a * b + c may be computed with reduced accuracy (on PoCL: one fma).
+    bool mad_enable = false;
+    // -cl-no-signed-zeros: the sign of a zero result may be wrong.
+    bool no_signed_zeros = false;
     // Compile-time constants, emitted as -DNAME=VALUE in this order.
     std::vector<std::pair<std::string, int64_t>> defines;
 

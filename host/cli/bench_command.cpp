@@ -107,6 +107,8 @@ Command add_bench_command(CLI::App& app) {
         ->capture_default_str();
     rays->add_option("--device", r.device, "OpenCL device: index or name substring (default: $CLSHADE_DEVICE, else the widest)");
     rays->add_flag("!--no-reference", r.reference, "Skip the double-precision reference");
+    rays->add_flag("--build-options", r.build_option_variants,
+                   "Also time the wide kernel built with -cl-denorms-are-zero, -cl-mad-enable, -cl-no-signed-zeros");
     CLI::App* paths = bench->add_subcommand(
         "paths", "Path tracing: camera paths/s (Cornell box, ~1M triangles) beside the reference; RMSE as samples grow");
     auto& p = options->paths;

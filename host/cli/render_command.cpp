@@ -44,7 +44,7 @@ struct RenderOptions {
     std::string method = "direct";
     uint32_t spp = 64, seed = 1, bounces = 5;
     double time_limit = 0;
-    std::string sampler = "sobol", filter = "box";
+    std::string sampler = "sobol", filter = "box", bvh = "wide";
     double filter_width = 0;  // 0: the filter's default
     double noise_threshold = 0, noise_floor = 1.0, target_error = 0;
     uint32_t min_spp = 16;
@@ -146,6 +146,7 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     settings.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
     if (!options.environment.empty()) settings.environment = colour_of(options.environment);
     settings.sampler = parse_sampler(options.sampler);
+    settings.bvh = parse_bvh_layout(options.bvh);
     if (options.filter != "none") settings.filter = filter_of(options);
     TraceScene trace = timer.time("bvh", [&] { return prepare_trace_scene(scene); });
     PathTracer tracer = timer.time("upload scene", [&] {
@@ -350,6 +351,11 @@ Command add_render_command(CLI::App& app) {
     render->add_option("--sampler", options->sampler,
                        "Path tracing: sobol (Owen-scrambled, stratified) or independent (Philox) sample values")
         ->check(CLI::IsMember({"sobol", "independent"}))
+        ->capture_default_str();
+    render->add_option("--bvh", options->bvh,
+                       "Path tracing: the hierarchy rays walk, wide (8 boxes per vector test) or binary (the first "
+                       "kernels, for comparison); the same image either way")
+        ->check(CLI::IsMember({"wide", "binary"}))
         ->capture_default_str();
     render->add_option("--filter", options->filter,
                        "Path tracing: pixel filter for antialiasing (sub-pixel positions, camera rays), or none for "

@@ -25,6 +25,7 @@ BuildConfig trace_build_config(const FeatureSet& features, const PathTraceSettin
     BuildConfig config = lighting_build_config(features, lighting);
     config.defines.emplace_back("CLS_SAMPLER", settings.sampler == SamplerKind::Sobol ? 1 : 0);
     config.defines.emplace_back("CLS_CAMERA_RAYS", settings.filter ? 1 : 0);
+    config.defines.emplace_back("CLS_BVH_WIDE", settings.bvh == BvhLayout::Wide ? 1 : 0);
     return config;
 }
 
@@ -94,7 +95,7 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     lights_ = compute.upload(lights.lights);
     emitters_ = compute.upload(trace.emitters.emitters);
     triangle_emitter_ = compute.upload(trace.emitters.triangle_emitter);
-    nodes_ = compute.upload(trace.bvh.nodes);
+    nodes_ = settings.bvh == BvhLayout::Wide ? compute.upload(trace.wide.nodes) : compute.upload(trace.bvh.nodes);
     triangles_bvh_ = compute.upload(trace.bvh.triangles);
     normals_ = compute.upload(flatten3(scene.normals));
     std::vector<uint32_t> indices;

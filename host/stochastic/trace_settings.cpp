@@ -2,6 +2,10 @@
 
 namespace clshade {
 
-TraceScene prepare_trace_scene(const Scene& scene) { return {build_bvh(scene), build_emitters(scene)}; }
+TraceScene prepare_trace_scene(const Scene& scene) {
+    TraceScene trace{build_bvh(scene), {}, build_emitters(scene)};
+    trace.wide = collapse_bvh(trace.bvh);
+    return trace;
+}
 
 }  // namespace clshade

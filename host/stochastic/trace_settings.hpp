@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "bvh/bvh.hpp"
+#include "bvh/wide_bvh.hpp"
 #include "passes/lighting_settings.hpp"
 #include "stochastic/emitters.hpp"
 #include "stochastic/pixel_filter.hpp"
@@ -28,11 +29,14 @@ struct PathTraceSettings {
     // and alpha is the filtered coverage. Without a filter, every sample starts at the
     // G-buffer's pixel-centre first hit (covered pixels only).
     std::optional<PixelFilter> filter;
+    // Which hierarchy the kernel walks (the same hits either way; the reference has its own).
+    BvhLayout bvh = BvhLayout::Wide;
 };
 
 // What the path tracer needs of the scene, built once on the host.
 struct TraceScene {
     Bvh bvh;
+    WideBvh wide;  // collapsed from bvh, over its triangles
     EmitterTable emitters;
 };
 

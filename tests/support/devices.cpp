@@ -27,6 +27,16 @@ std::string device_test_name(const testing::TestParamInfo<TestDevice>& info) {
     return name;
 }
 
+std::string device_layout_test_name(const testing::TestParamInfo<DeviceAndLayout>& info) {
+    const testing::TestParamInfo<TestDevice> device(std::get<0>(info.param), info.index);
+    return device_test_name(device) + "_" + to_string(std::get<1>(info.param));
+}
+
+ComputeContext& OnEachDeviceAndLayout::compute() {
+    if (!compute_) compute_ = std::make_unique<ComputeContext>(all_devices().at(std::get<0>(GetParam()).index));
+    return *compute_;
+}
+
 ComputeContext& OnEachDevice::compute() {
     if (!compute_) compute_ = std::make_unique<ComputeContext>(all_devices().at(GetParam().index));
     return *compute_;

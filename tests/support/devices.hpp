@@ -4,7 +4,9 @@
 // rather than passing vacuously.
 #pragma once
 
+#include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -35,5 +37,23 @@ protected:
 private:
     std::unique_ptr<ComputeContext> compute_;
 };
+
+// Ray-query tests run once per device and BVH layout:
+//   INSTANTIATE_TEST_SUITE_P(AllDevices, Suite, test::devices_and_layouts(), test::device_layout_test_name);
+using DeviceAndLayout = std::tuple<TestDevice, BvhLayout>;
+
+class OnEachDeviceAndLayout : public testing::TestWithParam<DeviceAndLayout> {
+protected:
+    ComputeContext& compute();
+    BvhLayout layout() const { return std::get<1>(GetParam()); }
+
+private:
+    std::unique_ptr<ComputeContext> compute_;
+};
+
+inline auto devices_and_layouts() {
+    return testing::Combine(testing::ValuesIn(test_devices()), testing::Values(BvhLayout::Wide, BvhLayout::Binary));
+}
+std::string device_layout_test_name(const testing::TestParamInfo<DeviceAndLayout>& info);
 
 }  // namespace clshade::test

@@ -5,6 +5,7 @@
 
 #include <ostream>
 
+#include "bvh/wide_bvh.hpp"
 #include "passes/lighting_settings.hpp"
 #include "stochastic/sampler.hpp"
 
@@ -15,5 +16,6 @@ inline void PrintTo(Normalization v, std::ostream* out) { *out << to_string(v); 
 inline void PrintTo(Shading v, std::ostream* out) { *out << to_string(v); }
 inline void PrintTo(PowerForm v, std::ostream* out) { *out << to_string(v); }
 inline void PrintTo(SamplerKind v, std::ostream* out) { *out << to_string(v); }
+inline void PrintTo(BvhLayout v, std::ostream* out) { *out << to_string(v); }
 
 }  // namespace clshade

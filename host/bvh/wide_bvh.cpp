@@ -1,0 +1,103 @@
+#include "bvh/wide_bvh.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "bvh/bvh_box.hpp"
+#include "common/error.hpp"
+
+namespace clshade {
+
+namespace {
+
+BvhBox box_of(const ClsBvhNode& n) {
+    BvhBox b;
+    b.lo = {n.min_x, n.min_y, n.min_z};
+    b.hi = {n.max_x, n.max_y, n.max_z};
+    return b;
+}
+
+ClsWideNode empty_wide_node() {
+    ClsWideNode w{};
+    const float inf = std::numeric_limits<float>::infinity();
+    for (int k = 0; k < CLS_WIDE_ARITY; ++k) {
+        w.lo_x[k] = w.lo_y[k] = w.lo_z[k] = inf;
+        w.hi_x[k] = w.hi_y[k] = w.hi_z[k] = -inf;
+        w.first[k] = CLS_WIDE_EMPTY;
+        w.count[k] = 0;
+    }
+    return w;
+}
+
+class Collapser {
+public:
+    explicit Collapser(const Bvh& bvh) : nodes_(bvh.nodes) {}
+
+    WideBvh run() {
+        out_.nodes.push_back(empty_wide_node());
+        if (nodes_.empty() || (nodes_[0].count == 0 && nodes_[0].first == 0)) {
+            out_.depth = 1;
+            return std::move(out_);
+        }
+        // The root is a leaf only for a tiny scene: it becomes the one child of the root.
+        fill(0, 0, 1);
+        return std::move(out_);
+    }
+
+private:
+    bool is_leaf(uint32_t n) const { return nodes_[n].count > 0; }
+
+    // Fills wide node `slot` with the binary subtree under binary node `root`.
+    void fill(uint32_t slot, uint32_t root, uint32_t level) {
+        out_.depth = std::max(out_.depth, level);
+        std::vector<uint32_t> children{root};
+        if (!is_leaf(root)) children = {root + 1, nodes_[root].first};
+        while (children.size() < CLS_WIDE_ARITY) {
+            // The inner child of largest area opens up (the first such, for determinism).
+            size_t best = children.size();
+            double best_area = -1;
+            for (size_t k = 0; k < children.size(); ++k) {
+                if (is_leaf(children[k])) continue;
+                const double area = box_of(nodes_[children[k]]).half_area();
+                if (area > best_area) best = k, best_area = area;
+            }
+            if (best == children.size()) break;
+            const uint32_t n = children[best];
+            children[best] = n + 1;
+            children.insert(children.begin() + std::ptrdiff_t(best) + 1, nodes_[n].first);
+        }
+        for (size_t k = 0; k < children.size(); ++k) {
+            const ClsBvhNode& c = nodes_[children[k]];
+            ClsWideNode& w = out_.nodes[slot];
+            w.lo_x[k] = c.min_x, w.lo_y[k] = c.min_y, w.lo_z[k] = c.min_z;
+            w.hi_x[k] = c.max_x, w.hi_y[k] = c.max_y, w.hi_z[k] = c.max_z;
+            if (c.count > 0) {
+                w.first[k] = c.first;
+                w.count[k] = c.count;
+                continue;
+            }
+            const auto child = uint32_t(out_.nodes.size());
+            out_.nodes.push_back(empty_wide_node());
+            out_.nodes[slot].first[k] = child;  // (out_.nodes may have moved: index again)
+            out_.nodes[slot].count[k] = 0;
+            fill(child, children[k], level + 1);
+        }
+    }
+
+    const std::vector<ClsBvhNode>& nodes_;
+    WideBvh out_;
+};
+
+}  // namespace
+
+WideBvh collapse_bvh(const Bvh& bvh) { return Collapser(bvh).run(); }
+
+std::string to_string(BvhLayout layout) { return layout == BvhLayout::Wide ? "wide" : "binary"; }
+
+BvhLayout parse_bvh_layout(const std::string& name) {
+    if (name == "wide") return BvhLayout::Wide;
+    if (name == "binary") return BvhLayout::Binary;
+    throw InputError("unknown BVH layout '" + name + "' (choose wide or binary)");
+}
+
+}  // namespace clshade
