@@ -68,10 +68,11 @@ inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTrian
         const uint base = sp;
         for (int k = 0; k < CLS_WIDE_ARITY; ++k) {
             if (!lane_hit[k] || sp >= CLS_WIDE_STACK_SIZE) continue; /* (full only for a broken tree) */
-            /* Insertion keeps this node's children sorted, farthest deepest. */
             const ClsWideEntry c = (ClsWideEntry){n->first[k], n->count[k], enter[k]};
             uint j = sp++;
-            while (j > base && stack[j - 1].t < c.t) {
+            /* Closest hit: insertion keeps this node's children sorted, farthest deepest. Any
+             * hit: every hit ends the query, so order only matters for speed; none is kept. */
+            while (!any && j > base && stack[j - 1].t < c.t) {
                 stack[j] = stack[j - 1];
                 --j;
             }

@@ -154,6 +154,38 @@ TEST_P(PathTrace, OneBounceWithPointLightsEqualsTheDirectPass) {
     EXPECT_GT(lit, g.covered());
 }
 
+// The two BVH layouts find the same hits, so the same samples give the same image: bit for
+// bit except where a ray meets two triangles at exactly the same distance (a shared edge),
+// which each traversal may resolve to a different one of the two.
+TEST_P(PathTrace, WideAndBinaryBvhGiveTheSameImage) {
+    const auto& [device, model] = GetParam();
+    ComputeContext compute(all_devices().at(device.index));
+    Scene scene = stochastic_test_scene(3);
+    GBuffer g = rasterize(scene, scene.camera, 64, 36);
+    TraceScene trace = prepare_trace_scene(scene);
+    DeviceGBuffer dg = upload_gbuffer(compute, g);
+    PathTraceSettings settings;
+    settings.model = model;
+    settings.bounces = 4;
+    settings.filter = PixelFilter{PixelFilterKind::Gaussian, 3.0};
+    const float background[4] = {0, 0, 0, 0};
+    std::vector<Image> images;
+    for (BvhLayout layout : {BvhLayout::Wide, BvhLayout::Binary}) {
+        settings.bvh = layout;
+        PathTracer tracer(compute, scene, trace, scene.camera, dg, settings);
+        tracer.add_samples(8);
+        images.push_back(tracer.mean(background));
+    }
+    size_t differing = 0;
+    for (size_t p = 0; p < images[0].rgba.size() / 4; ++p)
+        for (int c = 0; c < 4; ++c) differing += images[0].rgba[p * 4 + size_t(c)] != images[1].rgba[p * 4 + size_t(c)];
+    // A tie changes the normal and material at one path vertex of one sample: rare. 0 or a
+    // handful of 9216 values; a traversal that lost or invented hits differs in hundreds.
+    constexpr size_t tie_limit = 20;
+    std::printf("    %zu of %zu values differ\n", differing, images[0].rgba.size());
+    EXPECT_LE(differing, tie_limit);
+}
+
 std::string param_name(const testing::TestParamInfo<Param>& info) {
     std::string name = test::device_test_name({std::get<0>(info.param), info.index}) + "_" + to_string(std::get<1>(info.param));
     for (auto& c : name)

@@ -11,6 +11,7 @@
 #include "bvh/bvh.hpp"
 #include "bvh/bvh_validate.hpp"
 #include "bvh/ray_tracer.hpp"
+#include "bvh/wide_bvh.hpp"
 #include "cl/compute_context.hpp"
 #include "cl/device.hpp"
 #include "reference/ray_reference.hpp"
@@ -190,6 +191,10 @@ RayBenchResult run_ray_benchmark(const RayBenchOptions& options, std::ostream& l
     result.large_nodes = stats.nodes;
     result.large_depth = stats.depth;
     result.large_sah_cost = stats.sah_cost;
+    WideBvh wide;
+    result.collapse_ms = median_ms(3, [&] { wide = collapse_bvh(bvh); });
+    result.large_wide_nodes = wide.nodes.size();
+    result.large_wide_depth = wide.depth;
     log << "  build_bvh: " << result.build_ms_parallel << " ms (2 threads at the top), " << result.build_ms_serial
         << " ms (1 thread)\n";
     bench.scene("spheres", spheres, bvh);
@@ -200,7 +205,9 @@ void print_ray_table(std::ostream& out, const RayBenchResult& r) {
     out << "device: " << r.device << "\nembree: " << r.embree << "\nlarge scene: " << r.large_triangles
         << " triangles, BVH " << r.large_nodes << " nodes, depth " << r.large_depth << ", SAH cost "
         << std::setprecision(4) << r.large_sah_cost << "; build " << std::fixed << std::setprecision(0)
-        << r.build_ms_parallel << " ms (parallel top levels), " << r.build_ms_serial << " ms (serial)\n\n";
+        << r.build_ms_parallel << " ms (parallel top levels), " << r.build_ms_serial << " ms (serial); 8-wide: "
+        << r.large_wide_nodes << " nodes, depth " << r.large_wide_depth << ", collapse " << std::setprecision(1)
+        << r.collapse_ms << " ms\n\n";
     out << "| scene | rays | query | tracer | rays | hits | ms | Mrays/s |\n|---|---|---|---|---:|---:|---:|---:|\n";
     for (const RayBenchCase& c : r.cases)
         out << "| " << c.scene << " | " << c.rays << " | " << c.query << " | " << c.tracer << " | " << c.ray_count

@@ -38,6 +38,9 @@ struct RayBenchResult {
     size_t large_triangles = 0;
     double build_ms_parallel = 0;   // build_bvh of the large scene, 2 threads at the top
     double build_ms_serial = 0;
+    double collapse_ms = 0;         // collapse_bvh of the large scene's BVH to 8 wide
+    size_t large_wide_nodes = 0;
+    uint32_t large_wide_depth = 0;
     size_t large_nodes = 0;
     uint32_t large_depth = 0;
     double large_sah_cost = 0;
