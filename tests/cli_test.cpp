@@ -119,6 +119,16 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         {"antialiasing for the path tracer", "render --method path --aa 4" + keep, "--aa"},
         {"too many sub-pixel positions", "render --aa 100000" + keep, "--aa"},
         {"sample counts without path tracing", "render --aov samples" + keep, "--method path"},
+        {"NaN ambient", "render --ambient nan" + keep, "--ambient"},
+        {"ambient overflowing float", "render --ambient 1e39" + keep, "not a finite single-precision number"},
+        {"NaN environment", "render --method path --environment 1,nan,1" + keep, "--environment"},
+        {"environment overflowing float", "render --method path --environment 1e39" + keep, "--environment"},
+        {"NaN time limit", "render --method path --time-limit nan" + keep, "--time-limit"},
+        {"infinite time limit", "render --method path --time-limit inf" + keep, "--time-limit"},
+        {"NaN noise threshold", "render --method path --noise-threshold nan" + keep, "--noise-threshold"},
+        {"NaN filter width", "render --method path --filter-width nan" + keep, "--filter-width"},
+        {"infinite exposure", "render --exposure -inf" + keep, "--exposure"},
+        {"not a number at all", "render --ambient 0.5x" + keep, "is not a number"},
         {"compare with a missing file", "compare " + in_dir("nothing.exr") + " " + in_dir("keep.png"), "nothing.exr"},
     };
     for (const auto& c : cases) {

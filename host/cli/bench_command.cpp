@@ -9,6 +9,7 @@
 #include "bench/path_bench.hpp"
 #include "bench/ray_bench.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_checks.hpp"
 #include "common/error.hpp"
 
 namespace clshade {
@@ -134,13 +135,13 @@ Command add_bench_command(CLI::App& app) {
         ->check(CLI::Range(16u, 1u << 20))
         ->capture_default_str();
     convergence->add_option("--seconds", c.seconds_per_mode, "Longest render of each mode")
-        ->check(CLI::Range(0.1, 3600.0))
+        ->check(finite_in(0.1, 3600.0))
         ->capture_default_str();
     convergence->add_option("--noise-threshold", c.noise_threshold, "Adaptive modes' per-pixel threshold")
-        ->check(CLI::Range(1e-4, 1.0))
+        ->check(finite_in(1e-4, 1.0))
         ->capture_default_str();
     convergence->add_option("--target", c.targets, "RMSEs whose times are reported (repeatable)")
-        ->check(CLI::Range(1e-6, 1.0));
+        ->check(finite_in(1e-6, 1.0));
     convergence->add_option("--scene", c.scenes, "cornell and/or glossy (repeatable)")
         ->check(CLI::IsMember({"cornell", "glossy"}));
     convergence->add_option("--device", c.device, "OpenCL device: index or name substring");

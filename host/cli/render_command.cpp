@@ -7,6 +7,7 @@
 #include "bvh/bvh.hpp"
 #include "cl/compute_context.hpp"
 #include "cli/commands.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/default_scene.hpp"
 #include "cli/interrupt.hpp"
 #include "common/error.hpp"
@@ -342,12 +343,12 @@ Command add_render_command(CLI::App& app) {
         ->check(CLI::Range(0u, 1024u))
         ->capture_default_str();
     render->add_option("--time-limit", options->time_limit, "Path tracing: stop after this many seconds (0: none)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(finite_non_negative());
     render->add_option("--environment", options->environment,
                        "Path tracing: uniform environment radiance, one value or R,G,B")
         ->delimiter(',')
         ->expected(1, 3)
-        ->check(CLI::NonNegativeNumber);
+        ->check(finite_non_negative());
     render->add_option("--sampler", options->sampler,
                        "Path tracing: sobol (Owen-scrambled, stratified) or independent (Philox) sample values")
         ->check(CLI::IsMember({"sobol", "independent"}))
@@ -364,22 +365,22 @@ Command add_render_command(CLI::App& app) {
         ->capture_default_str();
     render->add_option("--filter-width", options->filter_width,
                        "Pixel filter support in pixels (default: box 1, gaussian 3, blackman-harris 1.5)")
-        ->check(CLI::Range(0.0, 16.0));
+        ->check(finite_in(0.0, 16.0));
     render->add_option("--noise-threshold", options->noise_threshold,
                        "Path tracing, adaptive sampling: a pixel stops once the relative standard error of its "
                        "luminance is below this (0: off; 0.01-0.05 are typical)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(finite_in(0.0, 1.0));
     render->add_option("--noise-floor", options->noise_floor,
                        "Adaptive sampling: pixels darker than this fraction of the image's mean luminance are judged "
                        "by absolute error")
-        ->check(CLI::Range(0.0, 1e6))
+        ->check(finite_in(0.0, 1e6))
         ->capture_default_str();
     render->add_option("--min-spp", options->min_spp, "Adaptive sampling: samples before a pixel's first test")
         ->check(CLI::Range(2u, 1u << 24))
         ->capture_default_str();
     render->add_option("--target-error", options->target_error,
                        "Path tracing: stop once the image's estimated RMSE relative to its mean is below this (0: off)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(finite_in(0.0, 1.0));
     render->add_option("--aa", options->aa,
                        "Direct lighting: average this many stratified sub-pixel positions through --filter "
                        "(1: pixel centres; each position costs one rasterisation and one pass)")
@@ -395,11 +396,11 @@ Command add_render_command(CLI::App& app) {
         ->delimiter(',')
         ->check(CLI::IsMember({"normal", "depth", "position", "variance", "samples"}));
     render->add_option("--exposure", options->exposure, "PNG exposure in stops (scale by 2^E)")
-        ->check(CLI::Range(-64.0f, 64.0f))->capture_default_str();
+        ->check(finite_in(-64.0, 64.0))->capture_default_str();
     render->add_option("--ambient", options->ambient, "Ambient light intensity: one value or R,G,B (overrides the scene)")
         ->delimiter(',')
         ->expected(1, 3)
-        ->check(CLI::NonNegativeNumber);
+        ->check(finite_non_negative());
     render->add_option("--threads", options->threads, "Rasterizer threads (0: all cores)")->check(CLI::Range(0u, 1024u));
     return {render, [options] {
         if (options->ambient.size() == 2) throw InputError("--ambient takes one value or three (R,G,B)");
