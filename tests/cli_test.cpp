@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
@@ -96,6 +97,7 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
     dir.write("broken.gltf", "{ this is not json");
     dir.write("escape.gltf", R"({"asset":{"version":"2.0"},"buffers":[{"uri":"../../etc/passwd","byteLength":4}]})");
     const std::string keep = " -o " + quoted(old_output);
+    for (const char* fifo : {"fifo.exr", "fifo.gltf"}) ASSERT_EQ(mkfifo((dir / fifo).c_str(), 0600), 0);
     auto in_dir = [&](const char* name) { return quoted(dir / name); };
     const BadCase cases[] = {
         {"zero width", "render --width 0" + keep, "--width"},
@@ -129,6 +131,10 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         {"NaN filter width", "render --method path --filter-width nan" + keep, "--filter-width"},
         {"infinite exposure", "render --exposure -inf" + keep, "--exposure"},
         {"not a number at all", "render --ambient 0.5x" + keep, "is not a number"},
+        {"compare a device file", "compare /dev/zero /dev/zero", "not a regular file"},
+        {"compare a FIFO", "compare " + in_dir("fifo.exr") + " " + in_dir("keep.png"), "not a regular file"},
+        {"a FIFO as the scene", "render " + in_dir("fifo.gltf") + keep, "not a regular file"},
+        {"a device file as the scene", "render /dev/zero" + keep, "/dev/zero: unsupported file type"},
         {"compare with a missing file", "compare " + in_dir("nothing.exr") + " " + in_dir("keep.png"), "nothing.exr"},
     };
     for (const auto& c : cases) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,10 @@ namespace {
 
 // Same bound as the rasterizer's targets: refuse to allocate for absurd headers.
 constexpr uint64_t kMaxPixels = uint64_t(1) << 28;
+// The largest file that can hold such an image: 2^28 RGBA pixels of 32-bit floats is 4 GiB
+// uncompressed; twice that leaves room for any container overhead. Anything larger (a
+// sparse file, a mistake) is refused before a byte is read.
+constexpr uint64_t kMaxImageFileBytes = uint64_t(1) << 33;
 
 std::string lower(std::string text) {
     std::transform(text.begin(), text.end(), text.begin(),
@@ -51,6 +56,17 @@ int find_channel(const OIIO::ImageSpec& spec, const char* name) {
 }  // namespace
 
 Image read_image(const std::filesystem::path& path) {
+    // Only regular files of a plausible size: /dev/zero, a FIFO or a terminal would never end.
+    std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) throw InputError("cannot read image " + path.string() + ": file not found");
+    if (!std::filesystem::is_regular_file(status))
+        throw InputError("cannot read image " + path.string() + ": not a regular file");
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    if (ec) throw InputError("cannot read image " + path.string() + ": " + ec.message());
+    if (bytes > kMaxImageFileBytes)
+        throw InputError("cannot read image " + path.string() + ": file is too large (" + std::to_string(bytes) +
+                         " bytes)");
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);  // colour exactly as stored
     auto in = OIIO::ImageInput::open(path.string(), &config);
