@@ -872,19 +872,113 @@ TEST(SceneLoaderErrors, BufferViewPastBufferEnd) {
 }
 
 TEST(SceneLoaderErrors, HugeCountsOverflow64Bit) {
+    // Beyond what tinygltf's int holds: refused on the raw JSON, before its copy wraps.
+    constexpr const char* too_large = "is not a whole number in 0 .. 2147483647";
     Gltf g = one_triangle();
     g.doc["accessors"][0]["count"] = std::numeric_limits<std::uint64_t>::max();
-    expect_error_text(g.gltf(), "runs past the end");
+    expect_error_text(g.gltf(), too_large);
     Gltf g2 = one_triangle();
     g2.doc["accessors"][0]["byteOffset"] = std::numeric_limits<std::uint64_t>::max() - 4;
-    expect_error_text(g2.gltf(), "runs past the end");
+    expect_error_text(g2.gltf(), too_large);
     Gltf g3 = one_triangle();
     g3.doc["bufferViews"][0]["byteOffset"] = std::numeric_limits<std::uint64_t>::max() - 4;
-    expect_error_text(g3.gltf(), "runs past the end of buffer");
+    expect_error_text(g3.gltf(), too_large);
+    // The largest values tinygltf holds still overflow the buffers: the range checks see them.
+    constexpr std::uint64_t largest = 2147483647;
     Gltf g4 = one_triangle();
-    g4.doc["accessors"][0].erase("bufferView");
-    g4.doc["accessors"][0]["count"] = 1ull << 40;
-    expect_error_text(g4.gltf(), "exceeds the limit");
+    g4.doc["accessors"][0]["count"] = largest;
+    expect_error_text(g4.gltf(), "runs past the end");
+    Gltf g5 = one_triangle();
+    g5.doc["accessors"][0]["byteOffset"] = largest - 4;
+    expect_error_text(g5.gltf(), "runs past the end");
+    Gltf g6 = one_triangle();
+    g6.doc["bufferViews"][0]["byteOffset"] = largest - 4;
+    expect_error_text(g6.gltf(), "runs past the end of buffer");
+    Gltf g7 = one_triangle();
+    g7.doc["accessors"][0].erase("bufferView");
+    g7.doc["accessors"][0]["count"] = largest;
+    expect_error_text(g7.gltf(), "exceeds the limit");
+}
+
+// Fields tinygltf would have read wrongly, each refused with the field's path in the file.
+TEST(SceneLoaderErrors, IntegersThatTinygltfWouldMisreadAreRefused) {
+    struct Case {
+        const char* name;
+        void (*edit)(nlohmann::json&);
+        const char* message;
+    };
+    const Case cases[] = {
+        {"2^32 as an index", [](nlohmann::json& d) { d["nodes"][0]["mesh"] = 4294967296ull; }, "nodes[0].mesh: 4294967296"},
+        {"2^31 as an index", [](nlohmann::json& d) { d["nodes"][0]["mesh"] = 2147483648ull; }, "nodes[0].mesh: 2147483648"},
+        {"negative index", [](nlohmann::json& d) { d["nodes"][0]["mesh"] = -1; }, "nodes[0].mesh: -1"},
+        {"fractional index", [](nlohmann::json& d) { d["nodes"][0]["mesh"] = 0.5; }, "nodes[0].mesh: 0.5"},
+        {"fractional count", [](nlohmann::json& d) { d["accessors"][0]["count"] = 2.5; }, "accessors[0].count: 2.5"},
+        {"2^64 byte offset", [](nlohmann::json& d) { d["bufferViews"][0]["byteOffset"] = 1.8446744073709552e19; },
+         "bufferViews[0].byteOffset"},
+        {"negative child", [](nlohmann::json& d) { d["nodes"][0]["children"] = {-1}; }, "nodes[0].children[0]: -1"},
+        {"fractional attribute", [](nlohmann::json& d) { d["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 0.25; },
+         "attributes.POSITION: 0.25"},
+        {"negative scene", [](nlohmann::json& d) { d["scene"] = -3; }, "scene: -3"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        Gltf g = one_triangle();
+        c.edit(g.doc);
+        expect_error_text(g.gltf(), c.message);
+        expect_error_text(g.gltf(), "is not a whole number in 0 .. 2147483647");
+    }
+    // Application data may hold anything.
+    Gltf ok = one_triangle();
+    ok.doc["nodes"][0]["extras"] = {{"mesh", -1}, {"count", 0.5}};
+    {
+        TempDir dir;
+        EXPECT_NO_THROW(load_text(dir, ok.gltf()));
+    }
+}
+
+TEST(SceneLoaderErrors, VersionsOtherThan2AreRefused) {
+    for (const char* version : {"3.0", "1.0", "2", "two", "2.x", "20.0"}) {
+        SCOPED_TRACE(version);
+        Gltf g = one_triangle();
+        g.doc["asset"]["version"] = version;
+        expect_error_text(g.gltf(), "asset.version");
+    }
+    Gltf minimum = one_triangle();
+    minimum.doc["asset"]["minVersion"] = "2.1";
+    expect_error_text(minimum.gltf(), "asset.minVersion '2.1'");
+    Gltf missing = one_triangle();
+    missing.doc.erase("asset");
+    expect_error_text(missing.gltf(), "asset is missing");
+    Gltf newer_minor = one_triangle();  // 2.x files are readable by 2.0 loaders (glTF spec 3.1)
+    newer_minor.doc["asset"]["version"] = "2.1";
+    {
+        TempDir dir;
+        EXPECT_NO_THROW(load_text(dir, newer_minor.gltf()));
+    }
+}
+
+TEST(SceneLoaderErrors, UnimplementedRequiredExtensionsAreRefused) {
+    Gltf g = one_triangle();
+    g.doc["extensionsUsed"] = {"EXT_made_up"};
+    g.doc["extensionsRequired"] = {"EXT_made_up"};
+    expect_error_text(g.gltf(), "requires extension EXT_made_up");
+    Gltf draco = one_triangle();
+    draco.doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+    draco.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    expect_error_text(draco.gltf(), "KHR_draco_mesh_compression (compressed meshes) is not supported");
+    Gltf lights = one_triangle();  // one it implements
+    lights.doc["extensionsUsed"] = {"KHR_lights_punctual"};
+    lights.doc["extensionsRequired"] = {"KHR_lights_punctual"};
+    {
+        TempDir dir;
+        EXPECT_NO_THROW(load_text(dir, lights.gltf()));
+    }
+    Gltf used_only = one_triangle();  // used but not required: ignored, as the spec allows
+    used_only.doc["extensionsUsed"] = {"EXT_made_up"};
+    {
+        TempDir dir;
+        EXPECT_NO_THROW(load_text(dir, used_only.gltf()));
+    }
 }
 
 TEST(SceneLoaderErrors, StrideSmallerThanElement) {

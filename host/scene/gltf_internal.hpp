@@ -40,6 +40,10 @@ struct LoadedFile {
 // gltf_read.cpp: reads .gltf/.glb with external files confined to the scene's folder.
 LoadedFile read_gltf(const std::filesystem::path& path, const Context& ctx);
 
+// gltf_json_checks.cpp: on the raw JSON, before tinygltf copies it: asset.version 2.x,
+// every extensionsRequired entry implemented, integer properties whole and in 0 .. 2^31 - 1.
+void check_raw_json(const nlohmann::json& root, const Context& ctx);
+
 // gltf_validate.cpp: every structural check tinygltf does not do (indices in range,
 // buffers big enough, node graph a forest, finite numbers, supported primitive modes).
 void validate_model(const LoadedFile& file, const Context& ctx);

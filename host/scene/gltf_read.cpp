@@ -327,6 +327,7 @@ LoadedFile read_gltf(const fs::path& path, const Context& ctx) {
 
     LoadedFile file;
     file.json = parse_json(bytes.data() + json_offset, json_size, ctx);
+    check_raw_json(file.json, ctx);
     prescan(file.json, ctx);
 
     Sandbox box;
