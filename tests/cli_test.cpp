@@ -98,6 +98,7 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
     dir.write("escape.gltf", R"({"asset":{"version":"2.0"},"buffers":[{"uri":"../../etc/passwd","byteLength":4}]})");
     const std::string keep = " -o " + quoted(old_output);
     for (const char* fifo : {"fifo.exr", "fifo.gltf"}) ASSERT_EQ(mkfifo((dir / fifo).c_str(), 0600), 0);
+    std::filesystem::create_directory(dir / "folder.png");
     auto in_dir = [&](const char* name) { return quoted(dir / name); };
     const BadCase cases[] = {
         {"zero width", "render --width 0" + keep, "--width"},
@@ -131,6 +132,11 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         {"NaN filter width", "render --method path --filter-width nan" + keep, "--filter-width"},
         {"infinite exposure", "render --exposure -inf" + keep, "--exposure"},
         {"not a number at all", "render --ambient 0.5x" + keep, "is not a number"},
+        {"an unwritable second output", "render" + keep + " -o /proc/x.png", "/proc/x.png"},
+        {"an output that is a directory", "render" + keep + " -o " + in_dir("folder.png"), "is a directory"},
+        {"a heatmap in a missing folder",
+         "compare " + in_dir("keep.png") + " " + in_dir("keep.png") + " --heatmap " + in_dir("no/such/h.png"),
+         "does not exist"},
         {"compare a device file", "compare /dev/zero /dev/zero", "not a regular file"},
         {"compare a FIFO", "compare " + in_dir("fifo.exr") + " " + in_dir("keep.png"), "not a regular file"},
         {"a FIFO as the scene", "render " + in_dir("fifo.gltf") + keep, "not a regular file"},
@@ -143,6 +149,8 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         EXPECT_EQ(r.status, 2) << r.output;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
         EXPECT_EQ(read_file(old_output), "an older file that must survive");
+        for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+            EXPECT_NE(entry.path().filename().string()[0], '.') << "temporary left: " << entry.path();
     }
 }
 

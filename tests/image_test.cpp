@@ -286,6 +286,38 @@ TEST(ImageFiles, FailedWritesLeaveOlderFileAndNoTemporaries) {
     EXPECT_EQ(names, (std::vector<std::string>{"blocked.png", "older.exr"}));
 }
 
+// Several outputs are written all or nothing, and reserved (their temporaries created)
+// before the work, so an unwritable one fails first.
+TEST(ImageFiles, OutputFilesAreAllOrNothing) {
+    TempDir dir;
+    const Image image = test_pattern(8, 8);
+    const auto png = dir / "a.png", exr = dir / "b.exr";
+    dir.write("a.png", "older a");
+    {
+        OutputFiles outputs({png, exr});
+        EXPECT_EQ(file_names(dir.path()).size(), 3u);  // a.png and the two temporaries
+        WriteOptions bad_channel;
+        bad_channel.extra_channels.push_back({"Z", std::vector<float>(3)});  // fails for the EXR only
+        EXPECT_THROW(outputs.write(image, bad_channel), InputError);
+    }
+    EXPECT_EQ(file_text(png), "older a");  // its temporary was written, never committed
+    EXPECT_EQ(file_names(dir.path()), std::vector<std::string>{"a.png"});
+    {
+        OutputFiles unused({exr});  // reserved and abandoned: no trace
+    }
+    EXPECT_EQ(file_names(dir.path()), std::vector<std::string>{"a.png"});
+    EXPECT_THROW(OutputFiles({png, dir / "missing" / "c.exr"}), InputError);
+    EXPECT_THROW(OutputFiles({png, dir.path()}), InputError);  // a folder
+    EXPECT_EQ(file_names(dir.path()), std::vector<std::string>{"a.png"});
+    OutputFiles outputs({png, exr});
+    outputs.write(image);
+    EXPECT_EQ(read_image(png).width, 8u);
+    EXPECT_EQ(read_image(exr).width, 8u);
+    auto names = file_names(dir.path());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"a.png", "b.exr"}));
+}
+
 Image filled(uint32_t w, uint32_t h, float r, float g, float b, float a) {
     Image image(w, h);
     for (size_t p = 0; p < size_t(w) * h; ++p) {

@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "image/image.hpp"
@@ -14,6 +15,9 @@ struct CompareOptions {
 };
 
 void run_compare(const CompareOptions& options) {
+    // The heatmap's file is created first: an unwritable path fails before the comparison.
+    std::optional<OutputFiles> heatmap;
+    if (!options.heatmap.empty()) heatmap.emplace(std::vector<std::filesystem::path>{options.heatmap});
     Image a = read_image(options.a);
     Image b = read_image(options.b);
     ImageComparison result = compare_images(a, b);
@@ -25,7 +29,7 @@ void run_compare(const CompareOptions& options) {
     }
     std::printf("worst pixel (%u, %u)\n", result.worst_x, result.worst_y);
     if (!options.heatmap.empty()) {
-        write_image(options.heatmap, error_heatmap(a, b));
+        heatmap->write(error_heatmap(a, b));
         std::printf("wrote %s\n", options.heatmap.c_str());
     }
 }

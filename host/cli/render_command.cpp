@@ -79,8 +79,9 @@ LightingSettings lighting_settings_of(const RenderOptions& options) {
     return lighting;
 }
 
-// Fails before any work is done when an output could not be written.
-void check_outputs(const std::vector<std::string>& outputs) {
+// Every output's temporary file, created before any work: an unsupported format, a missing
+// folder, a directory or an unwritable place fails now (exit 2), not after the render.
+OutputFiles reserve_outputs(const std::vector<std::string>& outputs) {
     for (const auto& output : outputs) {
         std::filesystem::path path(output);
         std::string ext = lower_extension(path);
@@ -90,6 +91,7 @@ void check_outputs(const std::vector<std::string>& outputs) {
         if (!std::filesystem::is_directory(folder))
             throw InputError("output " + output + ": folder " + folder.string() + " does not exist");
     }
+    return OutputFiles(std::vector<std::filesystem::path>(outputs.begin(), outputs.end()));
 }
 
 std::string describe_pass(const RenderOptions& o) {
@@ -244,7 +246,7 @@ std::vector<NamedChannel> extra_channels(const GBuffer& gbuffer, const std::vect
 }
 
 void run_render(const RenderOptions& options) {
-    check_outputs(options.outputs);
+    OutputFiles outputs = reserve_outputs(options.outputs);
     StageTimer timer;
 
     Scene scene = timer.time("load", [&] {
@@ -289,9 +291,7 @@ void run_render(const RenderOptions& options) {
     WriteOptions write_options;
     write_options.exposure = options.exposure;
     write_options.extra_channels = extra_channels(gbuffer, options.aovs, variance, samples);
-    timer.time("write", [&] {
-        for (const auto& output : options.outputs) write_image(output, image, write_options);
-    });
+    timer.time("write", [&] { outputs.write(image, write_options); });
 
     std::cout << "rendered " << scene.source.filename().string() << " (" << describe_pass(options) << ") at " << options.width << "x"
               << options.height << " on " << compute.info().name << ": " << gbuffer.covered()

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,25 @@ struct WriteOptions {
 // Throws InputError for an unsupported extension, RuntimeError if the write fails.
 void write_image(const std::filesystem::path& path, const Image& image,
                  const WriteOptions& options = {});
+
+class TempFile;
+
+// Several outputs of one image, all or nothing. The constructor checks each path (format,
+// folder, not a directory) and creates its temporary file, so an unwritable output fails
+// (InputError) before any work is done; write() fills every temporary and only then renames
+// them all into place. Destroyed without write(), it removes the temporaries.
+class OutputFiles {
+public:
+    explicit OutputFiles(const std::vector<std::filesystem::path>& paths);
+    ~OutputFiles();
+    OutputFiles(const OutputFiles&) = delete;
+    OutputFiles& operator=(const OutputFiles&) = delete;
+    void write(const Image& image, const WriteOptions& options = {});
+
+private:
+    std::vector<std::filesystem::path> paths_;
+    std::vector<std::unique_ptr<TempFile>> temporaries_;
+};
 
 // Reads any image OpenImageIO can read as linear float RGBA (PNG/JPEG are decoded from
 // sRGB). Throws InputError if the file cannot be read.

@@ -106,16 +106,40 @@ void write_png(const std::filesystem::path& destination, const std::filesystem::
 
 }  // namespace
 
+void write_image_file(const std::filesystem::path& destination, const std::filesystem::path& file,
+                      const Image& image, const WriteOptions& options) {
+    ImageFormat format = image_format_for(destination);
+    check_image(destination, image, options, format);
+    if (format == ImageFormat::Exr)
+        write_exr(destination, file, image, options);
+    else
+        write_png(destination, file, image, options);
+}
+
 void write_image(const std::filesystem::path& path, const Image& image,
                  const WriteOptions& options) {
-    ImageFormat format = image_format_for(path);
-    check_image(path, image, options, format);
+    image_format_for(path);  // an unsupported extension fails before a file is created
     TempFile temp(path);
-    if (format == ImageFormat::Exr)
-        write_exr(path, temp.path(), image, options);
-    else
-        write_png(path, temp.path(), image, options);
+    write_image_file(path, temp.path(), image, options);
     temp.commit();
+}
+
+OutputFiles::OutputFiles(const std::vector<std::filesystem::path>& paths) : paths_(paths) {
+    for (const auto& path : paths) {
+        image_format_for(path);
+        try {
+            temporaries_.push_back(std::make_unique<TempFile>(path));
+        } catch (const RuntimeError& e) {
+            throw InputError(e.what());
+        }
+    }
+}
+
+OutputFiles::~OutputFiles() = default;
+
+void OutputFiles::write(const Image& image, const WriteOptions& options) {
+    for (size_t i = 0; i < paths_.size(); ++i) write_image_file(paths_[i], temporaries_[i]->path(), image, options);
+    for (auto& temp : temporaries_) temp->commit();
 }
 
 }  // namespace clshade

@@ -1,6 +1,11 @@
 #include "image/temp_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <string>
 #include <system_error>
@@ -19,6 +24,37 @@ std::string random_tag() {
 
 }  // namespace
 
+TemporaryRegistry& live_temporaries() {
+    static TemporaryRegistry registry;
+    return registry;
+}
+
+void TemporaryRegistry::add(const std::filesystem::path& path) {
+    const std::string text = path.string();
+    if (text.size() >= sizeof(Slot::path)) return;  // too long to clean from a signal: left to the destructor
+    for (Slot& slot : slots_) {
+        int expected = 0;
+        if (!slot.state.compare_exchange_strong(expected, 1)) continue;  // taken
+        std::memcpy(slot.path, text.c_str(), text.size() + 1);
+        slot.state.store(2);  // readable by remove_all_from_signal_handler
+        return;
+    }
+}
+
+void TemporaryRegistry::remove(const std::filesystem::path& path) {
+    const std::string text = path.string();
+    for (Slot& slot : slots_)
+        if (slot.state.load() == 2 && text == slot.path) {
+            slot.state.store(0);
+            return;
+        }
+}
+
+void TemporaryRegistry::remove_all_from_signal_handler() {
+    for (Slot& slot : slots_)
+        if (slot.state.load() == 2) ::unlink(slot.path);  // async-signal-safe
+}
+
 TempFile::TempFile(const std::filesystem::path& destination) : destination_(destination) {
     std::filesystem::path folder = destination.parent_path();
     if (folder.empty()) folder = ".";
@@ -26,6 +62,8 @@ TempFile::TempFile(const std::filesystem::path& destination) : destination_(dest
     if (!std::filesystem::is_directory(folder, error))
         throw RuntimeError("cannot write " + destination.string() + ": folder " + folder.string() +
                            " does not exist");
+    if (std::filesystem::is_directory(destination, error))
+        throw RuntimeError("cannot write " + destination.string() + ": it is a directory");
     for (int attempt = 0; attempt < 16; ++attempt) {
         // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "." + string.
         std::string name(1, '.');
@@ -34,13 +72,24 @@ TempFile::TempFile(const std::filesystem::path& destination) : destination_(dest
         name += random_tag();
         name += destination.extension().string();
         path_ = folder / name;
-        if (!std::filesystem::exists(path_, error)) return;
+        // Created now, exclusively: proves the folder writable before any work is done, and
+        // no other process can take the name.
+        const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+        if (fd >= 0) {
+            ::close(fd);
+            live_temporaries().add(path_);
+            return;
+        }
+        if (errno != EEXIST)
+            throw RuntimeError("cannot write " + destination.string() + ": cannot create a file in " + folder.string() +
+                               ": " + std::strerror(errno));
     }
     throw RuntimeError("cannot write " + destination.string() +
                        ": no free temporary file name in " + folder.string());
 }
 
 TempFile::~TempFile() {
+    live_temporaries().remove(path_);
     if (committed_) return;
     std::error_code ignored;  // nothing to do about a failed cleanup while unwinding
     std::filesystem::remove(path_, ignored);

@@ -2,14 +2,35 @@
 // the write is abandoned, so that readers only ever see a complete file.
 #pragma once
 
+#include <array>
+#include <atomic>
 #include <filesystem>
 
 namespace clshade {
 
+// The temporary files that exist right now, so that a signal handler can remove them before
+// the process dies (cli/interrupt.cpp): fixed slots, no allocation, lock-free.
+class TemporaryRegistry {
+public:
+    void add(const std::filesystem::path& path);
+    void remove(const std::filesystem::path& path);
+    void remove_all_from_signal_handler();  // only async-signal-safe calls (unlink)
+
+private:
+    struct Slot {
+        std::atomic<int> state{0};  // 0 free, 1 being filled, 2 holds a path
+        char path[4096];
+    };
+    std::array<Slot, 32> slots_;
+};
+TemporaryRegistry& live_temporaries();
+
 class TempFile {
 public:
-    // Picks an unused name ".<stem>.tmp-<random><extension>" in destination's folder; the
-    // extension is kept because OpenImageIO chooses the format by it.
+    // Creates an empty file with an unused name ".<stem>.tmp-<random><extension>" in
+    // destination's folder (the extension is kept because OpenImageIO chooses the format by
+    // it). Throws RuntimeError when the folder is missing or unwritable or the destination is
+    // a directory, so that callers can find this out before doing the work.
     explicit TempFile(const std::filesystem::path& destination);
     ~TempFile();
     TempFile(const TempFile&) = delete;
