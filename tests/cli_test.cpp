@@ -212,35 +212,81 @@ TEST(Cli, DirectPassAntialiasingGivesEdgesFractionalAlpha) {
     EXPECT_GT(partial, 0u);
 }
 
-TEST(Cli, InterruptWritesTheSamplesSoFar) {
-    test::TempDir dir;
-    // A script starts clshade in the background, waits until it reports progress (so the
-    // handler is installed: before that, a background job ignores SIGINT), interrupts it and
-    // waits. The loop gives up after 60 s rather than hang.
+struct SignalledRun {
+    int status;  // the script's exit status: clshade's, or 128 + the signal that ended it
+    std::string output;
+};
+
+// Starts a long path-traced render in the background, waits until it reports progress (so
+// its handlers are installed: before that, a background job ignores SIGINT), sends `signal`
+// and waits. The loop gives up after 60 s rather than hang.
+SignalledRun signal_render(const test::TempDir& dir, const char* signal, const std::filesystem::path& output) {
     const auto log = dir / "render.log";
-    const auto script = dir.write("interrupt.sh", "'" + std::string(CLSHADE_BINARY) + "' render " +
-                                                      quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf") +
-                                                      " --method path --spp 16000000 --width 32 --height 32 -o " +
-                                                      quoted(dir / "partial.exr") + " > " + quoted(log) + " 2>&1 &\n"
-                                                      "pid=$!\n"
-                                                      "i=0\n"
-                                                      "while ! grep -q 'samples:' " + quoted(log) + " && [ $i -lt 300 ]; do sleep 0.2; i=$((i+1)); done\n"
-                                                      "kill -INT $pid\n"
-                                                      "wait $pid\n"
-                                                      "status=$?\n"
-                                                      "cat " + quoted(log) + "\n"
-                                                      "exit $status\n");
+    const auto script = dir.write("signal.sh", "'" + std::string(CLSHADE_BINARY) + "' render " +
+                                                   quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf") +
+                                                   " --method path --spp 16000000 --width 32 --height 32 -o " +
+                                                   quoted(output) + " > " + quoted(log) + " 2>&1 &\n"
+                                                   "pid=$!\n"
+                                                   "i=0\n"
+                                                   "while ! grep -q 'samples:' " + quoted(log) + " && [ $i -lt 300 ]; do sleep 0.2; i=$((i+1)); done\n"
+                                                   "kill -" + signal + " $pid\n"
+                                                   // A signal that was swallowed must not hang the test: 30 s, then KILL (status 137).
+                                                   "(sleep 30 & s=$!; trap 'kill $s; exit 0' TERM; wait $s; kill -KILL $pid) >/dev/null 2>&1 &\n"
+                                                   "watchdog=$!\n"
+                                                   "wait $pid\n"
+                                                   "status=$?\n"
+                                                   "kill $watchdog 2>/dev/null\n"
+                                                   "cat " + quoted(log) + "\n"
+                                                   "exit $status\n");
     const std::string command = "sh " + quoted(script) + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::string output;
+    if (!pipe) return {-1, "popen failed"};
+    std::string text;
     char buffer[4096];
     size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) text.append(buffer, n);
     const int status = pclose(pipe);
-    EXPECT_EQ(WEXITSTATUS(status), 0) << output;
-    EXPECT_NE(output.find("interrupted: writing the"), std::string::npos) << output;
-    EXPECT_EQ(read_image(dir / "partial.exr").width, 32u);
+    return {WEXITSTATUS(status), text};
+}
+
+size_t temporaries_in(const test::TempDir& dir) {
+    size_t count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+        count += entry.path().filename().string().rfind(".", 0) == 0;
+    return count;
+}
+
+// SIGINT, SIGTERM and SIGHUP stop the render after the current pass; the image is written,
+// marked in its metadata, no temporary is left, and the status is 128 + the signal.
+TEST(Cli, StopSignalsWriteTheSamplesSoFar) {
+    for (const auto& [signal, number] : {std::pair{"INT", 2}, std::pair{"TERM", 15}, std::pair{"HUP", 1}}) {
+        SCOPED_TRACE(signal);
+        test::TempDir dir;
+        const SignalledRun run = signal_render(dir, signal, dir / "partial.exr");
+        EXPECT_EQ(run.status, 128 + number) << run.output;
+        EXPECT_NE(run.output.find(std::string("interrupted by SIG") + signal + ": writing the"), std::string::npos)
+            << run.output;
+        EXPECT_EQ(read_image(dir / "partial.exr").width, 32u);
+        auto in = OIIO::ImageInput::open((dir / "partial.exr").string());
+        ASSERT_TRUE(in);
+        const std::string mark = in->spec().get_string_attribute("clshade:interrupted");
+        EXPECT_EQ(mark.rfind(std::string("SIG") + signal + " after ", 0), 0u) << mark;
+        EXPECT_EQ(temporaries_in(dir), 0u);
+    }
+}
+
+// Signals clshade does not handle act as they normally do, although PoCL's LLVM installs
+// handlers for them (without reassert_signal_actions the render went on after SIGQUIT and
+// SIGUSR1): the process ends by the signal and writes no output. (Its reserved temporary
+// stays behind, as after SIGKILL: such a signal runs no handler.)
+TEST(Cli, UnhandledSignalsKeepTheirDefaultAction) {
+    for (const auto& [signal, number] : {std::pair{"QUIT", 3}, std::pair{"USR1", 10}}) {
+        SCOPED_TRACE(signal);
+        test::TempDir dir;
+        const SignalledRun run = signal_render(dir, signal, dir / "never.exr");
+        EXPECT_EQ(run.status, 128 + number) << run.output;
+        EXPECT_FALSE(std::filesystem::exists(dir / "never.exr"));
+    }
 }
 
 TEST(Cli, NoOpenClDeviceIsAClearError) {

@@ -4,6 +4,7 @@
 #include <new>
 
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 #include "common/error.hpp"
 
 namespace clshade {
@@ -42,8 +43,11 @@ int run_cli(int argc, char** argv) {
     }
 
     try {
+        reassert_signal_actions();
         for (const auto& command : commands)
             if (command.app->parsed()) command.run();
+        // Stopped early by a signal, outputs written with what was done: say so in the status.
+        if (const int signal = InterruptGuard::signal_number()) return 128 + signal;
         return 0;
     } catch (const InputError& e) {
         std::cerr << "clshade: error: " << e.what() << '\n';

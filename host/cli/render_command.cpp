@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -79,6 +80,15 @@ LightingSettings lighting_settings_of(const RenderOptions& options) {
     return lighting;
 }
 
+std::string signal_name(int signal) {
+    switch (signal) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "signal " + std::to_string(signal);
+    }
+}
+
 // Every output's temporary file, created before any work: an unsupported format, a missing
 // folder, a directory or an unwritable place fails now (exit 2), not after the render.
 OutputFiles reserve_outputs(const std::vector<std::string>& outputs) {
@@ -141,7 +151,8 @@ PixelFilter filter_of(const RenderOptions& o) {
 
 // The stochastic pass, progressively, until --spp samples, --time-limit or Ctrl-C.
 Image render_path_traced(const RenderOptions& options, const Scene& scene, ComputeContext& compute,
-                         const DeviceGBuffer& gbuffer, StageTimer& timer, Image& variance, Image& samples) {
+                         const DeviceGBuffer& gbuffer, StageTimer& timer, Image& variance, Image& samples,
+                         std::vector<std::pair<std::string, std::string>>& metadata) {
     PathTraceSettings settings;
     settings.model = parse_model(options.model);
     settings.seed = options.seed;
@@ -163,12 +174,20 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     progressive.adaptive.noise_threshold = options.noise_threshold;
     progressive.adaptive.noise_floor = options.noise_floor;
     progressive.adaptive.min_samples = options.min_spp;
+    // The first pass compiles the work-group function, which loads LLVM and its signal
+    // handlers: take the signals back after every pass (cli/interrupt.hpp).
+    progressive.after_pass = [](PathTracer&, double) { reassert_signal_actions(); };
     ProgressiveResult result = timer.time("kernel", [&] {
         InterruptGuard interrupt;
         return render_progressive(tracer, progressive, InterruptGuard::requested());
     });
-    if (result.stopped)
-        std::cout << "interrupted: writing the " << result.samples << " samples per pixel accumulated so far\n";
+    if (result.stopped) {
+        const std::string by = signal_name(InterruptGuard::signal_number());
+        std::cout << "interrupted by " << by << ": writing the " << result.samples
+                  << " samples per pixel accumulated so far\n";
+        metadata.emplace_back("clshade:interrupted", by + " after " + std::to_string(result.samples) + " of " +
+                                                         std::to_string(options.spp) + " samples per pixel");
+    }
     else if (result.out_of_time)
         std::cout << "time limit reached: writing " << result.samples << " samples per pixel\n";
     else if (result.reached_target)
@@ -277,8 +296,10 @@ void run_render(const RenderOptions& options) {
     if (options.shadows && options.method == "direct") bvh = timer.time("bvh", [&] { return build_bvh(scene); });
     const Bvh* occluders = options.shadows ? &bvh : nullptr;
     Image image, variance, samples;
+    WriteOptions write_options;
     if (path)
-        image = render_path_traced(options, scene, compute, device_gbuffer, timer, variance, samples);
+        image = render_path_traced(options, scene, compute, device_gbuffer, timer, variance, samples,
+                                   write_options.metadata);
     else
         image = render_direct_or_view(options, scene, gbuffer, compute, device_gbuffer, lighting, occluders, timer);
     if (options.reference) {
@@ -288,9 +309,9 @@ void run_render(const RenderOptions& options) {
         print_reference_error(image, reference.image);
     }
 
-    WriteOptions write_options;
     write_options.exposure = options.exposure;
     write_options.extra_channels = extra_channels(gbuffer, options.aovs, variance, samples);
+    reassert_signal_actions();  // a signal while writing removes the temporaries
     timer.time("write", [&] { outputs.write(image, write_options); });
 
     std::cout << "rendered " << scene.source.filename().string() << " (" << describe_pass(options) << ") at " << options.width << "x"

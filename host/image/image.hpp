@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace clshade {
@@ -28,6 +29,8 @@ struct NamedChannel {
 struct WriteOptions {
     float exposure = 0.0f;  // PNG only: scale by 2^exposure before sRGB encoding
     std::vector<NamedChannel> extra_channels;  // EXR only; ignored for PNG
+    // Text metadata (EXR header attributes, PNG text chunks), e.g. "clshade:interrupted".
+    std::vector<std::pair<std::string, std::string>> metadata;
 };
 
 // Writes .exr (float RGBA + extra channels) or .png (8-bit sRGB, clamped), chosen by the

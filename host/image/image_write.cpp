@@ -65,6 +65,7 @@ void write_exr(const std::filesystem::path& destination, const std::filesystem::
         spec.channelnames.push_back(channel.name);
     spec.alpha_channel = 3;
     spec.attribute("compression", "zip");  // lossless
+    for (const auto& [name, value] : options.metadata) spec.attribute(name, value);
 
     std::vector<float> interleaved(pixels * channels);
     for (size_t p = 0; p < pixels; ++p) {
@@ -101,6 +102,7 @@ void write_png(const std::filesystem::path& destination, const std::filesystem::
     // The bytes are final: OpenImageIO must not un-premultiply colour by alpha on the way
     // out (read_image asks it not to premultiply on the way in, either).
     spec.attribute("oiio:UnassociatedAlpha", 1);
+    for (const auto& [name, value] : options.metadata) spec.attribute(name, value);
     write_pixels(destination, file, spec, OIIO::TypeDesc::UINT8, bytes.data());
 }
 
