@@ -8,21 +8,6 @@ namespace clshade {
 
 namespace {
 
-BvhBox box_of(const ClsBvhNode& n) {
-    BvhBox b;
-    b.lo = {n.min_x, n.min_y, n.min_z};
-    b.hi = {n.max_x, n.max_y, n.max_z};
-    return b;
-}
-
-BvhBox box_of(const ClsTriangle& t) {
-    BvhBox b;
-    b.grow({t.v0_x, t.v0_y, t.v0_z});
-    b.grow({t.v1_x, t.v1_y, t.v1_z});
-    b.grow({t.v2_x, t.v2_y, t.v2_z});
-    return b;
-}
-
 struct Checker {
     const Bvh& bvh;
     const Scene& scene;

@@ -10,13 +10,6 @@ namespace clshade {
 
 namespace {
 
-BvhBox box_of(const ClsBvhNode& n) {
-    BvhBox b;
-    b.lo = {n.min_x, n.min_y, n.min_z};
-    b.hi = {n.max_x, n.max_y, n.max_z};
-    return b;
-}
-
 ClsWideNode empty_wide_node() {
     ClsWideNode w{};
     const float inf = std::numeric_limits<float>::infinity();

@@ -30,12 +30,7 @@ std::vector<std::string> wide_bvh_problems(const WideBvh& wide, const Bvh& bvh) 
     // The binary BVH's leaves by range, with their boxes.
     std::map<std::pair<uint32_t, uint32_t>, BvhBox> leaves;
     for (const ClsBvhNode& n : bvh.nodes)
-        if (n.count > 0) {
-            BvhBox b;
-            b.lo = {n.min_x, n.min_y, n.min_z};
-            b.hi = {n.max_x, n.max_y, n.max_z};
-            leaves[{n.first, n.count}] = b;
-        }
+        if (n.count > 0) leaves[{n.first, n.count}] = box_of(n);
     std::vector<uint32_t> reached(wide.nodes.size(), 0), covered(bvh.triangles.size(), 0);
     uint32_t depth = 0;
     struct Visit {
