@@ -24,10 +24,11 @@ std::string random_tag() {
 
 }  // namespace
 
-TemporaryRegistry& live_temporaries() {
-    static TemporaryRegistry registry;
-    return registry;
-}
+// At namespace scope, constructed before main: a signal handler may be the first to touch
+// it, and a function-local static's first-use initialisation is not async-signal-safe.
+static TemporaryRegistry live_temporary_files;
+
+TemporaryRegistry& live_temporaries() { return live_temporary_files; }
 
 void TemporaryRegistry::add(const std::filesystem::path& path) {
     const std::string text = path.string();
