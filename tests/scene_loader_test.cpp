@@ -936,6 +936,18 @@ TEST(SceneLoaderErrors, IntegersThatTinygltfWouldMisreadAreRefused) {
     }
 }
 
+// A camera placed where its view matrix overflows float: the message names the camera, its
+// node and the cause (it was "camera view matrix is not finite", from the rasteriser).
+TEST(SceneLoaderErrors, CameraBeyondSinglePrecisionIsNamed) {
+    Gltf g = one_triangle();
+    g.doc["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}});
+    g.doc["nodes"].push_back({{"name", "far away"}, {"camera", 0},
+                              {"translation", {3.0e38, 3.0e38, 3.0e38}},
+                              {"rotation", {0.3826834, 0.0, 0.0, 0.9238795}}});
+    g.doc["scenes"][0]["nodes"].push_back(int(g.doc["nodes"].size()) - 1);
+    expect_error_text(g.gltf(), "camera 0 (on node 1 'far away'): its view matrix overflows single precision");
+}
+
 TEST(SceneLoaderErrors, VersionsOtherThan2AreRefused) {
     for (const char* version : {"3.0", "1.0", "2", "two", "2.x", "20.0"}) {
         SCOPED_TRACE(version);

@@ -33,7 +33,8 @@ void validate_camera(const Camera& camera) {
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r)
             if (!std::isfinite(camera.view[c][r]))
-                throw InputError("camera view matrix is not finite");
+                throw InputError("camera view matrix is not finite: the camera or the scene lies beyond "
+                                 "single precision's range (coordinates near 3.4e38)");
 }
 
 void validate_subpixel_offset(glm::vec2 offset) {

@@ -2,6 +2,7 @@
 // when a scene has none.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
 #include <string>
@@ -82,7 +83,14 @@ Camera convert_camera(const tinygltf::Camera& src, const glm::dmat4& world, cons
     for (int i = 0; i < 3; ++i) {
         cam.position[i] = to_finite_float(origin[i], ctx, what + " position");
     }
-    cam.view = glm::mat4(glm::inverse(rigid));
+    const glm::dmat4 view = glm::inverse(rigid);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!(std::fabs(view[c][r]) <= double(std::numeric_limits<float>::max())))
+                ctx.fail(what + ": its view matrix overflows single precision (the camera at (" +
+                         std::to_string(origin.x) + ", " + std::to_string(origin.y) + ", " + std::to_string(origin.z) +
+                         ") is too far from the origin; move the scene closer to it)");
+    cam.view = glm::mat4(view);
     return cam;
 }
 

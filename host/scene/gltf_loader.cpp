@@ -225,7 +225,8 @@ void SceneBuilder::visit(int node_index, const glm::dmat4& world) {
         const tinygltf::Camera& cam = m_.cameras[static_cast<std::size_t>(node.camera)];
         if (cam.type == "perspective") {
             scene_.camera =
-                gltf::convert_camera(cam, world, ctx_, "camera " + std::to_string(node.camera));
+                gltf::convert_camera(cam, world, ctx_, "camera " + std::to_string(node.camera) + " (on " + what +
+                                                           (node.name.empty() ? "" : " '" + node.name + "'") + ")");
             scene_.has_camera = true;
         }
     }
