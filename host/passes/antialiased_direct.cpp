@@ -13,17 +13,6 @@ namespace clshade {
 
 namespace {
 
-// Any fixed value: the pattern is the same in every pixel and every frame, so that --aa N
-// renders deterministically.
-constexpr uint32_t pattern_seed = 0x41413031u;
-
-// The filter's inverse CDF at u, interpolated linearly between its knots (pixel_filter.hpp).
-double filter_offset(const std::vector<float>& table, double u) {
-    const double x = u * double(table.size() - 1);
-    const size_t k = std::min(size_t(x), table.size() - 2);
-    return double(table[k]) + (double(table[k + 1]) - double(table[k])) * (x - double(k));
-}
-
 }  // namespace
 
 void validate_antialiasing(uint32_t samples, const PixelFilter& filter) {
@@ -37,12 +26,12 @@ std::vector<glm::vec2> antialiasing_offsets(uint32_t samples, const PixelFilter&
     validate_antialiasing(samples, filter);
     if (samples == 1) return {glm::vec2(0.0f)};
     const std::vector<float> table = filter_inverse_cdf(filter);
-    const uint32_t key = sobol::decision_key(pattern_seed, 0, 0, uint32_t(sobol::Decision::Camera));
+    const uint32_t key = sobol::decision_key(antialiasing_pattern_seed, 0, 0, uint32_t(sobol::Decision::Camera));
     std::vector<glm::vec2> offsets(samples);
     for (uint32_t k = 0; k < samples; ++k) {
         const auto w = sobol::word_2d(key, k);
         offsets[k] =
-            glm::vec2(float(filter_offset(table, u01(w[0]))), float(filter_offset(table, u01(w[1]))));
+            glm::vec2(float(filter_table_offset(table, u01(w[0]))), float(filter_table_offset(table, u01(w[1]))));
     }
     return offsets;
 }

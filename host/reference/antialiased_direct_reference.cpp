@@ -8,28 +8,14 @@
 
 namespace clshade {
 
-namespace {
-
-// The pass's pattern seed (passes/antialiased_direct.cpp), which this file may not include.
-constexpr uint32_t pattern_seed = 0x41413031u;
-
-double interpolate_table(const std::vector<float>& table, double u) {
-    const double position = u * double(table.size() - 1);
-    const size_t knot = std::min(size_t(position), table.size() - 2);
-    const double lo = table[knot], hi = table[knot + 1];
-    return lo + (hi - lo) * (position - double(knot));
-}
-
-}  // namespace
-
 std::vector<glm::vec2> reference_antialiasing_offsets(uint32_t samples, const PixelFilter& filter) {
     if (samples == 0) throw InputError("antialiasing needs at least one sample per pixel");
     if (samples == 1) return {glm::vec2(0.0f)};
     const std::vector<float> table = filter_inverse_cdf(filter);
     std::vector<glm::vec2> offsets;
     for (uint32_t k = 0; k < samples; ++k) {
-        const auto u = sample4(SamplerKind::Sobol, pattern_seed, 0, k, 0, block_camera);
-        offsets.emplace_back(float(interpolate_table(table, u[0])), float(interpolate_table(table, u[1])));
+        const auto u = sample4(SamplerKind::Sobol, antialiasing_pattern_seed, 0, k, 0, block_camera);
+        offsets.emplace_back(float(filter_table_offset(table, u[0])), float(filter_table_offset(table, u[1])));
     }
     return offsets;
 }

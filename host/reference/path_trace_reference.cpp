@@ -220,20 +220,14 @@ Sample gbuffer_sample(const Context& c, const Camera& camera, const GBuffer& g, 
     return finite({dvec3(c.scene.materials[first.material].emission) + path(c, g.pixel[i], sample, first, V), 1.0});
 }
 
-// Where the filter puts sample u's offset: the inverse CDF table, interpolated linearly.
-double filter_offset(const std::vector<float>& table, double u) {
-    const double x = u * double(table.size() - 1);
-    const size_t k = std::min(size_t(x), table.size() - 2);
-    return table[k] + (double(table[k + 1]) - table[k]) * (x - double(k));
-}
 
 // A sample through the pixel filter: the camera ray by unprojecting the sub-pixel point
 // from the near plane (and to the far plane, if any) through the inverse view-projection.
 Sample camera_sample(const Context& c, const Camera& camera, const std::vector<float>& filter, uint32_t width,
                      uint32_t height, uint32_t pixel, uint32_t sample) {
     const auto u = sample4(c.settings.sampler, c.settings.seed, pixel, sample, 0, block_camera);
-    const double sx = double(pixel % width) + 0.5 + filter_offset(filter, u[0]);
-    const double sy = double(pixel / width) + 0.5 + filter_offset(filter, u[1]);
+    const double sx = double(pixel % width) + 0.5 + filter_table_offset(filter, u[0]);
+    const double sy = double(pixel / width) + 0.5 + filter_table_offset(filter, u[1]);
     const glm::dmat4 unproject =
         glm::inverse(glm::dmat4(projection_matrix(camera, width, height)) * glm::dmat4(camera.view));
     const double ndc_x = 2 * sx / width - 1, ndc_y = 1 - 2 * sy / height;

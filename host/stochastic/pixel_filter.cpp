@@ -86,4 +86,10 @@ std::vector<float> filter_inverse_cdf(const PixelFilter& filter, size_t knots) {
     return table;
 }
 
+double filter_table_offset(const std::vector<float>& table, double u) {
+    const double x = u * double(table.size() - 1);
+    const size_t k = std::min(size_t(x), table.size() - 2);
+    return double(table[k]) + (double(table[k + 1]) - double(table[k])) * (x - double(k));
+}
+
 }  // namespace clshade

@@ -39,6 +39,14 @@ double filter_value(const PixelFilter& filter, double x);
 constexpr size_t filter_table_knots = 513;
 std::vector<float> filter_inverse_cdf(const PixelFilter& filter, size_t knots = filter_table_knots);
 
+// The offset the table gives sample value u in [0, 1): linear between its knots, in double
+// (the host's passes and references; kernels/path_trace.cl's cls_filter_offset is its float twin).
+double filter_table_offset(const std::vector<float>& table, double u);
+
+// The fixed seed of the direct pass's --aa sub-pixel pattern (the same in every pixel and
+// frame, so renders are deterministic); its reference draws the same pattern.
+constexpr uint32_t antialiasing_pattern_seed = 0x41413031u;
+
 // Throws InputError for a width that is not finite and positive, or above 16 pixels.
 void validate_filter(const PixelFilter& filter);
 
