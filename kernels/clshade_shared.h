@@ -121,6 +121,14 @@ typedef struct ClsEmitter {
 } ClsEmitter;
 #define CLS_NO_EMITTER 0xffffffffu
 
+/* The per-pixel sums hold sample values times CLS_SUM_SCALE = 2^-25, so that the largest
+ * frame (CLS_MAX_SAMPLES samples per pixel, each at most FLT_MAX) cannot overflow a float
+ * sum, Kahan's rounding included. A power of two scales exactly: the mean is the same to the
+ * bit for every value above 2^-101 (4e-31) radiance, below which it degrades gradually
+ * through the subnormals (docs/RELIABILITY.md). */
+#define CLS_SUM_SCALE 2.98023223876953125e-8f /* 2^-25 */
+#define CLS_MAX_SAMPLES 16777216u              /* 2^24 samples per pixel */
+
 typedef struct ClsTraceParams {
     cls_u32 count;        /* covered pixels */
     cls_u32 seed;

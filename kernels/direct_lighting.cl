@@ -174,7 +174,10 @@ kernel void interpolate_vertex_colours(const uint count,
     const float3 winding = cross(vload3(v.y, positions) - p0, vload3(v.z, positions) - p0);
     if (dot(winding, (float3)(gx[i], gy[i], gz[i])) < 0.0f) side = vertex_count;
 #endif
-    const float w1 = b1[i], w2 = b2[i], w0 = 1.0f - w1 - w2;
+    /* The rasterizer's barycentrics can lie a little outside [0, 1] (a pixel centre inside
+     * the snapped triangle, a hair outside the exact one; or b1 + b2 a rounding over 1): each
+     * weight is clamped at 0, so that no colour comes out negative. */
+    const float w1 = fmax(b1[i], 0.0f), w2 = fmax(b2[i], 0.0f), w0 = fmax(1.0f - b1[i] - b2[i], 0.0f);
     const float4 c = w0 * colours[side + v.x] + w1 * colours[side + v.y] + w2 * colours[side + v.z];
-    image[pixel[i]] = (float4)(c.xyz, 1.0f);
+    image[pixel[i]] = (float4)(fmin(c.xyz, (float3)(FLT_MAX)), 1.0f);  /* 3 colours of FLT_MAX may sum past it */
 }

@@ -74,6 +74,25 @@ inline float cls_filter_offset(global const float* table, uint knots, float u)
 
 inline float cls_max3(float3 v) { return fmax(v.x, fmax(v.y, v.z)); }
 
+/* v with every component that overflowed clamped to FLT_MAX: radiance saturates like the
+ * direct pass's products (docs/RELIABILITY.md). A NaN is kept, for the sample's final check
+ * (fmin would turn it into FLT_MAX). */
+inline float3 cls_saturate(float3 v) { return select(v, (float3)(FLT_MAX), isgreater(v, (float3)(FLT_MAX))); }
+
+/* The power heuristic's weight for the strategy with pdf `a` against the one with pdf `b`,
+ * a^2 / (a^2 + b^2), in a form whose squares cannot overflow (a pdf of 1e20 at a grazing
+ * emitter would make Inf / Inf = NaN). */
+inline float cls_power_heuristic(float a, float b)
+{
+    if (!(a > 0.0f)) return 0.0f;
+    if (!(a > b)) {
+        const float r = a / b;
+        return r * r / (1.0f + r * r);
+    }
+    const float r = b / a;
+    return 1.0f / (1.0f + r * r);
+}
+
 /* A surface point: position, shading normal and geometric normal on the side the path
  * arrives from, material. */
 typedef struct ClsVertex {
@@ -140,7 +159,7 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
             float distance = INFINITY;
             if (lights[k].type != CLS_LIGHT_DIRECTIONAL)
                 distance = length((float3)(lights[k].px, lights[k].py, lights[k].pz) - origin);
-            if (!cls_trace_any(nodes, tris, origin, Ld, distance)) L += beta * contribution;
+            if (!cls_trace_any(nodes, tris, origin, Ld, distance)) L = cls_saturate(L + beta * contribution);
         }
 
 #if CLS_HAS_EMISSION
@@ -166,8 +185,10 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
                     if (!cls_trace_any(nodes, tris, origin, to_target, 1.0f)) {
                         const float pdf_l = cls_light_pdf(e, t, cos_l);
                         const float pdf_b = cls_bsdf_pdf(x.N, V, wi, p_spec, m->ns);
-                        const float w = pdf_l * pdf_l / (pdf_l * pdf_l + pdf_b * pdf_b);
-                        L += beta * fcos * (float3)(e->le_r, e->le_g, e->le_b) * (w / pdf_l);
+                        const float w = cls_power_heuristic(pdf_l, pdf_b);
+                        /* saturated step by step: FLT_MAX * 0 is 0, Inf * 0 would be NaN */
+                        const float3 f_le = cls_saturate(cls_saturate(beta * fcos) * (float3)(e->le_r, e->le_g, e->le_b));
+                        L = cls_saturate(L + f_le * (pdf_l > 0.0f ? w / pdf_l : 0.0f));
                     }
                 }
             }
@@ -178,13 +199,13 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
         const float3 wi = normalize(cls_sample_bsdf(x.N, V, p_spec, m->ns, rb));
         if (!(dot(wi, x.Ng) > 0.0f)) break;  /* below the surface: no light arrives that way */
         const float pdf_b = cls_bsdf_pdf(x.N, V, wi, p_spec, m->ns);
-        if (!(pdf_b > 0.0f)) break;
-        beta *= cls_f_cos(x.N, V, wi, m) / pdf_b;
+        if (!(pdf_b > 0.0f) || !isfinite(pdf_b)) break;  /* an infinite pdf carries no weight */
+        beta = cls_saturate(beta * cls_f_cos(x.N, V, wi, m) / pdf_b);
 
         float t, b1, b2;
         uint hit;
         if (!cls_trace_closest(nodes, tris, origin, wi, INFINITY, &t, &hit, &b1, &b2)) {
-            L += beta * (float3)(p->env_r, p->env_g, p->env_b);
+            L = cls_saturate(L + beta * (float3)(p->env_r, p->env_g, p->env_b));
             break;
         }
         int front;
@@ -196,15 +217,15 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
         const uint emitter = triangle_emitter[tris[hit].id];
         if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided)) {
             const float pdf_l = cls_light_pdf(&emitters[emitter], t, fabs(dot(Ng_front, wi)));
-            const float w = pdf_b * pdf_b / (pdf_b * pdf_b + pdf_l * pdf_l);
-            L += beta * (float3)(next->e_r, next->e_g, next->e_b) * w;
+            const float w = cls_power_heuristic(pdf_b, pdf_l);
+            L = cls_saturate(L + cls_saturate(beta * (float3)(next->e_r, next->e_g, next->e_b)) * w);
         }
 #endif
         /* Russian roulette: survive with probability q, and weigh survivors by 1/q. */
         if (bounce + 1 >= p->rr_depth) {
             const float q = fmin(cls_max3(beta), 0.95f);
             if (!(rb.w < q)) break;
-            beta /= q;
+            beta = cls_saturate(beta / q);
         }
         m = next;
         V = -wi;
@@ -330,12 +351,15 @@ kernel void path_trace(const ClsTraceParams params,
         /* a G-buffer first hit faces the camera: its emission is seen */
         float3 L = (float3)(materials[first.material].e_r, materials[first.material].e_g, materials[first.material].e_b);
 #endif
-        L += cls_path(&params, pixel[i], s, first, V, materials, lights, emitters, triangle_emitter, nodes, tris,
-                      normals, triangles, triangle_material);
-        if (!all(isfinite(L))) L = (float3)(0.0f);  /* a failed sample counts as black, never NaN */
-        const float Y = cls_luminance(L);
-        cls_kahan_add(&total, &total_c, (float4)(L, 1.0f));
-        cls_kahan_add(&squares_total, &squares_c, (float4)(L * L, Y * Y));
+        L = cls_saturate(L + cls_path(&params, pixel[i], s, first, V, materials, lights, emitters,
+                                          triangle_emitter, nodes, tris, normals, triangles, triangle_material));
+        /* Every product above saturates at FLT_MAX, so L is finite and non-negative; a NaN
+         * from anything unforeseen counts as black, never as NaN. */
+        if (!all(isfinite(L))) L = (float3)(0.0f);
+        const float Y = fmin(cls_luminance(L), FLT_MAX);
+        /* Sums in units of CLS_SUM_SCALE; squares saturate where L^2 exceeds a float. */
+        cls_kahan_add(&total, &total_c, (float4)(L, 1.0f) * CLS_SUM_SCALE);
+        cls_kahan_add(&squares_total, &squares_c, fmin((float4)(L * L, Y * Y), (float4)(FLT_MAX)) * CLS_SUM_SCALE);
     }
     cls_accumulate(sum, sum_compensation, i, total, total_c);
     cls_accumulate(squares, squares_compensation, i, squares_total, squares_c);

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <numeric>
+#include <string>
 
+#include "cl/shared_layout.hpp"
+#include "common/error.hpp"
 #include "passes/scene_packing.hpp"
 
 namespace clshade {
@@ -67,6 +70,7 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     // Emission compiles in whenever a material emits (first hits show it) or emitters exist.
     features_.emission = features_.emission || params_.emitter_count > 0;
 
+    statistics_.sum_scale = CLS_SUM_SCALE;
     statistics_.width = gbuffer.width;
     statistics_.height = gbuffer.height;
     if (settings.filter) {
@@ -141,6 +145,9 @@ void PathTracer::set_live(const std::vector<uint32_t>& slots) {
 void PathTracer::add_samples(uint32_t samples) {
     build();
     if (live_count_ == 0 || samples == 0) return;
+    if (samples > CLS_MAX_SAMPLES - samples_done_)
+        throw InputError("at most " + std::to_string(CLS_MAX_SAMPLES) +
+                         " samples per pixel (the per-pixel sums are sized for that many)");
     params_.count = static_cast<uint32_t>(live_count_);
     params_.sample_begin = samples_done_;
     params_.sample_count = samples;

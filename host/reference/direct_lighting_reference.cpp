@@ -95,7 +95,9 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                 const dvec3 winding = glm::cross(dvec3(scene.positions[tri.y]) - p0, dvec3(scene.positions[tri.z]) - p0);
                 const bool seen_from_behind = glm::dot(winding, dvec3(g.gx[i], g.gy[i], g.gz[i])) < 0;
                 const auto& colours = seen_from_behind ? back : front;
-                const double w1 = g.b1[i], w2 = g.b2[i], w0 = 1.0 - w1 - w2;
+                // Each weight clamped at 0, as the kernel does: no negative colour.
+                const double b1 = g.b1[i], b2 = g.b2[i];
+                const double w1 = std::max(0.0, b1), w2 = std::max(0.0, b2), w0 = std::max(0.0, 1.0 - b1 - b2);
                 c.colour = w0 * colours[tri.x].colour + w1 * colours[tri.y].colour + w2 * colours[tri.z].colour;
                 c.error_scale = w0 * colours[tri.x].error_scale + w1 * colours[tri.y].error_scale +
                                 w2 * colours[tri.z].error_scale;

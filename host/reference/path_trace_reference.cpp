@@ -1,6 +1,7 @@
 #include "reference/path_trace_reference.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <numbers>
 #include <thread>
@@ -283,8 +284,10 @@ ReferencePathFrame reference_path_trace(const Scene& scene, const TraceScene& tr
             float* mean = frame.mean.at(pixel % g.width, pixel / g.width);
             float* variance = frame.variance.at(pixel % g.width, pixel / g.width);
             for (int k = 0; k < 3; ++k) {
-                mean[k] = float(sum[k] / n);
-                variance[k] = n > 1 ? float(std::max(0.0, (squares[k] / n - (sum[k] / n) * (sum[k] / n)) * n / (n - 1))) : 0;
+                // Both saturate at FLT_MAX like the kernel's estimates (no Inf in a float image).
+                mean[k] = float(std::min(sum[k] / n, double(FLT_MAX)));
+                const double var = n > 1 ? std::max(0.0, (squares[k] / n - (sum[k] / n) * (sum[k] / n)) * n / (n - 1)) : 0;
+                variance[k] = float(std::min(var, double(FLT_MAX)));
             }
             mean[3] = float(coverage / n);
         }

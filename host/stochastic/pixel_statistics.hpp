@@ -17,8 +17,12 @@ struct PixelStatistics {
     // Per slot: sum of radiance (RGB) and of coverage (A); sum of squared radiance (RGB) and
     // of squared luminance (A).
     std::vector<std::array<float, 4>> sum, squares;
+    // The sums hold values times this (the kernel's CLS_SUM_SCALE, so that they cannot
+    // overflow); the estimates below divide it out.
+    double sum_scale = 1.0;
 
     size_t size() const { return pixel.size(); }
+    // Estimates are finite whatever the sums hold: at most FLT_MAX, so that they fit a float.
     double mean(size_t slot, int channel) const;
     // Unbiased variance of one sample, channel 0-2 (RGB) or 3 (luminance); 0 below 2 samples.
     double variance(size_t slot, int channel) const;
