@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
@@ -287,6 +288,36 @@ TEST(Cli, UnhandledSignalsKeepTheirDefaultAction) {
         EXPECT_EQ(run.status, 128 + number) << run.output;
         EXPECT_FALSE(std::filesystem::exists(dir / "never.exr"));
     }
+}
+
+// SIGKILL runs no handler, so the killed render's temporary stays; the next run with the same
+// output removes it, says so, and leaves alone what is not provably its own and stale: a
+// temporary of a running process (this test's), one from another host, other dot-files.
+TEST(Cli, StaleTemporariesOfAKilledRunAreRemovedByTheNext) {
+    test::TempDir dir;
+    const SignalledRun killed = signal_render(dir, "KILL", dir / "out.exr");
+    ASSERT_EQ(killed.status, 128 + 9) << killed.output;
+    std::filesystem::path stale;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+        if (entry.path().filename().string().rfind(".out.tmp-", 0) == 0) stale = entry.path();
+    ASSERT_FALSE(stale.empty()) << "SIGKILL left no temporary";
+    // ".out.tmp-<host>-<pid>-<16 hex>.exr": the same host, this (running) process.
+    const std::string name = stale.filename().string();
+    const std::string owner = name.substr(9, name.size() - 9 - 4);  // <host>-<pid>-<hex>
+    const std::string host = owner.substr(0, owner.rfind('-', owner.size() - 18));
+    const std::vector<std::string> decoys = {
+        ".out.tmp-" + host + "-" + std::to_string(getpid()) + "-0123456789abcdef.exr",  // alive
+        ".out.tmp-another_host-" + owner.substr(host.size() + 1) + ".exr",             // elsewhere
+        ".out.tmp-notes.exr",                                                            // not ours
+    };
+    for (const auto& d : decoys) dir.write(d, "");
+    auto r = run_clshade("render --width 16 --height 16 -o " + quoted(dir / "out.exr"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(stale)) << name;
+    EXPECT_NE(r.output.find("removed " + stale.string() + ", a temporary left by process"), std::string::npos)
+        << r.output;
+    for (const auto& d : decoys) EXPECT_TRUE(std::filesystem::exists(dir / d)) << d;
+    EXPECT_TRUE(std::filesystem::exists(dir / "out.exr"));
 }
 
 TEST(Cli, NoOpenClDeviceIsAClearError) {

@@ -104,6 +104,13 @@ OutputFiles reserve_outputs(const std::vector<std::string>& outputs) {
     return OutputFiles(std::vector<std::filesystem::path>(outputs.begin(), outputs.end()));
 }
 
+// Says which stale temporaries (left by a killed run) reserving the outputs removed.
+void report_stale_temporaries(const OutputFiles& files) {
+    for (const StaleTemporary& t : files.stale())
+        std::cerr << "clshade: removed " << t.path.string() << ", a temporary left by process " << t.pid
+                  << ", which no longer runs\n";
+}
+
 std::string describe_pass(const RenderOptions& o) {
     if (o.view != "lit") return o.view + " view";
     if (o.method == "path") {
@@ -266,6 +273,7 @@ std::vector<NamedChannel> extra_channels(const GBuffer& gbuffer, const std::vect
 
 void run_render(const RenderOptions& options) {
     OutputFiles outputs = reserve_outputs(options.outputs);
+    report_stale_temporaries(outputs);
     StageTimer timer;
 
     Scene scene = timer.time("load", [&] {

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "image/temp_file.hpp"
+
 namespace clshade {
 
 struct Image {
@@ -40,7 +42,6 @@ struct WriteOptions {
 void write_image(const std::filesystem::path& path, const Image& image,
                  const WriteOptions& options = {});
 
-class TempFile;
 
 // Several outputs of one image, all or nothing. The constructor checks each path (format,
 // folder, not a directory) and creates its temporary file, so an unwritable output fails
@@ -53,6 +54,8 @@ public:
     OutputFiles(const OutputFiles&) = delete;
     OutputFiles& operator=(const OutputFiles&) = delete;
     void write(const Image& image, const WriteOptions& options = {});
+    // The stale temporaries of these outputs that reserving them removed (TempFile::stale).
+    std::vector<StaleTemporary> stale() const;
 
 private:
     std::vector<std::filesystem::path> paths_;

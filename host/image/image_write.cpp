@@ -139,6 +139,12 @@ OutputFiles::OutputFiles(const std::vector<std::filesystem::path>& paths) : path
 
 OutputFiles::~OutputFiles() = default;
 
+std::vector<StaleTemporary> OutputFiles::stale() const {
+    std::vector<StaleTemporary> all;
+    for (const auto& t : temporaries_) all.insert(all.end(), t->stale().begin(), t->stale().end());
+    return all;
+}
+
 void OutputFiles::write(const Image& image, const WriteOptions& options) {
     for (size_t i = 0; i < paths_.size(); ++i) write_image_file(paths_[i], temporaries_[i]->path(), image, options);
     for (auto& temp : temporaries_) temp->commit();

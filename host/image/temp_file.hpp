@@ -5,6 +5,7 @@
 #include <array>
 #include <atomic>
 #include <filesystem>
+#include <vector>
 
 namespace clshade {
 
@@ -25,18 +26,34 @@ private:
 };
 TemporaryRegistry& live_temporaries();
 
+// A temporary that a killed process left behind for `destination` (SIGKILL, a crash, a
+// power cut: nothing could remove it then).
+struct StaleTemporary {
+    std::filesystem::path path;
+    long pid = 0;  // the process that created it, no longer running
+};
+
+// Removes the stale temporaries of `destination` this user owns: files named as TempFile
+// names them, created on this host by a process that no longer exists, owned by this user.
+// Another running process's temporaries, other users' files and anything else are left alone.
+// Returns what was removed.
+std::vector<StaleTemporary> remove_stale_temporaries(const std::filesystem::path& destination);
+
 class TempFile {
 public:
-    // Creates an empty file with an unused name ".<stem>.tmp-<random><extension>" in
-    // destination's folder (the extension is kept because OpenImageIO chooses the format by
-    // it). Throws RuntimeError when the folder is missing or unwritable or the destination is
-    // a directory, so that callers can find this out before doing the work.
+    // Creates an empty file with an unused name ".<stem>.tmp-<host>-<pid>-<random><extension>"
+    // in destination's folder (the extension is kept because OpenImageIO chooses the format
+    // by it; host and pid let a later run tell a stale one). Throws RuntimeError when the
+    // folder is missing or unwritable or the destination is a directory, so that callers can
+    // find this out before doing the work. First removes the destination's stale temporaries
+    // (remove_stale_temporaries), which stale() then lists.
     explicit TempFile(const std::filesystem::path& destination);
     ~TempFile();
     TempFile(const TempFile&) = delete;
     TempFile& operator=(const TempFile&) = delete;
 
     const std::filesystem::path& path() const { return path_; }
+    const std::vector<StaleTemporary>& stale() const { return stale_; }
 
     // Renames the temporary file onto the destination (atomic on POSIX file systems).
     // Throws RuntimeError if that fails; the temporary file is then removed.
@@ -44,6 +61,7 @@ public:
 
 private:
     std::filesystem::path destination_, path_;
+    std::vector<StaleTemporary> stale_;
     bool committed_ = false;
 };
 
