@@ -34,6 +34,20 @@ find_package(GTest REQUIRED)               # libgtest-dev
 # Warnings on and fatal for project code only (dependencies come in as SYSTEM includes).
 set(CLSHADE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
 
+# --- Sanitizers and fuzzing (docs/RELIABILITY.md; scripts/sanitize.sh, scripts/fuzz.sh) -------
+# -DCLSHADE_SANITIZE=address,undefined instruments every target; the first report ends the
+# process (no recovery), and float-to-integer casts out of range are reported too.
+set(CLSHADE_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+if(CLSHADE_SANITIZE)
+  set(CLSHADE_SANITIZE_FLAGS -fsanitize=${CLSHADE_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  if(CLSHADE_SANITIZE MATCHES "undefined")
+    list(APPEND CLSHADE_SANITIZE_FLAGS -fsanitize=float-cast-overflow)
+  endif()
+  add_compile_options(${CLSHADE_SANITIZE_FLAGS})
+  add_link_options(${CLSHADE_SANITIZE_FLAGS})
+endif()
+option(CLSHADE_FUZZ "Build the loader's libFuzzer target fuzz/ (clang)" OFF)
+
 # --- Kernel sources embedded in the binary -------------------------------------------
 # Every file under kernels/ becomes a string in generated/embedded_kernels.cpp, so that
 # clshade runs from any folder. host/cl/kernel_sources.cpp resolves #include between them
@@ -81,3 +95,7 @@ target_link_libraries(clshade PRIVATE clshade_core)
 # --- Tests ----------------------------------------------------------------------------
 enable_testing()
 add_subdirectory(tests)
+
+if(CLSHADE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

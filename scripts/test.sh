@@ -3,6 +3,10 @@
 # present. PoCL exposes only its `pthread` driver unless told otherwise; its `basic`
 # driver (one work-item at a time, different code generation) is added so every kernel is
 # checked on two very different devices. Set POCL_DEVICES yourself to choose others.
+# Then, unless CLSHADE_QUICK=1, two more checks of bad input (docs/RELIABILITY.md): the
+# loader fuzzed for 60 s (scripts/fuzz.sh) and the host tests plus one kernel test per pass
+# under AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh). Together about
+# 7 more minutes on 2 cores, most of it building with clang into build-fuzz/ and build-sanitize/.
 # Run scripts/setup.sh first (it installs the packages and configures build/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,3 +21,8 @@ if [ ! -f build/CMakeCache.txt ]; then
 fi
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+
+if [ "${CLSHADE_QUICK:-0}" != 1 ]; then
+  scripts/fuzz.sh 60
+  scripts/sanitize.sh
+fi

@@ -39,6 +39,9 @@ struct LoadedFile {
 
 // gltf_read.cpp: reads .gltf/.glb with external files confined to the scene's folder.
 LoadedFile read_gltf(const std::filesystem::path& path, const Context& ctx);
+// The same for a file's bytes; external files are looked up in `folder` (absolute).
+LoadedFile read_gltf_bytes(const std::vector<unsigned char>& bytes, bool binary, const std::filesystem::path& folder,
+                           const Context& ctx);
 
 // gltf_json_checks.cpp: on the raw JSON, before tinygltf copies it: asset.version 2.x,
 // every extensionsRequired entry implemented, integer properties whole and in 0 .. 2^31 - 1.

@@ -285,12 +285,16 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
 
 }  // namespace
 
-Scene load_scene(const std::filesystem::path& path) {
-    const Context ctx{path.string()};
+namespace {
+
+// Validates and converts what read_gltf* returned; every failure becomes an InputError
+// naming the file.
+template <class Read>
+Scene load_with(const Context& ctx, const std::filesystem::path& source, Read read) {
     try {
-        const LoadedFile file = gltf::read_gltf(path, ctx);
+        const LoadedFile file = read();
         gltf::validate_model(file, ctx);
-        return SceneBuilder(file, ctx).build(path);
+        return SceneBuilder(file, ctx).build(source);
     } catch (const InputError&) {
         throw;
     } catch (const std::bad_alloc&) {
@@ -301,6 +305,21 @@ Scene load_scene(const std::filesystem::path& path) {
         // Nothing below should throw anything else; if it does, it is still bad input.
         ctx.fail(std::string("unexpected error while loading: ") + e.what());
     }
+}
+
+}  // namespace
+
+Scene load_scene(const std::filesystem::path& path) {
+    const Context ctx{path.string()};
+    return load_with(ctx, path, [&] { return gltf::read_gltf(path, ctx); });
+}
+
+Scene load_scene_from_memory(const std::vector<unsigned char>& bytes, SceneEncoding encoding,
+                             const std::filesystem::path& folder, const std::string& name) {
+    const Context ctx{name};
+    return load_with(ctx, std::filesystem::path(), [&] {
+        return gltf::read_gltf_bytes(bytes, encoding == SceneEncoding::Binary, std::filesystem::absolute(folder), ctx);
+    });
 }
 
 }  // namespace clshade

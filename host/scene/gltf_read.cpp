@@ -40,7 +40,6 @@ std::vector<unsigned char> read_file_bytes(const fs::path& path, const Context& 
     if (!fs::is_regular_file(status)) ctx.fail("not a regular file");
     const std::uintmax_t size = fs::file_size(path, ec);
     if (ec) ctx.fail("cannot determine the file size: " + ec.message());
-    if (size == 0) ctx.fail("file is empty");
     if (size > kMaxFileBytes) ctx.fail("file is too large (" + std::to_string(size) + " bytes)");
     std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
     std::ifstream in(path, std::ios::binary);
@@ -317,7 +316,16 @@ LoadedFile read_gltf(const fs::path& path, const Context& ctx) {
                  "' (expected .gltf or .glb)");
     }
     const std::vector<unsigned char> bytes = read_file_bytes(path, ctx);
+    std::error_code ec;
+    const fs::path folder = fs::absolute(path, ec).parent_path();
+    if (ec) ctx.fail("cannot resolve the scene's folder: " + ec.message());
+    return read_gltf_bytes(bytes, binary, folder, ctx);
+}
 
+LoadedFile read_gltf_bytes(const std::vector<unsigned char>& bytes, bool binary, const fs::path& folder,
+                           const Context& ctx) {
+    if (bytes.empty()) ctx.fail("file is empty");
+    if (bytes.size() > kMaxFileBytes) ctx.fail("file is too large (" + std::to_string(bytes.size()) + " bytes)");
     std::size_t json_offset = 0, json_size = bytes.size();
     if (binary) {
         std::tie(json_offset, json_size) = glb_json_chunk(bytes, ctx);
@@ -332,7 +340,7 @@ LoadedFile read_gltf(const fs::path& path, const Context& ctx) {
 
     Sandbox box;
     std::error_code ec;
-    box.root = fs::weakly_canonical(fs::absolute(path, ec).parent_path(), ec);
+    box.root = fs::weakly_canonical(folder, ec);
     if (ec) ctx.fail("cannot resolve the scene's folder: " + ec.message());
 
     tinygltf::TinyGLTF loader;

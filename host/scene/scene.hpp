@@ -99,6 +99,13 @@ struct FeatureSet {
 // anything malformed; never crashes or hangs on bad input.
 Scene load_scene(const std::filesystem::path& path);
 
+// The same for a file's bytes in memory (the fuzz target, fuzz/): JSON text or a GLB
+// container; external files are looked up in `folder`; `name` stands for the file in
+// messages. Scene::source stays empty.
+enum class SceneEncoding { Text, Binary };
+Scene load_scene_from_memory(const std::vector<unsigned char>& bytes, SceneEncoding encoding,
+                             const std::filesystem::path& folder, const std::string& name);
+
 FeatureSet features_of(const Scene& scene);
 
 // A camera that looks at the bounds from the front (+z side, slightly above) and
