@@ -17,11 +17,43 @@ std::string megabytes(uint64_t bytes) { return std::to_string(bytes >> 20) + " M
 
 }  // namespace
 
-ComputeContext::ComputeContext(const cl::Device& device) : device_(device), info_(describe(device)) {
+ComputeContext::ComputeContext(const cl::Device& device)
+    : ComputeContext(device, ProgramBinaryCache::from_environment()) {}
+
+ComputeContext::ComputeContext(const cl::Device& device, ProgramBinaryCache cache)
+    : device_(device), info_(describe(device)), cache_(std::move(cache)) {
     with_cl_errors([&] {
         context_ = cl::Context(device_);
         queue_ = cl::CommandQueue(context_, device_);
+        const cl::Platform platform(device_.getInfo<CL_DEVICE_PLATFORM>());
+        // Everything besides options and source that decides a binary.
+        cache_identity_ = "clshade program cache 1\ndevice: " + info_.name + "\ndevice version: " + info_.version +
+                          "\ndriver: " + device_.getInfo<CL_DRIVER_VERSION>() +
+                          "\nplatform: " + platform.getInfo<CL_PLATFORM_NAME>() + " " +
+                          platform.getInfo<CL_PLATFORM_VERSION>() + "\n";
     });
+}
+
+cl::Program ComputeContext::program_from_binary_cache(const std::string& key, const std::string& options) {
+    const std::optional<std::vector<unsigned char>> binary = cache_.load(key);
+    if (!binary) return {};
+    try {
+        cl::Program program(context_, std::vector<cl::Device>{device_}, cl::Program::Binaries{*binary});
+        program.build(std::vector<cl::Device>{device_}, options.c_str());
+        ++build_counts_.from_binary_cache;
+        return program;
+    } catch (const cl::Error&) {
+        return {};  // a binary the driver no longer accepts: build from source and replace it
+    }
+}
+
+void ComputeContext::store_in_binary_cache(const std::string& key, const cl::Program& program) {
+    try {
+        const auto binaries = program.getInfo<CL_PROGRAM_BINARIES>();
+        if (binaries.size() == 1) cache_.store(key, binaries[0]);
+    } catch (const cl::Error&) {
+        // a driver without binaries: nothing to keep
+    }
 }
 
 cl::Program ComputeContext::program(std::string_view name, const BuildConfig& config) {
@@ -34,6 +66,13 @@ cl::Program ComputeContext::program_from_text(const std::string& name, const std
     const std::string key = options + '\n' + text;
     if (auto found = programs_.find(key); found != programs_.end()) return found->second;
 
+    const std::string cache_key = cache_identity_ + "options: " + options + "\n" + text;
+    if (cache_.enabled()) {
+        if (cl::Program cached = program_from_binary_cache(cache_key, options); cached()) {
+            programs_.emplace(key, cached);
+            return cached;
+        }
+    }
     cl::Program program = with_cl_errors([&] { return cl::Program(context_, text); });
     try {
         program.build(std::vector<cl::Device>{device_}, options.c_str());
@@ -48,6 +87,8 @@ cl::Program ComputeContext::program_from_text(const std::string& name, const std
             throw KernelBuildError(name, info_.name, options, log);
         throw ClError(e.what(), e.err());
     }
+    ++build_counts_.from_source;
+    if (cache_.enabled()) store_in_binary_cache(cache_key, program);
     programs_.emplace(key, program);
     return program;
 }

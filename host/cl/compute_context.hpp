@@ -10,19 +10,29 @@
 #include "cl/cl_error.hpp"
 #include "cl/device.hpp"
 #include "cl/opencl.hpp"
+#include "cl/program_cache.hpp"
 
 namespace clshade {
 
 class ComputeContext {
 public:
+    // Built programs are kept in `cache` between runs (default: the one the environment
+    // names, ProgramBinaryCache::from_environment).
     explicit ComputeContext(const cl::Device& device);
+    ComputeContext(const cl::Device& device, ProgramBinaryCache cache);
 
     const cl::Device& device() const { return device_; }
     const DeviceInfo& info() const { return info_; }
     cl::Context& context() { return context_; }
     cl::CommandQueue& queue() { return queue_; }
+    const ProgramBinaryCache& binary_cache() const { return cache_; }
+    // How this context's programs were obtained so far (for stage timings and tests).
+    struct BuildCounts {
+        unsigned from_source = 0, from_binary_cache = 0;
+    };
+    const BuildCounts& build_counts() const { return build_counts_; }
 
-    // Builds (or returns from the cache) the embedded kernel file `name`, e.g.
+    // Builds (or returns from this context's programs, or from the binary cache) the embedded kernel file `name`, e.g.
     // "kernels/gbuffer_view.cl". Throws KernelBuildError with the log on failure.
     cl::Program program(std::string_view name, const BuildConfig& config = {});
 
@@ -48,6 +58,8 @@ public:
     void launch_1d(cl::Kernel& kernel, size_t count, size_t first);
 
 private:
+    cl::Program program_from_binary_cache(const std::string& key, const std::string& options);
+    void store_in_binary_cache(const std::string& key, const cl::Program& program);
     cl::Buffer upload_bytes(const void* data, size_t bytes, cl_mem_flags flags);
 
     cl::Device device_;
@@ -55,6 +67,9 @@ private:
     cl::Context context_;
     cl::CommandQueue queue_;
     std::map<std::string, cl::Program> programs_;  // key: options + '\n' + source
+    ProgramBinaryCache cache_;
+    BuildCounts build_counts_;
+    std::string cache_identity_;  // device, driver and platform: the binary cache key's prefix
 };
 
 // Sets consecutive buffer arguments of `kernel` from index `first` on; returns the next index.
