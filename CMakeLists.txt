@@ -14,6 +14,10 @@ find_package(OpenCL REQUIRED)              # ocl-icd-opencl-dev (+ pocl-opencl-i
 find_package(OpenCLHeaders REQUIRED)       # opencl-headers (needed by the C++ bindings' config)
 find_package(OpenCLHeadersCpp REQUIRED)    # opencl-clhpp-headers: CL/opencl.hpp
 find_package(glm REQUIRED)                 # libglm-dev
+find_package(OpenEXR REQUIRED)             # libopenexr-dev: EXR files
+find_package(PNG REQUIRED)                 # libpng-dev: PNG files
+# OpenImageIO only for the tests, as an independent reader of what clshade writes: linked
+# into clshade, Debian's OpenImageIO and its ~260 libraries cost 0.2 s per run before main().
 find_package(OpenImageIO REQUIRED)         # libopenimageio-dev
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include folders even
 # when OpenCV is not installed, which CMake rejects; drop include folders that don't exist.
@@ -85,7 +89,7 @@ target_compile_definitions(clshade_core PUBLIC
 target_compile_options(clshade_core PRIVATE ${CLSHADE_WARNINGS})
 target_compile_definitions(clshade_core PRIVATE CLSHADE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(clshade_core PUBLIC
-  OpenCL::OpenCL OpenCL::HeadersCpp glm::glm OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF
+  OpenCL::OpenCL OpenCL::HeadersCpp glm::glm OpenEXR::OpenEXR PNG::PNG TinyGLTF::TinyGLTF
   CLI11::CLI11 Threads::Threads)
 
 add_executable(clshade host/cli/main.cpp)

@@ -4,7 +4,7 @@ file(GLOB CLSHADE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 file(GLOB CLSHADE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(clshade_test_support STATIC ${CLSHADE_TEST_SUPPORT})
 target_include_directories(clshade_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(clshade_test_support PUBLIC clshade_core GTest::gtest)
+target_link_libraries(clshade_test_support PUBLIC clshade_core GTest::gtest OpenImageIO::OpenImageIO)
 target_compile_options(clshade_test_support PRIVATE ${CLSHADE_WARNINGS})
 target_compile_definitions(clshade_test_support PUBLIC
   CLSHADE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CLSHADE_BINARY="$<TARGET_FILE:clshade>")

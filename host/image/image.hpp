@@ -62,8 +62,10 @@ private:
     std::vector<std::unique_ptr<TempFile>> temporaries_;
 };
 
-// Reads any image OpenImageIO can read as linear float RGBA (PNG/JPEG are decoded from
-// sRGB). Throws InputError if the file cannot be read.
+// Reads an EXR or PNG file (told apart by content, not name) as linear float RGBA: EXR's
+// R, G, B, A (or grey from Y or its first channel; A is 1 where absent), PNG of any kind
+// converted to 8-bit sRGB RGBA by libpng and decoded. Throws InputError naming the file if
+// it cannot be read.
 Image read_image(const std::filesystem::path& path);
 
 struct ChannelError {

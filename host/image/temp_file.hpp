@@ -42,7 +42,7 @@ std::vector<StaleTemporary> remove_stale_temporaries(const std::filesystem::path
 class TempFile {
 public:
     // Creates an empty file with an unused name ".<stem>.tmp-<host>-<pid>-<random><extension>"
-    // in destination's folder (the extension is kept because OpenImageIO chooses the format
+    // in destination's folder (the extension is kept so that the format the name promises
     // by it; host and pid let a later run tell a stale one). Throws RuntimeError when the
     // folder is missing or unwritable or the destination is a directory, so that callers can
     // find this out before doing the work. First removes the destination's stale temporaries

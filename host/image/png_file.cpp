@@ -1,0 +1,129 @@
+// PNG files through libpng: 8-bit sRGB RGBA with an sRGB chunk and text metadata; read
+// through libpng's simplified API, which converts any PNG (grey, palette, 16-bit, gAMA) to
+// 8-bit sRGB RGBA, then decoded here to linear.
+#include <png.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+#include "image/image_codecs.hpp"
+#include "image/srgb.hpp"
+
+namespace clshade {
+namespace {
+
+uint8_t to_byte(float encoded) {
+    if (!(encoded > 0.0f)) return 0;  // also NaN: nothing sensible to show, so black
+    if (encoded >= 1.0f) return 255;
+    return uint8_t(std::lround(encoded * 255.0f));
+}
+
+// libpng reports errors by longjmp: the message is kept here, then the jump lands in
+// write_rows, where no object with a destructor is alive.
+struct PngError {
+    char message[256] = "unknown libpng error";
+};
+
+[[noreturn]] void on_png_error(png_structp png, png_const_charp message) {
+    auto* error = static_cast<PngError*>(png_get_error_ptr(png));
+    std::snprintf(error->message, sizeof error->message, "%s", message);
+    png_longjmp(png, 1);
+}
+
+void on_png_warning(png_structp, png_const_charp) {}
+
+// Writes 8-bit RGBA rows; returns false with `error` set on failure.
+bool write_rows(const char* file, uint32_t width, uint32_t height, const uint8_t* rgba, png_text* texts,
+                int text_count, PngError& error) {
+    std::FILE* out = std::fopen(file, "wb");
+    if (!out) {
+        std::snprintf(error.message, sizeof error.message, "%s", std::strerror(errno));
+        return false;
+    }
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_png_error, on_png_warning);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!png || !info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        std::fclose(out);
+        return false;
+    }
+    png_init_io(png, out);
+    png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    if (text_count > 0) png_set_text(png, info, texts, text_count);
+    png_write_info(png, info);
+    for (uint32_t y = 0; y < height; ++y) png_write_row(png, rgba + size_t(y) * width * 4);
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    if (std::fclose(out) != 0) {
+        std::snprintf(error.message, sizeof error.message, "%s", std::strerror(errno));
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+void write_png_file(const std::filesystem::path& destination, const std::filesystem::path& file,
+                    const Image& image, const WriteOptions& options) {
+    const size_t pixels = size_t(image.width) * image.height;
+    const float scale = std::exp2(options.exposure);
+    std::vector<uint8_t> bytes(pixels * 4);
+    for (size_t p = 0; p < pixels; ++p) {
+        for (int c = 0; c < 3; ++c) {
+            float v = image.rgba[p * 4 + size_t(c)] * scale;
+            v = v > 0.0f ? std::min(v, 1.0f) : 0.0f;  // NaN too goes to 0
+            bytes[p * 4 + size_t(c)] = to_byte(srgb_encode(v));
+        }
+        bytes[p * 4 + 3] = to_byte(image.rgba[p * 4 + 3]);  // alpha is linear coverage, not premultiplied
+    }
+    // Text chunks: keywords of 1-79 characters (PNG's rule; longer ones are cut).
+    std::vector<std::string> keys, values;
+    for (const auto& [name, value] : options.metadata) {
+        keys.push_back(name.substr(0, 79));
+        values.push_back(value);
+    }
+    std::vector<png_text> texts(keys.size());
+    for (size_t i = 0; i < keys.size(); ++i) {
+        texts[i].compression = PNG_TEXT_COMPRESSION_NONE;
+        texts[i].key = keys[i].data();
+        texts[i].text = values[i].data();
+        texts[i].text_length = values[i].size();
+    }
+    PngError error;
+    if (!write_rows(file.c_str(), image.width, image.height, bytes.data(), texts.data(), int(texts.size()), error))
+        throw RuntimeError("cannot write " + destination.string() + ": " + error.message);
+}
+
+Image read_png_file(const std::filesystem::path& path) {
+    png_image png;
+    std::memset(&png, 0, sizeof png);
+    png.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&png, path.c_str()))
+        throw InputError("cannot read image " + path.string() + ": " + png.message);
+    if (png.width == 0 || png.height == 0 || uint64_t(png.width) * png.height > kMaxImagePixels) {
+        png_image_free(&png);
+        throw InputError("cannot read image " + path.string() + ": unsupported size " + std::to_string(png.width) +
+                         "x" + std::to_string(png.height));
+    }
+    png.format = PNG_FORMAT_RGBA;  // 8-bit sRGB, alpha not premultiplied
+    std::vector<uint8_t> bytes(PNG_IMAGE_SIZE(png));
+    if (!png_image_finish_read(&png, nullptr, bytes.data(), 0, nullptr))
+        throw InputError("cannot read image " + path.string() + ": " + png.message);
+    Image image(png.width, png.height);
+    for (size_t i = 0; i < bytes.size(); ++i) {
+        const float v = float(bytes[i]) / 255.0f;
+        image.rgba[i] = i % 4 == 3 ? v : srgb_decode(v);
+    }
+    return image;
+}
+
+}  // namespace clshade
