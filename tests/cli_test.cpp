@@ -320,6 +320,37 @@ TEST(Cli, StaleTemporariesOfAKilledRunAreRemovedByTheNext) {
     EXPECT_TRUE(std::filesystem::exists(dir / "out.exr"));
 }
 
+// A scene with nothing that gives light (the Cornell box without its lamp, as most glTF
+// sample models are) is lit by a headlight by default, with a warning; --default-light none
+// renders it black, still with the warning; environment lights it from everywhere.
+TEST(Cli, SceneWithoutLightsGetsADefaultLightAndAWarning) {
+    test::TempDir dir;
+    std::ifstream in(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const std::string& key : {std::string("\"emissiveFactor\""), std::string("\"emissiveStrength\"")}) {
+        const size_t at = text.find(key);
+        ASSERT_NE(at, std::string::npos) << key;
+        text.replace(at, key.size(), "\"unused\"");  // no emission left: extras-style junk is ignored
+    }
+    const auto scene = dir.write("unlit.gltf", text);
+    auto mean_red = [&](const std::string& arguments) {
+        auto r = run_clshade("render " + quoted(scene) + " --width 32 --height 32 " + arguments + " -o " +
+                             quoted(dir / "out.exr"));
+        EXPECT_EQ(r.status, 0) << r.output;
+        EXPECT_NE(r.output.find("has no lights, no emissive materials and no ambient light"), std::string::npos)
+            << r.output;
+        const Image image = read_image(dir / "out.exr");
+        double sum = 0;
+        for (size_t i = 0; i < image.rgba.size(); i += 4) sum += image.rgba[i];
+        return sum / double(image.width * image.height);
+    };
+    EXPECT_GT(mean_red(""), 0.05);
+    EXPECT_GT(mean_red("--method path --spp 4"), 0.02);
+    EXPECT_GT(mean_red("--default-light environment"), 0.05);
+    EXPECT_GT(mean_red("--default-light environment --method path --spp 4"), 0.05);
+    EXPECT_EQ(mean_red("--default-light none"), 0.0);
+}
+
 TEST(Cli, NoOpenClDeviceIsAClearError) {
     test::TempDir dir;  // an ICD vendor folder with no driver in it
     for (const char* command : {"devices", "render -o out.png"}) {

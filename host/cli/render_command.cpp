@@ -22,6 +22,7 @@
 #include "passes/progressive.hpp"
 #include "reference/direct_lighting_reference.hpp"
 #include "raster/gbuffer.hpp"
+#include "scene/default_light.hpp"
 #include "scene/scene.hpp"
 
 namespace clshade {
@@ -52,6 +53,7 @@ struct RenderOptions {
     uint32_t min_spp = 16;
     uint32_t aa = 1;  // direct pass: sub-pixel positions averaged
     std::vector<float> environment;
+    std::string default_light = "headlight";
     std::vector<std::string> aovs;
     float exposure = 0;
     std::vector<float> ambient;
@@ -271,6 +273,33 @@ std::vector<NamedChannel> extra_channels(const GBuffer& gbuffer, const std::vect
     return channels;
 }
 
+// A scene with nothing that gives light would render black: light it as --default-light
+// says and say so on stderr (the path tracer's --environment counts as light).
+void light_if_unlit(Scene& scene, RenderOptions& options) {
+    const bool path = options.view == "lit" && options.method == "path";
+    const bool environment = path && !options.environment.empty() &&
+                             *std::max_element(options.environment.begin(), options.environment.end()) > 0;
+    if (options.view != "lit" || has_light_sources(scene) || environment) return;
+    const DefaultLight light = parse_default_light(options.default_light);
+    const std::string name = options.scene.empty() ? std::string("the default scene") : options.scene;
+    std::cerr << "clshade: warning: " << name << " has no lights, no emissive materials and no ambient light; ";
+    switch (light) {
+    case DefaultLight::None:
+        std::cerr << "rendering it unlit, as --default-light none asks\n";
+        return;
+    case DefaultLight::Headlight:
+        std::cerr << "adding a headlight (white, intensity 1, along the view; --default-light none|headlight|environment)\n";
+        scene.lights.push_back(headlight(scene.camera));
+        return;
+    case DefaultLight::Environment:
+        std::cerr << "lighting it by a uniform environment of 1 (" << (path ? "--environment 1" : "ambient 1")
+                  << "; --default-light none|headlight|environment)\n";
+        if (path) options.environment = {1.0f};
+        else scene.ambient = glm::vec3(1.0f);
+        return;
+    }
+}
+
 void run_render(const RenderOptions& options) {
     OutputFiles outputs = reserve_outputs(options.outputs);
     report_stale_temporaries(outputs);
@@ -280,6 +309,8 @@ void run_render(const RenderOptions& options) {
         return load_scene(options.scene.empty() ? default_scene_path() : std::filesystem::path(options.scene));
     });
     if (!options.ambient.empty()) scene.ambient = colour_of(options.ambient);
+    RenderOptions lit_options = options;
+    light_if_unlit(scene, lit_options);
 
     ComputeContext compute(choose_device(options.device));
     const bool path = options.view == "lit" && options.method == "path";
@@ -306,7 +337,7 @@ void run_render(const RenderOptions& options) {
     Image image, variance, samples;
     WriteOptions write_options;
     if (path)
-        image = render_path_traced(options, scene, compute, device_gbuffer, timer, variance, samples,
+        image = render_path_traced(lit_options, scene, compute, device_gbuffer, timer, variance, samples,
                                    write_options.metadata);
     else
         image = render_direct_or_view(options, scene, gbuffer, compute, device_gbuffer, lighting, occluders, timer);
@@ -381,6 +412,12 @@ Command add_render_command(CLI::App& app) {
     render->add_option("--sampler", options->sampler,
                        "Path tracing: sobol (Owen-scrambled, stratified) or independent (Philox) sample values")
         ->check(CLI::IsMember({"sobol", "independent"}))
+        ->capture_default_str();
+    render->add_option("--default-light", options->default_light,
+                       "Light for a scene with no lights, emission or ambient light (a warning says when it is used): "
+                       "headlight (a directional light along the view), environment (uniform: ambient 1, or the path "
+                       "tracer's --environment 1) or none")
+        ->check(CLI::IsMember({"none", "headlight", "environment"}))
         ->capture_default_str();
     render->add_option("--bvh", options->bvh,
                        "Path tracing: the hierarchy rays walk, wide (8 boxes per vector test) or binary (the first "

@@ -1,0 +1,28 @@
+// What a scene gets when nothing in it gives light (no punctual light, no emissive material,
+// no ambient term): glTF sample models mostly carry none, and rendered as they are they came
+// out as black silhouettes with no word of why. Sample viewers light such scenes by default;
+// clshade does too, and says so.
+#pragma once
+
+#include <string>
+
+#include "scene/scene.hpp"
+
+namespace clshade {
+
+// none: render unlit (black); headlight: a white directional light of intensity 1 along the
+// camera's viewing direction (every surface facing the camera is lit, as in viewers'
+// "headlight" mode); environment: uniform light from everywhere, as the direct pass's
+// ambient term (ambient 1) or the path tracer's environment (radiance 1).
+enum class DefaultLight { None, Headlight, Environment };
+
+DefaultLight parse_default_light(const std::string& name);  // InputError for other names
+std::string to_string(DefaultLight light);
+
+// True when the scene has a punctual light, an emissive material or an ambient term.
+bool has_light_sources(const Scene& scene);
+
+// The headlight for `camera`: directional, white, intensity 1, travelling along the view.
+Light headlight(const Camera& camera);
+
+}  // namespace clshade
