@@ -351,6 +351,89 @@ TEST(Cli, SceneWithoutLightsGetsADefaultLightAndAWarning) {
     EXPECT_EQ(mean_red("--default-light none"), 0.0);
 }
 
+// Parts of a frame's samples (render --sample-range) merge into the frame one process
+// renders with the same seed and sample count. The single process sums each pixel's samples
+// in float with Kahan compensation (error <= 2 eps of the sum); each part does the same,
+// and merge adds the parts in double: with the final float roundings, 8 eps of the pixel
+// (eps = 2^-24) bounds the difference. A part that is the whole range is the same frame,
+// bit for bit.
+constexpr double merge_relative_tolerance = 8.0 / (1 << 24);
+
+TEST(Cli, SampleRangesMergeToTheSingleProcessFrame) {
+    test::TempDir dir;
+    const std::string common = "render " + quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf") +
+                               " --method path --width 24 --height 24 --seed 5 --bounces 4 ";
+    auto run = [&](const std::string& arguments) {
+        auto r = run_clshade(arguments);
+        EXPECT_EQ(r.status, 0) << arguments << "\n" << r.output;
+        return r;
+    };
+    run(common + "--spp 7 -o " + quoted(dir / "full.exr"));
+    run(common + "--sample-range 0:7 -o " + quoted(dir / "whole.exr"));
+    run(common + "--sample-range 0:3 -o " + quoted(dir / "a.exr"));
+    run(common + "--sample-range 3:7 -o " + quoted(dir / "b.exr"));
+    auto merged = run("merge " + quoted(dir / "b.exr") + " " + quoted(dir / "a.exr") + " -o " + quoted(dir / "m.exr") +
+                      " -o " + quoted(dir / "m.png"));
+    EXPECT_NE(merged.output.find("merged 2 parts: samples 0:3,3:7 (7 per pixel)"), std::string::npos)
+        << merged.output;
+    const Image full = read_image(dir / "full.exr"), whole = read_image(dir / "whole.exr"),
+                m = read_image(dir / "m.exr");
+    EXPECT_EQ(whole.rgba, full.rgba);
+    ASSERT_EQ(m.rgba.size(), full.rgba.size());
+    size_t lit = 0;
+    for (size_t i = 0; i < full.rgba.size(); ++i) {
+        ASSERT_LE(std::abs(double(m.rgba[i]) - full.rgba[i]), merge_relative_tolerance * std::abs(full.rgba[i]))
+            << "value " << i << ": merged " << m.rgba[i] << ", single process " << full.rgba[i];
+        lit += full.rgba[i] > 0;
+    }
+    EXPECT_GT(lit, full.rgba.size() / 2);
+    EXPECT_TRUE(std::filesystem::exists(dir / "m.png"));
+    // A merged frame is a partial frame again.
+    run(common + "--sample-range 7:9 -o " + quoted(dir / "c.exr"));
+    auto again = run("merge " + quoted(dir / "m.exr") + " " + quoted(dir / "c.exr") + " -o " + quoted(dir / "m9.exr"));
+    EXPECT_NE(again.output.find("samples 0:3,3:7,7:9 (9 per pixel)"), std::string::npos) << again.output;
+}
+
+TEST(Cli, MismatchedOrOverlappingPartsAreRefused) {
+    test::TempDir dir;
+    const std::string scene = quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
+    auto part = [&](const std::string& name, const std::string& arguments) {
+        auto r = run_clshade("render " + scene + " --method path --height 16 " + arguments + " -o " +
+                             quoted(dir / name));
+        EXPECT_EQ(r.status, 0) << r.output;
+    };
+    part("a.exr", "--width 16 --seed 1 --sample-range 0:2");
+    part("overlap.exr", "--width 16 --seed 1 --sample-range 1:3");
+    part("seed.exr", "--width 16 --seed 2 --sample-range 2:4");
+    part("size.exr", "--width 17 --seed 1 --sample-range 2:4");
+    part("bounces.exr", "--width 16 --seed 1 --sample-range 2:4 --bounces 2");
+    part("whole.exr", "--width 16 --seed 1 --spp 2");
+    const std::vector<std::pair<std::string, std::string>> bad = {
+        {"overlap.exr", "overlap samples 0:2"},
+        {"seed.exr", "seed 2 instead of 1"},
+        {"size.exr", "is 17x16 but"},
+        {"bounces.exr", "bounces 2 instead of 5"},
+        {"whole.exr", "is not a partial frame"},
+    };
+    for (const auto& [file, words] : bad) {
+        auto r = run_clshade("merge " + quoted(dir / "a.exr") + " " + quoted(dir / file) + " -o " +
+                             quoted(dir / "never.exr"));
+        EXPECT_EQ(r.status, 2) << file << "\n" << r.output;
+        EXPECT_NE(r.output.find(words), std::string::npos) << file << "\n" << r.output;
+        EXPECT_FALSE(std::filesystem::exists(dir / "never.exr")) << file;
+    }
+    for (const auto& [arguments, words] : std::vector<std::pair<std::string, std::string>>{
+             {"--method path --sample-range 3:3 -o x.exr", "must have A < B"},
+             {"--method path --sample-range 3 -o x.exr", "is not A:B"},
+             {"--sample-range 0:2 -o x.exr", "needs --method path"},
+             {"--method path --sample-range 0:2 -o x.png", "written as .exr"},
+             {"--method path --sample-range 0:2 --noise-threshold 0.1 -o x.exr", "fixed amount of work"}}) {
+        auto r = run_clshade("render " + scene + " --width 8 --height 8 " + arguments);
+        EXPECT_EQ(r.status, 2) << arguments << "\n" << r.output;
+        EXPECT_NE(r.output.find(words), std::string::npos) << arguments << "\n" << r.output;
+    }
+}
+
 TEST(Cli, NoOpenClDeviceIsAClearError) {
     test::TempDir dir;  // an ICD vendor folder with no driver in it
     for (const char* command : {"devices", "render -o out.png"}) {

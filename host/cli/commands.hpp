@@ -18,5 +18,6 @@ Command add_render_command(CLI::App& app);
 Command add_devices_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_merge_command(CLI::App& app);
 
 }  // namespace clshade

@@ -1,12 +1,15 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "bvh/bvh.hpp"
 #include "cl/compute_context.hpp"
+#include "cl/program_cache.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_checks.hpp"
 #include "cli/default_scene.hpp"
@@ -23,6 +26,7 @@
 #include "reference/direct_lighting_reference.hpp"
 #include "raster/gbuffer.hpp"
 #include "scene/default_light.hpp"
+#include "stochastic/partial_frame.hpp"
 #include "scene/scene.hpp"
 
 namespace clshade {
@@ -54,6 +58,7 @@ struct RenderOptions {
     uint32_t aa = 1;  // direct pass: sub-pixel positions averaged
     std::vector<float> environment;
     std::string default_light = "headlight";
+    std::string sample_range;  // "A:B": only samples A .. B-1, written as a partial frame
     std::vector<std::string> aovs;
     float exposure = 0;
     std::vector<float> ambient;
@@ -159,9 +164,36 @@ PixelFilter filter_of(const RenderOptions& o) {
 }
 
 // The stochastic pass, progressively, until --spp samples, --time-limit or Ctrl-C.
+// What must be equal for partial frames to belong together (clshade merge checks it).
+std::vector<std::pair<std::string, std::string>> frame_settings(const RenderOptions& o, const Scene& scene,
+                                                                const PathTraceSettings& settings) {
+    const std::filesystem::path file = o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene);
+    std::ifstream in(file, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes.data(), bytes.size())));
+    auto triple = [](glm::vec3 v) {
+        return std::to_string(v.r) + "," + std::to_string(v.g) + "," + std::to_string(v.b);
+    };
+    std::vector<std::pair<std::string, std::string>> s = {
+        {"scene", file.filename().string() + " (" + std::to_string(bytes.size()) + " bytes, FNV-1a " + hash + ")"},
+        {"size", std::to_string(o.width) + "x" + std::to_string(o.height)},
+        {"seed", std::to_string(o.seed)},
+        {"model", o.model},
+        {"bounces", std::to_string(o.bounces)},
+        {"sampler", o.sampler},
+        {"filter", settings.filter ? o.filter + " " + std::to_string(settings.filter->width) : "none"},
+        {"environment", triple(settings.environment)},
+        {"ambient", triple(scene.ambient)},
+        {"lights", std::to_string(scene.lights.size())},
+        {"fast math", o.fast_math ? "on" : "off"},
+    };
+    return s;
+}
+
 Image render_path_traced(const RenderOptions& options, const Scene& scene, ComputeContext& compute,
                          const DeviceGBuffer& gbuffer, StageTimer& timer, Image& variance, Image& samples,
-                         std::vector<std::pair<std::string, std::string>>& metadata) {
+                         std::vector<std::pair<std::string, std::string>>& metadata, PartialFrame* partial) {
     PathTraceSettings settings;
     settings.model = parse_model(options.model);
     settings.seed = options.seed;
@@ -178,6 +210,12 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     timer.time("build", [&] { tracer.build(); });
     ProgressiveOptions progressive;
     progressive.samples = options.spp;
+    SampleRange range{0, options.spp};
+    if (partial) {
+        range = parse_sample_range(options.sample_range);
+        tracer.start_at_sample(range.first);
+        progressive.samples = range.end - range.first;
+    }
     progressive.time_limit = options.time_limit;
     progressive.target_error = options.target_error;
     progressive.adaptive.noise_threshold = options.noise_threshold;
@@ -210,6 +248,11 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     return timer.time("readback", [&] {
         variance = tracer.sample_variance();
         samples = tracer.sample_counts();
+        if (partial) {
+            // An interrupted part holds the samples it reached: its range says so.
+            const SampleRange done{range.first, range.first + result.samples};
+            *partial = partial_frame_of(tracer.statistics(), done, frame_settings(options, scene, settings));
+        }
         return tracer.mean(background);
     });
 }
@@ -336,9 +379,11 @@ void run_render(const RenderOptions& options) {
     const Bvh* occluders = options.shadows ? &bvh : nullptr;
     Image image, variance, samples;
     WriteOptions write_options;
+    PartialFrame partial;
+    const bool part = path && !options.sample_range.empty();
     if (path)
         image = render_path_traced(lit_options, scene, compute, device_gbuffer, timer, variance, samples,
-                                   write_options.metadata);
+                                   write_options.metadata, part ? &partial : nullptr);
     else
         image = render_direct_or_view(options, scene, gbuffer, compute, device_gbuffer, lighting, occluders, timer);
     if (options.reference) {
@@ -350,6 +395,12 @@ void run_render(const RenderOptions& options) {
 
     write_options.exposure = options.exposure;
     write_options.extra_channels = extra_channels(gbuffer, options.aovs, variance, samples);
+    if (part) {
+        WriteOptions partial_options = partial_write_options(partial);
+        for (auto& channel : partial_options.extra_channels) write_options.extra_channels.push_back(std::move(channel));
+        for (auto& entry : partial_options.metadata) write_options.metadata.push_back(std::move(entry));
+        std::cout << "partial frame: samples " << to_string(partial.ranges) << " (merge the parts with clshade merge)\n";
+    }
     reassert_signal_actions();  // a signal while writing removes the temporaries
     timer.time("write", [&] { outputs.write(image, write_options); });
 
@@ -419,6 +470,9 @@ Command add_render_command(CLI::App& app) {
                        "tracer's --environment 1) or none")
         ->check(CLI::IsMember({"none", "headlight", "environment"}))
         ->capture_default_str();
+    render->add_option("--sample-range", options->sample_range,
+                       "Path tracing: render only samples A to B-1 of every pixel (A:B) and write them as a partial "
+                       "frame (.exr) for clshade merge; parts of one frame can render anywhere (docs/SCALING.md)");
     render->add_option("--bvh", options->bvh,
                        "Path tracing: the hierarchy rays walk, wide (8 boxes per vector test) or binary (the first "
                        "kernels, for comparison); the same image either way")
@@ -485,6 +539,17 @@ Command add_render_command(CLI::App& app) {
             throw InputError("--reference compares the plain direct pass; leave out --aa");
         if (options->filter_width > 0 && options->filter == "none")
             throw InputError("--filter-width needs a pixel filter (--filter box, gaussian or blackman-harris)");
+        if (!options->sample_range.empty()) {
+            parse_sample_range(options->sample_range);
+            if (!path) throw InputError("--sample-range renders a part of a path-traced frame: it needs --method path");
+            if (adaptive || options->time_limit > 0)
+                throw InputError("--sample-range is a fixed amount of work: leave out --noise-threshold, "
+                                 "--target-error and --time-limit");
+            for (const auto& output : options->outputs)
+                if (lower_extension(output) != ".exr")
+                    throw InputError("output " + output + ": a partial frame (--sample-range) is written as .exr "
+                                     "(combine parts with clshade merge)");
+        }
         if (options->reference && (options->view != "lit" || options->method != "direct"))
             throw InputError("--reference compares the direct-lighting pass; use it with --view lit --method direct");
         run_render(*options);

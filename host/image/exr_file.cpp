@@ -106,4 +106,38 @@ Image read_exr_file(const std::filesystem::path& path) {
     }
 }
 
+ExrContents read_exr_contents(const std::filesystem::path& path) {
+    use_every_core();
+    try {
+        Imf::InputFile in(path.c_str());
+        const Imath::Box2i window = in.header().dataWindow();
+        const int64_t width = int64_t(window.max.x) - window.min.x + 1, height = int64_t(window.max.y) - window.min.y + 1;
+        if (width <= 0 || height <= 0 || uint64_t(width) * uint64_t(height) > kMaxImagePixels)
+            throw InputError("cannot read image " + path.string() + ": unsupported size " + std::to_string(width) +
+                             "x" + std::to_string(height));
+        ExrContents contents;
+        contents.width = static_cast<uint32_t>(width);
+        contents.height = static_cast<uint32_t>(height);
+        const size_t pixels = size_t(width) * size_t(height);
+        Imf::FrameBuffer frame;
+        for (auto c = in.header().channels().begin(); c != in.header().channels().end(); ++c)
+            contents.channels.emplace_back(c.name(), std::vector<float>(pixels));
+        for (auto& [name, values] : contents.channels) {
+            char* base = reinterpret_cast<char*>(values.data()) -
+                         (int64_t(window.min.x) + int64_t(window.min.y) * width) * int64_t(sizeof(float));
+            frame.insert(name, Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * size_t(width)));
+        }
+        in.setFrameBuffer(frame);
+        in.readPixels(window.min.y, window.max.y);
+        for (auto a = in.header().begin(); a != in.header().end(); ++a)
+            if (const auto* text = dynamic_cast<const Imf::StringAttribute*>(&a.attribute()))
+                contents.metadata.emplace_back(a.name(), text->value());
+        return contents;
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw InputError("cannot read image " + path.string() + ": " + e.what());
+    }
+}
+
 }  // namespace clshade

@@ -68,6 +68,14 @@ private:
 // it cannot be read.
 Image read_image(const std::filesystem::path& path);
 
+// Every channel of an EXR file by name, and its string attributes (partial frames).
+struct ExrContents {
+    uint32_t width = 0, height = 0;
+    std::vector<std::pair<std::string, std::vector<float>>> channels;
+    std::vector<std::pair<std::string, std::string>> metadata;
+};
+ExrContents read_exr_contents(const std::filesystem::path& path);  // InputError naming the file
+
 struct ChannelError {
     double max_abs = 0;   // max |a - b|
     double rmse = 0;      // sqrt(mean (a - b)^2)

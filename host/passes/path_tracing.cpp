@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 
 #include "cl/shared_layout.hpp"
@@ -149,13 +150,18 @@ void PathTracer::add_samples(uint32_t samples) {
         throw InputError("at most " + std::to_string(CLS_MAX_SAMPLES) +
                          " samples per pixel (the per-pixel sums are sized for that many)");
     params_.count = static_cast<uint32_t>(live_count_);
-    params_.sample_begin = samples_done_;
+    params_.sample_begin = first_sample_ + samples_done_;
     params_.sample_count = samples;
     with_cl_errors([&] { kernel_.setArg(0, params_); });
     compute_.launch_1d(kernel_, live_count_);
     // Every live pixel has had the same samples so far: those stopped earlier stay behind.
     for (uint32_t slot : live_slots_) statistics_.samples[slot] += samples;
     samples_done_ += samples;
+}
+
+void PathTracer::start_at_sample(uint32_t first) {
+    if (samples_done_ > 0) throw std::logic_error("start_at_sample after samples were added");
+    first_sample_ = first;
 }
 
 void PathTracer::finish() {
@@ -166,11 +172,16 @@ const PixelStatistics& PathTracer::statistics() {
     const size_t slots = statistics_.size();
     statistics_.sum.resize(slots);
     statistics_.squares.resize(slots);
+    statistics_.sum_compensation.resize(slots);
+    statistics_.squares_compensation.resize(slots);
+    const size_t bytes = slots * sizeof(cl_float4);
     if (slots)
         with_cl_errors([&] {
-            compute_.queue().enqueueReadBuffer(sum_, CL_FALSE, 0, slots * sizeof(cl_float4), statistics_.sum.data());
-            compute_.queue().enqueueReadBuffer(squares_, CL_TRUE, 0, slots * sizeof(cl_float4),
-                                               statistics_.squares.data());
+            compute_.queue().enqueueReadBuffer(sum_, CL_FALSE, 0, bytes, statistics_.sum.data());
+            compute_.queue().enqueueReadBuffer(sum_compensation_, CL_FALSE, 0, bytes, statistics_.sum_compensation.data());
+            compute_.queue().enqueueReadBuffer(squares_compensation_, CL_FALSE, 0, bytes,
+                                               statistics_.squares_compensation.data());
+            compute_.queue().enqueueReadBuffer(squares_, CL_TRUE, 0, bytes, statistics_.squares.data());
         });
     return statistics_;
 }

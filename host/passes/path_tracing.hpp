@@ -26,6 +26,10 @@ public:
     void finish();
     // Samples of the live pixels: the most any pixel has.
     uint32_t samples_done() const { return samples_done_; }
+    // Sample indices start here instead of 0 (a part of a frame: --sample-range); only
+    // before the first add_samples.
+    void start_at_sample(uint32_t first);
+    uint32_t first_sample() const { return first_sample_; }
 
     // The pixels sampled (image index y * width + x per slot): the whole frame with a pixel
     // filter, the G-buffer's covered pixels without.
@@ -59,6 +63,7 @@ private:
     std::vector<uint32_t> live_slots_;  // host copy of the work list
     size_t live_count_ = 0;
     uint32_t samples_done_ = 0;
+    uint32_t first_sample_ = 0;
 };
 
 }  // namespace clshade

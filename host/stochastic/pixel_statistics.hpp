@@ -17,6 +17,8 @@ struct PixelStatistics {
     // Per slot: sum of radiance (RGB) and of coverage (A); sum of squared radiance (RGB) and
     // of squared luminance (A).
     std::vector<std::array<float, 4>> sum, squares;
+    // Their Kahan compensations (the sum is sum - compensation), where read back (else empty).
+    std::vector<std::array<float, 4>> sum_compensation, squares_compensation;
     // The sums hold values times this (the kernel's CLS_SUM_SCALE, so that they cannot
     // overflow); the estimates below divide it out.
     double sum_scale = 1.0;
