@@ -18,6 +18,7 @@
 
 #include "common/error.hpp"
 #include "raster/gbuffer.hpp"
+#include "scene/procedural.hpp"
 
 namespace clshade {
 namespace {
@@ -313,12 +314,33 @@ TEST(Projection, MatchesGlmPerspective) {
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) EXPECT_FLOAT_EQ(got[c][r], expected[c][r]);
 
+    // A file camera's aspectRatio never stretches the picture: the image's 4:3 decides.
     camera.zfar = 0.0f;
-    camera.aspect = 2.0f;  // overrides the image's 4:3
-    expected = glm::infinitePerspective(0.7f, 2.0f, 0.1f);
+    camera.aspect = 2.0f;
+    expected = glm::infinitePerspective(0.7f, 640.0f / 480.0f, 0.1f);
     got = projection_matrix(camera, 640, 480);
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) EXPECT_FLOAT_EQ(got[c][r], expected[c][r]);
+}
+
+// A sphere in front of a camera whose file says aspectRatio 1, rendered 2:1: it stays round
+// (as many pixels across as down), where applying the 1:1 to the 2:1 image stretched it 2x.
+TEST(Projection, FileAspectRatioNeverStretchesThePicture) {
+    Scene scene;
+    scene.materials = {Material{}};
+    append_uv_sphere(scene, glm::vec3(0), 1.0f, 64, 32, 0);
+    Camera camera = look_at({0, 0, 6}, {0, 0, 0}, {0, 1, 0}, 0.6f, 0.1f, 50.0f);
+    camera.aspect = 1.0f;
+    const uint32_t width = 200, height = 100;
+    GBuffer g = rasterize(scene, camera, width, height);
+    uint32_t x0 = width, x1 = 0, y0 = height, y1 = 0;
+    for (uint32_t p : g.pixel) {
+        x0 = std::min(x0, p % width), x1 = std::max(x1, p % width);
+        y0 = std::min(y0, p / width), y1 = std::max(y1, p / width);
+    }
+    ASSERT_GT(g.covered(), 100u);
+    // The disc's extents in whole pixels: equal to within the one pixel edge coverage can add.
+    EXPECT_NEAR(double(x1 - x0), double(y1 - y0), 1.0) << "across " << x1 - x0 << ", down " << y1 - y0;
 }
 
 // The grid camera looks down at the plane z = 0 from above so that the grid (which

@@ -39,7 +39,7 @@ BuildConfig trace_build_config(const FeatureSet& features, const PathTraceSettin
 void set_camera_rays(ClsTraceParams& p, const Camera& camera, uint32_t width, uint32_t height) {
     const glm::dmat4 to_world = glm::inverse(glm::dmat4(camera.view));
     const glm::dvec3 right(to_world[0]), up(to_world[1]), forward = -glm::dvec3(to_world[2]);
-    const double aspect = camera.aspect > 0.0f ? double(camera.aspect) : double(width) / double(height);
+    const double aspect = double(width) / double(height);  // as projection_matrix: the image's shape
     const double half_height = std::tan(0.5 * double(camera.yfov)), half_width = half_height * aspect;
     const glm::dvec3 corner = forward - half_width * right + half_height * up;
     const glm::dvec3 step_x = (2 * half_width / width) * right, step_y = (-2 * half_height / height) * up;

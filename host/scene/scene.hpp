@@ -51,7 +51,8 @@ struct Camera {
     glm::mat4 view{1.0f};
     glm::vec3 position{0.0f};  // world-space eye position
     float yfov = 0.8f;         // radians
-    float aspect = 0.0f;       // width/height; 0: take it from the image size
+    float aspect = 0.0f;       // the file's aspectRatio (0: none), kept for information: the image's
+                               // --width/--height decide the projection, so nothing is stretched
     float znear = 0.01f;
     float zfar = 0.0f;         // 0: infinite
 };
