@@ -87,7 +87,8 @@ target_compile_definitions(clshade_core PUBLIC
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS
   CL_TARGET_OPENCL_VERSION=120 GLM_FORCE_CXX17)
 target_compile_options(clshade_core PRIVATE ${CLSHADE_WARNINGS})
-target_compile_definitions(clshade_core PRIVATE CLSHADE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(clshade_core PRIVATE CLSHADE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           CLSHADE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(clshade_core PUBLIC
   OpenCL::OpenCL OpenCL::HeadersCpp glm::glm OpenEXR::OpenEXR PNG::PNG TinyGLTF::TinyGLTF
   CLI11::CLI11 Threads::Threads)

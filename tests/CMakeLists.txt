@@ -7,7 +7,8 @@ target_include_directories(clshade_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(clshade_test_support PUBLIC clshade_core GTest::gtest OpenImageIO::OpenImageIO)
 target_compile_options(clshade_test_support PRIVATE ${CLSHADE_WARNINGS})
 target_compile_definitions(clshade_test_support PUBLIC
-  CLSHADE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CLSHADE_BINARY="$<TARGET_FILE:clshade>")
+  CLSHADE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CLSHADE_BINARY="$<TARGET_FILE:clshade>"
+  CLSHADE_VERSION_FOR_TESTS="${PROJECT_VERSION}")
 
 foreach(src IN LISTS CLSHADE_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)

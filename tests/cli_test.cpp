@@ -434,6 +434,62 @@ TEST(Cli, MismatchedOrOverlappingPartsAreRefused) {
     }
 }
 
+// Every output says how it was made, in EXR header attributes that oiiotool --info -v shows.
+TEST(Cli, EveryRenderRecordsHowItWasMade) {
+    test::TempDir dir;
+    for (const std::string& method : {std::string("direct"), std::string("path")}) {
+        SCOPED_TRACE(method);
+        auto r = run_clshade("render --width 24 --height 16 --method " + method + " --spp 3 -o " +
+                             quoted(dir / "out.exr"));
+        ASSERT_EQ(r.status, 0) << r.output;
+        auto in = OIIO::ImageInput::open((dir / "out.exr").string());
+        ASSERT_TRUE(in);
+        auto attribute = [&](const char* name) { return in->spec().get_string_attribute(name); };
+        EXPECT_EQ(attribute("clshade:version"), CLSHADE_VERSION_FOR_TESTS);
+        EXPECT_NE(attribute("clshade:scene").find("default.gltf"), std::string::npos);
+        EXPECT_EQ(attribute("clshade:model"), "blinn-phong");
+        EXPECT_EQ(attribute("clshade:interrupted"), "no");
+        EXPECT_FALSE(attribute("clshade:device").empty());
+        EXPECT_FALSE(attribute("clshade:pass").empty());
+        EXPECT_GT(std::stod(attribute("clshade:render_seconds")), 0.0);
+        if (method == "path") {
+            EXPECT_EQ(attribute("clshade:samples_per_pixel"), "3 of 3 asked for");
+            EXPECT_EQ(attribute("clshade:seed"), "1");
+            EXPECT_EQ(attribute("clshade:normalization"), "physical");
+        } else {
+            EXPECT_EQ(attribute("clshade:shading"), "fragment");
+        }
+    }
+}
+
+// A PNG is opaque over black unless asked otherwise (viewers showed the transparent
+// background white); an EXR keeps alpha = coverage; --background composites every output.
+TEST(Cli, PngIsOpaqueByDefaultAndBackgroundComposites) {
+    test::TempDir dir;
+    auto render = [&](const std::string& arguments) {
+        auto r = run_clshade("render --width 48 --height 27 " + arguments);
+        EXPECT_EQ(r.status, 0) << arguments << "\n" << r.output;
+    };
+    render("-o " + quoted(dir / "plain.exr") + " -o " + quoted(dir / "plain.png"));
+    const Image exr = read_image(dir / "plain.exr"), png = read_image(dir / "plain.png");
+    size_t uncovered = exr.rgba.size();
+    for (size_t i = 3; i < exr.rgba.size(); i += 4) {
+        EXPECT_EQ(png.rgba[i], 1.0f) << "PNG alpha of pixel " << i / 4;
+        if (exr.rgba[i] == 0.0f && uncovered == exr.rgba.size()) uncovered = i - 3;
+    }
+    ASSERT_LT(uncovered, exr.rgba.size()) << "the default scene should leave some background";
+    render("--background 1,0,0 -o " + quoted(dir / "red.exr"));
+    const Image red = read_image(dir / "red.exr");
+    EXPECT_EQ((std::vector<float>(red.rgba.begin() + long(uncovered), red.rgba.begin() + long(uncovered) + 4)),
+              (std::vector<float>{1, 0, 0, 1}));
+    render("--background 0,0,1,0.5 -o " + quoted(dir / "half.png"));
+    const Image half = read_image(dir / "half.png");
+    EXPECT_NEAR(half.rgba[uncovered + 2], 1.0f, 1e-6f);  // straight colour: blue
+    EXPECT_NEAR(half.rgba[uncovered + 3], 0.5f, 0.5f / 255 + 1e-6f);
+    auto bad = run_clshade("render --background 0,0,1,2 -o " + quoted(dir / "x.png"));
+    EXPECT_EQ(bad.status, 2) << bad.output;
+}
+
 TEST(Cli, NoOpenClDeviceIsAClearError) {
     test::TempDir dir;  // an ICD vendor folder with no driver in it
     for (const char* command : {"devices", "render -o out.png"}) {

@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -59,6 +61,7 @@ struct RenderOptions {
     std::vector<float> environment;
     std::string default_light = "headlight";
     std::string sample_range;  // "A:B": only samples A .. B-1, written as a partial frame
+    std::vector<float> background;  // R,G,B[,A]: composite every output over it
     std::vector<std::string> aovs;
     float exposure = 0;
     std::vector<float> ambient;
@@ -228,6 +231,8 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
         InterruptGuard interrupt;
         return render_progressive(tracer, progressive, InterruptGuard::requested());
     });
+    metadata.emplace_back("clshade:samples_per_pixel",
+                          std::to_string(result.samples) + " of " + std::to_string(progressive.samples) + " asked for");
     if (result.stopped) {
         const std::string by = signal_name(InterruptGuard::signal_number());
         std::cout << "interrupted by " << by << ": writing the " << result.samples
@@ -343,7 +348,39 @@ void light_if_unlit(Scene& scene, RenderOptions& options) {
     }
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// What every output says about how it was made (EXR header attributes, PNG text chunks;
+// `oiiotool --info -v` shows them).
+void add_render_metadata(std::vector<std::pair<std::string, std::string>>& metadata, const RenderOptions& o,
+                         const ComputeContext& compute, double seconds) {
+    const bool path = o.view == "lit" && o.method == "path";
+    auto add = [&](const std::string& name, const std::string& value) { metadata.emplace_back("clshade:" + name, value); };
+    add("version", CLSHADE_VERSION);
+    add("scene", o.scene.empty() ? default_scene_path().string() : o.scene);
+    add("pass", describe_pass(o));
+    if (o.view == "lit") {
+        add("model", o.model);
+        add("normalization", path ? "physical" : o.normalization);
+        if (!path) add("shading", o.shading);
+    }
+    if (path) {
+        add("seed", std::to_string(o.seed));
+        add("bounces", std::to_string(o.bounces));
+        add("sampler", o.sampler);
+        add("filter", o.filter);
+    }
+    add("device", compute.info().name);
+    add("render_seconds", std::to_string(seconds));
+    const bool interrupted = std::any_of(metadata.begin(), metadata.end(),
+                                         [](const auto& entry) { return entry.first == "clshade:interrupted"; });
+    if (!interrupted) add("interrupted", "no");
+}
+
 void run_render(const RenderOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
     OutputFiles outputs = reserve_outputs(options.outputs);
     report_stale_temporaries(outputs);
     StageTimer timer;
@@ -395,6 +432,16 @@ void run_render(const RenderOptions& options) {
 
     write_options.exposure = options.exposure;
     write_options.extra_channels = extra_channels(gbuffer, options.aovs, variance, samples);
+    if (!options.background.empty()) {
+        std::array<float, 4> background{options.background[0], options.background[1], options.background[2], 1.0f};
+        if (options.background.size() == 4) background[3] = options.background[3];
+        composite_over(image, background);
+        // Already composited: the PNG writer only turns the colour straight, as PNG stores it.
+        write_options.png_background = std::array<float, 4>{0.0f, 0.0f, 0.0f, 0.0f};
+    } else {
+        write_options.png_background = std::array<float, 4>{0.0f, 0.0f, 0.0f, 1.0f};  // PNG opaque over black
+    }
+    add_render_metadata(write_options.metadata, lit_options, compute, seconds_since(start));
     if (part) {
         WriteOptions partial_options = partial_write_options(partial);
         for (auto& channel : partial_options.extra_channels) write_options.extra_channels.push_back(std::move(channel));
@@ -521,10 +568,18 @@ Command add_render_command(CLI::App& app) {
         ->delimiter(',')
         ->expected(1, 3)
         ->check(finite_non_negative());
+    render->add_option("--background", options->background,
+                       "Composite every output over this colour, R,G,B (opaque) or R,G,B,A (default: EXR keeps "
+                       "alpha = coverage over nothing; PNG is opaque over black)")
+        ->delimiter(',')
+        ->expected(3, 4)
+        ->check(finite_in(0.0, 1e6));
     render->add_option("--threads", options->threads, "Rasterizer threads (0: all cores)")->check(CLI::Range(0u, 1024u));
     return {render, [options] {
         if (options->ambient.size() == 2) throw InputError("--ambient takes one value or three (R,G,B)");
         if (options->environment.size() == 2) throw InputError("--environment takes one value or three (R,G,B)");
+        if (options->background.size() == 4 && options->background[3] > 1.0f)
+            throw InputError("--background alpha must be in [0, 1]");
         const auto& aovs = options->aovs;
         const bool path = options->view == "lit" && options->method == "path";
         if ((has(aovs, "variance") || has(aovs, "samples")) && !path)

@@ -3,7 +3,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,7 +35,15 @@ struct WriteOptions {
     std::vector<NamedChannel> extra_channels;  // EXR only; ignored for PNG
     // Text metadata (EXR header attributes, PNG text chunks), e.g. "clshade:interrupted".
     std::vector<std::pair<std::string, std::string>> metadata;
+    // PNG only: composite the (premultiplied) pixels over this straight RGBA background and
+    // store straight alpha, as PNG means it; e.g. {0, 0, 0, 1} for an opaque PNG. Absent:
+    // colour and alpha are stored as they are.
+    std::optional<std::array<float, 4>> png_background;
 };
+
+// Composites premultiplied `image` over the straight RGBA `background`:
+// rgb += (1 - a) A_bg rgb_bg, a += (1 - a) A_bg.
+void composite_over(Image& image, const std::array<float, 4>& background);
 
 // Writes .exr (float RGBA + extra channels) or .png (8-bit sRGB, clamped), chosen by the
 // extension. The file is written to a temporary file in the same folder and renamed into

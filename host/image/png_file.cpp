@@ -78,12 +78,23 @@ void write_png_file(const std::filesystem::path& destination, const std::filesys
     const float scale = std::exp2(options.exposure);
     std::vector<uint8_t> bytes(pixels * 4);
     for (size_t p = 0; p < pixels; ++p) {
+        float rgba[4];
+        std::copy_n(&image.rgba[p * 4], 4, rgba);
+        if (options.png_background) {
+            const auto& bg = *options.png_background;
+            const float a = std::clamp(rgba[3], 0.0f, 1.0f), out_a = a + (1.0f - a) * bg[3];
+            for (int c = 0; c < 3; ++c) {
+                const float premultiplied = rgba[c] + (1.0f - a) * bg[3] * bg[size_t(c)];
+                rgba[c] = out_a > 0.0f ? premultiplied / out_a : 0.0f;  // PNG stores straight colour
+            }
+            rgba[3] = out_a;
+        }
         for (int c = 0; c < 3; ++c) {
-            float v = image.rgba[p * 4 + size_t(c)] * scale;
+            float v = rgba[c] * scale;
             v = v > 0.0f ? std::min(v, 1.0f) : 0.0f;  // NaN too goes to 0
             bytes[p * 4 + size_t(c)] = to_byte(srgb_encode(v));
         }
-        bytes[p * 4 + 3] = to_byte(image.rgba[p * 4 + 3]);  // alpha is linear coverage, not premultiplied
+        bytes[p * 4 + 3] = to_byte(rgba[3]);  // alpha is linear coverage
     }
     // Text chunks: keywords of 1-79 characters (PNG's rule; longer ones are cut).
     std::vector<std::string> keys, values;
