@@ -578,7 +578,8 @@ TEST(SceneLoader, MapsMetalAndExtensions) {
     ASSERT_EQ(s.materials.size(), 2u);
     const Material& metal = s.materials[0];
     expect_near(metal.ks, glm::vec3(0.9f, 0.6f, 0.3f));  // metal F0 = base colour
-    EXPECT_EQ(metal.ns, 0.0f);                           // roughness 1 (default)
+    expect_near(metal.kd, glm::vec3(0.0f));              // a metal has no diffuse lobe
+    EXPECT_EQ(metal.ns, 1.0f);                           // roughness 1 (default): the broadest lobe, not 0
     EXPECT_EQ(metal.base_color_texture, 0);
     const Material& coated = s.materials[1];
     expect_near(coated.ks, glm::vec3(0.02f, 0.01f, 0.005f));  // 0.04 * colour * factor
@@ -589,6 +590,31 @@ TEST(SceneLoader, MapsMetalAndExtensions) {
     EXPECT_TRUE(f.emission);
     EXPECT_TRUE(f.specular);
     EXPECT_FALSE(f.double_sided);
+}
+
+// glTF's metallic-roughness as the textbook's coefficients: kd = base (1 - m),
+// ks = mix(0.04, base, m) (so kd + ks never exceeds base + 0.04), and the exponent from
+// roughness, never below 1.
+TEST(SceneLoader, MetallicMixesDiffuseIntoSpecularAndRoughnessKeepsALobe) {
+    TempDir dir;
+    for (const double metallic : {0.0, 0.25, 0.5, 1.0}) {
+        const Scene s = load_with_material(
+            dir, {{"pbrMetallicRoughness",
+                   {{"baseColorFactor", {0.8, 0.6, 0.4, 1.0}}, {"metallicFactor", metallic}, {"roughnessFactor", 0.5}}}});
+        const Material& m = s.materials[0];
+        const glm::vec3 base(0.8f, 0.6f, 0.4f);
+        const float k = float(metallic);
+        expect_near(m.kd, base * (1.0f - k));
+        expect_near(m.ks, glm::mix(glm::vec3(0.04f), base, k));
+        // At most the base colour plus the dielectric F0 (a metal reflected 2x its base colour).
+        for (int c = 0; c < 3; ++c) EXPECT_LE(m.kd[c] + m.ks[c], base[c] + 0.04f + 1e-6f) << metallic;
+    }
+    for (const double roughness : {0.91, 0.95, 1.0}) {  // from (2/3)^(1/4) = 0.9036 on
+        const Scene s = load_with_material(dir, {{"pbrMetallicRoughness", {{"roughnessFactor", roughness}}}});
+        EXPECT_EQ(s.materials[0].ns, 1.0f) << roughness;
+    }
+    const Scene smooth = load_with_material(dir, {{"pbrMetallicRoughness", {{"roughnessFactor", 0.8}}}});
+    EXPECT_NEAR(smooth.materials[0].ns, 2.0 / std::pow(0.8, 4) - 2.0, 1e-3);  // 2.88: above the floor
 }
 
 TEST(SceneLoader, ExtrasOverrideMaterial) {
@@ -605,7 +631,8 @@ TEST(SceneLoader, ExtrasOverrideMaterial) {
     TempDir dir2;
     const Scene s2 = load_with_material(dir2, {{"extras", {{"ka", {0.0, 0.5, 1.0}}}}});
     expect_near(s2.materials[0].ka, glm::vec3(0.0f, 0.5f, 1.0f));
-    expect_near(s2.materials[0].kd, glm::vec3(1.0f));
+    expect_near(s2.materials[0].kd, glm::vec3(0.0f));  // glTF's defaults: base 1, metallic 1, a metal
+    expect_near(s2.materials[0].ks, glm::vec3(1.0f));
 }
 
 TEST(SceneLoader, DefaultMaterialAppendedOnceAfterGltfMaterials) {

@@ -2,9 +2,10 @@
 //
 // Mapping (all factors only; textures are kept as indices and not sampled yet):
 //
-//   kd       = baseColorFactor.rgb                       (alpha is ignored; metallic does
-//                                                         not dim it, so a metal with glTF's
-//                                                         default metallic 1 has kd = ks)
+//   kd       = baseColorFactor.rgb · (1 - metallic)      (alpha is ignored; a metal has no
+//                                                         diffuse lobe: glTF's BRDF mixes the
+//                                                         dielectric lobe out as metallic -> 1,
+//                                                         glTF 2.0 spec, Appendix B.3)
 //   ka       = kd                                        (the source text uses k_d for k_a)
 //   ks       = mix(F0_dielectric, baseColorFactor.rgb, metallic)
 //              F0_dielectric = min(F0_ior * specularColorFactor, 1) * specularFactor
@@ -13,17 +14,18 @@
 //              and [1,1,1]); ior from KHR_materials_ior (default 1.5, so F0_ior = 0.04).
 //              This is the glTF F0 (reflectance at normal incidence): without either
 //              extension ks = 0.04·(1 - metallic) + baseColor·metallic.
-//   ns       = 2/α² - 2 with α = roughness² (the Blinn-Phong exponent whose lobe matches a
-//              Beckmann distribution of roughness α).
+//   ns       = max(2/α² - 2, 1) with α = roughness² (the Blinn-Phong exponent whose lobe
+//              matches a Beckmann distribution of roughness α, Walter et al. 2007), at least 1:
+//              roughness from 0.904 to 1 gives the broad cos¹ lobe rather than n = 0, which
+//              added a flat ks·E to every lit pixel.
 //   emission = emissiveFactor * KHR_materials_emissive_strength.emissiveStrength (default 1)
 //   double_sided       = doubleSided
 //   base_color_texture = pbrMetallicRoughness.baseColorTexture.index (-1: none)
 //
 // Clamps and checks:
 //   - metallicFactor and roughnessFactor are clamped to [0, 1] (their glTF range).
-//   - ns is clamped to [0, 1e6]: roughness 1 gives ns = 0 (a flat lobe; kernels must use
-//     pow, for which pow(0, 0) = 1, not powr, which gives NaN) and roughness at
-//     or below (2 / (1e6 + 2))^(1/4) ≈ 0.0376 gives ns = 1e6 (a mirror-like highlight that
+//   - ns is clamped to [1, 1e6] (extras "ns" may still ask for 0, a flat lobe, which the
+//     kernels evaluate with 0^0 = 1) and roughness at or below (2 / (1e6 + 2))^(1/4) ≈ 0.0376 gives ns = 1e6 (a mirror-like highlight that
 //     float pow() still evaluates without overflow trouble).
 //   - F0_dielectric is clamped to at most 1 per channel, as KHR_materials_specular says.
 //   - ior must be 0 or >= 1 (KHR_materials_ior); every factor must be finite, and colour,
@@ -44,13 +46,14 @@ namespace clshade::gltf {
 namespace {
 
 constexpr float kMaxNs = 1e6f;
+constexpr double kMinDerivedNs = 1.0;  // the broadest lobe a roughness maps to (see above)
 
 // Blinn-Phong exponent for a glTF roughness, clamped as documented above.
 float roughness_to_ns(float roughness) {
     const double r = std::clamp(static_cast<double>(roughness), 0.0, 1.0);
     const double alpha2 = (r * r) * (r * r);
     if (alpha2 <= 2.0 / (static_cast<double>(kMaxNs) + 2.0)) return kMaxNs;
-    return static_cast<float>(std::clamp(2.0 / alpha2 - 2.0, 0.0, static_cast<double>(kMaxNs)));
+    return static_cast<float>(std::clamp(2.0 / alpha2 - 2.0, kMinDerivedNs, static_cast<double>(kMaxNs)));
 }
 
 float factor(double v, bool non_negative, const Context& ctx, const std::string& what) {
@@ -144,8 +147,8 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     const glm::vec3 f0_dielectric =
         glm::min(glm::vec3(f0_ior) * specular_colour, glm::vec3(1.0f)) * specular;
 
-    m.kd = base;
-    m.ka = base;
+    m.kd = base * (1.0f - metallic);
+    m.ka = m.kd;
     m.ks = glm::mix(f0_dielectric, base, metallic);
     m.ns = roughness_to_ns(roughness);
 
