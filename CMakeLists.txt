@@ -34,6 +34,15 @@ find_package(CLI11 REQUIRED)               # libcli11-dev
 find_package(Threads REQUIRED)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)  # librandom123-dev (header only)
 find_package(GTest REQUIRED)               # libgtest-dev
+# Several ranks under mpirun share a path-traced frame; without Open MPI clshade still builds
+# and refuses to run as several ranks (host/cli/distributed.hpp).
+option(CLSHADE_MPI "Build MPI support (libopenmpi-dev)" ON)
+if(CLSHADE_MPI)
+  find_package(MPI COMPONENTS CXX)           # libopenmpi-dev + openmpi-bin
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "MPI not found: clshade builds without it (install libopenmpi-dev for mpirun)")
+  endif()
+endif()
 
 # Warnings on and fatal for project code only (dependencies come in as SYSTEM includes).
 set(CLSHADE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
@@ -92,6 +101,11 @@ target_compile_definitions(clshade_core PRIVATE CLSHADE_SOURCE_DIR="${CMAKE_SOUR
 target_link_libraries(clshade_core PUBLIC
   OpenCL::OpenCL OpenCL::HeadersCpp glm::glm OpenEXR::OpenEXR PNG::PNG TinyGLTF::TinyGLTF
   CLI11::CLI11 Threads::Threads)
+
+if(CLSHADE_MPI AND MPI_CXX_FOUND)
+  target_compile_definitions(clshade_core PUBLIC CLSHADE_HAVE_MPI)
+  target_link_libraries(clshade_core PUBLIC MPI::MPI_CXX)
+endif()
 
 add_executable(clshade host/cli/main.cpp)
 target_compile_options(clshade PRIVATE ${CLSHADE_WARNINGS})

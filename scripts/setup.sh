@@ -15,6 +15,7 @@ PACKAGES=(
   libbenchmark-dev python3 python3-matplotlib
   libembree-dev
   clang libclang-rt-14-dev
+  libopenmpi-dev openmpi-bin
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

@@ -9,6 +9,9 @@ target_compile_options(clshade_test_support PRIVATE ${CLSHADE_WARNINGS})
 target_compile_definitions(clshade_test_support PUBLIC
   CLSHADE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CLSHADE_BINARY="$<TARGET_FILE:clshade>"
   CLSHADE_VERSION_FOR_TESTS="${PROJECT_VERSION}")
+if(CLSHADE_MPI AND MPI_CXX_FOUND)
+  target_compile_definitions(clshade_test_support PUBLIC CLSHADE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 
 foreach(src IN LISTS CLSHADE_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)

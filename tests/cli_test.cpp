@@ -21,13 +21,7 @@ namespace {
 using test::run_clshade;
 using test::run_clshade_with;
 
-std::string quoted(const std::filesystem::path& p) {
-    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, PR 105329) on "'" + string.
-    std::string text = "'";
-    text += p.string();
-    text += '\'';
-    return text;
-}
+using test::quoted;
 
 std::string read_file(const std::filesystem::path& p) {
     std::ifstream in(p, std::ios::binary);

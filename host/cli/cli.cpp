@@ -2,8 +2,10 @@
 
 #include <iostream>
 #include <new>
+#include <optional>
 
 #include "cli/commands.hpp"
+#include "cli/distributed.hpp"
 #include "cli/interrupt.hpp"
 #include "common/error.hpp"
 
@@ -17,6 +19,15 @@ constexpr int exit_bad_input = 2;
 }  // namespace
 
 int run_cli(int argc, char** argv) {
+    // Several ranks under mpirun share a path-traced frame (cli/distributed.hpp).
+    std::optional<Distributed> job;
+    try {
+        job.emplace(argc, argv);
+    } catch (const std::exception& e) {
+        std::cerr << "clshade: error: " << e.what() << '\n';
+        return exit_runtime_failure;
+    }
+    set_current_job(&*job);
     CLI::App app{"clshade: OpenCL shading kernels for glTF 2.0 scenes"};
     app.require_subcommand(1);
     const Command commands[] = {add_render_command(app), add_devices_command(app),

@@ -1,6 +1,9 @@
 #include <algorithm>
 #include <array>
+#include <cfloat>
 #include <chrono>
+#include <exception>
+#include <optional>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -15,6 +18,7 @@
 #include "cli/commands.hpp"
 #include "cli/number_checks.hpp"
 #include "cli/default_scene.hpp"
+#include "cli/distributed.hpp"
 #include "cli/interrupt.hpp"
 #include "common/error.hpp"
 #include "common/stage_timer.hpp"
@@ -99,9 +103,9 @@ std::string signal_name(int signal) {
     }
 }
 
-// Every output's temporary file, created before any work: an unsupported format, a missing
-// folder, a directory or an unwritable place fails now (exit 2), not after the render.
-OutputFiles reserve_outputs(const std::vector<std::string>& outputs) {
+// The outputs' formats and folders, checked before any work (OutputFiles then creates each
+// temporary file, so a directory or an unwritable place fails at once too, exit 2).
+void check_outputs(const std::vector<std::string>& outputs) {
     for (const auto& output : outputs) {
         std::filesystem::path path(output);
         std::string ext = lower_extension(path);
@@ -111,7 +115,6 @@ OutputFiles reserve_outputs(const std::vector<std::string>& outputs) {
         if (!std::filesystem::is_directory(folder))
             throw InputError("output " + output + ": folder " + folder.string() + " does not exist");
     }
-    return OutputFiles(std::vector<std::filesystem::path>(outputs.begin(), outputs.end()));
 }
 
 // Says which stale temporaries (left by a killed run) reserving the outputs removed.
@@ -196,7 +199,8 @@ std::vector<std::pair<std::string, std::string>> frame_settings(const RenderOpti
 
 Image render_path_traced(const RenderOptions& options, const Scene& scene, ComputeContext& compute,
                          const DeviceGBuffer& gbuffer, StageTimer& timer, Image& variance, Image& samples,
-                         std::vector<std::pair<std::string, std::string>>& metadata, PartialFrame* partial) {
+                         std::vector<std::pair<std::string, std::string>>& metadata, SampleRange range,
+                         PartialFrame* partial, bool show_progress) {
     PathTraceSettings settings;
     settings.model = parse_model(options.model);
     settings.seed = options.seed;
@@ -213,12 +217,9 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     timer.time("build", [&] { tracer.build(); });
     ProgressiveOptions progressive;
     progressive.samples = options.spp;
-    SampleRange range{0, options.spp};
-    if (partial) {
-        range = parse_sample_range(options.sample_range);
-        tracer.start_at_sample(range.first);
-        progressive.samples = range.end - range.first;
-    }
+    tracer.start_at_sample(range.first);
+    progressive.samples = range.end - range.first;
+    progressive.show_progress = show_progress;
     progressive.time_limit = options.time_limit;
     progressive.target_error = options.target_error;
     progressive.adaptive.noise_threshold = options.noise_threshold;
@@ -229,6 +230,7 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     progressive.after_pass = [](PathTracer&, double) { reassert_signal_actions(); };
     ProgressiveResult result = timer.time("kernel", [&] {
         InterruptGuard interrupt;
+        if (progressive.samples == 0) return ProgressiveResult{};  // more ranks than samples: nothing to do here
         return render_progressive(tracer, progressive, InterruptGuard::requested());
     });
     metadata.emplace_back("clshade:samples_per_pixel",
@@ -321,26 +323,33 @@ std::vector<NamedChannel> extra_channels(const GBuffer& gbuffer, const std::vect
     return channels;
 }
 
+// Where ranks other than rank 0 say what rank 0 already says.
+std::ostream& null_stream() {
+    static std::ostream none(nullptr);
+    return none;
+}
+
 // A scene with nothing that gives light would render black: light it as --default-light
 // says and say so on stderr (the path tracer's --environment counts as light).
-void light_if_unlit(Scene& scene, RenderOptions& options) {
+void light_if_unlit(Scene& scene, RenderOptions& options, bool say_so) {
     const bool path = options.view == "lit" && options.method == "path";
     const bool environment = path && !options.environment.empty() &&
                              *std::max_element(options.environment.begin(), options.environment.end()) > 0;
     if (options.view != "lit" || has_light_sources(scene) || environment) return;
     const DefaultLight light = parse_default_light(options.default_light);
     const std::string name = options.scene.empty() ? std::string("the default scene") : options.scene;
-    std::cerr << "clshade: warning: " << name << " has no lights, no emissive materials and no ambient light; ";
+    std::ostream& out = say_so ? std::cerr : null_stream();
+    out << "clshade: warning: " << name << " has no lights, no emissive materials and no ambient light; ";
     switch (light) {
     case DefaultLight::None:
-        std::cerr << "rendering it unlit, as --default-light none asks\n";
+        out << "rendering it unlit, as --default-light none asks\n";
         return;
     case DefaultLight::Headlight:
-        std::cerr << "adding a headlight (white, intensity 1, along the view; --default-light none|headlight|environment)\n";
+        out << "adding a headlight (white, intensity 1, along the view; --default-light none|headlight|environment)\n";
         scene.lights.push_back(headlight(scene.camera));
         return;
     case DefaultLight::Environment:
-        std::cerr << "lighting it by a uniform environment of 1 (" << (path ? "--environment 1" : "ambient 1")
+        out << "lighting it by a uniform environment of 1 (" << (path ? "--environment 1" : "ambient 1")
                   << "; --default-light none|headlight|environment)\n";
         if (path) options.environment = {1.0f};
         else scene.ambient = glm::vec3(1.0f);
@@ -379,55 +388,119 @@ void add_render_metadata(std::vector<std::pair<std::string, std::string>>& metad
     if (!interrupted) add("interrupted", "no");
 }
 
+// Variance of one sample and sample counts from a merged frame's sums (as PathTracer does).
+void merged_aovs(const PartialFrame& frame, Image& variance, Image& samples) {
+    variance = Image(frame.width, frame.height);
+    samples = Image(frame.width, frame.height);
+    for (size_t p = 0; p < frame.samples.size(); ++p) {
+        const double n = frame.samples[p];
+        for (size_t c = 0; c < 4; ++c) samples.rgba[p * 4 + c] = float(n);
+        if (n < 2) continue;
+        for (size_t c = 0; c < 3; ++c) {
+            const double mean = frame.sum[p][c] / n;
+            const double v = std::max(0.0, (frame.squares[p][c] / n - mean * mean) * n / (n - 1));
+            variance.rgba[p * 4 + c] = float(std::min(v, double(FLT_MAX)));
+        }
+    }
+}
+
 void run_render(const RenderOptions& options) {
     const auto start = std::chrono::steady_clock::now();
-    OutputFiles outputs = reserve_outputs(options.outputs);
-    report_stale_temporaries(outputs);
-    StageTimer timer;
-
-    Scene scene = timer.time("load", [&] {
-        return load_scene(options.scene.empty() ? default_scene_path() : std::filesystem::path(options.scene));
-    });
-    if (!options.ambient.empty()) scene.ambient = colour_of(options.ambient);
-    RenderOptions lit_options = options;
-    light_if_unlit(scene, lit_options);
-
-    ComputeContext compute(choose_device(options.device));
+    const Distributed single_process;
+    const Distributed& job = current_job() ? *current_job() : single_process;
     const bool path = options.view == "lit" && options.method == "path";
-    const uint64_t needed =
-        uint64_t(options.width) * options.height * (device_bytes_per_pixel + (path ? path_bytes_per_pixel : 0));
-    if (needed > compute.info().global_memory) {
-        throw InputError(std::to_string(options.width) + "x" + std::to_string(options.height) + " needs " +
-                         std::to_string(needed >> 20) + " MiB of device memory but " + compute.info().name +
-                         " has " + std::to_string(compute.info().global_memory >> 20) + " MiB");
-    }
+    const bool distributed = job.several() && path;
+    if (job.several() && !path && job.rank() != 0) return;  // only path tracing is shared; rank 0 does the rest
+    if (distributed && (options.noise_threshold > 0 || options.target_error > 0 || options.time_limit > 0))
+        throw InputError("under mpirun every rank renders a fixed share of the samples: leave out "
+                         "--noise-threshold, --target-error and --time-limit");
+    const bool leader = job.rank() == 0;
 
-    GBuffer gbuffer = timer.time("raster", [&] {
-        return rasterize(scene, scene.camera, options.width, options.height, {options.threads});
-    });
-    DeviceGBuffer device_gbuffer = timer.time("upload", [&] {
-        auto uploaded = upload_gbuffer(compute, gbuffer);
-        compute.queue().finish();
-        return uploaded;
-    });
-    const LightingSettings lighting = lighting_settings_of(options);
-    Bvh bvh;
-    if (options.shadows && options.method == "direct") bvh = timer.time("bvh", [&] { return build_bvh(scene); });
-    const Bvh* occluders = options.shadows ? &bvh : nullptr;
+    std::optional<OutputFiles> outputs;
+    StageTimer timer;
+    Scene scene;
+    RenderOptions lit_options = options;
+    std::optional<ComputeContext> compute;
+    GBuffer gbuffer;
     Image image, variance, samples;
     WriteOptions write_options;
     PartialFrame partial;
     const bool part = path && !options.sample_range.empty();
-    if (path)
-        image = render_path_traced(lit_options, scene, compute, device_gbuffer, timer, variance, samples,
-                                   write_options.metadata, part ? &partial : nullptr);
-    else
-        image = render_direct_or_view(options, scene, gbuffer, compute, device_gbuffer, lighting, occluders, timer);
-    if (options.reference) {
-        ReferenceFrame reference = timer.time("reference", [&] {
-            return reference_direct_lighting(scene, scene.camera, gbuffer, lighting, 0, occluders);
+    // The samples this process renders: all, --sample-range, or this rank's share of either.
+    SampleRange range = part ? parse_sample_range(options.sample_range) : SampleRange{0, options.spp};
+    if (distributed) {
+        const SampleRange share = job.share(range.end - range.first);
+        range = {range.first + share.first, range.first + share.end};
+    }
+    std::exception_ptr failure;
+    try {
+        if (leader) {
+            check_outputs(options.outputs);
+            outputs.emplace(std::vector<std::filesystem::path>(options.outputs.begin(), options.outputs.end()));
+            report_stale_temporaries(*outputs);
+        }
+        scene = timer.time("load", [&] {
+            return load_scene(options.scene.empty() ? default_scene_path() : std::filesystem::path(options.scene));
         });
-        print_reference_error(image, reference.image);
+        if (!options.ambient.empty()) scene.ambient = colour_of(options.ambient);
+        light_if_unlit(scene, lit_options, leader);
+
+        compute.emplace(choose_device(options.device));
+        const uint64_t needed =
+            uint64_t(options.width) * options.height * (device_bytes_per_pixel + (path ? path_bytes_per_pixel : 0));
+        if (needed > compute->info().global_memory) {
+            throw InputError(std::to_string(options.width) + "x" + std::to_string(options.height) + " needs " +
+                             std::to_string(needed >> 20) + " MiB of device memory but " + compute->info().name +
+                             " has " + std::to_string(compute->info().global_memory >> 20) + " MiB");
+        }
+
+        gbuffer = timer.time("raster", [&] {
+            return rasterize(scene, scene.camera, options.width, options.height, {options.threads});
+        });
+        DeviceGBuffer device_gbuffer = timer.time("upload", [&] {
+            auto uploaded = upload_gbuffer(*compute, gbuffer);
+            compute->queue().finish();
+            return uploaded;
+        });
+        const LightingSettings lighting = lighting_settings_of(options);
+        Bvh bvh;
+        if (options.shadows && options.method == "direct") bvh = timer.time("bvh", [&] { return build_bvh(scene); });
+        const Bvh* occluders = options.shadows ? &bvh : nullptr;
+        if (path)
+            image = render_path_traced(lit_options, scene, *compute, device_gbuffer, timer, variance, samples,
+                                       write_options.metadata, range, part || distributed ? &partial : nullptr,
+                                       leader);
+        else
+            image = render_direct_or_view(options, scene, gbuffer, *compute, device_gbuffer, lighting, occluders, timer);
+        if (options.reference) {
+            ReferenceFrame reference = timer.time("reference", [&] {
+                return reference_direct_lighting(scene, scene.camera, gbuffer, lighting, 0, occluders);
+            });
+            print_reference_error(image, reference.image);
+        }
+    } catch (...) {
+        if (!distributed) throw;
+        failure = std::current_exception();
+        std::cerr << "clshade: rank " << job.rank() << " of " << job.size() << " failed:\n";
+    }
+    if (distributed) {
+        // Every rank learns whether all succeeded, so none waits for a failed one.
+        if (!job.all_succeeded(!failure)) {
+            if (failure) std::rethrow_exception(failure);
+            throw RuntimeError("rank " + std::to_string(job.rank()) + ": another rank failed (its message is above)");
+        }
+        partial = timer.time("gather", [&] { return job.gather(partial); });
+        if (!leader) return;
+        const float transparent[4] = {0, 0, 0, 0};
+        image = partial.mean(transparent);
+        merged_aovs(partial, variance, samples);
+        uint64_t reached = 0;
+        for (const SampleRange& r : partial.ranges) reached += r.end - r.first;
+        for (auto& [name, value] : write_options.metadata)
+            if (name == "clshade:samples_per_pixel")
+                value = std::to_string(reached) + " of " + std::to_string(options.spp) + " asked for, by " +
+                        std::to_string(job.size()) + " ranks";
+        std::cout << "merged the samples of " << job.size() << " ranks: " << to_string(partial.ranges) << "\n";
     }
 
     write_options.exposure = options.exposure;
@@ -441,7 +514,7 @@ void run_render(const RenderOptions& options) {
     } else {
         write_options.png_background = std::array<float, 4>{0.0f, 0.0f, 0.0f, 1.0f};  // PNG opaque over black
     }
-    add_render_metadata(write_options.metadata, lit_options, compute, seconds_since(start));
+    add_render_metadata(write_options.metadata, lit_options, *compute, seconds_since(start));
     if (part) {
         WriteOptions partial_options = partial_write_options(partial);
         for (auto& channel : partial_options.extra_channels) write_options.extra_channels.push_back(std::move(channel));
@@ -449,10 +522,10 @@ void run_render(const RenderOptions& options) {
         std::cout << "partial frame: samples " << to_string(partial.ranges) << " (merge the parts with clshade merge)\n";
     }
     reassert_signal_actions();  // a signal while writing removes the temporaries
-    timer.time("write", [&] { outputs.write(image, write_options); });
+    timer.time("write", [&] { outputs->write(image, write_options); });
 
     std::cout << "rendered " << scene.source.filename().string() << " (" << describe_pass(options) << ") at " << options.width << "x"
-              << options.height << " on " << compute.info().name << ": " << gbuffer.covered()
+              << options.height << " on " << compute->info().name << ": " << gbuffer.covered()
               << " covered pixels, " << scene.triangles.size() << " triangles\n";
     for (const auto& output : options.outputs) std::cout << "wrote " << output << '\n';
     std::cout << "stages: ";

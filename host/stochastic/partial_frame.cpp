@@ -83,7 +83,7 @@ PartialFrame partial_frame_of(const PixelStatistics& s, SampleRange range,
     PartialFrame frame;
     frame.width = s.width;
     frame.height = s.height;
-    frame.ranges = {range};
+    if (range.end > range.first) frame.ranges = {range};  // a rank with no samples to draw has none
     frame.settings = std::move(settings);
     std::sort(frame.settings.begin(), frame.settings.end());  // as read_partial_frame has them
     const size_t pixels = size_t(s.width) * s.height;

@@ -6,14 +6,27 @@
 
 namespace clshade::test {
 
+std::string quoted(const std::filesystem::path& p) {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, PR 105329) on "'" + string.
+    std::string text = "'";
+    text += p.string();
+    text += '\'';
+    return text;
+}
+
 CommandResult run_clshade(const std::string& arguments) { return run_clshade_with("", arguments); }
 
 CommandResult run_clshade_with(const std::string& environment, const std::string& arguments) {
-    CommandResult result;
     std::string command = environment.empty() ? std::string() : "env " + environment + " ";
     command += "'";
     command += CLSHADE_BINARY;
-    command += "' " + arguments + " 2>&1";
+    command += "' " + arguments;
+    return run_shell(command);
+}
+
+CommandResult run_shell(const std::string& shell_command) {
+    CommandResult result;
+    const std::string command = shell_command + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return result;
     std::array<char, 4096> buffer;
