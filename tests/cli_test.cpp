@@ -484,6 +484,22 @@ TEST(Cli, PngIsOpaqueByDefaultAndBackgroundComposites) {
     EXPECT_EQ(bad.status, 2) << bad.output;
 }
 
+// The path tracer has no ambient term: --ambient with it is refused, a scene's ambient light
+// is named as ignored, and a scene lit only by ambient light gets the default light.
+TEST(Cli, PathTracerNeverIgnoresAmbientLightSilently) {
+    test::TempDir dir;
+    auto refused = run_clshade("render --method path --ambient 0.5 -o " + quoted(dir / "x.exr"));
+    EXPECT_EQ(refused.status, 2) << refused.output;
+    EXPECT_NE(refused.output.find("--environment"), std::string::npos) << refused.output;
+    // The default scene has extras.ambient 0.05 and two lights.
+    auto r = run_clshade("render --method path --spp 2 --width 16 --height 9 -o " + quoted(dir / "x.exr"));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("the path tracer has no ambient term; the scene's ambient light is ignored"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find("has no lights"), std::string::npos) << r.output;  // its lights light it
+}
+
 TEST(Cli, NoOpenClDeviceIsAClearError) {
     test::TempDir dir;  // an ICD vendor folder with no driver in it
     for (const char* command : {"devices", "render -o out.png"}) {

@@ -21,6 +21,7 @@ TEST(DefaultLight, LightSourcesAreLightsEmissionOrAmbient) {
     Scene with_ambient = scene;
     with_ambient.ambient = glm::vec3(0.0f, 0.0f, 0.1f);
     EXPECT_TRUE(has_light_sources(with_ambient));
+    EXPECT_FALSE(has_light_sources(with_ambient, false));  // the path tracer has no ambient term
     Scene with_emission = scene;
     with_emission.materials[0].emission = glm::vec3(0.0f, 2.0f, 0.0f);
     EXPECT_TRUE(has_light_sources(with_emission));

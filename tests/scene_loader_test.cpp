@@ -617,6 +617,20 @@ TEST(SceneLoader, MetallicMixesDiffuseIntoSpecularAndRoughnessKeepsALobe) {
     EXPECT_NEAR(smooth.materials[0].ns, 2.0 / std::pow(0.8, 4) - 2.0, 1e-3);  // 2.88: above the floor
 }
 
+// An optional extension clshade does not implement is accepted with one warning each (a
+// required one is refused: UnimplementedRequiredExtensionsAreRefused).
+TEST(SceneLoader, UnsupportedOptionalExtensionsAreWarnedOnce) {
+    TempDir dir;
+    Gltf g;
+    g.scene({g.node({{"mesh", g.triangle_mesh(kTriangle, {}, -1)}})});
+    g.doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_lights_punctual", "KHR_materials_clearcoat",
+                               "KHR_texture_transform"};
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.warnings.size(), 2u);
+    EXPECT_NE(s.warnings[0].find("KHR_texture_transform is not supported"), std::string::npos) << s.warnings[0];
+    EXPECT_NE(s.warnings[1].find("KHR_materials_clearcoat"), std::string::npos) << s.warnings[1];
+}
+
 TEST(SceneLoader, ExtrasOverrideMaterial) {
     TempDir dir;
     const Scene s = load_with_material(

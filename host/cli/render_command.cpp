@@ -323,6 +323,12 @@ std::vector<NamedChannel> extra_channels(const GBuffer& gbuffer, const std::vect
     return channels;
 }
 
+std::string scene_name(const RenderOptions& options) {
+    return options.scene.empty() ? std::string("the default scene") : options.scene;
+}
+
+bool has_ambient(const Scene& scene) { return scene.ambient.r > 0 || scene.ambient.g > 0 || scene.ambient.b > 0; }
+
 // Where ranks other than rank 0 say what rank 0 already says.
 std::ostream& null_stream() {
     static std::ostream none(nullptr);
@@ -335,9 +341,10 @@ void light_if_unlit(Scene& scene, RenderOptions& options, bool say_so) {
     const bool path = options.view == "lit" && options.method == "path";
     const bool environment = path && !options.environment.empty() &&
                              *std::max_element(options.environment.begin(), options.environment.end()) > 0;
-    if (options.view != "lit" || has_light_sources(scene) || environment) return;
+    // The path tracer has no ambient term: ambient light alone leaves its image black.
+    if (options.view != "lit" || has_light_sources(scene, !path) || environment) return;
     const DefaultLight light = parse_default_light(options.default_light);
-    const std::string name = options.scene.empty() ? std::string("the default scene") : options.scene;
+    const std::string name = scene_name(options);
     std::ostream& out = say_so ? std::cerr : null_stream();
     out << "clshade: warning: " << name << " has no lights, no emissive materials and no ambient light; ";
     switch (light) {
@@ -442,7 +449,14 @@ void run_render(const RenderOptions& options) {
         scene = timer.time("load", [&] {
             return load_scene(options.scene.empty() ? default_scene_path() : std::filesystem::path(options.scene));
         });
+        if (leader)
+            for (const std::string& warning : scene.warnings)
+                std::cerr << "clshade: warning: " << scene_name(options) << ": " << warning << '\n';
         if (!options.ambient.empty()) scene.ambient = colour_of(options.ambient);
+        if (path && leader && has_ambient(scene))
+            std::cerr << "clshade: warning: " << scene_name(options)
+                      << ": the path tracer has no ambient term; the scene's ambient light is ignored "
+                         "(uniform light from everywhere is --environment)\n";
         light_if_unlit(scene, lit_options, leader);
 
         compute.emplace(choose_device(options.device));
@@ -651,6 +665,9 @@ Command add_render_command(CLI::App& app) {
     return {render, [options] {
         if (options->ambient.size() == 2) throw InputError("--ambient takes one value or three (R,G,B)");
         if (options->environment.size() == 2) throw InputError("--environment takes one value or three (R,G,B)");
+        if (options->view == "lit" && options->method == "path" && !options->ambient.empty())
+            throw InputError("--ambient sets the direct pass's ambient term, which the path tracer does not have; "
+                             "uniform light from everywhere is --environment");
         if (options->background.size() == 4 && options->background[3] > 1.0f)
             throw InputError("--background alpha must be in [0, 1]");
         const auto& aovs = options->aovs;

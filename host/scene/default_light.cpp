@@ -22,9 +22,9 @@ std::string to_string(DefaultLight light) {
     return "?";
 }
 
-bool has_light_sources(const Scene& scene) {
+bool has_light_sources(const Scene& scene, bool ambient_counts) {
     if (!scene.lights.empty()) return true;
-    if (scene.ambient.r > 0 || scene.ambient.g > 0 || scene.ambient.b > 0) return true;
+    if (ambient_counts && (scene.ambient.r > 0 || scene.ambient.g > 0 || scene.ambient.b > 0)) return true;
     for (const Material& m : scene.materials)
         if (m.emission.r > 0 || m.emission.g > 0 || m.emission.b > 0) return true;
     return false;

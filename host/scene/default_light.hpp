@@ -19,8 +19,9 @@ enum class DefaultLight { None, Headlight, Environment };
 DefaultLight parse_default_light(const std::string& name);  // InputError for other names
 std::string to_string(DefaultLight light);
 
-// True when the scene has a punctual light, an emissive material or an ambient term.
-bool has_light_sources(const Scene& scene);
+// True when the scene has a punctual light, an emissive material or (where it counts: not
+// for the path tracer, which has no ambient term) an ambient term.
+bool has_light_sources(const Scene& scene, bool ambient_counts = true);
 
 // The headlight for `camera`: directional, white, intensity 1, travelling along the view.
 Light headlight(const Camera& camera);

@@ -46,6 +46,8 @@ LoadedFile read_gltf_bytes(const std::vector<unsigned char>& bytes, bool binary,
 // gltf_json_checks.cpp: on the raw JSON, before tinygltf copies it: asset.version 2.x,
 // every extensionsRequired entry implemented, integer properties whole and in 0 .. 2^31 - 1.
 void check_raw_json(const nlohmann::json& root, const Context& ctx);
+// extensionsUsed entries clshade does not implement (optional ones: a required one was refused).
+std::vector<std::string> unsupported_optional_extensions(const nlohmann::json& root);
 
 // gltf_validate.cpp: every structural check tinygltf does not do (indices in range,
 // buffers big enough, node graph a forest, finite numbers, supported primitive modes).

@@ -5,6 +5,7 @@
 //  - every integer-valued property (indices, offsets, counts, enums) must be a whole number
 //    in 0 .. 2^31 - 1. tinygltf stores them in `int`, so 2^32 silently became 0, 2^31 wrapped
 //    negative, 2^64 was dropped, and -1 or 0.5 were read as "absent".
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -114,6 +115,17 @@ void check_required_extensions(const nlohmann::json& root, const Context& ctx) {
 }
 
 }  // namespace
+
+std::vector<std::string> unsupported_optional_extensions(const nlohmann::json& root) {
+    std::vector<std::string> names;
+    auto used = root.find("extensionsUsed");
+    if (used == root.end() || !used->is_array()) return names;
+    for (const auto& e : *used)
+        if (e.is_string() && !supported_extensions().count(e.get<std::string>()) &&
+            std::find(names.begin(), names.end(), e.get<std::string>()) == names.end())
+            names.push_back(e.get<std::string>());
+    return names;
+}
 
 void check_raw_json(const nlohmann::json& root, const Context& ctx) {
     if (!root.is_object()) ctx.fail("the top level is not a JSON object");

@@ -237,6 +237,8 @@ void SceneBuilder::visit(int node_index, const glm::dmat4& world) {
 
 Scene SceneBuilder::build(const std::filesystem::path& path) {
     scene_.source = path;
+    for (const std::string& name : gltf::unsupported_optional_extensions(file_.json))
+        scene_.warnings.push_back("extension " + name + " is not supported; what it adds is ignored");
     for (std::size_t i = 0; i < m_.materials.size(); ++i) {
         scene_.materials.push_back(gltf::convert_material(m_, static_cast<int>(i), ctx_));
     }

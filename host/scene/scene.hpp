@@ -78,6 +78,10 @@ struct Scene {
     bool has_camera = false;           // false: `camera` was framed from the bounds
 
     glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
+
+    // What the loader accepted but cannot honour (an optional extension it does not
+    // implement, ...): one sentence each, for the CLI to print as warnings.
+    std::vector<std::string> warnings;
 };
 
 // What a scene needs from the kernels; kernel build options are derived from it so that
