@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
 
 #include "image/image.hpp"
 #include "support/run_command.hpp"
@@ -498,6 +499,30 @@ TEST(Cli, PathTracerNeverIgnoresAmbientLightSilently) {
               std::string::npos)
         << r.output;
     EXPECT_EQ(r.output.find("has no lights"), std::string::npos) << r.output;  // its lights light it
+}
+
+// --camera N looks through another of the file's cameras; a number it does not have is an
+// error that lists them.
+TEST(Cli, CameraChoosesAmongTheFilesCameras) {
+    test::TempDir dir;
+    std::ifstream in(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/default.gltf");
+    nlohmann::json doc = nlohmann::json::parse(in);
+    doc["cameras"].push_back({{"type", "perspective"}, {"name", "close"}, {"perspective", {{"yfov", 0.3}, {"znear", 0.1}}}});
+    doc["nodes"].push_back({{"camera", int(doc["cameras"].size()) - 1}, {"translation", {0.0, 0.5, 4.0}}});
+    doc["scenes"][0]["nodes"].push_back(int(doc["nodes"].size()) - 1);
+    const auto scene = dir.write("two_cameras.gltf", doc.dump());
+    auto render = [&](const std::string& camera, const std::string& out) {
+        return run_clshade("render " + quoted(scene) + " --width 32 --height 18 " + camera + " -o " + quoted(dir / out));
+    };
+    ASSERT_EQ(render("", "first.exr").status, 0);
+    ASSERT_EQ(render("--camera 0", "zero.exr").status, 0);
+    ASSERT_EQ(render("--camera 1", "second.exr").status, 0);
+    EXPECT_EQ(read_image(dir / "zero.exr").rgba, read_image(dir / "first.exr").rgba);
+    EXPECT_NE(read_image(dir / "second.exr").rgba, read_image(dir / "first.exr").rgba);
+    auto bad = render("--camera 2", "never.exr");
+    EXPECT_EQ(bad.status, 2) << bad.output;
+    EXPECT_NE(bad.output.find("has 2 perspective cameras"), std::string::npos) << bad.output;
+    EXPECT_NE(bad.output.find("1: camera 1 'close'"), std::string::npos) << bad.output;
 }
 
 TEST(Cli, NoOpenClDeviceIsAClearError) {

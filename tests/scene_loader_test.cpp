@@ -752,6 +752,15 @@ TEST(SceneLoader, CameraFromNodeIgnoresScale) {
     for (int c = 0; c < 4; ++c) {
         for (int r = 0; r < 4; ++r) EXPECT_NEAR(s.camera.view[c][r], expected[c][r], 1e-5f);
     }
+    // Every perspective camera, in depth-first order, for --camera N; the orthographic one is
+    // left out with a warning.
+    ASSERT_EQ(s.cameras.size(), 2u);
+    EXPECT_FLOAT_EQ(s.cameras[0].camera.yfov, 0.6f);
+    EXPECT_FLOAT_EQ(s.cameras[1].camera.yfov, 0.9f);
+    EXPECT_NE(s.cameras[1].name.find("camera 2"), std::string::npos) << s.cameras[1].name;
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_NE(s.warnings[0].find("camera 0 (on node 1) is orthographic, which is not supported"), std::string::npos)
+        << s.warnings[0];
 
     // Absent aspectRatio and zfar read as 0.
     g.doc["scenes"][0]["nodes"] = {0, later};

@@ -65,6 +65,7 @@ struct RenderOptions {
     std::vector<float> environment;
     std::string default_light = "headlight";
     std::string sample_range;  // "A:B": only samples A .. B-1, written as a partial frame
+    int camera = -1;           // index into the file's cameras; -1: the first
     std::vector<float> background;  // R,G,B[,A]: composite every output over it
     std::vector<std::string> aovs;
     float exposure = 0;
@@ -192,6 +193,7 @@ std::vector<std::pair<std::string, std::string>> frame_settings(const RenderOpti
         {"environment", triple(settings.environment)},
         {"ambient", triple(scene.ambient)},
         {"lights", std::to_string(scene.lights.size())},
+        {"camera", o.camera < 0 ? std::string("the file's first") : std::to_string(o.camera)},
         {"fast math", o.fast_math ? "on" : "off"},
     };
     return s;
@@ -327,6 +329,16 @@ std::string scene_name(const RenderOptions& options) {
     return options.scene.empty() ? std::string("the default scene") : options.scene;
 }
 
+// The file's camera --camera N names; InputError listing the cameras otherwise.
+Camera chosen_camera(const Scene& scene, const RenderOptions& options) {
+    if (size_t(options.camera) < scene.cameras.size()) return scene.cameras[size_t(options.camera)].camera;
+    std::string list;
+    for (size_t i = 0; i < scene.cameras.size(); ++i) list += "\n  " + std::to_string(i) + ": " + scene.cameras[i].name;
+    throw InputError("--camera " + std::to_string(options.camera) + ": " + scene_name(options) + " has " +
+                     std::to_string(scene.cameras.size()) + " perspective camera" +
+                     (scene.cameras.size() == 1 ? "" : "s") + (list.empty() ? "" : ":" + list));
+}
+
 bool has_ambient(const Scene& scene) { return scene.ambient.r > 0 || scene.ambient.g > 0 || scene.ambient.b > 0; }
 
 // Where ranks other than rank 0 say what rank 0 already says.
@@ -452,6 +464,7 @@ void run_render(const RenderOptions& options) {
         if (leader)
             for (const std::string& warning : scene.warnings)
                 std::cerr << "clshade: warning: " << scene_name(options) << ": " << warning << '\n';
+        if (options.camera >= 0) scene.camera = chosen_camera(scene, options);
         if (!options.ambient.empty()) scene.ambient = colour_of(options.ambient);
         if (path && leader && has_ambient(scene))
             std::cerr << "clshade: warning: " << scene_name(options)
@@ -604,6 +617,10 @@ Command add_render_command(CLI::App& app) {
                        "tracer's --environment 1) or none")
         ->check(CLI::IsMember({"none", "headlight", "environment"}))
         ->capture_default_str();
+    render->add_option("--camera", options->camera,
+                       "Which of the file's perspective cameras to look through, by its place in a depth-first walk "
+                       "of the scene (default: the first; the error lists them)")
+        ->check(CLI::Range(0, 1 << 20));
     render->add_option("--sample-range", options->sample_range,
                        "Path tracing: render only samples A to B-1 of every pixel (A:B) and write them as a partial "
                        "frame (.exr) for clshade merge; parts of one frame can render anywhere (docs/SCALING.md)");

@@ -8,8 +8,9 @@
 //  - Ambient light comes from that glTF scene's `extras.ambient` (a number or a 3-array);
 //    absent means 0.
 //  - The camera is the first perspective camera met in a depth-first walk (roots in scene
-//    order, children in order). Orthographic cameras are ignored; with no perspective
-//    camera, has_camera is false and the camera frames the bounds (frame_bounds, aspect 0).
+//    order, children in order); Scene::cameras lists them all in that order (--camera N).
+//    Orthographic cameras are left out with a warning; with no perspective camera,
+//    has_camera is false and the camera frames the bounds (frame_bounds, aspect 0).
 //  - Skins and morph targets are ignored: meshes are drawn in their base pose.
 #include <algorithm>
 #include <cmath>
@@ -221,13 +222,18 @@ void SceneBuilder::visit(int node_index, const glm::dmat4& world) {
             add_primitive(node.mesh, static_cast<int>(p), world);
         }
     }
-    if (node.camera >= 0 && !scene_.has_camera) {
+    if (node.camera >= 0) {
         const tinygltf::Camera& cam = m_.cameras[static_cast<std::size_t>(node.camera)];
+        const std::string name = "camera " + std::to_string(node.camera) + (cam.name.empty() ? "" : " '" + cam.name + "'") +
+                                 " (on " + what + (node.name.empty() ? "" : " '" + node.name + "'") + ")";
         if (cam.type == "perspective") {
-            scene_.camera =
-                gltf::convert_camera(cam, world, ctx_, "camera " + std::to_string(node.camera) + " (on " + what +
-                                                           (node.name.empty() ? "" : " '" + node.name + "'") + ")");
-            scene_.has_camera = true;
+            scene_.cameras.push_back({name, gltf::convert_camera(cam, world, ctx_, name)});
+            if (!scene_.has_camera) {
+                scene_.camera = scene_.cameras.back().camera;
+                scene_.has_camera = true;
+            }
+        } else {
+            scene_.warnings.push_back(name + " is " + cam.type + ", which is not supported; it is left out");
         }
     }
     const int light = gltf::node_light_index(node);

@@ -76,6 +76,13 @@ struct Scene {
 
     Camera camera;
     bool has_camera = false;           // false: `camera` was framed from the bounds
+    // Every perspective camera of the file, placed by its node, in depth-first order; `camera`
+    // is the first (the CLI's --camera N picks another).
+    struct NamedCamera {
+        std::string name;  // "camera 2 'wide' (on node 5 'rig')"
+        Camera camera;
+    };
+    std::vector<NamedCamera> cameras;
 
     glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
 
