@@ -113,12 +113,13 @@ PartialFrame merge_partial_frames(const std::vector<PartialFrame>& parts, const 
                              std::to_string(merged.height));
         if (part.settings != merged.settings) {
             std::string what = "the same settings";
-            for (const auto& [name, value] : merged.settings) {
+            for (const auto& setting : merged.settings) {
                 const auto other = std::find_if(part.settings.begin(), part.settings.end(),
-                                                [&](const auto& s) { return s.first == name; });
-                if (other == part.settings.end() || other->second != value) {
-                    what = name + " " + (other == part.settings.end() ? std::string("(missing)") : other->second) +
-                           " instead of " + value;
+                                                [&](const auto& s) { return s.first == setting.first; });
+                if (other == part.settings.end() || other->second != setting.second) {
+                    what = setting.first + " " +
+                           (other == part.settings.end() ? std::string("(missing)") : other->second) +
+                           " instead of " + setting.second;
                     break;
                 }
             }
