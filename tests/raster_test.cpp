@@ -343,6 +343,34 @@ TEST(Projection, FileAspectRatioNeverStretchesThePicture) {
     EXPECT_NEAR(double(x1 - x0), double(y1 - y0), 1.0) << "across " << x1 - x0 << ", down " << y1 - y0;
 }
 
+// The automatic camera frames a scene of any size: a sphere of radius 1e-8 to 1e20, at the
+// origin or off it by a few radii, fills a good part of the image (a 1e-8 one fell under a
+// single pixel: 0 covered). Both ends are within float's range for positions and depths.
+TEST(Projection, AutomaticCameraFramesScenesFrom1e8To1e20) {
+    for (double radius : {1e-8, 1e-3, 1.0, 1e6, 1e20}) {
+        for (double offset : {0.0, 3.0}) {
+            SCOPED_TRACE("radius " + std::to_string(radius) + ", offset " + std::to_string(offset));
+            Scene scene;
+            scene.materials = {Material{}};
+            const glm::vec3 centre(float(offset * radius), float(-offset * radius), float(0.5 * offset * radius));
+            append_uv_sphere(scene, centre, float(radius), 32, 16, 0);
+            scene.bounds_min = scene.bounds_max = scene.positions[0];
+            for (const glm::vec3& p : scene.positions) {
+                scene.bounds_min = glm::min(scene.bounds_min, p);
+                scene.bounds_max = glm::max(scene.bounds_max, p);
+            }
+            ASSERT_FALSE(frame_is_too_small(scene.bounds_min, scene.bounds_max));
+            const Camera camera = frame_bounds(scene.bounds_min, scene.bounds_max, 0.0f);
+            GBuffer g = rasterize(scene, camera, 64, 48);
+            // The sphere's disc covers a fair share of the frame (it is framed for a square
+            // image with a 10 % margin: about pi/4 x 0.8 of the height squared).
+            EXPECT_GT(g.covered(), size_t(64 * 48) / 8) << g.covered();
+        }
+    }
+    // A box a billionth of its distance from the origin cannot be framed closely in float.
+    EXPECT_TRUE(frame_is_too_small(glm::vec3(1e3f, 0, 0), glm::vec3(1e3f + 1e-6f, 1e-6f, 1e-6f)));
+}
+
 // The grid camera looks down at the plane z = 0 from above so that the grid (which
 // extends past the screen on every side) fills the whole image.
 constexpr uint32_t kGridW = 160, kGridH = 100;

@@ -11,15 +11,30 @@
 
 namespace clshade {
 
+namespace {
+// A framed sphere's smallest radius relative to its centre's distance from the origin: the
+// eye sits ~3 radii from the centre, which float must tell apart (2^-23 = 1.2e-7 relative).
+constexpr double kMinFrameRadius = 1e-4;
+}  // namespace
+
+bool frame_is_too_small(glm::vec3 bounds_min, glm::vec3 bounds_max) {
+    const glm::dvec3 lo(bounds_min), hi(bounds_max), centre = 0.5 * (lo + hi);
+    const double extent = std::max({std::fabs(centre.x), std::fabs(centre.y), std::fabs(centre.z)});
+    const double radius = 0.5 * glm::length(hi - lo);
+    return radius > 0.0 && radius < kMinFrameRadius * extent;
+}
+
 Camera frame_bounds(glm::vec3 bounds_min, glm::vec3 bounds_max, float aspect) {
     const glm::dvec3 lo(bounds_min), hi(bounds_max);
     const glm::dvec3 centre = 0.5 * (lo + hi);
-    // The bounding sphere of the box. A point (or tiny box) still needs a radius so the
-    // camera sits at a positive distance; scale it with the coordinates so the eye stays
-    // distinguishable from the centre in float.
-    const double extent =
-        std::max({std::fabs(centre.x), std::fabs(centre.y), std::fabs(centre.z), 1.0});
-    const double radius = std::max(0.5 * glm::length(hi - lo), 1e-4 * extent);
+    // The bounding sphere of the box, at any scale (a 1e-8 scene at the origin is framed as
+    // closely as a 1e20 one). A point, or a box much smaller than its distance from the
+    // origin, still needs a radius of 1e-4 of that distance so that the eye stays
+    // distinguishable from the centre in float (frame_is_too_small says when that happens);
+    // a single point at the origin gets radius 1.
+    const double extent = std::max({std::fabs(centre.x), std::fabs(centre.y), std::fabs(centre.z)});
+    double radius = std::max(0.5 * glm::length(hi - lo), kMinFrameRadius * extent);
+    if (!(radius > 0.0)) radius = 1.0;
 
     Camera cam;
     cam.yfov = 0.8f;

@@ -286,8 +286,13 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
         scene_.bounds_min = glm::min(scene_.bounds_min, p);
         scene_.bounds_max = glm::max(scene_.bounds_max, p);
     }
-    if (!scene_.has_camera)
+    if (!scene_.has_camera) {
         scene_.camera = frame_bounds(scene_.bounds_min, scene_.bounds_max, 0.0f);
+        if (frame_is_too_small(scene_.bounds_min, scene_.bounds_max))
+            scene_.warnings.push_back(
+                "the scene is too small for its distance from the origin to be framed closely in single precision "
+                "(it will look small); move it towards the origin or give the file a camera");
+    }
     return std::move(scene_);
 }
 

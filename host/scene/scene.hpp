@@ -123,5 +123,8 @@ FeatureSet features_of(const Scene& scene);
 // A camera that looks at the bounds from the front (+z side, slightly above) and
 // frames them whole at the given aspect ratio.
 Camera frame_bounds(glm::vec3 bounds_min, glm::vec3 bounds_max, float aspect);
+// True when the bounds are too small for their distance from the origin to be framed
+// closely in float (frame_bounds then frames a larger sphere and the scene looks small).
+bool frame_is_too_small(glm::vec3 bounds_min, glm::vec3 bounds_max);
 
 }  // namespace clshade
