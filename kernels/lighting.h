@@ -10,6 +10,12 @@
 
 #define CLS_PI 3.14159265358979323846f
 
+/* 1: point and spot lights without distance falloff, as the source text's point light
+ * (--falloff none); 0: inverse square, as KHR_lights_punctual. */
+#ifndef CLS_FALLOFF_NONE
+#define CLS_FALLOFF_NONE 0
+#endif
+
 /* Scale-safe normalisation: dividing by the largest component first keeps |v|^2 in [1, 3],
  * so vectors with components of 1e-30 or 1e30 normalise without underflow or overflow.
  * Returns 0 for a zero, infinite or NaN vector (the caller falls back). */
@@ -69,7 +75,11 @@ inline int cls_light_at(global const ClsLight* light, float3 P, float3* L, float
     float d;
     if (!cls_normalize((float3)(light->px, light->py, light->pz) - P, L, &d)) return 0;
     d = fmax(d, CLS_MIN_LIGHT_DISTANCE);
+#if CLS_FALLOFF_NONE
+    float attenuation = 1.0f;  /* the source text's point light: no falloff with distance */
+#else
     float attenuation = 1.0f / (d * d);  /* inverse square; 0 when d*d overflows */
+#endif
     if (light->range > 0.0f) {
         const float r = d / light->range;
         const float r2 = r * r;

@@ -95,7 +95,11 @@ inline int8 cls8_light_at(global const ClsLight* light, ClsVec8 P, ClsVec8* L, C
     float8 d;
     int8 ok = cls8_normalize(cls8_sub(cls8_splat((float3)(light->px, light->py, light->pz)), P), L, &d);
     d = fmax(d, CLS_MIN_LIGHT_DISTANCE);
+#if CLS_FALLOFF_NONE
+    float8 attenuation = (float8)(1.0f);
+#else
     float8 attenuation = 1.0f / (d * d);
+#endif
     if (light->range > 0.0f) {
         const float8 r = d / light->range;
         const float8 r2 = r * r;

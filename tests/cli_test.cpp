@@ -100,6 +100,8 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         {"zero width", "render --width 0" + keep, "--width"},
         {"huge width", "render --width 100000" + keep, "--width"},
         {"unknown model", "render --model toon" + keep, "--model"},
+        {"unknown falloff", "render --falloff linear" + keep, "--falloff"},
+        {"no falloff in the path tracer", "render --method path --falloff none" + keep, "fall off as 1/d^2"},
         {"missing scene", "render " + in_dir("missing.gltf") + keep, "missing.gltf"},
         {"malformed scene", "render " + in_dir("broken.gltf") + keep, "broken.gltf"},
         {"scene escaping its folder", "render " + in_dir("escape.gltf") + keep, "escape.gltf"},

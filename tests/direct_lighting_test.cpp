@@ -3,9 +3,12 @@
 // and 0 to 32 lights, on every OpenCL device.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "bvh/bvh.hpp"
 #include "passes/direct_lighting.hpp"
 #include "raster/gbuffer.hpp"
+#include "reference/direct_lighting_reference.hpp"
 #include "support/devices.hpp"
 #include "support/lighting_check.hpp"
 #include "support/test_scenes.hpp"
@@ -99,6 +102,69 @@ std::string param_name(const testing::TestParamInfo<Param>& info) {
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
 }
+
+// --falloff none, the source text's point light: kernel against reference on the whole
+// frame (point and spot lights, both normalisations and shadings), and the known answer
+// that a light along the normal gives k_d I_l (classic Lambert) at any distance.
+class DirectLightingNoFalloff : public test::OnEachDevice {};
+
+TEST_P(DirectLightingNoFalloff, MatchesReferenceAndIgnoresDistance) {
+    Scene scene = test::lighting_test_scene();
+    GBuffer g = rasterize(scene, scene.camera, 97, 61);
+    DeviceGBuffer device_g = upload_gbuffer(compute(), g);
+    std::mt19937 rng(77);
+    scene.lights = test::random_lights(rng, 6, test::Point | test::Spot);
+    DeviceScene device_scene = upload_scene(compute(), scene, scene.camera);
+    for (Normalization normalization : {Normalization::Classic, Normalization::Physical})
+        for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
+            LightingSettings settings;
+            settings.falloff = Falloff::None;
+            settings.normalization = normalization;
+            settings.shading = shading;
+            Image kernel = render_direct_lighting(compute(), device_scene, device_g, settings);
+            ReferenceFrame reference = reference_direct_lighting(scene, scene.camera, g, settings);
+            test::LightingComparison c = test::compare_lighting(kernel, reference);
+            EXPECT_EQ(c.non_finite, 0u) << c.describe();
+            EXPECT_EQ(c.over_tolerance, 0u) << to_string(normalization) << " " << to_string(shading) << ": "
+                                            << c.describe();
+        }
+
+    // The centre pixel of an analytic sphere sees (0, 0, -4) with normal +z; a point light
+    // straight above it at distance d lights it with k_d I_l, whatever d.
+    const GBuffer sphere = test::analytic_sphere_gbuffer(9, 9, 0.5f, {0, 0, -5}, 1.0f);
+    const size_t centre_slot = [&] {
+        for (size_t i = 0; i < sphere.pixel.size(); ++i)
+            if (sphere.pixel[i] == 4 * 9 + 4) return i;
+        return sphere.pixel.size();
+    }();
+    ASSERT_LT(centre_slot, sphere.pixel.size());
+    Scene lit;
+    Material m;
+    m.kd = m.ka = {0.5f, 0.25f, 0.125f};
+    lit.materials = {m};
+    lit.ambient = glm::vec3(0.0f);
+    DeviceGBuffer device_sphere = upload_gbuffer(compute(), sphere);
+    // Float rounding of N, L and their dot product: a few ulp of the value.
+    constexpr float known_answer_tolerance = 1e-6f;
+    for (float distance : {0.5f, 3.0f}) {
+        Light lamp;
+        lamp.type = LightType::Point;
+        lamp.position = {0.0f, 0.0f, -4.0f + distance};
+        lamp.intensity = 2.0f;
+        lit.lights = {lamp};
+        DeviceScene device_lit = upload_scene(compute(), lit, test::origin_camera(0.5f));
+        LightingSettings settings;
+        settings.model = LightingModel::Lambert;
+        settings.falloff = Falloff::None;
+        const Image image = render_direct_lighting(compute(), device_lit, device_sphere, settings);
+        const float* pixel = &image.rgba[size_t(4 * 9 + 4) * 4];
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(pixel[c], m.kd[c] * 2.0f, known_answer_tolerance * m.kd[c] * 2.0f) << "distance " << distance;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, DirectLightingNoFalloff, testing::ValuesIn(test::test_devices()),
+                         test::device_test_name);
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, DirectLighting,
                          testing::Combine(testing::ValuesIn(test::test_devices()),

@@ -66,6 +66,7 @@ struct RenderOptions {
     std::string default_light = "headlight";
     std::string sample_range;  // "A:B": only samples A .. B-1, written as a partial frame
     int camera = -1;           // index into the file's cameras; -1: the first
+    std::string falloff = "inverse-square";
     std::vector<float> background;  // R,G,B[,A]: composite every output over it
     std::vector<std::string> aovs;
     float exposure = 0;
@@ -92,6 +93,7 @@ LightingSettings lighting_settings_of(const RenderOptions& options) {
     lighting.power = parse_power(options.power);
     lighting.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
     lighting.shadows = options.shadows;
+    lighting.falloff = options.falloff == "none" ? Falloff::None : Falloff::InverseSquare;
     return lighting;
 }
 
@@ -136,6 +138,7 @@ std::string describe_pass(const RenderOptions& o) {
         return d;
     }
     return o.model + ", " + o.shading + " shading, " + o.normalization + (o.shadows ? ", shadows" : "") +
+           (o.falloff == "none" ? ", no light falloff" : "") +
            (o.fast_math ? ", fast math" : "") +
            (o.aa > 1 ? ", " + std::to_string(o.aa) + " sub-pixel positions, " + o.filter + " filter" : "");
 }
@@ -617,6 +620,11 @@ Command add_render_command(CLI::App& app) {
                        "tracer's --environment 1) or none")
         ->check(CLI::IsMember({"none", "headlight", "environment"}))
         ->capture_default_str();
+    render->add_option("--falloff", options->falloff,
+                       "Direct lighting: point and spot lights fall off as 1/d^2 (KHR_lights_punctual) or not at all "
+                       "(none: the source text's point light)")
+        ->check(CLI::IsMember({"inverse-square", "none"}))
+        ->capture_default_str();
     render->add_option("--camera", options->camera,
                        "Which of the file's perspective cameras to look through, by its place in a depth-first walk "
                        "of the scene (default: the first; the error lists them)")
@@ -682,6 +690,9 @@ Command add_render_command(CLI::App& app) {
     return {render, [options] {
         if (options->ambient.size() == 2) throw InputError("--ambient takes one value or three (R,G,B)");
         if (options->environment.size() == 2) throw InputError("--environment takes one value or three (R,G,B)");
+        if (options->view == "lit" && options->method == "path" && options->falloff == "none")
+            throw InputError("--falloff none is the direct pass's textbook light; the path tracer's lights fall off "
+                             "as 1/d^2 as physics and glTF say");
         if (options->view == "lit" && options->method == "path" && !options->ambient.empty())
             throw InputError("--ambient sets the direct pass's ambient term, which the path tracer does not have; "
                              "uniform light from everywhere is --environment");

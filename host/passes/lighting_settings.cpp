@@ -66,6 +66,7 @@ BuildConfig lighting_build_config(const FeatureSet& f, const LightingSettings& s
         {"CLS_HAS_EMISSION", all || f.emission},
         {"CLS_HAS_DOUBLE_SIDED", all || f.double_sided},
         {"CLS_SHADOWS", s.shadows},
+        {"CLS_FALLOFF_NONE", s.falloff == Falloff::None},
     };
     return config;
 }

@@ -51,7 +51,7 @@ ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s,
     for (LightType type : {LightType::Directional, LightType::Point, LightType::Spot}) {
         for (const Light& light : scene.lights) {
             Incident in;
-            if (light.type != type || !ref::light_at(light, P, in) || !unoccluded(light, in.L)) continue;
+            if (light.type != type || !ref::light_at(light, P, in, s.falloff == Falloff::InverseSquare) || !unoccluded(light, in.L)) continue;
             ShadedPoint term = ref::reflect_light(s, m, N, V, has_view, in);
             out.colour = clamp_finite(out.colour + term.colour);
             out.error_scale += term.error_scale;

@@ -36,7 +36,7 @@ double pow01(double x, double n) {
     return std::pow(x, n);
 }
 
-bool light_at(const Light& light, dvec3 P, Incident& in) {
+bool light_at(const Light& light, dvec3 P, Incident& in, bool inverse_square) {
     dvec3 colour = dvec3(light.color) * double(light.intensity);
     if (light.type == LightType::Directional) {
         in.L = -dvec3(light.direction);
@@ -46,7 +46,7 @@ bool light_at(const Light& light, dvec3 P, Incident& in) {
     double d;
     if (!normalize(dvec3(light.position) - P, in.L, d)) return false;
     d = std::max(d, min_light_distance);
-    double attenuation = 1.0 / (d * d);
+    double attenuation = inverse_square ? 1.0 / (d * d) : 1.0;
     if (light.range > 0) attenuation *= std::clamp(1.0 - std::pow(d / light.range, 4.0), 0.0, 1.0);
     if (light.type == LightType::Spot) {
         // KHR_lights_punctual: smooth step between the outer and inner cone, squared.

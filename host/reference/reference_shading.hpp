@@ -25,7 +25,8 @@ struct Incident {
 };
 
 // False when the light cannot reach P (zero distance, outside cone or range).
-bool light_at(const Light& light, glm::dvec3 P, Incident& incident);
+// `inverse_square` false: no falloff with distance (--falloff none).
+bool light_at(const Light& light, glm::dvec3 P, Incident& incident, bool inverse_square = true);
 
 // Reflected light (diffuse + specular, times the cosine in the physical normalisation) and
 // its error scale.
