@@ -4,6 +4,7 @@
 // entries; and on every device a program built from a cached binary computes what the one
 // built from source does.
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +105,27 @@ TEST(ProgramBinaryCache, ConcurrentWritersAndReadersSeeOnlyWholeEntries) {
     for (auto& thread : threads) thread.join();
     EXPECT_EQ(wrong.load(), 0);
     EXPECT_GT(hits.load(), 0);
+}
+
+// Past its size limit the cache drops the least recently used entries (a hit is a use), down
+// to 3/4 of the limit, and only its own entries.
+TEST(ProgramBinaryCache, KeepsTheMostRecentlyUsedWithinItsLimit) {
+    test::TempDir dir;
+    const auto other = dir.write("not-an-entry.txt", std::string(5000, 'x'));
+    // Entries of ~3030 bytes: three exceed 8500, two fit in its 3/4.
+    const ProgramBinaryCache cache(dir.path(), 8500);
+    const std::vector<unsigned char> binary(3000, 'b');
+    const auto old_time = std::filesystem::file_time_type::clock::now() - std::chrono::hours(1);
+    cache.store("a", binary);
+    cache.store("b", binary);
+    std::filesystem::last_write_time(cache.entry_path("a"), old_time - std::chrono::minutes(2));
+    std::filesystem::last_write_time(cache.entry_path("b"), old_time - std::chrono::minutes(1));
+    ASSERT_TRUE(cache.load("a").has_value());  // a used again: b is now the least recent
+    cache.store("c", binary);                   // over the limit: b goes
+    EXPECT_TRUE(cache.load("a").has_value());
+    EXPECT_FALSE(cache.load("b").has_value());
+    EXPECT_TRUE(cache.load("c").has_value());
+    EXPECT_TRUE(std::filesystem::exists(other));  // not ours: never removed
 }
 
 TEST(ProgramBinaryCache, FolderComesFromTheEnvironment) {

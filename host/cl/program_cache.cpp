@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -86,7 +87,36 @@ std::optional<std::vector<unsigned char>> ProgramBinaryCache::load(const std::st
     at += key_size;
     if (!read_u64(bytes, at, binary_size) || bytes.size() - at != binary_size || binary_size == 0)
         return std::nullopt;
+    // A hit counts as a use: eviction goes by modification time.
+    std::filesystem::last_write_time(path, std::filesystem::file_time_type::clock::now(), error);
     return std::vector<unsigned char>(bytes.begin() + static_cast<std::ptrdiff_t>(at), bytes.end());
+}
+
+void ProgramBinaryCache::evict_least_recently_used() const {
+    struct Entry {
+        std::filesystem::path path;
+        std::filesystem::file_time_type used;
+        uint64_t bytes;
+    };
+    std::vector<Entry> entries;
+    uint64_t total = 0;
+    std::error_code error;
+    for (const auto& e : std::filesystem::directory_iterator(folder_, error)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("program-", 0) != 0 || e.path().extension() != ".bin") continue;  // only our entries
+        std::error_code entry_error;
+        const uint64_t bytes = e.file_size(entry_error);
+        const auto used = e.last_write_time(entry_error);
+        if (entry_error) continue;
+        entries.push_back({e.path(), used, bytes});
+        total += bytes;
+    }
+    if (total <= max_bytes_) return;
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.used < b.used; });
+    for (const Entry& e : entries) {
+        if (total <= max_bytes_ / 4 * 3) break;
+        if (std::filesystem::remove(e.path, error)) total -= e.bytes;
+    }
 }
 
 void ProgramBinaryCache::store(const std::string& key, const std::vector<unsigned char>& binary) const {
@@ -117,7 +147,11 @@ void ProgramBinaryCache::store(const std::string& key, const std::vector<unsigne
     }
     const bool whole = written == entry.size();
     const bool complete = ::close(fd) == 0 && whole;
-    if (!complete || ::rename(temporary.c_str(), path.c_str()) != 0) ::unlink(temporary.c_str());
+    if (!complete || ::rename(temporary.c_str(), path.c_str()) != 0) {
+        ::unlink(temporary.c_str());
+        return;
+    }
+    evict_least_recently_used();
 }
 
 }  // namespace clshade

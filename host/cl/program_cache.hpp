@@ -20,7 +20,12 @@ public:
     static ProgramBinaryCache from_environment();
 
     ProgramBinaryCache() = default;  // disabled
-    explicit ProgramBinaryCache(std::filesystem::path folder) : folder_(std::move(folder)) {}
+    // At most `max_bytes` of entries are kept: after a store, the least recently used ones
+    // (by modification time, which a hit refreshes) go until the rest fit in 3/4 of it.
+    explicit ProgramBinaryCache(std::filesystem::path folder, uint64_t max_bytes = kDefaultMaxBytes)
+        : folder_(std::move(folder)), max_bytes_(max_bytes) {}
+    // Every kernel or option change makes new entries (a development session made 150 MiB).
+    static constexpr uint64_t kDefaultMaxBytes = uint64_t(512) << 20;
 
     bool enabled() const { return !folder_.empty(); }
     const std::filesystem::path& folder() const { return folder_; }
@@ -34,7 +39,10 @@ public:
     std::filesystem::path entry_path(const std::string& key) const;
 
 private:
+    void evict_least_recently_used() const;
+
     std::filesystem::path folder_;
+    uint64_t max_bytes_ = kDefaultMaxBytes;
 };
 
 // 64-bit FNV-1a, the entries' name and checksum (not a security measure: an entry is
