@@ -631,6 +631,24 @@ TEST(SceneLoader, UnsupportedOptionalExtensionsAreWarnedOnce) {
     EXPECT_NE(s.warnings[1].find("KHR_materials_clearcoat"), std::string::npos) << s.warnings[1];
 }
 
+// A Draco primitive whose extension is only "used" (not required) and that has no
+// uncompressed fallback is named, not rendered as an empty mesh of zeros.
+TEST(SceneLoader, DracoPrimitiveWithoutFallbackIsNamed) {
+    TempDir dir;
+    json doc = {{"asset", {{"version", "2.0"}}},
+                {"extensionsUsed", {"KHR_draco_mesh_compression"}},
+                {"accessors", {{{"componentType", kFloat}, {"count", 3}, {"type", "VEC3"}}}},
+                {"meshes",
+                 {{{"primitives",
+                    {{{"attributes", {{"POSITION", 0}}},
+                      {"extensions", {{"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", {{"POSITION", 0}}}}}}}}}}}}},
+                {"buffers", {{{"byteLength", 4}, {"uri", "data:application/octet-stream;base64,AAAAAA=="}}}},
+                {"bufferViews", {{{"buffer", 0}, {"byteLength", 4}}}},
+                {"nodes", {{{"mesh", 0}}}},
+                {"scenes", {{{"nodes", {0}}}}}};
+    expect_error_text(doc.dump(), "compressed with KHR_draco_mesh_compression, which clshade does not decode");
+}
+
 TEST(SceneLoader, ExtrasOverrideMaterial) {
     TempDir dir;
     const Scene s = load_with_material(

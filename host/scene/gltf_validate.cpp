@@ -196,6 +196,12 @@ void validate_meshes(const Model& m, const Context& ctx) {
                 }
             }
             const tinygltf::Accessor& pa = m.accessors[static_cast<std::size_t>(pos->second)];
+            // Compressed geometry clshade cannot decode: without an uncompressed fallback its
+            // accessors have no data (they would read as zeros, an empty mesh).
+            for (const char* compression : {"KHR_draco_mesh_compression", "EXT_meshopt_compression"})
+                if (p.extensions.count(compression) && pa.bufferView < 0)
+                    ctx.fail(what + " is compressed with " + compression +
+                             ", which clshade does not decode; decompress the file first (e.g. gltf-transform)");
             for (const auto& [name, index] : p.attributes) {
                 const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
                 if (a.count != pa.count) {
