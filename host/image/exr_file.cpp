@@ -31,6 +31,35 @@ void use_every_core() {
     (void)once;
 }
 
+// The file's data window and its size; InputError for an empty or absurd one.
+struct Window {
+    Imath::Box2i box;
+    int64_t width, height;
+};
+
+Window checked_window(const Imf::InputFile& in, const std::filesystem::path& path) {
+    const Imath::Box2i box = in.header().dataWindow();
+    const int64_t width = int64_t(box.max.x) - box.min.x + 1, height = int64_t(box.max.y) - box.min.y + 1;
+    if (width <= 0 || height <= 0 || uint64_t(width) * uint64_t(height) > kMaxImagePixels)
+        throw InputError("cannot read image " + path.string() + ": unsupported size " + std::to_string(width) + "x" +
+                         std::to_string(height));
+    return {box, width, height};
+}
+
+// Opens `path` and runs `read(file, window)`; every failure is an InputError naming the file.
+template <class Read>
+auto read_exr(const std::filesystem::path& path, Read read) {
+    use_every_core();
+    try {
+        Imf::InputFile in(path.c_str());
+        return read(in, checked_window(in, path));
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw InputError("cannot read image " + path.string() + ": " + e.what());
+    }
+}
+
 }  // namespace
 
 void write_exr_file(const std::filesystem::path& destination, const std::filesystem::path& file,
@@ -64,14 +93,9 @@ void write_exr_file(const std::filesystem::path& destination, const std::filesys
 }
 
 Image read_exr_file(const std::filesystem::path& path) {
-    use_every_core();
-    try {
-        Imf::InputFile in(path.c_str());
-        const Imath::Box2i window = in.header().dataWindow();
-        const int64_t width = int64_t(window.max.x) - window.min.x + 1, height = int64_t(window.max.y) - window.min.y + 1;
-        if (width <= 0 || height <= 0 || uint64_t(width) * uint64_t(height) > kMaxImagePixels)
-            throw InputError("cannot read image " + path.string() + ": unsupported size " + std::to_string(width) +
-                             "x" + std::to_string(height));
+    return read_exr(path, [&](Imf::InputFile& in, const Window& w) {
+        const Imath::Box2i& window = w.box;
+        const int64_t width = w.width, height = w.height;
         const Imf::ChannelList& channels = in.header().channels();
         // Colour from R, G, B; else grey from Y, else from the first channel (by name).
         std::vector<std::string> sources;
@@ -99,22 +123,13 @@ Image read_exr_file(const std::filesystem::path& path) {
         if (sources.size() == 1)
             for (size_t p = 0; p < image.rgba.size(); p += 4) image.rgba[p + 1] = image.rgba[p + 2] = image.rgba[p];
         return image;
-    } catch (const InputError&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw InputError("cannot read image " + path.string() + ": " + e.what());
-    }
+    });
 }
 
 ExrContents read_exr_contents(const std::filesystem::path& path) {
-    use_every_core();
-    try {
-        Imf::InputFile in(path.c_str());
-        const Imath::Box2i window = in.header().dataWindow();
-        const int64_t width = int64_t(window.max.x) - window.min.x + 1, height = int64_t(window.max.y) - window.min.y + 1;
-        if (width <= 0 || height <= 0 || uint64_t(width) * uint64_t(height) > kMaxImagePixels)
-            throw InputError("cannot read image " + path.string() + ": unsupported size " + std::to_string(width) +
-                             "x" + std::to_string(height));
+    return read_exr(path, [&](Imf::InputFile& in, const Window& w) {
+        const Imath::Box2i& window = w.box;
+        const int64_t width = w.width, height = w.height;
         ExrContents contents;
         contents.width = static_cast<uint32_t>(width);
         contents.height = static_cast<uint32_t>(height);
@@ -133,11 +148,7 @@ ExrContents read_exr_contents(const std::filesystem::path& path) {
             if (const auto* text = dynamic_cast<const Imf::StringAttribute*>(&a.attribute()))
                 contents.metadata.emplace_back(a.name(), text->value());
         return contents;
-    } catch (const InputError&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw InputError("cannot read image " + path.string() + ": " + e.what());
-    }
+    });
 }
 
 }  // namespace clshade
