@@ -98,15 +98,7 @@ PartialFrame Distributed::gather(const PartialFrame& mine) const {
             part.height = mine.height;
             const std::string t = texts.substr(size_t(offsets[size_t(r)]), size_t(lengths[size_t(r)]));
             size_t line_end = t.find('\n');
-            const std::string ranges = t.substr(0, line_end);
-            if (!ranges.empty()) {
-                size_t start = 0;
-                while (start <= ranges.size()) {
-                    const size_t comma = std::min(ranges.find(',', start), ranges.size());
-                    part.ranges.push_back(parse_sample_range(ranges.substr(start, comma - start)));
-                    start = comma + 1;
-                }
-            }
+            part.ranges = parse_sample_ranges(t.substr(0, line_end));
             for (size_t at = line_end + 1; at < t.size();) {
                 const size_t end = t.find('\n', at), eq = t.find('=', at);
                 part.settings.emplace_back(t.substr(at, eq - at), t.substr(eq + 1, end - eq - 1));

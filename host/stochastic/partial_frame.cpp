@@ -23,20 +23,6 @@ bool parse_u32(const std::string& text, uint32_t& out) {
     return error == std::errc() && at == end && !text.empty();
 }
 
-std::vector<SampleRange> parse_ranges(const std::string& text, const std::string& file) {
-    std::vector<SampleRange> ranges;
-    size_t start = 0;
-    while (start <= text.size()) {
-        const size_t comma = std::min(text.find(',', start), text.size());
-        try {
-            ranges.push_back(parse_sample_range(text.substr(start, comma - start)));
-        } catch (const InputError& e) {
-            throw InputError(file + ": " + e.what());
-        }
-        start = comma + 1;
-    }
-    return ranges;
-}
 
 // The float pair (hi, lo) with hi + lo = v to ~48 bits; v must fit a float.
 std::pair<float, float> split(double v) {
@@ -56,6 +42,16 @@ SampleRange parse_sample_range(const std::string& text) {
         throw InputError("sample range '" + text + "' must have A < B and at most " + std::to_string(CLS_MAX_SAMPLES) +
                          " samples");
     return r;
+}
+
+std::vector<SampleRange> parse_sample_ranges(const std::string& text) {
+    std::vector<SampleRange> ranges;
+    for (size_t start = 0; !text.empty() && start <= text.size();) {
+        const size_t comma = std::min(text.find(',', start), text.size());
+        ranges.push_back(parse_sample_range(text.substr(start, comma - start)));
+        start = comma + 1;
+    }
+    return ranges;
 }
 
 std::string to_string(const std::vector<SampleRange>& ranges) {
@@ -179,7 +175,11 @@ PartialFrame read_partial_frame(const std::filesystem::path& path) {
     bool has_ranges = false;
     for (const auto& [name, value] : exr.metadata) {
         if (name == kRangesKey) {
-            frame.ranges = parse_ranges(value, file);
+            try {
+                frame.ranges = parse_sample_ranges(value);
+            } catch (const InputError& e) {
+                throw InputError(file + ": " + e.what());
+            }
             has_ranges = true;
         } else if (name.rfind(kSettingPrefix, 0) == 0) {
             frame.settings.emplace_back(name.substr(std::string(kSettingPrefix).size()), value);

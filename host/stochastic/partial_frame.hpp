@@ -24,6 +24,8 @@ struct SampleRange {
 // "A:B" with A < B <= CLS_MAX_SAMPLES; InputError otherwise.
 SampleRange parse_sample_range(const std::string& text);
 std::string to_string(const std::vector<SampleRange>& ranges);  // "0:4,8:16"
+// The inverse of to_string ("" is no range); InputError for a malformed range.
+std::vector<SampleRange> parse_sample_ranges(const std::string& text);
 
 struct PartialFrame {
     uint32_t width = 0, height = 0;
