@@ -1,14 +1,15 @@
 /* Closest-hit and any-hit ray queries over the BVH of host/bvh (layouts: ClsBvhNode, binary,
  * and ClsWideNode, 8-wide, in clshade_shared.h; method and citations: docs/BVH.md).
  *
- *   int cls_trace_closest(global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris,
+ *   int cls_trace_closest(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
  *                         float3 origin, float3 dir, float tmax,
  *                         float* t, uint* triangle_index, float* b1, float* b2);
- *   int cls_trace_any(global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris,
+ *   int cls_trace_any(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
  *                     float3 origin, float3 dir, float tmax);
  *
  * A hit is a point origin + t dir with 0 < t < tmax (tmax may be +inf; dir need not be unit,
- * t is in units of |dir|). triangle_index is into `tris` (tris[i].id is the scene's index);
+ * t is in units of |dir|). triangle_index is a position in `tris` (cls_hit_triangle reads it;
+ * its id is the scene's index);
  * b1, b2 are the barycentric weights of vertices 1 and 2. A ray with a NaN or infinite origin
  * or direction component, a zero direction or a NaN or non-positive tmax misses. Both loops
  * end for any input: each node is entered at most once (the hierarchy is a tree), so they
@@ -192,26 +193,42 @@ inline int cls_trace(global const ClsBvhNode* nodes, global const ClsTriangle* t
 #include "bvh_traverse_wide.h"
 
 /* CLS_BVH_WIDE (host/bvh/wide_bvh.hpp, BvhLayout) picks the hierarchy the two queries walk:
- * 1 the 8-wide one (ClsWideNode), 0 (unset) the binary one (ClsBvhNode). */
+ * 1 the 8-wide one (ClsWideNode, its triangles in ClsTriangleBlock), 0 (unset) the binary
+ * one (ClsBvhNode, ClsTriangle). A hit's triangle_index is a position in CLS_BVH_TRIANGLES;
+ * cls_hit_triangle reads the triangle there. */
 #ifndef CLS_BVH_WIDE
 #define CLS_BVH_WIDE 0
 #endif
 #if CLS_BVH_WIDE
 #define CLS_BVH_NODE ClsWideNode
+#define CLS_BVH_TRIANGLES ClsTriangleBlock
 #define CLS_TRACE cls_trace_wide
 #else
 #define CLS_BVH_NODE ClsBvhNode
+#define CLS_BVH_TRIANGLES ClsTriangle
 #define CLS_TRACE cls_trace
 #endif
 
-inline int cls_trace_closest(global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris, float3 origin,
+inline ClsTriangle cls_hit_triangle(global const CLS_BVH_TRIANGLES* tris, uint triangle_index)
+{
+#if CLS_BVH_WIDE
+    global const ClsTriangleBlock* b = &tris[triangle_index / CLS_LEAF_LANES];
+    const uint k = triangle_index % CLS_LEAF_LANES;
+    return (ClsTriangle){b->v0_x[k], b->v0_y[k], b->v0_z[k], b->v1_x[k], b->v1_y[k], b->v1_z[k],
+                         b->v2_x[k], b->v2_y[k], b->v2_z[k], b->id[k]};
+#else
+    return tris[triangle_index];
+#endif
+}
+
+inline int cls_trace_closest(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris, float3 origin,
                              float3 dir, float tmax, float* t, uint* triangle_index, float* b1, float* b2)
 {
     return CLS_TRACE(nodes, tris, origin, dir, tmax, 0, t, triangle_index, b1, b2);
 }
 
-inline int cls_trace_any(global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris, float3 origin, float3 dir,
-                         float tmax)
+inline int cls_trace_any(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris, float3 origin,
+                         float3 dir, float tmax)
 {
     float t, b1, b2;
     uint i;

@@ -3,7 +3,9 @@
  * conservative slab rounding as the binary traversal in bvh_traverse.h, which includes this
  * file. A node's eight child boxes are tested at once in float8 lanes; the children hit are
  * pushed farthest first, so the nearest is taken next, and a deferred child is dropped once
- * a hit closer than its entry distance is known. */
+ * a hit closer than its entry distance is known. A leaf's triangles are tested in blocks of
+ * CLS_LEAF_LANES (ClsTriangleBlock) with the binary traversal's arithmetic, lane by lane, so
+ * the two traversals report the same hits to the bit (tests/bvh_kernel_test.cpp). */
 #ifndef CLSHADE_BVH_TRAVERSE_WIDE_H
 #define CLSHADE_BVH_TRAVERSE_WIDE_H
 
@@ -14,13 +16,87 @@
 #define CLS_WIDE_STACK_SIZE (7 * CLS_BVH_STACK_SIZE + 1)
 #endif
 
-/* A deferred child: a wide node (count 0) or a leaf's triangle range. */
+/* x*m.x + y*m.y + z*m.z in each lane: cls_row's arithmetic, in its order. */
+inline float4 cls_row4(float3 m, float4 x, float4 y, float4 z) { return x * m.x + y * m.y + z * m.z; }
+
+/* cls_exact_sign_det in each lane. */
+inline float4 cls_exact_sign_det4(float4 a, float4 b, float4 c, float4 d)
+{
+    const float4 w = b * c;
+    const float4 e = fma(-b, c, w);
+    const float4 f = fma(a, d, -w);
+    return f + e;
+}
+
+/* cls_intersect_triangle on the first `lanes` triangles of block `blk`: the edge functions,
+ * determinant and scaled distance of every lane at once, computed exactly as the scalar test
+ * computes them (same operations, same order, no contraction), then the lanes that pass
+ * taken in order as the one-at-a-time loop takes them (each against the bound the lanes
+ * before it left), so the hit, t and barycentrics are the scalar loop's to the bit. A lane
+ * that fails against the bound on entry fails against every lower one (the product
+ * t_best * |det| only falls with t_best). Returns the lane of the last hit taken, -1 for none;
+ * with `first_only`, stops at the first. */
+inline int cls_intersect_block(const ClsRay* r, global const ClsTriangleBlock* blk, uint lanes, int first_only,
+                               float* t_best, float* b1, float* b2)
+{
+#pragma OPENCL FP_CONTRACT OFF
+    const float4 Ax = vload4(0, blk->v0_x) - r->o.x, Ay = vload4(0, blk->v0_y) - r->o.y, Az = vload4(0, blk->v0_z) - r->o.z;
+    const float4 Bx = vload4(0, blk->v1_x) - r->o.x, By = vload4(0, blk->v1_y) - r->o.y, Bz = vload4(0, blk->v1_z) - r->o.z;
+    const float4 Cx = vload4(0, blk->v2_x) - r->o.x, Cy = vload4(0, blk->v2_y) - r->o.y, Cz = vload4(0, blk->v2_z) - r->o.z;
+    const float4 ax = cls_row4(r->shear0, Ax, Ay, Az), ay = cls_row4(r->shear1, Ax, Ay, Az);
+    const float4 bx = cls_row4(r->shear0, Bx, By, Bz), by = cls_row4(r->shear1, Bx, By, Bz);
+    const float4 cx = cls_row4(r->shear0, Cx, Cy, Cz), cy = cls_row4(r->shear1, Cx, Cy, Cz);
+    float4 u = cx * by - cy * bx;
+    float4 v = ax * cy - ay * cx;
+    float4 w = bx * ay - by * ax;
+    /* A lane with a rounded zero recomputes all three with an exact sign, as the scalar test. */
+    const int4 rounded_zero = (u == 0.0f) | (v == 0.0f) | (w == 0.0f);
+    if (any(rounded_zero)) {
+        u = select(u, cls_exact_sign_det4(cx, cy, bx, by), rounded_zero);
+        v = select(v, cls_exact_sign_det4(ax, ay, cx, cy), rounded_zero);
+        w = select(w, cls_exact_sign_det4(bx, by, ax, ay), rounded_zero);
+    }
+    const int4 mixed_signs = ((u < 0.0f) | (v < 0.0f) | (w < 0.0f)) & ((u > 0.0f) | (v > 0.0f) | (w > 0.0f));
+    const float4 det = u + v + w;
+    const float4 az = cls_row4(r->shear2, Ax, Ay, Az), bz = cls_row4(r->shear2, Bx, By, Bz);
+    const float4 cz = cls_row4(r->shear2, Cx, Cy, Cz);
+    const float4 T = u * az + v * bz + w * cz;
+    const float4 sdet = fabs(det), sT = select(T, -T, det < 0.0f);
+    const int4 in_block = (int4)(0, 1, 2, 3) < (int4)((int)lanes);
+    const int4 pass = in_block & (mixed_signs == 0) & (det != 0.0f) & (sT > 0.0f) & (sT < *t_best * sdet);
+    if (!any(pass)) return -1;
+    float det_k[4], T_k[4], sdet_k[4], sT_k[4], v_k[4], w_k[4];
+    int pass_k[4];
+    vstore4(det, 0, det_k);
+    vstore4(T, 0, T_k);
+    vstore4(sdet, 0, sdet_k);
+    vstore4(sT, 0, sT_k);
+    vstore4(v, 0, v_k);
+    vstore4(w, 0, w_k);
+    vstore4(pass, 0, pass_k);
+    int taken = -1;
+    for (int k = 0; k < CLS_LEAF_LANES; ++k) {
+        if (!pass_k[k] || !(sT_k[k] < *t_best * sdet_k[k])) continue;
+        const float inv = 1.0f / det_k[k];
+        const float t = T_k[k] * inv;
+        if (!(t < *t_best)) continue; /* the division rounded up onto the bound */
+        *t_best = t;
+        *b1 = v_k[k] * inv;
+        *b2 = w_k[k] * inv;
+        taken = k;
+        if (first_only) break;
+    }
+    return taken;
+}
+
+/* A deferred child: a wide node (count 0) or a leaf's slots. */
 typedef struct ClsWideEntry {
     uint first, count;
     float t; /* where the ray enters its box */
 } ClsWideEntry;
 
-inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTriangle* tris, float3 origin,
+/* The same query as cls_trace; *triangle_index is a slot of `blocks` (cls_hit_triangle). */
+inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks, float3 origin,
                           float3 dir, float tmax, int any, float* t, uint* triangle_index, float* b1, float* b2)
 {
     ClsRay r;
@@ -37,10 +113,15 @@ inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTrian
         /* The entry distance carries the slab test's rounding: compare it as the test does. */
         if (!(e.t <= t_best * CLS_SLAB_ROUNDING)) continue;
         if (e.count > 0) {
-            for (uint i = e.first; i < e.first + e.count; ++i) {
-                if (cls_intersect_triangle(&r, &tris[i], &t_best, b1, b2)) {
+            /* A leaf: its blocks in order, each tested in lanes. */
+            const uint first_block = e.first / CLS_LEAF_LANES;
+            for (uint b = first_block, left = e.count; left > 0; ++b) {
+                const uint lanes = min(left, (uint)CLS_LEAF_LANES);
+                left -= lanes;
+                const int lane = cls_intersect_block(&r, &blocks[b], lanes, any, &t_best, b1, b2);
+                if (lane >= 0) {
                     hit = 1;
-                    *triangle_index = i;
+                    *triangle_index = b * CLS_LEAF_LANES + (uint)lane;
                     if (any) {
                         *t = t_best;
                         return 1;

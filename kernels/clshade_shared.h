@@ -95,9 +95,23 @@ typedef struct ClsBvhNode {
 typedef struct ClsWideNode {
     cls_f32 lo_x[8], lo_y[8], lo_z[8]; /* child boxes; an empty slot has lo = +inf, hi = -inf */
     cls_f32 hi_x[8], hi_y[8], hi_z[8];
-    cls_u32 first[8]; /* inner child: its node; leaf child: its first triangle; empty: CLS_WIDE_EMPTY */
+    cls_u32 first[8]; /* inner child: its node; leaf child: its first slot in the triangle
+                         blocks (a multiple of CLS_LEAF_LANES); empty: CLS_WIDE_EMPTY */
     cls_u32 count[8]; /* leaf child: its triangles (> 0); inner child and empty slot: 0 */
 } ClsWideNode;
+
+/* The wide BVH's leaf triangles, CLS_LEAF_LANES to a block in structure-of-arrays order, so
+ * that one vector operation per step of the watertight test handles a whole block
+ * (kernels/bvh_traverse_wide.h). Every leaf starts a block; the lanes past its end are
+ * padding (vertices 0, id CLS_WIDE_EMPTY) and never tested. Slot s is lane s % 4 of block
+ * s / 4. */
+#define CLS_LEAF_LANES 4
+typedef struct ClsTriangleBlock {
+    cls_f32 v0_x[4], v0_y[4], v0_z[4];
+    cls_f32 v1_x[4], v1_y[4], v1_z[4];
+    cls_f32 v2_x[4], v2_y[4], v2_z[4];
+    cls_u32 id[4]; /* the lane's index into Scene::triangles */
+} ClsTriangleBlock;
 
 /* A triangle in BVH order, with its index into Scene::triangles. */
 typedef struct ClsTriangle {
@@ -209,6 +223,16 @@ typedef struct ClsTraceParams {
     X(ClsWideNode, hi_z, 40)           \
     X(ClsWideNode, first, 48)          \
     X(ClsWideNode, count, 56)          \
+    X(ClsTriangleBlock, v0_x, 0)       \
+    X(ClsTriangleBlock, v0_y, 4)       \
+    X(ClsTriangleBlock, v0_z, 8)       \
+    X(ClsTriangleBlock, v1_x, 12)      \
+    X(ClsTriangleBlock, v1_y, 16)      \
+    X(ClsTriangleBlock, v1_z, 20)      \
+    X(ClsTriangleBlock, v2_x, 24)      \
+    X(ClsTriangleBlock, v2_y, 28)      \
+    X(ClsTriangleBlock, v2_z, 32)      \
+    X(ClsTriangleBlock, id, 36)        \
     X(ClsTriangle, v0_x, 0)            \
     X(ClsTriangle, v0_y, 1)            \
     X(ClsTriangle, v0_z, 2)            \
@@ -267,6 +291,7 @@ typedef struct ClsTraceParams {
 
 /* Every shared struct with its number of fields: S(struct, fields). */
 #define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 13) S(ClsShadeParams, 10) \
-    S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangle, 10) S(ClsEmitter, 16) S(ClsTraceParams, 29)
+    S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 16) \
+    S(ClsTraceParams, 29)
 
 #endif /* CLSHADE_SHARED_H */

@@ -110,7 +110,7 @@ inline float cls_light_pdf(global const ClsEmitter* e, float t, float cos_l)
 /* The surface point a ray along `dir` hit at barycentrics (b1, b2) of `tri`: its shading
  * and geometric normals turned to the side the ray arrives from, and whether that is the
  * front (counter-clockwise) side. Ng_front is the unturned face normal. */
-inline void cls_surface_at(global const ClsTriangle* tri, float b1, float b2, float3 dir, global const float* normals,
+inline void cls_surface_at(const ClsTriangle* tri, float b1, float b2, float3 dir, global const float* normals,
                            global const uint* triangles, global const uint* triangle_material, ClsVertex* x,
                            int* front, float3* Ng_front)
 {
@@ -138,7 +138,7 @@ inline void cls_surface_at(global const ClsTriangle* tri, float b1, float b2, fl
 inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, float3 V,
                        global const ClsMaterial* materials, global const ClsLight* lights,
                        global const ClsEmitter* emitters, global const uint* triangle_emitter,
-                       global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris,
+                       global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
                        global const float* normals, global const uint* triangles,
                        global const uint* triangle_material)
 {
@@ -210,11 +210,12 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
         }
         int front;
         float3 Ng_front;
-        cls_surface_at(&tris[hit], b1, b2, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
+        const ClsTriangle hit_triangle = cls_hit_triangle(tris, hit);
+        cls_surface_at(&hit_triangle, b1, b2, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
         global const ClsMaterial* next = &materials[x.material];
 
 #if CLS_HAS_EMISSION
-        const uint emitter = triangle_emitter[tris[hit].id];
+        const uint emitter = triangle_emitter[hit_triangle.id];
         if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided)) {
             const float pdf_l = cls_light_pdf(&emitters[emitter], t, fabs(dot(Ng_front, wi)));
             const float w = cls_power_heuristic(pdf_b, pdf_l);
@@ -258,7 +259,7 @@ inline void cls_accumulate(global float4* sum, global float4* compensation, uint
  * near plane as the rasterizer clips there. Returns 0 when it leaves the scene; else the
  * first vertex, the direction to the eye and the emission seen there. */
 inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global const float* filter,
-                             global const CLS_BVH_NODE* nodes, global const ClsTriangle* tris,
+                             global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
                              global const float* normals, global const uint* triangles,
                              global const uint* triangle_material, global const ClsMaterial* materials,
                              global const ClsEmitter* emitters, global const uint* triangle_emitter,
@@ -280,11 +281,12 @@ inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global
     if (!cls_trace_closest(nodes, tris, eye + p->znear * d, dir, tmax, &t, &hit, &b1, &b2)) return 0;
     int front;
     float3 Ng_front;
-    cls_surface_at(&tris[hit], b1, b2, dir, normals, triangles, triangle_material, x, &front, &Ng_front);
+    const ClsTriangle hit_triangle = cls_hit_triangle(tris, hit);
+    cls_surface_at(&hit_triangle, b1, b2, dir, normals, triangles, triangle_material, x, &front, &Ng_front);
     *V = -dir;
     *Le = (float3)(0.0f);
 #if CLS_HAS_EMISSION
-    const uint emitter = triangle_emitter[tris[hit].id];
+    const uint emitter = triangle_emitter[hit_triangle.id];
     global const ClsMaterial* m = &materials[x->material];
     if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided)) *Le = (float3)(m->e_r, m->e_g, m->e_b);
 #endif
@@ -314,7 +316,7 @@ kernel void path_trace(const ClsTraceParams params,
                        global const ClsEmitter* restrict emitters,
                        global const uint* restrict triangle_emitter,
                        global const CLS_BVH_NODE* restrict nodes,
-                       global const ClsTriangle* restrict tris,
+                       global const CLS_BVH_TRIANGLES* restrict tris,
                        global const float* restrict normals,
                        global const uint* restrict triangles,
                        global const uint* restrict triangle_material,

@@ -11,7 +11,7 @@ kernel void trace_closest_rays(const uint count,
                                global const float4* restrict origin_tmax,
                                global const float4* restrict direction,
                                global const CLS_BVH_NODE* restrict nodes,
-                               global const ClsTriangle* restrict tris,
+                               global const CLS_BVH_TRIANGLES* restrict tris,
                                global float4* restrict hit,      /* (t, b1, b2, 0) */
                                global uint* restrict triangle)   /* scene index or CLS_NO_HIT */
 {
@@ -22,7 +22,7 @@ kernel void trace_closest_rays(const uint count,
     uint slot = 0;
     if (cls_trace_closest(nodes, tris, o.xyz, direction[i].xyz, o.w, &t, &slot, &b1, &b2)) {
         hit[i] = (float4)(t, b1, b2, 0.0f);
-        triangle[i] = tris[slot].id;
+        triangle[i] = cls_hit_triangle(tris, slot).id;
     } else {
         hit[i] = (float4)(0.0f);
         triangle[i] = CLS_NO_HIT;
@@ -33,7 +33,7 @@ kernel void trace_any_rays(const uint count,
                            global const float4* restrict origin_tmax,
                            global const float4* restrict direction,
                            global const CLS_BVH_NODE* restrict nodes,
-                           global const ClsTriangle* restrict tris,
+                           global const CLS_BVH_TRIANGLES* restrict tris,
                            global uchar* restrict occluded)
 {
     const uint i = get_global_id(0);

@@ -20,6 +20,9 @@ if [ ! -f build/CMakeCache.txt ]; then
   exit 1
 fi
 cmake --build build -j"$(nproc)"
+# CTest rediscovers a test binary's (device-parameterised) tests only when the binary is newer
+# than its cached list: a list made by an earlier ctest under other POCL_DEVICES would stay.
+rm -f build/tests/*_tests.cmake
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 
 if [ "${CLSHADE_QUICK:-0}" != 1 ]; then

@@ -21,12 +21,7 @@
 namespace clshade {
 namespace {
 
-void add_triangle(Scene& s, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
-    const auto first = static_cast<uint32_t>(s.positions.size());
-    s.positions.insert(s.positions.end(), {a, b, c});
-    s.triangles.emplace_back(first, first + 1, first + 2);
-    s.triangle_material.push_back(0);
-}
+using test::add_triangle;
 
 // Triangles of random size (1e-4 to 1 of the box) and orientation in [-10, 10]^3.
 Scene random_soup(uint32_t count, uint32_t seed) {

@@ -3,6 +3,7 @@
 // (apart from a counted, bounded number of rays that graze an edge), the same triangle
 // (apart from exact ties on shared edges), t and barycentrics within named tolerances, and
 // any-hit in agreement with closest-hit.
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -259,6 +260,75 @@ TEST_P(RayTrace, EmptyBvhAndOneTriangle) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, RayTrace, test::devices_and_layouts(), test::device_layout_test_name);
+
+// The wide traversal tests a leaf's triangles in blocks of CLS_LEAF_LANES lanes; the binary
+// one tests them one at a time. The lanes compute exactly what the scalar test computes and
+// are taken in the same order, so both must report the same hits to the bit: t and
+// barycentrics of the same triangle (apart from true ties, which the traversals' different
+// leaf orders may break either way), and the same any-hit answers. Awkward cases included: rays aimed exactly at
+// vertices (the exact-sign fallback), stacks of coincident triangles (ties, which the lower
+// index wins) filling leaves of up to 16 triangles (several blocks), and sheared segments.
+class RayLayouts : public test::OnEachDevice {};
+
+// Two triangles meeting a ray at a shared vertex give t values that differ by the rounding of
+// their own tests (a few operations on coordinates of the size of t): 16 ulps bounds it.
+constexpr double kTieTUlps = 16.0;
+
+TEST_P(RayLayouts, WideLeafBlocksGiveTheBinaryTraversalsHitsToTheBit) {
+    Scene s;
+    for (int i = 0; i < 4; ++i)
+        test::append_uv_sphere(s, glm::vec3(float(i % 2) * 2.2f, float(i / 2) * 2.2f, 0.0f), 1.0f, 40, 20, 0);
+    // 13 coincident copies of one triangle and 6 of another: identical centroids, so the
+    // builder keeps each stack in one leaf (up to 16 triangles).
+    for (int copy = 0; copy < 13; ++copy) test::add_triangle(s, {-3, -3, 2}, {-1, -3, 2}, {-3, -1, 2});
+    for (int copy = 0; copy < 6; ++copy) test::add_triangle(s, {4, 4, -2}, {6, 4, -2}, {4, 6, -2});
+    test::finish_scene(s, {1.1f, 1.1f, 8.0f}, {1.1f, 1.1f, 0.0f});
+    const Bvh bvh = build_bvh(s);
+    std::vector<Ray> rays = lighting_rays(s, bvh, 7);
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<float> unit(-4.0f, 6.0f);
+    for (size_t v = 0; v < s.positions.size(); v += 3) {
+        const glm::vec3 from(unit(rng), unit(rng), 5.0f);
+        rays.push_back({from, s.positions[v] - from});       // through a vertex, unbounded
+        rays.push_back({from, s.positions[v] - from, 1.0f}); // ending on it
+    }
+    for (int i = 0; i < 200; ++i) {
+        const glm::vec3 from(unit(rng), unit(rng), 6.0f);
+        rays.push_back({from, glm::vec3(-2.4f, -2.4f, 2.0f) - from});  // into the stack of 13
+        rays.push_back({from, glm::vec3(4.6f, 4.6f, -2.0f) - from});   // into the stack of 6
+    }
+    RayTracer wide(compute(), bvh, {}, BvhLayout::Wide), binary(compute(), bvh, {}, BvhLayout::Binary);
+    const std::vector<RayHit> w = wide.closest(rays), b = binary.closest(rays);
+    ASSERT_EQ(w.size(), b.size());
+    size_t hits = 0, stack_hits = 0, ties = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+        ASSERT_EQ(w[i].hit(), b[i].hit()) << "ray " << i;
+        if (!b[i].hit()) continue;
+        ++hits;
+        if (w[i].triangle != b[i].triangle) {
+            // Two triangles the ray meets at (nearly) the same point, on a shared edge or
+            // vertex: the traversals visit leaves in different orders, so either may come
+            // first. It must be a true tie: the ray passes at an edge of both, and the two
+            // t agree to the rounding of one triangle test (each triangle rounds its own).
+            ++ties;
+            EXPECT_TRUE(near_grazing(s, w[i].triangle, rays[i]) && near_grazing(s, b[i].triangle, rays[i]))
+                << "ray " << i << ": triangles " << w[i].triangle << " and " << b[i].triangle;
+            EXPECT_NEAR(w[i].t, b[i].t, kTieTUlps * std::numeric_limits<float>::epsilon() * b[i].t) << "ray " << i;
+            continue;
+        }
+        stack_hits += b[i].triangle >= s.triangles.size() - 19;
+        EXPECT_EQ(std::bit_cast<uint32_t>(w[i].t), std::bit_cast<uint32_t>(b[i].t)) << "ray " << i;
+        EXPECT_EQ(std::bit_cast<uint32_t>(w[i].b1), std::bit_cast<uint32_t>(b[i].b1)) << "ray " << i;
+        EXPECT_EQ(std::bit_cast<uint32_t>(w[i].b2), std::bit_cast<uint32_t>(b[i].b2)) << "ray " << i;
+    }
+    EXPECT_GT(hits, rays.size() / 3);  // the comparison is about hits, not misses
+    EXPECT_LE(ties, hits / 20);        // rays through vertices make most of them
+    EXPECT_GE(stack_hits, 300u);       // and the multi-block leaves are among them
+    // The first of a stack of coincident triangles wins the tie in both.
+    EXPECT_EQ(wide.any(rays), binary.any(rays));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, RayLayouts, testing::ValuesIn(test::test_devices()), test::device_test_name);
 
 }  // namespace
 }  // namespace clshade

@@ -14,8 +14,14 @@ constexpr const char* kSource = "kernels/trace_rays.cl";
 
 RayTracer::RayTracer(ComputeContext& compute, const Bvh& bvh, const BuildConfig& config, BvhLayout layout)
     : compute_(compute) {
-    nodes_ = layout == BvhLayout::Wide ? compute.upload(collapse_bvh(bvh).nodes) : compute.upload(bvh.nodes);
-    triangles_ = compute.upload(bvh.triangles);
+    if (layout == BvhLayout::Wide) {
+        const WideBvh wide = collapse_bvh(bvh);
+        nodes_ = compute.upload(wide.nodes);
+        triangles_ = compute.upload(wide.blocks);
+    } else {
+        nodes_ = compute.upload(bvh.nodes);
+        triangles_ = compute.upload(bvh.triangles);
+    }
     BuildConfig with_layout = config;
     with_layout.defines.emplace_back("CLS_BVH_WIDE", layout == BvhLayout::Wide ? 1 : 0);
     cl::Program program = compute.program(kSource, with_layout);

@@ -22,14 +22,22 @@ ClsWideNode empty_wide_node() {
     return w;
 }
 
+ClsTriangleBlock padding_block() {
+    ClsTriangleBlock b{};
+    for (uint32_t& id : b.id) id = CLS_WIDE_EMPTY;
+    return b;
+}
+
 class Collapser {
 public:
-    explicit Collapser(const Bvh& bvh) : nodes_(bvh.nodes) {}
+    explicit Collapser(const Bvh& bvh) : nodes_(bvh.nodes), triangles_(bvh.triangles) {}
 
     WideBvh run() {
         out_.nodes.push_back(empty_wide_node());
         if (nodes_.empty() || (nodes_[0].count == 0 && nodes_[0].first == 0)) {
             out_.depth = 1;
+            out_.blocks.push_back(padding_block());
+            out_.slot_triangle.assign(CLS_LEAF_LANES, CLS_WIDE_EMPTY);
             return std::move(out_);
         }
         // The root is a leaf only for a tiny scene: it becomes the one child of the root.
@@ -65,7 +73,7 @@ private:
             w.lo_x[k] = c.min_x, w.lo_y[k] = c.min_y, w.lo_z[k] = c.min_z;
             w.hi_x[k] = c.max_x, w.hi_y[k] = c.max_y, w.hi_z[k] = c.max_z;
             if (c.count > 0) {
-                w.first[k] = c.first;
+                w.first[k] = add_leaf_blocks(c.first, c.count);
                 w.count[k] = c.count;
                 continue;
             }
@@ -77,7 +85,28 @@ private:
         }
     }
 
+    // Copies triangles [first, first + count) into new blocks; returns the first slot.
+    uint32_t add_leaf_blocks(uint32_t first, uint32_t count) {
+        const auto slot = uint32_t(out_.blocks.size() * CLS_LEAF_LANES);
+        for (uint32_t j = 0; j < count; j += CLS_LEAF_LANES) {
+            ClsTriangleBlock b = padding_block();
+            for (uint32_t k = 0; k < CLS_LEAF_LANES; ++k) {
+                const bool used = j + k < count;
+                out_.slot_triangle.push_back(used ? first + j + k : CLS_WIDE_EMPTY);
+                if (!used) continue;
+                const ClsTriangle& t = triangles_[first + j + k];
+                b.v0_x[k] = t.v0_x, b.v0_y[k] = t.v0_y, b.v0_z[k] = t.v0_z;
+                b.v1_x[k] = t.v1_x, b.v1_y[k] = t.v1_y, b.v1_z[k] = t.v1_z;
+                b.v2_x[k] = t.v2_x, b.v2_y[k] = t.v2_y, b.v2_z[k] = t.v2_z;
+                b.id[k] = t.id;
+            }
+            out_.blocks.push_back(b);
+        }
+        return slot;
+    }
+
     const std::vector<ClsBvhNode>& nodes_;
+    const std::vector<ClsTriangle>& triangles_;
     WideBvh out_;
 };
 

@@ -1,8 +1,9 @@
 // The 8-wide BVH the kernels traverse by default: the binary SAH BVH (bvh.hpp) collapsed so
 // that each node holds up to 8 children, their boxes in structure-of-arrays order
 // (kernels/clshade_shared.h: ClsWideNode) so one vector operation per slab plane tests all
-// of them (kernels/bvh_traverse_wide.h). Leaves and triangles are the binary BVH's own, in
-// the same order: only the inner levels change. docs/BVH.md gives the method and figures.
+// of them (kernels/bvh_traverse_wide.h). Leaves are the binary BVH's own, with their
+// triangles copied into blocks of CLS_LEAF_LANES (ClsTriangleBlock) that the kernel tests in
+// lanes, in the same order. docs/BVH.md gives the method and figures.
 #pragma once
 
 #include <cstdint>
@@ -26,11 +27,16 @@ BvhLayout parse_bvh_layout(const std::string& name);  // throws InputError namin
 struct WideBvh {
     // Node 0 is the root. Never empty: a BVH without triangles gives one node of empty slots.
     std::vector<ClsWideNode> nodes;
+    // The leaves' triangles: each leaf's in its own blocks, in bvh.triangles order. Never empty
+    // (one block of padding without triangles), so it can always be uploaded.
+    std::vector<ClsTriangleBlock> blocks;
+    // For each slot (block * CLS_LEAF_LANES + lane): its index into bvh.triangles, or
+    // CLS_WIDE_EMPTY for padding. Host-side only (validation); the kernel needs ids alone.
+    std::vector<uint32_t> slot_triangle;
     uint32_t depth = 0;  // levels of wide nodes (the root alone: 1)
 };
 
-// Collapses `bvh` (whose triangles stay where they are: index WideBvh leaves into
-// bvh.triangles). Each node takes the binary subtree under it greedily: while it has fewer
+// Collapses `bvh`, its leaves' triangles copied into blocks. Each node takes the binary subtree under it greedily: while it has fewer
 // than 8 children, the inner child with the largest surface area is replaced by its two
 // children. Deterministic. The depth never exceeds the binary BVH's.
 WideBvh collapse_bvh(const Bvh& bvh);

@@ -100,8 +100,13 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     lights_ = compute.upload(lights.lights);
     emitters_ = compute.upload(trace.emitters.emitters);
     triangle_emitter_ = compute.upload(trace.emitters.triangle_emitter);
-    nodes_ = settings.bvh == BvhLayout::Wide ? compute.upload(trace.wide.nodes) : compute.upload(trace.bvh.nodes);
-    triangles_bvh_ = compute.upload(trace.bvh.triangles);
+    if (settings.bvh == BvhLayout::Wide) {
+        nodes_ = compute.upload(trace.wide.nodes);
+        triangles_bvh_ = compute.upload(trace.wide.blocks);
+    } else {
+        nodes_ = compute.upload(trace.bvh.nodes);
+        triangles_bvh_ = compute.upload(trace.bvh.triangles);
+    }
     normals_ = compute.upload(flatten3(scene.normals));
     std::vector<uint32_t> indices;
     indices.reserve(scene.triangles.size() * 3);

@@ -7,6 +7,13 @@
 
 namespace clshade::test {
 
+void add_triangle(Scene& s, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    const auto first = static_cast<uint32_t>(s.positions.size());
+    s.positions.insert(s.positions.end(), {a, b, c});
+    s.triangles.emplace_back(first, first + 1, first + 2);
+    s.triangle_material.push_back(0);
+}
+
 Scene lighting_test_scene() {
     Scene s;
     s.materials = {

@@ -15,6 +15,9 @@ using clshade::append_grid;
 using clshade::append_uv_sphere;
 using clshade::finish_scene;
 
+// Appends one triangle of material 0 with its own three vertices.
+void add_triangle(Scene& s, glm::vec3 a, glm::vec3 b, glm::vec3 c);
+
 // A scene for lighting tests: five spheres with specular exponents 0, 1, 20, 1000 and
 // 1e6, glossy and matte materials, a ground plane, and a double-sided panel seen from behind.
 Scene lighting_test_scene();
