@@ -162,8 +162,9 @@ TEST(WideBvh, CollapsesRandomSoupsAndSpheres) {
             EXPECT_EQ(used, CLS_WIDE_ARITY);
         }
     }
-    std::printf("    %zu wide nodes, %.2f children each, depth %u (binary %u)\n", wide.nodes.size(),
-                double(slots) / double(wide.nodes.size()), wide.depth, bvh_stats(bvh).depth);
+    std::printf("    %zu wide nodes, %.2f children each, depth %u (binary %u), %.2f block slots per triangle\n",
+                wide.nodes.size(), double(slots) / double(wide.nodes.size()), wide.depth, bvh_stats(bvh).depth,
+                double(wide.slot_triangle.size()) / double(bvh.triangles.size()));
     EXPECT_LT(wide.depth, bvh_stats(bvh).depth / 2);
 }
 
