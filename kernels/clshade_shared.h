@@ -44,6 +44,12 @@ typedef struct ClsViewParams {
 #define CLS_POW_EXP2_LOG2 2
 #define CLS_POW_EXP_LOG1P 3
 
+/* Light culling (kernels/light_culling.h): the direct pass's cull_lights kernel keeps one mask
+ * per tile of this many consecutive covered pixels (a multiple of the 8 lanes of
+ * shade_fragments8, so a group of 8 never straddles two tiles), one bit per light, in words of
+ * 32 bits. */
+#define CLS_CULL_TILE 256u
+
 /* Point and spot lights closer than this count as this far (docs/LIGHTING.md, guards). */
 #define CLS_MIN_LIGHT_DISTANCE 1e-10f
 

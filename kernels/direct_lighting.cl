@@ -94,6 +94,32 @@ kernel void shade_fragments(const ClsShadeParams params,
     image[pixel[i]] = (float4)(colour, 1.0f);
 }
 
+/* Light culling (light_culling.h): for tile t, covered pixels CLS_CULL_TILE t onwards (up to
+ * `count`), the mask of the lights that may reach the bounding box of their positions, in
+ * mask_words words of 32 bits. shade_fragments8 then tests only those lights against each
+ * group of 8. */
+kernel void cull_lights(const ClsShadeParams params,
+                        global const float* restrict px, global const float* restrict py,
+                        global const float* restrict pz,
+                        global const ClsLight* restrict lights,
+                        const uint mask_words,
+                        global uint* restrict light_masks)
+{
+    const uint tile = get_global_id(0);
+    const uint first = tile * CLS_CULL_TILE;
+    if (first >= params.count) return;
+    const uint end = min(params.count - first, CLS_CULL_TILE) + first;
+    ClsBox box = cls_empty_box();
+    for (uint i = first; i < end; ++i) box = cls_box_add(box, (float3)(px[i], py[i], pz[i]));
+    const uint count = params.directional_count + params.point_count + params.spot_count;
+    for (uint w = 0; w < mask_words; ++w) {
+        uint bits = 0u;
+        for (uint b = 0; b < 32u && 32u * w + b < count; ++b)
+            if (cls_light_may_reach_box(&lights[32u * w + b], box)) bits |= 1u << b;
+        light_masks[tile * mask_words + w] = bits;
+    }
+}
+
 /* Fragment shading of covered pixels 8 i .. 8 i + 7 in float8 lanes (lighting8.h), for
  * 8 i + 7 < params.count; the host shades the remainder, and every frame with shadows, with
  * shade_fragments. */
@@ -108,17 +134,21 @@ kernel void shade_fragments8(const ClsShadeParams params,
                              global const uint* restrict material,
                              global const ClsMaterial* restrict materials,
                              global const ClsLight* restrict lights,
+                             global const uint* restrict light_masks, /* cull_lights' (unused without CLS_CULL_LIGHTS) */
+                             const uint mask_words,
                              global float4* restrict image)
 {
     const uint i = get_global_id(0);
     if (8 * i + 7 >= params.count) return;
+    global const uint* tile_mask = light_masks + (8u * i / CLS_CULL_TILE) * mask_words;
     global const ClsMaterial* m[8];
     for (int k = 0; k < 8; ++k) m[k] = &materials[material[8 * i + k]];
     const ClsMaterial8 m8 = cls8_materials(m);
     const ClsVec8 P = cls8(vload8(i, px), vload8(i, py), vload8(i, pz));
     const ClsVec8 N = cls8(vload8(i, nx), vload8(i, ny), vload8(i, nz));
     const ClsVec8 G = cls8(vload8(i, gx), vload8(i, gy), vload8(i, gz));
-    const ClsVec8 c = cls8_shade(P, N, G, (float3)(params.eye_x, params.eye_y, params.eye_z), &m8, lights, &params);
+    const ClsVec8 c =
+        cls8_shade(P, N, G, (float3)(params.eye_x, params.eye_y, params.eye_z), &m8, lights, &params, tile_mask);
     float r[8], g[8], b[8];
     vstore8(c.x, 0, r);
     vstore8(c.y, 0, g);

@@ -6,6 +6,7 @@
 #ifndef CLSHADE_LIGHTING8_H
 #define CLSHADE_LIGHTING8_H
 
+#include "light_culling.h"
 #include "lighting.h"
 
 typedef struct ClsVec8 {
@@ -160,9 +161,24 @@ inline ClsVec8 cls8_reflect_light(ClsVec8 N, ClsVec8 V, ClsVec8 L, ClsVec8 E, in
     return cls8_select(cls8_splat((float3)(0.0f)), result, lit);
 }
 
-/* cls_shade_point for 8 lanes, without shadows (the scalar kernel handles those). */
+/* Adds light `light` to the lanes it reaches; a light that reaches no lane costs no lobe. */
+inline void cls8_add_light(global const ClsLight* light, ClsVec8 P, ClsVec8 N, ClsVec8 V, int8 has_normal,
+                           int8 has_view, const ClsMaterial8* m, ClsVec8* colour)
+{
+    ClsVec8 L, E;
+    const int8 reaches = cls8_light_at(light, P, &L, &E) & has_normal;
+    if (!any(reaches)) return;
+    const ClsVec8 c = cls8_reflect_light(N, V, L, E, reaches, has_view, m);
+    *colour = cls8_select(*colour, cls8_clamp_finite(cls8_add(*colour, c)), reaches);
+}
+
+/* cls_shade_point for 8 lanes, without shadows (the scalar kernel handles those). With
+ * CLS_CULL_LIGHTS, `tile_mask` is the mask cull_lights made for the lanes' tile: only the
+ * lights in it whose range reaches the lanes' own bounding box are evaluated, in the same
+ * order, which changes no bit of the result (light_culling.h). */
 inline ClsVec8 cls8_shade(ClsVec8 P, ClsVec8 N_in, ClsVec8 G_in, float3 eye, const ClsMaterial8* m,
-                          global const ClsLight* lights, const ClsShadeParams* params)
+                          global const ClsLight* lights, const ClsShadeParams* params,
+                          global const uint* tile_mask)
 {
     ClsVec8 colour = cls8_splat((float3)(0.0f));
 #if CLS_HAS_EMISSION
@@ -180,12 +196,23 @@ inline ClsVec8 cls8_shade(ClsVec8 P, ClsVec8 N_in, ClsVec8 G_in, float3 eye, con
     const int8 has_normal = has_n | has_g; /* else: ambient and emission only */
     const int8 has_view = cls8_normalize(cls8_sub(cls8_splat(eye), P), &V, &length);
     const uint count = params->directional_count + params->point_count + params->spot_count;
-    for (uint i = 0; i < count; ++i) {
-        ClsVec8 L, E;
-        const int8 reaches = cls8_light_at(&lights[i], P, &L, &E) & has_normal;
-        const ClsVec8 c = cls8_reflect_light(N, V, L, E, reaches, has_view, m);
-        colour = cls8_select(colour, cls8_clamp_finite(cls8_add(colour, c)), reaches);
+#if CLS_CULL_LIGHTS
+    float x[8], y[8], z[8];
+    vstore8(P.x, 0, x);
+    vstore8(P.y, 0, y);
+    vstore8(P.z, 0, z);
+    ClsBox box = cls_empty_box();
+    for (int k = 0; k < 8; ++k) box = cls_box_add(box, (float3)(x[k], y[k], z[k]));
+    for (uint w = 0; 32u * w < count; ++w) {
+        /* the lights of this word in the tile's mask, lowest index first */
+        for (uint bits = tile_mask[w]; bits != 0u; bits &= bits - 1u) {
+            const uint i = 32u * w + (31u - clz(bits & (0u - bits)));
+            if (cls_light_may_reach_box(&lights[i], box)) cls8_add_light(&lights[i], P, N, V, has_normal, has_view, m, &colour);
+        }
     }
+#else
+    for (uint i = 0; i < count; ++i) cls8_add_light(&lights[i], P, N, V, has_normal, has_view, m, &colour);
+#endif
     return colour;
 }
 

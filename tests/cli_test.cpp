@@ -536,6 +536,20 @@ TEST(Cli, NoOpenClDeviceIsAClearError) {
     }
 }
 
+TEST(Cli, BenchLightingCullingRowsGiveTheUnculledImageBitForBit) {
+    test::TempDir dir;
+    const auto json_path = dir / "culling.json";
+    auto r = run_clshade("bench lighting --culling-only --width 96 --height 54 --repeats 1 --json " + quoted(json_path));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("light culling"), std::string::npos) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(read_file(json_path));
+    ASSERT_EQ(j.at("culling").size(), 4u);  // 64 and 256 lamps, culled and not
+    for (const auto& row : j.at("culling")) {
+        EXPECT_TRUE(row.at("same_as_unculled").get<bool>()) << row.dump();
+        EXPECT_GT(row.at("kernel").at("median_ms").get<double>(), 0.0);
+    }
+}
+
 TEST(Cli, HelpExitsZero) {
     for (const char* command : {"--help", "render --help", "devices --help", "compare --help"}) {
         auto r = run_clshade(command);

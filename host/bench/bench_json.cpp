@@ -63,6 +63,14 @@ void write_lighting_json(const std::filesystem::path& path, const LightingBenchR
         j["skips"].push_back(k);
     }
 
+    j["culling"] = json::array();
+    for (const auto& c : r.culling) {
+        json k = case_json(c, r);
+        k["culled"] = c.culled;
+        k["same_as_unculled"] = c.same_as_unculled.value_or(false);
+        j["culling"].push_back(k);
+    }
+
     std::ofstream out(path);
     out << j.dump(2) << '\n';
     out.close();

@@ -95,4 +95,40 @@ std::vector<Light> bench_lights(unsigned count, glm::vec3 focus_min, glm::vec3 f
     return lights;
 }
 
+std::vector<Light> bench_lamps(unsigned count, glm::vec3 bounds_min, glm::vec3 bounds_max) {
+    std::vector<Light> lamps;
+    if (count == 0) return lamps;
+    const glm::vec3 extent = glm::max(bounds_max - bounds_min, glm::vec3(1e-3f));
+    // columns x rows = count exactly (no empty cell to leave a patch of floor unlit), with the
+    // divisor of count that comes closest to the extent's proportions.
+    const float ideal = std::sqrt(float(count) * extent.x / extent.z);
+    unsigned columns = 1;
+    for (unsigned d = 1; d <= count; ++d)
+        if (count % d == 0 && std::fabs(std::log(float(d) / ideal)) < std::fabs(std::log(float(columns) / ideal)))
+            columns = d;
+    const unsigned rows = count / columns;
+    const float spacing = std::max(extent.x / float(columns), extent.z / float(rows));
+    const float height = bounds_max.y + 0.25f * spacing;
+    const float drop = height - bounds_min.y, reach = 0.8f * spacing;
+    const float range = std::sqrt(drop * drop + reach * reach);
+    for (unsigned i = 0; i < count; ++i) {
+        const unsigned column = i % columns, row = i / columns;
+        Light l;
+        l.name = "lamp" + std::to_string(i);
+        l.type = i % 2 ? LightType::Spot : LightType::Point;
+        l.position = {bounds_min.x + extent.x * (float(column) + 0.5f) / float(columns), height,
+                      bounds_min.z + extent.z * (float(row) + 0.5f) / float(rows)};
+        l.direction = {0.0f, -1.0f, 0.0f};
+        l.outer_cone_angle = 1.2f;  // wider than the range's footprint
+        l.inner_cone_angle = 0.8f;
+        l.range = range;
+        const float hue = 2 * pi * float(i) / float(count) + 0.5f;
+        l.color = {0.65f + 0.35f * std::cos(hue), 0.65f + 0.35f * std::cos(hue - 2.094f),
+                   0.65f + 0.35f * std::cos(hue - 4.189f)};
+        l.intensity = 0.6f * drop * drop;  // about 0.6 of irradiance right below, before the window
+        lamps.push_back(l);
+    }
+    return lamps;
+}
+
 }  // namespace clshade

@@ -26,6 +26,24 @@ std::string power_name(const LightingCase& c) {
     return c.accuracy == AccuracyMode::FastMath ? to_string(c.power) + " +fast-math" : to_string(c.power);
 }
 
+// The models x light counts x shadings table.
+void print_cases(std::ostream& out, const LightingBenchResult& r) {
+    out << format("%-12s %-9s %6s %10s %10s %8s %8s %10s %10s %8s %10s %10s\n", "model", "shading", "lights",
+                  "kernel ms", "Mpixel/s", "copy ms", "k/copy", "ref ms", "ref Mpx/s", "ref/k", "max rel", "RMSE");
+    for (const auto& c : r.cases) {
+        const double ref_ms = c.reference ? c.reference->median_ms : NAN;
+        out << format("%-12s %-9s %6u %10.2f %10.1f %8.2f %8.2f %10.1f %10.2f %8.2f ", to_string(c.model).c_str(),
+                      to_string(c.shading).c_str(), c.lights, c.kernel.median_ms,
+                      mpixels_per_s(r.covered, c.kernel.median_ms), c.copy.median_ms,
+                      c.kernel.median_ms / c.copy.median_ms, ref_ms, mpixels_per_s(r.covered, ref_ms),
+                      ref_ms / c.kernel.median_ms)
+            << error_text(c.error) << '\n';
+    }
+    out << "copy ms: the copy with fill, run just before each kernel repeat; k/copy: kernel / that copy;\n"
+        << "ref/k: reference / kernel time; max rel: largest relative error where the reference is\n"
+        << ">= 1e-3 x the frame's largest value; RMSE over the colour channels of covered pixels\n\n";
+}
+
 }  // namespace
 
 void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
@@ -47,21 +65,7 @@ void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
                   r.copy_kernel_only.median_ms, mpixels_per_s(r.covered, r.copy_kernel_only.median_ms),
                   moved / (r.copy_kernel_only.median_ms * 1e6));
 
-    out << format("%-12s %-9s %6s %10s %10s %8s %8s %10s %10s %8s %10s %10s\n", "model", "shading", "lights",
-                  "kernel ms", "Mpixel/s", "copy ms", "k/copy", "ref ms", "ref Mpx/s", "ref/k", "max rel", "RMSE");
-    for (const auto& c : r.cases) {
-        const double ref_ms = c.reference ? c.reference->median_ms : NAN;
-        out << format("%-12s %-9s %6u %10.2f %10.1f %8.2f %8.2f %10.1f %10.2f %8.2f ", to_string(c.model).c_str(),
-                      to_string(c.shading).c_str(), c.lights, c.kernel.median_ms,
-                      mpixels_per_s(r.covered, c.kernel.median_ms), c.copy.median_ms,
-                      c.kernel.median_ms / c.copy.median_ms, ref_ms, mpixels_per_s(r.covered, ref_ms),
-                      ref_ms / c.kernel.median_ms)
-            << error_text(c.error) << '\n';
-    }
-    out << "copy ms: the copy with fill, run just before each kernel repeat; k/copy: kernel / that copy;\n"
-        << "ref/k: reference / kernel time; max rel: largest relative error where the reference is\n"
-        << ">= 1e-3 x the frame's largest value; RMSE over the colour channels of covered pixels\n\n";
-
+    if (!r.cases.empty()) print_cases(out, r);
     if (!r.skips.empty()) {
         const double base = r.skips.front().kernel.median_ms;
         out << "skips (blinn-phong, fragment, matte scene under " << r.skips.front().lights
@@ -73,6 +77,20 @@ void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
                           c.specialized ? "for the scene's FeatureSet" : "every feature built in", c.kernel.median_ms,
                           mpixels_per_s(r.covered, c.kernel.median_ms), c.kernel.median_ms / base)
                 << error_text(c.error) << '\n';
+        out << '\n';
+    }
+    if (!r.culling.empty()) {
+        out << "light culling (blinn-phong, fragment, a grid of ranged point and spot lamps):\n"
+            << format("%-8s %-8s %10s %10s %8s %10s %10s %10s %s\n", "lamps", "culling", "kernel ms", "Mpixel/s",
+                      "k/copy", "vs culled", "max rel", "RMSE", "same image");
+        const double* culled_ms = nullptr;
+        for (const auto& c : r.culling) {
+            if (c.culled) culled_ms = &c.kernel.median_ms;
+            out << format("%-8u %-8s %10.2f %10.1f %8.2f %10.2f ", c.lights, c.culled ? "on" : "off",
+                          c.kernel.median_ms, mpixels_per_s(r.covered, c.kernel.median_ms),
+                          c.kernel.median_ms / c.copy.median_ms, culled_ms ? c.kernel.median_ms / *culled_ms : NAN)
+                << error_text(c.error) << (c.same_as_unculled.value_or(false) ? " bit for bit" : " DIFFERENT") << '\n';
+        }
         out << '\n';
     }
     if (r.power_forms.empty()) return;

@@ -1,6 +1,7 @@
 #include "bench/lighting_bench.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 
 #include "bench/bench_scene.hpp"
@@ -21,6 +22,7 @@ constexpr LightingModel models[] = {LightingModel::Lambert, LightingModel::Phong
 constexpr Shading shadings[] = {Shading::Fragment, Shading::Vertex};
 constexpr PowerForm power_forms[] = {PowerForm::Exp1p, PowerForm::Powr, PowerForm::Pow, PowerForm::Exp2Log2};
 constexpr unsigned power_form_lights = 4;
+constexpr unsigned lamp_counts[] = {64, 256};
 
 // What every measurement of one light count shares.
 struct Frame {
@@ -89,6 +91,7 @@ Trial prepare(const Frame& f, const LightingSettings& settings, unsigned lights)
     t.result.power = settings.power;
     t.result.accuracy = settings.accuracy;
     t.result.specialized = settings.specialize;
+    t.result.culled = settings.cull_lights;
     t.result.lights = lights;
     build_direct_lighting(f.compute, f.device_scene, settings);
     DeviceGBuffer warm_up = f.device_gbuffer;
@@ -190,6 +193,40 @@ void measure_skips(const Frame& f, std::ostream& progress, LightingBenchResult& 
     }
 }
 
+// The copy baseline over every case's samples.
+void finish_copy_timing(LightingBenchResult& r) {
+    for (const auto* cases : {&r.cases, &r.power_forms, &r.skips, &r.culling})
+        for (const auto& c : *cases)
+            r.copy.samples_ms.insert(r.copy.samples_ms.end(), c.copy.samples_ms.begin(), c.copy.samples_ms.end());
+    r.copy.median_ms = median(r.copy.samples_ms);
+}
+
+// What light culling saves under many ranged lamps: Blinn-Phong fragment shading culled and
+// not, round robin; both against the reference, and against each other bit for bit.
+void measure_culling(const Frame& f, std::ostream& progress, LightingBenchResult& r) {
+    const auto lamps = unsigned(f.scene.lights.size());
+    progress << "bench: culling: " << lamps << " ranged lamps, culled and not ..." << std::endl;
+    std::vector<Trial> trials;
+    for (bool cull : {true, false}) {
+        LightingSettings s;
+        s.cull_lights = cull;
+        trials.push_back(prepare(f, s, lamps));
+    }
+    for (unsigned k = 0; k < f.repeats; ++k)
+        for (auto& trial : trials) sample(f, trial);
+    std::vector<Image> images;
+    for (auto& trial : trials) images.push_back(conclude(f, trial));
+    progress << "bench: culling: " << lamps << " lamps, reference ..." << std::endl;
+    const Image reference = reference_direct_lighting(f.scene, f.scene.camera, f.gbuffer, trials[0].settings).image;
+    const bool same = images[0].rgba.size() == images[1].rgba.size() &&
+                      std::memcmp(images[0].rgba.data(), images[1].rgba.data(), images[0].rgba.size() * sizeof(float)) == 0;
+    for (size_t i = 0; i < trials.size(); ++i) {
+        trials[i].result.error = frame_error(images[i], reference, f.gbuffer.pixel);
+        trials[i].result.same_as_unculled = same;
+        r.culling.push_back(trials[i].result);
+    }
+}
+
 }  // namespace
 
 double mpixels_per_s(size_t covered, double ms) { return ms > 0 ? double(covered) / (ms * 1e3) : 0; }
@@ -226,6 +263,16 @@ LightingBenchResult run_lighting_bench(const LightingBenchOptions& o, std::ostre
     progress << "bench: copy kernel (bandwidth floor) ..." << std::endl;
     measure_copy(compute, device_gbuffer, o.repeats, r);
 
+    for (unsigned lamps : lamp_counts) {
+        Scene lit = scene;
+        lit.lights = bench_lamps(lamps, scene.bounds_min, scene.bounds_max);
+        const DeviceScene device_scene = upload_scene(compute, lit, lit.camera);
+        measure_culling({compute, lit, gbuffer, device_gbuffer, device_scene, o.repeats}, progress, r);
+    }
+    if (o.culling_only) {
+        finish_copy_timing(r);
+        return r;
+    }
     for (unsigned lights : light_counts) {
         scene.lights = bench_lights(lights, bench.focus_min, bench.focus_max);
         const DeviceScene device_scene = upload_scene(compute, scene, scene.camera);
@@ -241,10 +288,7 @@ LightingBenchResult run_lighting_bench(const LightingBenchOptions& o, std::ostre
         const DeviceScene device_scene = upload_scene(compute, matte, matte.camera);
         measure_skips({compute, matte, gbuffer, device_gbuffer, device_scene, o.repeats}, progress, r);
     }
-    for (const auto* cases : {&r.cases, &r.power_forms, &r.skips})
-        for (const auto& c : *cases)
-            r.copy.samples_ms.insert(r.copy.samples_ms.end(), c.copy.samples_ms.begin(), c.copy.samples_ms.end());
-    r.copy.median_ms = median(r.copy.samples_ms);
+    finish_copy_timing(r);
     return r;
 }
 

@@ -23,6 +23,7 @@ struct LightingBenchOptions {
     unsigned reference_repeats = 1;  // the reference takes seconds a frame
     std::string device;              // choose_device() selector
     std::string scene;               // glTF file; empty: bench_scene()
+    bool culling_only = false;       // only the copy baseline and the light-culling rows
 };
 
 struct LightingCase {
@@ -31,11 +32,14 @@ struct LightingCase {
     PowerForm power = PowerForm::Exp1p;
     AccuracyMode accuracy = AccuracyMode::Exact;
     bool specialized = true;         // built for the scene's FeatureSet (else every feature in)
+    bool culled = true;              // light culling on (LightingSettings::cull_lights)
     unsigned lights = 0;
     Timing kernel;                   // enqueue_direct_lighting + finish
     Timing copy;                     // the copy with fill, each sample just before a kernel one
     std::optional<Timing> reference; // reference_direct_lighting on all cores
     std::optional<FrameError> error; // kernel against that reference
+    // Culling rows: whether this row's image equals the other row's (culled / not) to the bit.
+    std::optional<bool> same_as_unculled;
 };
 
 struct LightingBenchResult {
@@ -50,6 +54,9 @@ struct LightingBenchResult {
     // blinn-phong, fragment, on the scene made matte (k_s = 0) under 4 point lights and no
     // ambient: built for that scene's FeatureSet, then with every feature built in.
     std::vector<LightingCase> skips;
+    // blinn-phong, fragment, under bench_lamps(n) for n in 64, 256: culled, then every light
+    // evaluated everywhere, for each n.
+    std::vector<LightingCase> culling;
 };
 
 // Measures everything; writes one progress line per step to `progress`.

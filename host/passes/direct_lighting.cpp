@@ -1,5 +1,7 @@
 #include "passes/direct_lighting.hpp"
 
+#include <algorithm>
+
 #include "common/error.hpp"
 #include "passes/scene_packing.hpp"
 
@@ -57,6 +59,28 @@ cl::Program build_direct_lighting(ComputeContext& compute, const DeviceScene& sc
     return compute.program("kernels/direct_lighting.cl", lighting_build_config(scene.features, settings));
 }
 
+bool culls_lights(const DeviceScene& scene, const LightingSettings& settings) {
+    return settings.cull_lights && (!settings.specialize || scene.features.ranged_lights > 0);
+}
+
+LightMasks enqueue_light_culling(ComputeContext& compute, const cl::Program& program, const DeviceScene& scene,
+                                 const DeviceGBuffer& g) {
+    LightMasks out;
+    out.words = (scene.features.light_count() + 31) / 32;
+    out.tiles = (g.count + CLS_CULL_TILE - 1) / CLS_CULL_TILE;
+    out.masks = compute.allocate(std::max<size_t>(size_t(out.tiles) * out.words, 1) * sizeof(cl_uint));
+    if (out.tiles == 0 || out.words == 0) return out;
+    with_cl_errors([&] {
+        cl::Kernel cull(program, "cull_lights");
+        cull.setArg(0, shade_params(scene, g.count));
+        const int next = set_buffer_args(cull, 1, {&g.px, &g.py, &g.pz, &scene.lights});
+        cull.setArg(next, cl_uint(out.words));
+        cull.setArg(next + 1, out.masks);
+        compute.launch_1d(cull, out.tiles);
+    });
+    return out;
+}
+
 cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
                                    const DeviceGBuffer& g, const LightingSettings& settings) {
     if (settings.shadows && !scene.has_bvh)
@@ -69,10 +93,15 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
             // Groups of 8 pixels in float8 lanes, the rest (and shadowed frames) one by one.
             const size_t vector_groups = settings.shadows ? 0 : g.count / 8;
             if (vector_groups > 0) {
+                const LightMasks masks = culls_lights(scene, settings) ? enqueue_light_culling(compute, program, scene, g)
+                                                                       : LightMasks{compute.allocate(sizeof(cl_uint)), 0};
                 cl::Kernel k8(program, "shade_fragments8");
                 k8.setArg(0, shade_params(scene, g.count));
-                set_buffer_args(k8, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz,
-                                        &g.material, &scene.materials, &scene.lights, &image});
+                const int next = set_buffer_args(k8, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx,
+                                                         &g.gy, &g.gz, &g.material, &scene.materials, &scene.lights,
+                                                         &masks.masks});
+                k8.setArg(next, cl_uint(masks.words));
+                k8.setArg(next + 1, image);
                 compute.launch_1d(k8, vector_groups);
             }
             cl::Kernel k(program, "shade_fragments");

@@ -30,6 +30,23 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
 cl::Program build_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
                                   const LightingSettings& settings);
 
+// Light culling (kernels/light_culling.h): per tile of CLS_CULL_TILE consecutive covered
+// pixels, a mask of the lights that may reach the tile (bit k % 32 of word k / 32 for packed
+// light k), which the float8 fragment kernel narrows per group of 8 pixels.
+struct LightMasks {
+    cl::Buffer masks;       // tiles x words
+    uint32_t words = 0;     // per tile: ceil(lights / 32)
+    uint32_t tiles = 0;
+};
+
+// Whether the fragment pass culls lights for this scene and setting (the program was built
+// with CLS_CULL_LIGHTS): LightingSettings::cull_lights and a ranged light, or every feature in.
+bool culls_lights(const DeviceScene& scene, const LightingSettings& settings);
+
+// Enqueues `program`'s cull_lights over the G-buffer's covered pixels.
+LightMasks enqueue_light_culling(ComputeContext& compute, const cl::Program& program, const DeviceScene& scene,
+                                 const DeviceGBuffer& gbuffer);
+
 // Enqueues the pass; returns the width x height float4 image it writes.
 cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
                                    const DeviceGBuffer& gbuffer, const LightingSettings& settings);

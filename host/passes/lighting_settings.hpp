@@ -31,6 +31,9 @@ struct LightingSettings {
     // Compile out what the scene lacks (light kinds, specular, ambient, emission, double-sided
     // materials). Off builds every feature in, to measure what the skips save.
     bool specialize = true;
+    // Skip, per group of 8 pixels, the ranged lights that cannot reach it (fragment shading;
+    // the same image to the bit). Off evaluates every light everywhere, to measure the gain.
+    bool cull_lights = true;
     float background[4] = {0, 0, 0, 0};  // uncovered pixels
 };
 

@@ -17,6 +17,7 @@ FeatureSet features_of(const Scene& scene) {
                 ++f.spot_lights;
                 break;
         }
+        if (l.type != LightType::Directional && l.range > 0.0f) ++f.ranged_lights;
     }
     f.ambient = scene.ambient != glm::vec3(0.0f);
     // Only materials some triangle uses count: an unused shiny material must not switch

@@ -97,6 +97,7 @@ struct FeatureSet {
     uint32_t directional_lights = 0;
     uint32_t point_lights = 0;
     uint32_t spot_lights = 0;
+    uint32_t ranged_lights = 0;  // point and spot lights with a finite range (cullable)
     bool ambient = false;        // any non-zero ambient term
     bool specular = false;       // any material with ks != 0
     bool emission = false;       // any material with emission != 0
