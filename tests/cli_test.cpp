@@ -550,6 +550,31 @@ TEST(Cli, BenchLightingCullingRowsGiveTheUnculledImageBitForBit) {
     }
 }
 
+TEST(Cli, DeviceAllSpreadsThePathTracersSamplesAndRefusesWhatItCannotShare) {
+    test::TempDir dir;
+    const std::string cornell = quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
+    const std::string common = "render " + cornell + " --method path --width 24 --height 24 --seed 5 --bounces 4 --spp 12 ";
+    auto all = run_clshade(common + "--device all -o " + quoted(dir / "all.exr"));
+    ASSERT_EQ(all.status, 0) << all.output;
+    EXPECT_NE(all.output.find("samples per pixel in"), std::string::npos) << all.output;  // a line per device
+    auto one = run_clshade(common + "-o " + quoted(dir / "one.exr"));
+    ASSERT_EQ(one.status, 0) << one.output;
+    const Image a = read_image(dir / "all.exr"), b = read_image(dir / "one.exr");
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    for (size_t i = 0; i < a.rgba.size(); ++i)
+        ASSERT_LE(std::abs(double(a.rgba[i]) - b.rgba[i]), merge_relative_tolerance * std::abs(b.rgba[i])) << "value " << i;
+    // A list naming one device twice works too; an empty item, the direct pass and the
+    // adaptive modes are refused with exit status 2 and nothing written.
+    EXPECT_EQ(run_clshade(common + "--device 0,0 -o " + quoted(dir / "twice.exr")).status, 0);
+    for (const std::string& bad : {common + "--device 0,", "render " + cornell + " --device all",
+                                   common + "--device all --time-limit 5", common + "--device all --noise-threshold 0.1"}) {
+        auto r = run_clshade(bad + " -o " + quoted(dir / "bad.exr"));
+        EXPECT_EQ(r.status, 2) << bad << "\n" << r.output;
+        EXPECT_NE(r.output.find("--device"), std::string::npos) << r.output;
+        EXPECT_FALSE(std::filesystem::exists(dir / "bad.exr"));
+    }
+}
+
 TEST(Cli, HelpExitsZero) {
     for (const char* command : {"--help", "render --help", "devices --help", "compare --help"}) {
         auto r = run_clshade(command);

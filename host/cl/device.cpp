@@ -123,4 +123,26 @@ cl::Device choose_device(std::string_view selector) {
     throw InputError("no OpenCL device matches '" + chosen + "'; devices:" + list_of(devices));
 }
 
+bool names_several_devices(std::string_view selector) {
+    return lower(std::string(selector)) == "all" || selector.find(',') != std::string_view::npos;
+}
+
+std::vector<cl::Device> choose_devices(std::string_view selector) {
+    if (lower(std::string(selector)) == "all") {
+        std::vector<cl::Device> devices = all_devices();
+        if (devices.empty()) choose_device("");  // throws the no-device message
+        return devices;
+    }
+    std::vector<cl::Device> chosen;
+    size_t begin = 0;
+    for (;;) {
+        const size_t comma = selector.find(',', begin);
+        const std::string_view item = selector.substr(begin, comma == std::string_view::npos ? comma : comma - begin);
+        if (item.empty()) throw InputError("--device '" + std::string(selector) + "': an empty device in the list");
+        chosen.push_back(choose_device(item));
+        if (comma == std::string_view::npos) return chosen;
+        begin = comma + 1;
+    }
+}
+
 }  // namespace clshade

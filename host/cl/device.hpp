@@ -38,4 +38,12 @@ DeviceInfo describe(const cl::Device& device);
 // the selector matches nothing (the message lists the devices).
 cl::Device choose_device(std::string_view selector = {});
 
+// Several devices: "all" (every device, RuntimeError when there is none) or a comma-separated
+// list of choose_device selectors ("0,1", "pthread,basic"; InputError for an empty item);
+// a single selector gives one device. The same device may be named twice.
+std::vector<cl::Device> choose_devices(std::string_view selector);
+
+// Whether `selector` names several devices ("all" or a list).
+bool names_several_devices(std::string_view selector);
+
 }  // namespace clshade

@@ -20,6 +20,8 @@
 #include "cli/default_scene.hpp"
 #include "cli/distributed.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/path_render.hpp"
+#include "cli/render_options.hpp"
 #include "common/error.hpp"
 #include "common/stage_timer.hpp"
 #include "image/image.hpp"
@@ -44,45 +46,10 @@ namespace {
 constexpr uint64_t device_bytes_per_pixel = 16 + 15 * 4;
 constexpr uint64_t path_bytes_per_pixel = 4 * 16 + 2 * 4;
 
-struct RenderOptions {
-    std::string scene;
-    std::vector<std::string> outputs;
-    uint32_t width = 1280, height = 720;
-    std::string device;
-    std::string view = "lit";
-    std::string model = "blinn-phong", shading = "fragment", normalization = "classic", power = "exp-log1p";
-    bool fast_math = false;
-    bool reference = false;
-    bool shadows = false;
-    std::string method = "direct";
-    uint32_t spp = 64, seed = 1, bounces = 5;
-    double time_limit = 0;
-    std::string sampler = "sobol", filter = "box", bvh = "wide";
-    double filter_width = 0;  // 0: the filter's default
-    double noise_threshold = 0, noise_floor = 1.0, target_error = 0;
-    uint32_t min_spp = 16;
-    uint32_t aa = 1;  // direct pass: sub-pixel positions averaged
-    std::vector<float> environment;
-    std::string default_light = "headlight";
-    std::string sample_range;  // "A:B": only samples A .. B-1, written as a partial frame
-    int camera = -1;           // index into the file's cameras; -1: the first
-    std::string falloff = "inverse-square";
-    std::vector<float> background;  // R,G,B[,A]: composite every output over it
-    std::vector<std::string> aovs;
-    float exposure = 0;
-    std::vector<float> ambient;
-    unsigned threads = 0;
-};
-
 std::string lower_extension(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
     for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return ext;
-}
-
-// A colour given as one value (grey) or three (R,G,B).
-glm::vec3 colour_of(const std::vector<float>& values) {
-    return values.size() == 3 ? glm::vec3(values[0], values[1], values[2]) : glm::vec3(values.at(0));
 }
 
 LightingSettings lighting_settings_of(const RenderOptions& options) {
@@ -95,15 +62,6 @@ LightingSettings lighting_settings_of(const RenderOptions& options) {
     lighting.shadows = options.shadows;
     lighting.falloff = options.falloff == "none" ? Falloff::None : Falloff::InverseSquare;
     return lighting;
-}
-
-std::string signal_name(int signal) {
-    switch (signal) {
-    case SIGINT: return "SIGINT";
-    case SIGTERM: return "SIGTERM";
-    case SIGHUP: return "SIGHUP";
-    default: return "signal " + std::to_string(signal);
-    }
 }
 
 // The outputs' formats and folders, checked before any work (OutputFiles then creates each
@@ -162,111 +120,6 @@ void print_reference_error(const Image& kernel, const Image& reference) {
     std::cout << "error against the double-precision reference: max relative " << max_relative << ", RMSE " << rmse
               << ", worst pixel (" << worst_pixel % reference.width << ", " << worst_pixel / reference.width
               << ") off by " << std::max(worst, 0.0) << '\n';
-}
-
-// The pixel filter of --filter and --filter-width (box for --filter none: --aa needs one).
-PixelFilter filter_of(const RenderOptions& o) {
-    PixelFilter filter;
-    filter.kind = parse_filter(o.filter == "none" ? "box" : o.filter);
-    filter.width = o.filter_width > 0 ? o.filter_width : default_filter_width(filter.kind);
-    validate_filter(filter);
-    return filter;
-}
-
-// The stochastic pass, progressively, until --spp samples, --time-limit or Ctrl-C.
-// What must be equal for partial frames to belong together (clshade merge checks it).
-std::vector<std::pair<std::string, std::string>> frame_settings(const RenderOptions& o, const Scene& scene,
-                                                                const PathTraceSettings& settings) {
-    const std::filesystem::path file = o.scene.empty() ? default_scene_path() : std::filesystem::path(o.scene);
-    std::ifstream in(file, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    char hash[17];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes.data(), bytes.size())));
-    auto triple = [](glm::vec3 v) {
-        return std::to_string(v.r) + "," + std::to_string(v.g) + "," + std::to_string(v.b);
-    };
-    std::vector<std::pair<std::string, std::string>> s = {
-        {"scene", file.filename().string() + " (" + std::to_string(bytes.size()) + " bytes, FNV-1a " + hash + ")"},
-        {"size", std::to_string(o.width) + "x" + std::to_string(o.height)},
-        {"seed", std::to_string(o.seed)},
-        {"model", o.model},
-        {"bounces", std::to_string(o.bounces)},
-        {"sampler", o.sampler},
-        {"filter", settings.filter ? o.filter + " " + std::to_string(settings.filter->width) : "none"},
-        {"environment", triple(settings.environment)},
-        {"ambient", triple(scene.ambient)},
-        {"lights", std::to_string(scene.lights.size())},
-        {"camera", o.camera < 0 ? std::string("the file's first") : std::to_string(o.camera)},
-        {"fast math", o.fast_math ? "on" : "off"},
-    };
-    return s;
-}
-
-Image render_path_traced(const RenderOptions& options, const Scene& scene, ComputeContext& compute,
-                         const DeviceGBuffer& gbuffer, StageTimer& timer, Image& variance, Image& samples,
-                         std::vector<std::pair<std::string, std::string>>& metadata, SampleRange range,
-                         PartialFrame* partial, bool show_progress) {
-    PathTraceSettings settings;
-    settings.model = parse_model(options.model);
-    settings.seed = options.seed;
-    settings.bounces = options.bounces;
-    settings.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
-    if (!options.environment.empty()) settings.environment = colour_of(options.environment);
-    settings.sampler = parse_sampler(options.sampler);
-    settings.bvh = parse_bvh_layout(options.bvh);
-    if (options.filter != "none") settings.filter = filter_of(options);
-    TraceScene trace = timer.time("bvh", [&] { return prepare_trace_scene(scene); });
-    PathTracer tracer = timer.time("upload scene", [&] {
-        return PathTracer(compute, scene, trace, scene.camera, gbuffer, settings);
-    });
-    timer.time("build", [&] { tracer.build(); });
-    ProgressiveOptions progressive;
-    progressive.samples = options.spp;
-    tracer.start_at_sample(range.first);
-    progressive.samples = range.end - range.first;
-    progressive.show_progress = show_progress;
-    progressive.time_limit = options.time_limit;
-    progressive.target_error = options.target_error;
-    progressive.adaptive.noise_threshold = options.noise_threshold;
-    progressive.adaptive.noise_floor = options.noise_floor;
-    progressive.adaptive.min_samples = options.min_spp;
-    // The first pass compiles the work-group function, which loads LLVM and its signal
-    // handlers: take the signals back after every pass (cli/interrupt.hpp).
-    progressive.after_pass = [](PathTracer&, double) { reassert_signal_actions(); };
-    ProgressiveResult result = timer.time("kernel", [&] {
-        InterruptGuard interrupt;
-        if (progressive.samples == 0) return ProgressiveResult{};  // more ranks than samples: nothing to do here
-        return render_progressive(tracer, progressive, InterruptGuard::requested());
-    });
-    metadata.emplace_back("clshade:samples_per_pixel",
-                          std::to_string(result.samples) + " of " + std::to_string(progressive.samples) + " asked for");
-    if (result.stopped) {
-        const std::string by = signal_name(InterruptGuard::signal_number());
-        std::cout << "interrupted by " << by << ": writing the " << result.samples
-                  << " samples per pixel accumulated so far\n";
-        metadata.emplace_back("clshade:interrupted", by + " after " + std::to_string(result.samples) + " of " +
-                                                         std::to_string(options.spp) + " samples per pixel");
-    }
-    else if (result.out_of_time)
-        std::cout << "time limit reached: writing " << result.samples << " samples per pixel\n";
-    else if (result.reached_target)
-        std::cout << "target error reached after " << result.samples << " samples per pixel\n";
-    else if (result.converged)
-        std::cout << "every pixel converged after at most " << result.samples << " samples per pixel\n";
-    if (result.estimated_error >= 0)
-        std::cout << "estimated relative RMSE " << result.estimated_error << ", " << result.live_pixels << " of "
-                  << tracer.pixels().size() << " pixels still live\n";
-    const float background[4] = {0, 0, 0, 0};
-    return timer.time("readback", [&] {
-        variance = tracer.sample_variance();
-        samples = tracer.sample_counts();
-        if (partial) {
-            // An interrupted part holds the samples it reached: its range says so.
-            const SampleRange done{range.first, range.first + result.samples};
-            *partial = partial_frame_of(tracer.statistics(), done, frame_settings(options, scene, settings));
-        }
-        return tracer.mean(background);
-    });
 }
 
 // The direct-lighting pass, or a G-buffer view.
@@ -386,7 +239,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // What every output says about how it was made (EXR header attributes, PNG text chunks;
 // `oiiotool --info -v` shows them).
 void add_render_metadata(std::vector<std::pair<std::string, std::string>>& metadata, const RenderOptions& o,
-                         const ComputeContext& compute, double seconds) {
+                         const std::string& device, double seconds) {
     const bool path = o.view == "lit" && o.method == "path";
     auto add = [&](const std::string& name, const std::string& value) { metadata.emplace_back("clshade:" + name, value); };
     add("version", CLSHADE_VERSION);
@@ -403,27 +256,11 @@ void add_render_metadata(std::vector<std::pair<std::string, std::string>>& metad
         add("sampler", o.sampler);
         add("filter", o.filter);
     }
-    add("device", compute.info().name);
+    add("device", device);
     add("render_seconds", std::to_string(seconds));
     const bool interrupted = std::any_of(metadata.begin(), metadata.end(),
                                          [](const auto& entry) { return entry.first == "clshade:interrupted"; });
     if (!interrupted) add("interrupted", "no");
-}
-
-// Variance of one sample and sample counts from a merged frame's sums (as PathTracer does).
-void merged_aovs(const PartialFrame& frame, Image& variance, Image& samples) {
-    variance = Image(frame.width, frame.height);
-    samples = Image(frame.width, frame.height);
-    for (size_t p = 0; p < frame.samples.size(); ++p) {
-        const double n = frame.samples[p];
-        for (size_t c = 0; c < 4; ++c) samples.rgba[p * 4 + c] = float(n);
-        if (n < 2) continue;
-        for (size_t c = 0; c < 3; ++c) {
-            const double mean = frame.sum[p][c] / n;
-            const double v = std::max(0.0, (frame.squares[p][c] / n - mean * mean) * n / (n - 1));
-            variance.rgba[p * 4 + c] = float(std::min(v, double(FLT_MAX)));
-        }
-    }
 }
 
 void run_render(const RenderOptions& options) {
@@ -437,12 +274,22 @@ void run_render(const RenderOptions& options) {
         throw InputError("under mpirun every rank renders a fixed share of the samples: leave out "
                          "--noise-threshold, --target-error and --time-limit");
     const bool leader = job.rank() == 0;
+    const bool several_devices = names_several_devices(options.device);
+    if (several_devices && !path)
+        throw InputError("--device " + options.device + ": several devices share the path tracer's samples "
+                         "(--method path); the direct pass and the G-buffer views run on one device");
+    if (several_devices && job.several())
+        throw InputError("--device " + options.device + " under mpirun: give each rank one device");
+    if (several_devices && (options.noise_threshold > 0 || options.target_error > 0 || options.time_limit > 0))
+        throw InputError("--device " + options.device + " spreads a fixed number of samples over the devices: "
+                         "leave out --noise-threshold, --target-error and --time-limit");
 
     std::optional<OutputFiles> outputs;
     StageTimer timer;
     Scene scene;
     RenderOptions lit_options = options;
-    std::optional<ComputeContext> compute;
+    std::optional<ComputeContext> compute;  // one device's (several devices: none here)
+    std::string device_names;               // the device, or the devices joined by " + "
     GBuffer gbuffer;
     Image image, variance, samples;
     WriteOptions write_options;
@@ -475,28 +322,39 @@ void run_render(const RenderOptions& options) {
                          "(uniform light from everywhere is --environment)\n";
         light_if_unlit(scene, lit_options, leader);
 
-        compute.emplace(choose_device(options.device));
+        const std::vector<cl::Device> devices =
+            several_devices ? choose_devices(options.device) : std::vector<cl::Device>{choose_device(options.device)};
         const uint64_t needed =
             uint64_t(options.width) * options.height * (device_bytes_per_pixel + (path ? path_bytes_per_pixel : 0));
-        if (needed > compute->info().global_memory) {
-            throw InputError(std::to_string(options.width) + "x" + std::to_string(options.height) + " needs " +
-                             std::to_string(needed >> 20) + " MiB of device memory but " + compute->info().name +
-                             " has " + std::to_string(compute->info().global_memory >> 20) + " MiB");
+        for (const cl::Device& device : devices) {
+            const DeviceInfo info = describe(device);
+            if (needed > info.global_memory)
+                throw InputError(std::to_string(options.width) + "x" + std::to_string(options.height) + " needs " +
+                                 std::to_string(needed >> 20) + " MiB of device memory but " + info.name + " has " +
+                                 std::to_string(info.global_memory >> 20) + " MiB");
         }
+        for (const cl::Device& device : devices)
+            device_names += (device_names.empty() ? "" : " + ") + describe(device).name;
+        if (!several_devices) compute.emplace(devices.front());  // (several: each gets its own, on its thread)
 
         gbuffer = timer.time("raster", [&] {
             return rasterize(scene, scene.camera, options.width, options.height, {options.threads});
         });
-        DeviceGBuffer device_gbuffer = timer.time("upload", [&] {
-            auto uploaded = upload_gbuffer(*compute, gbuffer);
-            compute->queue().finish();
-            return uploaded;
-        });
+        DeviceGBuffer device_gbuffer;
+        if (compute)
+            device_gbuffer = timer.time("upload", [&] {
+                auto uploaded = upload_gbuffer(*compute, gbuffer);
+                compute->queue().finish();
+                return uploaded;
+            });
         const LightingSettings lighting = lighting_settings_of(options);
         Bvh bvh;
         if (options.shadows && options.method == "direct") bvh = timer.time("bvh", [&] { return build_bvh(scene); });
         const Bvh* occluders = options.shadows ? &bvh : nullptr;
-        if (path)
+        if (several_devices)
+            image = render_path_traced_on_devices(lit_options, scene, gbuffer, devices, timer, variance, samples,
+                                                  write_options.metadata, range, part ? &partial : nullptr);
+        else if (path)
             image = render_path_traced(lit_options, scene, *compute, device_gbuffer, timer, variance, samples,
                                        write_options.metadata, range, part || distributed ? &partial : nullptr,
                                        leader);
@@ -544,7 +402,7 @@ void run_render(const RenderOptions& options) {
     } else {
         write_options.png_background = std::array<float, 4>{0.0f, 0.0f, 0.0f, 1.0f};  // PNG opaque over black
     }
-    add_render_metadata(write_options.metadata, lit_options, *compute, seconds_since(start));
+    add_render_metadata(write_options.metadata, lit_options, device_names, seconds_since(start));
     if (part) {
         WriteOptions partial_options = partial_write_options(partial);
         for (auto& channel : partial_options.extra_channels) write_options.extra_channels.push_back(std::move(channel));
@@ -555,7 +413,7 @@ void run_render(const RenderOptions& options) {
     timer.time("write", [&] { outputs->write(image, write_options); });
 
     std::cout << "rendered " << scene.source.filename().string() << " (" << describe_pass(options) << ") at " << options.width << "x"
-              << options.height << " on " << compute->info().name << ": " << gbuffer.covered()
+              << options.height << " on " << device_names << ": " << gbuffer.covered()
               << " covered pixels, " << scene.triangles.size() << " triangles\n";
     for (const auto& output : options.outputs) std::cout << "wrote " << output << '\n';
     std::cout << "stages: ";

@@ -155,18 +155,21 @@ void PathTracer::add_samples(uint32_t samples) {
         throw InputError("at most " + std::to_string(CLS_MAX_SAMPLES) +
                          " samples per pixel (the per-pixel sums are sized for that many)");
     params_.count = static_cast<uint32_t>(live_count_);
-    params_.sample_begin = first_sample_ + samples_done_;
+    if (samples > CLS_MAX_SAMPLES - next_sample_)
+        throw InputError("sample indices past " + std::to_string(CLS_MAX_SAMPLES) + " (the most a frame has)");
+    params_.sample_begin = next_sample_;
     params_.sample_count = samples;
     with_cl_errors([&] { kernel_.setArg(0, params_); });
     compute_.launch_1d(kernel_, live_count_);
     // Every live pixel has had the same samples so far: those stopped earlier stay behind.
     for (uint32_t slot : live_slots_) statistics_.samples[slot] += samples;
     samples_done_ += samples;
+    next_sample_ += samples;
 }
 
 void PathTracer::start_at_sample(uint32_t first) {
     if (samples_done_ > 0) throw std::logic_error("start_at_sample after samples were added");
-    first_sample_ = first;
+    next_sample_ = first;
 }
 
 void PathTracer::finish() {

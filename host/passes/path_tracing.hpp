@@ -29,7 +29,11 @@ public:
     // Sample indices start here instead of 0 (a part of a frame: --sample-range); only
     // before the first add_samples.
     void start_at_sample(uint32_t first);
-    uint32_t first_sample() const { return first_sample_; }
+    // The next add_samples draws samples first, first + 1, ... instead of going on from the
+    // last: one of several devices (passes/multi_device_path) takes whichever chunk of the
+    // frame's samples is next. The sums go on accumulating; keeping the chunks disjoint is
+    // the caller's part.
+    void continue_at_sample(uint32_t first) { next_sample_ = first; }
 
     // The pixels sampled (image index y * width + x per slot): the whole frame with a pixel
     // filter, the G-buffer's covered pixels without.
@@ -63,7 +67,7 @@ private:
     std::vector<uint32_t> live_slots_;  // host copy of the work list
     size_t live_count_ = 0;
     uint32_t samples_done_ = 0;
-    uint32_t first_sample_ = 0;
+    uint32_t next_sample_ = 0;  // the sample index the next add_samples starts at
 };
 
 }  // namespace clshade
