@@ -100,11 +100,14 @@ TEST(MultiDevice, EveryDeviceTogetherGivesTheOneDeviceFrame) {
     expect_chunks_cover(m, range);
     for (const DeviceShare& share : m.shares)
         std::printf("    %s: %u samples in %zu chunks\n", share.device.c_str(), share.samples, share.chunks.size());
-    // Every chunk ends on a multiple of 4 (or at the range's end) and is at most 4 long.
+    // Chunks of at most 4, each ending on a multiple of a power of two at least its length (or
+    // at the range's end): whole, aligned blocks of samples.
     for (const DeviceShare& share : m.shares)
         for (const SampleRange& c : share.chunks) {
-            EXPECT_TRUE(c.end % 4 == 0 || c.end == range.end) << c.first << ":" << c.end;
             EXPECT_LE(c.end - c.first, 4u);
+            uint32_t size = 1;
+            while (size < c.end - c.first) size *= 2;
+            EXPECT_TRUE(c.end % size == 0 || c.end == range.end) << c.first << ":" << c.end;
         }
     const float background[4] = {0, 0, 0, 0};
     expect_same_frame(m.frame.mean(background), one_device(f, devices[0], range));

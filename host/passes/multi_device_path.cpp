@@ -15,8 +15,8 @@ namespace clshade {
 
 namespace {
 
-// Chunks of a power of two samples, aligned to it, so that every chunk is a whole block of
-// the Sobol' sequence; about 8 per device, so that a slow device's last chunk is short.
+// The first chunks: a power of two samples (a whole block of the Sobol' sequence), about 8 per
+// device; ChunkQueue shortens them towards the end.
 uint32_t default_chunk(SampleRange range, size_t devices) {
     const uint64_t total = range.end - range.first;
     const uint64_t target = std::max<uint64_t>(1, total / (8 * std::max<size_t>(devices, 1)));
@@ -25,15 +25,21 @@ uint32_t default_chunk(SampleRange range, size_t devices) {
     return chunk;
 }
 
-// Hands out chunks [next, next + chunk) of the range, each ending at a multiple of the chunk
-// size (so the first may be shorter), until the range is done or a stop is asked for.
+// Hands out chunks of the range until it is done or a stop is asked for: `chunk` samples at
+// first, halved while two rounds of chunks (one per device each) would overrun what is left, so
+// the last chunks are short and no device is left finishing a long one alone (guided
+// scheduling). Sizes are powers of two and only fall, and each chunk ends on a multiple of its
+// size (the first may be shorter), so every chunk is a whole, aligned block of samples.
 class ChunkQueue {
 public:
-    ChunkQueue(SampleRange range, uint32_t chunk) : next_(range.first), end_(range.end), chunk_(chunk) {}
+    ChunkQueue(SampleRange range, uint32_t chunk, size_t devices)
+        : next_(range.first), end_(range.end), chunk_(chunk), devices_(std::max<size_t>(devices, 1)) {}
 
     bool take(SampleRange& out) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (closed_ || next_ >= end_) return false;
+        const uint64_t left = end_ - next_;
+        while (chunk_ > 1 && uint64_t(chunk_) * 2 * devices_ > left) chunk_ /= 2;
         const uint64_t boundary = (uint64_t(next_) / chunk_ + 1) * chunk_;
         out = {next_, uint32_t(std::min<uint64_t>(boundary, end_))};
         next_ = out.end;
@@ -51,6 +57,7 @@ public:
 private:
     std::mutex mutex_;
     uint32_t next_, end_, chunk_;
+    size_t devices_;
     bool closed_ = false;
 };
 
@@ -62,7 +69,7 @@ MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const
     if (devices.empty()) throw InputError("no device to render on");
     if (options.range.end <= options.range.first) throw InputError("no samples to render");
     const uint32_t chunk = options.chunk > 0 ? options.chunk : default_chunk(options.range, devices.size());
-    ChunkQueue queue(options.range, chunk);
+    ChunkQueue queue(options.range, chunk, devices.size());
     std::vector<PartialFrame> parts(devices.size());
     MultiDeviceFrame result;
     result.shares.resize(devices.size());

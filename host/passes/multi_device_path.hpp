@@ -1,7 +1,7 @@
 // Several OpenCL devices path-tracing one frame in one process (clshade render --device all,
-// or a list; docs/SCALING.md). The frame's samples are cut into chunks; each device, on a
-// thread of its own, takes the next chunk whenever it finishes one, so faster devices take
-// more (balance by measured throughput, without a calibration run). Each device sums its
+// or a list; docs/SCALING.md). The frame's samples are cut into chunks, shorter towards the
+// end; each device, on a thread of its own, takes the next chunk whenever it finishes one, so
+// faster devices take more (balance by measured throughput, without a calibration run). Each device sums its
 // chunks as one process does; the devices' sums are merged in double in device order, as
 // clshade merge does, so the frame is the one-device frame within merge's bound (8 eps of each
 // value when the devices draw the same samples to the bit).
@@ -37,7 +37,9 @@ struct MultiDeviceFrame {
 
 struct MultiDeviceOptions {
     SampleRange range{0, 64};  // the samples to render
-    uint32_t chunk = 0;        // samples per chunk; 0: a power of two near range / (8 devices)
+    // Samples per chunk at first (a power of two; halved towards the end, while two rounds of
+    // chunks would overrun the samples left); 0: a power of two near range / (8 devices).
+    uint32_t chunk = 0;
     // Name/value pairs that make the parts one frame (PartialFrame::settings).
     std::vector<std::pair<std::string, std::string>> settings;
     std::ostream* progress = nullptr;  // a line per second while rendering, if given
