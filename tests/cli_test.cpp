@@ -550,7 +550,7 @@ TEST(Cli, BenchLightingCullingRowsGiveTheUnculledImageBitForBit) {
     }
 }
 
-TEST(Cli, DeviceAllSpreadsThePathTracersSamplesAndRefusesWhatItCannotShare) {
+TEST(Cli, DeviceAllSpreadsThePathTracersSamplesAndRefusesWhatItCannotShare) {  // and stops at --time-limit
     test::TempDir dir;
     const std::string cornell = quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
     const std::string common = "render " + cornell + " --method path --width 24 --height 24 --seed 5 --bounces 4 --spp 12 ";
@@ -563,11 +563,17 @@ TEST(Cli, DeviceAllSpreadsThePathTracersSamplesAndRefusesWhatItCannotShare) {
     ASSERT_EQ(a.rgba.size(), b.rgba.size());
     for (size_t i = 0; i < a.rgba.size(); ++i)
         ASSERT_LE(std::abs(double(a.rgba[i]) - b.rgba[i]), merge_relative_tolerance * std::abs(b.rgba[i])) << "value " << i;
+    // A time limit ends the chunks: far fewer than the 16 million samples asked for.
+    const std::string huge = "render " + cornell + " --method path --width 16 --height 16 --spp 16000000 ";
+    auto limited = run_clshade(huge + "--device all --time-limit 1 -o " + quoted(dir / "limited.exr"));
+    ASSERT_EQ(limited.status, 0) << limited.output;
+    EXPECT_NE(limited.output.find("time limit reached: writing the samples the devices finished: 0:"), std::string::npos)
+        << limited.output;
     // A list naming one device twice works too; an empty item, the direct pass and the
     // adaptive modes are refused with exit status 2 and nothing written.
     EXPECT_EQ(run_clshade(common + "--device 0,0 -o " + quoted(dir / "twice.exr")).status, 0);
     for (const std::string& bad : {common + "--device 0,", "render " + cornell + " --device all",
-                                   common + "--device all --time-limit 5", common + "--device all --noise-threshold 0.1"}) {
+                                   common + "--device all --target-error 0.01", common + "--device all --noise-threshold 0.1"}) {
         auto r = run_clshade(bad + " -o " + quoted(dir / "bad.exr"));
         EXPECT_EQ(r.status, 2) << bad << "\n" << r.output;
         EXPECT_NE(r.output.find("--device"), std::string::npos) << r.output;

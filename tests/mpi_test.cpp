@@ -79,6 +79,57 @@ TEST(Mpi, AFailingRankEndsTheJobWithAMessage) {
     for (const auto& entry : std::filesystem::directory_iterator(dir.path())) left += 1, (void)entry;
     EXPECT_EQ(left, 0u) << "a temporary was left";
 }
+// --time-limit applies to every rank: each stops after the pass that reaches it, and rank 0
+// merges what all did (far fewer than the 16 million samples asked for).
+TEST(Mpi, TimeLimitStopsEveryRankAndRankZeroMergesTheirSamples) {
+    test::TempDir dir;
+    std::string frame = " render ";
+    frame += quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
+    frame += " --method path --width 16 --height 16 --spp 16000000 --time-limit 1 -o " + quoted(dir / "limited.exr");
+    auto r = test::run_shell(mpirun(2) + clshade + frame);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("time limit reached"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("merged the samples of 2 ranks: 0:"), std::string::npos) << r.output;
+    EXPECT_EQ(read_image(dir / "limited.exr").width, 16u);
+}
+
+// Ctrl-C on mpirun: mpirun passes the stop on to every rank (Open MPI sends SIGTERM), each
+// stops after its pass, rank 0 gathers what every rank accumulated and writes it, marked as
+// interrupted, and the job ends: no rank left running, no hang (a watchdog kills it after 30 s
+// and the test then fails on the missing output).
+TEST(Mpi, CtrlCOnMpirunStopsEveryRankAndRankZeroWritesWhatWasDone) {
+    test::TempDir dir;
+    const auto log = dir / "job.log", out = dir / "stopped.exr";
+    std::string frame = " render ";
+    frame += quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
+    frame += " --method path --width 24 --height 24 --spp 16000000 -o " + quoted(out);
+    const auto script = dir.write(
+        "stop.sh", mpirun(2) + clshade + frame + " > " + quoted(log) + " 2>&1 &\n" +
+                       "pid=$!\n"
+                       "i=0\n"
+                       "while ! grep -q 'samples' " + quoted(log) + " && [ $i -lt 300 ]; do sleep 0.2; i=$((i+1)); done\n"
+                       "sleep 1\n"
+                       "kill -INT $pid\n"
+                       "(sleep 30 & s=$!; trap 'kill $s; exit 0' TERM; wait $s; kill -KILL $pid) >/dev/null 2>&1 &\n"
+                       "watchdog=$!\n"
+                       "wait $pid\n"
+                       "status=$?\n"
+                       "kill $watchdog 2>/dev/null\n"
+                       "cat " + quoted(log) + "\n"
+                       "echo \"mpirun status $status\"\n");
+    auto r = test::run_shell("sh " + quoted(script));
+    EXPECT_NE(r.output.find("interrupted by SIG"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("merged the samples of 2 ranks"), std::string::npos) << r.output;
+    ASSERT_TRUE(std::filesystem::exists(out)) << r.output;
+    const Image image = read_image(out);
+    EXPECT_EQ(image.width, 24u);
+    size_t lit = 0;
+    for (float v : image.rgba) lit += v > 0;
+    EXPECT_GT(lit, image.rgba.size() / 2);
+    // ("[s]topped" matches the ranks' command lines, not this shell's own.)
+    const auto left = test::run_shell("pgrep -f '[s]topped.exr' || true");
+    EXPECT_EQ(left.output, "") << "a rank is still running";
+}
 #else
 TEST(Mpi, BuiltWithoutMpi) { GTEST_SKIP() << "clshade was built without MPI (libopenmpi-dev not found)"; }
 #endif

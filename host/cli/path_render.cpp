@@ -147,6 +147,7 @@ Image render_path_traced_on_devices(const RenderOptions& options, const Scene& s
     multi.range = range;
     multi.settings = frame_settings(options, scene, settings);
     multi.progress = &std::cerr;
+    multi.time_limit = options.time_limit;
     MultiDeviceFrame result = timer.time("kernel", [&] {
         InterruptGuard interrupt;
         return render_on_devices(devices, scene, trace, gbuffer, settings, multi, InterruptGuard::requested());
@@ -167,6 +168,9 @@ Image render_path_traced_on_devices(const RenderOptions& options, const Scene& s
                   << to_string(result.frame.ranges) << "\n";
         metadata.emplace_back("clshade:interrupted", by + " after " + std::to_string(reached) + " of " +
                                                          std::to_string(options.spp) + " samples per pixel");
+    } else if (result.out_of_time) {
+        std::cout << "time limit reached: writing the samples the devices finished: " << to_string(result.frame.ranges)
+                  << "\n";
     }
     merged_aovs(result.frame, variance, samples);
     if (partial) *partial = result.frame;

@@ -270,9 +270,9 @@ void run_render(const RenderOptions& options) {
     const bool path = options.view == "lit" && options.method == "path";
     const bool distributed = job.several() && path;
     if (job.several() && !path && job.rank() != 0) return;  // only path tracing is shared; rank 0 does the rest
-    if (distributed && (options.noise_threshold > 0 || options.target_error > 0 || options.time_limit > 0))
-        throw InputError("under mpirun every rank renders a fixed share of the samples: leave out "
-                         "--noise-threshold, --target-error and --time-limit");
+    if (distributed && (options.noise_threshold > 0 || options.target_error > 0))
+        throw InputError("under mpirun every rank renders its share of the samples: leave out "
+                         "--noise-threshold and --target-error (--time-limit applies to each rank)");
     const bool leader = job.rank() == 0;
     const bool several_devices = names_several_devices(options.device);
     if (several_devices && !path)
@@ -280,9 +280,9 @@ void run_render(const RenderOptions& options) {
                          "(--method path); the direct pass and the G-buffer views run on one device");
     if (several_devices && job.several())
         throw InputError("--device " + options.device + " under mpirun: give each rank one device");
-    if (several_devices && (options.noise_threshold > 0 || options.target_error > 0 || options.time_limit > 0))
-        throw InputError("--device " + options.device + " spreads a fixed number of samples over the devices: "
-                         "leave out --noise-threshold, --target-error and --time-limit");
+    if (several_devices && (options.noise_threshold > 0 || options.target_error > 0))
+        throw InputError("--device " + options.device + " spreads the samples over the devices in chunks: "
+                         "leave out --noise-threshold and --target-error (--time-limit works)");
 
     std::optional<OutputFiles> outputs;
     StageTimer timer;

@@ -10,13 +10,15 @@
 #include "common/error.hpp"
 #include "passes/device_gbuffer.hpp"
 #include "passes/path_tracing.hpp"
+#include "passes/progressive.hpp"
 
 namespace clshade {
 
 namespace {
 
-// The first chunks: a power of two samples (a whole block of the Sobol' sequence), about 8 per
-// device; ChunkQueue shortens them towards the end.
+// The largest chunk: a power of two samples (a whole block of the Sobol' sequence), about 8
+// per device; ChunkQueue shortens chunks towards the end, each device asks for less while its
+// chunks are slow.
 uint32_t default_chunk(SampleRange range, size_t devices) {
     const uint64_t total = range.end - range.first;
     const uint64_t target = std::max<uint64_t>(1, total / (8 * std::max<size_t>(devices, 1)));
@@ -25,22 +27,25 @@ uint32_t default_chunk(SampleRange range, size_t devices) {
     return chunk;
 }
 
-// Hands out chunks of the range until it is done or a stop is asked for: `chunk` samples at
-// first, halved while two rounds of chunks (one per device each) would overrun what is left, so
-// the last chunks are short and no device is left finishing a long one alone (guided
-// scheduling). Sizes are powers of two and only fall, and each chunk ends on a multiple of its
-// size (the first may be shorter), so every chunk is a whole, aligned block of samples.
+// Hands out chunks of the range until it is done or a stop is asked for. A device asks for
+// the chunk size its last chunk's time suggests (a power of two); it gets that, capped at
+// `chunk` and halved while two rounds of chunks (one per device each) would overrun what is
+// left, so the last chunks are short and no device is left finishing a long one alone
+// (guided scheduling). Each chunk ends on a multiple of its size (the first may be shorter):
+// a whole, aligned block of samples.
 class ChunkQueue {
 public:
     ChunkQueue(SampleRange range, uint32_t chunk, size_t devices)
         : next_(range.first), end_(range.end), chunk_(chunk), devices_(std::max<size_t>(devices, 1)) {}
 
-    bool take(SampleRange& out) {
+    bool take(uint32_t want, SampleRange& out) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (closed_ || next_ >= end_) return false;
         const uint64_t left = end_ - next_;
         while (chunk_ > 1 && uint64_t(chunk_) * 2 * devices_ > left) chunk_ /= 2;
-        const uint64_t boundary = (uint64_t(next_) / chunk_ + 1) * chunk_;
+        uint32_t size = 1;
+        while (size * 2 <= std::min(want, chunk_)) size *= 2;
+        const uint64_t boundary = (uint64_t(next_) / size + 1) * size;
         out = {next_, uint32_t(std::min<uint64_t>(boundary, end_))};
         next_ = out.end;
         return true;
@@ -76,6 +81,15 @@ MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const
     std::vector<std::exception_ptr> failures(devices.size());
     std::atomic<uint64_t> done{0};
     std::atomic<size_t> running{devices.size()};
+    std::atomic<bool> out_of_time{false};
+    const auto began = std::chrono::steady_clock::now();
+    auto time_is_up = [&] {
+        if (options.time_limit <= 0) return false;
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() < options.time_limit)
+            return false;
+        out_of_time = true;
+        return true;
+    };
 
     auto work = [&](size_t d) {
         try {
@@ -87,13 +101,21 @@ MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const
             tracer.build();
             const auto start = std::chrono::steady_clock::now();
             SampleRange next;
-            while (!stop && queue.take(next)) {
+            // Chunks sized as render_progressive sizes its passes: from 1 sample, doubled while a
+            // chunk takes under half the target time, halved when it takes over twice that, so
+            // a stop or the time limit is honoured within a fraction of a second.
+            uint32_t want = 1;
+            while (!stop && !time_is_up() && queue.take(want, next)) {
+                const auto chunk_start = std::chrono::steady_clock::now();
                 tracer.continue_at_sample(next.first);
                 tracer.add_samples(next.end - next.first);
                 tracer.finish();
                 share.chunks.push_back(next);
                 share.samples += next.end - next.first;
                 done += next.end - next.first;
+                const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - chunk_start).count();
+                if (seconds < kTargetPassSeconds / 2 && next.end - next.first == want) want = std::min(want * 2, kMaxPassSamples);
+                if (seconds > kTargetPassSeconds * 2 && want > 1) want /= 2;
             }
             share.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             parts[d] = partial_frame_of(tracer.statistics(), {0, 0}, options.settings);
@@ -119,7 +141,9 @@ MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const
     for (auto& t : threads) t.join();
     for (const auto& failure : failures)
         if (failure) std::rethrow_exception(failure);
-    result.stopped = queue.handed_out() < options.range.end;
+    const bool unfinished = queue.handed_out() < options.range.end;
+    result.out_of_time = unfinished && out_of_time && !stop;
+    result.stopped = unfinished && !result.out_of_time;
     std::vector<std::string> names;
     for (size_t d = 0; d < devices.size(); ++d) names.push_back("device " + std::to_string(d));
     result.frame = merge_partial_frames(parts, names);

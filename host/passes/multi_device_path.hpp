@@ -1,6 +1,6 @@
 // Several OpenCL devices path-tracing one frame in one process (clshade render --device all,
-// or a list; docs/SCALING.md). The frame's samples are cut into chunks, shorter towards the
-// end; each device, on a thread of its own, takes the next chunk whenever it finishes one, so
+// or a list; docs/SCALING.md). The frame's samples are cut into chunks of about a quarter of
+// a second's work, shorter towards the end; each device, on a thread of its own, takes the next chunk whenever it finishes one, so
 // faster devices take more (balance by measured throughput, without a calibration run). Each device sums its
 // chunks as one process does; the devices' sums are merged in double in device order, as
 // clshade merge does, so the frame is the one-device frame within merge's bound (8 eps of each
@@ -33,16 +33,19 @@ struct MultiDeviceFrame {
     PartialFrame frame;               // the merge of every device's part
     std::vector<DeviceShare> shares;  // one per device, in the order given
     bool stopped = false;             // a stop request ended it before every chunk was done
+    bool out_of_time = false;         // the time limit did
 };
 
 struct MultiDeviceOptions {
     SampleRange range{0, 64};  // the samples to render
-    // Samples per chunk at first (a power of two; halved towards the end, while two rounds of
-    // chunks would overrun the samples left); 0: a power of two near range / (8 devices).
+    // The largest chunk (a power of two; halved towards the end, while two rounds of chunks
+    // would overrun the samples left); 0: a power of two near range / (8 devices). A device
+    // asks for chunks of about kTargetPassSeconds, as progressive passes are sized.
     uint32_t chunk = 0;
     // Name/value pairs that make the parts one frame (PartialFrame::settings).
     std::vector<std::pair<std::string, std::string>> settings;
     std::ostream* progress = nullptr;  // a line per second while rendering, if given
+    double time_limit = 0;             // seconds: no chunk is started after this long; 0: none
 };
 
 // Renders options.range on `devices` (at least one; the same device twice is allowed) and

@@ -9,11 +9,8 @@ namespace clshade {
 
 namespace {
 
-// A pass should take about this long: short enough for a prompt stop and a live progress
-// bar, long enough that launch overhead (~0.1 ms) and the convergence test (a read of the
-// sums and one look at each pixel) are noise.
-constexpr double target_pass_seconds = 0.25;
-constexpr uint32_t max_pass_samples = 256;
+constexpr double target_pass_seconds = kTargetPassSeconds;
+constexpr uint32_t max_pass_samples = kMaxPassSamples;
 
 }  // namespace
 

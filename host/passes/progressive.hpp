@@ -14,6 +14,13 @@
 
 namespace clshade {
 
+// A pass should take about this long: short enough for a prompt stop and a live progress
+// bar, long enough that launch overhead (~0.1 ms) and the convergence test (a read of the
+// sums and one look at each pixel) are noise. Pass sizes double or halve towards it, up to
+// kMaxPassSamples (passes/multi_device_path sizes its chunks the same way).
+constexpr double kTargetPassSeconds = 0.25;
+constexpr uint32_t kMaxPassSamples = 256;
+
 struct ProgressiveOptions {
     uint32_t samples = 64;       // per pixel, at most
     double time_limit = 0;       // seconds; 0: none
