@@ -45,7 +45,7 @@ TEST(Mpi, RanksRenderTheFrameOneProcessRenders) {
     auto one = test::run_shell(clshade + frame_arguments() + "-o " + quoted(dir / "one.exr"));
     ASSERT_EQ(one.status, 0) << one.output;
     const Image reference = read_image(dir / "one.exr");
-    for (int ranks : {2, 3}) {
+    for (int ranks : {2, 3, 5}) {  // 5: a tree of three levels, one rank without a partner
         SCOPED_TRACE(std::to_string(ranks) + " ranks");
         const auto out = dir / ("ranks" + std::to_string(ranks) + ".exr");
         auto r = test::run_shell(mpirun(ranks) + clshade + frame_arguments() + "-o " + quoted(out));

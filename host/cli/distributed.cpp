@@ -1,5 +1,6 @@
 #include "cli/distributed.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -64,23 +65,56 @@ bool Distributed::all_succeeded(bool succeeded) const {
     return succeeded;
 }
 
+#ifdef CLSHADE_HAVE_MPI
+namespace {
+
+// MPI counts are ints: a buffer goes in pieces of at most this many doubles (1 GiB).
+constexpr size_t max_message = size_t(1) << 27;
+
+void send_doubles(const std::vector<double>& v, int to) {
+    for (size_t at = 0; at < v.size(); at += max_message)
+        MPI_Send(v.data() + at, int(std::min(max_message, v.size() - at)), MPI_DOUBLE, to, 0, MPI_COMM_WORLD);
+}
+
+void receive_doubles(std::vector<double>& v, int from) {
+    for (size_t at = 0; at < v.size(); at += max_message)
+        MPI_Recv(v.data() + at, int(std::min(max_message, v.size() - at)), MPI_DOUBLE, from, 0, MPI_COMM_WORLD,
+                 MPI_STATUS_IGNORE);
+}
+
+}  // namespace
+#endif
+
 PartialFrame Distributed::gather(const PartialFrame& mine) const {
 #ifdef CLSHADE_HAVE_MPI
     if (initialised_) {
-        // Per pixel 8 doubles (sums, squares) and the count; the range and the settings
-        // travel as text, so that rank 0 can refuse parts of another frame as merge does.
+        // Per pixel 8 doubles (sums, squares) and the count, summed up a binary tree: at step
+        // k (1, 2, 4, ...) rank r with r mod 2k = 0 adds what rank r + k holds, which then has
+        // no more to do. Each rank sends its buffer once; rank 0 receives log2(N) of them, and
+        // no rank holds more than two. The grouping depends only on N, so the same N gives the
+        // same sums, bit for bit.
         const size_t pixels = mine.samples.size();
-        std::vector<double> values(pixels * 9);
+        std::vector<double> values(pixels * 9), incoming;
         for (size_t p = 0; p < pixels; ++p) {
             for (size_t c = 0; c < 4; ++c) values[p * 9 + c] = mine.sum[p][c];
             for (size_t c = 0; c < 4; ++c) values[p * 9 + 4 + c] = mine.squares[p][c];
             values[p * 9 + 8] = double(mine.samples[p]);
         }
+        for (int step = 1; step < size_; step *= 2) {
+            if (rank_ % (2 * step) == step) {
+                send_doubles(values, rank_ - step);
+                break;
+            }
+            if (rank_ + step < size_) {
+                incoming.resize(values.size());
+                receive_doubles(incoming, rank_ + step);
+                for (size_t i = 0; i < values.size(); ++i) values[i] += incoming[i];
+            }
+        }
+        // The ranges and settings travel as text, so that rank 0 can refuse parts of another
+        // frame, or overlapping ones, as merge does.
         std::string text = to_string(mine.ranges) + "\n";
         for (const auto& [name, value] : mine.settings) text += name + "=" + value + "\n";
-        std::vector<double> all(rank_ == 0 ? values.size() * size_t(size_) : 0);
-        MPI_Gather(values.data(), int(values.size()), MPI_DOUBLE, all.data(), int(values.size()), MPI_DOUBLE, 0,
-                   MPI_COMM_WORLD);
         int length = int(text.size());
         std::vector<int> lengths(static_cast<size_t>(size_));
         MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -90,7 +124,9 @@ PartialFrame Distributed::gather(const PartialFrame& mine) const {
         MPI_Gatherv(text.data(), length, MPI_CHAR, texts.data(), lengths.data(), offsets.data(), MPI_CHAR, 0,
                     MPI_COMM_WORLD);
         if (rank_ != 0) return {};
-        std::vector<PartialFrame> parts;
+        // Merge the parts' descriptions (no pixels: merge_partial_frames checks and joins
+        // them), then take the pixels from the tree's sums.
+        std::vector<PartialFrame> headers;
         std::vector<std::string> names;
         for (int r = 0; r < size_; ++r) {
             PartialFrame part;
@@ -104,19 +140,19 @@ PartialFrame Distributed::gather(const PartialFrame& mine) const {
                 part.settings.emplace_back(t.substr(at, eq - at), t.substr(eq + 1, end - eq - 1));
                 at = end + 1;
             }
-            part.sum.assign(pixels, {0, 0, 0, 0});
-            part.squares.assign(pixels, {0, 0, 0, 0});
-            part.samples.assign(pixels, 0);
-            const double* v = all.data() + size_t(r) * pixels * 9;
-            for (size_t p = 0; p < pixels; ++p) {
-                for (size_t c = 0; c < 4; ++c) part.sum[p][c] = v[p * 9 + c];
-                for (size_t c = 0; c < 4; ++c) part.squares[p][c] = v[p * 9 + 4 + c];
-                part.samples[p] = uint32_t(v[p * 9 + 8]);
-            }
-            parts.push_back(std::move(part));
+            headers.push_back(std::move(part));
             names.push_back("rank " + std::to_string(r));
         }
-        return merge_partial_frames(parts, names);
+        PartialFrame merged = merge_partial_frames(headers, names);
+        merged.sum.assign(pixels, {0, 0, 0, 0});
+        merged.squares.assign(pixels, {0, 0, 0, 0});
+        merged.samples.assign(pixels, 0);
+        for (size_t p = 0; p < pixels; ++p) {
+            for (size_t c = 0; c < 4; ++c) merged.sum[p][c] = values[p * 9 + c];
+            for (size_t c = 0; c < 4; ++c) merged.squares[p][c] = values[p * 9 + 4 + c];
+            merged.samples[p] = uint32_t(values[p * 9 + 8]);  // exact: a sum of counts <= 2^24
+        }
+        return merged;
     }
 #endif
     return mine;
