@@ -80,15 +80,22 @@ inline uint cls_owen_scramble(uint x, uint seed)
     return cls_reverse_bits(cls_laine_karras(cls_reverse_bits(x), seed));
 }
 
-/* The second Sobol' dimension (primitive polynomial x + 1, all m_i = 1): its direction
- * numbers are v_1 = 2^31, v_{k+1} = v_k ^ (v_k >> 1). The first dimension is the van der
- * Corput sequence, reverse_bits(i). */
-inline uint cls_sobol_second(uint i)
+/* The second Sobol' dimension (primitive polynomial x + 1, all m_i = 1), bit-reversed: its
+ * direction numbers v_1 = 2^31, v_{k+1} = v_k ^ (v_k >> 1) are the rows of Pascal's triangle
+ * mod 2, so by Lucas' theorem bit j of the reversed point is the parity of the index bits k
+ * whose positions contain j's (k & j == j): a superset sum over the 5-bit positions, five
+ * shift-and-xor steps instead of a loop over 32 direction numbers. The same integer as
+ * reverse_bits of the loop's result, exactly (tests/sampler_test.cpp checks the kernel's
+ * points against the host's loop). The first dimension is the van der Corput sequence,
+ * reverse_bits(i). */
+inline uint cls_sobol_second_reversed(uint i)
 {
-    uint v = 0x80000000u, r = 0u;
-    for (; i != 0u; i >>= 1, v ^= v >> 1)
-        if (i & 1u) r ^= v;
-    return r;
+    i ^= (i >> 1) & 0x55555555u;
+    i ^= (i >> 2) & 0x33333333u;
+    i ^= (i >> 4) & 0x0f0f0f0fu;
+    i ^= (i >> 8) & 0x00ff00ffu;
+    i ^= (i >> 16) & 0x0000ffffu;
+    return i;
 }
 
 /* The keys of one decision of one pixel: index shuffle, then the value scrambles. */
@@ -108,7 +115,8 @@ inline float2 cls_sobol_2d(uint key, uint sample)
 {
     const uint index = cls_owen_scramble(sample, key);
     const uint x = cls_reverse_bits(cls_laine_karras(index, cls_hash(key ^ 0x9e3779b9u)));
-    const uint y = cls_owen_scramble(cls_sobol_second(index), cls_hash(key ^ 0x7f4a7c15u));
+    /* owen(second(index)) = reverse(laine_karras(reverse(second(index)))) */
+    const uint y = cls_reverse_bits(cls_laine_karras(cls_sobol_second_reversed(index), cls_hash(key ^ 0x7f4a7c15u)));
     return (float2)(cls_u01(x), cls_u01(y));
 }
 
