@@ -9,8 +9,8 @@
 
 /* The scene's BVH, for shadow rays when CLS_SHADOWS is 1 (otherwise unused). */
 typedef struct ClsOccluders {
-    global const ClsBvhNode* nodes;
-    global const ClsTriangle* tris;
+    global const CLS_BVH_NODE* nodes;
+    global const CLS_BVH_TRIANGLES* tris;
 } ClsOccluders;
 
 /* Whether `light` (unit direction L from P) reaches P: always without CLS_SHADOWS; else a
@@ -80,8 +80,8 @@ kernel void shade_fragments(const ClsShadeParams params,
                             global const uint* restrict material,
                             global const ClsMaterial* restrict materials,
                             global const ClsLight* restrict lights,
-                            global const ClsBvhNode* restrict nodes,
-                            global const ClsTriangle* restrict tris,
+                            global const CLS_BVH_NODE* restrict nodes,
+                            global const CLS_BVH_TRIANGLES* restrict tris,
                             global float4* restrict image)
 {
     const uint i = get_global_id(0);
@@ -164,8 +164,8 @@ kernel void shade_vertices(const ClsShadeParams params,
                            global const uint* restrict vertex_material,
                            global const ClsMaterial* restrict materials,
                            global const ClsLight* restrict lights,
-                           global const ClsBvhNode* restrict nodes,
-                           global const ClsTriangle* restrict tris,
+                           global const CLS_BVH_NODE* restrict nodes,
+                           global const CLS_BVH_TRIANGLES* restrict tris,
                            global float4* restrict colours)
 {
     const uint v = get_global_id(0);

@@ -49,8 +49,14 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     d.triangles = compute.upload(triangles);
     d.vertex_material = compute.upload(vertex_materials(scene));
     d.has_bvh = bvh != nullptr;
-    d.bvh_nodes = bvh ? compute.upload(bvh->nodes) : compute.allocate(sizeof(ClsBvhNode));
-    d.bvh_triangles = bvh ? compute.upload(bvh->triangles) : compute.allocate(sizeof(ClsTriangle));
+    if (bvh) {
+        const WideBvh wide = collapse_bvh(*bvh);
+        d.bvh_nodes = compute.upload(wide.nodes);
+        d.bvh_triangles = compute.upload(wide.blocks);
+    } else {
+        d.bvh_nodes = compute.allocate(sizeof(ClsWideNode));
+        d.bvh_triangles = compute.allocate(sizeof(ClsTriangleBlock));
+    }
     return d;
 }
 

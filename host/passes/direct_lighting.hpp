@@ -3,6 +3,7 @@
 #pragma once
 
 #include "bvh/bvh.hpp"
+#include "bvh/wide_bvh.hpp"
 #include "cl/compute_context.hpp"
 #include "image/image.hpp"
 #include "passes/device_gbuffer.hpp"
@@ -19,7 +20,7 @@ struct DeviceScene {
     glm::vec3 eye{0.0f}, ambient{0.0f};
     cl::Buffer materials, lights, positions, normals, triangles, vertex_material;
     bool has_bvh = false;
-    cl::Buffer bvh_nodes, bvh_triangles;  // the occluders, when given (else placeholders)
+    cl::Buffer bvh_nodes, bvh_triangles;  // the occluders' 8-wide BVH, when given (else placeholders)
 };
 
 // `bvh`, if given, is uploaded for shadow rays (LightingSettings::shadows).

@@ -66,6 +66,7 @@ BuildConfig lighting_build_config(const FeatureSet& f, const LightingSettings& s
         {"CLS_HAS_EMISSION", all || f.emission},
         {"CLS_HAS_DOUBLE_SIDED", all || f.double_sided},
         {"CLS_SHADOWS", s.shadows},
+        {"CLS_BVH_WIDE", 1},  // shadow rays walk the 8-wide BVH (upload_scene uploads it)
         {"CLS_FALLOFF_NONE", s.falloff == Falloff::None},
         {"CLS_CULL_LIGHTS", s.cull_lights && (all || f.ranged_lights > 0)},
     };
