@@ -88,6 +88,7 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
         return PathTracer(compute, scene, trace, scene.camera, gbuffer, settings);
     });
     timer.time("build", [&] { tracer.build(); });
+    timer.time("first launch", [&] { tracer.warm_up(); });
     ProgressiveOptions progressive;
     progressive.samples = options.spp;
     tracer.start_at_sample(range.first);

@@ -139,6 +139,8 @@ Image render_direct_or_view(const RenderOptions& options, const Scene& scene, co
         if (lit) build_direct_lighting(compute, device_scene, lighting);
         else compute.program("kernels/gbuffer_view.cl");
     });
+    if (lit && lighting.shading == Shading::Fragment && device_gbuffer.count > 0)
+        timer.time("first launch", [&] { warm_up_direct_lighting(compute, device_scene, device_gbuffer, lighting); });
     cl::Buffer device_image = timer.time("kernel", [&] {
         cl::Buffer result;
         if (lit) {

@@ -135,6 +135,21 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
     return image;
 }
 
+void warm_up_direct_lighting(ComputeContext& compute, const DeviceScene& scene, const DeviceGBuffer& gbuffer,
+                             const LightingSettings& settings) {
+    // The first 9 covered pixels (a group of 8 lanes and one for the scalar kernel), written
+    // into a 9 x 1 image of their own: no frame-sized image to allocate and fill.
+    DeviceGBuffer few = gbuffer;
+    few.count = std::min(few.count, 9u);
+    std::vector<cl_uint> slots(few.count);
+    for (cl_uint i = 0; i < few.count; ++i) slots[i] = i;
+    few.pixel = compute.upload(slots);
+    few.width = few.count;
+    few.height = 1;
+    enqueue_direct_lighting(compute, scene, few, settings);
+    with_cl_errors([&] { compute.queue().finish(); });
+}
+
 Image render_direct_lighting(ComputeContext& compute, const DeviceScene& scene, const DeviceGBuffer& gbuffer,
                              const LightingSettings& settings) {
     cl::Buffer image = enqueue_direct_lighting(compute, scene, gbuffer, settings);

@@ -48,6 +48,13 @@ bool culls_lights(const DeviceScene& scene, const LightingSettings& settings);
 LightMasks enqueue_light_culling(ComputeContext& compute, const cl::Program& program, const DeviceScene& scene,
                                  const DeviceGBuffer& gbuffer);
 
+// Runs the fragment pass's kernels once over the G-buffer's first few pixels into an image of
+// their own, so that a driver which compiles a kernel's work-groups at its first launch, as
+// PoCL does, does it now, to be timed apart from the frame. (Vertex shading has no such step:
+// its kernels would shade every vertex.)
+void warm_up_direct_lighting(ComputeContext& compute, const DeviceScene& scene, const DeviceGBuffer& gbuffer,
+                             const LightingSettings& settings);
+
 // Enqueues the pass; returns the width x height float4 image it writes.
 cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
                                    const DeviceGBuffer& gbuffer, const LightingSettings& settings);

@@ -148,6 +148,16 @@ void PathTracer::set_live(const std::vector<uint32_t>& slots) {
         });
 }
 
+void PathTracer::warm_up() {
+    build();
+    ClsTraceParams none = params_;
+    none.count = 0;
+    none.sample_count = 0;
+    with_cl_errors([&] { kernel_.setArg(0, none); });
+    compute_.launch_1d(kernel_, 1);
+    finish();
+}
+
 void PathTracer::add_samples(uint32_t samples) {
     build();
     if (live_count_ == 0 || samples == 0) return;

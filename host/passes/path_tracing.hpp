@@ -21,6 +21,10 @@ public:
 
     // Builds the program now (so callers can time it), or does nothing if built.
     void build();
+    // Builds the program and launches its kernel once over no pixel (every work-item returns at
+    // once), so that a driver which compiles a kernel's work-groups at its first launch, as
+    // PoCL does, does it now, to be timed apart from the samples. Adds nothing.
+    void warm_up();
     // Adds `samples` samples to every live pixel (enqueued; call finish() or read to wait).
     void add_samples(uint32_t samples);
     void finish();
