@@ -667,6 +667,84 @@ TEST(SceneLoader, ExtrasOverrideMaterial) {
     expect_near(s2.materials[0].ks, glm::vec3(1.0f));
 }
 
+// alphaMode with only baseColorFactor's alpha (textures are not sampled): a MASK (or BLEND,
+// taken as MASK at 0.5) material below its cutoff is cut out wholly, so its triangles are left
+// out of the scene (raster, shadow and path rays alike), with a warning; OPAQUE ignores alpha.
+TEST(SceneLoader, AlphaMaskCutsOutMaterialsBelowTheirCutoff) {
+    struct Case {
+        const char* name;
+        json material;
+        bool kept;
+        const char* warning;  // expected in Scene::warnings ("" for none about alpha)
+    };
+    auto with_alpha = [](double alpha, json extra) {
+        json m = {{"name", "m"}, {"pbrMetallicRoughness", {{"baseColorFactor", {1.0, 1.0, 1.0, alpha}}}}};
+        m.update(extra);
+        return m;
+    };
+    const Case cases[] = {
+        {"opaque ignores alpha", with_alpha(0.0, {{"alphaMode", "OPAQUE"}}), true, ""},
+        {"mask below the default cutoff", with_alpha(0.3, {{"alphaMode", "MASK"}}), false, "cut out"},
+        {"mask at the default cutoff", with_alpha(0.5, {{"alphaMode", "MASK"}}), true, ""},
+        {"mask below its own cutoff", with_alpha(0.6, {{"alphaMode", "MASK"}, {"alphaCutoff", 0.7}}), false, "cut out"},
+        {"mask above its own cutoff", with_alpha(0.6, {{"alphaMode", "MASK"}, {"alphaCutoff", 0.1}}), true, ""},
+        {"blend below 0.5", with_alpha(0.4, {{"alphaMode", "BLEND"}}), false, "rendered as MASK with cutoff 0.5"},
+        {"blend at 0.5", with_alpha(0.5, {{"alphaMode", "BLEND"}}), true, "rendered as MASK with cutoff 0.5"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        Gltf g;
+        g.doc["materials"] = json::array({c.material});
+        // One primitive with the material, one without (the default material, always kept).
+        g.scene({g.node({{"mesh", g.triangle_mesh(kTriangle, {}, 0)}}), g.node({{"mesh", g.triangle_mesh(kTriangle)}})});
+        TempDir dir;
+        const Scene s = load_text(dir, g.gltf());
+        EXPECT_EQ(s.triangles.size(), c.kept ? 2u : 1u);
+        EXPECT_EQ(s.materials[0].cut_out, !c.kept);
+        bool warned = false;
+        for (const std::string& w : s.warnings) warned = warned || (*c.warning && w.find(c.warning) != std::string::npos);
+        EXPECT_EQ(warned, *c.warning != 0) << ::testing::PrintToString(s.warnings);
+    }
+}
+
+TEST(SceneLoader, AlphaModeErrorsAndATexturedMaskAreReported) {
+    auto mask = [](json extra) {
+        json m = {{"name", "m"}, {"pbrMetallicRoughness", {{"baseColorFactor", {1.0, 1.0, 1.0, 0.2}}}}};
+        m.update(extra);
+        return m;
+    };
+    {
+        // Every triangle cut out: nothing to render, and the message says why.
+        Gltf g;
+        g.doc["materials"] = json::array({mask({{"alphaMode", "MASK"}})});
+        g.scene({g.node({{"mesh", g.triangle_mesh(kTriangle, {}, 0)}})});
+        expect_error_text(g.gltf(), "all 1 are cut out by their materials' alphaMode");
+    }
+    {
+        // A texture's alpha is not sampled: said so; the factor's alpha (0.8) keeps it.
+        Gltf g;
+        json m = mask({{"alphaMode", "MASK"}});
+        m["pbrMetallicRoughness"] = {{"baseColorFactor", {1.0, 1.0, 1.0, 0.8}}, {"baseColorTexture", {{"index", 0}}}};
+        g.doc["materials"] = json::array({m});
+        g.doc["images"] = json::array({{{"uri", "absent.png"}}});
+        g.doc["textures"] = json::array({{{"source", 0}}});
+        g.scene({g.node({{"mesh", g.triangle_mesh(kTriangle, {}, 0)}})});
+        TempDir dir;
+        const Scene s = load_text(dir, g.gltf());
+        EXPECT_EQ(s.triangles.size(), 1u);
+        bool warned = false;
+        for (const std::string& w : s.warnings) warned = warned || w.find("baseColorTexture is not sampled") != std::string::npos;
+        EXPECT_TRUE(warned) << ::testing::PrintToString(s.warnings);
+    }
+    for (const auto& [extra, needle] : {std::pair{json{{"alphaMode", "GLASS"}}, "alphaMode 'GLASS' is none of"},
+                                        std::pair{json{{"alphaMode", "MASK"}, {"alphaCutoff", -0.5}}, "alphaCutoff"}}) {
+        Gltf g;
+        g.doc["materials"] = json::array({mask(extra)});
+        g.scene({g.node({{"mesh", g.triangle_mesh(kTriangle, {}, 0)}})});
+        expect_error_text(g.gltf(), needle);
+    }
+}
+
 TEST(SceneLoader, DefaultMaterialAppendedOnceAfterGltfMaterials) {
     Gltf g;
     g.doc["materials"] = json::array({{{"name", "m"}}});

@@ -74,7 +74,10 @@ std::vector<glm::vec3> generate_normals(const std::vector<glm::vec3>& positions,
                                         const std::vector<glm::uvec3>& triangles);
 
 // materials.cpp: PBR metallic-roughness to Phong coefficients (mapping documented there).
-Material convert_material(const tinygltf::Model& model, int index, const Context& ctx);
+// What the material's alphaMode leaves unsaid goes to `warnings` (BLEND taken as MASK at
+// 0.5; a texture's alpha not sampled).
+Material convert_material(const tinygltf::Model& model, int index, const Context& ctx,
+                          std::vector<std::string>& warnings);
 Material default_material();
 
 // lights.cpp: KHR_lights_punctual light `index` placed by the node's world matrix.

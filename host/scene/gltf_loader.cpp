@@ -17,6 +17,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <map>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -78,6 +79,7 @@ private:
     Scene scene_;
     int default_material_ = -1;
     bool any_texcoords_ = false;
+    std::map<std::uint32_t, std::size_t> cut_out_triangles_;  // per cut-out material: triangles left out
 };
 
 std::vector<int> SceneBuilder::root_nodes(int& scene_index) const {
@@ -200,6 +202,11 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
 
     const auto base = static_cast<std::uint32_t>(scene_.positions.size());
     const std::uint32_t material = material_for(prim.material);
+    if (scene_.materials[material].cut_out) {
+        // Every fragment is cut out (alphaMode MASK below the cutoff): nothing to raster or hit.
+        cut_out_triangles_[material] += triangles.size();
+        return;
+    }
     MeshRange range;
     range.name = mesh_name + "[" + std::to_string(prim_index) + "]";
     range.first_triangle = static_cast<std::uint32_t>(scene_.triangles.size());
@@ -246,7 +253,7 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
     for (const std::string& name : gltf::unsupported_optional_extensions(file_.json))
         scene_.warnings.push_back("extension " + name + " is not supported; what it adds is ignored");
     for (std::size_t i = 0; i < m_.materials.size(); ++i) {
-        scene_.materials.push_back(gltf::convert_material(m_, static_cast<int>(i), ctx_));
+        scene_.materials.push_back(gltf::convert_material(m_, static_cast<int>(i), ctx_, scene_.warnings));
     }
 
     int scene_index = -1;
@@ -277,7 +284,17 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
         }
     }
 
-    if (scene_.triangles.empty()) ctx_.fail("no triangles to render");
+    std::size_t cut_out = 0;
+    for (const auto& [material, count] : cut_out_triangles_) {
+        scene_.warnings.push_back("material '" + scene_.materials[material].name + "' is cut out by its alphaMode "
+                                  "(alpha below the cutoff): its " + std::to_string(count) +
+                                  " triangles are left out");
+        cut_out += count;
+    }
+    if (scene_.triangles.empty())
+        ctx_.fail(cut_out > 0 ? "no triangles to render: all " + std::to_string(cut_out) +
+                                    " are cut out by their materials' alphaMode"
+                              : std::string("no triangles to render"));
     if (!any_texcoords_) scene_.texcoords.clear();
     if (scene_.materials.empty()) scene_.materials.push_back(gltf::default_material());
 

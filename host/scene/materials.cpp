@@ -35,6 +35,13 @@
 // non-negative): "kd", "ka", "ks" and "ns". ka follows an overridden kd unless "ka" is
 // given too. An "ns" above 1e6 is clamped to 1e6 like a derived one.
 //
+// Alpha (alphaMode, alphaCutoff; docs/ARCHITECTURE.md): OPAQUE ignores alpha; MASK cuts out
+// fragments whose alpha is below alphaCutoff (default 0.5); BLEND is rendered as MASK at 0.5,
+// with a warning. Only baseColorFactor's alpha is known (textures are not sampled), so a
+// material is cut out wholly (Material::cut_out: the loader leaves its triangles out of the
+// scene, hence out of the raster, shadow and path rays alike) or not at all; a textured one
+// gets a warning that its texture's alpha is not used. Another alphaMode is an InputError.
+//
 // A primitive without a material uses default_material(): kd 0.8, ka = kd, ks 0, ns 1.
 #include <algorithm>
 #include <cmath>
@@ -107,7 +114,8 @@ Material default_material() {
     return m;
 }
 
-Material convert_material(const tinygltf::Model& model, int index, const Context& ctx) {
+Material convert_material(const tinygltf::Model& model, int index, const Context& ctx,
+                          std::vector<std::string>& warnings) {
     const tinygltf::Material& src = model.materials[static_cast<std::size_t>(index)];
     const std::string what =
         "material " + std::to_string(index) + (src.name.empty() ? "" : " '" + src.name + "'");
@@ -172,6 +180,24 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     check_texture(src.occlusionTexture.index, model, ctx, what + " occlusionTexture");
     check_texture(src.emissiveTexture.index, model, ctx, what + " emissiveTexture");
     m.base_color_texture = pbr.baseColorTexture.index;
+
+    // Alpha: only baseColorFactor's (textures are not sampled), so a MASK material is either
+    // wholly kept or wholly cut out.
+    const float alpha = pbr.baseColorFactor.size() == 4 ? static_cast<float>(pbr.baseColorFactor[3]) : 1.0f;
+    if (src.alphaMode == "MASK" || src.alphaMode == "BLEND") {
+        float cutoff = 0.5f;
+        if (src.alphaMode == "MASK") {
+            cutoff = factor(src.alphaCutoff, true, ctx, what + " alphaCutoff");
+        } else {
+            warnings.push_back(what + " has alphaMode BLEND, rendered as MASK with cutoff 0.5 (no blending)");
+        }
+        if (m.base_color_texture >= 0)
+            warnings.push_back(what + ": the alpha of its baseColorTexture is not sampled (textures are not "
+                                      "supported yet); only baseColorFactor's alpha decides what is cut out");
+        m.cut_out = alpha < cutoff;
+    } else if (src.alphaMode != "OPAQUE" && !src.alphaMode.empty()) {
+        ctx.fail(what + " alphaMode '" + src.alphaMode + "' is none of OPAQUE, MASK, BLEND");
+    }
 
     // extras overrides.
     if (read_extras_vec3(src.extras, "kd", m.kd, ctx, what)) m.ka = m.kd;

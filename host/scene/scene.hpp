@@ -22,6 +22,9 @@ struct Material {
     glm::vec3 emission{0.0f}; // emissiveFactor * KHR_materials_emissive_strength
     bool double_sided = false;
     int base_color_texture = -1;  // glTF texture index, kept for later use (-1: none)
+    // alphaMode MASK (or BLEND, taken as MASK at 0.5) with a baseColorFactor alpha below the
+    // cutoff: every fragment is cut out, so the loader leaves its triangles out.
+    bool cut_out = false;
 };
 
 // A contiguous run of triangles that came from one glTF mesh primitive.
