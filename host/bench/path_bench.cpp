@@ -73,6 +73,54 @@ std::vector<PathThroughput> measure(ComputeContext& compute, const std::string& 
     return rows;
 }
 
+double efficiency(const std::vector<double>& seconds) {
+    double sum = 0, slowest = 0;
+    for (double s : seconds) sum += s, slowest = std::max(slowest, s);
+    return slowest > 0 ? sum / double(seconds.size()) / slowest : 0;
+}
+
+// The frame's samples split `parts` ways by pixel bands and by sample ranges, each part timed
+// alone on the device (SplitBalance).
+SplitBalance measure_split(ComputeContext& compute, const std::string& name, const Scene& scene,
+                           const TraceScene& trace, const DeviceGBuffer& dg, const PathBenchOptions& o,
+                           uint32_t parts, std::ostream& log) {
+    log << "bench: " << name << ": the frame split " << parts << " ways by pixels and by samples\n";
+    PathTraceSettings settings = settings_for(o, 1);
+    PathTracer tracer(compute, scene, trace, scene.camera, dg, settings);
+    tracer.add_samples(1);  // builds and compiles: untimed
+    tracer.finish();
+    SplitBalance b;
+    b.scene = name;
+    b.parts = parts;
+    const uint32_t slots = uint32_t(tracer.pixels().size());
+    for (uint32_t k = 0; k < parts; ++k) {
+        std::vector<uint32_t> band;
+        for (uint32_t s = uint32_t(uint64_t(slots) * k / parts); s < uint64_t(slots) * (k + 1) / parts; ++s)
+            band.push_back(s);
+        tracer.set_live(band);
+        const auto start = clock_type::now();
+        tracer.add_samples(o.samples);
+        tracer.finish();
+        b.pixel_seconds.push_back(seconds_since(start));
+    }
+    std::vector<uint32_t> every(slots);
+    for (uint32_t s = 0; s < slots; ++s) every[s] = s;
+    tracer.set_live(every);
+    // Sample ranges of samples / parts over every pixel: per part the same work as a band
+    // (pixels / parts at every sample), so the two splits time the same frame.
+    const uint32_t per_part = std::max(1u, o.samples / parts);
+    for (uint32_t k = 0; k < parts; ++k) {
+        tracer.continue_at_sample(1 + k * per_part);
+        const auto start = clock_type::now();
+        tracer.add_samples(per_part);
+        tracer.finish();
+        b.sample_seconds.push_back(seconds_since(start));
+    }
+    b.pixel_efficiency = efficiency(b.pixel_seconds);
+    b.sample_efficiency = efficiency(b.sample_seconds);
+    return b;
+}
+
 // The benchmark's large scene: the ray benchmark's sphere grid, lit by a point light and an
 // emissive panel above it, so paths meet both kinds of light.
 Scene lit_sphere_grid(uint32_t side) {
@@ -100,9 +148,15 @@ PathBenchResult run_path_benchmark(const PathBenchOptions& o, std::ostream& log)
     ComputeContext compute(choose_device(o.device));
     PathBenchResult result;
     result.device = compute.info().name;
-    for (PathThroughput& t : measure(compute, "cornell", cornell_scene(), o, log)) result.throughput.push_back(t);
-    for (PathThroughput& t : measure(compute, "spheres", lit_sphere_grid(o.spheres_per_side), o, log))
-        result.throughput.push_back(t);
+    const Scene scenes[] = {cornell_scene(), lit_sphere_grid(o.spheres_per_side)};
+    const char* names[] = {"cornell", "spheres"};
+    for (int k = 0; k < 2; ++k) {
+        for (PathThroughput& t : measure(compute, names[k], scenes[k], o, log)) result.throughput.push_back(t);
+        const GBuffer g = rasterize(scenes[k], scenes[k].camera, o.width, o.height);
+        const TraceScene trace = prepare_trace_scene(scenes[k]);
+        const DeviceGBuffer dg = upload_gbuffer(compute, g);
+        result.balance.push_back(measure_split(compute, names[k], scenes[k], trace, dg, o, 8, log));
+    }
 
     // Convergence on the Cornell box: independent seeds, so the error is the estimator's.
     Scene cornell = cornell_scene();
@@ -142,6 +196,20 @@ void print_path_table(std::ostream& out, const PathBenchResult& r) {
                       (unsigned long long)t.triangles, t.kernel_paths_per_second, t.reference_paths_per_second,
                       t.kernel_paths_per_second / t.reference_paths_per_second);
         out << line;
+    }
+    out << "\nSplitting a frame's work (wide BVH), each part timed alone; efficiency = mean / slowest part:\n";
+    for (const auto& b : r.balance) {
+        auto times = [&](const std::vector<double>& seconds) {
+            for (double t : seconds) out << ' ' << int(t * 1e3 + 0.5);
+        };
+        std::snprintf(line, sizeof line, "%s, %u ways: by pixel bands %.2f (ms:", b.scene.c_str(), b.parts,
+                      b.pixel_efficiency);
+        out << line;
+        times(b.pixel_seconds);
+        std::snprintf(line, sizeof line, "), by sample ranges %.2f (ms:", b.sample_efficiency);
+        out << line;
+        times(b.sample_seconds);
+        out << ")\n";
     }
     out << "\nRMSE against the high-sample image (Cornell box), and RMSE x sqrt(N), constant for 1/sqrt(N):\n";
     for (const auto& c : r.convergence) {

@@ -26,6 +26,17 @@ struct PathThroughput {
     double kernel_paths_per_second = 0, reference_paths_per_second = 0;
 };
 
+// How evenly a frame's work divides among `parts` workers (MPI ranks, devices) when split by
+// pixels (bands of the covered pixels, top to bottom) or by samples (contiguous sample
+// ranges over every pixel): each part timed alone; efficiency = mean / slowest, the share of
+// the workers' time not spent waiting for the slowest part (1 is perfect balance).
+struct SplitBalance {
+    std::string scene;
+    uint32_t parts = 0;
+    std::vector<double> pixel_seconds, sample_seconds;
+    double pixel_efficiency = 0, sample_efficiency = 0;
+};
+
 struct ConvergencePoint {
     uint32_t samples;
     double rmse;
@@ -34,6 +45,7 @@ struct ConvergencePoint {
 struct PathBenchResult {
     std::string device;
     std::vector<PathThroughput> throughput;
+    std::vector<SplitBalance> balance;           // each scene split 8 ways, wide BVH
     std::vector<ConvergencePoint> convergence;  // Cornell box, seed 2 against seed 1 at high spp
 };
 
