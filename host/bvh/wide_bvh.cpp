@@ -40,6 +40,11 @@ public:
             out_.slot_triangle.assign(CLS_LEAF_LANES, CLS_WIDE_EMPTY);
             return std::move(out_);
         }
+        // Each leaf pads its last block: at most one block per leaf more than triangles / 4.
+        size_t leaves = 0;
+        for (const ClsBvhNode& n : nodes_) leaves += n.count > 0;
+        out_.blocks.reserve(triangles_.size() / CLS_LEAF_LANES + leaves);
+        out_.slot_triangle.reserve(out_.blocks.capacity() * CLS_LEAF_LANES);
         // The root is a leaf only for a tiny scene: it becomes the one child of the root.
         fill(0, 0, 1);
         return std::move(out_);
