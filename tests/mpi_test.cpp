@@ -79,6 +79,18 @@ TEST(Mpi, AFailingRankEndsTheJobWithAMessage) {
     for (const auto& entry : std::filesystem::directory_iterator(dir.path())) left += 1, (void)entry;
     EXPECT_EQ(left, 0u) << "a temporary was left";
 }
+// Rank 0 shows the job's progress: every rank's passes added up (a line about once a second,
+// and the total at the end, when every rank's last count has arrived).
+TEST(Mpi, RankZeroShowsTheWholeJobsProgress) {
+    test::TempDir dir;
+    std::string frame = " render ";
+    frame += quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
+    frame += " --method path --width 16 --height 16 --spp 3000 -o " + quoted(dir / "progress.exr");
+    auto r = test::run_shell(mpirun(3) + clshade + frame);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("job: 3000 of 3000 samples per pixel on 3 ranks"), std::string::npos) << r.output;
+}
+
 // --time-limit applies to every rank: each stops after the pass that reaches it, and rank 0
 // merges what all did (far fewer than the 16 million samples asked for).
 TEST(Mpi, TimeLimitStopsEveryRankAndRankZeroMergesTheirSamples) {

@@ -81,7 +81,7 @@ PathTraceSettings path_trace_settings_of(const RenderOptions& options) {
 Image render_path_traced(const RenderOptions& options, const Scene& scene, ComputeContext& compute,
                          const DeviceGBuffer& gbuffer, StageTimer& timer, Image& variance, Image& samples,
                          std::vector<std::pair<std::string, std::string>>& metadata, SampleRange range,
-                         PartialFrame* partial, bool show_progress) {
+                         PartialFrame* partial, bool show_progress, JobProgress* job_progress) {
     const PathTraceSettings settings = path_trace_settings_of(options);
     TraceScene trace = timer.time("bvh", [&] { return prepare_trace_scene(scene); });
     PathTracer tracer = timer.time("upload scene", [&] {
@@ -101,7 +101,10 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     progressive.adaptive.min_samples = options.min_spp;
     // The first pass compiles the work-group function, which loads LLVM and its signal
     // handlers: take the signals back after every pass (cli/interrupt.hpp).
-    progressive.after_pass = [](PathTracer&, double) { reassert_signal_actions(); };
+    progressive.after_pass = [job_progress](PathTracer& t, double) {
+        reassert_signal_actions();
+        if (job_progress) job_progress->update(t.samples_done());
+    };
     ProgressiveResult result = timer.time("kernel", [&] {
         InterruptGuard interrupt;
         if (progressive.samples == 0) return ProgressiveResult{};  // more ranks than samples: nothing to do here

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cl/compute_context.hpp"
+#include "cli/job_progress.hpp"
 #include "cli/render_options.hpp"
 #include "common/stage_timer.hpp"
 #include "image/image.hpp"
@@ -33,11 +34,12 @@ std::vector<std::pair<std::string, std::string>> frame_settings(const RenderOpti
 // Samples `range` on one device, progressively until done, --time-limit, --target-error, every
 // pixel converged or Ctrl-C; fills the variance and sample-count AOVs, adds the
 // samples-per-pixel (and interrupted) metadata and, if `partial` is given, the partial frame of
-// the samples reached. Returns the mean image.
+// the samples reached; under mpirun each pass is reported to `job_progress`. Returns the mean
+// image.
 Image render_path_traced(const RenderOptions& options, const Scene& scene, ComputeContext& compute,
                          const DeviceGBuffer& gbuffer, StageTimer& timer, Image& variance, Image& samples,
                          std::vector<std::pair<std::string, std::string>>& metadata, SampleRange range,
-                         PartialFrame* partial, bool show_progress);
+                         PartialFrame* partial, bool show_progress, JobProgress* job_progress = nullptr);
 
 // The same for a fixed number of samples spread over `devices` (passes/multi_device_path).
 Image render_path_traced_on_devices(const RenderOptions& options, const Scene& scene, const GBuffer& gbuffer,

@@ -20,6 +20,7 @@
 #include "cli/default_scene.hpp"
 #include "cli/distributed.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/job_progress.hpp"
 #include "cli/path_render.hpp"
 #include "cli/render_options.hpp"
 #include "common/error.hpp"
@@ -299,6 +300,9 @@ void run_render(const RenderOptions& options) {
     const bool part = path && !options.sample_range.empty();
     // The samples this process renders: all, --sample-range, or this rank's share of either.
     SampleRange range = part ? parse_sample_range(options.sample_range) : SampleRange{0, options.spp};
+    // Under mpirun rank 0 shows the job's progress, every rank's passes together.
+    std::optional<JobProgress> job_progress;
+    if (distributed) job_progress.emplace(job, range.end - range.first, std::cerr);
     if (distributed) {
         const SampleRange share = job.share(range.end - range.first);
         range = {range.first + share.first, range.first + share.end};
@@ -359,7 +363,7 @@ void run_render(const RenderOptions& options) {
         else if (path)
             image = render_path_traced(lit_options, scene, *compute, device_gbuffer, timer, variance, samples,
                                        write_options.metadata, range, part || distributed ? &partial : nullptr,
-                                       leader);
+                                       leader && !distributed, job_progress ? &*job_progress : nullptr);
         else
             image = render_direct_or_view(options, scene, gbuffer, *compute, device_gbuffer, lighting, occluders, timer);
         if (options.reference) {
@@ -374,6 +378,7 @@ void run_render(const RenderOptions& options) {
         std::cerr << "clshade: rank " << job.rank() << " of " << job.size() << " failed:\n";
     }
     if (distributed) {
+        job_progress->finish();  // success or not: rank 0 waits for every rank's last message
         // Every rank learns whether all succeeded, so none waits for a failed one.
         if (!job.all_succeeded(!failure)) {
             if (failure) std::rethrow_exception(failure);
