@@ -95,9 +95,9 @@ kernel void shade_fragments(const ClsShadeParams params,
 }
 
 /* Light culling (light_culling.h): for tile t, covered pixels CLS_CULL_TILE t onwards (up to
- * `count`), the mask of the lights that may reach the bounding box of their positions, in
- * mask_words words of 32 bits. shade_fragments8 then tests only those lights against each
- * group of 8. */
+ * `count`), the mask of the lights that may reach the bounding box of their positions (range
+ * and spot cone), in mask_words words of 32 bits. shade_fragments8 then tests only those
+ * lights' ranges against each group of 8. */
 kernel void cull_lights(const ClsShadeParams params,
                         global const float* restrict px, global const float* restrict py,
                         global const float* restrict pz,
@@ -115,7 +115,8 @@ kernel void cull_lights(const ClsShadeParams params,
     for (uint w = 0; w < mask_words; ++w) {
         uint bits = 0u;
         for (uint b = 0; b < 32u && 32u * w + b < count; ++b)
-            if (cls_light_may_reach_box(&lights[32u * w + b], box)) bits |= 1u << b;
+            if (cls_light_may_reach_box(&lights[32u * w + b], box) && cls_spot_may_reach_box(&lights[32u * w + b], box))
+                bits |= 1u << b;
         light_masks[tile * mask_words + w] = bits;
     }
 }

@@ -30,8 +30,9 @@ Scene placed_scene(glm::vec3 offset) {
 
 // 96 lights for G-buffer g: 72 ranged point and spot lights just off visible surface points
 // (range 0.2 to 3; every fourth one's range ends exactly at another visible point, every
-// fifth sits below the surface, lighting it from behind), 16 unranged point lights far
-// away, 8 directional. Kinds interleaved in the list; pack_lights sorts them.
+// fifth sits below the surface, lighting it from behind; of every six, the fourth is a spot
+// turned away from its surface with a range of 6 and the sixth a narrow spot 3 above its point
+// pointing at it), 16 unranged point lights far away, 8 directional. Kinds interleaved in the list; pack_lights sorts them.
 std::vector<Light> culling_lights(const GBuffer& g, uint32_t seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
@@ -54,6 +55,21 @@ std::vector<Light> culling_lights(const GBuffer& g, uint32_t seed) {
             l.direction = -n;
             l.outer_cone_angle = 0.3f + 1.0f * unit(rng);
             l.inner_cone_angle = 0.5f * l.outer_cone_angle;
+            if (i % 6 == 3) {
+                // A spot turned away from its surface, with a long range: only its cone can
+                // cull it.
+                l.direction = n;
+                l.range = 6.0f;
+                l.outer_cone_angle = 0.2f + 0.5f * unit(rng);
+                l.inner_cone_angle = 0.5f * l.outer_cone_angle;
+            } else if (i % 6 == 5) {
+                // A narrow spot 3 above its surface point, pointing at it: a lit disc whose rim
+                // crosses many tiles, so that the cone test decides at the rim.
+                l.position = p + 3.0f * n;
+                l.range = 10.0f;
+                l.outer_cone_angle = 0.15f + 0.25f * unit(rng);
+                l.inner_cone_angle = 0.5f * l.outer_cone_angle;
+            }
         } else if (i < 88) {
             l.type = LightType::Point;
             l.position = p + n * 20.0f;
@@ -132,7 +148,7 @@ TEST_P(LightCulling, TileMasksDropOnlyLightsOutOfRangeAndMostOfThoseWithShortRan
         for (LightType type : {LightType::Directional, LightType::Point, LightType::Spot})
             for (const Light& l : scene.lights)
                 if (l.type == type) packed.push_back(l);
-        size_t ranged_pairs = 0, culled_pairs = 0;
+        size_t ranged_pairs = 0, culled_pairs = 0, cone_culled_pairs = 0;  // (the first two: range <= 3)
         for (uint32_t t = 0; t < masks.tiles; ++t) {
             const size_t first = size_t(t) * CLS_CULL_TILE, end = std::min(g.covered(), first + CLS_CULL_TILE);
             for (size_t k = 0; k < packed.size(); ++k) {
@@ -142,22 +158,36 @@ TEST_P(LightCulling, TileMasksDropOnlyLightsOutOfRangeAndMostOfThoseWithShortRan
                     EXPECT_TRUE(kept) << "tile " << t << ", light " << k << " has no range";
                     continue;
                 }
-                ++ranged_pairs;
+                const bool short_range = l.range <= 3.0f;
+                ranged_pairs += short_range;
                 if (kept) continue;
-                ++culled_pairs;
-                // Dropped: every pixel of the tile is out of range, in double.
-                double nearest = INFINITY;
-                for (size_t i = first; i < end; ++i)
-                    nearest = std::min(nearest, glm::length(glm::dvec3(g.px[i], g.py[i], g.pz[i]) - glm::dvec3(l.position)));
-                EXPECT_GE(nearest, double(l.range)) << "tile " << t << ", light " << k;
+                culled_pairs += short_range;
+                // Dropped: at every pixel of the tile the light adds 0, in double: out of range,
+                // or (a spot) outside its outer cone.
+                bool out_of_range = true;
+                for (size_t i = first; i < end; ++i) {
+                    const glm::dvec3 to_pixel = glm::dvec3(g.px[i], g.py[i], g.pz[i]) - glm::dvec3(l.position);
+                    const bool beyond = glm::length(to_pixel) >= double(l.range);
+                    out_of_range = out_of_range && beyond;
+                    const bool outside_cone =
+                        l.type == LightType::Spot &&
+                        glm::dot(glm::normalize(to_pixel), glm::dvec3(l.direction)) <= std::cos(double(l.outer_cone_angle));
+                    EXPECT_TRUE(beyond || outside_cone) << "tile " << t << ", light " << k << ", pixel " << i;
+                }
+                cone_culled_pairs += !out_of_range;
             }
         }
-        // Ranges of 0.2 to 3 in a scene ~16 across, but a tile here is 1.5 rows of the image,
-        // whose box spans the depth of the scene: 46 % of the pairs are culled at this size
+        // Ranges of 0.2 to 3 in a scene ~16 across (the pairs counted here), but a tile here is
+        // 1.5 rows of the image, whose box spans the depth of the scene: 53 % of the pairs are
+        // culled at this size
         // (a mask that kept every light would cull none). A third is the floor asked for;
         // the groups of 8 then cull far more within each tile.
         EXPECT_GT(culled_pairs, ranged_pairs / 3) << culled_pairs << " of " << ranged_pairs;
-        std::printf("    %s: %zu of %zu ranged light-tile pairs culled\n", placement.name, culled_pairs, ranged_pairs);
+        // Some of the spots turned away are culled by their cones (~60 pairs here: a tile's
+        // strip-shaped box has a large bounding sphere, which the cone test uses).
+        EXPECT_GT(cone_culled_pairs, 0u);
+        std::printf("    %s: %zu of %zu short-range light-tile pairs culled; %zu pairs culled by a spot's cone\n", placement.name,
+                    culled_pairs, ranged_pairs, cone_culled_pairs);
     }
 }
 
