@@ -40,9 +40,12 @@ inline int cls_intersect_block(const ClsRay* r, global const ClsTriangleBlock* b
                                float* t_best, float* b1, float* b2)
 {
 #pragma OPENCL FP_CONTRACT OFF
-    const float4 Ax = vload4(0, blk->v0_x) - r->o.x, Ay = vload4(0, blk->v0_y) - r->o.y, Az = vload4(0, blk->v0_z) - r->o.z;
-    const float4 Bx = vload4(0, blk->v1_x) - r->o.x, By = vload4(0, blk->v1_y) - r->o.y, Bz = vload4(0, blk->v1_z) - r->o.z;
-    const float4 Cx = vload4(0, blk->v2_x) - r->o.x, Cy = vload4(0, blk->v2_y) - r->o.y, Cz = vload4(0, blk->v2_z) - r->o.z;
+    const float4 Ax = vload4(0, blk->v0_x) - r->o.x, Ay = vload4(0, blk->v0_y) - r->o.y;
+    const float4 Az = vload4(0, blk->v0_z) - r->o.z;
+    const float4 Bx = vload4(0, blk->v1_x) - r->o.x, By = vload4(0, blk->v1_y) - r->o.y;
+    const float4 Bz = vload4(0, blk->v1_z) - r->o.z;
+    const float4 Cx = vload4(0, blk->v2_x) - r->o.x, Cy = vload4(0, blk->v2_y) - r->o.y;
+    const float4 Cz = vload4(0, blk->v2_z) - r->o.z;
     const float4 ax = cls_row4(r->shear0, Ax, Ay, Az), ay = cls_row4(r->shear1, Ax, Ay, Az);
     const float4 bx = cls_row4(r->shear0, Bx, By, Bz), by = cls_row4(r->shear1, Bx, By, Bz);
     const float4 cx = cls_row4(r->shear0, Cx, Cy, Cz), cy = cls_row4(r->shear1, Cx, Cy, Cz);

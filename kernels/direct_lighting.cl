@@ -135,7 +135,8 @@ kernel void shade_fragments8(const ClsShadeParams params,
                              global const uint* restrict material,
                              global const ClsMaterial* restrict materials,
                              global const ClsLight* restrict lights,
-                             global const uint* restrict light_masks, /* cull_lights' (unused without CLS_CULL_LIGHTS) */
+                             /* cull_lights' masks (unused without CLS_CULL_LIGHTS) */
+                             global const uint* restrict light_masks,
                              const uint mask_words,
                              global float4* restrict image)
 {

@@ -207,7 +207,8 @@ inline ClsVec8 cls8_shade(ClsVec8 P, ClsVec8 N_in, ClsVec8 G_in, float3 eye, con
         /* the lights of this word in the tile's mask, lowest index first */
         for (uint bits = tile_mask[w]; bits != 0u; bits &= bits - 1u) {
             const uint i = 32u * w + (31u - clz(bits & (0u - bits)));
-            if (cls_light_may_reach_box(&lights[i], box)) cls8_add_light(&lights[i], P, N, V, has_normal, has_view, m, &colour);
+            if (cls_light_may_reach_box(&lights[i], box))
+                cls8_add_light(&lights[i], P, N, V, has_normal, has_view, m, &colour);
         }
     }
 #else

@@ -4,11 +4,11 @@
 // them when ranges are short. On every device, on a scene placed at the origin and far from
 // it (where coordinates round to ~0.004 and ranges are 0.2 to 3: the rounding the margin
 // argument is about), with lights whose range ends exactly on a visible surface point.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "passes/direct_lighting.hpp"
 #include "raster/gbuffer.hpp"
@@ -32,7 +32,8 @@ Scene placed_scene(glm::vec3 offset) {
 // (range 0.2 to 3; every fourth one's range ends exactly at another visible point, every
 // fifth sits below the surface, lighting it from behind; of every six, the fourth is a spot
 // turned away from its surface with a range of 6 and the sixth a narrow spot 3 above its point
-// pointing at it), 16 unranged point lights far away, 8 directional. Kinds interleaved in the list; pack_lights sorts them.
+// pointing at it), 16 unranged point lights far away, 8 directional. Kinds interleaved in the list;
+// pack_lights sorts them.
 std::vector<Light> culling_lights(const GBuffer& g, uint32_t seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
@@ -118,8 +119,8 @@ TEST_P(LightCulling, ChangesNoBitOfTheImageAndStaysWithinTheReferenceBound) {
                 for (size_t i = 0; i < culled.rgba.size(); ++i)
                     differing += std::memcmp(&culled.rgba[i], &every_light.rgba[i], sizeof(float)) != 0;
                 EXPECT_EQ(differing, 0u);
-                const test::LightingComparison c =
-                    test::compare_lighting(culled, reference_direct_lighting(scene, scene.camera, g, settings));
+                const test::LightingComparison c = test::compare_lighting(
+                    culled, reference_direct_lighting(scene, scene.camera, g, settings));
                 EXPECT_EQ(c.non_finite, 0u) << c.describe();
                 EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
             }
@@ -141,7 +142,8 @@ TEST_P(LightCulling, TileMasksDropOnlyLightsOutOfRangeAndMostOfThoseWithShortRan
         ASSERT_EQ(masks.tiles, (g.covered() + CLS_CULL_TILE - 1) / CLS_CULL_TILE);
         std::vector<cl_uint> bits(size_t(masks.tiles) * masks.words);
         with_cl_errors([&] {
-            compute().queue().enqueueReadBuffer(masks.masks, CL_TRUE, 0, bits.size() * sizeof(cl_uint), bits.data());
+            compute().queue().enqueueReadBuffer(masks.masks, CL_TRUE, 0, bits.size() * sizeof(cl_uint),
+                                                bits.data());
         });
         // The lights in the kernel's (packed) order: directional, point, spot.
         std::vector<Light> packed;
@@ -150,7 +152,8 @@ TEST_P(LightCulling, TileMasksDropOnlyLightsOutOfRangeAndMostOfThoseWithShortRan
                 if (l.type == type) packed.push_back(l);
         size_t ranged_pairs = 0, culled_pairs = 0, cone_culled_pairs = 0;  // (the first two: range <= 3)
         for (uint32_t t = 0; t < masks.tiles; ++t) {
-            const size_t first = size_t(t) * CLS_CULL_TILE, end = std::min(g.covered(), first + CLS_CULL_TILE);
+            const size_t first = size_t(t) * CLS_CULL_TILE,
+                         end = std::min(g.covered(), first + CLS_CULL_TILE);
             for (size_t k = 0; k < packed.size(); ++k) {
                 const bool kept = (bits[t * masks.words + k / 32] >> (k % 32)) & 1u;
                 const Light& l = packed[k];
@@ -166,12 +169,13 @@ TEST_P(LightCulling, TileMasksDropOnlyLightsOutOfRangeAndMostOfThoseWithShortRan
                 // or (a spot) outside its outer cone.
                 bool out_of_range = true;
                 for (size_t i = first; i < end; ++i) {
-                    const glm::dvec3 to_pixel = glm::dvec3(g.px[i], g.py[i], g.pz[i]) - glm::dvec3(l.position);
+                    const glm::dvec3 to_pixel =
+                        glm::dvec3(g.px[i], g.py[i], g.pz[i]) - glm::dvec3(l.position);
                     const bool beyond = glm::length(to_pixel) >= double(l.range);
                     out_of_range = out_of_range && beyond;
-                    const bool outside_cone =
-                        l.type == LightType::Spot &&
-                        glm::dot(glm::normalize(to_pixel), glm::dvec3(l.direction)) <= std::cos(double(l.outer_cone_angle));
+                    const bool outside_cone = l.type == LightType::Spot &&
+                                              glm::dot(glm::normalize(to_pixel), glm::dvec3(l.direction)) <=
+                                                  std::cos(double(l.outer_cone_angle));
                     EXPECT_TRUE(beyond || outside_cone) << "tile " << t << ", light " << k << ", pixel " << i;
                 }
                 cone_culled_pairs += !out_of_range;
@@ -186,12 +190,14 @@ TEST_P(LightCulling, TileMasksDropOnlyLightsOutOfRangeAndMostOfThoseWithShortRan
         // Some of the spots turned away are culled by their cones (~60 pairs here: a tile's
         // strip-shaped box has a large bounding sphere, which the cone test uses).
         EXPECT_GT(cone_culled_pairs, 0u);
-        std::printf("    %s: %zu of %zu short-range light-tile pairs culled; %zu pairs culled by a spot's cone\n", placement.name,
-                    culled_pairs, ranged_pairs, cone_culled_pairs);
+        std::printf(
+            "    %s: %zu of %zu short-range light-tile pairs culled; %zu pairs culled by a spot's cone\n",
+            placement.name, culled_pairs, ranged_pairs, cone_culled_pairs);
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllDevices, LightCulling, testing::ValuesIn(test::test_devices()), test::device_test_name);
+INSTANTIATE_TEST_SUITE_P(AllDevices, LightCulling, testing::ValuesIn(test::test_devices()),
+                         test::device_test_name);
 
 }  // namespace
 }  // namespace clshade

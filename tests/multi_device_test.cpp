@@ -2,12 +2,12 @@
 // take cover the samples asked for exactly once, and the merged frame is the one-device frame
 // within merge's bound. Runs on every pair of devices present (PoCL's pthread and basic under
 // scripts/test.sh) and on one device twice (two contexts, two threads).
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-
-#include <gtest/gtest.h>
 
 #include "common/error.hpp"
 #include "passes/device_gbuffer.hpp"
@@ -77,7 +77,8 @@ void expect_same_frame(const Image& merged, const Image& single) {
     ASSERT_EQ(merged.rgba.size(), single.rgba.size());
     size_t lit = 0;
     for (size_t i = 0; i < single.rgba.size(); ++i) {
-        ASSERT_LE(std::abs(double(merged.rgba[i]) - single.rgba[i]), kMergeRelativeTolerance * std::abs(single.rgba[i]))
+        ASSERT_LE(std::abs(double(merged.rgba[i]) - single.rgba[i]),
+                  kMergeRelativeTolerance * std::abs(single.rgba[i]))
             << "value " << i << ": several devices " << merged.rgba[i] << ", one " << single.rgba[i];
         lit += single.rgba[i] > 0;
     }
@@ -94,12 +95,14 @@ TEST(MultiDevice, EveryDeviceTogetherGivesTheOneDeviceFrame) {
     options.range = range;
     options.chunk = 4;
     const std::atomic<bool> no_stop{false};
-    const MultiDeviceFrame m = render_on_devices(devices, f.scene, f.trace, f.gbuffer, f.settings, options, no_stop);
+    const MultiDeviceFrame m =
+        render_on_devices(devices, f.scene, f.trace, f.gbuffer, f.settings, options, no_stop);
     EXPECT_FALSE(m.stopped);
     ASSERT_EQ(m.shares.size(), devices.size());
     expect_chunks_cover(m, range);
     for (const DeviceShare& share : m.shares)
-        std::printf("    %s: %u samples in %zu chunks\n", share.device.c_str(), share.samples, share.chunks.size());
+        std::printf("    %s: %u samples in %zu chunks\n", share.device.c_str(), share.samples,
+                    share.chunks.size());
     // Chunks of at most 4, each ending on a multiple of a power of two at least its length (or
     // at the range's end): whole, aligned blocks of samples.
     for (const DeviceShare& share : m.shares)
@@ -138,7 +141,8 @@ TEST(MultiDevice, AStopBeforeTheStartRendersNothingAndSaysSo) {
     MultiDeviceOptions options;
     options.range = {0, 16};
     const std::atomic<bool> stop{true};
-    const MultiDeviceFrame m = render_on_devices(all_devices(), f.scene, f.trace, f.gbuffer, f.settings, options, stop);
+    const MultiDeviceFrame m =
+        render_on_devices(all_devices(), f.scene, f.trace, f.gbuffer, f.settings, options, stop);
     EXPECT_TRUE(m.stopped);
     EXPECT_TRUE(m.frame.ranges.empty());
     for (const DeviceShare& share : m.shares) EXPECT_EQ(share.samples, 0u);
@@ -148,7 +152,8 @@ TEST(MultiDevice, NoDeviceOrNoSamplesIsAnInputError) {
     const Frame f = cornell();
     MultiDeviceOptions options;
     const std::atomic<bool> no_stop{false};
-    EXPECT_THROW(render_on_devices({}, f.scene, f.trace, f.gbuffer, f.settings, options, no_stop), InputError);
+    EXPECT_THROW(render_on_devices({}, f.scene, f.trace, f.gbuffer, f.settings, options, no_stop),
+                 InputError);
     options.range = {4, 4};
     EXPECT_THROW(render_on_devices(all_devices(), f.scene, f.trace, f.gbuffer, f.settings, options, no_stop),
                  InputError);

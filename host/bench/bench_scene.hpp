@@ -30,10 +30,11 @@ BenchScene bench_scene();
 std::vector<Light> bench_lights(unsigned count, glm::vec3 focus_min, glm::vec3 focus_max);
 
 // `count` ranged lamps for the light-culling measurement: a grid of columns x rows = count
-// cells over the x-z extent of [bounds_min, bounds_max] (y up), one lamp in each cell's centre, alternately point lights and spot lights pointing down,
-// hung above everything at a quarter of the grid spacing, each with a range that reaches the
-// lowest point below it and 0.8 grid spacings around on that level, so that every point of
-// the floor is within range of at least one lamp and of two to three on average. Deterministic.
+// cells over the x-z extent of [bounds_min, bounds_max] (y up), one lamp in each cell's
+// centre, alternately point lights and spot lights pointing down, hung above everything at a
+// quarter of the grid spacing, each with a range that reaches the lowest point below it and
+// 0.8 grid spacings around on that level, so that every point of the floor is within range
+// of at least one lamp and of two to three on average. Deterministic.
 std::vector<Light> bench_lamps(unsigned count, glm::vec3 bounds_min, glm::vec3 bounds_max);
 
 }  // namespace clshade

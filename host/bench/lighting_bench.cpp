@@ -218,8 +218,9 @@ void measure_culling(const Frame& f, std::ostream& progress, LightingBenchResult
     for (auto& trial : trials) images.push_back(conclude(f, trial));
     progress << "bench: culling: " << lamps << " lamps, reference ..." << std::endl;
     const Image reference = reference_direct_lighting(f.scene, f.scene.camera, f.gbuffer, trials[0].settings).image;
+    const size_t bytes = images[0].rgba.size() * sizeof(float);
     const bool same = images[0].rgba.size() == images[1].rgba.size() &&
-                      std::memcmp(images[0].rgba.data(), images[1].rgba.data(), images[0].rgba.size() * sizeof(float)) == 0;
+                      std::memcmp(images[0].rgba.data(), images[1].rgba.data(), bytes) == 0;
     for (size_t i = 0; i < trials.size(); ++i) {
         trials[i].result.error = frame_error(images[i], reference, f.gbuffer.pixel);
         trials[i].result.same_as_unculled = same;

@@ -36,9 +36,10 @@ struct WideBvh {
     uint32_t depth = 0;  // levels of wide nodes (the root alone: 1)
 };
 
-// Collapses `bvh`, its leaves' triangles copied into blocks. Each node takes the binary subtree under it greedily: while it has fewer
-// than 8 children, the inner child with the largest surface area is replaced by its two
-// children. Deterministic. The depth never exceeds the binary BVH's.
+// Collapses `bvh`, its leaves' triangles copied into blocks. Each node takes the binary
+// subtree under it greedily: while it has fewer than 8 children, the inner child with the
+// largest surface area is replaced by its two children. Deterministic. The depth never
+// exceeds the binary BVH's.
 WideBvh collapse_bvh(const Bvh& bvh);
 
 }  // namespace clshade

@@ -94,7 +94,8 @@ Command add_bench_command(CLI::App& app) {
     lighting->add_option("--device", l.device, "OpenCL device: index or name substring (default: $CLSHADE_DEVICE, else the widest)");
     lighting->add_option("--scene", l.scene, "A .gltf or .glb file instead of the built-in scene (its lights are replaced)")
         ->check(CLI::ExistingFile);
-    lighting->add_flag("--culling-only", l.culling_only, "Only the copy baseline and the light-culling rows (64 and 256 ranged lamps)");
+    lighting->add_flag("--culling-only", l.culling_only,
+                       "Only the copy baseline and the light-culling rows (64 and 256 ranged lamps)");
     lighting->add_option("--json", options->json, "Also write the results as JSON (for scripts/plot_bench.py)");
     CLI::App* rays = bench->add_subcommand(
         "rays", "Rays/s of the BVH kernels (camera and diffuse bounce rays, closest and any hit) on a Cornell box "

@@ -11,7 +11,10 @@ constexpr int progress_tag = 1;
 }  // namespace
 
 JobProgress::JobProgress(const Distributed& job, uint64_t total, std::ostream& out)
-    : job_(job), total_(total), out_(out), done_(size_t(job.size()), 0),
+    : job_(job),
+      total_(total),
+      out_(out),
+      done_(size_t(job.size()), 0),
       last_print_(std::chrono::steady_clock::now()) {}
 
 void JobProgress::update(uint32_t samples) {
@@ -77,7 +80,8 @@ void JobProgress::print() {
     last_print_ = std::chrono::steady_clock::now();
     uint64_t sum = 0;
     for (uint64_t d : done_) sum += d;
-    out_ << "job: " << sum << " of " << total_ << " samples per pixel on " << job_.size() << " ranks" << std::endl;
+    out_ << "job: " << sum << " of " << total_ << " samples per pixel on " << job_.size() << " ranks"
+         << std::endl;
 }
 
 }  // namespace clshade

@@ -19,10 +19,14 @@ namespace {
 
 std::string signal_name(int signal) {
     switch (signal) {
-    case SIGINT: return "SIGINT";
-    case SIGTERM: return "SIGTERM";
-    case SIGHUP: return "SIGHUP";
-    default: return "signal " + std::to_string(signal);
+        case SIGINT:
+            return "SIGINT";
+        case SIGTERM:
+            return "SIGTERM";
+        case SIGHUP:
+            return "SIGHUP";
+        default:
+            return "signal " + std::to_string(signal);
     }
 }
 
@@ -44,12 +48,14 @@ std::vector<std::pair<std::string, std::string>> frame_settings(const RenderOpti
     std::ifstream in(file, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     char hash[17];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes.data(), bytes.size())));
+    std::snprintf(hash, sizeof hash, "%016llx",
+                  static_cast<unsigned long long>(fnv1a64(bytes.data(), bytes.size())));
     auto triple = [](glm::vec3 v) {
         return std::to_string(v.r) + "," + std::to_string(v.g) + "," + std::to_string(v.b);
     };
     std::vector<std::pair<std::string, std::string>> s = {
-        {"scene", file.filename().string() + " (" + std::to_string(bytes.size()) + " bytes, FNV-1a " + hash + ")"},
+        {"scene",
+         file.filename().string() + " (" + std::to_string(bytes.size()) + " bytes, FNV-1a " + hash + ")"},
         {"size", std::to_string(o.width) + "x" + std::to_string(o.height)},
         {"seed", std::to_string(o.seed)},
         {"model", o.model},
@@ -84,9 +90,8 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
                          PartialFrame* partial, bool show_progress, JobProgress* job_progress) {
     const PathTraceSettings settings = path_trace_settings_of(options);
     TraceScene trace = timer.time("bvh", [&] { return prepare_trace_scene(scene); });
-    PathTracer tracer = timer.time("upload scene", [&] {
-        return PathTracer(compute, scene, trace, scene.camera, gbuffer, settings);
-    });
+    PathTracer tracer = timer.time(
+        "upload scene", [&] { return PathTracer(compute, scene, trace, scene.camera, gbuffer, settings); });
     timer.time("build", [&] { tracer.build(); });
     timer.time("first launch", [&] { tracer.warm_up(); });
     ProgressiveOptions progressive;
@@ -107,27 +112,29 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     };
     ProgressiveResult result = timer.time("kernel", [&] {
         InterruptGuard interrupt;
-        if (progressive.samples == 0) return ProgressiveResult{};  // more ranks than samples: nothing to do here
+        if (progressive.samples == 0)
+            return ProgressiveResult{};  // more ranks than samples: nothing to do here
         return render_progressive(tracer, progressive, InterruptGuard::requested());
     });
-    metadata.emplace_back("clshade:samples_per_pixel",
-                          std::to_string(result.samples) + " of " + std::to_string(progressive.samples) + " asked for");
+    metadata.emplace_back(
+        "clshade:samples_per_pixel",
+        std::to_string(result.samples) + " of " + std::to_string(progressive.samples) + " asked for");
     if (result.stopped) {
         const std::string by = signal_name(InterruptGuard::signal_number());
         std::cout << "interrupted by " << by << ": writing the " << result.samples
                   << " samples per pixel accumulated so far\n";
-        metadata.emplace_back("clshade:interrupted", by + " after " + std::to_string(result.samples) + " of " +
-                                                         std::to_string(options.spp) + " samples per pixel");
-    }
-    else if (result.out_of_time)
+        metadata.emplace_back("clshade:interrupted", by + " after " + std::to_string(result.samples) +
+                                                         " of " + std::to_string(options.spp) +
+                                                         " samples per pixel");
+    } else if (result.out_of_time)
         std::cout << "time limit reached: writing " << result.samples << " samples per pixel\n";
     else if (result.reached_target)
         std::cout << "target error reached after " << result.samples << " samples per pixel\n";
     else if (result.converged)
         std::cout << "every pixel converged after at most " << result.samples << " samples per pixel\n";
     if (result.estimated_error >= 0)
-        std::cout << "estimated relative RMSE " << result.estimated_error << ", " << result.live_pixels << " of "
-                  << tracer.pixels().size() << " pixels still live\n";
+        std::cout << "estimated relative RMSE " << result.estimated_error << ", " << result.live_pixels
+                  << " of " << tracer.pixels().size() << " pixels still live\n";
     const float background[4] = {0, 0, 0, 0};
     return timer.time("readback", [&] {
         variance = tracer.sample_variance();
@@ -142,8 +149,9 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
 }
 
 Image render_path_traced_on_devices(const RenderOptions& options, const Scene& scene, const GBuffer& gbuffer,
-                                    const std::vector<cl::Device>& devices, StageTimer& timer, Image& variance,
-                                    Image& samples, std::vector<std::pair<std::string, std::string>>& metadata,
+                                    const std::vector<cl::Device>& devices, StageTimer& timer,
+                                    Image& variance, Image& samples,
+                                    std::vector<std::pair<std::string, std::string>>& metadata,
                                     SampleRange range, PartialFrame* partial) {
     const PathTraceSettings settings = path_trace_settings_of(options);
     TraceScene trace = timer.time("bvh", [&] { return prepare_trace_scene(scene); });
@@ -154,7 +162,8 @@ Image render_path_traced_on_devices(const RenderOptions& options, const Scene& s
     multi.time_limit = options.time_limit;
     MultiDeviceFrame result = timer.time("kernel", [&] {
         InterruptGuard interrupt;
-        return render_on_devices(devices, scene, trace, gbuffer, settings, multi, InterruptGuard::requested());
+        return render_on_devices(devices, scene, trace, gbuffer, settings, multi,
+                                 InterruptGuard::requested());
     });
     reassert_signal_actions();  // the devices' first launches loaded LLVM and its handlers
     uint32_t reached = 0;
@@ -163,18 +172,18 @@ Image render_path_traced_on_devices(const RenderOptions& options, const Scene& s
         std::cout << "device " << share.device << ": " << share.samples << " samples per pixel in "
                   << share.seconds << " s (" << share.chunks.size() << " chunks)\n";
     }
-    metadata.emplace_back("clshade:samples_per_pixel", std::to_string(reached) + " of " +
-                                                           std::to_string(range.end - range.first) + " asked for, on " +
-                                                           std::to_string(devices.size()) + " devices");
+    metadata.emplace_back("clshade:samples_per_pixel",
+                          std::to_string(reached) + " of " + std::to_string(range.end - range.first) +
+                              " asked for, on " + std::to_string(devices.size()) + " devices");
     if (result.stopped) {
         const std::string by = signal_name(InterruptGuard::signal_number());
-        std::cout << "interrupted by " << by << ": writing the samples the devices finished: "
-                  << to_string(result.frame.ranges) << "\n";
+        std::cout << "interrupted by " << by
+                  << ": writing the samples the devices finished: " << to_string(result.frame.ranges) << "\n";
         metadata.emplace_back("clshade:interrupted", by + " after " + std::to_string(reached) + " of " +
                                                          std::to_string(options.spp) + " samples per pixel");
     } else if (result.out_of_time) {
-        std::cout << "time limit reached: writing the samples the devices finished: " << to_string(result.frame.ranges)
-                  << "\n";
+        std::cout << "time limit reached: writing the samples the devices finished: "
+                  << to_string(result.frame.ranges) << "\n";
     }
     merged_aovs(result.frame, variance, samples);
     if (partial) *partial = result.frame;

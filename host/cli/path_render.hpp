@@ -28,7 +28,8 @@ PixelFilter filter_of(const RenderOptions& options);
 PathTraceSettings path_trace_settings_of(const RenderOptions& options);
 
 // What must be equal for partial frames to belong together (clshade merge checks it).
-std::vector<std::pair<std::string, std::string>> frame_settings(const RenderOptions& options, const Scene& scene,
+std::vector<std::pair<std::string, std::string>> frame_settings(const RenderOptions& options,
+                                                                const Scene& scene,
                                                                 const PathTraceSettings& settings);
 
 // Samples `range` on one device, progressively until done, --time-limit, --target-error, every
@@ -43,8 +44,9 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
 
 // The same for a fixed number of samples spread over `devices` (passes/multi_device_path).
 Image render_path_traced_on_devices(const RenderOptions& options, const Scene& scene, const GBuffer& gbuffer,
-                                    const std::vector<cl::Device>& devices, StageTimer& timer, Image& variance,
-                                    Image& samples, std::vector<std::pair<std::string, std::string>>& metadata,
+                                    const std::vector<cl::Device>& devices, StageTimer& timer,
+                                    Image& variance, Image& samples,
+                                    std::vector<std::pair<std::string, std::string>>& metadata,
                                     SampleRange range, PartialFrame* partial);
 
 // Variance of one sample and sample counts from a merged frame's sums (as PathTracer does).

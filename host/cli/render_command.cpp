@@ -439,7 +439,10 @@ Command add_render_command(CLI::App& app) {
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     render->add_option("--width", options->width, "Image width in pixels")->check(CLI::Range(1u, 65536u))->capture_default_str();
     render->add_option("--height", options->height, "Image height in pixels")->check(CLI::Range(1u, 65536u))->capture_default_str();
-    render->add_option("--device", options->device, "OpenCL device: index or name substring (default: $CLSHADE_DEVICE, else a GPU, else the CPU device with most compute units); with --method path, all or a list (0,1) shares the samples among devices");
+    render->add_option("--device", options->device,
+                       "OpenCL device: index or name substring (default: $CLSHADE_DEVICE, else a GPU, else the "
+                       "CPU device with most compute units); with --method path, all or a list (0,1) shares "
+                       "the samples among devices");
     render->add_option("--view", options->view, "What to show: lit (the lighting pass) or a G-buffer view")
         ->check(CLI::IsMember({"lit", "normal", "depth"}))
         ->capture_default_str();

@@ -99,8 +99,9 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
             // Groups of 8 pixels in float8 lanes, the rest (and shadowed frames) one by one.
             const size_t vector_groups = settings.shadows ? 0 : g.count / 8;
             if (vector_groups > 0) {
-                const LightMasks masks = culls_lights(scene, settings) ? enqueue_light_culling(compute, program, scene, g)
-                                                                       : LightMasks{compute.allocate(sizeof(cl_uint)), 0};
+                const LightMasks masks = culls_lights(scene, settings)
+                                             ? enqueue_light_culling(compute, program, scene, g)
+                                             : LightMasks{compute.allocate(sizeof(cl_uint)), 0};
                 cl::Kernel k8(program, "shade_fragments8");
                 k8.setArg(0, shade_params(scene, g.count));
                 const int next = set_buffer_args(k8, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx,

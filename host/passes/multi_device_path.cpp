@@ -68,9 +68,10 @@ private:
 
 }  // namespace
 
-MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const Scene& scene, const TraceScene& trace,
-                                   const GBuffer& gbuffer, const PathTraceSettings& settings,
-                                   const MultiDeviceOptions& options, const std::atomic<bool>& stop) {
+MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const Scene& scene,
+                                   const TraceScene& trace, const GBuffer& gbuffer,
+                                   const PathTraceSettings& settings, const MultiDeviceOptions& options,
+                                   const std::atomic<bool>& stop) {
     if (devices.empty()) throw InputError("no device to render on");
     if (options.range.end <= options.range.first) throw InputError("no samples to render");
     const uint32_t chunk = options.chunk > 0 ? options.chunk : default_chunk(options.range, devices.size());
@@ -85,7 +86,8 @@ MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const
     const auto began = std::chrono::steady_clock::now();
     auto time_is_up = [&] {
         if (options.time_limit <= 0) return false;
-        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() < options.time_limit)
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() <
+            options.time_limit)
             return false;
         out_of_time = true;
         return true;
@@ -113,8 +115,10 @@ MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const
                 share.chunks.push_back(next);
                 share.samples += next.end - next.first;
                 done += next.end - next.first;
-                const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - chunk_start).count();
-                if (seconds < kTargetPassSeconds / 2 && next.end - next.first == want) want = std::min(want * 2, kMaxPassSamples);
+                const double seconds =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - chunk_start).count();
+                if (seconds < kTargetPassSeconds / 2 && next.end - next.first == want)
+                    want = std::min(want * 2, kMaxPassSamples);
                 if (seconds > kTargetPassSeconds * 2 && want > 1) want /= 2;
             }
             share.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -134,8 +138,8 @@ MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         if (options.progress && std::chrono::steady_clock::now() - last > std::chrono::seconds(1)) {
             last = std::chrono::steady_clock::now();
-            *options.progress << "path: " << done << " of " << total << " samples per pixel on " << devices.size()
-                              << " devices" << std::endl;
+            *options.progress << "path: " << done << " of " << total << " samples per pixel on "
+                              << devices.size() << " devices" << std::endl;
         }
     }
     for (auto& t : threads) t.join();

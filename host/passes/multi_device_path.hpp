@@ -1,10 +1,10 @@
 // Several OpenCL devices path-tracing one frame in one process (clshade render --device all,
 // or a list; docs/SCALING.md). The frame's samples are cut into chunks of about a quarter of
-// a second's work, shorter towards the end; each device, on a thread of its own, takes the next chunk whenever it finishes one, so
-// faster devices take more (balance by measured throughput, without a calibration run). Each device sums its
-// chunks as one process does; the devices' sums are merged in double in device order, as
-// clshade merge does, so the frame is the one-device frame within merge's bound (8 eps of each
-// value when the devices draw the same samples to the bit).
+// a second's work, shorter towards the end; each device, on a thread of its own, takes the next chunk
+// whenever it finishes one, so faster devices take more (balance by measured throughput, without a
+// calibration run). Each device sums its chunks as one process does; the devices' sums are merged in double
+// in device order, as clshade merge does, so the frame is the one-device frame within merge's bound (8 eps of
+// each value when the devices draw the same samples to the bit).
 #pragma once
 
 #include <atomic>
@@ -52,8 +52,9 @@ struct MultiDeviceOptions {
 // merges the parts. A device that fails stops the others; its error is rethrown after every
 // thread has ended. `stop` (Ctrl-C) ends the work after the chunks in flight; what was done is
 // merged (the ranges say which samples).
-MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const Scene& scene, const TraceScene& trace,
-                                   const GBuffer& gbuffer, const PathTraceSettings& settings,
-                                   const MultiDeviceOptions& options, const std::atomic<bool>& stop);
+MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const Scene& scene,
+                                   const TraceScene& trace, const GBuffer& gbuffer,
+                                   const PathTraceSettings& settings, const MultiDeviceOptions& options,
+                                   const std::atomic<bool>& stop);
 
 }  // namespace clshade
