@@ -210,41 +210,12 @@ TEST(Cli, DirectPassAntialiasingGivesEdgesFractionalAlpha) {
     EXPECT_GT(partial, 0u);
 }
 
-struct SignalledRun {
-    int status;  // the script's exit status: clshade's, or 128 + the signal that ended it
-    std::string output;
-};
-
-// Starts a long path-traced render in the background, waits until it reports progress (so
-// its handlers are installed: before that, a background job ignores SIGINT), sends `signal`
-// and waits. The loop gives up after 60 s rather than hang.
-SignalledRun signal_render(const test::TempDir& dir, const char* signal, const std::filesystem::path& output) {
-    const auto log = dir / "render.log";
-    const auto script = dir.write("signal.sh", "'" + std::string(CLSHADE_BINARY) + "' render " +
-                                                   quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf") +
-                                                   " --method path --spp 16000000 --width 32 --height 32 -o " +
-                                                   quoted(output) + " > " + quoted(log) + " 2>&1 &\n"
-                                                   "pid=$!\n"
-                                                   "i=0\n"
-                                                   "while ! grep -q 'samples:' " + quoted(log) + " && [ $i -lt 300 ]; do sleep 0.2; i=$((i+1)); done\n"
-                                                   "kill -" + signal + " $pid\n"
-                                                   // A signal that was swallowed must not hang the test: 30 s, then KILL (status 137).
-                                                   "(sleep 30 & s=$!; trap 'kill $s; exit 0' TERM; wait $s; kill -KILL $pid) >/dev/null 2>&1 &\n"
-                                                   "watchdog=$!\n"
-                                                   "wait $pid\n"
-                                                   "status=$?\n"
-                                                   "kill $watchdog 2>/dev/null\n"
-                                                   "cat " + quoted(log) + "\n"
-                                                   "exit $status\n");
-    const std::string command = "sh " + quoted(script) + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return {-1, "popen failed"};
-    std::string text;
-    char buffer[4096];
-    size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) text.append(buffer, n);
-    const int status = pclose(pipe);
-    return {WEXITSTATUS(status), text};
+// A long path-traced render, signalled once it reports progress (test::signal_when_ready).
+test::CommandResult signal_render(const test::TempDir& dir, const char* signal, const std::filesystem::path& output) {
+    const std::string command = quoted(std::filesystem::path(CLSHADE_BINARY)) + " render " +
+                                quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf") +
+                                " --method path --spp 16000000 --width 32 --height 32 -o " + quoted(output);
+    return test::signal_when_ready(dir.path(), command, "samples:", signal);
 }
 
 size_t temporaries_in(const test::TempDir& dir) {
@@ -260,7 +231,7 @@ TEST(Cli, StopSignalsWriteTheSamplesSoFar) {
     for (const auto& [signal, number] : {std::pair{"INT", 2}, std::pair{"TERM", 15}, std::pair{"HUP", 1}}) {
         SCOPED_TRACE(signal);
         test::TempDir dir;
-        const SignalledRun run = signal_render(dir, signal, dir / "partial.exr");
+        const test::CommandResult run = signal_render(dir, signal, dir / "partial.exr");
         EXPECT_EQ(run.status, 128 + number) << run.output;
         EXPECT_NE(run.output.find(std::string("interrupted by SIG") + signal + ": writing the"), std::string::npos)
             << run.output;
@@ -281,7 +252,7 @@ TEST(Cli, UnhandledSignalsKeepTheirDefaultAction) {
     for (const auto& [signal, number] : {std::pair{"QUIT", 3}, std::pair{"USR1", 10}}) {
         SCOPED_TRACE(signal);
         test::TempDir dir;
-        const SignalledRun run = signal_render(dir, signal, dir / "never.exr");
+        const test::CommandResult run = signal_render(dir, signal, dir / "never.exr");
         EXPECT_EQ(run.status, 128 + number) << run.output;
         EXPECT_FALSE(std::filesystem::exists(dir / "never.exr"));
     }
@@ -292,7 +263,7 @@ TEST(Cli, UnhandledSignalsKeepTheirDefaultAction) {
 // temporary of a running process (this test's), one from another host, other dot-files.
 TEST(Cli, StaleTemporariesOfAKilledRunAreRemovedByTheNext) {
     test::TempDir dir;
-    const SignalledRun killed = signal_render(dir, "KILL", dir / "out.exr");
+    const test::CommandResult killed = signal_render(dir, "KILL", dir / "out.exr");
     ASSERT_EQ(killed.status, 128 + 9) << killed.output;
     std::filesystem::path stale;
     for (const auto& entry : std::filesystem::directory_iterator(dir.path()))

@@ -31,12 +31,15 @@ std::string mpirun(int ranks) {
     return command;
 }
 
-std::string frame_arguments() {
+// " render <the Cornell box> --method path --width S --height S " and `options`.
+std::string cornell_path_render(uint32_t size, const std::string& options) {
     std::string arguments = " render ";
     arguments += quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
-    arguments += " --method path --width 24 --height 24 --seed 9 --bounces 4 --spp 7 ";
-    return arguments;
+    arguments += " --method path --width " + std::to_string(size) + " --height " + std::to_string(size) + " ";
+    return arguments + options;
 }
+
+std::string frame_arguments() { return cornell_path_render(24, "--seed 9 --bounces 4 --spp 7 "); }
 
 const std::string clshade = quoted(CLSHADE_BINARY);
 
@@ -79,13 +82,12 @@ TEST(Mpi, AFailingRankEndsTheJobWithAMessage) {
     for (const auto& entry : std::filesystem::directory_iterator(dir.path())) left += 1, (void)entry;
     EXPECT_EQ(left, 0u) << "a temporary was left";
 }
+
 // Rank 0 shows the job's progress: every rank's passes added up (a line about once a second,
 // and the total at the end, when every rank's last count has arrived).
 TEST(Mpi, RankZeroShowsTheWholeJobsProgress) {
     test::TempDir dir;
-    std::string frame = " render ";
-    frame += quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
-    frame += " --method path --width 16 --height 16 --spp 3000 -o " + quoted(dir / "progress.exr");
+    const std::string frame = cornell_path_render(16, "--spp 3000 -o " + quoted(dir / "progress.exr"));
     auto r = test::run_shell(mpirun(3) + clshade + frame);
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("job: 3000 of 3000 samples per pixel on 3 ranks"), std::string::npos) << r.output;
@@ -95,9 +97,8 @@ TEST(Mpi, RankZeroShowsTheWholeJobsProgress) {
 // merges what all did (far fewer than the 16 million samples asked for).
 TEST(Mpi, TimeLimitStopsEveryRankAndRankZeroMergesTheirSamples) {
     test::TempDir dir;
-    std::string frame = " render ";
-    frame += quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
-    frame += " --method path --width 16 --height 16 --spp 16000000 --time-limit 1 -o " + quoted(dir / "limited.exr");
+    const std::string frame =
+        cornell_path_render(16, "--spp 16000000 --time-limit 1 -o " + quoted(dir / "limited.exr"));
     auto r = test::run_shell(mpirun(2) + clshade + frame);
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("time limit reached"), std::string::npos) << r.output;
@@ -111,25 +112,9 @@ TEST(Mpi, TimeLimitStopsEveryRankAndRankZeroMergesTheirSamples) {
 // and the test then fails on the missing output).
 TEST(Mpi, CtrlCOnMpirunStopsEveryRankAndRankZeroWritesWhatWasDone) {
     test::TempDir dir;
-    const auto log = dir / "job.log", out = dir / "stopped.exr";
-    std::string frame = " render ";
-    frame += quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
-    frame += " --method path --width 24 --height 24 --spp 16000000 -o " + quoted(out);
-    const auto script = dir.write(
-        "stop.sh", mpirun(2) + clshade + frame + " > " + quoted(log) + " 2>&1 &\n" +
-                       "pid=$!\n"
-                       "i=0\n"
-                       "while ! grep -q 'samples' " + quoted(log) + " && [ $i -lt 300 ]; do sleep 0.2; i=$((i+1)); done\n"
-                       "sleep 1\n"
-                       "kill -INT $pid\n"
-                       "(sleep 30 & s=$!; trap 'kill $s; exit 0' TERM; wait $s; kill -KILL $pid) >/dev/null 2>&1 &\n"
-                       "watchdog=$!\n"
-                       "wait $pid\n"
-                       "status=$?\n"
-                       "kill $watchdog 2>/dev/null\n"
-                       "cat " + quoted(log) + "\n"
-                       "echo \"mpirun status $status\"\n");
-    auto r = test::run_shell("sh " + quoted(script));
+    const auto out = dir / "stopped.exr";
+    const std::string frame = cornell_path_render(24, "--spp 16000000 -o " + quoted(out));
+    auto r = test::signal_when_ready(dir.path(), mpirun(2) + clshade + frame, "job:", "INT");
     EXPECT_NE(r.output.find("interrupted by SIG"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("merged the samples of 2 ranks"), std::string::npos) << r.output;
     ASSERT_TRUE(std::filesystem::exists(out)) << r.output;

@@ -1,5 +1,7 @@
 #include "support/run_command.hpp"
 
+#include <fstream>
+
 #include <array>
 #include <cstdio>
 #include <sys/wait.h>
@@ -34,6 +36,28 @@ CommandResult run_shell(const std::string& shell_command) {
     while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
     int status = pclose(pipe);
     result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
+CommandResult signal_when_ready(const std::filesystem::path& folder, const std::string& command,
+                                const std::string& ready, const std::string& signal) {
+    const std::filesystem::path log = folder / "signalled.log", script = folder / "signal.sh";
+    std::ofstream(script) << command << " > " << quoted(log) << " 2>&1 &\n"
+                          << "pid=$!\n"
+                          << "i=0\n"
+                          << "while ! grep -q '" << ready << "' " << quoted(log)
+                          << " && [ $i -lt 300 ]; do sleep 0.2; i=$((i+1)); done\n"
+                          << "kill -" << signal << " $pid\n"
+                          << "(sleep 30 & s=$!; trap 'kill $s; exit 0' TERM; wait $s; kill -KILL $pid) >/dev/null 2>&1 &\n"
+                          << "watchdog=$!\n"
+                          << "wait $pid\n"
+                          << "status=$?\n"
+                          << "kill $watchdog 2>/dev/null\n"
+                          << "cat " << quoted(log) << "\n"
+                          << "exit $status\n";
+    CommandResult result = run_shell("sh " + quoted(script));
+    std::filesystem::remove(script);
+    std::filesystem::remove(log);
     return result;
 }
 

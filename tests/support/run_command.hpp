@@ -23,4 +23,12 @@ std::string quoted(const std::filesystem::path& p);
 // Any shell command line, stdout and stderr together.
 CommandResult run_shell(const std::string& command);
 
+// Starts `command` (a shell command line) in the background, its output logged in `folder`,
+// waits until the log shows `ready` (60 s at most: a render's handlers are installed only
+// once it reports progress, and before that a background job ignores SIGINT), sends `signal`
+// ("INT", "TERM", ...) and waits for it to end; a watchdog KILLs it 30 s after the signal
+// rather than hang. Returns the command's exit status (128 + a signal that ended it) and log.
+CommandResult signal_when_ready(const std::filesystem::path& folder, const std::string& command,
+                                const std::string& ready, const std::string& signal);
+
 }  // namespace clshade::test
