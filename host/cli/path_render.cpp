@@ -95,7 +95,6 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     timer.time("build", [&] { tracer.build(); });
     timer.time("first launch", [&] { tracer.warm_up(); });
     ProgressiveOptions progressive;
-    progressive.samples = options.spp;
     tracer.start_at_sample(range.first);
     progressive.samples = range.end - range.first;
     progressive.show_progress = show_progress;

@@ -1,20 +1,14 @@
 #include <algorithm>
 #include <array>
-#include <cfloat>
 #include <chrono>
 #include <exception>
 #include <optional>
 #include <cmath>
-#include <csignal>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <memory>
 
 #include "bvh/bvh.hpp"
 #include "cl/compute_context.hpp"
-#include "cl/program_cache.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_checks.hpp"
 #include "cli/default_scene.hpp"
