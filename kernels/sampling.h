@@ -24,22 +24,53 @@ inline float3 cls_to_world(float3 d, float3 axis)
     return d.x * t + d.y * b + d.z * axis;
 }
 
+/* sin and cos of x for |x| <= pi/4 (float2: sin, cos), by the minimax polynomials of Cephes'
+ * sinf and cosf (S. L. Moshier), which need no argument reduction there and stay within a few
+ * units in the last place (tests/sampling_test.cpp checks them against double). The library's
+ * sin and cos reduce every argument first, a measured tenth of a Cornell-box path's time in
+ * PoCL; the callers below know their angles' range, so they reduce them exactly themselves. */
+inline float2 cls_sincos_quarter(float x)
+{
+    const float z = x * x;
+    const float s = x + x * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
+    const float c =
+        1.0f - 0.5f * z + z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
+    return (float2)(s, c);
+}
+
+/* (cos, sin) of 2 pi v for v in [0, 1): v in quarter turns, q = 4v, is split exactly into the
+ * nearest whole quarter k and the rest (q - k is exact in float), whose angle is within pi/4;
+ * the whole quarters rotate the result by exact sign swaps. */
+inline float2 cls_cossin_turn(float v)
+{
+    const float q = 4.0f * v;
+    const float k = rint(q);
+    const float2 sc = cls_sincos_quarter((q - k) * (CLS_PI / 2.0f));
+    switch ((int)k & 3) {
+    case 0: return (float2)(sc.y, sc.x);
+    case 1: return (float2)(-sc.x, sc.y);
+    case 2: return (float2)(-sc.y, -sc.x);
+    default: return (float2)(sc.x, -sc.y);
+    }
+}
+
 /* Cosine-weighted hemisphere by Shirley and Chiu's concentric disk map lifted to the
- * hemisphere (Malley's method): pdf cos(theta) / pi. */
+ * hemisphere (Malley's method): pdf cos(theta) / pi. The map's angle is pi/4 (b/a) in the
+ * wedges around the x axis and pi/2 - pi/4 (a/b) in those around y, whose cosine and sine are
+ * the sine and cosine of pi/4 (a/b): both within pi/4 of zero. */
 inline float3 cls_sample_cosine(float u, float v)
 {
     const float a = 2.0f * u - 1.0f, b = 2.0f * v - 1.0f;
-    float r = 0.0f, phi = 0.0f;
-    if (a != 0.0f || b != 0.0f) {
-        if (fabs(a) > fabs(b)) {
-            r = a;
-            phi = (CLS_PI / 4.0f) * (b / a);
-        } else {
-            r = b;
-            phi = (CLS_PI / 2.0f) - (CLS_PI / 4.0f) * (a / b);
-        }
+    float x = 0.0f, y = 0.0f;
+    if (fabs(a) > fabs(b)) {
+        const float2 sc = cls_sincos_quarter((CLS_PI / 4.0f) * (b / a));
+        x = a * sc.y;
+        y = a * sc.x;
+    } else if (b != 0.0f) {
+        const float2 sc = cls_sincos_quarter((CLS_PI / 4.0f) * (a / b));
+        x = b * sc.x;
+        y = b * sc.y;
     }
-    const float x = r * cos(phi), y = r * sin(phi);
     return (float3)(x, y, sqrt(fmax(0.0f, 1.0f - x * x - y * y)));
 }
 
@@ -51,8 +82,8 @@ inline float3 cls_sample_lobe(float u, float v, float n)
     const float one_minus_cos = -expm1(log1p(-u) / (n + 1.0f));
     const float cos_a = 1.0f - one_minus_cos;
     const float sin_a = sqrt(fmax(0.0f, one_minus_cos * (2.0f - one_minus_cos)));
-    const float phi = 2.0f * CLS_PI * v;
-    return (float3)(sin_a * cos(phi), sin_a * sin(phi), cos_a);
+    const float2 phi = cls_cossin_turn(v);
+    return (float3)(sin_a * phi.x, sin_a * phi.y, cos_a);
 }
 
 /* The lobe's pdf from the deviation d = 1 - cos(alpha) (cls_deviation of two unit vectors). */

@@ -20,6 +20,19 @@ kernel void probe_lobe(uint count, float n, global const float* u, global const 
     if (i < count) vstore3(cls_sample_lobe(u[i], v[i], n), i, out);
 }
 
+/* cls_sincos_quarter of x (out: sin, cos) and cls_cossin_turn of v (out: cos, sin). */
+kernel void probe_sincos(uint count, global const float* x, global float* out)
+{
+    const uint i = get_global_id(0);
+    if (i < count) vstore2(cls_sincos_quarter(x[i]), i, out);
+}
+
+kernel void probe_cossin_turn(uint count, global const float* v, global float* out)
+{
+    const uint i = get_global_id(0);
+    if (i < count) vstore2(cls_cossin_turn(v[i]), i, out);
+}
+
 kernel void probe_lobe_pdf(uint count, float n, global const float* d, global float* out)
 {
     const uint i = get_global_id(0);

@@ -115,6 +115,70 @@ TEST_P(Sampling, CosineHemisphereFitsItsPdf) {
     }
 }
 
+// The kernels' sine and cosine for angles within pi/4 (no argument reduction), and for whole
+// turns (reduced exactly by quarters), against double. Cephes' polynomials are documented at
+// about 1 ulp; evaluating them in float adds a few roundings, so 2 ulps of the true value.
+constexpr double sincos_ulps = 2.0;
+double float_ulp(double y) { return std::ldexp(1.0, std::ilogb(std::max(std::fabs(y), 0x1.0p-126)) - 23); }
+
+TEST_P(Sampling, SineAndCosineMatchDoubleWithinTwoUlps) {
+    const float quarter = float(pi / 4);  // rounds up: the polynomials' edge is just inside
+    std::vector<float> x = {0.0f, -0.0f, 1e-30f, -1e-30f, 0x1.0p-126f, 1e-4f, quarter, -quarter,
+                            std::nextafter(quarter, 0.0f)};
+    for (int i = 0; i <= 200000; ++i) x.push_back(-quarter + 2 * quarter * float(i) / 200000);
+    auto sc = run("probe_sincos", x, nullptr, 2);
+    for (size_t i = 0; i < x.size(); ++i) {
+        const double s = std::sin(double(x[i])), c = std::cos(double(x[i]));
+        ASSERT_LE(std::fabs(sc[2 * i] - s), sincos_ulps * float_ulp(s)) << "sin " << x[i];
+        ASSERT_LE(std::fabs(sc[2 * i + 1] - c), sincos_ulps * float_ulp(c)) << "cos " << x[i];
+    }
+    // Whole turns: 2 pi v, near every quarter and eighth, and the largest v below 1. Absolute
+    // error, as a cosine at a right angle is 0 and v's own rounding moves it by ~1e-7.
+    std::vector<float> v = {0.0f, 0.125f, 0.25f, 0.375f, 0.5f, 0.625f, 0.75f, 0.875f, 1.0f - 0x1.0p-24f};
+    for (float q : {0.125f, 0.25f, 0.5f, 0.75f}) v.insert(v.end(), {std::nextafter(q, 0.0f), std::nextafter(q, 1.0f)});
+    for (float w : uniforms(100000, 12)) v.push_back(w);
+    auto turn = run("probe_cossin_turn", v, nullptr, 2);
+    for (size_t i = 0; i < v.size(); ++i) {
+        const double phi = 2 * pi * double(v[i]);
+        ASSERT_NEAR(turn[2 * i], std::cos(phi), sincos_ulps * 0x1.0p-24) << "cos of turn " << v[i];
+        ASSERT_NEAR(turn[2 * i + 1], std::sin(phi), sincos_ulps * 0x1.0p-24) << "sin of turn " << v[i];
+    }
+}
+
+// Directions against the same maps in double with the library's sin and cos: the concentric
+// map's x and y (z follows from them by one formula in both) and the lobe's direction, on
+// awkward uniforms: the disk's centre, its axes and diagonals, and u, v at 0 and 1 - 2^-24.
+TEST_P(Sampling, DirectionsMatchTheirMapsInDouble) {
+    std::vector<float> u, v;
+    const float edges[] = {0.0f, 0.25f, 0.5f, 0.75f, 1.0f - 0x1.0p-24f, 0.5f + 0x1.0p-24f};
+    for (float a : edges)
+        for (float b : edges) u.push_back(a), v.push_back(b);
+    auto ru = uniforms(100000, 13), rv = uniforms(100000, 14);
+    u.insert(u.end(), ru.begin(), ru.end());
+    v.insert(v.end(), rv.begin(), rv.end());
+    auto dirs = run("probe_cosine", u, &v, 3);
+    for (size_t i = 0; i < u.size(); ++i) {
+        const double a = 2.0 * u[i] - 1, b = 2.0 * v[i] - 1;
+        double r = 0, phi = 0;
+        if (a != 0 || b != 0) {
+            if (std::fabs(a) > std::fabs(b)) r = a, phi = pi / 4 * (b / a);
+            else r = b, phi = pi / 2 - pi / 4 * (a / b);
+        }
+        ASSERT_NEAR(dirs[3 * i], r * std::cos(phi), unit_rounding_tolerance) << u[i] << ", " << v[i];
+        ASSERT_NEAR(dirs[3 * i + 1], r * std::sin(phi), unit_rounding_tolerance) << u[i] << ", " << v[i];
+    }
+    for (float n : {0.0f, 20.0f, 1e6f}) {
+        auto lobe = run("probe_lobe", u, &v, 3, &n);
+        for (size_t i = 0; i < u.size(); ++i) {
+            const double cos_a = std::pow(1.0 - u[i], 1.0 / (n + 1.0)), sin_a = std::sqrt(1 - cos_a * cos_a);
+            const double phi = 2 * pi * v[i];
+            const glm::dvec3 want(sin_a * std::cos(phi), sin_a * std::sin(phi), cos_a);
+            for (int c = 0; c < 3; ++c)
+                ASSERT_NEAR(lobe[3 * i + c], want[c], unit_rounding_tolerance) << "n " << n << ", " << u[i] << ", " << v[i];
+        }
+    }
+}
+
 TEST_P(Sampling, PowerCosineLobesFitTheirPdf) {
     for (SamplerKind kind : both_samplers) {
         SCOPED_TRACE(to_string(kind));
