@@ -33,7 +33,8 @@ typedef struct ClsViewParams {
 /* Compile-time choices (-D, from host/passes/lighting_config.cpp):
  *   CLS_MODEL          CLS_MODEL_LAMBERT | CLS_MODEL_PHONG | CLS_MODEL_BLINN_PHONG
  *   CLS_PHYSICAL       0: the source text's formulas; 1: normalised BRDFs x cos (docs/LIGHTING.md)
- *   CLS_POW_FORM       CLS_POW_EXP_LOG1P | CLS_POW_POWR | CLS_POW_POW | CLS_POW_EXP2_LOG2
+ *   CLS_POW_FORM       CLS_POW_EXP_LOG1P | CLS_POW_POWR | CLS_POW_POW | CLS_POW_EXP2_LOG2 |
+ *                      CLS_POW_POLYNOMIAL
  *   CLS_HAS_DIRECTIONAL, CLS_HAS_POINT, CLS_HAS_SPOT, CLS_HAS_SPECULAR, CLS_HAS_AMBIENT,
  *   CLS_HAS_EMISSION, CLS_HAS_DOUBLE_SIDED   0 or 1: what the scene needs; 0 compiles it out */
 #define CLS_MODEL_LAMBERT 0
@@ -43,6 +44,7 @@ typedef struct ClsViewParams {
 #define CLS_POW_POW 1
 #define CLS_POW_EXP2_LOG2 2
 #define CLS_POW_EXP_LOG1P 3
+#define CLS_POW_POLYNOMIAL 4 /* exp(n log1p(-d)) by kernels/lobe_polynomial.h */
 
 /* Light culling (kernels/light_culling.h): the direct pass's cull_lights kernel keeps one mask
  * per tile of this many consecutive covered pixels (a multiple of the 8 lanes of

@@ -7,6 +7,7 @@
 #define CLSHADE_LIGHTING_H
 
 #include "clshade_shared.h"
+#include "lobe_polynomial.h"
 
 #define CLS_PI 3.14159265358979323846f
 
@@ -18,7 +19,8 @@
 
 /* Scale-safe normalisation: dividing by the largest component first keeps |v|^2 in [1, 3],
  * so vectors with components of 1e-30 or 1e30 normalise without underflow or overflow.
- * Returns 0 for a zero, infinite or NaN vector (the caller falls back). */
+ * Returns 0 for a zero, infinite or NaN vector (the caller falls back). (lighting8.h's lanes
+ * scale by a power of two instead, which is exact and cheaper there.) */
 inline int cls_normalize(float3 v, float3* unit, float* length)
 {
     const float m = fmax(fmax(fabs(v.x), fabs(v.y)), fabs(v.z));
@@ -43,6 +45,8 @@ inline float cls_lobe(float d, float n)
     d = fmax(d, 0.0f);
 #if CLS_POW_FORM == CLS_POW_EXP_LOG1P
     return exp(n * log1p(-d));
+#elif CLS_POW_FORM == CLS_POW_POLYNOMIAL
+    return cls_power_polynomial(d, n);
 #elif CLS_POW_FORM == CLS_POW_EXP2_LOG2
     return exp2(n * log2(1.0f - d));
 #elif CLS_POW_FORM == CLS_POW_POW

@@ -29,16 +29,20 @@ inline ClsVec8 cls8_clamp_finite(ClsVec8 v)
     return cls8(fmin(v.x, (float8)(FLT_MAX)), fmin(v.y, (float8)(FLT_MAX)), fmin(v.z, (float8)(FLT_MAX)));
 }
 
-/* cls_normalize per lane; the mask says which lanes had a usable vector. */
+/* cls_normalize per lane, the mask saying which lanes had a usable vector; scaled first by the
+ * power of two 2^-k below the largest component (k clamped to [-125, 125]) rather than divided
+ * by the component: the scaling is exact and a multiplication, where three divisions per
+ * vector cost 5 % of a 16-light Blinn-Phong frame (docs/PERFORMANCE.md). |v|^2 stays in
+ * [1, 12] (up to 2^8 beyond the clamp), so 1e-30 and 1e30 still normalise. */
 inline int8 cls8_normalize(ClsVec8 v, ClsVec8* unit, float8* length)
 {
     const float8 m = fmax(fmax(fabs(v.x), fabs(v.y)), fabs(v.z));
     const int8 ok = (m > 0.0f) & isfinite(m);
-    const float8 safe_m = select((float8)(1.0f), m, ok);
-    const ClsVec8 s = cls8(v.x / safe_m, v.y / safe_m, v.z / safe_m);
+    const int8 e = clamp(as_int8(m) >> 23, 2, 252);
+    const ClsVec8 s = cls8_scale(v, as_float8((254 - e) << 23));
     const float8 l = sqrt(cls8_dot(s, s));
     *unit = cls8(s.x / l, s.y / l, s.z / l);
-    *length = safe_m * l;
+    *length = l * as_float8(e << 23);
     return ok;
 }
 
@@ -54,6 +58,8 @@ inline float8 cls8_lobe(float8 d, float8 n)
     const float8 dc = clamp(d, 0.0f, 1.0f);
 #if CLS_POW_FORM == CLS_POW_EXP_LOG1P
     const float8 y = exp(n * log1p(-dc));
+#elif CLS_POW_FORM == CLS_POW_POLYNOMIAL
+    const float8 y = cls_power_polynomial8(dc, n);
 #elif CLS_POW_FORM == CLS_POW_EXP2_LOG2
     const float8 y = exp2(n * log2(1.0f - dc));
 #elif CLS_POW_FORM == CLS_POW_POW

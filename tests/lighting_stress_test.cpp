@@ -133,24 +133,28 @@ TEST_P(LightingStress, GuardsMatchReferenceAndNothingIsNonFinite) {
         DeviceGBuffer dg = upload_gbuffer(compute(), g);
         DeviceScene ds = upload_scene(compute(), scene, scene.camera);
         for (LightingModel model : {LightingModel::Lambert, LightingModel::Phong, LightingModel::BlinnPhong})
-            for (Normalization normalization : {Normalization::Classic, Normalization::Physical}) {
-                SCOPED_TRACE(std::string(scenario.name) + ", " + to_string(model) + ", " + to_string(normalization));
-                LightingSettings settings;
-                settings.model = model;
-                settings.normalization = normalization;
-                settings.background[0] = -7.0f;  // unwritten pixels show
-                Image kernel = render_direct_lighting(compute(), ds, dg, settings);
-                ReferenceFrame reference = reference_direct_lighting(scene, scene.camera, g, settings);
-                test::LightingComparison c = test::compare_lighting(kernel, reference);
-                EXPECT_EQ(c.non_finite, 0u) << c.describe();
-                EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
-                if (scenario.intensity > 1e38f && normalization == Normalization::Classic) {
-                    // A lit, frontal sample saturates at the largest float instead of inf
-                    // (physical mode divides by pi and stays just below).
-                    EXPECT_EQ(kernel.at(0, 0)[0], FLT_MAX);
-                    EXPECT_EQ(reference.image.at(0, 0)[0], FLT_MAX);
+            for (Normalization normalization : {Normalization::Classic, Normalization::Physical})
+                for (PowerForm power : {PowerForm::Exp1p, PowerForm::Polynomial}) {
+                    if (model == LightingModel::Lambert && power != PowerForm::Exp1p) continue;  // no lobe
+                    SCOPED_TRACE(std::string(scenario.name) + ", " + to_string(model) + ", " + to_string(normalization) +
+                                 ", " + to_string(power));
+                    LightingSettings settings;
+                    settings.model = model;
+                    settings.normalization = normalization;
+                    settings.power = power;
+                    settings.background[0] = -7.0f;  // unwritten pixels show
+                    Image kernel = render_direct_lighting(compute(), ds, dg, settings);
+                    ReferenceFrame reference = reference_direct_lighting(scene, scene.camera, g, settings);
+                    test::LightingComparison c = test::compare_lighting(kernel, reference);
+                    EXPECT_EQ(c.non_finite, 0u) << c.describe();
+                    EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
+                    if (scenario.intensity > 1e38f && normalization == Normalization::Classic) {
+                        // A lit, frontal sample saturates at the largest float instead of inf
+                        // (physical mode divides by pi and stays just below).
+                        EXPECT_EQ(kernel.at(0, 0)[0], FLT_MAX);
+                        EXPECT_EQ(reference.image.at(0, 0)[0], FLT_MAX);
+                    }
                 }
-            }
     }
 }
 

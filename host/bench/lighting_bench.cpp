@@ -20,7 +20,8 @@ namespace {
 constexpr unsigned light_counts[] = {1, 4, 16};
 constexpr LightingModel models[] = {LightingModel::Lambert, LightingModel::Phong, LightingModel::BlinnPhong};
 constexpr Shading shadings[] = {Shading::Fragment, Shading::Vertex};
-constexpr PowerForm power_forms[] = {PowerForm::Exp1p, PowerForm::Powr, PowerForm::Pow, PowerForm::Exp2Log2};
+constexpr PowerForm power_forms[] = {PowerForm::Exp1p, PowerForm::Polynomial, PowerForm::Powr, PowerForm::Pow,
+                                     PowerForm::Exp2Log2};
 constexpr unsigned power_form_lights = 4;
 constexpr unsigned lamp_counts[] = {64, 256};
 

@@ -451,7 +451,7 @@ Command add_render_command(CLI::App& app) {
         ->check(CLI::IsMember({"classic", "physical"}))
         ->capture_default_str();
     render->add_option("--power", options->power, "Form of the specular power in the kernel (see docs/PERFORMANCE.md)")
-        ->check(CLI::IsMember({"exp-log1p", "powr", "pow", "exp2-log2"}))
+        ->check(CLI::IsMember({"exp-log1p", "powr", "pow", "exp2-log2", "polynomial"}))
         ->capture_default_str();
     render->add_option("--method", options->method,
                        "direct: the direct-lighting pass; path: Monte Carlo path tracing (physical BRDFs)")

@@ -30,7 +30,8 @@ const std::pair<const char*, Normalization> normalizations[] = {{"classic", Norm
                                                                {"physical", Normalization::Physical}};
 const std::pair<const char*, Shading> shadings[] = {{"fragment", Shading::Fragment}, {"vertex", Shading::Vertex}};
 const std::pair<const char*, PowerForm> powers[] = {
-    {"exp-log1p", PowerForm::Exp1p}, {"powr", PowerForm::Powr}, {"pow", PowerForm::Pow}, {"exp2-log2", PowerForm::Exp2Log2}};
+    {"exp-log1p", PowerForm::Exp1p}, {"powr", PowerForm::Powr}, {"pow", PowerForm::Pow}, {"exp2-log2", PowerForm::Exp2Log2},
+    {"polynomial", PowerForm::Polynomial}};
 
 }  // namespace
 
@@ -52,6 +53,7 @@ BuildConfig lighting_build_config(const FeatureSet& f, const LightingSettings& s
     const int64_t power = s.power == PowerForm::Powr ? CLS_POW_POWR
                           : s.power == PowerForm::Pow ? CLS_POW_POW
                           : s.power == PowerForm::Exp2Log2 ? CLS_POW_EXP2_LOG2
+                          : s.power == PowerForm::Polynomial ? CLS_POW_POLYNOMIAL
                                                       : CLS_POW_EXP_LOG1P;
     const bool all = !s.specialize;
     config.defines = {

@@ -14,7 +14,7 @@ enum class Normalization { Classic, Physical };
 enum class Shading { Fragment, Vertex };
 // The kernel's x^n (docs/PERFORMANCE.md compares them on time and error). Exp1p computes
 // exp(n log1p(-d)) from the lobe's deviation d = 1 - x; the others take x = 1 - d.
-enum class PowerForm { Exp1p, Powr, Pow, Exp2Log2 };
+enum class PowerForm { Exp1p, Powr, Pow, Exp2Log2, Polynomial };
 // How point and spot lights fall off with distance d: 1/d² (KHR_lights_punctual, the default)
 // or not at all (the source text's point light, "I_l" whatever the distance).
 enum class Falloff { InverseSquare, None };
