@@ -71,6 +71,14 @@ void write_lighting_json(const std::filesystem::path& path, const LightingBenchR
         j["culling"].push_back(k);
     }
 
+    j["gbuffer_layouts"] = json::array();
+    for (const auto& c : r.layouts)
+        j["gbuffer_layouts"].push_back({{"layout", c.name},
+                                        {"bytes_read_per_pixel", c.bytes_read},
+                                        {"copy_kernel_only", timing_json(c.copy, r.covered)},
+                                        {"max_relative_error", c.error.max_relative},
+                                        {"rmse", c.error.rmse}});
+
     std::ofstream out(path);
     out << j.dump(2) << '\n';
     out.close();

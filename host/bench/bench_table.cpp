@@ -93,6 +93,17 @@ void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
         }
         out << '\n';
     }
+    if (!r.layouts.empty()) {
+        const double float_ms = r.layouts.front().copy.median_ms;
+        out << "G-buffer layouts (each layout's copy, kernel only, round robin; error: blinn-phong, fragment,\n"
+               "4 lights, shading what the layout decodes to, against the reference on the exact G-buffer):\n"
+            << format("%-22s %8s %10s %10s %10s %10s\n", "layout", "B read", "copy ms", "vs float", "max rel", "RMSE");
+        for (const auto& c : r.layouts)
+            out << format("%-22s %8zu %10.2f %10.2f ", c.name.c_str(), c.bytes_read, c.copy.median_ms,
+                          c.copy.median_ms / float_ms)
+                << error_text(c.error) << '\n';
+        out << '\n';
+    }
     if (r.power_forms.empty()) return;
     const double base_ms = r.power_forms.front().kernel.median_ms;
     out << "power forms (blinn-phong, " << r.power_forms.front().lights << " lights, fragment):\n"

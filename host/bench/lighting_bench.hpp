@@ -12,6 +12,7 @@
 
 #include "bench/bench_timing.hpp"
 #include "bench/frame_error.hpp"
+#include "bench/gbuffer_layouts.hpp"
 #include "cl/build_options.hpp"
 #include "passes/lighting_settings.hpp"
 
@@ -57,6 +58,9 @@ struct LightingBenchResult {
     // blinn-phong, fragment, under bench_lamps(n) for n in 64, 256: culled, then every light
     // evaluated everywhere, for each n.
     std::vector<LightingCase> culling;
+    // Candidate smaller G-buffers (gbuffer_layouts.hpp): their copies, and the error of the
+    // blinn-phong fragment pass at 4 lights on what each decodes to.
+    std::vector<GBufferLayoutCase> layouts;
 };
 
 // Measures everything; writes one progress line per step to `progress`.

@@ -8,6 +8,7 @@
 #include "cl/shared_layout.hpp"
 #include "common/error.hpp"
 #include "passes/scene_packing.hpp"
+#include "raster/gbuffer.hpp"
 
 namespace clshade {
 
@@ -33,16 +34,9 @@ BuildConfig trace_build_config(const FeatureSet& features, const PathTraceSettin
     return config;
 }
 
-// The camera-ray fields of ClsTraceParams: the direction through image point (sx, sy) is
-// corner + sx step_x + sy step_y, with unit depth along the viewing axis, matching the
-// rasterizer's projection (pixel x spans [x, x + 1), y = 0 is the top row).
+// The camera-ray fields of ClsTraceParams: the rasterizer's pixel rays (pixel_rays).
 void set_camera_rays(ClsTraceParams& p, const Camera& camera, uint32_t width, uint32_t height) {
-    const glm::dmat4 to_world = glm::inverse(glm::dmat4(camera.view));
-    const glm::dvec3 right(to_world[0]), up(to_world[1]), forward = -glm::dvec3(to_world[2]);
-    const double aspect = double(width) / double(height);  // as projection_matrix: the image's shape
-    const double half_height = std::tan(0.5 * double(camera.yfov)), half_width = half_height * aspect;
-    const glm::dvec3 corner = forward - half_width * right + half_height * up;
-    const glm::dvec3 step_x = (2 * half_width / width) * right, step_y = (-2 * half_height / height) * up;
+    const auto [corner, step_x, step_y] = pixel_rays(camera, width, height);
     p.width = width;
     p.corner_x = float(corner.x), p.corner_y = float(corner.y), p.corner_z = float(corner.z);
     p.step_x_x = float(step_x.x), p.step_x_y = float(step_x.y), p.step_x_z = float(step_x.z);

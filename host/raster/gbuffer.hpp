@@ -51,4 +51,12 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
 // The camera's projection for an image of this size (aspect 0 taken from the image).
 glm::mat4 projection_matrix(const Camera& camera, uint32_t width, uint32_t height);
 
+// The rays of projection_matrix's pixels: the direction through image point (sx, sy) is
+// corner + sx step_x + sy step_y, with unit depth along the viewing axis (so a point at view
+// depth z is eye + z times it); pixel x spans [x, x + 1), y = 0 is the top row.
+struct PixelRays {
+    glm::dvec3 corner, step_x, step_y;
+};
+PixelRays pixel_rays(const Camera& camera, uint32_t width, uint32_t height);
+
 }  // namespace clshade

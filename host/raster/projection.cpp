@@ -1,4 +1,7 @@
+#include <cmath>
+
 #include <glm/ext/matrix_clip_space.hpp>
+#include <glm/matrix.hpp>
 
 #include "raster/gbuffer.hpp"
 #include "raster/validate.hpp"
@@ -17,6 +20,15 @@ glm::mat4 projection_matrix(const Camera& camera, uint32_t width, uint32_t heigh
     if (camera.zfar > 0.0f)
         return glm::perspectiveRH_NO(camera.yfov, aspect, camera.znear, camera.zfar);
     return glm::infinitePerspectiveRH(camera.yfov, aspect, camera.znear);
+}
+
+PixelRays pixel_rays(const Camera& camera, uint32_t width, uint32_t height) {
+    const glm::dmat4 to_world = glm::inverse(glm::dmat4(camera.view));
+    const glm::dvec3 right(to_world[0]), up(to_world[1]), forward = -glm::dvec3(to_world[2]);
+    const double aspect = double(width) / double(height);  // as projection_matrix: the image's shape
+    const double half_height = std::tan(0.5 * double(camera.yfov)), half_width = half_height * aspect;
+    return {forward - half_width * right + half_height * up, (2 * half_width / width) * right,
+            (-2 * half_height / height) * up};
 }
 
 }  // namespace clshade
