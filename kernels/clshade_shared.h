@@ -83,6 +83,7 @@ typedef struct ClsShadeParams {
     cls_u32 spot_count;        /* then the spot lights */
     cls_f32 eye_x, eye_y, eye_z;
     cls_f32 ambient_r, ambient_g, ambient_b;
+    cls_f32 to_viewer_x, to_viewer_y, to_viewer_z; /* CLS_ORTHOGRAPHIC: -(the view axis), unit */
 } ClsShadeParams;
 
 /* ---- BVH (host/bvh builds it, kernels/bvh_traverse.h walks it) ----------------------- */
@@ -162,15 +163,17 @@ typedef struct ClsTraceParams {
     cls_u32 emitter_count;
     cls_f32 env_r, env_g, env_b; /* uniform environment radiance */
     cls_f32 eye_x, eye_y, eye_z; /* the camera, which sees the G-buffer's first hits */
-    /* Camera rays (CLS_CAMERA_RAYS=1, antialiasing): the ray through image point (sx, sy),
-     * in pixels from the top-left corner, has direction corner + sx step_x + sy step_y, a
-     * vector of unit depth along the viewing axis. */
+    /* Camera rays (CLS_CAMERA_RAYS=1, antialiasing): with v = corner + sx step_x + sy step_y
+     * for image point (sx, sy), in pixels from the top-left corner, the ray is eye + t v, v of
+     * unit depth along the viewing axis; with CLS_ORTHOGRAPHIC=1 it is eye + v + t forward,
+     * v in the image plane (host/raster/gbuffer.hpp, PixelRays). */
     cls_u32 width;        /* image width: pixel p is at (p % width, p / width) */
     cls_u32 filter_knots; /* entries of the pixel filter's inverse CDF */
     cls_f32 corner_x, corner_y, corner_z;
     cls_f32 step_x_x, step_x_y, step_x_z;
     cls_f32 step_y_x, step_y_y, step_y_z;
     cls_f32 znear, zfar;  /* zfar 0: none */
+    cls_f32 forward_x, forward_y, forward_z; /* the viewing axis, unit */
 } ClsTraceParams;
 
 /* Every shared struct and its fields, in declaration order: X(struct, field). */
@@ -215,6 +218,9 @@ typedef struct ClsTraceParams {
     X(ClsShadeParams, ambient_r, 7)    \
     X(ClsShadeParams, ambient_g, 8)    \
     X(ClsShadeParams, ambient_b, 9)    \
+    X(ClsShadeParams, to_viewer_x, 10) \
+    X(ClsShadeParams, to_viewer_y, 11) \
+    X(ClsShadeParams, to_viewer_z, 12) \
     X(ClsBvhNode, min_x, 0)            \
     X(ClsBvhNode, min_y, 1)            \
     X(ClsBvhNode, min_z, 2)            \
@@ -295,11 +301,14 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, step_y_y, 25)    \
     X(ClsTraceParams, step_y_z, 26)    \
     X(ClsTraceParams, znear, 27)       \
-    X(ClsTraceParams, zfar, 28)
+    X(ClsTraceParams, zfar, 28)        \
+    X(ClsTraceParams, forward_x, 29)   \
+    X(ClsTraceParams, forward_y, 30)   \
+    X(ClsTraceParams, forward_z, 31)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 13) S(ClsShadeParams, 10) \
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 13) S(ClsShadeParams, 13) \
     S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 16) \
-    S(ClsTraceParams, 29)
+    S(ClsTraceParams, 32)
 
 #endif /* CLSHADE_SHARED_H */

@@ -45,7 +45,8 @@ inline float3 cls_shade_point(float3 P, float3 N_in, float3 G_in, float3 eye,
     float length;
     if (!cls_normalize(N_in, &N, &length) && !cls_normalize(G_in, &N, &length))
         return colour;  /* no usable normal: ambient and emission only */
-    const int has_view = cls_normalize(eye - P, &V, &length);
+    const int has_view =
+        cls_view_direction(P, eye, (float3)(params->to_viewer_x, params->to_viewer_y, params->to_viewer_z), &V);
     float3 G;
     if (!cls_normalize(G_in, &G, &length)) G = N;  /* vertices have no geometric normal */
 

@@ -32,6 +32,24 @@ inline int cls_normalize(float3 v, float3* unit, float* length)
     return 1;
 }
 
+/* 1: an orthographic camera, whose viewer is in the same direction from every point. */
+#ifndef CLS_ORTHOGRAPHIC
+#define CLS_ORTHOGRAPHIC 0
+#endif
+
+/* The unit direction from P to the viewer: towards the eye, or with CLS_ORTHOGRAPHIC the
+ * camera's backward axis `to_viewer` (unit). Returns 0 where there is none (P at the eye). */
+inline int cls_view_direction(float3 P, float3 eye, float3 to_viewer, float3* V)
+{
+#if CLS_ORTHOGRAPHIC
+    *V = to_viewer;
+    return 1;
+#else
+    float length;
+    return cls_normalize(eye - P, V, &length);
+#endif
+}
+
 /* The specular lobe x^n with x = 1 - d in [0, 1] given by its deviation d = 1 - x, n >= 0.
  * For unit vectors a, b: 1 - a.b = |a - b|^2 / 2, which float computes to a few ulp of d
  * itself, whereas a.b carries an absolute error of ~1e-7 that x^n amplifies n times

@@ -200,7 +200,12 @@ inline ClsVec8 cls8_shade(ClsVec8 P, ClsVec8 N_in, ClsVec8 G_in, float3 eye, con
     const int8 has_g = cls8_normalize(G_in, &G, &length);
     N = cls8_select(G, N, has_n);
     const int8 has_normal = has_n | has_g; /* else: ambient and emission only */
+#if CLS_ORTHOGRAPHIC
+    V = cls8_splat((float3)(params->to_viewer_x, params->to_viewer_y, params->to_viewer_z));
+    const int8 has_view = (int8)(-1);
+#else
     const int8 has_view = cls8_normalize(cls8_sub(cls8_splat(eye), P), &V, &length);
+#endif
     const uint count = params->directional_count + params->point_count + params->spot_count;
 #if CLS_CULL_LIGHTS
     float x[8], y[8], z[8];

@@ -271,14 +271,23 @@ inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global
     const float3 d = (float3)(p->corner_x, p->corner_y, p->corner_z) + sx * (float3)(p->step_x_x, p->step_x_y, p->step_x_z) +
                      sy * (float3)(p->step_y_x, p->step_y_y, p->step_y_z);
     const float3 eye = (float3)(p->eye_x, p->eye_y, p->eye_z);
+#if CLS_ORTHOGRAPHIC
+    /* d is the offset in the image plane; the ray runs along the viewing axis from the near
+     * plane to the far one (an orthographic camera always has one). */
+    const float3 dir = (float3)(p->forward_x, p->forward_y, p->forward_z);
+    const float3 origin = eye + d + p->znear * dir;
+    const float tmax = p->zfar - p->znear;
+#else
     float3 dir;
     float d_length;
     if (!cls_normalize(d, &dir, &d_length)) return 0;
     /* d has unit depth along the viewing axis: z_near d is on the near plane. */
     const float tmax = p->zfar > 0.0f ? (p->zfar - p->znear) * d_length : INFINITY;
+    const float3 origin = eye + p->znear * d;
+#endif
     float t, b1, b2;
     uint hit;
-    if (!cls_trace_closest(nodes, tris, eye + p->znear * d, dir, tmax, &t, &hit, &b1, &b2)) return 0;
+    if (!cls_trace_closest(nodes, tris, origin, dir, tmax, &t, &hit, &b1, &b2)) return 0;
     int front;
     float3 Ng_front;
     const ClsTriangle hit_triangle = cls_hit_triangle(tris, hit);
@@ -334,7 +343,9 @@ kernel void path_trace(const ClsTraceParams params,
     if (!cls_normalize((float3)(nx[i], ny[i], nz[i]), &first.N, &length)) first.N = first.Ng;
     first.material = material[i];
     float3 V;
-    if (!cls_normalize((float3)(params.eye_x, params.eye_y, params.eye_z) - first.P, &V, &length)) V = first.N;
+    if (!cls_view_direction(first.P, (float3)(params.eye_x, params.eye_y, params.eye_z),
+                            -(float3)(params.forward_x, params.forward_y, params.forward_z), &V))
+        V = first.N;
 #endif
 
     /* The pass's own sums are compensated too (a pass can hold hundreds of samples), and their

@@ -50,13 +50,23 @@ void PrintTo(FirstHit v, std::ostream* out) { *out << (v == FirstHit::PixelCentr
 
 using Param = std::tuple<test::TestDevice, LightingModel>;
 class PathTrace : public testing::TestWithParam<Param> {};
-using ExactParam = std::tuple<test::TestDevice, LightingModel, SamplerKind, FirstHit, BvhLayout>;
+// The camera: the scene's perspective one, or an orthographic one in its place (parallel rays;
+// the viewer in the same direction from every point).
+enum class Projection { Perspective, Orthographic };
+void PrintTo(Projection v, std::ostream* out) { *out << (v == Projection::Perspective ? "perspective" : "orthographic"); }
+using ExactParam = std::tuple<test::TestDevice, LightingModel, SamplerKind, FirstHit, BvhLayout, Projection>;
 class PathTraceSampleExact : public testing::TestWithParam<ExactParam> {};
 
 TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
-    const auto& [device, model, sampler, first_hit, layout] = GetParam();
+    const auto& [device, model, sampler, first_hit, layout, projection] = GetParam();
     ComputeContext compute(all_devices().at(device.index));
     Scene scene = stochastic_test_scene(3);
+    if (projection == Projection::Orthographic) {
+        scene.camera.orthographic = true;
+        scene.camera.ymag = 3.5f;  // about what the perspective camera sees at the spheres
+        scene.camera.znear = 0.0f;
+        scene.camera.zfar = 40.0f;
+    }
     GBuffer g = rasterize(scene, scene.camera, 48, 27);
     TraceScene trace = prepare_trace_scene(scene);
     ASSERT_FALSE(trace.emitters.emitters.empty());
@@ -194,10 +204,10 @@ std::string param_name(const testing::TestParamInfo<Param>& info) {
 }
 
 std::string exact_param_name(const testing::TestParamInfo<ExactParam>& info) {
-    const auto& [device, model, sampler, first_hit, layout] = info.param;
+    const auto& [device, model, sampler, first_hit, layout, projection] = info.param;
     std::string name = param_name({{device, model}, info.index}) + "_" + to_string(sampler) +
                        (first_hit == FirstHit::PixelCentre ? "_pixel_centre" : "_camera_rays") + "_" +
-                       to_string(layout);
+                       to_string(layout) + (projection == Projection::Orthographic ? "_orthographic" : "");
     for (auto& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
@@ -209,13 +219,20 @@ INSTANTIATE_TEST_SUITE_P(AllDevices, PathTraceSampleExact,
                                                           LightingModel::BlinnPhong),
                                           testing::Values(SamplerKind::Independent, SamplerKind::Sobol),
                                           testing::Values(FirstHit::PixelCentre, FirstHit::FilteredCameraRay),
-                                          testing::Values(BvhLayout::Wide)),
+                                          testing::Values(BvhLayout::Wide), testing::Values(Projection::Perspective)),
+                         exact_param_name);
+// An orthographic camera: its parallel camera rays, and its viewer direction at every vertex.
+INSTANTIATE_TEST_SUITE_P(Orthographic, PathTraceSampleExact,
+                         testing::Combine(testing::ValuesIn(test::test_devices()), testing::Values(LightingModel::BlinnPhong),
+                                          testing::Values(SamplerKind::Sobol),
+                                          testing::Values(FirstHit::PixelCentre, FirstHit::FilteredCameraRay),
+                                          testing::Values(BvhLayout::Wide), testing::Values(Projection::Orthographic)),
                          exact_param_name);
 // The binary BVH, still selectable (--bvh binary), on the case that traces the most rays.
 INSTANTIATE_TEST_SUITE_P(BinaryBvh, PathTraceSampleExact,
                          testing::Combine(testing::ValuesIn(test::test_devices()), testing::Values(LightingModel::BlinnPhong),
                                           testing::Values(SamplerKind::Sobol), testing::Values(FirstHit::FilteredCameraRay),
-                                          testing::Values(BvhLayout::Binary)),
+                                          testing::Values(BvhLayout::Binary), testing::Values(Projection::Perspective)),
                          exact_param_name);
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, PathTrace,

@@ -835,7 +835,7 @@ TEST(SceneLoader, CameraFromNodeIgnoresScale) {
     const int ortho = g.node({{"camera", 0}});
     const int cam = g.node({{"camera", 1}, {"translation", {0, 0, 5}}, {"scale", {3, 3, 3}}});
     const int later = g.node({{"camera", 2}});
-    g.doc["scenes"][0]["nodes"] = {ortho, 0, cam, later};
+    g.doc["scenes"][0]["nodes"] = {0, cam, ortho, later};
     TempDir dir;
     const Scene s = load_text(dir, g.gltf());
     ASSERT_TRUE(s.has_camera);
@@ -848,15 +848,20 @@ TEST(SceneLoader, CameraFromNodeIgnoresScale) {
     for (int c = 0; c < 4; ++c) {
         for (int r = 0; r < 4; ++r) EXPECT_NEAR(s.camera.view[c][r], expected[c][r], 1e-5f);
     }
-    // Every perspective camera, in depth-first order, for --camera N; the orthographic one is
-    // left out with a warning.
-    ASSERT_EQ(s.cameras.size(), 2u);
+    // Every camera, perspective and orthographic, in depth-first order, for --camera N.
+    ASSERT_EQ(s.cameras.size(), 3u);
+    EXPECT_FALSE(s.camera.orthographic);
     EXPECT_FLOAT_EQ(s.cameras[0].camera.yfov, 0.6f);
-    EXPECT_FLOAT_EQ(s.cameras[1].camera.yfov, 0.9f);
-    EXPECT_NE(s.cameras[1].name.find("camera 2"), std::string::npos) << s.cameras[1].name;
-    ASSERT_EQ(s.warnings.size(), 1u);
-    EXPECT_NE(s.warnings[0].find("camera 0 (on node 1) is orthographic, which is not supported"), std::string::npos)
-        << s.warnings[0];
+    const Camera& o = s.cameras[1].camera;
+    EXPECT_TRUE(o.orthographic);
+    EXPECT_EQ(o.xmag, 1.0f);
+    EXPECT_EQ(o.ymag, 1.0f);
+    EXPECT_FLOAT_EQ(o.znear, 0.1f);
+    EXPECT_FLOAT_EQ(o.zfar, 10.0f);
+    EXPECT_NE(s.cameras[1].name.find("camera 0"), std::string::npos) << s.cameras[1].name;
+    EXPECT_FLOAT_EQ(s.cameras[2].camera.yfov, 0.9f);
+    EXPECT_NE(s.cameras[2].name.find("camera 2"), std::string::npos) << s.cameras[2].name;
+    EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
 
     // Absent aspectRatio and zfar read as 0.
     g.doc["scenes"][0]["nodes"] = {0, later};
@@ -865,6 +870,32 @@ TEST(SceneLoader, CameraFromNodeIgnoresScale) {
     EXPECT_EQ(s2.camera.aspect, 0.0f);
     EXPECT_EQ(s2.camera.zfar, 0.0f);
     EXPECT_FLOAT_EQ(s2.camera.yfov, 0.9f);
+}
+
+TEST(SceneLoader, OrthographicCameraIsReadAndItsBadValuesAreErrors) {
+    Gltf g = one_triangle();
+    g.doc["cameras"] = json::array(
+        {{{"type", "orthographic"}, {"orthographic", {{"xmag", 3}, {"ymag", 2}, {"znear", 0}, {"zfar", 100}}}}});
+    g.doc["scenes"][0]["nodes"] = {0, g.node({{"camera", 0}, {"translation", {0, 0, 5}}})};
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_TRUE(s.has_camera);
+    EXPECT_TRUE(s.camera.orthographic);
+    EXPECT_EQ(s.camera.xmag, 3.0f);
+    EXPECT_EQ(s.camera.ymag, 2.0f);
+    EXPECT_EQ(s.camera.znear, 0.0f);  // allowed for orthographic cameras, unlike perspective ones
+    EXPECT_EQ(s.camera.zfar, 100.0f);
+    expect_near(to_viewer(s.camera), glm::vec3(0, 0, 1));
+    // Each bad value is an error naming it.
+    const std::pair<json, std::string> bad[] = {
+        {{{"xmag", 3}, {"ymag", 0}, {"znear", 0}, {"zfar", 100}}, "xmag and ymag must be greater than 0"},
+        {{{"xmag", -1}, {"ymag", 2}, {"znear", 0}, {"zfar", 100}}, "xmag and ymag must be greater than 0"},
+        {{{"xmag", 3}, {"ymag", 2}, {"znear", -1}, {"zfar", 100}}, "znear must not be negative"},
+        {{{"xmag", 3}, {"ymag", 2}, {"znear", 5}, {"zfar", 5}}, "zfar must be greater than znear"}};
+    for (const auto& [values, message] : bad) {
+        g.doc["cameras"][0]["orthographic"] = values;
+        expect_error_text(g.gltf(), message);
+    }
 }
 
 // True when every corner of the box projects inside the camera's view at `aspect`.

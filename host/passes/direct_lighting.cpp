@@ -17,6 +17,7 @@ ClsShadeParams shade_params(const DeviceScene& scene, uint32_t count) {
     p.spot_count = scene.spot;
     p.eye_x = scene.eye.x, p.eye_y = scene.eye.y, p.eye_z = scene.eye.z;
     p.ambient_r = scene.ambient.r, p.ambient_g = scene.ambient.g, p.ambient_b = scene.ambient.b;
+    p.to_viewer_x = scene.to_viewer.x, p.to_viewer_y = scene.to_viewer.y, p.to_viewer_z = scene.to_viewer.z;
     return p;
 }
 
@@ -38,6 +39,8 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     d.directional = lights.directional, d.point = lights.point, d.spot = lights.spot;
     d.vertex_count = static_cast<uint32_t>(scene.positions.size());
     d.eye = camera.position;
+    d.orthographic = camera.orthographic;
+    d.to_viewer = to_viewer(camera);
     d.ambient = scene.ambient;
     d.materials = compute.upload(pack_materials(scene.materials));
     d.lights = compute.upload(lights.lights);
@@ -62,7 +65,9 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
 
 cl::Program build_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
                                   const LightingSettings& settings) {
-    return compute.program("kernels/direct_lighting.cl", lighting_build_config(scene.features, settings));
+    BuildConfig config = lighting_build_config(scene.features, settings);
+    config.defines.emplace_back("CLS_ORTHOGRAPHIC", scene.orthographic);
+    return compute.program("kernels/direct_lighting.cl", config);
 }
 
 bool culls_lights(const DeviceScene& scene, const LightingSettings& settings) {

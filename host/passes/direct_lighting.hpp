@@ -18,6 +18,8 @@ struct DeviceScene {
     uint32_t vertex_count = 0;
     uint32_t directional = 0, point = 0, spot = 0;  // lights of each kind, in that order
     glm::vec3 eye{0.0f}, ambient{0.0f};
+    bool orthographic = false;      // the camera's: the program is built with CLS_ORTHOGRAPHIC
+    glm::vec3 to_viewer{0, 0, 1};   // orthographic: -(the view axis)
     cl::Buffer materials, lights, positions, normals, triangles, vertex_material;
     bool has_bvh = false;
     cl::Buffer bvh_nodes, bvh_triangles;  // the occluders' 8-wide BVH, when given (else placeholders)

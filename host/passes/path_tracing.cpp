@@ -22,7 +22,7 @@ std::vector<float> flatten3(const std::vector<T>& vectors) {
     return out;
 }
 
-BuildConfig trace_build_config(const FeatureSet& features, const PathTraceSettings& settings) {
+BuildConfig trace_build_config(const FeatureSet& features, const PathTraceSettings& settings, bool orthographic) {
     LightingSettings lighting;
     lighting.model = settings.model;
     lighting.normalization = Normalization::Physical;  // the rendering equation's BRDFs
@@ -31,25 +31,28 @@ BuildConfig trace_build_config(const FeatureSet& features, const PathTraceSettin
     config.defines.emplace_back("CLS_SAMPLER", settings.sampler == SamplerKind::Sobol ? 1 : 0);
     config.defines.emplace_back("CLS_CAMERA_RAYS", settings.filter ? 1 : 0);
     config.defines.emplace_back("CLS_BVH_WIDE", settings.bvh == BvhLayout::Wide ? 1 : 0);
+    config.defines.emplace_back("CLS_ORTHOGRAPHIC", orthographic ? 1 : 0);
     return config;
 }
 
 // The camera-ray fields of ClsTraceParams: the rasterizer's pixel rays (pixel_rays).
 void set_camera_rays(ClsTraceParams& p, const Camera& camera, uint32_t width, uint32_t height) {
-    const auto [corner, step_x, step_y] = pixel_rays(camera, width, height);
+    const auto [corner, step_x, step_y, orthographic, forward] = pixel_rays(camera, width, height);
     p.width = width;
     p.corner_x = float(corner.x), p.corner_y = float(corner.y), p.corner_z = float(corner.z);
     p.step_x_x = float(step_x.x), p.step_x_y = float(step_x.y), p.step_x_z = float(step_x.z);
     p.step_y_x = float(step_y.x), p.step_y_y = float(step_y.y), p.step_y_z = float(step_y.z);
     p.znear = camera.znear;
     p.zfar = camera.zfar;
+    p.forward_x = float(forward.x), p.forward_y = float(forward.y), p.forward_z = float(forward.z);
 }
 
 }  // namespace
 
 PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceScene& trace, const Camera& camera,
                        const DeviceGBuffer& gbuffer, const PathTraceSettings& settings)
-    : compute_(compute), gbuffer_(gbuffer), settings_(settings), features_(features_of(scene)) {
+    : compute_(compute), gbuffer_(gbuffer), settings_(settings), features_(features_of(scene)),
+      orthographic_(camera.orthographic) {
     PackedLights lights = pack_lights(scene.lights);
     params_.seed = settings.seed;
     params_.max_bounces = settings.bounces;
@@ -121,7 +124,7 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
 
 void PathTracer::build() {
     if (kernel_()) return;
-    cl::Program program = compute_.program("kernels/path_trace.cl", trace_build_config(features_, settings_));
+    cl::Program program = compute_.program("kernels/path_trace.cl", trace_build_config(features_, settings_, orthographic_));
     with_cl_errors([&] {
         kernel_ = cl::Kernel(program, "path_trace");
         set_buffer_args(kernel_, 1, {&live_, &pixel_, &gbuffer_.px, &gbuffer_.py, &gbuffer_.pz, &gbuffer_.nx,

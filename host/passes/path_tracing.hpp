@@ -62,6 +62,7 @@ private:
     const DeviceGBuffer& gbuffer_;
     PathTraceSettings settings_;
     FeatureSet features_;
+    bool orthographic_ = false;  // the camera's: built with CLS_ORTHOGRAPHIC
     ClsTraceParams params_{};
     cl::Buffer pixel_, live_, filter_, materials_, lights_, emitters_, triangle_emitter_, nodes_, triangles_bvh_,
         normals_, triangles_, triangle_material_;

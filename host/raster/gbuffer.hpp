@@ -51,11 +51,15 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
 // The camera's projection for an image of this size (aspect 0 taken from the image).
 glm::mat4 projection_matrix(const Camera& camera, uint32_t width, uint32_t height);
 
-// The rays of projection_matrix's pixels: the direction through image point (sx, sy) is
-// corner + sx step_x + sy step_y, with unit depth along the viewing axis (so a point at view
-// depth z is eye + z times it); pixel x spans [x, x + 1), y = 0 is the top row.
+// The rays of projection_matrix's pixels at image point (sx, sy) (pixel x spans [x, x + 1),
+// y = 0 is the top row), with v = corner + sx step_x + sy step_y:
+//   perspective: from the eye along v, a vector of unit depth along the viewing axis (so a
+//                point at view depth z is eye + z v);
+//   orthographic: from eye + v (v in the image plane through the eye) along `forward`.
 struct PixelRays {
     glm::dvec3 corner, step_x, step_y;
+    bool orthographic = false;
+    glm::dvec3 forward{0, 0, -1};  // the viewing axis, unit
 };
 PixelRays pixel_rays(const Camera& camera, uint32_t width, uint32_t height);
 

@@ -15,6 +15,10 @@ glm::mat4 projection_matrix(const Camera& camera, uint32_t width, uint32_t heigh
     // vertical field of view and a wider image shows more at the sides, as glTF viewers fit
     // the viewport. (Applying a 1:1 aspectRatio to a 16:9 image stretched the picture.)
     const float aspect = float(width) / float(height);
+    // Orthographic: ymag is kept as yfov is, the half-width follows from the image's shape.
+    if (camera.orthographic)
+        return glm::orthoRH_NO(-camera.ymag * aspect, camera.ymag * aspect, -camera.ymag, camera.ymag, camera.znear,
+                               camera.zfar);
     // OpenGL conventions (right-handed view space looking down -z, clip z in [-w, w]):
     // the rasterizer clips against z >= -w and reads the view depth from clip w = -z_view.
     if (camera.zfar > 0.0f)
@@ -26,9 +30,14 @@ PixelRays pixel_rays(const Camera& camera, uint32_t width, uint32_t height) {
     const glm::dmat4 to_world = glm::inverse(glm::dmat4(camera.view));
     const glm::dvec3 right(to_world[0]), up(to_world[1]), forward = -glm::dvec3(to_world[2]);
     const double aspect = double(width) / double(height);  // as projection_matrix: the image's shape
+    if (camera.orthographic) {
+        const double half_height = double(camera.ymag), half_width = half_height * aspect;
+        return {-half_width * right + half_height * up, (2 * half_width / width) * right,
+                (-2 * half_height / height) * up, true, forward};
+    }
     const double half_height = std::tan(0.5 * double(camera.yfov)), half_width = half_height * aspect;
     return {forward - half_width * right + half_height * up, (2 * half_width / width) * right,
-            (-2 * half_height / height) * up};
+            (-2 * half_height / height) * up, false, forward};
 }
 
 }  // namespace clshade

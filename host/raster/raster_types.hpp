@@ -27,6 +27,10 @@ struct Frame {
     uint32_t width = 0, height = 0;
     double guard_x = 0, guard_y = 0;  // guard band half-extent in NDC units
     bool has_far = false;             // clip against the far plane (zfar > 0)
+    // An orthographic camera's clip w is 1 everywhere, so its depth key (SetupTriangle) is
+    // 2 zfar - view depth, linear in screen space under that projection, instead of 1 / w.
+    bool orthographic = false;
+    double znear = 0, zfar = 0;
 };
 
 struct Fixed2 {
@@ -41,11 +45,13 @@ struct SetupTriangle {
     int32_t min_x = 0, min_y = 0, max_x = 0, max_y = 0;  // pixels whose centres may be inside
     uint32_t triangle = 0;                               // index into Scene::triangles
     bool back = false;  // seen from behind (only double-sided triangles get this far)
-    // 1 / view depth at the centre of pixel (x, y) is s0 + sx * x + sy * y; it is linear in
-    // screen space and belongs to the original triangle, so clipping leaves it unchanged.
+    // The depth key at the centre of pixel (x, y) is s = s0 + sx * x + sy * y, larger for
+    // nearer points: 1 / view depth (perspective) or 2 zfar - view depth (orthographic), each
+    // linear in screen space under its projection. It belongs to the original triangle, so
+    // clipping leaves it unchanged.
     double s0 = 0, sx = 0, sy = 0;
     // Likewise e_1 and e_2 of TrianglePlanes: b_i = e_i / s (perspective-correct
-    // barycentrics of the original triangle's vertices 1 and 2).
+    // barycentrics of the original triangle's vertices 1 and 2; e_i itself, orthographic).
     double e1[3] = {0, 0, 0}, e2[3] = {0, 0, 0};
 };
 

@@ -60,6 +60,8 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
     frame.guard_x = 2.0 * kGuardBandPixels / double(width);
     frame.guard_y = 2.0 * kGuardBandPixels / double(height);
     frame.has_far = camera.zfar > 0.0f;
+    frame.orthographic = camera.orthographic;
+    frame.znear = camera.znear, frame.zfar = camera.zfar;
     glm::dmat4 view_projection =
         glm::dmat4(projection_matrix(camera, width, height)) * glm::dmat4(camera.view);
     // Sub-pixel offset: translate NDC after the projection so that screen positions move by
@@ -167,8 +169,8 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
         rect.y0 = int32_t((tile / grid.columns) * kTileSize);
         rect.x1 = std::min<int32_t>(rect.x0 + int32_t(kTileSize), int32_t(width)) - 1;
         rect.y1 = std::min<int32_t>(rect.y0 + int32_t(kTileSize), int32_t(height)) - 1;
-        // The depth test runs on 1 / depth (larger is nearer), which is what interpolates
-        // linearly; only the winners pay for the division.
+        // The depth test runs on the key (SetupTriangle: 1 / depth or 2 zfar - depth, larger is
+        // nearer), which is what interpolates linearly; only the winners pay for the division.
         double inv_depth[kTileSize * kTileSize];
         const SetupTriangle* winner[kTileSize * kTileSize];
         std::fill(std::begin(inv_depth), std::end(inv_depth), 0.0);
@@ -197,9 +199,12 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
                 }
                 double inv = inv_depth[local], dx = double(x), dy = double(y);
                 visible.triangle[pixel] = s->triangle;
-                visible.depth[pixel] = float(1.0 / inv);
-                visible.b1[pixel] = (s->e1[0] * dx + s->e1[1] * dy + s->e1[2]) / inv;
-                visible.b2[pixel] = (s->e2[0] * dx + s->e2[1] * dy + s->e2[2]) / inv;
+                // The key is 1 / depth in perspective, 2 zfar - depth orthographic (SetupTriangle),
+                // where the planes are already the barycentrics (w = 1).
+                const double w = frame.orthographic ? 1.0 : inv;
+                visible.depth[pixel] = float(frame.orthographic ? 2 * frame.zfar - inv : 1.0 / inv);
+                visible.b1[pixel] = (s->e1[0] * dx + s->e1[1] * dy + s->e1[2]) / w;
+                visible.b2[pixel] = (s->e2[0] * dx + s->e2[1] * dy + s->e2[2]) / w;
                 visible.back[pixel] = s->back;
             }
         }

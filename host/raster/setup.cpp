@@ -54,9 +54,16 @@ void emit(Fixed2 a, Fixed2 b, Fixed2 c, bool front, const ClipTriangle& triangle
     s.min_y = int32_t(y0);
     s.max_y = int32_t(y1);
     s.triangle = triangle.id;
-    s.sx = planes.e[0][0] + planes.e[1][0] + planes.e[2][0];
-    s.sy = planes.e[0][1] + planes.e[1][1] + planes.e[2][1];
-    s.s0 = planes.e[0][2] + planes.e[1][2] + planes.e[2][2];
+    // The key's value at each vertex, weighted by the vertex's plane: 1 (perspective: the sum
+    // of the planes is 1 / w), or 2 zfar - its view depth (orthographic, w = 1: the planes are
+    // the affine barycentrics), the depth read back from clip z = (2 d - (f + n)) / (f - n).
+    double key[3] = {1, 1, 1};
+    if (frame.orthographic)
+        for (int i = 0; i < 3; ++i)
+            key[i] = 2 * frame.zfar - 0.5 * (triangle.clip[i].z * (frame.zfar - frame.znear) + frame.zfar + frame.znear);
+    s.sx = key[0] * planes.e[0][0] + key[1] * planes.e[1][0] + key[2] * planes.e[2][0];
+    s.sy = key[0] * planes.e[0][1] + key[1] * planes.e[1][1] + key[2] * planes.e[2][1];
+    s.s0 = key[0] * planes.e[0][2] + key[1] * planes.e[1][2] + key[2] * planes.e[2][2];
     s.back = !front;
     for (int k = 0; k < 3; ++k) {
         s.e1[k] = planes.e[1][k];

@@ -19,14 +19,24 @@ void validate_target(uint32_t width, uint32_t height) {
 
 void validate_camera(const Camera& camera) {
     // Written as !(ok) so that NaN fails too.
-    if (!(camera.yfov > 0.0f && camera.yfov < std::numbers::pi_v<float>))
-        throw InputError("camera yfov " + std::to_string(camera.yfov) +
-                         " must lie strictly between 0 and pi radians");
-    if (!(camera.znear > 0.0f) || !std::isfinite(camera.znear))
-        throw InputError("camera znear " + std::to_string(camera.znear) + " must be > 0");
-    if (!(camera.zfar == 0.0f || (camera.zfar > camera.znear && std::isfinite(camera.zfar))))
-        throw InputError("camera zfar " + std::to_string(camera.zfar) +
-                         " must be 0 (infinite) or greater than znear");
+    if (camera.orthographic) {
+        if (!(camera.ymag > 0.0f) || !std::isfinite(camera.ymag))
+            throw InputError("orthographic camera ymag " + std::to_string(camera.ymag) + " must be > 0");
+        if (!(camera.znear >= 0.0f) || !std::isfinite(camera.znear))
+            throw InputError("orthographic camera znear " + std::to_string(camera.znear) + " must be >= 0");
+        if (!(camera.zfar > camera.znear && std::isfinite(camera.zfar)))
+            throw InputError("orthographic camera zfar " + std::to_string(camera.zfar) +
+                             " must be finite and greater than znear");
+    } else {
+        if (!(camera.yfov > 0.0f && camera.yfov < std::numbers::pi_v<float>))
+            throw InputError("camera yfov " + std::to_string(camera.yfov) +
+                             " must lie strictly between 0 and pi radians");
+        if (!(camera.znear > 0.0f) || !std::isfinite(camera.znear))
+            throw InputError("camera znear " + std::to_string(camera.znear) + " must be > 0");
+        if (!(camera.zfar == 0.0f || (camera.zfar > camera.znear && std::isfinite(camera.zfar))))
+            throw InputError("camera zfar " + std::to_string(camera.zfar) +
+                             " must be 0 (infinite) or greater than znear");
+    }
     if (!(camera.aspect == 0.0f || (camera.aspect > 0.0f && std::isfinite(camera.aspect))))
         throw InputError("camera aspect " + std::to_string(camera.aspect) +
                          " must be 0 (from the image) or > 0");

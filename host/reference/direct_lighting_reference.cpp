@@ -25,8 +25,16 @@ constexpr double float_max = FLT_MAX;
 
 }  // namespace
 
+Viewer viewer_of(const Camera& camera) {
+    Viewer v;
+    v.eye = dvec3(camera.position);
+    v.orthographic = camera.orthographic;
+    v.to_viewer = glm::normalize(dvec3(glm::inverse(glm::dmat4(camera.view))[2]));  // camera +z in world space
+    return v;
+}
+
 ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s, dvec3 P, dvec3 N_in, dvec3 G_in,
-                                  dvec3 eye, uint32_t material, const Bvh* bvh) {
+                                  const Viewer& viewer, uint32_t material, const Bvh* bvh) {
     if (s.shadows && !bvh) throw RuntimeError("reference shadows need the scene's BVH");
     const Material& m = scene.materials[material];
     ShadedPoint out;
@@ -35,7 +43,9 @@ ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s,
     dvec3 N(0.0), V(0.0);  // V stays unused when there is no view direction
     double length;
     if (!normalize(N_in, N, length) && !normalize(G_in, N, length)) return out;
-    bool has_view = normalize(eye - P, V, length);
+    bool has_view = true;
+    if (viewer.orthographic) V = viewer.to_viewer;
+    else has_view = normalize(viewer.eye - P, V, length);
     dvec3 G;
     if (!normalize(G_in, G, length)) G = N;
     // A shadow ray from the same float origin as the kernel's, traced in double.
@@ -66,7 +76,7 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
     ReferenceFrame frame{Image(g.width, g.height), std::vector<float>(size_t(g.width) * g.height, 0.0f)};
     Image& image = frame.image;
     for (size_t p = 0; p < image.rgba.size(); ++p) image.rgba[p] = s.background[p % 4];
-    const dvec3 eye(camera.position);
+    const Viewer viewer = viewer_of(camera);
 
     // Vertex shading: every vertex once per side, as the kernel does.
     std::vector<ShadedPoint> front, back;
@@ -78,8 +88,8 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
         back.resize(scene.positions.size());
         for (size_t v = 0; v < scene.positions.size(); ++v) {
             dvec3 P(scene.positions[v]), N(scene.normals[v]);
-            front[v] = reference_shade_point(scene, s, P, N, dvec3(0.0), eye, vertex_material[v], bvh);
-            back[v] = reference_shade_point(scene, s, P, -N, dvec3(0.0), eye, vertex_material[v], bvh);
+            front[v] = reference_shade_point(scene, s, P, N, dvec3(0.0), viewer, vertex_material[v], bvh);
+            back[v] = reference_shade_point(scene, s, P, -N, dvec3(0.0), viewer, vertex_material[v], bvh);
         }
     }
 
@@ -88,7 +98,7 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
             ShadedPoint c;
             if (s.shading == Shading::Fragment) {
                 c = reference_shade_point(scene, s, {g.px[i], g.py[i], g.pz[i]}, {g.nx[i], g.ny[i], g.nz[i]},
-                                          {g.gx[i], g.gy[i], g.gz[i]}, eye, g.material[i], bvh);
+                                          {g.gx[i], g.gy[i], g.gz[i]}, viewer, g.material[i], bvh);
             } else {
                 const glm::uvec3 tri = scene.triangles[g.triangle[i]];
                 const dvec3 p0(scene.positions[tri.x]);

@@ -25,11 +25,21 @@ struct ShadedPoint {
     glm::dvec3 error_scale{0.0};
 };
 
-// Outgoing light at one point: P position, N shading normal, G fallback normal, `eye` the
-// viewer, `material` index into scene.materials. With settings.shadows, `bvh` gives the
+// Where the viewer is: at `eye`, or, for an orthographic camera, in the direction
+// `to_viewer` (unit) from every point.
+struct Viewer {
+    glm::dvec3 eye{0.0};
+    bool orthographic = false;
+    glm::dvec3 to_viewer{0.0, 0.0, 1.0};
+};
+// The camera's viewer, in double from its view matrix.
+Viewer viewer_of(const Camera& camera);
+
+// Outgoing light at one point: P position, N shading normal, G fallback normal, `viewer` who
+// sees it, `material` index into scene.materials. With settings.shadows, `bvh` gives the
 // occluders (reference_any_hit: the reference's own traversal).
 ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& settings, glm::dvec3 P,
-                                  glm::dvec3 N, glm::dvec3 G, glm::dvec3 eye, uint32_t material,
+                                  glm::dvec3 N, glm::dvec3 G, const Viewer& viewer, uint32_t material,
                                   const Bvh* bvh = nullptr);
 
 struct ReferenceFrame {

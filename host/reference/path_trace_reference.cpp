@@ -216,8 +216,9 @@ Sample gbuffer_sample(const Context& c, const Camera& camera, const GBuffer& g, 
     Vertex first{{g.px[i], g.py[i], g.pz[i]}, {}, {g.gx[i], g.gy[i], g.gz[i]}, g.material[i]};
     double length;
     if (!ref::normalize({g.nx[i], g.ny[i], g.nz[i]}, first.N, length)) first.N = first.Ng;
-    dvec3 V;
-    if (!ref::normalize(dvec3(camera.position) - first.P, V, length)) V = first.N;
+    const Viewer viewer = viewer_of(camera);
+    dvec3 V = viewer.to_viewer;
+    if (!viewer.orthographic && !ref::normalize(viewer.eye - first.P, V, length)) V = first.N;
     return finite({dvec3(c.scene.materials[first.material].emission) + path(c, g.pixel[i], sample, first, V), 1.0});
 }
 
@@ -237,7 +238,9 @@ Sample camera_sample(const Context& c, const Camera& camera, const std::vector<f
         return dvec3(p) / p.w;
     };
     const dvec3 origin = at_depth(-1.0);
-    const dvec3 dir = glm::normalize(origin - dvec3(camera.position));
+    // Orthographic: parallel rays from the near plane to the far one (it always has one).
+    const dvec3 dir = camera.orthographic ? glm::normalize(at_depth(1.0) - origin)
+                                          : glm::normalize(origin - dvec3(camera.position));
     const double tmax = camera.zfar > 0 ? glm::length(at_depth(1.0) - origin) : INFINITY;
     const ReferenceHit hit = reference_closest_hit(c.scene, c.trace.bvh, ray_from(origin, dir, tmax));
     if (!hit.hit) return {};

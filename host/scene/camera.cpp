@@ -57,23 +57,40 @@ Camera frame_bounds(glm::vec3 bounds_min, glm::vec3 bounds_max, float aspect) {
     return cam;
 }
 
+glm::vec3 to_viewer(const Camera& camera) {
+    const glm::dmat4 to_world = glm::inverse(glm::dmat4(camera.view));
+    return glm::vec3(glm::normalize(glm::dvec3(to_world[2])));
+}
+
 namespace gltf {
 
 Camera convert_camera(const tinygltf::Camera& src, const glm::dmat4& world, const Context& ctx,
                       const std::string& what) {
-    const tinygltf::PerspectiveCamera& p = src.perspective;
     Camera cam;
-    cam.yfov = to_finite_float(p.yfov, ctx, what + " yfov");
-    if (!(cam.yfov > 0.0f && cam.yfov < std::numbers::pi_v<float>)) {
-        ctx.fail(what + " yfov must be in (0, pi)");
-    }
-    cam.aspect = to_finite_float(p.aspectRatio, ctx, what + " aspectRatio");
-    if (cam.aspect < 0.0f) ctx.fail(what + " aspectRatio must not be negative");
-    cam.znear = to_finite_float(p.znear, ctx, what + " znear");
-    if (!(cam.znear > 0.0f)) ctx.fail(what + " znear must be greater than 0");
-    cam.zfar = to_finite_float(p.zfar, ctx, what + " zfar");
-    if (cam.zfar != 0.0f && !(cam.zfar > cam.znear)) {
-        ctx.fail(what + " zfar must be greater than znear");
+    if (src.type == "orthographic") {
+        const tinygltf::OrthographicCamera& o = src.orthographic;
+        cam.orthographic = true;
+        cam.xmag = to_finite_float(o.xmag, ctx, what + " xmag");
+        cam.ymag = to_finite_float(o.ymag, ctx, what + " ymag");
+        if (!(cam.xmag > 0.0f) || !(cam.ymag > 0.0f)) ctx.fail(what + " xmag and ymag must be greater than 0");
+        cam.znear = to_finite_float(o.znear, ctx, what + " znear");
+        if (!(cam.znear >= 0.0f)) ctx.fail(what + " znear must not be negative");
+        cam.zfar = to_finite_float(o.zfar, ctx, what + " zfar");
+        if (!(cam.zfar > cam.znear)) ctx.fail(what + " zfar must be greater than znear (an orthographic camera needs one)");
+    } else {
+        const tinygltf::PerspectiveCamera& p = src.perspective;
+        cam.yfov = to_finite_float(p.yfov, ctx, what + " yfov");
+        if (!(cam.yfov > 0.0f && cam.yfov < std::numbers::pi_v<float>)) {
+            ctx.fail(what + " yfov must be in (0, pi)");
+        }
+        cam.aspect = to_finite_float(p.aspectRatio, ctx, what + " aspectRatio");
+        if (cam.aspect < 0.0f) ctx.fail(what + " aspectRatio must not be negative");
+        cam.znear = to_finite_float(p.znear, ctx, what + " znear");
+        if (!(cam.znear > 0.0f)) ctx.fail(what + " znear must be greater than 0");
+        cam.zfar = to_finite_float(p.zfar, ctx, what + " zfar");
+        if (cam.zfar != 0.0f && !(cam.zfar > cam.znear)) {
+            ctx.fail(what + " zfar must be greater than znear");
+        }
     }
 
     // The view matrix inverts the node's rigid part: scale (and shear) are removed by

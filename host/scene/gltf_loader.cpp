@@ -7,10 +7,10 @@
 //    node (a node nobody lists as a child).
 //  - Ambient light comes from that glTF scene's `extras.ambient` (a number or a 3-array);
 //    absent means 0.
-//  - The camera is the first perspective camera met in a depth-first walk (roots in scene
-//    order, children in order); Scene::cameras lists them all in that order (--camera N).
-//    Orthographic cameras are left out with a warning; with no perspective camera,
-//    has_camera is false and the camera frames the bounds (frame_bounds, aspect 0).
+//  - The camera is the first camera met in a depth-first walk (roots in scene order,
+//    children in order), perspective or orthographic; Scene::cameras lists them all in that
+//    order (--camera N). With none, has_camera is false and the camera frames the bounds
+//    (frame_bounds, aspect 0).
 //  - Skins and morph targets are ignored: meshes are drawn in their base pose.
 #include <algorithm>
 #include <cmath>
@@ -233,7 +233,7 @@ void SceneBuilder::visit(int node_index, const glm::dmat4& world) {
         const tinygltf::Camera& cam = m_.cameras[static_cast<std::size_t>(node.camera)];
         const std::string name = "camera " + std::to_string(node.camera) + (cam.name.empty() ? "" : " '" + cam.name + "'") +
                                  " (on " + what + (node.name.empty() ? "" : " '" + node.name + "'") + ")";
-        if (cam.type == "perspective") {
+        if (cam.type == "perspective" || cam.type == "orthographic") {
             scene_.cameras.push_back({name, gltf::convert_camera(cam, world, ctx_, name)});
             if (!scene_.has_camera) {
                 scene_.camera = scene_.cameras.back().camera;

@@ -49,15 +49,21 @@ struct Light {
     float outer_cone_angle = 0.7853981633974483f;  // spot, radians (pi/4)
 };
 
-// Perspective camera. The view matrix maps world to camera space (camera looks down -z).
+// Perspective or orthographic camera. The view matrix maps world to camera space (camera looks
+// down -z).
 struct Camera {
     glm::mat4 view{1.0f};
     glm::vec3 position{0.0f};  // world-space eye position
     float yfov = 0.8f;         // radians
     float aspect = 0.0f;       // the file's aspectRatio (0: none), kept for information: the image's
                                // --width/--height decide the projection, so nothing is stretched
-    float znear = 0.01f;
-    float zfar = 0.0f;         // 0: infinite
+    float znear = 0.01f;       // perspective: > 0; orthographic: >= 0
+    float zfar = 0.0f;         // 0: infinite (perspective only; an orthographic camera has one)
+    // Orthographic (glTF camera.type "orthographic"): parallel rays along the view axis, the
+    // view volume ymag above and below it; like yfov, ymag is kept and the image's shape sets
+    // the width (xmag, the file's half-width, is kept for information only).
+    bool orthographic = false;
+    float xmag = 1.0f, ymag = 1.0f;
 };
 
 struct Scene {
@@ -79,7 +85,7 @@ struct Scene {
 
     Camera camera;
     bool has_camera = false;           // false: `camera` was framed from the bounds
-    // Every perspective camera of the file, placed by its node, in depth-first order; `camera`
+    // Every camera of the file, placed by its node, in depth-first order; `camera`
     // is the first (the CLI's --camera N picks another).
     struct NamedCamera {
         std::string name;  // "camera 2 'wide' (on node 5 'rig')"
@@ -127,6 +133,10 @@ FeatureSet features_of(const Scene& scene);
 // A camera that looks at the bounds from the front (+z side, slightly above) and
 // frames them whole at the given aspect ratio.
 Camera frame_bounds(glm::vec3 bounds_min, glm::vec3 bounds_max, float aspect);
+
+// The camera's backward axis in world space (unit): the direction from every point towards
+// an orthographic camera's viewer (the opposite of its viewing direction).
+glm::vec3 to_viewer(const Camera& camera);
 // True when the bounds are too small for their distance from the origin to be framed
 // closely in float (frame_bounds then frames a larger sphere and the scene looks small).
 bool frame_is_too_small(glm::vec3 bounds_min, glm::vec3 bounds_max);
