@@ -47,28 +47,34 @@ TEST(GBufferLayouts, OctahedralNormalsDecodeWithinTheirQuantisation) {
 }
 
 TEST(GBufferLayouts, PositionsFromDepthMatchTheRasterizersWithinFloatRounding) {
-    const BenchScene bench = bench_scene();
-    const GBuffer exact = rasterize(bench.scene, bench.scene.camera, 192, 108);
-    ASSERT_GT(exact.covered(), 0u);
-    GBufferLayout layout;
-    layout.position_from_depth = true;
-    const GBuffer decoded = decode_gbuffer(exact, layout, bench.scene.camera);
-    const glm::dvec3 eye(bench.scene.camera.position);
-    double worst = 0;
-    for (size_t i = 0; i < exact.pixel.size(); ++i) {
-        const glm::dvec3 P(exact.px[i], exact.py[i], exact.pz[i]),
-            Q(decoded.px[i], decoded.py[i], decoded.pz[i]);
-        // Both are float roundings of the same point, each a few operations on numbers of the
-        // size of |eye| + |P - eye|: within 16 float ulps of that size.
-        const double scale = glm::length(eye) + glm::length(P - eye);
-        const double error = glm::length(P - Q) / scale;
-        ASSERT_LE(error, 16 * 0x1.0p-24) << "pixel " << exact.pixel[i];
-        worst = std::max(worst, error);
-        // Everything else is the exact G-buffer's.
-        ASSERT_EQ(decoded.nx[i], exact.nx[i]);
-        ASSERT_EQ(decoded.material[i], exact.material[i]);
+    BenchScene bench = bench_scene();
+    for (bool orthographic : {false, true}) {
+        SCOPED_TRACE(orthographic ? "orthographic" : "perspective");
+        bench.scene.camera.orthographic = orthographic;
+        bench.scene.camera.ymag = 6.0f;
+        bench.scene.camera.zfar = 200.0f;
+        const GBuffer exact = rasterize(bench.scene, bench.scene.camera, 192, 108);
+        ASSERT_GT(exact.covered(), 0u);
+        GBufferLayout layout;
+        layout.position_from_depth = true;
+        const GBuffer decoded = decode_gbuffer(exact, layout, bench.scene.camera);
+        const glm::dvec3 eye(bench.scene.camera.position);
+        double worst = 0;
+        for (size_t i = 0; i < exact.pixel.size(); ++i) {
+            const glm::dvec3 P(exact.px[i], exact.py[i], exact.pz[i]),
+                Q(decoded.px[i], decoded.py[i], decoded.pz[i]);
+            // Both are float roundings of the same point, each a few operations on numbers of the
+            // size of |eye| + |P - eye|: within 16 float ulps of that size.
+            const double scale = glm::length(eye) + glm::length(P - eye);
+            const double error = glm::length(P - Q) / scale;
+            ASSERT_LE(error, 16 * 0x1.0p-24) << "pixel " << exact.pixel[i];
+            worst = std::max(worst, error);
+            // Everything else is the exact G-buffer's.
+            ASSERT_EQ(decoded.nx[i], exact.nx[i]);
+            ASSERT_EQ(decoded.material[i], exact.material[i]);
+        }
+        std::printf("    largest position difference: %.3g of the distance scale\n", worst);
     }
-    std::printf("    largest position difference: %.3g of the distance scale\n", worst);
 }
 
 TEST(GBufferLayouts, ByteCountsAreThoseTheCopiesRead) {

@@ -115,12 +115,15 @@ GBuffer decode_gbuffer(const GBuffer& exact, const GBufferLayout& l, const Camer
             g.gx[i] = ng.x, g.gy[i] = ng.y, g.gz[i] = ng.z;
         }
     if (l.position_from_depth) {
-        // In float, as a kernel would: eye + depth (corner + (x + 1/2) step_x + (y + 1/2) step_y).
+        // In float, as a kernel would, with v = corner + (x + 1/2) step_x + (y + 1/2) step_y:
+        // eye + depth v, or eye + v + depth forward under an orthographic camera (PixelRays).
         const PixelRays rays = pixel_rays(camera, exact.width, exact.height);
         const glm::vec3 corner(rays.corner), step_x(rays.step_x), step_y(rays.step_y), eye(camera.position);
+        const glm::vec3 forward(rays.forward);
         for (size_t i = 0; i < g.pixel.size(); ++i) {
             const float sx = float(g.pixel[i] % g.width) + 0.5f, sy = float(g.pixel[i] / g.width) + 0.5f;
-            const glm::vec3 P = eye + g.depth[i] * (corner + sx * step_x + sy * step_y);
+            const glm::vec3 v = corner + sx * step_x + sy * step_y;
+            const glm::vec3 P = rays.orthographic ? eye + v + g.depth[i] * forward : eye + g.depth[i] * v;
             g.px[i] = P.x, g.py[i] = P.y, g.pz[i] = P.z;
         }
     }
