@@ -494,8 +494,37 @@ TEST(Cli, CameraChoosesAmongTheFilesCameras) {
     EXPECT_NE(read_image(dir / "second.exr").rgba, read_image(dir / "first.exr").rgba);
     auto bad = render("--camera 2", "never.exr");
     EXPECT_EQ(bad.status, 2) << bad.output;
-    EXPECT_NE(bad.output.find("has 2 perspective cameras"), std::string::npos) << bad.output;
+    EXPECT_NE(bad.output.find("has 2 cameras"), std::string::npos) << bad.output;
     EXPECT_NE(bad.output.find("1: camera 1 'close'"), std::string::npos) << bad.output;
+}
+
+// An orthographic camera of the file renders with either method, and its picture is its own.
+TEST(Cli, OrthographicCameraRendersWithBothMethods) {
+    test::TempDir dir;
+    std::ifstream in(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/default.gltf");
+    nlohmann::json doc = nlohmann::json::parse(in);
+    doc["cameras"].push_back({{"type", "orthographic"},
+                              {"name", "plan"},
+                              {"orthographic", {{"xmag", 2.0}, {"ymag", 1.5}, {"znear", 0.0}, {"zfar", 20.0}}}});
+    doc["nodes"].push_back({{"camera", int(doc["cameras"].size()) - 1}, {"translation", {0.0, 0.5, 6.0}}});
+    doc["scenes"][0]["nodes"].push_back(int(doc["nodes"].size()) - 1);
+    const auto scene = dir.write("ortho.gltf", doc.dump());
+    for (const char* method : {"direct", "path"}) {
+        SCOPED_TRACE(method);
+        const std::string common = "render " + quoted(scene) + " --width 32 --height 18 --method " + method +
+                                   " --spp 4 -o ";
+        auto perspective = run_clshade(common + quoted(dir / "perspective.exr"));
+        ASSERT_EQ(perspective.status, 0) << perspective.output;
+        auto orthographic = run_clshade(common + quoted(dir / "orthographic.exr") + " --camera 1");
+        ASSERT_EQ(orthographic.status, 0) << orthographic.output;
+        EXPECT_EQ(orthographic.output.find("not supported"), std::string::npos) << orthographic.output;
+        const Image o = read_image(dir / "orthographic.exr");
+        EXPECT_NE(o.rgba, read_image(dir / "perspective.exr").rgba);
+        size_t covered = 0;
+        for (size_t p = 0; p < o.rgba.size() / 4; ++p) covered += o.rgba[p * 4 + 3] > 0;
+        EXPECT_GT(covered, 0u) << "the camera looks at the scene: something is seen";
+        EXPECT_LT(covered, 32u * 18u) << "and the scene does not fill the frame";
+    }
 }
 
 TEST(Cli, NoOpenClDeviceIsAClearError) {

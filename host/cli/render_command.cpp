@@ -186,9 +186,11 @@ std::string scene_name(const RenderOptions& options) {
 Camera chosen_camera(const Scene& scene, const RenderOptions& options) {
     if (size_t(options.camera) < scene.cameras.size()) return scene.cameras[size_t(options.camera)].camera;
     std::string list;
-    for (size_t i = 0; i < scene.cameras.size(); ++i) list += "\n  " + std::to_string(i) + ": " + scene.cameras[i].name;
+    for (size_t i = 0; i < scene.cameras.size(); ++i)
+        list += "\n  " + std::to_string(i) + ": " + scene.cameras[i].name +
+                (scene.cameras[i].camera.orthographic ? ", orthographic" : ", perspective");
     throw InputError("--camera " + std::to_string(options.camera) + ": " + scene_name(options) + " has " +
-                     std::to_string(scene.cameras.size()) + " perspective camera" +
+                     std::to_string(scene.cameras.size()) + " camera" +
                      (scene.cameras.size() == 1 ? "" : "s") + (list.empty() ? "" : ":" + list));
 }
 
@@ -488,7 +490,7 @@ Command add_render_command(CLI::App& app) {
         ->check(CLI::IsMember({"inverse-square", "none"}))
         ->capture_default_str();
     render->add_option("--camera", options->camera,
-                       "Which of the file's perspective cameras to look through, by its place in a depth-first walk "
+                       "Which of the file's cameras (perspective or orthographic) to look through, by its place in a depth-first walk "
                        "of the scene (default: the first; the error lists them)")
         ->check(CLI::Range(0, 1 << 20));
     render->add_option("--sample-range", options->sample_range,
