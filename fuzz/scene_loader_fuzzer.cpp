@@ -47,7 +47,13 @@ void check_promises(const Scene& s) {
     for (const auto& l : s.lights)
         if (!finite(l.color) || !std::isfinite(l.intensity) || !finite(l.position) || !finite(l.direction))
             broken("finite lights");
-    if (!std::isfinite(s.camera.yfov) || !(s.camera.znear > 0)) broken("a usable camera");
+    const clshade::Camera& c = s.camera;
+    if (c.orthographic) {
+        if (!(c.ymag > 0) || !std::isfinite(c.ymag) || !(c.znear >= 0) || !(c.zfar > c.znear) || !std::isfinite(c.zfar))
+            broken("a usable orthographic camera");
+    } else if (!std::isfinite(c.yfov) || !(c.znear > 0)) {
+        broken("a usable camera");
+    }
 }
 
 std::filesystem::path empty_folder() {
