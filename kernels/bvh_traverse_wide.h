@@ -92,6 +92,33 @@ inline int cls_intersect_block(const ClsRay* r, global const ClsTriangleBlock* b
     return taken;
 }
 
+/* A cache-line prefetch: clang's builtin where the kernel compiler is clang (PoCL, and the
+ * other LLVM-based OpenCL compilers), which becomes the CPU's prefetch instruction; else
+ * OpenCL's prefetch(), a hint a driver may honour (PoCL's does nothing measurable). */
+#if defined(__clang__) && defined(__has_builtin)
+#if __has_builtin(__builtin_prefetch)
+#define CLS_PREFETCH_LINE(p) __builtin_prefetch(p)
+#endif
+#endif
+#ifndef CLS_PREFETCH_LINE
+#define CLS_PREFETCH_LINE(p) prefetch((global const char*)(p), 64)
+#endif
+
+/* Starts loading a child that was just pushed, so that by the time it is popped the cache
+ * misses of an incoherent ray are under way (docs/BVH.md, "Prefetching"): the four lines of
+ * its wide node, or the first 256 B of its leaf's triangle blocks (a block of four and most
+ * of the next). Changes no result: it only reads. */
+inline void cls_prefetch_child(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks, uint first,
+                               uint count)
+{
+    global const char* p = count > 0 ? (global const char*)&blocks[first / CLS_LEAF_LANES]
+                                     : (global const char*)&nodes[first];
+    CLS_PREFETCH_LINE(p);
+    CLS_PREFETCH_LINE(p + 64);
+    CLS_PREFETCH_LINE(p + 128);
+    CLS_PREFETCH_LINE(p + 192);
+}
+
 /* A deferred child: a wide node (count 0) or a leaf's slots. */
 typedef struct ClsWideEntry {
     uint first, count;
@@ -153,6 +180,7 @@ inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTrian
         for (int k = 0; k < CLS_WIDE_ARITY; ++k) {
             if (!lane_hit[k] || sp >= CLS_WIDE_STACK_SIZE) continue; /* (full only for a broken tree) */
             const ClsWideEntry c = (ClsWideEntry){n->first[k], n->count[k], enter[k]};
+            cls_prefetch_child(nodes, blocks, c.first, c.count);
             uint j = sp++;
             /* Closest hit: insertion keeps this node's children sorted, farthest deepest. Any
              * hit: every hit ends the query, so order only matters for speed; none is kept. */
