@@ -49,7 +49,8 @@ void check_promises(const Scene& s) {
             broken("finite lights");
     const clshade::Camera& c = s.camera;
     if (c.orthographic) {
-        if (!(c.ymag > 0) || !std::isfinite(c.ymag) || !(c.znear >= 0) || !(c.zfar > c.znear) || !std::isfinite(c.zfar))
+        if (!(c.ymag > 0) || !std::isfinite(c.ymag) || !(c.znear >= 0) || !(c.zfar > c.znear) ||
+            !std::isfinite(c.zfar))
             broken("a usable orthographic camera");
     } else if (!std::isfinite(c.yfov) || !(c.znear > 0)) {
         broken("a usable camera");

@@ -33,7 +33,8 @@ inline ClsVec8 cls8_clamp_finite(ClsVec8 v)
  * power of two 2^-k below the largest component (k clamped to [-125, 125]) rather than divided
  * by the component: the scaling is exact and a multiplication, where three divisions per
  * vector cost 5 % of a 16-light Blinn-Phong frame (docs/PERFORMANCE.md). |v|^2 stays in
- * [1, 12] (up to 2^8 beyond the clamp), so 1e-30 and 1e30 still normalise. */
+ * [1, 12] (2^-48 to 2^8 for the components beyond the clamp), so 1e-30 and 1e30 still
+ * normalise. */
 inline int8 cls8_normalize(ClsVec8 v, ClsVec8* unit, float8* length)
 {
     const float8 m = fmax(fmax(fabs(v.x), fabs(v.y)), fabs(v.z));

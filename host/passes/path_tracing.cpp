@@ -22,7 +22,8 @@ std::vector<float> flatten3(const std::vector<T>& vectors) {
     return out;
 }
 
-BuildConfig trace_build_config(const FeatureSet& features, const PathTraceSettings& settings, bool orthographic) {
+BuildConfig trace_build_config(const FeatureSet& features, const PathTraceSettings& settings,
+                               bool orthographic) {
     LightingSettings lighting;
     lighting.model = settings.model;
     lighting.normalization = Normalization::Physical;  // the rendering equation's BRDFs
@@ -124,7 +125,8 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
 
 void PathTracer::build() {
     if (kernel_()) return;
-    cl::Program program = compute_.program("kernels/path_trace.cl", trace_build_config(features_, settings_, orthographic_));
+    cl::Program program =
+        compute_.program("kernels/path_trace.cl", trace_build_config(features_, settings_, orthographic_));
     with_cl_errors([&] {
         kernel_ = cl::Kernel(program, "path_trace");
         set_buffer_args(kernel_, 1, {&live_, &pixel_, &gbuffer_.px, &gbuffer_.py, &gbuffer_.pz, &gbuffer_.nx,

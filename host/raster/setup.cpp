@@ -60,7 +60,8 @@ void emit(Fixed2 a, Fixed2 b, Fixed2 c, bool front, const ClipTriangle& triangle
     double key[3] = {1, 1, 1};
     if (frame.orthographic)
         for (int i = 0; i < 3; ++i)
-            key[i] = 2 * frame.zfar - 0.5 * (triangle.clip[i].z * (frame.zfar - frame.znear) + frame.zfar + frame.znear);
+            key[i] = 2 * frame.zfar -
+                     0.5 * (triangle.clip[i].z * (frame.zfar - frame.znear) + frame.zfar + frame.znear);
     s.sx = key[0] * planes.e[0][0] + key[1] * planes.e[1][0] + key[2] * planes.e[2][0];
     s.sy = key[0] * planes.e[0][1] + key[1] * planes.e[1][1] + key[2] * planes.e[2][1];
     s.s0 = key[0] * planes.e[0][2] + key[1] * planes.e[1][2] + key[2] * planes.e[2][2];

@@ -76,7 +76,8 @@ Camera convert_camera(const tinygltf::Camera& src, const glm::dmat4& world, cons
         cam.znear = to_finite_float(o.znear, ctx, what + " znear");
         if (!(cam.znear >= 0.0f)) ctx.fail(what + " znear must not be negative");
         cam.zfar = to_finite_float(o.zfar, ctx, what + " zfar");
-        if (!(cam.zfar > cam.znear)) ctx.fail(what + " zfar must be greater than znear (an orthographic camera needs one)");
+        if (!(cam.zfar > cam.znear))
+            ctx.fail(what + " zfar must be greater than znear (an orthographic camera needs one)");
     } else {
         const tinygltf::PerspectiveCamera& p = src.perspective;
         cam.yfov = to_finite_float(p.yfov, ctx, what + " yfov");
