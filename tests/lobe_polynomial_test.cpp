@@ -44,24 +44,32 @@ std::vector<Case> cases() {
     return out;
 }
 
-class LobePolynomial : public test::OnEachDevice {};
+class LobePolynomial : public test::OnEachDevice {
+protected:
+    // kernels/lobe_probe.cl's probe_power_forms on the pairs (d[i], n[i]): three floats each
+    // (the polynomial form in float, in float8 lanes, the library's form).
+    std::vector<float> power_forms(const std::vector<float>& d, const std::vector<float>& n) {
+        std::vector<float> out(d.size() * 3);
+        cl::Buffer bd = compute().upload(d), bn = compute().upload(n);
+        cl::Buffer bout = compute().allocate(out.size() * sizeof(float));
+        with_cl_errors([&] {
+            cl::Kernel k(compute().program("kernels/lobe_probe.cl"), "probe_power_forms");
+            k.setArg(0, cl_uint(d.size()));
+            k.setArg(1, bd);
+            k.setArg(2, bn);
+            k.setArg(3, bout);
+            compute().launch_1d(k, d.size());
+            compute().queue().enqueueReadBuffer(bout, CL_TRUE, 0, out.size() * sizeof(float), out.data());
+        });
+        return out;
+    }
+};
 
 TEST_P(LobePolynomial, MatchesDoubleWithinTheAmplifiedBound) {
     const auto all = cases();
     std::vector<float> d, n;
     for (const Case& c : all) d.push_back(c.d), n.push_back(c.n);
-    std::vector<float> out(all.size() * 3);
-    cl::Buffer bd = compute().upload(d), bn = compute().upload(n);
-    cl::Buffer bout = compute().allocate(out.size() * sizeof(float));
-    with_cl_errors([&] {
-        cl::Kernel k(compute().program("kernels/lobe_probe.cl"), "probe_power_forms");
-        k.setArg(0, cl_uint(all.size()));
-        k.setArg(1, bd);
-        k.setArg(2, bn);
-        k.setArg(3, bout);
-        compute().launch_1d(k, all.size());
-        compute().queue().enqueueReadBuffer(bout, CL_TRUE, 0, out.size() * sizeof(float), out.data());
-    });
+    const std::vector<float> out = power_forms(d, n);
     double worst_polynomial = 0, worst_library = 0;  // in units of the bound
     for (size_t i = 0; i < all.size(); ++i) {
         const double z = double(all[i].n) * std::log1p(-double(all[i].d));
@@ -87,18 +95,7 @@ TEST_P(LobePolynomial, EdgesGiveExactValues) {
     std::vector<float> d = {0.0f, 0.0f, 0.5f, 1.0f - 0x1.0p-24f, 0.99f, 0.5f, 0.25f, 0.0f};
     std::vector<float> n = {1.0f, 1e6f, 1e3f, 1e3f, 1e6f, 150.0f, 3e7f, 3e7f};
     const double want[] = {1.0, 1.0, 0.0, 0.0, 0.0, std::exp(150.0 * std::log(0.5)), 0.0, 1.0};
-    std::vector<float> out(d.size() * 3);
-    cl::Buffer bd = compute().upload(d), bn = compute().upload(n);
-    cl::Buffer bout = compute().allocate(out.size() * sizeof(float));
-    with_cl_errors([&] {
-        cl::Kernel k(compute().program("kernels/lobe_probe.cl"), "probe_power_forms");
-        k.setArg(0, cl_uint(d.size()));
-        k.setArg(1, bd);
-        k.setArg(2, bn);
-        k.setArg(3, bout);
-        compute().launch_1d(k, d.size());
-        compute().queue().enqueueReadBuffer(bout, CL_TRUE, 0, out.size() * sizeof(float), out.data());
-    });
+    const std::vector<float> out = power_forms(d, n);
     for (size_t i = 0; i < d.size(); ++i)
         for (int form = 0; form < 2; ++form) {
             const double got = out[3 * i + size_t(form)];
