@@ -131,13 +131,13 @@ GBuffer decode_gbuffer(const GBuffer& exact, const GBufferLayout& l, const Camer
 }
 
 std::vector<GBufferLayoutCase> measure_gbuffer_layouts(ComputeContext& compute, const Scene& scene,
-                                                       const GBuffer& gbuffer, const Image& reference,
+                                                       const DeviceScene& device_scene, const GBuffer& gbuffer,
+                                                       const DeviceGBuffer& device, const Image& reference,
                                                        const LightingSettings& settings, unsigned repeats,
                                                        std::ostream& progress) {
     if (scene.materials.size() > size_t(std::numeric_limits<uint16_t>::max()) + 1)
         throw InputError("bench: more than 65,536 materials: 16-bit material ids cannot hold them");
     progress << "bench: G-buffer layouts: copies and errors ..." << std::endl;
-    const DeviceGBuffer device = upload_gbuffer(compute, gbuffer);
     std::vector<uint32_t> n_oct(gbuffer.pixel.size()), g_oct(gbuffer.pixel.size());
     std::vector<uint16_t> material16(gbuffer.pixel.size());
     for (size_t i = 0; i < gbuffer.pixel.size(); ++i) {
@@ -172,7 +172,6 @@ std::vector<GBufferLayoutCase> measure_gbuffer_layouts(ComputeContext& compute, 
                 enqueue_layout_copy(compute, programs[k], cases[k].layout, device, packed, image);
                 with_cl_errors([&] { compute.queue().finish(); });
             }));
-    const DeviceScene device_scene = upload_scene(compute, scene, scene.camera);
     for (auto& c : cases) {
         c.copy.median_ms = median(c.copy.samples_ms);
         const GBuffer decoded = decode_gbuffer(gbuffer, c.layout, scene.camera);

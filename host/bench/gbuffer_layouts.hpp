@@ -48,10 +48,11 @@ glm::vec3 decode_octahedral(uint32_t word);
 // hold them exactly when there are at most 65,536).
 GBuffer decode_gbuffer(const GBuffer& exact, const GBufferLayout& layout, const Camera& camera);
 
-// Every candidate layout on `scene`'s G-buffer; `reference` is reference_direct_lighting of
-// the exact G-buffer with `settings`.
+// Every candidate layout on `scene`'s G-buffer (`device_scene` and `device_gbuffer` their
+// uploads); `reference` is reference_direct_lighting of the exact G-buffer with `settings`.
 std::vector<GBufferLayoutCase> measure_gbuffer_layouts(ComputeContext& compute, const Scene& scene,
-                                                       const GBuffer& gbuffer, const Image& reference,
+                                                       const DeviceScene& device_scene, const GBuffer& gbuffer,
+                                                       const DeviceGBuffer& device_gbuffer, const Image& reference,
                                                        const LightingSettings& settings, unsigned repeats,
                                                        std::ostream& progress);
 

@@ -172,8 +172,8 @@ void measure_light_count(const Frame& f, unsigned lights, unsigned reference_rep
         trial.result.error = frame_error(kernel_image, blinn_phong_reference, f.gbuffer.pixel);
         r.power_forms.push_back(trial.result);
     }
-    r.layouts = measure_gbuffer_layouts(f.compute, f.scene, f.gbuffer, blinn_phong_reference, LightingSettings{},
-                                        f.repeats, progress);
+    r.layouts = measure_gbuffer_layouts(f.compute, f.scene, f.device_scene, f.gbuffer, f.device_gbuffer,
+                                        blinn_phong_reference, LightingSettings{}, f.repeats, progress);
 }
 
 // What compiling out absent features saves: the scene made matte under point lights only,

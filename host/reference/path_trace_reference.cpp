@@ -212,11 +212,10 @@ Sample finite(Sample s) {
 }
 
 // A sample from the G-buffer's pixel-centre first hit (which faces the camera).
-Sample gbuffer_sample(const Context& c, const Camera& camera, const GBuffer& g, size_t i, uint32_t sample) {
+Sample gbuffer_sample(const Context& c, const Viewer& viewer, const GBuffer& g, size_t i, uint32_t sample) {
     Vertex first{{g.px[i], g.py[i], g.pz[i]}, {}, {g.gx[i], g.gy[i], g.gz[i]}, g.material[i]};
     double length;
     if (!ref::normalize({g.nx[i], g.ny[i], g.nz[i]}, first.N, length)) first.N = first.Ng;
-    const Viewer viewer = viewer_of(camera);
     dvec3 V = viewer.to_viewer;
     if (!viewer.orthographic && !ref::normalize(viewer.eye - first.P, V, length)) V = first.N;
     return finite({dvec3(c.scene.materials[first.material].emission) + path(c, g.pixel[i], sample, first, V), 1.0});
@@ -259,13 +258,14 @@ Sample camera_sample(const Context& c, const Camera& camera, const std::vector<f
 glm::dvec3 reference_path_sample(const Scene& scene, const TraceScene& trace, const Camera& camera,
                                  const GBuffer& gbuffer, const PathTraceSettings& settings, size_t i,
                                  uint32_t sample) {
-    return gbuffer_sample(context_for(scene, trace, settings), camera, gbuffer, i, sample).L;
+    return gbuffer_sample(context_for(scene, trace, settings), viewer_of(camera), gbuffer, i, sample).L;
 }
 
 ReferencePathFrame reference_path_trace(const Scene& scene, const TraceScene& trace, const Camera& camera,
                                         const GBuffer& g, const PathTraceSettings& settings,
                                         uint32_t first_sample, uint32_t samples, unsigned threads) {
     const Context c = context_for(scene, trace, settings);
+    const Viewer viewer = viewer_of(camera);  // once, not per sample
     const std::vector<float> filter = settings.filter ? filter_inverse_cdf(*settings.filter) : std::vector<float>{};
     // With a filter every pixel of the frame is sampled, else the G-buffer's covered ones.
     const size_t slots = settings.filter ? size_t(g.width) * g.height : g.covered();
@@ -278,7 +278,7 @@ ReferencePathFrame reference_path_trace(const Scene& scene, const TraceScene& tr
             for (uint32_t s = 0; s < samples; ++s) {
                 const Sample x = settings.filter
                                      ? camera_sample(c, camera, filter, g.width, g.height, pixel, first_sample + s)
-                                     : gbuffer_sample(c, camera, g, i, first_sample + s);
+                                     : gbuffer_sample(c, viewer, g, i, first_sample + s);
                 sum += x.L;
                 squares += x.L * x.L;
                 coverage += x.coverage;
