@@ -131,8 +131,9 @@ GBuffer decode_gbuffer(const GBuffer& exact, const GBufferLayout& l, const Camer
 }
 
 std::vector<GBufferLayoutCase> measure_gbuffer_layouts(ComputeContext& compute, const Scene& scene,
-                                                       const DeviceScene& device_scene, const GBuffer& gbuffer,
-                                                       const DeviceGBuffer& device, const Image& reference,
+                                                       const DeviceScene& device_scene,
+                                                       const GBuffer& gbuffer, const DeviceGBuffer& device,
+                                                       const Image& reference,
                                                        const LightingSettings& settings, unsigned repeats,
                                                        std::ostream& progress) {
     if (scene.materials.size() > size_t(std::numeric_limits<uint16_t>::max()) + 1)

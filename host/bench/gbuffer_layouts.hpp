@@ -50,10 +50,9 @@ GBuffer decode_gbuffer(const GBuffer& exact, const GBufferLayout& layout, const 
 
 // Every candidate layout on `scene`'s G-buffer (`device_scene` and `device_gbuffer` their
 // uploads); `reference` is reference_direct_lighting of the exact G-buffer with `settings`.
-std::vector<GBufferLayoutCase> measure_gbuffer_layouts(ComputeContext& compute, const Scene& scene,
-                                                       const DeviceScene& device_scene, const GBuffer& gbuffer,
-                                                       const DeviceGBuffer& device_gbuffer, const Image& reference,
-                                                       const LightingSettings& settings, unsigned repeats,
-                                                       std::ostream& progress);
+std::vector<GBufferLayoutCase> measure_gbuffer_layouts(
+    ComputeContext& compute, const Scene& scene, const DeviceScene& device_scene, const GBuffer& gbuffer,
+    const DeviceGBuffer& device_gbuffer, const Image& reference, const LightingSettings& settings,
+    unsigned repeats, std::ostream& progress);
 
 }  // namespace clshade
