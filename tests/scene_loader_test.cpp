@@ -1539,6 +1539,25 @@ TEST(SceneLoaderErrors, TruncatedGlb) {
     long_json[12] = '\xff';
     long_json[13] = '\xff';
     expect_error(dir.write("json.glb", long_json), "truncated .glb: JSON chunk");
+    // The BIN chunk claims 4 bytes more than the container holds: tinygltf alone checks its
+    // length without the chunk's 8-byte header and reads a buffer that long past the end of
+    // the file (the fuzzer found it).
+    const auto put_u32 = [](std::string& s, std::size_t at, std::uint32_t v) {
+        for (int i = 0; i < 4; ++i) s[at + i] = static_cast<char>((v >> (8 * i)) & 0xff);
+    };
+    const auto get_u32 = [](const std::string& s, std::size_t at) {
+        std::uint32_t v = 0;
+        for (int i = 0; i < 4; ++i) v |= std::uint32_t(static_cast<unsigned char>(s[at + i])) << (8 * i);
+        return v;
+    };
+    const std::size_t bin_start = 20 + get_u32(glb, 12);
+    std::string long_bin = glb;
+    put_u32(long_bin, bin_start, get_u32(glb, bin_start) + 4);
+    expect_error(dir.write("bin.glb", long_bin), "truncated .glb: BIN chunk of");
+    // A container that ends 4 bytes into the BIN chunk's header.
+    std::string cut_header = glb.substr(0, bin_start + 4);
+    put_u32(cut_header, 8, static_cast<std::uint32_t>(cut_header.size()));
+    expect_error(dir.write("bin-header.glb", cut_header), "no room for the BIN chunk's header");
 }
 
 TEST(SceneLoaderErrors, SparseIndexOutOfRange) {

@@ -80,8 +80,8 @@ std::uint32_t read_u32_le(const unsigned char* p) {
            (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
 }
 
-// Locates the JSON chunk of a GLB container; tinygltf re-checks the container, but clear
-// messages for truncated or foreign files are ours.
+// Locates the JSON chunk of a GLB container and checks that the chunks fit in it; tinygltf
+// re-checks the container, but clear messages for truncated or foreign files are ours.
 std::pair<std::size_t, std::size_t> glb_json_chunk(const std::vector<unsigned char>& bytes,
                                                    const Context& ctx) {
     const std::uint64_t size = bytes.size();
@@ -101,6 +101,18 @@ std::pair<std::size_t, std::size_t> glb_json_chunk(const std::vector<unsigned ch
     if (20 + json_length > length) {
         ctx.fail("truncated .glb: JSON chunk of " + std::to_string(json_length) +
                  " bytes does not fit in " + std::to_string(length) + " bytes");
+    }
+    // The BIN chunk, when present, must fit with its 8-byte header: tinygltf 2.7.0 checks
+    // its data length against the container without the header, so a BIN chunk claiming up
+    // to 8 bytes past the end would be read past the end of the file.
+    const std::uint64_t bin_start = 20 + json_length;
+    if (bin_start < length) {
+        if (bin_start + 8 > length) ctx.fail("truncated .glb: no room for the BIN chunk's header");
+        const std::uint64_t bin_length = read_u32_le(bytes.data() + bin_start);
+        if (bin_start + 8 + bin_length > length) {
+            ctx.fail("truncated .glb: BIN chunk of " + std::to_string(bin_length) + " bytes does not fit in " +
+                     std::to_string(length) + " bytes");
+        }
     }
     return {20, static_cast<std::size_t>(json_length)};
 }
