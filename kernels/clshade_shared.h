@@ -86,6 +86,14 @@ typedef struct ClsShadeParams {
     cls_f32 to_viewer_x, to_viewer_y, to_viewer_z; /* CLS_ORTHOGRAPHIC: -(the view axis), unit */
 } ClsShadeParams;
 
+/* ---- textures (host/scene/texture.hpp; kernels/texture.h samples them) ------------- */
+#define CLS_WRAP_REPEAT 0u
+#define CLS_WRAP_CLAMP_TO_EDGE 1u
+#define CLS_WRAP_MIRRORED_REPEAT 2u
+#define CLS_FILTER_NEAREST 0u
+#define CLS_FILTER_LINEAR 1u
+#define CLS_NO_TEXTURE 0xffffffffu
+
 /* ---- BVH (host/bvh builds it, kernels/bvh_traverse.h walks it) ----------------------- */
 /* Depth-first layout: an inner node's left child is the next node, its right child is at
  * `first`; a leaf holds triangles[first .. first + count). */

@@ -559,7 +559,7 @@ TEST(SceneLoader, MapsDielectricPbrToPhong) {
 TEST(SceneLoader, MapsMetalAndExtensions) {
     TempDir dir;
     Gltf g;
-    g.doc["images"] = json::array({{{"uri", "missing.png"}}});  // never decoded
+    g.doc["images"] = json::array({{{"uri", "missing.png"}}});  // unreadable: the factor alone
     g.doc["textures"] = json::array({{{"source", 0}}});
     g.doc["materials"] =
         json::array({{{"pbrMetallicRoughness",
@@ -580,13 +580,13 @@ TEST(SceneLoader, MapsMetalAndExtensions) {
     expect_near(metal.ks, glm::vec3(0.9f, 0.6f, 0.3f));  // metal F0 = base colour
     expect_near(metal.kd, glm::vec3(0.0f));              // a metal has no diffuse lobe
     EXPECT_EQ(metal.ns, 1.0f);                           // roughness 1 (default): the broadest lobe, not 0
-    EXPECT_EQ(metal.base_color_texture, 0);
+    EXPECT_EQ(metal.base_color_texture, -1);  // missing.png (tests/texture_loading_test.cpp)
     const Material& coated = s.materials[1];
     expect_near(coated.ks, glm::vec3(0.02f, 0.01f, 0.005f));  // 0.04 * colour * factor
     EXPECT_EQ(coated.ns, 1e6f);                               // roughness 0: clamped
     expect_near(coated.emission, glm::vec3(4.0f, 2.0f, 0.0f));
     const FeatureSet f = features_of(s);
-    EXPECT_TRUE(f.textures);
+    EXPECT_FALSE(f.textures);
     EXPECT_TRUE(f.emission);
     EXPECT_TRUE(f.specular);
     EXPECT_FALSE(f.double_sided);

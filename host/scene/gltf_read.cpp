@@ -9,8 +9,9 @@
 //    only, no "..", no absolute paths, no other schemes;
 //  - tinygltf's file-system callbacks are replaced by ones that refuse any path whose
 //    canonical form leaves the scene's folder (this also catches symbolic links);
-//  - images are not decoded (textures are kept as indices only), so a broken or hostile
-//    image never reaches an image decoder.
+//  - images are kept encoded here; only those a material uses as baseColorTexture are
+//    decoded later (base_color_textures.cpp, libpng with a pixel limit), and a broken one
+//    is a warning, not a failure.
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -295,9 +296,12 @@ bool sandbox_write(std::string* err, const std::string&, const std::vector<unsig
     return false;
 }
 
-// Textures are kept as indices only for now: accept every image without decoding it.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                const unsigned char*, int, void*) {
+// Keeps every image's encoded bytes (from a data: URI, a bufferView or a file in the scene's
+// folder) undecoded: base_color_textures.cpp decodes the ones a material uses, with its own
+// size limits and messages, and an unused or broken image costs nothing here.
+bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+    if (bytes && size > 0) image->image.assign(bytes, bytes + size);
     return true;
 }
 
@@ -358,7 +362,7 @@ LoadedFile read_gltf_bytes(const std::vector<unsigned char>& bytes, bool binary,
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(tinygltf::FsCallbacks{&sandbox_file_exists, &sandbox_expand,
                                                 &sandbox_read, &sandbox_write, &box});
-    loader.SetImageLoader(&skip_image, nullptr);
+    loader.SetImageLoader(&keep_image_bytes, nullptr);
 
     std::string err, warn;
     bool ok = false;

@@ -1,6 +1,7 @@
 // glTF PBR metallic-roughness material -> clshade::Material (Phong-style coefficients).
 //
-// Mapping (all factors only; textures are kept as indices and not sampled yet):
+// Mapping (the factors; of the textures, baseColorTexture multiplies the base colour, and
+// the others are kept as indices and not sampled yet):
 //
 //   kd       = baseColorFactor.rgb · (1 - metallic)      (alpha is ignored; a metal has no
 //                                                         diffuse lobe: glTF's BRDF mixes the
@@ -20,7 +21,10 @@
 //              added a flat ks·E to every lit pixel.
 //   emission = emissiveFactor * KHR_materials_emissive_strength.emissiveStrength (default 1)
 //   double_sided       = doubleSided
-//   base_color_texture = pbrMetallicRoughness.baseColorTexture.index (-1: none)
+//   base_color_texture = pbrMetallicRoughness.baseColorTexture.index (-1: none; turned into
+//                        a Scene::textures index by base_color_textures.cpp), whose colour t
+//                        multiplies baseColor: kd·t, ka·t, and ks + ks_base·(t - 1) with
+//                        ks_base = baseColorFactor.rgb · metallic (the base colour's share of ks)
 //
 // Clamps and checks:
 //   - metallicFactor and roughnessFactor are clamped to [0, 1] (their glTF range).
@@ -33,7 +37,8 @@
 //
 // `extras` overrides (applied last, each a number or, for colours, a 3-array, finite and
 // non-negative): "kd", "ka", "ks" and "ns". ka follows an overridden kd unless "ka" is
-// given too. An "ns" above 1e6 is clamped to 1e6 like a derived one.
+// given too. An "ns" above 1e6 is clamped to 1e6 like a derived one. Any of kd, ka, ks given
+// replaces the base colour, texture and all: the material is then untextured.
 //
 // Alpha (alphaMode, alphaCutoff; docs/ARCHITECTURE.md): OPAQUE ignores alpha; MASK cuts out
 // fragments whose alpha is below alphaCutoff (default 0.5); BLEND is rendered as MASK at 0.5,
@@ -158,6 +163,7 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     m.kd = base * (1.0f - metallic);
     m.ka = m.kd;
     m.ks = glm::mix(f0_dielectric, base, metallic);
+    m.ks_base = base * metallic;
     m.ns = roughness_to_ns(roughness);
 
     const glm::vec3 emissive =
@@ -192,17 +198,22 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
             warnings.push_back(what + " has alphaMode BLEND, rendered as MASK with cutoff 0.5 (no blending)");
         }
         if (m.base_color_texture >= 0)
-            warnings.push_back(what + ": the alpha of its baseColorTexture is not sampled (textures are not "
-                                      "supported yet); only baseColorFactor's alpha decides what is cut out");
+            warnings.push_back(what + ": the alpha of its baseColorTexture is not sampled yet; only "
+                                      "baseColorFactor's alpha decides what is cut out");
         m.cut_out = alpha < cutoff;
     } else if (src.alphaMode != "OPAQUE" && !src.alphaMode.empty()) {
         ctx.fail(what + " alphaMode '" + src.alphaMode + "' is none of OPAQUE, MASK, BLEND");
     }
 
     // extras overrides.
-    if (read_extras_vec3(src.extras, "kd", m.kd, ctx, what)) m.ka = m.kd;
-    read_extras_vec3(src.extras, "ka", m.ka, ctx, what);
-    read_extras_vec3(src.extras, "ks", m.ks, ctx, what);
+    bool overridden = false;
+    if (read_extras_vec3(src.extras, "kd", m.kd, ctx, what)) m.ka = m.kd, overridden = true;
+    overridden = read_extras_vec3(src.extras, "ka", m.ka, ctx, what) || overridden;
+    overridden = read_extras_vec3(src.extras, "ks", m.ks, ctx, what) || overridden;
+    if (overridden) {
+        m.base_color_texture = -1;
+        m.ks_base = glm::vec3(0.0f);
+    }
     float ns = 0.0f;
     if (read_extras_number(src.extras, "ns", ns, ctx, what)) m.ns = std::min(ns, kMaxNs);
     return m;

@@ -9,6 +9,8 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/texture.hpp"
+
 namespace clshade {
 
 // Phong-style coefficients derived from a glTF PBR material (mapping in
@@ -21,7 +23,11 @@ struct Material {
     float ns = 1.0f;          // specular exponent (from roughness)
     glm::vec3 emission{0.0f}; // emissiveFactor * KHR_materials_emissive_strength
     bool double_sided = false;
-    int base_color_texture = -1;  // glTF texture index, kept for later use (-1: none)
+    // Scene::textures entry whose colour multiplies the base colour (-1: none): kd and ka by
+    // it, and ks as ks + ks_base * (texture - 1), ks_base being the base colour's share of ks
+    // (baseColorFactor * metallic), so that a texel of 1 gives the factors' coefficients.
+    int base_color_texture = -1;
+    glm::vec3 ks_base{0.0f};
     // alphaMode MASK (or BLEND, taken as MASK at 0.5) with a baseColorFactor alpha below the
     // cutoff: every fragment is cut out, so the loader leaves its triangles out.
     bool cut_out = false;
@@ -80,6 +86,7 @@ struct Scene {
 
     std::vector<MeshRange> meshes;
     std::vector<Material> materials;   // never empty once loaded
+    std::vector<Texture> textures;     // the materials' base colour textures, decoded
     std::vector<Light> lights;
     glm::vec3 ambient{0.0f};           // ambient light intensity I_a (extras or --ambient)
 
