@@ -74,6 +74,10 @@ typedef struct ClsMaterial {
     cls_f32 ks_r, ks_g, ks_b;
     cls_f32 ns;
     cls_f32 e_r, e_g, e_b; /* emitted radiance */
+    /* CLS_HAS_TEXTURES: the ClsTexture whose texel t multiplies the base colour
+     * (CLS_NO_TEXTURE: none): kd t, ka t and ks + ksb (t - 1) (host/scene/scene.hpp). */
+    cls_u32 base_texture;
+    cls_f32 ksb_r, ksb_g, ksb_b;
 } ClsMaterial;
 
 typedef struct ClsShadeParams {
@@ -93,6 +97,15 @@ typedef struct ClsShadeParams {
 #define CLS_FILTER_NEAREST 0u
 #define CLS_FILTER_LINEAR 1u
 #define CLS_NO_TEXTURE 0xffffffffu
+
+/* A texture's place in the texel buffer (linear RGBA, one float4 per texel, row by row from
+ * the image's top) and its sampler. */
+typedef struct ClsTexture {
+    cls_u32 width, height;
+    cls_u32 wrap_s, wrap_t; /* CLS_WRAP_* */
+    cls_u32 filter;         /* CLS_FILTER_* */
+    cls_u32 first;          /* its first texel in the buffer */
+} ClsTexture;
 
 /* ---- BVH (host/bvh builds it, kernels/bvh_traverse.h walks it) ----------------------- */
 /* Depth-first layout: an inner node's left child is the next node, its right child is at
@@ -216,6 +229,16 @@ typedef struct ClsTraceParams {
     X(ClsMaterial, e_r, 10)            \
     X(ClsMaterial, e_g, 11)            \
     X(ClsMaterial, e_b, 12)            \
+    X(ClsMaterial, base_texture, 13)   \
+    X(ClsMaterial, ksb_r, 14)          \
+    X(ClsMaterial, ksb_g, 15)          \
+    X(ClsMaterial, ksb_b, 16)          \
+    X(ClsTexture, width, 0)            \
+    X(ClsTexture, height, 1)           \
+    X(ClsTexture, wrap_s, 2)           \
+    X(ClsTexture, wrap_t, 3)           \
+    X(ClsTexture, filter, 4)           \
+    X(ClsTexture, first, 5)            \
     X(ClsShadeParams, count, 0)        \
     X(ClsShadeParams, directional_count, 1) \
     X(ClsShadeParams, point_count, 2)  \
@@ -315,7 +338,7 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, forward_z, 31)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 13) S(ClsShadeParams, 13) \
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 17) S(ClsTexture, 6) S(ClsShadeParams, 13) \
     S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 16) \
     S(ClsTraceParams, 32)
 

@@ -6,6 +6,14 @@
 #include "lighting.h"
 #include "lighting8.h"
 #include "ray_offset.h"
+#include "texture.h"
+
+/* The G-buffer's triangle and barycentrics and the scene's textures, for materials with a base
+ * colour texture (bound unused without CLS_HAS_TEXTURES). */
+#define CLS_TEXTURE_ARGS                                                                              \
+    global const uint *restrict triangle, global const float *restrict b1, global const float *restrict b2, \
+        global const uint *restrict triangles, global const float *restrict texcoords,                   \
+        global const ClsTexture *restrict texture_list, global const float4 *restrict texels
 
 /* The scene's BVH, for shadow rays when CLS_SHADOWS is 1 (otherwise unused). */
 typedef struct ClsOccluders {
@@ -30,7 +38,7 @@ inline int cls_unoccluded(const ClsOccluders* occluders, global const ClsLight* 
 
 /* Outgoing light at P with shading normal N (fallback G) seen from `eye`. */
 inline float3 cls_shade_point(float3 P, float3 N_in, float3 G_in, float3 eye,
-                              global const ClsMaterial* m, global const ClsLight* lights,
+                              const ClsMaterial* m, global const ClsLight* lights,
                               const ClsShadeParams* params, const ClsOccluders* occluders)
 {
     float3 colour = (float3)(0.0f);
@@ -83,15 +91,20 @@ kernel void shade_fragments(const ClsShadeParams params,
                             global const ClsLight* restrict lights,
                             global const CLS_BVH_NODE* restrict nodes,
                             global const CLS_BVH_TRIANGLES* restrict tris,
+                            CLS_TEXTURE_ARGS,
                             global float4* restrict image)
 {
     const uint i = get_global_id(0);
     if (i >= params.count) return;
     const ClsOccluders occluders = {nodes, tris};
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
+    ClsMaterial m = materials[material[i]];
+#if CLS_HAS_TEXTURES
+    const ClsTextures textures = {triangles, texcoords, texture_list, texels};
+    cls_texture_material(&textures, &m, triangle[i], b1[i], b2[i]);
+#endif
     const float3 colour = cls_shade_point((float3)(px[i], py[i], pz[i]), (float3)(nx[i], ny[i], nz[i]),
-                                          (float3)(gx[i], gy[i], gz[i]), eye, &materials[material[i]],
-                                          lights, &params, &occluders);
+                                          (float3)(gx[i], gy[i], gz[i]), eye, &m, lights, &params, &occluders);
     image[pixel[i]] = (float4)(colour, 1.0f);
 }
 
@@ -139,6 +152,7 @@ kernel void shade_fragments8(const ClsShadeParams params,
                              /* cull_lights' masks (unused without CLS_CULL_LIGHTS) */
                              global const uint* restrict light_masks,
                              const uint mask_words,
+                             CLS_TEXTURE_ARGS,
                              global float4* restrict image)
 {
     const uint i = get_global_id(0);
@@ -146,7 +160,18 @@ kernel void shade_fragments8(const ClsShadeParams params,
     global const uint* tile_mask = light_masks + (8u * i / CLS_CULL_TILE) * mask_words;
     global const ClsMaterial* m[8];
     for (int k = 0; k < 8; ++k) m[k] = &materials[material[8 * i + k]];
+#if CLS_HAS_TEXTURES
+    /* Each lane's material textured as the scalar kernel textures it, then gathered. */
+    const ClsTextures textures = {triangles, texcoords, texture_list, texels};
+    ClsMaterial lane[8];
+    for (int k = 0; k < 8; ++k) {
+        lane[k] = *m[k];
+        cls_texture_material(&textures, &lane[k], triangle[8 * i + k], b1[8 * i + k], b2[8 * i + k]);
+    }
+    const ClsMaterial8 m8 = cls8_private_materials(lane);
+#else
     const ClsMaterial8 m8 = cls8_materials(m);
+#endif
     const ClsVec8 P = cls8(vload8(i, px), vload8(i, py), vload8(i, pz));
     const ClsVec8 N = cls8(vload8(i, nx), vload8(i, ny), vload8(i, nz));
     const ClsVec8 G = cls8(vload8(i, gx), vload8(i, gy), vload8(i, gz));
@@ -176,10 +201,10 @@ kernel void shade_vertices(const ClsShadeParams params,
     const ClsOccluders occluders = {nodes, tris};
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
     const float3 P = vload3(v, positions), N = vload3(v, normals);
-    global const ClsMaterial* m = &materials[vertex_material[v]];
-    colours[v] = (float4)(cls_shade_point(P, N, (float3)(0.0f), eye, m, lights, &params, &occluders), 1.0f);
+    const ClsMaterial m = materials[vertex_material[v]];
+    colours[v] = (float4)(cls_shade_point(P, N, (float3)(0.0f), eye, &m, lights, &params, &occluders), 1.0f);
 #if CLS_HAS_DOUBLE_SIDED
-    colours[params.count + v] = (float4)(cls_shade_point(P, -N, (float3)(0.0f), eye, m, lights, &params, &occluders), 1.0f);
+    colours[params.count + v] = (float4)(cls_shade_point(P, -N, (float3)(0.0f), eye, &m, lights, &params, &occluders), 1.0f);
 #endif
 }
 

@@ -119,7 +119,7 @@ inline int cls_light_at(global const ClsLight* light, float3 P, float3* L, float
 
 /* Reflected light from one light: diffuse + specular, each clamped to FLT_MAX. */
 inline float3 cls_reflect_light(float3 N, float3 V, float3 L, float3 E, int has_view,
-                                global const ClsMaterial* m)
+                                const ClsMaterial* m)
 {
     float cos_theta = dot(N, L);
     if (!(cos_theta > 0.0f)) return (float3)(0.0f);  /* light behind the surface (or NaN) */

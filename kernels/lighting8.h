@@ -91,6 +91,21 @@ inline ClsMaterial8 cls8_materials(global const ClsMaterial* m[8])
     return out;
 }
 
+/* The same from materials in private memory (textured per lane). */
+#define CLS_GATHER8_PRIVATE(m, field) \
+    (float8)(m[0].field, m[1].field, m[2].field, m[3].field, m[4].field, m[5].field, m[6].field, m[7].field)
+
+inline ClsMaterial8 cls8_private_materials(const ClsMaterial m[8])
+{
+    ClsMaterial8 out;
+    out.ka = cls8(CLS_GATHER8_PRIVATE(m, ka_r), CLS_GATHER8_PRIVATE(m, ka_g), CLS_GATHER8_PRIVATE(m, ka_b));
+    out.kd = cls8(CLS_GATHER8_PRIVATE(m, kd_r), CLS_GATHER8_PRIVATE(m, kd_g), CLS_GATHER8_PRIVATE(m, kd_b));
+    out.ks = cls8(CLS_GATHER8_PRIVATE(m, ks_r), CLS_GATHER8_PRIVATE(m, ks_g), CLS_GATHER8_PRIVATE(m, ks_b));
+    out.e = cls8(CLS_GATHER8_PRIVATE(m, e_r), CLS_GATHER8_PRIVATE(m, e_g), CLS_GATHER8_PRIVATE(m, e_b));
+    out.ns = CLS_GATHER8_PRIVATE(m, ns);
+    return out;
+}
+
 /* cls_light_at for one light (uniform across lanes) at the lanes' points. */
 inline int8 cls8_light_at(global const ClsLight* light, ClsVec8 P, ClsVec8* L, ClsVec8* E)
 {

@@ -13,7 +13,7 @@
 #include "sampling.h"
 
 /* Probability of sampling the specular lobe rather than the diffuse one. */
-inline float cls_specular_weight(global const ClsMaterial* m)
+inline float cls_specular_weight(const ClsMaterial* m)
 {
 #if CLS_HAS_SPECULAR && CLS_MODEL != CLS_MODEL_LAMBERT
     const float s = m->ks_r + m->ks_g + m->ks_b, d = m->kd_r + m->kd_g + m->kd_b;
@@ -58,7 +58,7 @@ inline float3 cls_sample_bsdf(float3 N, float3 V, float p_spec, float n, float4 
 }
 
 /* f_r cos(theta) for direction wi: the direct pass's physical terms with unit irradiance. */
-inline float3 cls_f_cos(float3 N, float3 V, float3 wi, global const ClsMaterial* m)
+inline float3 cls_f_cos(float3 N, float3 V, float3 wi, const ClsMaterial* m)
 {
     return cls_reflect_light(N, V, wi, (float3)(1.0f), 1, m);
 }
@@ -143,7 +143,8 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
                        global const uint* triangle_material)
 {
     float3 L = (float3)(0.0f), beta = (float3)(1.0f);
-    global const ClsMaterial* m = &materials[x.material];
+    ClsMaterial material = materials[x.material];
+    const ClsMaterial* m = &material;
     const uint light_count = p->directional_count + p->point_count + p->spot_count;
     for (uint bounce = 0; bounce < p->max_bounces; ++bounce) {
         const float4 rb = cls_sample4(p->seed, pix, s, bounce, CLS_BLOCK_BSDF);
@@ -212,14 +213,14 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
         float3 Ng_front;
         const ClsTriangle hit_triangle = cls_hit_triangle(tris, hit);
         cls_surface_at(&hit_triangle, b1, b2, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
-        global const ClsMaterial* next = &materials[x.material];
+        const ClsMaterial next = materials[x.material];
 
 #if CLS_HAS_EMISSION
         const uint emitter = triangle_emitter[hit_triangle.id];
         if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided)) {
             const float pdf_l = cls_light_pdf(&emitters[emitter], t, fabs(dot(Ng_front, wi)));
             const float w = cls_power_heuristic(pdf_b, pdf_l);
-            L = cls_saturate(L + cls_saturate(beta * (float3)(next->e_r, next->e_g, next->e_b)) * w);
+            L = cls_saturate(L + cls_saturate(beta * (float3)(next.e_r, next.e_g, next.e_b)) * w);
         }
 #endif
         /* Russian roulette: survive with probability q, and weigh survivors by 1/q. */
@@ -228,7 +229,7 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
             if (!(rb.w < q)) break;
             beta = cls_saturate(beta / q);
         }
-        m = next;
+        material = next;
         V = -wi;
     }
     return L;

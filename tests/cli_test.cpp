@@ -10,9 +10,11 @@
 
 #include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 #include "image/image.hpp"
+#include "support/encoded_files.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
@@ -317,6 +319,63 @@ TEST(Cli, SceneWithoutLightsGetsADefaultLightAndAWarning) {
     EXPECT_GT(mean_red("--default-light environment"), 0.05);
     EXPECT_GT(mean_red("--default-light environment --method path --spp 4"), 0.05);
     EXPECT_EQ(mean_red("--default-light none"), 0.0);
+}
+
+// A quad in front of the automatic camera with a 2 x 2 texture, red | green over blue | white,
+// sampled NEAREST: the direct pass shows the four colours in the four quarters; the path
+// tracer says it does not sample textures.
+TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
+    test::TempDir dir;
+    const std::vector<uint8_t> texels = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+    const std::string png = test::png_bytes(2, 2, texels);
+    std::string bin;
+    const float positions[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    const float uvs[] = {0, 1, 1, 1, 1, 0, 0, 0};  // v = 0 is the image's top row
+    const uint16_t indices[] = {0, 1, 2, 0, 2, 3};
+    bin.append(reinterpret_cast<const char*>(positions), sizeof positions);
+    bin.append(reinterpret_cast<const char*>(uvs), sizeof uvs);
+    bin.append(reinterpret_cast<const char*>(indices), sizeof indices);
+    const nlohmann::json doc = {
+        {"asset", {{"version", "2.0"}}},
+        {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + test::base64(bin)}}}},
+        {"bufferViews",
+         {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", sizeof positions}},
+          {{"buffer", 0}, {"byteOffset", sizeof positions}, {"byteLength", sizeof uvs}},
+          {{"buffer", 0}, {"byteOffset", sizeof positions + sizeof uvs}, {"byteLength", sizeof indices}}}},
+        {"accessors",
+         {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {-1, -1, 0}},
+           {"max", {1, 1, 0}}},
+          {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
+          {{"bufferView", 2}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
+        {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"material", 0}}}}}}},
+        {"materials", {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.0}}}}}},
+        {"textures", {{{"source", 0}, {"sampler", 0}}}},
+        {"samplers", {{{"magFilter", 9728}}}},
+        {"images", {{{"uri", "data:image/png;base64," + test::base64(png)}}}},
+        {"nodes", {{{"mesh", 0}}}},
+        {"scenes", {{{"nodes", {0}}}}},
+        {"scene", 0},
+    };
+    const auto scene = dir.write("textured.gltf", doc.dump());
+    auto r = run_clshade("render " + quoted(scene) + " --width 64 --height 64 --model lambert --ambient 1 "
+                         "--default-light none -o " + quoted(dir / "out.exr"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("textures"), std::string::npos) << r.output;
+    const Image image = read_image(dir / "out.exr");
+    // Ambient 1 and k_a = k_d = the texel (linear 1 or 0): each quarter's centre is its colour.
+    auto pixel = [&](double fx, double fy) {
+        const size_t at = (size_t(fy * 64) * 64 + size_t(fx * 64)) * 4;
+        return glm::vec3(image.rgba[at], image.rgba[at + 1], image.rgba[at + 2]);
+    };
+    // The quad fills the middle of the frame; sample well inside each quarter of it.
+    EXPECT_EQ(pixel(0.4, 0.4), glm::vec3(1, 0, 0));
+    EXPECT_EQ(pixel(0.6, 0.4), glm::vec3(0, 1, 0));
+    EXPECT_EQ(pixel(0.4, 0.6), glm::vec3(0, 0, 1));
+    EXPECT_EQ(pixel(0.6, 0.6), glm::vec3(1, 1, 1));
+    r = run_clshade("render " + quoted(scene) + " --width 16 --height 16 --method path --spp 1 -o " +
+                    quoted(dir / "path.exr"));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("the path tracer does not sample textures yet"), std::string::npos) << r.output;
 }
 
 // Parts of a frame's samples (render --sample-range) merge into the frame one process

@@ -16,6 +16,7 @@
 
 #include "common/error.hpp"
 #include "scene/scene.hpp"
+#include "support/encoded_files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace clshade {
@@ -23,38 +24,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test::base64;
 using test::TempDir;
 
 constexpr int kUByte = 5121, kUShort = 5123, kUInt = 5125, kFloat = 5126;
 
-std::string base64(const std::string& in) {
-    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    std::size_t i = 0;
-    for (; i + 2 < in.size(); i += 3) {
-        const auto n = (static_cast<unsigned char>(in[i]) << 16) |
-                       (static_cast<unsigned char>(in[i + 1]) << 8) |
-                       static_cast<unsigned char>(in[i + 2]);
-        out += table[(n >> 18) & 63];
-        out += table[(n >> 12) & 63];
-        out += table[(n >> 6) & 63];
-        out += table[n & 63];
-    }
-    if (i + 1 == in.size()) {
-        const auto n = static_cast<unsigned char>(in[i]) << 16;
-        out += table[(n >> 18) & 63];
-        out += table[(n >> 12) & 63];
-        out += "==";
-    } else if (i + 2 == in.size()) {
-        const auto n = (static_cast<unsigned char>(in[i]) << 16) |
-                       (static_cast<unsigned char>(in[i + 1]) << 8);
-        out += table[(n >> 18) & 63];
-        out += table[(n >> 12) & 63];
-        out += table[(n >> 6) & 63];
-        out += '=';
-    }
-    return out;
-}
 
 // Builds small glTF documents: binary data goes into one buffer, written as a data: URI
 // (gltf()), as a side file, or as the BIN chunk of a .glb (glb()).

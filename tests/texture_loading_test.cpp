@@ -2,7 +2,6 @@
 // bufferViews and files decoded from sRGB to linear, samplers read, and every texture that
 // cannot be used a warning with the material left on its factor.
 #include <gtest/gtest.h>
-#include <png.h>
 
 #include <cmath>
 #include <cstring>
@@ -11,43 +10,15 @@
 #include <vector>
 
 #include "scene/scene.hpp"
+#include "support/encoded_files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace clshade {
 namespace {
 
 using nlohmann::json;
-
-std::string base64(const std::string& in) {
-    static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < in.size(); i += 3) {
-        uint32_t v = uint32_t(uint8_t(in[i])) << 16;
-        if (i + 1 < in.size()) v |= uint32_t(uint8_t(in[i + 1])) << 8;
-        if (i + 2 < in.size()) v |= uint32_t(uint8_t(in[i + 2]));
-        out += k[(v >> 18) & 63];
-        out += k[(v >> 12) & 63];
-        out += i + 1 < in.size() ? k[(v >> 6) & 63] : '=';
-        out += i + 2 < in.size() ? k[v & 63] : '=';
-    }
-    return out;
-}
-
-// An 8-bit RGBA PNG of `rgba` (width x height x 4 bytes), by libpng's simplified writer.
-std::string png_bytes(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba) {
-    png_image image;
-    std::memset(&image, 0, sizeof image);
-    image.version = PNG_IMAGE_VERSION;
-    image.width = width;
-    image.height = height;
-    image.format = PNG_FORMAT_RGBA;
-    png_alloc_size_t size = 0;
-    EXPECT_TRUE(png_image_write_to_memory(&image, nullptr, &size, 0, rgba.data(), 0, nullptr));
-    std::string out(size, '\0');
-    EXPECT_TRUE(png_image_write_to_memory(&image, out.data(), &size, 0, rgba.data(), 0, nullptr));
-    out.resize(size);
-    return out;
-}
+using test::base64;
+using test::png_bytes;
 
 // The 2 x 1 test image: sRGB codes (0, 128, 255, alpha 200) and (255, 64, 1, alpha 255).
 const std::vector<uint8_t> kCodes = {0, 128, 255, 200, 255, 64, 1, 255};

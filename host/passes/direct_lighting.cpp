@@ -51,6 +51,10 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     for (const auto& t : scene.triangles) triangles.insert(triangles.end(), {t.x, t.y, t.z});
     d.triangles = compute.upload(triangles);
     d.vertex_material = compute.upload(vertex_materials(scene));
+    const PackedTextures textures = pack_textures(scene.textures);
+    d.textures = compute.upload(textures.textures);
+    d.texels = compute.upload(textures.texels);
+    d.texcoords = scene.texcoords.empty() ? compute.allocate(2 * sizeof(float)) : compute.upload(flatten(scene.texcoords));
     d.has_bvh = bvh != nullptr;
     if (bvh) {
         const WideBvh wide = collapse_bvh(*bvh);
@@ -113,13 +117,16 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                                                          &g.gy, &g.gz, &g.material, &scene.materials, &scene.lights,
                                                          &masks.masks});
                 k8.setArg(next, cl_uint(masks.words));
-                k8.setArg(next + 1, image);
+                set_buffer_args(k8, next + 1, {&g.triangle, &g.b1, &g.b2, &scene.triangles, &scene.texcoords,
+                                               &scene.textures, &scene.texels, &image});
                 compute.launch_1d(k8, vector_groups);
             }
             cl::Kernel k(program, "shade_fragments");
             k.setArg(0, shade_params(scene, g.count));
             set_buffer_args(k, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz, &g.material,
-                               &scene.materials, &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &image});
+                               &scene.materials, &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &g.triangle,
+                               &g.b1, &g.b2, &scene.triangles, &scene.texcoords, &scene.textures, &scene.texels,
+                               &image});
             compute.launch_1d(k, g.count - 8 * vector_groups, 8 * vector_groups);
             return;
         }

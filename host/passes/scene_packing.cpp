@@ -47,8 +47,23 @@ std::vector<ClsMaterial> pack_materials(const std::vector<Material>& materials) 
         out.ks_r = m.ks.r, out.ks_g = m.ks.g, out.ks_b = m.ks.b;
         out.ns = m.ns;
         out.e_r = m.emission.r, out.e_g = m.emission.g, out.e_b = m.emission.b;
+        out.base_texture = m.base_color_texture >= 0 ? uint32_t(m.base_color_texture) : CLS_NO_TEXTURE;
+        out.ksb_r = m.ks_base.r, out.ksb_g = m.ks_base.g, out.ksb_b = m.ks_base.b;
         packed.push_back(out);
     }
+    return packed;
+}
+
+PackedTextures pack_textures(const std::vector<Texture>& textures) {
+    PackedTextures packed;
+    for (const Texture& t : textures) {
+        packed.textures.push_back({t.width, t.height, uint32_t(t.wrap_s), uint32_t(t.wrap_t), uint32_t(t.filter),
+                                   uint32_t(packed.texels.size())});
+        for (const glm::vec4& c : t.texels) packed.texels.push_back({{c.r, c.g, c.b, c.a}});
+    }
+    // Never empty, so both can always be uploaded (a scene without textures binds them unused).
+    if (packed.textures.empty()) packed.textures.push_back({1, 1, 0, 0, 0, 0});
+    if (packed.texels.empty()) packed.texels.push_back({{1.0f, 1.0f, 1.0f, 1.0f}});
     return packed;
 }
 

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "cl/opencl.hpp"
 #include "cl/shared_layout.hpp"
 #include "scene/scene.hpp"
 
@@ -15,6 +16,14 @@ struct PackedLights {
 
 PackedLights pack_lights(const std::vector<Light>& lights);
 std::vector<ClsMaterial> pack_materials(const std::vector<Material>& materials);
+
+// Every texture's texels in one buffer, each ClsTexture pointing at its own (both never
+// empty: a placeholder when there are no textures).
+struct PackedTextures {
+    std::vector<ClsTexture> textures;
+    std::vector<cl_float4> texels;
+};
+PackedTextures pack_textures(const std::vector<Texture>& textures);
 
 // The material of each vertex (that of a triangle using it; 0 for unused vertices). Each
 // glTF primitive has its own vertices and one material, so this is well defined.

@@ -26,7 +26,7 @@ ReferenceFrame reference_direct_antialiased(const Scene& scene, const Camera& ca
                                             unsigned threads) {
     const std::vector<glm::vec2> offsets = reference_antialiasing_offsets(samples, filter);
     const size_t pixels = size_t(width) * height;
-    std::vector<double> colour(pixels * 4, 0.0), error(pixels, 0.0);
+    std::vector<double> colour(pixels * 4, 0.0), error(pixels, 0.0), texture_error(pixels, 0.0);
     for (const glm::vec2& offset : offsets) {
         RasterOptions options;
         options.threads = threads;
@@ -36,11 +36,13 @@ ReferenceFrame reference_direct_antialiased(const Scene& scene, const Camera& ca
             reference_direct_lighting(scene, camera, g, settings, threads, occluders);
         for (size_t i = 0; i < colour.size(); ++i) colour[i] += frame.image.rgba[i];
         for (size_t p = 0; p < pixels; ++p) error[p] += frame.error_scale[p];
+        for (size_t p = 0; p < pixels; ++p) texture_error[p] += frame.texture_error[p];
     }
-    ReferenceFrame mean{Image(width, height), std::vector<float>(pixels)};
+    ReferenceFrame mean{Image(width, height), std::vector<float>(pixels), std::vector<float>(pixels)};
     const double n = double(offsets.size());
     for (size_t i = 0; i < colour.size(); ++i) mean.image.rgba[i] = float(colour[i] / n);
     for (size_t p = 0; p < pixels; ++p) mean.error_scale[p] = float(error[p] / n);
+    for (size_t p = 0; p < pixels; ++p) mean.texture_error[p] = float(texture_error[p] / n);
     return mean;
 }
 

@@ -23,6 +23,52 @@ using ref::normalize;
 
 constexpr double float_max = FLT_MAX;
 
+// How far a float kernel may misplace texture coordinate u, in texels, for a texture `size`
+// texels wide: the interpolation w0 u0 + w1 u1 + w2 u2 (w0 = 1 - b1 - b2 itself two
+// roundings) makes about 8 roundings of 2^-24 relative to the largest |u_k| (at least 1, the
+// weights' size), and scaling by the size and taking half a texel off two more of the result
+// (< 2 size); twice that, for margin.
+double coordinate_error_texels(double largest_u, uint32_t size) {
+    constexpr double unit_roundoff = 0x1p-24;
+    return 2.0 * unit_roundoff * (8.0 * std::max(largest_u, 1.0) + 4.0) * size;
+}
+
+// The most any channel of the texture's value can change per texel of coordinate, around
+// `uv`: the largest difference between the (wrapped) texels next to the sample point in each
+// direction, times the coordinate error in texels of that direction (for nearest filtering,
+// the whole difference to the neighbour where the error can cross a texel edge).
+dvec3 texel_change_bound(const Scene& scene, const Texture& t, uint32_t triangle, glm::dvec2 uv) {
+    const glm::uvec3 v = scene.triangles[triangle];
+    double largest_u = 0, largest_v = 0;
+    for (int k = 0; k < 3; ++k) {
+        largest_u = std::max(largest_u, std::fabs(double(scene.texcoords[v[k]].x)));
+        largest_v = std::max(largest_v, std::fabs(double(scene.texcoords[v[k]].y)));
+    }
+    const double ex = coordinate_error_texels(largest_u, t.width), ey = coordinate_error_texels(largest_v, t.height);
+    // The texels around the sample point: a 3 x 3 neighbourhood covers the 2 x 2 of a bilinear
+    // sample and of the sample moved by up to a texel either way.
+    const double x = uv.x * t.width - 0.5, y = uv.y * t.height - 0.5;
+    const auto cx = int64_t(std::floor(x)), cy = int64_t(std::floor(y));
+    dvec3 along_x(0.0), along_y(0.0);
+    for (int64_t j = cy - 1; j <= cy + 2; ++j)
+        for (int64_t i = cx - 1; i <= cx + 2; ++i) {
+            const dvec3 here(t.texel(wrap_texel_index(i, t.width, t.wrap_s), wrap_texel_index(j, t.height, t.wrap_t)));
+            const dvec3 right(
+                t.texel(wrap_texel_index(i + 1, t.width, t.wrap_s), wrap_texel_index(j, t.height, t.wrap_t)));
+            const dvec3 below(
+                t.texel(wrap_texel_index(i, t.width, t.wrap_s), wrap_texel_index(j + 1, t.height, t.wrap_t)));
+            along_x = glm::max(along_x, glm::abs(right - here));
+            along_y = glm::max(along_y, glm::abs(below - here));
+        }
+    if (t.filter == TextureFilter::Nearest) {
+        // A coordinate within the error of a texel edge may land on either side.
+        const double px = uv.x * t.width, py = uv.y * t.height;
+        const bool near_x = std::fabs(px - std::round(px)) <= ex, near_y = std::fabs(py - std::round(py)) <= ey;
+        return (near_x ? along_x : dvec3(0.0)) + (near_y ? along_y : dvec3(0.0));
+    }
+    return along_x * ex + along_y * ey;
+}
+
 }  // namespace
 
 Viewer viewer_of(const Camera& camera) {
@@ -33,10 +79,24 @@ Viewer viewer_of(const Camera& camera) {
     return v;
 }
 
+Material textured_material(const Scene& scene, const Material& m, dvec3 t) {
+    if (m.base_color_texture < 0 || size_t(m.base_color_texture) >= scene.textures.size()) return m;
+    Material out = m;
+    out.kd = glm::vec3(dvec3(m.kd) * t);
+    out.ka = glm::vec3(dvec3(m.ka) * t);
+    out.ks = glm::vec3(dvec3(m.ks) + dvec3(m.ks_base) * (t - 1.0));
+    return out;
+}
+
+glm::dvec2 reference_texcoord(const Scene& scene, uint32_t triangle, double b1, double b2) {
+    const glm::uvec3 v = scene.triangles[triangle];
+    return glm::dvec2(scene.texcoords[v.x]) * (1.0 - b1 - b2) + glm::dvec2(scene.texcoords[v.y]) * b1 +
+           glm::dvec2(scene.texcoords[v.z]) * b2;
+}
+
 ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s, dvec3 P, dvec3 N_in, dvec3 G_in,
-                                  const Viewer& viewer, uint32_t material, const Bvh* bvh) {
+                                  const Viewer& viewer, const Material& m, const Bvh* bvh) {
     if (s.shadows && !bvh) throw RuntimeError("reference shadows need the scene's BVH");
-    const Material& m = scene.materials[material];
     ShadedPoint out;
     out.colour = clamp_finite(dvec3(m.emission) + dvec3(m.ka) * dvec3(scene.ambient));
     out.error_scale = out.colour;
@@ -73,7 +133,8 @@ ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s,
 ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camera, const GBuffer& g,
                                          const LightingSettings& s, unsigned threads, const Bvh* bvh) {
     if (s.shadows && !bvh) throw RuntimeError("reference shadows need the scene's BVH");  // before any thread
-    ReferenceFrame frame{Image(g.width, g.height), std::vector<float>(size_t(g.width) * g.height, 0.0f)};
+    ReferenceFrame frame{Image(g.width, g.height), std::vector<float>(size_t(g.width) * g.height, 0.0f),
+                         std::vector<float>(size_t(g.width) * g.height, 0.0f)};
     Image& image = frame.image;
     for (size_t p = 0; p < image.rgba.size(); ++p) image.rgba[p] = s.background[p % 4];
     const Viewer viewer = viewer_of(camera);
@@ -88,8 +149,9 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
         back.resize(scene.positions.size());
         for (size_t v = 0; v < scene.positions.size(); ++v) {
             dvec3 P(scene.positions[v]), N(scene.normals[v]);
-            front[v] = reference_shade_point(scene, s, P, N, dvec3(0.0), viewer, vertex_material[v], bvh);
-            back[v] = reference_shade_point(scene, s, P, -N, dvec3(0.0), viewer, vertex_material[v], bvh);
+            const Material& m = scene.materials[vertex_material[v]];
+            front[v] = reference_shade_point(scene, s, P, N, dvec3(0.0), viewer, m, bvh);
+            back[v] = reference_shade_point(scene, s, P, -N, dvec3(0.0), viewer, m, bvh);
         }
     }
 
@@ -97,8 +159,23 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
         for (size_t i = begin; i < end; ++i) {
             ShadedPoint c;
             if (s.shading == Shading::Fragment) {
-                c = reference_shade_point(scene, s, {g.px[i], g.py[i], g.pz[i]}, {g.nx[i], g.ny[i], g.nz[i]},
-                                          {g.gx[i], g.gy[i], g.gz[i]}, viewer, g.material[i], bvh);
+                const Material& m = scene.materials[g.material[i]];
+                const dvec3 P{g.px[i], g.py[i], g.pz[i]}, N{g.nx[i], g.ny[i], g.nz[i]}, G{g.gx[i], g.gy[i], g.gz[i]};
+                if (m.base_color_texture < 0) {
+                    c = reference_shade_point(scene, s, P, N, G, viewer, m, bvh);
+                } else {
+                    const Texture& tex = scene.textures[size_t(m.base_color_texture)];
+                    const glm::dvec2 uv = reference_texcoord(scene, g.triangle[i], g.b1[i], g.b2[i]);
+                    const dvec3 t(sample_texture(tex, uv));
+                    c = reference_shade_point(scene, s, P, N, G, viewer, textured_material(scene, m, t), bvh);
+                    // The colour grows with every texel channel: its rise at t + dt bounds
+                    // what a float kernel's coordinate error can do.
+                    const dvec3 dt = texel_change_bound(scene, tex, g.triangle[i], uv);
+                    const ShadedPoint moved =
+                        reference_shade_point(scene, s, P, N, G, viewer, textured_material(scene, m, t + dt), bvh);
+                    const dvec3 rise = moved.colour - c.colour;
+                    frame.texture_error[g.pixel[i]] = float(std::fmin(std::max({rise.x, rise.y, rise.z}), float_max));
+                }
             } else {
                 const glm::uvec3 tri = scene.triangles[g.triangle[i]];
                 const dvec3 p0(scene.positions[tri.x]);

@@ -36,15 +36,27 @@ struct Viewer {
 Viewer viewer_of(const Camera& camera);
 
 // Outgoing light at one point: P position, N shading normal, G fallback normal, `viewer` who
-// sees it, `material` index into scene.materials. With settings.shadows, `bvh` gives the
-// occluders (reference_any_hit: the reference's own traversal).
+// sees it, `material` its coefficients (textured already, where it has a texture). With
+// settings.shadows, `bvh` gives the occluders (reference_any_hit: the reference's own traversal).
 ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& settings, glm::dvec3 P,
-                                  glm::dvec3 N, glm::dvec3 G, const Viewer& viewer, uint32_t material,
+                                  glm::dvec3 N, glm::dvec3 G, const Viewer& viewer, const Material& material,
                                   const Bvh* bvh = nullptr);
+
+// `m` with its base colour texture's colour at (u, v) applied (Material::base_color_texture's
+// rule, the texel sampled in double, the coefficients rounded to float as every coefficient
+// is); `m` itself when it has no texture.
+Material textured_material(const Scene& scene, const Material& m, glm::dvec3 texel);
+
+// A fragment's texture coordinates in double, from its G-buffer triangle and barycentrics.
+glm::dvec2 reference_texcoord(const Scene& scene, uint32_t triangle, double b1, double b2);
 
 struct ReferenceFrame {
     Image image;                     // what the kernel should produce
     std::vector<float> error_scale;  // per pixel, the largest ShadedPoint::error_scale channel
+    // Per pixel, how far a float kernel's texture coordinates (rounded in its interpolation
+    // and scaling) may move the colour: the colour at the texel moved by its largest change
+    // over that coordinate error, less the colour (0 for untextured pixels).
+    std::vector<float> texture_error;
 };
 
 // The whole frame, as the kernel computes it (fragment or vertex shading), on `threads`

@@ -20,7 +20,8 @@ LightingComparison compare_lighting(const Image& kernel, const ReferenceFrame& r
             continue;
         }
         const double bound = lighting_relative_tolerance * std::fabs(ref) +
-                             lighting_direction_tolerance * reference.error_scale[i / 4] + lighting_subnormal_floor;
+                             lighting_direction_tolerance * reference.error_scale[i / 4] +
+                             reference.texture_error[i / 4] + lighting_subnormal_floor;
         const double error = std::fabs(k - ref);
         if (error > bound) ++result.over_tolerance;
         if (error / bound > result.worst_ratio) {
