@@ -44,6 +44,18 @@ void check_promises(const Scene& s) {
         if (!finite(m.kd) || !finite(m.ka) || !finite(m.ks) || !finite(m.emission) || !std::isfinite(m.ns) ||
             m.ns < 0)
             broken("finite material coefficients");
+    for (const auto& m : s.materials)
+        if (m.base_color_texture >= 0 && size_t(m.base_color_texture) >= s.textures.size())
+            broken("texture indices within the textures");
+    for (const auto& t : s.textures) {
+        if (t.width == 0 || t.height == 0 || t.texels.size() != size_t(t.width) * t.height)
+            broken("one texel per pixel of a non-empty texture");
+        for (const auto& c : t.texels)
+            if (!(c.r >= 0 && c.r <= 1 && c.g >= 0 && c.g <= 1 && c.b >= 0 && c.b <= 1 && c.a >= 0 && c.a <= 1))
+                broken("texels in [0, 1]");
+    }
+    if (!s.textures.empty() && s.texcoords.size() != s.positions.size())
+        broken("texture coordinates for every vertex of a textured scene");
     for (const auto& l : s.lights)
         if (!finite(l.color) || !std::isfinite(l.intensity) || !finite(l.position) || !finite(l.direction))
             broken("finite lights");

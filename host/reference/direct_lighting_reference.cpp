@@ -47,7 +47,8 @@ dvec3 texel_change_bound(const Scene& scene, const Texture& t, uint32_t triangle
     const double ex = coordinate_error_texels(largest_u, t.width), ey = coordinate_error_texels(largest_v, t.height);
     // The texels around the sample point: a 3 x 3 neighbourhood covers the 2 x 2 of a bilinear
     // sample and of the sample moved by up to a texel either way.
-    const double x = uv.x * t.width - 0.5, y = uv.y * t.height - 0.5;
+    const double ru = reduce_texture_coordinate(uv.x, t.wrap_s), rv = reduce_texture_coordinate(uv.y, t.wrap_t);
+    const double x = ru * t.width - 0.5, y = rv * t.height - 0.5;
     const auto cx = int64_t(std::floor(x)), cy = int64_t(std::floor(y));
     dvec3 along_x(0.0), along_y(0.0);
     for (int64_t j = cy - 1; j <= cy + 2; ++j)
@@ -62,7 +63,7 @@ dvec3 texel_change_bound(const Scene& scene, const Texture& t, uint32_t triangle
         }
     if (t.filter == TextureFilter::Nearest) {
         // A coordinate within the error of a texel edge may land on either side.
-        const double px = uv.x * t.width, py = uv.y * t.height;
+        const double px = ru * t.width, py = rv * t.height;
         const bool near_x = std::fabs(px - std::round(px)) <= ex, near_y = std::fabs(py - std::round(py)) <= ey;
         return (near_x ? along_x : dvec3(0.0)) + (near_y ? along_y : dvec3(0.0));
     }

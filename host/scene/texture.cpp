@@ -5,17 +5,11 @@
 
 namespace clshade {
 
-namespace {
-
-// u less whole periods of the wrap (1 for repeat, 2 for mirrored repeat; clamp keeps u): the
-// texels a coordinate lands on do not change, and the reduced value is exact.
-double reduce(double u, TextureWrap wrap) {
+double reduce_texture_coordinate(double u, TextureWrap wrap) {
     if (wrap == TextureWrap::Repeat) return u - std::floor(u);
     if (wrap == TextureWrap::MirroredRepeat) return u - 2.0 * std::floor(0.5 * u);
     return std::clamp(u, -1.0, 2.0);  // beyond the edge texels every sample is theirs
 }
-
-}  // namespace
 
 uint32_t wrap_texel_index(int64_t i, uint32_t size, TextureWrap wrap) {
     const auto n = int64_t(size);
@@ -33,7 +27,8 @@ uint32_t wrap_texel_index(int64_t i, uint32_t size, TextureWrap wrap) {
 }
 
 glm::dvec4 sample_texture(const Texture& t, glm::dvec2 uv) {
-    const double x = reduce(uv.x, t.wrap_s) * t.width, y = reduce(uv.y, t.wrap_t) * t.height;
+    const double x = reduce_texture_coordinate(uv.x, t.wrap_s) * t.width;
+    const double y = reduce_texture_coordinate(uv.y, t.wrap_t) * t.height;
     if (t.filter == TextureFilter::Nearest) {
         const uint32_t i = wrap_texel_index(int64_t(std::floor(x)), t.width, t.wrap_s);
         const uint32_t j = wrap_texel_index(int64_t(std::floor(y)), t.height, t.wrap_t);

@@ -35,6 +35,11 @@ struct Texture {
     glm::vec4 texel(uint32_t x, uint32_t y) const { return texels[size_t(y) * width + x]; }
 };
 
+// u less whole periods of the wrap (1 for repeat, 2 for mirrored repeat; exact), or clamped
+// to [-1, 2] for clamp to edge, beyond which every sample is an edge texel's: the texels a
+// coordinate lands on do not change.
+double reduce_texture_coordinate(double u, TextureWrap wrap);
+
 // The texel column (or row) that index i (any integer) lands on in a texture `size` wide.
 uint32_t wrap_texel_index(int64_t i, uint32_t size, TextureWrap wrap);
 
