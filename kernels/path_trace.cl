@@ -11,6 +11,7 @@
 #include "ray_offset.h"
 #include "sampler.h"
 #include "sampling.h"
+#include "texture.h"
 
 /* Probability of sampling the specular lobe rather than the diffuse one. */
 inline float cls_specular_weight(const ClsMaterial* m)
@@ -98,7 +99,20 @@ inline float cls_power_heuristic(float a, float b)
 typedef struct ClsVertex {
     float3 P, N, Ng;
     uint material;
+    uint triangle; /* where on which triangle, for its texture (CLS_HAS_TEXTURES) */
+    float b1, b2;
 } ClsVertex;
+
+/* The material of the surface at x: textured there when it has a texture. */
+inline ClsMaterial cls_vertex_material(global const ClsMaterial* materials, const ClsTextures* textures,
+                                       const ClsVertex* x)
+{
+    ClsMaterial m = materials[x->material];
+#if CLS_HAS_TEXTURES
+    cls_texture_material(textures, &m, x->triangle, x->b1, x->b2);
+#endif
+    return m;
+}
 
 /* Solid-angle pdf of light sampling the emitter `e` in direction wi at distance t, with
  * cos_l the cosine at the emitter. */
@@ -133,6 +147,9 @@ inline void cls_surface_at(const ClsTriangle* tri, float b1, float b2, float3 di
     x->N = N;
     x->Ng = Ng;
     x->material = triangle_material[tri->id];
+    x->triangle = tri->id;
+    x->b1 = b1;
+    x->b2 = b2;
 }
 
 inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, float3 V,
@@ -140,10 +157,10 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
                        global const ClsEmitter* emitters, global const uint* triangle_emitter,
                        global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
                        global const float* normals, global const uint* triangles,
-                       global const uint* triangle_material)
+                       global const uint* triangle_material, const ClsTextures* textures)
 {
     float3 L = (float3)(0.0f), beta = (float3)(1.0f);
-    ClsMaterial material = materials[x.material];
+    ClsMaterial material = cls_vertex_material(materials, textures, &x);
     const ClsMaterial* m = &material;
     const uint light_count = p->directional_count + p->point_count + p->spot_count;
     for (uint bounce = 0; bounce < p->max_bounces; ++bounce) {
@@ -213,7 +230,7 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
         float3 Ng_front;
         const ClsTriangle hit_triangle = cls_hit_triangle(tris, hit);
         cls_surface_at(&hit_triangle, b1, b2, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
-        const ClsMaterial next = materials[x.material];
+        const ClsMaterial next = cls_vertex_material(materials, textures, &x);
 
 #if CLS_HAS_EMISSION
         const uint emitter = triangle_emitter[hit_triangle.id];
@@ -330,14 +347,22 @@ kernel void path_trace(const ClsTraceParams params,
                        global const float* restrict normals,
                        global const uint* restrict triangles,
                        global const uint* restrict triangle_material,
+                       /* the G-buffer's triangle and barycentrics, and the scene's textures */
+                       global const uint* restrict triangle, global const float* restrict b1,
+                       global const float* restrict b2, global const float* restrict texcoords,
+                       global const ClsTexture* restrict texture_list, global const float4* restrict texels,
                        global float4* restrict sum, global float4* restrict sum_compensation,
                        global float4* restrict squares, global float4* restrict squares_compensation)
 {
     const uint work = get_global_id(0);
     if (work >= params.count) return;
     const uint i = live[work];
+    const ClsTextures textures = {triangles, texcoords, texture_list, texels};
 #if !CLS_CAMERA_RAYS
     ClsVertex first;
+    first.triangle = triangle[i];
+    first.b1 = b1[i];
+    first.b2 = b2[i];
     first.P = (float3)(px[i], py[i], pz[i]);
     first.Ng = (float3)(gx[i], gy[i], gz[i]);
     float length;
@@ -366,7 +391,8 @@ kernel void path_trace(const ClsTraceParams params,
         float3 L = (float3)(materials[first.material].e_r, materials[first.material].e_g, materials[first.material].e_b);
 #endif
         L = cls_saturate(L + cls_path(&params, pixel[i], s, first, V, materials, lights, emitters,
-                                          triangle_emitter, nodes, tris, normals, triangles, triangle_material));
+                                          triangle_emitter, nodes, tris, normals, triangles, triangle_material,
+                                          &textures));
         /* Every product above saturates at FLT_MAX, so L is finite and non-negative; a NaN
          * from anything unforeseen counts as black, never as NaN. */
         if (!all(isfinite(L))) L = (float3)(0.0f);

@@ -4,8 +4,9 @@
 # leak, sanitizer report, uncaught exception other than InputError, or broken promise.
 #   scripts/fuzz.sh [SECONDS]      (default 60; scripts/test.sh runs it)
 # The seed corpus: the scenes in scenes/ (up to 128 KiB) and every .gltf/.glb the loader's
-# tests write (malformed and valid; tests/support/temp_dir.cpp copies them when
-# CLSHADE_SAVE_SCENES_TO is set). New inputs accumulate in build-fuzz/corpus between runs;
+# tests (scene_loader_test, texture_loading_test) write (malformed and valid;
+# tests/support/temp_dir.cpp copies them when CLSHADE_SAVE_SCENES_TO is set). New inputs
+# accumulate in build-fuzz/corpus between runs;
 # a failing input is saved in build-fuzz/crashes/ (replay: build-fuzz/fuzz/scene_loader_fuzzer FILE).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,8 +26,9 @@ rm -rf "$seeds"
 mkdir -p "$seeds" "$out/corpus" "$out/crashes"
 find scenes -name '*.gltf' -size -128k -exec cp {} "$seeds/" \;
 if [ -f build/CMakeCache.txt ]; then
-  cmake --build build -j"$(nproc)" --target scene_loader_test >/dev/null
+  cmake --build build -j"$(nproc)" --target scene_loader_test texture_loading_test >/dev/null
   CLSHADE_SAVE_SCENES_TO="$PWD/$seeds" build/tests/scene_loader_test >/dev/null
+  CLSHADE_SAVE_SCENES_TO="$PWD/$seeds" build/tests/texture_loading_test >/dev/null
 fi
 echo "fuzz: $(ls "$seeds" | wc -l) seed files; fuzzing the loader for ${seconds} s"
 

@@ -31,9 +31,12 @@ class GltfBuilder:
         self.doc["accessors"].append(a)
         return len(self.doc["accessors"]) - 1
 
-    def material(self, name, base_colour, extras=None, double_sided=False):
+    def material(self, name, base_colour, extras=None, double_sided=False, texture=None, metallic=0.0,
+                 roughness=0.5):
         m = {"name": name, "pbrMetallicRoughness": {"baseColorFactor": list(base_colour) + [1.0],
-                                                    "metallicFactor": 0.0, "roughnessFactor": 0.5}}
+                                                    "metallicFactor": metallic, "roughnessFactor": roughness}}
+        if texture is not None:
+            m["pbrMetallicRoughness"]["baseColorTexture"] = {"index": texture}
         if extras:
             m["extras"] = extras
         if double_sided:
@@ -41,7 +44,16 @@ class GltfBuilder:
         self.doc["materials"].append(m)
         return len(self.doc["materials"]) - 1
 
-    def mesh(self, name, positions, normals, indices, material):
+    def texture(self, png, wrap_s=10497, wrap_t=10497, mag_filter=9729):
+        """A texture of PNG bytes (embedded as a data: URI) with its own sampler; its index."""
+        self.doc.setdefault("images", []).append(
+            {"uri": "data:image/png;base64," + base64.b64encode(png).decode("ascii")})
+        self.doc.setdefault("samplers", []).append({"wrapS": wrap_s, "wrapT": wrap_t, "magFilter": mag_filter})
+        self.doc.setdefault("textures", []).append(
+            {"source": len(self.doc["images"]) - 1, "sampler": len(self.doc["samplers"]) - 1})
+        return len(self.doc["textures"]) - 1
+
+    def mesh(self, name, positions, normals, indices, material, texcoords=None):
         pos = b"".join(struct.pack("<3f", *p) for p in positions)
         nrm = b"".join(struct.pack("<3f", *n) for n in normals)
         idx = b"".join(struct.pack("<I", i) for i in indices)
@@ -50,8 +62,12 @@ class GltfBuilder:
         p_acc = self._accessor(self._view(pos, 34962), 5126, len(positions), "VEC3", lo, hi)
         n_acc = self._accessor(self._view(nrm, 34962), 5126, len(normals), "VEC3")
         i_acc = self._accessor(self._view(idx, 34963), 5125, len(indices), "SCALAR")
+        attributes = {"POSITION": p_acc, "NORMAL": n_acc}
+        if texcoords is not None:
+            uv = b"".join(struct.pack("<2f", *t) for t in texcoords)
+            attributes["TEXCOORD_0"] = self._accessor(self._view(uv, 34962), 5126, len(texcoords), "VEC2")
         self.doc["meshes"].append({"name": name, "primitives": [{
-            "attributes": {"POSITION": p_acc, "NORMAL": n_acc}, "indices": i_acc, "material": material}]})
+            "attributes": attributes, "indices": i_acc, "material": material}]})
         return self.node({"name": name, "mesh": len(self.doc["meshes"]) - 1})
 
     def node(self, node):

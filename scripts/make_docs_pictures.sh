@@ -16,6 +16,9 @@ $clshade render -o $img/default.png --width 960 --height 540
 # Shadow rays through the BVH (--shadows).
 $clshade render --shadows -o $img/default_shadows.png --width 640 --height 360
 
+# Base colour textures (scripts/make_textured_scene.py): each wrap mode and filter, direct pass.
+$clshade render scenes/textured.gltf -o $img/textured.png --width 640 --height 360
+
 # The three models of the source text on the default scene.
 for model in lambert phong blinn-phong; do
   $clshade render --model $model -o "$tmp/$model.png" --width 480 --height 270

@@ -322,8 +322,8 @@ TEST(Cli, SceneWithoutLightsGetsADefaultLightAndAWarning) {
 }
 
 // A quad in front of the automatic camera with a 2 x 2 texture, red | green over blue | white,
-// sampled NEAREST: the direct pass shows the four colours in the four quarters; the path
-// tracer says it does not sample textures.
+// sampled NEAREST: the direct pass and the path tracer show the four colours in the four
+// quarters; per-vertex shading says it does not sample textures.
 TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
     test::TempDir dir;
     const std::vector<uint8_t> texels = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
@@ -372,10 +372,27 @@ TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
     EXPECT_EQ(pixel(0.6, 0.4), glm::vec3(0, 1, 0));
     EXPECT_EQ(pixel(0.4, 0.6), glm::vec3(0, 0, 1));
     EXPECT_EQ(pixel(0.6, 0.6), glm::vec3(1, 1, 1));
-    r = run_clshade("render " + quoted(scene) + " --width 16 --height 16 --method path --spp 1 -o " +
-                    quoted(dir / "path.exr"));
+    // The path tracer's G-buffer first hits under a uniform environment: each quarter's colour
+    // again (a texel of 0 reflects nothing), with no warning.
+    r = run_clshade("render " + quoted(scene) + " --width 64 --height 64 --method path --model lambert --spp 4 --filter none "
+                    "--environment 1 -o " + quoted(dir / "path.exr"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("textures"), std::string::npos) << r.output;
+    const Image path = read_image(dir / "path.exr");
+    auto path_pixel = [&](double fx, double fy) {
+        const size_t at = (size_t(fy * 64) * 64 + size_t(fx * 64)) * 4;
+        return glm::vec3(path.rgba[at], path.rgba[at + 1], path.rgba[at + 2]);
+    };
+    EXPECT_GT(path_pixel(0.4, 0.4).r, 0.1f);
+    EXPECT_EQ(path_pixel(0.4, 0.4).g, 0.0f);
+    EXPECT_EQ(path_pixel(0.6, 0.4).r, 0.0f);
+    EXPECT_GT(path_pixel(0.6, 0.4).g, 0.1f);
+    EXPECT_EQ(path_pixel(0.4, 0.6).r, 0.0f);
+    EXPECT_GT(path_pixel(0.4, 0.6).b, 0.1f);
+    r = run_clshade("render " + quoted(scene) + " --width 16 --height 16 --shading vertex --ambient 1 -o " +
+                    quoted(dir / "vertex.exr"));
     EXPECT_EQ(r.status, 0) << r.output;
-    EXPECT_NE(r.output.find("the path tracer does not sample textures yet"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("per-vertex shading does not sample textures"), std::string::npos) << r.output;
 }
 
 // Parts of a frame's samples (render --sample-range) merge into the frame one process

@@ -54,13 +54,22 @@ class PathTrace : public testing::TestWithParam<Param> {};
 // the viewer in the same direction from every point).
 enum class Projection { Perspective, Orthographic };
 void PrintTo(Projection v, std::ostream* out) { *out << (v == Projection::Perspective ? "perspective" : "orthographic"); }
-using ExactParam = std::tuple<test::TestDevice, LightingModel, SamplerKind, FirstHit, BvhLayout, Projection>;
+// The scene's materials as they are, or with base colour textures (test::add_random_textures).
+enum class Texturing { None, BaseColour };
+void PrintTo(Texturing v, std::ostream* out) { *out << (v == Texturing::None ? "untextured" : "textured"); }
+using ExactParam =
+    std::tuple<test::TestDevice, LightingModel, SamplerKind, FirstHit, BvhLayout, Projection, Texturing>;
 class PathTraceSampleExact : public testing::TestWithParam<ExactParam> {};
 
 TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
-    const auto& [device, model, sampler, first_hit, layout, projection] = GetParam();
+    const auto& [device, model, sampler, first_hit, layout, projection, texturing] = GetParam();
     ComputeContext compute(all_devices().at(device.index));
     Scene scene = stochastic_test_scene(3);
+    // Texels a few pixels wide: where a texel is a fraction of a pixel (uv_scale 1 here), the
+    // float camera ray's hit and the double one's, apart by rounding, land on different texels
+    // often enough to be a whole sample apart in 2.5 % of pixels (aliasing, which the direct
+    // pass's test bounds pixel by pixel instead: texture_shading_test.cpp).
+    if (texturing == Texturing::BaseColour) test::add_random_textures(scene, 23, 0.1f);
     if (projection == Projection::Orthographic) {
         scene.camera.orthographic = true;
         scene.camera.ymag = 3.5f;  // about what the perspective camera sees at the spheres
@@ -204,10 +213,11 @@ std::string param_name(const testing::TestParamInfo<Param>& info) {
 }
 
 std::string exact_param_name(const testing::TestParamInfo<ExactParam>& info) {
-    const auto& [device, model, sampler, first_hit, layout, projection] = info.param;
+    const auto& [device, model, sampler, first_hit, layout, projection, texturing] = info.param;
     std::string name = param_name({{device, model}, info.index}) + "_" + to_string(sampler) +
                        (first_hit == FirstHit::PixelCentre ? "_pixel_centre" : "_camera_rays") + "_" +
-                       to_string(layout) + (projection == Projection::Orthographic ? "_orthographic" : "");
+                       to_string(layout) + (projection == Projection::Orthographic ? "_orthographic" : "") +
+                       (texturing == Texturing::BaseColour ? "_textured" : "");
     for (auto& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
@@ -219,20 +229,31 @@ INSTANTIATE_TEST_SUITE_P(AllDevices, PathTraceSampleExact,
                                                           LightingModel::BlinnPhong),
                                           testing::Values(SamplerKind::Independent, SamplerKind::Sobol),
                                           testing::Values(FirstHit::PixelCentre, FirstHit::FilteredCameraRay),
-                                          testing::Values(BvhLayout::Wide), testing::Values(Projection::Perspective)),
+                                          testing::Values(BvhLayout::Wide), testing::Values(Projection::Perspective),
+                                          testing::Values(Texturing::None)),
                          exact_param_name);
 // An orthographic camera: its parallel camera rays, and its viewer direction at every vertex.
 INSTANTIATE_TEST_SUITE_P(Orthographic, PathTraceSampleExact,
                          testing::Combine(testing::ValuesIn(test::test_devices()), testing::Values(LightingModel::BlinnPhong),
                                           testing::Values(SamplerKind::Sobol),
                                           testing::Values(FirstHit::PixelCentre, FirstHit::FilteredCameraRay),
-                                          testing::Values(BvhLayout::Wide), testing::Values(Projection::Orthographic)),
+                                          testing::Values(BvhLayout::Wide), testing::Values(Projection::Orthographic),
+                                          testing::Values(Texturing::None)),
                          exact_param_name);
 // The binary BVH, still selectable (--bvh binary), on the case that traces the most rays.
 INSTANTIATE_TEST_SUITE_P(BinaryBvh, PathTraceSampleExact,
                          testing::Combine(testing::ValuesIn(test::test_devices()), testing::Values(LightingModel::BlinnPhong),
                                           testing::Values(SamplerKind::Sobol), testing::Values(FirstHit::FilteredCameraRay),
-                                          testing::Values(BvhLayout::Binary), testing::Values(Projection::Perspective)),
+                                          testing::Values(BvhLayout::Binary), testing::Values(Projection::Perspective),
+                                          testing::Values(Texturing::None)),
+                         exact_param_name);
+// Base colour textures at every vertex of a path: the G-buffer's first hit and the traced ones.
+INSTANTIATE_TEST_SUITE_P(Textured, PathTraceSampleExact,
+                         testing::Combine(testing::ValuesIn(test::test_devices()), testing::Values(LightingModel::BlinnPhong),
+                                          testing::Values(SamplerKind::Sobol),
+                                          testing::Values(FirstHit::PixelCentre, FirstHit::FilteredCameraRay),
+                                          testing::Values(BvhLayout::Wide), testing::Values(Projection::Perspective),
+                                          testing::Values(Texturing::BaseColour)),
                          exact_param_name);
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, PathTrace,

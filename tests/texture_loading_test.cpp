@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -186,6 +187,18 @@ TEST(TextureLoading, ExtrasCoefficientsReplaceTheTexture) {
     EXPECT_EQ(s.materials[0].base_color_texture, -1);
     EXPECT_EQ(s.materials[0].ks_base, glm::vec3(0.0f));
     EXPECT_TRUE(s.textures.empty());
+}
+
+// The shipped demo (scripts/make_textured_scene.py): its three textures, one per sampler
+// setting, all decoded, nothing to warn about.
+TEST(TextureLoading, ShippedTexturedSceneLoadsEveryTexture) {
+    const Scene s = load_scene(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/textured.gltf");
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    ASSERT_EQ(s.textures.size(), 3u);
+    EXPECT_EQ(s.textures[0].filter, TextureFilter::Nearest);  // the checkerboard
+    EXPECT_EQ(s.textures[1].wrap_s, TextureWrap::ClampToEdge);  // the gradient
+    EXPECT_EQ(s.textures[2].wrap_s, TextureWrap::MirroredRepeat);  // the stripes
+    for (const Material& m : s.materials) EXPECT_GE(m.base_color_texture, 0) << m.name;
 }
 
 }  // namespace

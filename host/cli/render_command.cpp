@@ -323,10 +323,10 @@ void run_render(const RenderOptions& options) {
                       << ": the path tracer has no ambient term; the scene's ambient light is ignored "
                          "(uniform light from everywhere is --environment)\n";
         light_if_unlit(scene, lit_options, leader);
-        if (leader && !scene.textures.empty() && options.view == "lit" && (path || options.shading == "vertex"))
-            std::cerr << "clshade: warning: " << scene_name(options) << ": "
-                      << (path ? "the path tracer" : "per-vertex shading")
-                      << " does not sample textures yet; textured materials use their base colour factor alone\n";
+        if (leader && !scene.textures.empty() && options.view == "lit" && !path && options.shading == "vertex")
+            std::cerr << "clshade: warning: " << scene_name(options)
+                      << ": per-vertex shading does not sample textures; textured materials use their base colour "
+                         "factor alone (--shading fragment samples them)\n";
 
         const std::vector<cl::Device> devices =
             several_devices ? choose_devices(options.device) : std::vector<cl::Device>{choose_device(options.device)};

@@ -111,6 +111,13 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     for (const auto& t : scene.triangles) indices.insert(indices.end(), {t.x, t.y, t.z});
     triangles_ = compute.upload(indices);
     triangle_material_ = compute.upload(scene.triangle_material);
+    const PackedTextures textures = pack_textures(scene.textures);
+    textures_ = compute.upload(textures.textures);
+    texels_ = compute.upload(textures.texels);
+    std::vector<float> uv;
+    for (const glm::vec2& t : scene.texcoords) uv.insert(uv.end(), {t.x, t.y});
+    if (uv.empty()) uv = {0.0f, 0.0f};
+    texcoords_ = compute.upload(uv);
 
     const size_t bytes = std::max<size_t>(slots, 1) * sizeof(cl_float4);
     for (cl::Buffer* b : {&sum_, &sum_compensation_, &squares_, &squares_compensation_}) {
@@ -133,7 +140,8 @@ void PathTracer::build() {
                                     &gbuffer_.ny, &gbuffer_.nz, &gbuffer_.gx, &gbuffer_.gy, &gbuffer_.gz,
                                     &gbuffer_.material, &filter_, &materials_, &lights_, &emitters_,
                                     &triangle_emitter_, &nodes_, &triangles_bvh_, &normals_, &triangles_,
-                                    &triangle_material_, &sum_, &sum_compensation_, &squares_,
+                                    &triangle_material_, &gbuffer_.triangle, &gbuffer_.b1, &gbuffer_.b2,
+                                    &texcoords_, &textures_, &texels_, &sum_, &sum_compensation_, &squares_,
                                     &squares_compensation_});
     });
 }

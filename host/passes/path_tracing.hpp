@@ -65,7 +65,7 @@ private:
     bool orthographic_ = false;  // the camera's: built with CLS_ORTHOGRAPHIC
     ClsTraceParams params_{};
     cl::Buffer pixel_, live_, filter_, materials_, lights_, emitters_, triangle_emitter_, nodes_, triangles_bvh_,
-        normals_, triangles_, triangle_material_;
+        normals_, triangles_, triangle_material_, texcoords_, textures_, texels_;
     cl::Buffer sum_, sum_compensation_, squares_, squares_compensation_;
     cl::Kernel kernel_;
     PixelStatistics statistics_;       // pixel list and counts always current; sums when read

@@ -95,6 +95,13 @@ glm::dvec2 reference_texcoord(const Scene& scene, uint32_t triangle, double b1, 
            glm::dvec2(scene.texcoords[v.z]) * b2;
 }
 
+Material material_at(const Scene& scene, uint32_t material, uint32_t triangle, double b1, double b2) {
+    const Material& m = scene.materials[material];
+    if (m.base_color_texture < 0) return m;
+    const Texture& t = scene.textures[size_t(m.base_color_texture)];
+    return textured_material(scene, m, dvec3(sample_texture(t, reference_texcoord(scene, triangle, b1, b2))));
+}
+
 ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s, dvec3 P, dvec3 N_in, dvec3 G_in,
                                   const Viewer& viewer, const Material& m, const Bvh* bvh) {
     if (s.shadows && !bvh) throw RuntimeError("reference shadows need the scene's BVH");

@@ -50,6 +50,10 @@ Material textured_material(const Scene& scene, const Material& m, glm::dvec3 tex
 // A fragment's texture coordinates in double, from its G-buffer triangle and barycentrics.
 glm::dvec2 reference_texcoord(const Scene& scene, uint32_t triangle, double b1, double b2);
 
+// scene.materials[material] as the surface at barycentrics (b1, b2) of `triangle` sees it:
+// textured there, if it has a texture (what the path reference uses at every vertex).
+Material material_at(const Scene& scene, uint32_t material, uint32_t triangle, double b1, double b2);
+
 struct ReferenceFrame {
     Image image;                     // what the kernel should produce
     std::vector<float> error_scale;  // per pixel, the largest ShadedPoint::error_scale channel

@@ -88,6 +88,8 @@ Ray ray_from(dvec3 origin, dvec3 direction, double tmax) {
 struct Vertex {
     dvec3 P, N, Ng;
     uint32_t material;
+    uint32_t triangle;  // where on which triangle, for its texture
+    double b1, b2;
 };
 
 // The surface a ray along `dir` hit: normals turned to the side it arrives from.
@@ -103,7 +105,8 @@ Vertex surface_at(const Scene& scene, const ReferenceHit& hit, dvec3 dir, bool& 
     if (!front) Ng = -Ng, N = -N;
     double length;
     if (!ref::normalize(N, N, length)) N = Ng;
-    return {v0 + hit.b1 * (v1 - v0) + hit.b2 * (v2 - v0), N, Ng, scene.triangle_material[hit.triangle]};
+    return {v0 + hit.b1 * (v1 - v0) + hit.b2 * (v2 - v0), N, Ng, scene.triangle_material[hit.triangle], hit.triangle,
+            hit.b1, hit.b2};
 }
 
 dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V) {
@@ -112,7 +115,7 @@ dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V)
     const uint32_t seed = c.settings.seed;
     dvec3 L(0.0), beta(1.0);
     for (uint32_t bounce = 0; bounce < c.settings.bounces; ++bounce) {
-        const Material& m = scene.materials[x.material];
+        const Material m = material_at(scene, x.material, x.triangle, x.b1, x.b2);
         const auto rb = sample4(c.settings.sampler, seed, pixel, sample, bounce, block_bsdf);
         const double p_spec = specular_weight(c, m);
         const dvec3 origin(offset_ray_origin(glm::vec3(x.P), glm::vec3(x.Ng)));
@@ -213,7 +216,8 @@ Sample finite(Sample s) {
 
 // A sample from the G-buffer's pixel-centre first hit (which faces the camera).
 Sample gbuffer_sample(const Context& c, const Viewer& viewer, const GBuffer& g, size_t i, uint32_t sample) {
-    Vertex first{{g.px[i], g.py[i], g.pz[i]}, {}, {g.gx[i], g.gy[i], g.gz[i]}, g.material[i]};
+    Vertex first{{g.px[i], g.py[i], g.pz[i]}, {}, {g.gx[i], g.gy[i], g.gz[i]}, g.material[i], g.triangle[i],
+                 g.b1[i], g.b2[i]};
     double length;
     if (!ref::normalize({g.nx[i], g.ny[i], g.nz[i]}, first.N, length)) first.N = first.Ng;
     dvec3 V = viewer.to_viewer;

@@ -36,6 +36,47 @@ Scene lighting_test_scene() {
     return s;
 }
 
+namespace {
+
+// Random texels in [0, 1], one in eight exactly 0 (black patches are where a wrong weight
+// shows most), on a texture of an awkward size.
+Texture random_texture(std::mt19937& rng, uint32_t width, uint32_t height, TextureWrap s, TextureWrap t,
+                       TextureFilter filter) {
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    Texture tex;
+    tex.width = width;
+    tex.height = height;
+    for (uint32_t i = 0; i < width * height; ++i) {
+        const bool black = unit(rng) < 0.125f;
+        tex.texels.push_back(black ? glm::vec4(0, 0, 0, 1) : glm::vec4(unit(rng), unit(rng), unit(rng), 1));
+    }
+    tex.wrap_s = s;
+    tex.wrap_t = t;
+    tex.filter = filter;
+    return tex;
+}
+
+}  // namespace
+
+void add_random_textures(Scene& s, uint32_t seed, float uv_scale) {
+    s.texcoords.clear();
+    for (const glm::vec3& p : s.positions)
+        s.texcoords.push_back(uv_scale * glm::vec2(0.61f * p.x + 0.37f * p.z + 0.29f, -0.83f * p.y + 0.45f * p.z + 1.7f));
+    std::mt19937 rng(seed);
+    s.textures = {
+        random_texture(rng, 7, 5, TextureWrap::Repeat, TextureWrap::Repeat, TextureFilter::Linear),
+        random_texture(rng, 4, 9, TextureWrap::MirroredRepeat, TextureWrap::ClampToEdge, TextureFilter::Linear),
+        random_texture(rng, 3, 3, TextureWrap::ClampToEdge, TextureWrap::MirroredRepeat, TextureFilter::Nearest),
+        random_texture(rng, 16, 16, TextureWrap::Repeat, TextureWrap::MirroredRepeat, TextureFilter::Linear),
+    };
+    s.materials[0].base_color_texture = 0;
+    s.materials[2].base_color_texture = 1;
+    s.materials[3].base_color_texture = 2;
+    s.materials[5].base_color_texture = 3;
+    s.materials[6].base_color_texture = 0;
+    s.materials[2].ks_base = s.materials[2].ks * 0.5f;
+}
+
 std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kinds) {
     std::vector<LightType> allowed;
     if (kinds & Directional) allowed.push_back(LightType::Directional);
