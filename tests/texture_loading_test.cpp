@@ -32,7 +32,8 @@ double srgb_decoded(int code) {  // IEC 61966-2-1, by hand
 // One triangle with TEXCOORD_0 and material 0 = `material`; `image` is the images[0] entry
 // (its bytes in a data: URI, a bufferView or a file), `sampler` samplers[0] if not null.
 // Binary data goes into the buffer; `image_bytes` for a bufferView image are appended to it.
-std::string textured_scene(json material, json image, json sampler = nullptr, const std::string& image_bytes = "") {
+std::string textured_scene(json material, json image, json sampler = nullptr,
+                           const std::string& image_bytes = "") {
     std::string bin;
     const float positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     const float uvs[] = {0, 0, 1, 0, 0, 1};
@@ -46,13 +47,19 @@ std::string textured_scene(json material, json image, json sampler = nullptr, co
     }
     json doc = {
         {"asset", {{"version", "2.0"}}},
-        {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
+        {"buffers",
+         {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
         {"bufferViews", views},
         {"accessors",
-         {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}},
+         {{{"bufferView", 0},
+           {"componentType", 5126},
+           {"count", 3},
+           {"type", "VEC3"},
+           {"min", {0, 0, 0}},
            {"max", {1, 1, 0}}},
           {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}}}},
-        {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"material", 0}}}}}}},
+        {"meshes",
+         {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"material", 0}}}}}}},
         {"nodes", {{{"mesh", 0}}}},
         {"scenes", {{{"nodes", {0}}}}},
         {"scene", 0},
@@ -89,15 +96,16 @@ void expect_test_image(const Texture& t) {
     for (int k = 0; k < 2; ++k) {
         for (int c = 0; c < 3; ++c)
             EXPECT_NEAR(t.texels[size_t(k)][c], srgb_decoded(kCodes[size_t(4 * k + c)]), kDecodeTolerance);
-        EXPECT_NEAR(t.texels[size_t(k)][3], kCodes[size_t(4 * k + 3)] / 255.0, kDecodeTolerance);  // alpha is linear
+        EXPECT_NEAR(t.texels[size_t(k)][3], kCodes[size_t(4 * k + 3)] / 255.0,
+                    kDecodeTolerance);  // alpha is linear
     }
 }
 
 TEST(TextureLoading, DataUriPngDecodedFromSrgbWithItsSampler) {
     test::TempDir dir;
     const json sampler = {{"wrapS", 33071}, {"wrapT", 33648}, {"magFilter", 9728}};
-    const Scene s = load_scene(
-        dir.write("t.gltf", textured_scene(textured_material(), data_uri_image(png_bytes(2, 1, kCodes)), sampler)));
+    const Scene s = load_scene(dir.write(
+        "t.gltf", textured_scene(textured_material(), data_uri_image(png_bytes(2, 1, kCodes)), sampler)));
     ASSERT_EQ(s.textures.size(), 1u);
     expect_test_image(s.textures[0]);
     EXPECT_EQ(s.textures[0].wrap_s, TextureWrap::ClampToEdge);
@@ -113,8 +121,8 @@ TEST(TextureLoading, DataUriPngDecodedFromSrgbWithItsSampler) {
 
 TEST(TextureLoading, DefaultSamplerRepeatsAndBlends) {
     test::TempDir dir;
-    const Scene s =
-        load_scene(dir.write("t.gltf", textured_scene(textured_material(), data_uri_image(png_bytes(2, 1, kCodes)))));
+    const Scene s = load_scene(
+        dir.write("t.gltf", textured_scene(textured_material(), data_uri_image(png_bytes(2, 1, kCodes)))));
     ASSERT_EQ(s.textures.size(), 1u);
     EXPECT_EQ(s.textures[0].wrap_s, TextureWrap::Repeat);
     EXPECT_EQ(s.textures[0].wrap_t, TextureWrap::Repeat);
@@ -125,11 +133,13 @@ TEST(TextureLoading, PngFromABufferViewAndFromAFile) {
     test::TempDir dir;
     const std::string png = png_bytes(2, 1, kCodes);
     const Scene from_view = load_scene(dir.write(
-        "v.gltf", textured_scene(textured_material(), {{"bufferView", 2}, {"mimeType", "image/png"}}, nullptr, png)));
+        "v.gltf",
+        textured_scene(textured_material(), {{"bufferView", 2}, {"mimeType", "image/png"}}, nullptr, png)));
     ASSERT_EQ(from_view.textures.size(), 1u);
     expect_test_image(from_view.textures[0]);
     dir.write("paint.png", png);
-    const Scene from_file = load_scene(dir.write("f.gltf", textured_scene(textured_material(), {{"uri", "paint.png"}})));
+    const Scene from_file =
+        load_scene(dir.write("f.gltf", textured_scene(textured_material(), {{"uri", "paint.png"}})));
     ASSERT_EQ(from_file.textures.size(), 1u);
     expect_test_image(from_file.textures[0]);
 }
@@ -137,9 +147,10 @@ TEST(TextureLoading, PngFromABufferViewAndFromAFile) {
 // The metal's share of ks follows the texture; the dielectric F0 does not.
 TEST(TextureLoading, MetallicShareOfSpecularIsKept) {
     test::TempDir dir;
-    const Scene s = load_scene(dir.write(
-        "t.gltf", textured_scene(textured_material({{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}}, {"metallicFactor", 0.5}}),
-                                 data_uri_image(png_bytes(2, 1, kCodes)))));
+    const Scene s = load_scene(
+        dir.write("t.gltf", textured_scene(textured_material({{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}},
+                                                              {"metallicFactor", 0.5}}),
+                                           data_uri_image(png_bytes(2, 1, kCodes)))));
     const Material& m = s.materials[0];
     EXPECT_EQ(m.ks_base, glm::vec3(0.25f, 0.125f, 0.5f));  // base * metallic, exact
     EXPECT_EQ(m.kd, glm::vec3(0.25f, 0.125f, 0.5f));       // base * (1 - metallic)
@@ -161,7 +172,8 @@ TEST(TextureLoading, UnusableTexturesWarnAndLeaveTheFactor) {
         {"JPEG", textured_material(), data_uri_image(jpeg, "image/jpeg"), "is not a PNG"},
         {"truncated PNG", textured_material(), data_uri_image(cut), "is not a readable PNG"},
         {"second texcoord set",
-         {{"name", "painted"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"texCoord", 1}}}}}},
+         {{"name", "painted"},
+          {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"texCoord", 1}}}}}},
          data_uri_image(png_bytes(2, 1, kCodes)),
          "TEXCOORD_1, which is not read yet"},
     };
@@ -195,8 +207,8 @@ TEST(TextureLoading, ShippedTexturedSceneLoadsEveryTexture) {
     const Scene s = load_scene(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/textured.gltf");
     EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
     ASSERT_EQ(s.textures.size(), 3u);
-    EXPECT_EQ(s.textures[0].filter, TextureFilter::Nearest);  // the checkerboard
-    EXPECT_EQ(s.textures[1].wrap_s, TextureWrap::ClampToEdge);  // the gradient
+    EXPECT_EQ(s.textures[0].filter, TextureFilter::Nearest);       // the checkerboard
+    EXPECT_EQ(s.textures[1].wrap_s, TextureWrap::ClampToEdge);     // the gradient
     EXPECT_EQ(s.textures[2].wrap_s, TextureWrap::MirroredRepeat);  // the stripes
     for (const Material& m : s.materials) EXPECT_GE(m.base_color_texture, 0) << m.name;
 }

@@ -2,9 +2,9 @@
 // against the double reference on every device, for each wrap mode and filter, on
 // coordinates far outside [0, 1] and on high-contrast texels; and the texture's colour
 // multiplying the material as Material::base_color_texture says.
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "passes/direct_lighting.hpp"
 #include "reference/direct_lighting_reference.hpp"
@@ -49,8 +49,8 @@ TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
             // outside the bound almost everywhere the ground is.
             Scene plain = s;
             for (Material& m : plain.materials) m.base_color_texture = -1;
-            const test::LightingComparison untextured =
-                test::compare_lighting(reference_direct_lighting(plain, s.camera, g, settings).image, reference);
+            const test::LightingComparison untextured = test::compare_lighting(
+                reference_direct_lighting(plain, s.camera, g, settings).image, reference);
             EXPECT_GT(untextured.over_tolerance, c.values / 8) << untextured.describe();
         }
 }

@@ -1,8 +1,8 @@
 // Texture sampling's definition (host/scene/texture.hpp), against values worked out by hand:
 // the wrap of each mode, the bilinear weights, nearest texels, large coordinates.
-#include <gtest/gtest.h>
-
 #include "scene/texture.hpp"
+
+#include <gtest/gtest.h>
 
 namespace clshade {
 namespace {
@@ -15,7 +15,8 @@ Texture ramp(TextureWrap s = TextureWrap::Repeat, TextureWrap t = TextureWrap::R
     tex.width = 4;
     tex.height = 2;
     for (uint32_t y = 0; y < tex.height; ++y)
-        for (uint32_t x = 0; x < tex.width; ++x) tex.texels.push_back({float(x), float(y), float(10 * x + y), 1.0f});
+        for (uint32_t x = 0; x < tex.width; ++x)
+            tex.texels.push_back({float(x), float(y), float(10 * x + y), 1.0f});
     tex.wrap_s = s;
     tex.wrap_t = t;
     tex.filter = filter;

@@ -57,8 +57,8 @@ std::vector<ClsMaterial> pack_materials(const std::vector<Material>& materials) 
 PackedTextures pack_textures(const std::vector<Texture>& textures) {
     PackedTextures packed;
     for (const Texture& t : textures) {
-        packed.textures.push_back({t.width, t.height, uint32_t(t.wrap_s), uint32_t(t.wrap_t), uint32_t(t.filter),
-                                   uint32_t(packed.texels.size())});
+        packed.textures.push_back({t.width, t.height, uint32_t(t.wrap_s), uint32_t(t.wrap_t),
+                                   uint32_t(t.filter), uint32_t(packed.texels.size())});
         for (const glm::vec4& c : t.texels) packed.texels.push_back({{c.r, c.g, c.b, c.a}});
     }
     // Never empty, so both can always be uploaded (a scene without textures binds them unused).

@@ -44,16 +44,19 @@ dvec3 texel_change_bound(const Scene& scene, const Texture& t, uint32_t triangle
         largest_u = std::max(largest_u, std::fabs(double(scene.texcoords[v[k]].x)));
         largest_v = std::max(largest_v, std::fabs(double(scene.texcoords[v[k]].y)));
     }
-    const double ex = coordinate_error_texels(largest_u, t.width), ey = coordinate_error_texels(largest_v, t.height);
+    const double ex = coordinate_error_texels(largest_u, t.width),
+                 ey = coordinate_error_texels(largest_v, t.height);
     // The texels around the sample point: a 3 x 3 neighbourhood covers the 2 x 2 of a bilinear
     // sample and of the sample moved by up to a texel either way.
-    const double ru = reduce_texture_coordinate(uv.x, t.wrap_s), rv = reduce_texture_coordinate(uv.y, t.wrap_t);
+    const double ru = reduce_texture_coordinate(uv.x, t.wrap_s),
+                 rv = reduce_texture_coordinate(uv.y, t.wrap_t);
     const double x = ru * t.width - 0.5, y = rv * t.height - 0.5;
     const auto cx = int64_t(std::floor(x)), cy = int64_t(std::floor(y));
     dvec3 along_x(0.0), along_y(0.0);
     for (int64_t j = cy - 1; j <= cy + 2; ++j)
         for (int64_t i = cx - 1; i <= cx + 2; ++i) {
-            const dvec3 here(t.texel(wrap_texel_index(i, t.width, t.wrap_s), wrap_texel_index(j, t.height, t.wrap_t)));
+            const dvec3 here(
+                t.texel(wrap_texel_index(i, t.width, t.wrap_s), wrap_texel_index(j, t.height, t.wrap_t)));
             const dvec3 right(
                 t.texel(wrap_texel_index(i + 1, t.width, t.wrap_s), wrap_texel_index(j, t.height, t.wrap_t)));
             const dvec3 below(
@@ -64,7 +67,8 @@ dvec3 texel_change_bound(const Scene& scene, const Texture& t, uint32_t triangle
     if (t.filter == TextureFilter::Nearest) {
         // A coordinate within the error of a texel edge may land on either side.
         const double px = ru * t.width, py = rv * t.height;
-        const bool near_x = std::fabs(px - std::round(px)) <= ex, near_y = std::fabs(py - std::round(py)) <= ey;
+        const bool near_x = std::fabs(px - std::round(px)) <= ex,
+                   near_y = std::fabs(py - std::round(py)) <= ey;
         return (near_x ? along_x : dvec3(0.0)) + (near_y ? along_y : dvec3(0.0));
     }
     return along_x * ex + along_y * ey;
@@ -76,7 +80,8 @@ Viewer viewer_of(const Camera& camera) {
     Viewer v;
     v.eye = dvec3(camera.position);
     v.orthographic = camera.orthographic;
-    v.to_viewer = glm::normalize(dvec3(glm::inverse(glm::dmat4(camera.view))[2]));  // camera +z in world space
+    v.to_viewer =
+        glm::normalize(dvec3(glm::inverse(glm::dmat4(camera.view))[2]));  // camera +z in world space
     return v;
 }
 
@@ -102,8 +107,8 @@ Material material_at(const Scene& scene, uint32_t material, uint32_t triangle, d
     return textured_material(scene, m, dvec3(sample_texture(t, reference_texcoord(scene, triangle, b1, b2))));
 }
 
-ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s, dvec3 P, dvec3 N_in, dvec3 G_in,
-                                  const Viewer& viewer, const Material& m, const Bvh* bvh) {
+ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s, dvec3 P, dvec3 N_in,
+                                  dvec3 G_in, const Viewer& viewer, const Material& m, const Bvh* bvh) {
     if (s.shadows && !bvh) throw RuntimeError("reference shadows need the scene's BVH");
     ShadedPoint out;
     out.colour = clamp_finite(dvec3(m.emission) + dvec3(m.ka) * dvec3(scene.ambient));
@@ -168,7 +173,8 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
             ShadedPoint c;
             if (s.shading == Shading::Fragment) {
                 const Material& m = scene.materials[g.material[i]];
-                const dvec3 P{g.px[i], g.py[i], g.pz[i]}, N{g.nx[i], g.ny[i], g.nz[i]}, G{g.gx[i], g.gy[i], g.gz[i]};
+                const dvec3 P{g.px[i], g.py[i], g.pz[i]}, N{g.nx[i], g.ny[i], g.nz[i]},
+                    G{g.gx[i], g.gy[i], g.gz[i]};
                 if (m.base_color_texture < 0) {
                     c = reference_shade_point(scene, s, P, N, G, viewer, m, bvh);
                 } else {
@@ -179,15 +185,17 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                     // The colour grows with every texel channel: its rise at t + dt bounds
                     // what a float kernel's coordinate error can do.
                     const dvec3 dt = texel_change_bound(scene, tex, g.triangle[i], uv);
-                    const ShadedPoint moved =
-                        reference_shade_point(scene, s, P, N, G, viewer, textured_material(scene, m, t + dt), bvh);
+                    const ShadedPoint moved = reference_shade_point(scene, s, P, N, G, viewer,
+                                                                    textured_material(scene, m, t + dt), bvh);
                     const dvec3 rise = moved.colour - c.colour;
-                    frame.texture_error[g.pixel[i]] = float(std::fmin(std::max({rise.x, rise.y, rise.z}), float_max));
+                    frame.texture_error[g.pixel[i]] =
+                        float(std::fmin(std::max({rise.x, rise.y, rise.z}), float_max));
                 }
             } else {
                 const glm::uvec3 tri = scene.triangles[g.triangle[i]];
                 const dvec3 p0(scene.positions[tri.x]);
-                const dvec3 winding = glm::cross(dvec3(scene.positions[tri.y]) - p0, dvec3(scene.positions[tri.z]) - p0);
+                const dvec3 winding =
+                    glm::cross(dvec3(scene.positions[tri.y]) - p0, dvec3(scene.positions[tri.z]) - p0);
                 const bool seen_from_behind = glm::dot(winding, dvec3(g.gx[i], g.gy[i], g.gz[i])) < 0;
                 const auto& colours = seen_from_behind ? back : front;
                 // Each weight clamped at 0, as the kernel does: no negative colour.

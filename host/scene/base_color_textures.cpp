@@ -54,11 +54,13 @@ private:
         const std::string what = "texture " + std::to_string(index) + " (" + user + "'s baseColorTexture)";
         if (tex.source < 0) return refuse(what + " has no PNG or JPEG source (an extension's image format)");
         const tinygltf::Image& image = model_.images[size_t(tex.source)];
-        const std::string image_what = "image " + std::to_string(tex.source) +
-                                       (image.uri.empty() || image.uri.rfind("data:", 0) == 0 ? "" : " '" + image.uri + "'");
+        const std::string image_what =
+            "image " + std::to_string(tex.source) +
+            (image.uri.empty() || image.uri.rfind("data:", 0) == 0 ? "" : " '" + image.uri + "'");
         if (image.image.empty()) return refuse(what + ": " + image_what + " could not be read");
         if (!is_png(image.image))
-            return refuse(what + ": " + image_what + " is not a PNG (JPEG and other formats are not decoded yet)");
+            return refuse(what + ": " + image_what +
+                          " is not a PNG (JPEG and other formats are not decoded yet)");
         Rgba8Image rgba;
         std::string error;
         if (!decode_png(image.image, kMaxTexturePixels, rgba, error))

@@ -11,7 +11,8 @@ bool is_png(const std::vector<unsigned char>& bytes) {
     return bytes.size() >= 8 && std::memcmp(bytes.data(), signature, 8) == 0;
 }
 
-bool decode_png(const std::vector<unsigned char>& bytes, uint64_t max_pixels, Rgba8Image& out, std::string& error) {
+bool decode_png(const std::vector<unsigned char>& bytes, uint64_t max_pixels, Rgba8Image& out,
+                std::string& error) {
     png_image image;
     std::memset(&image, 0, sizeof image);
     image.version = PNG_IMAGE_VERSION;

@@ -18,6 +18,7 @@ bool is_png(const std::vector<unsigned char>& bytes);
 
 // Decodes `bytes`; on failure returns false with `error` saying why. An image of more than
 // `max_pixels` pixels is refused before anything is allocated for it.
-bool decode_png(const std::vector<unsigned char>& bytes, uint64_t max_pixels, Rgba8Image& out, std::string& error);
+bool decode_png(const std::vector<unsigned char>& bytes, uint64_t max_pixels, Rgba8Image& out,
+                std::string& error);
 
 }  // namespace clshade

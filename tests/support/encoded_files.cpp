@@ -13,8 +13,7 @@ std::string base64(const std::string& in) {
     std::size_t i = 0;
     for (; i + 2 < in.size(); i += 3) {
         const auto n = (static_cast<unsigned char>(in[i]) << 16) |
-                       (static_cast<unsigned char>(in[i + 1]) << 8) |
-                       static_cast<unsigned char>(in[i + 2]);
+                       (static_cast<unsigned char>(in[i + 1]) << 8) | static_cast<unsigned char>(in[i + 2]);
         out += table[(n >> 18) & 63];
         out += table[(n >> 12) & 63];
         out += table[(n >> 6) & 63];
@@ -26,8 +25,8 @@ std::string base64(const std::string& in) {
         out += table[(n >> 12) & 63];
         out += "==";
     } else if (i + 2 == in.size()) {
-        const auto n = (static_cast<unsigned char>(in[i]) << 16) |
-                       (static_cast<unsigned char>(in[i + 1]) << 8);
+        const auto n =
+            (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8);
         out += table[(n >> 18) & 63];
         out += table[(n >> 12) & 63];
         out += table[(n >> 6) & 63];

@@ -61,12 +61,15 @@ Texture random_texture(std::mt19937& rng, uint32_t width, uint32_t height, Textu
 void add_random_textures(Scene& s, uint32_t seed, float uv_scale) {
     s.texcoords.clear();
     for (const glm::vec3& p : s.positions)
-        s.texcoords.push_back(uv_scale * glm::vec2(0.61f * p.x + 0.37f * p.z + 0.29f, -0.83f * p.y + 0.45f * p.z + 1.7f));
+        s.texcoords.push_back(
+            uv_scale * glm::vec2(0.61f * p.x + 0.37f * p.z + 0.29f, -0.83f * p.y + 0.45f * p.z + 1.7f));
     std::mt19937 rng(seed);
     s.textures = {
         random_texture(rng, 7, 5, TextureWrap::Repeat, TextureWrap::Repeat, TextureFilter::Linear),
-        random_texture(rng, 4, 9, TextureWrap::MirroredRepeat, TextureWrap::ClampToEdge, TextureFilter::Linear),
-        random_texture(rng, 3, 3, TextureWrap::ClampToEdge, TextureWrap::MirroredRepeat, TextureFilter::Nearest),
+        random_texture(rng, 4, 9, TextureWrap::MirroredRepeat, TextureWrap::ClampToEdge,
+                       TextureFilter::Linear),
+        random_texture(rng, 3, 3, TextureWrap::ClampToEdge, TextureWrap::MirroredRepeat,
+                       TextureFilter::Nearest),
         random_texture(rng, 16, 16, TextureWrap::Repeat, TextureWrap::MirroredRepeat, TextureFilter::Linear),
     };
     s.materials[0].base_color_texture = 0;
