@@ -77,34 +77,26 @@ typedef struct ClsMaterial8 {
     float8 ns;
 } ClsMaterial8;
 
+/* One field of eight materials in lanes: through pointers into global memory, or from
+ * copies in private memory (the fragment kernel's textured materials). */
 #define CLS_GATHER8(m, field) \
     (float8)(m[0]->field, m[1]->field, m[2]->field, m[3]->field, m[4]->field, m[5]->field, m[6]->field, m[7]->field)
-
-inline ClsMaterial8 cls8_materials(global const ClsMaterial* m[8])
-{
-    ClsMaterial8 out;
-    out.ka = cls8(CLS_GATHER8(m, ka_r), CLS_GATHER8(m, ka_g), CLS_GATHER8(m, ka_b));
-    out.kd = cls8(CLS_GATHER8(m, kd_r), CLS_GATHER8(m, kd_g), CLS_GATHER8(m, kd_b));
-    out.ks = cls8(CLS_GATHER8(m, ks_r), CLS_GATHER8(m, ks_g), CLS_GATHER8(m, ks_b));
-    out.e = cls8(CLS_GATHER8(m, e_r), CLS_GATHER8(m, e_g), CLS_GATHER8(m, e_b));
-    out.ns = CLS_GATHER8(m, ns);
-    return out;
-}
-
-/* The same from materials in private memory (textured per lane). */
 #define CLS_GATHER8_PRIVATE(m, field) \
     (float8)(m[0].field, m[1].field, m[2].field, m[3].field, m[4].field, m[5].field, m[6].field, m[7].field)
 
-inline ClsMaterial8 cls8_private_materials(const ClsMaterial m[8])
-{
-    ClsMaterial8 out;
-    out.ka = cls8(CLS_GATHER8_PRIVATE(m, ka_r), CLS_GATHER8_PRIVATE(m, ka_g), CLS_GATHER8_PRIVATE(m, ka_b));
-    out.kd = cls8(CLS_GATHER8_PRIVATE(m, kd_r), CLS_GATHER8_PRIVATE(m, kd_g), CLS_GATHER8_PRIVATE(m, kd_b));
-    out.ks = cls8(CLS_GATHER8_PRIVATE(m, ks_r), CLS_GATHER8_PRIVATE(m, ks_g), CLS_GATHER8_PRIVATE(m, ks_b));
-    out.e = cls8(CLS_GATHER8_PRIVATE(m, e_r), CLS_GATHER8_PRIVATE(m, e_g), CLS_GATHER8_PRIVATE(m, e_b));
-    out.ns = CLS_GATHER8_PRIVATE(m, ns);
-    return out;
-}
+/* The ClsMaterial8 of eight materials m, each field gathered by GATHER(m, field). */
+#define CLS_MATERIAL8(m, GATHER)                                                           \
+    (ClsMaterial8)                                                                         \
+    {                                                                                      \
+        cls8(GATHER(m, ka_r), GATHER(m, ka_g), GATHER(m, ka_b)),                           \
+            cls8(GATHER(m, kd_r), GATHER(m, kd_g), GATHER(m, kd_b)),                       \
+            cls8(GATHER(m, ks_r), GATHER(m, ks_g), GATHER(m, ks_b)),                       \
+            cls8(GATHER(m, e_r), GATHER(m, e_g), GATHER(m, e_b)), GATHER(m, ns)            \
+    }
+
+inline ClsMaterial8 cls8_materials(global const ClsMaterial* m[8]) { return CLS_MATERIAL8(m, CLS_GATHER8); }
+
+inline ClsMaterial8 cls8_private_materials(const ClsMaterial m[8]) { return CLS_MATERIAL8(m, CLS_GATHER8_PRIVATE); }
 
 /* cls_light_at for one light (uniform across lanes) at the lanes' points. */
 inline int8 cls8_light_at(global const ClsLight* light, ClsVec8 P, ClsVec8* L, ClsVec8* E)

@@ -13,12 +13,14 @@ if ! command -v clang++ >/dev/null; then
   exit 1
 fi
 # Host-only suites run whole; kernel suites run one test per pass.
-host_tests=(scene_loader_test raster_test image_test cli_test bvh_test pixel_filter_test sampler_test)
+host_tests=(scene_loader_test raster_test image_test cli_test bvh_test pixel_filter_test sampler_test texture_test
+            texture_loading_test)
 declare -A kernel_tests=(
   [direct_lighting_test]='*WholeFrameMatchesReference*'
   [gbuffer_view_test]='*MatchesReferenceForNormalsAndDepth*'
   [antialiased_direct_test]='*AntialiasedDirectReference.MatchesReference*'
-  [path_trace_test]='*MatchesReferenceSampleForSample*blinn_phong_sobol_camera_rays_wide'
+  [path_trace_test]='*MatchesReferenceSampleForSample*blinn_phong_sobol_camera_rays_wide:*camera_rays_wide_textured'
+  [texture_shading_test]='*MatchesTheReferenceForEveryModel*'
   [ray_trace_test]='*ClosestHitMatchesReferenceOnLightingScene*'
   [saturation_test]='*'
 )

@@ -361,28 +361,27 @@ TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
                          "--default-light none -o " + quoted(dir / "out.exr"));
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output.find("textures"), std::string::npos) << r.output;
-    const Image image = read_image(dir / "out.exr");
-    // Ambient 1 and k_a = k_d = the texel (linear 1 or 0): each quarter's centre is its colour.
-    auto pixel = [&](double fx, double fy) {
+    // The colour at (fx, fy) of a 64 x 64 image, as fractions of its width and height.
+    auto pixel = [](const Image& image, double fx, double fy) {
         const size_t at = (size_t(fy * 64) * 64 + size_t(fx * 64)) * 4;
         return glm::vec3(image.rgba[at], image.rgba[at + 1], image.rgba[at + 2]);
     };
+    const Image direct = read_image(dir / "out.exr");
+    // Ambient 1 and k_a = k_d = the texel (linear 1 or 0): each quarter's centre is its colour.
     // The quad fills the middle of the frame; sample well inside each quarter of it.
-    EXPECT_EQ(pixel(0.4, 0.4), glm::vec3(1, 0, 0));
-    EXPECT_EQ(pixel(0.6, 0.4), glm::vec3(0, 1, 0));
-    EXPECT_EQ(pixel(0.4, 0.6), glm::vec3(0, 0, 1));
-    EXPECT_EQ(pixel(0.6, 0.6), glm::vec3(1, 1, 1));
+    EXPECT_EQ(pixel(direct, 0.4, 0.4), glm::vec3(1, 0, 0));
+    EXPECT_EQ(pixel(direct, 0.6, 0.4), glm::vec3(0, 1, 0));
+    EXPECT_EQ(pixel(direct, 0.4, 0.6), glm::vec3(0, 0, 1));
+    EXPECT_EQ(pixel(direct, 0.6, 0.6), glm::vec3(1, 1, 1));
     // The path tracer's G-buffer first hits under a uniform environment: each quarter's colour
     // again (a texel of 0 reflects nothing), with no warning.
-    r = run_clshade("render " + quoted(scene) + " --width 64 --height 64 --method path --model lambert --spp 4 --filter none "
+    r = run_clshade("render " + quoted(scene) +
+                    " --width 64 --height 64 --method path --model lambert --spp 4 --filter none "
                     "--environment 1 -o " + quoted(dir / "path.exr"));
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output.find("textures"), std::string::npos) << r.output;
     const Image path = read_image(dir / "path.exr");
-    auto path_pixel = [&](double fx, double fy) {
-        const size_t at = (size_t(fy * 64) * 64 + size_t(fx * 64)) * 4;
-        return glm::vec3(path.rgba[at], path.rgba[at + 1], path.rgba[at + 2]);
-    };
+    const auto path_pixel = [&](double fx, double fy) { return pixel(path, fx, fy); };
     EXPECT_GT(path_pixel(0.4, 0.4).r, 0.1f);
     EXPECT_EQ(path_pixel(0.4, 0.4).g, 0.0f);
     EXPECT_EQ(path_pixel(0.6, 0.4).r, 0.0f);

@@ -63,11 +63,12 @@ std::string textured_scene(json material, json image, json sampler = nullptr,
         {"nodes", {{{"mesh", 0}}}},
         {"scenes", {{{"nodes", {0}}}}},
         {"scene", 0},
-        {"materials", {material}},
-        {"images", {image}},
-        {"textures", {sampler.is_null() ? json{{"source", 0}} : json{{"source", 0}, {"sampler", 0}}}},
+        {"materials", json::array({material})},
+        {"images", json::array({image})},
+        {"textures",
+         json::array({sampler.is_null() ? json{{"source", 0}} : json{{"source", 0}, {"sampler", 0}}})},
     };
-    if (!sampler.is_null()) doc["samplers"] = {sampler};
+    if (!sampler.is_null()) doc["samplers"] = json::array({sampler});
     return doc.dump();
 }
 
