@@ -42,7 +42,10 @@ for t in "${host_tests[@]}"; do
 done
 for t in "${!kernel_tests[@]}"; do
   echo "sanitize: $t (${kernel_tests[$t]})"
-  if ! "$out/tests/$t" --gtest_list_tests --gtest_filter="${kernel_tests[$t]}" | grep -q '^  '; then
+  # The listing is read whole before grep looks at it: `grep -q` stops at its first match, and
+  # a test binary still writing then dies of SIGPIPE, which pipefail reports as a failure.
+  listed=$("$out/tests/$t" --gtest_list_tests --gtest_filter="${kernel_tests[$t]}") || listed=""
+  if ! grep -q '^  ' <<<"$listed"; then
     echo "sanitize: the filter selects no test of $t" >&2
     failed+=("$t")
     continue
