@@ -18,4 +18,4 @@ get_target_property(CLSHADE_TINYGLTF_INCLUDES TinyGLTF::TinyGLTF INTERFACE_INCLU
 if(CLSHADE_TINYGLTF_INCLUDES)
   target_include_directories(scene_loader_fuzzer SYSTEM PRIVATE ${CLSHADE_TINYGLTF_INCLUDES})
 endif()
-target_link_libraries(scene_loader_fuzzer PRIVATE glm::glm PNG::PNG)
+target_link_libraries(scene_loader_fuzzer PRIVATE glm::glm PNG::PNG JPEG::JPEG)

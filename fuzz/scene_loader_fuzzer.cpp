@@ -45,8 +45,10 @@ void check_promises(const Scene& s) {
             m.ns < 0)
             broken("finite material coefficients");
     for (const auto& m : s.materials)
-        if (m.base_color_texture >= 0 && size_t(m.base_color_texture) >= s.textures.size())
-            broken("texture indices within the textures");
+        for (int texture : {m.base_color_texture, m.emissive_texture, m.occlusion_texture, m.metallic_roughness_texture})
+            if (texture >= 0 && size_t(texture) >= s.textures.size()) broken("texture indices within the textures");
+    for (const auto& m : s.materials)
+        if (!(m.occlusion_strength >= 0 && m.occlusion_strength <= 1)) broken("occlusion strength in [0, 1]");
     for (const auto& t : s.textures) {
         if (t.width == 0 || t.height == 0 || t.texels.size() != size_t(t.width) * t.height)
             broken("one texel per pixel of a non-empty texture");

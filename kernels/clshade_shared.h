@@ -78,7 +78,23 @@ typedef struct ClsMaterial {
      * (CLS_NO_TEXTURE: none): kd t, ka t and ks + ksb (t - 1) (host/scene/scene.hpp). */
     cls_u32 base_texture;
     cls_f32 ksb_r, ksb_g, ksb_b;
+    cls_u32 emissive_texture;  /* its texel multiplies the emission (e_r, e_g, e_b) */
+    cls_u32 occlusion_texture; /* its red channel ao: ka (1 + occlusion_strength (ao - 1)) */
+    cls_f32 occlusion_strength;
+    /* metallic_roughness_texture (texel t): metal = metallic t.z, rough = roughness t.y,
+     * base = (base_r, base_g, base_b) times the base colour texel; then kd = ka = base
+     * (1 - metal), ks = f0 (1 - metal) + base metal, ns = CLS_ROUGHNESS_TO_NS(rough). */
+    cls_u32 metallic_roughness_texture;
+    cls_f32 base_r, base_g, base_b;
+    cls_f32 metallic, roughness;
+    cls_f32 f0_r, f0_g, f0_b;
 } ClsMaterial;
+
+/* The specular exponent glTF roughness r in [0, 1] maps to (host/scene/materials.cpp):
+ * with a = r^2, max(2 / a^2 - 2, CLS_MIN_DERIVED_NS), and CLS_MAX_DERIVED_NS where a^2 is at
+ * most 2 / (CLS_MAX_DERIVED_NS + 2). */
+#define CLS_MIN_DERIVED_NS 1.0f
+#define CLS_MAX_DERIVED_NS 1e6f
 
 typedef struct ClsShadeParams {
     cls_u32 count;             /* work-items: covered pixels or vertices */
@@ -162,6 +178,8 @@ typedef struct ClsEmitter {
     cls_f32 pick;             /* probability of choosing this emitter */
     cls_f32 cdf;              /* sum of `pick` over this and the emitters before it */
     cls_u32 two_sided;        /* emits from the back too (double-sided material) */
+    cls_u32 triangle;         /* the scene's triangle, for an emissive texture (CLS_HAS_TEXTURES) */
+    cls_u32 material;         /* its material */
 } ClsEmitter;
 #define CLS_NO_EMITTER 0xffffffffu
 
@@ -233,6 +251,18 @@ typedef struct ClsTraceParams {
     X(ClsMaterial, ksb_r, 14)          \
     X(ClsMaterial, ksb_g, 15)          \
     X(ClsMaterial, ksb_b, 16)          \
+    X(ClsMaterial, emissive_texture, 17) \
+    X(ClsMaterial, occlusion_texture, 18) \
+    X(ClsMaterial, occlusion_strength, 19) \
+    X(ClsMaterial, metallic_roughness_texture, 20) \
+    X(ClsMaterial, base_r, 21)         \
+    X(ClsMaterial, base_g, 22)         \
+    X(ClsMaterial, base_b, 23)         \
+    X(ClsMaterial, metallic, 24)       \
+    X(ClsMaterial, roughness, 25)      \
+    X(ClsMaterial, f0_r, 26)           \
+    X(ClsMaterial, f0_g, 27)           \
+    X(ClsMaterial, f0_b, 28)           \
     X(ClsTexture, width, 0)            \
     X(ClsTexture, height, 1)           \
     X(ClsTexture, wrap_s, 2)           \
@@ -304,6 +334,8 @@ typedef struct ClsTraceParams {
     X(ClsEmitter, pick, 13)            \
     X(ClsEmitter, cdf, 14)             \
     X(ClsEmitter, two_sided, 15)       \
+    X(ClsEmitter, triangle, 16)        \
+    X(ClsEmitter, material, 17)        \
     X(ClsTraceParams, count, 0)        \
     X(ClsTraceParams, seed, 1)         \
     X(ClsTraceParams, sample_begin, 2) \
@@ -338,8 +370,8 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, forward_z, 31)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 17) S(ClsTexture, 6) S(ClsShadeParams, 13) \
-    S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 16) \
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 29) S(ClsTexture, 6) S(ClsShadeParams, 13) \
+    S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 18) \
     S(ClsTraceParams, 32)
 
 #endif /* CLSHADE_SHARED_H */

@@ -114,6 +114,20 @@ inline ClsMaterial cls_vertex_material(global const ClsMaterial* materials, cons
     return m;
 }
 
+/* The radiance material `mi` emits at barycentrics (b1, b2) of triangle `tri`: its emission,
+ * times its emissive texture there if it has one. */
+inline float3 cls_emission_at(global const ClsMaterial* materials, const ClsTextures* textures, uint mi,
+                              uint tri, float b1, float b2)
+{
+    global const ClsMaterial* m = &materials[mi];
+    const float3 le = (float3)(m->e_r, m->e_g, m->e_b);
+#if CLS_HAS_TEXTURES
+    return cls_textured_emission(textures, m, le, tri, b1, b2);
+#else
+    return le;
+#endif
+}
+
 /* Solid-angle pdf of light sampling the emitter `e` in direction wi at distance t, with
  * cos_l the cosine at the emitter. */
 inline float cls_light_pdf(global const ClsEmitter* e, float t, float cos_l)
@@ -205,7 +219,11 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
                         const float pdf_b = cls_bsdf_pdf(x.N, V, wi, p_spec, m->ns);
                         const float w = cls_power_heuristic(pdf_l, pdf_b);
                         /* saturated step by step: FLT_MAX * 0 is 0, Inf * 0 would be NaN */
-                        const float3 f_le = cls_saturate(cls_saturate(beta * fcos) * (float3)(e->le_r, e->le_g, e->le_b));
+                        float3 le = (float3)(e->le_r, e->le_g, e->le_b);
+#if CLS_HAS_TEXTURES
+                        le = cls_textured_emission(textures, &materials[e->material], le, e->triangle, b.x, b.y);
+#endif
+                        const float3 f_le = cls_saturate(cls_saturate(beta * fcos) * le);
                         L = cls_saturate(L + f_le * (pdf_l > 0.0f ? w / pdf_l : 0.0f));
                     }
                 }
@@ -281,7 +299,7 @@ inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global
                              global const float* normals, global const uint* triangles,
                              global const uint* triangle_material, global const ClsMaterial* materials,
                              global const ClsEmitter* emitters, global const uint* triangle_emitter,
-                             ClsVertex* x, float3* V, float3* Le)
+                             const ClsTextures* textures, ClsVertex* x, float3* V, float3* Le)
 {
     const float4 u = cls_sample4(p->seed, pixel, s, 0u, CLS_BLOCK_CAMERA);
     const float sx = (float)(pixel % p->width) + 0.5f + cls_filter_offset(filter, p->filter_knots, u.x);
@@ -314,8 +332,8 @@ inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global
     *Le = (float3)(0.0f);
 #if CLS_HAS_EMISSION
     const uint emitter = triangle_emitter[hit_triangle.id];
-    global const ClsMaterial* m = &materials[x->material];
-    if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided)) *Le = (float3)(m->e_r, m->e_g, m->e_b);
+    if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided))
+        *Le = cls_emission_at(materials, textures, x->material, x->triangle, x->b1, x->b2);
 #endif
     return 1;
 }
@@ -372,6 +390,8 @@ kernel void path_trace(const ClsTraceParams params,
     if (!cls_view_direction(first.P, (float3)(params.eye_x, params.eye_y, params.eye_z),
                             -(float3)(params.forward_x, params.forward_y, params.forward_z), &V))
         V = first.N;
+    const float3 first_emission =
+        cls_emission_at(materials, &textures, first.material, first.triangle, first.b1, first.b2);
 #endif
 
     /* The pass's own sums are compensated too (a pass can hold hundreds of samples), and their
@@ -384,11 +404,11 @@ kernel void path_trace(const ClsTraceParams params,
         ClsVertex first;
         float3 V, L;
         if (!cls_camera_vertex(&params, pixel[i], s, filter, nodes, tris, normals, triangles, triangle_material,
-                               materials, emitters, triangle_emitter, &first, &V, &L))
+                               materials, emitters, triangle_emitter, &textures, &first, &V, &L))
             continue;  /* nothing seen: no radiance, no coverage */
 #else
         /* a G-buffer first hit faces the camera: its emission is seen */
-        float3 L = (float3)(materials[first.material].e_r, materials[first.material].e_g, materials[first.material].e_b);
+        float3 L = first_emission;
 #endif
         L = cls_saturate(L + cls_path(&params, pixel[i], s, first, V, materials, lights, emitters,
                                           triangle_emitter, nodes, tris, normals, triangles, triangle_material,

@@ -1,7 +1,8 @@
-/* Base colour textures (host/scene/texture.hpp defines the sampling in double; this is the
+/* Material textures (host/scene/texture.hpp defines the sampling in double; this is the
  * same sequence of steps in float): a G-buffer sample's texture coordinates from its
- * triangle's vertices, the texel there (nearest or bilinear, each of the four wrapped on its
- * own), and the material that texel makes. Compiled in with CLS_HAS_TEXTURES only. */
+ * triangle's vertices, the texels there (nearest or bilinear, each of the four wrapped on its
+ * own) of the material's base colour, metallic-roughness, emissive and occlusion textures,
+ * and the material they make. Compiled in with CLS_HAS_TEXTURES only. */
 #ifndef CLSHADE_TEXTURE_H
 #define CLSHADE_TEXTURE_H
 
@@ -73,11 +74,63 @@ typedef struct ClsTextures {
     global const float4* texels;
 } ClsTextures;
 
-/* *m textured at barycentrics (b1, b2) of triangle `tri`, if its material has a texture. */
+/* glTF roughness r to the specular exponent (CLS_MIN_DERIVED_NS's rule, in float). */
+inline float cls_roughness_to_ns(float r) {
+    r = clamp(r, 0.0f, 1.0f);
+    const float a2 = (r * r) * (r * r);
+    if (a2 <= 2.0f / (CLS_MAX_DERIVED_NS + 2.0f)) return CLS_MAX_DERIVED_NS;
+    return clamp(2.0f / a2 - 2.0f, CLS_MIN_DERIVED_NS, CLS_MAX_DERIVED_NS);
+}
+
+/* The material a metallic-roughness texel t makes with base colour `base` (ClsMaterial's
+ * metallic_roughness_texture rule). */
+inline void cls_apply_metallic_roughness(ClsMaterial* m, float3 base, float4 t) {
+    const float metal = m->metallic * t.z, rough = m->roughness * t.y;
+    const float3 kd = base * (1.0f - metal);
+    const float3 ks = (float3)(m->f0_r, m->f0_g, m->f0_b) * (1.0f - metal) + base * metal;
+    m->kd_r = m->ka_r = kd.x, m->kd_g = m->ka_g = kd.y, m->kd_b = m->ka_b = kd.z;
+    m->ks_r = ks.x, m->ks_g = ks.y, m->ks_b = ks.z;
+    m->ns = cls_roughness_to_ns(rough);
+}
+
+/* The emission texel t makes: e t (ClsMaterial's emissive_texture rule). */
+inline void cls_apply_emissive_texel(ClsMaterial* m, float4 t) {
+    m->e_r *= t.x, m->e_g *= t.y, m->e_b *= t.z;
+}
+
+/* The ambient reflectance the occlusion ao makes: ka (1 + strength (ao - 1)). */
+inline void cls_apply_occlusion(ClsMaterial* m, float ao) {
+    const float k = 1.0f + m->occlusion_strength * (ao - 1.0f);
+    m->ka_r *= k, m->ka_g *= k, m->ka_b *= k;
+}
+
+/* *m textured at barycentrics (b1, b2) of triangle `tri`, by each texture it has. */
 inline void cls_texture_material(const ClsTextures* x, ClsMaterial* m, uint tri, float b1, float b2) {
-    if (m->base_texture == CLS_NO_TEXTURE) return;
+    if (m->base_texture == CLS_NO_TEXTURE && m->emissive_texture == CLS_NO_TEXTURE &&
+        m->occlusion_texture == CLS_NO_TEXTURE && m->metallic_roughness_texture == CLS_NO_TEXTURE)
+        return;
     const float2 uv = cls_texcoord(x->triangles, x->texcoords, tri, b1, b2);
-    cls_apply_base_texel(m, cls_sample_texture(&x->textures[m->base_texture], x->texels, uv));
+    float4 base_texel = (float4)(1.0f);
+    if (m->base_texture != CLS_NO_TEXTURE)
+        base_texel = cls_sample_texture(&x->textures[m->base_texture], x->texels, uv);
+    if (m->metallic_roughness_texture != CLS_NO_TEXTURE)
+        cls_apply_metallic_roughness(m, (float3)(m->base_r, m->base_g, m->base_b) * base_texel.xyz,
+                                     cls_sample_texture(&x->textures[m->metallic_roughness_texture], x->texels, uv));
+    else if (m->base_texture != CLS_NO_TEXTURE)
+        cls_apply_base_texel(m, base_texel);
+    if (m->emissive_texture != CLS_NO_TEXTURE)
+        cls_apply_emissive_texel(m, cls_sample_texture(&x->textures[m->emissive_texture], x->texels, uv));
+    if (m->occlusion_texture != CLS_NO_TEXTURE)
+        cls_apply_occlusion(m, cls_sample_texture(&x->textures[m->occlusion_texture], x->texels, uv).x);
+}
+
+/* The emitted radiance `le` of an emitter's point at barycentrics (b1, b2) of triangle `tri`
+ * whose material is m: times its emissive texture's texel there, if it has one. */
+inline float3 cls_textured_emission(const ClsTextures* x, global const ClsMaterial* m, float3 le, uint tri,
+                                    float b1, float b2) {
+    if (m->emissive_texture == CLS_NO_TEXTURE) return le;
+    const float2 uv = cls_texcoord(x->triangles, x->texcoords, tri, b1, b2);
+    return le * cls_sample_texture(&x->textures[m->emissive_texture], x->texels, uv).xyz;
 }
 
 #endif /* CLSHADE_TEXTURE_H */

@@ -16,8 +16,10 @@ $clshade render -o $img/default.png --width 960 --height 540
 # Shadow rays through the BVH (--shadows).
 $clshade render --shadows -o $img/default_shadows.png --width 640 --height 360
 
-# Base colour textures (scripts/make_textured_scene.py): each wrap mode and filter, direct pass.
+# Textures (scripts/make_textured_scene.py): each wrap mode and filter, and a metallic-roughness
+# texture; the direct pass, and the path tracer (whose metals reflect the scene).
 $clshade render scenes/textured.gltf -o $img/textured.png --width 640 --height 360
+$clshade render scenes/textured.gltf --method path --spp 64 -o $img/textured_path.png --width 640 --height 360
 
 # The three models of the source text on the default scene.
 for model in lambert phong blinn-phong; do

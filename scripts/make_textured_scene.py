@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Writes scenes/textured.gltf: base colour textures, one per sampler setting clshade reads. A
 ground plane with a checkerboard repeated eight times (NEAREST), a back wall with a colour
-gradient clamped to its edges (LINEAR), and a sphere with stripes mirrored at each repeat, a
-half-metal whose highlight takes the stripes' colour too; a point and a directional light and
-a camera. The PNGs are embedded as data: URIs. Deterministic; standard library only.
+gradient clamped to its edges (LINEAR), and a sphere with stripes mirrored at each repeat
+whose metallic-roughness texture makes each stripe its own surface (a rough dielectric, a
+glossy metal, a satin metal, a glossy dielectric); a point and a directional light and a
+camera. The PNGs are embedded as data: URIs. Deterministic; standard library only.
 Usage: scripts/make_textured_scene.py [output path]
 """
 
@@ -41,6 +42,13 @@ def gradient(x, y):
 
 def stripes(x, y):
     return [(220, 60, 40), (240, 200, 60), (40, 120, 200), (250, 250, 250)][x]
+
+
+def finishes(x, y):
+    """Per stripe (G roughness, B metallic; R unused): rough dielectric, glossy metal, satin
+    metal, glossy dielectric. (In the direct pass a metal shows only its highlights: it has no
+    diffuse lobe, and no reflections without path tracing.)"""
+    return [(0, 230, 0), (0, 100, 255), (0, 160, 255), (0, 70, 0)][x]
 
 
 def quad(corner, u, v, uv_scale):
@@ -86,9 +94,12 @@ def main():
     board = g.texture(png(2, 2, checker), REPEAT, REPEAT, NEAREST)
     ramp = g.texture(png(16, 16, gradient), CLAMP, CLAMP, LINEAR)
     bands = g.texture(png(4, 1, stripes), MIRROR, REPEAT, LINEAR)
+    # The same sampler as the stripes (nearest here, so that each stripe keeps one finish).
+    finish = g.texture(png(4, 1, finishes), MIRROR, REPEAT, NEAREST)
     ground = g.material("checkerboard", (1, 1, 1), texture=board, roughness=0.8)
     wall = g.material("gradient", (1, 1, 1), texture=ramp, roughness=0.9)
-    ball = g.material("striped half-metal", (1, 1, 1), texture=bands, metallic=0.5, roughness=0.3)
+    ball = g.material("striped metals and dielectrics", (1, 1, 1), texture=bands, metallic=1.0, roughness=1.0,
+                      metallic_roughness_texture=finish)
     p, n, i, uv = quad((-4, 0, 3), (8, 0, 0), (0, 0, -8), (8, 8))
     g.mesh("ground", p, n, i, ground, uv)
     # The gradient runs from u = -0.25 to 1.25: clamped, its edge colours fill the ends.

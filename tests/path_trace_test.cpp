@@ -54,8 +54,9 @@ class PathTrace : public testing::TestWithParam<Param> {};
 // the viewer in the same direction from every point).
 enum class Projection { Perspective, Orthographic };
 void PrintTo(Projection v, std::ostream* out) { *out << (v == Projection::Perspective ? "perspective" : "orthographic"); }
-// The scene's materials as they are, or with base colour textures (test::add_random_textures).
-enum class Texturing { None, BaseColour };
+// The scene's materials as they are, or textured (test::add_random_textures, and the lamp
+// panel's emission through a texture, so that light sampling meets it).
+enum class Texturing { None, Textured };
 void PrintTo(Texturing v, std::ostream* out) { *out << (v == Texturing::None ? "untextured" : "textured"); }
 using ExactParam =
     std::tuple<test::TestDevice, LightingModel, SamplerKind, FirstHit, BvhLayout, Projection, Texturing>;
@@ -69,7 +70,10 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
     // float camera ray's hit and the double one's, apart by rounding, land on different texels
     // often enough to be a whole sample apart in 2.5 % of pixels (aliasing, which the direct
     // pass's test bounds pixel by pixel instead: texture_shading_test.cpp).
-    if (texturing == Texturing::BaseColour) test::add_random_textures(scene, 23, 0.1f);
+    if (texturing == Texturing::Textured) {
+        test::add_random_textures(scene, 23, 0.1f);
+        scene.materials.back().emissive_texture = 3;
+    }
     if (projection == Projection::Orthographic) {
         scene.camera.orthographic = true;
         scene.camera.ymag = 3.5f;  // about what the perspective camera sees at the spheres
@@ -217,7 +221,7 @@ std::string exact_param_name(const testing::TestParamInfo<ExactParam>& info) {
     std::string name = param_name({{device, model}, info.index}) + "_" + to_string(sampler) +
                        (first_hit == FirstHit::PixelCentre ? "_pixel_centre" : "_camera_rays") + "_" +
                        to_string(layout) + (projection == Projection::Orthographic ? "_orthographic" : "") +
-                       (texturing == Texturing::BaseColour ? "_textured" : "");
+                       (texturing == Texturing::Textured ? "_textured" : "");
     for (auto& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
@@ -253,7 +257,7 @@ INSTANTIATE_TEST_SUITE_P(Textured, PathTraceSampleExact,
                                           testing::Values(SamplerKind::Sobol),
                                           testing::Values(FirstHit::PixelCentre, FirstHit::FilteredCameraRay),
                                           testing::Values(BvhLayout::Wide), testing::Values(Projection::Perspective),
-                                          testing::Values(Texturing::BaseColour)),
+                                          testing::Values(Texturing::Textured)),
                          exact_param_name);
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, PathTrace,

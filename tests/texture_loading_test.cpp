@@ -1,6 +1,7 @@
-// The loader's base colour textures (host/scene/base_color_textures.cpp): PNGs from data: URIs,
-// bufferViews and files decoded from sRGB to linear, samplers read, and every texture that
-// cannot be used a warning with the material left on its factor.
+// The loader's material textures (host/scene/material_textures.cpp): PNGs and JPEGs from data:
+// URIs, bufferViews and files, colour textures decoded from sRGB to linear and occlusion
+// linearly, samplers read, and every texture that cannot be used a warning with the material
+// left on its factor.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/direct_lighting_reference.hpp"
 #include "scene/scene.hpp"
 #include "support/encoded_files.hpp"
 #include "support/temp_dir.hpp"
@@ -19,6 +21,8 @@ namespace {
 
 using nlohmann::json;
 using test::base64;
+using test::jpeg_bytes;
+using test::JpegColours;
 using test::png_bytes;
 
 // The 2 x 1 test image: sRGB codes (0, 128, 255, alpha 200) and (255, 64, 1, alpha 255).
@@ -80,6 +84,14 @@ json textured_material(json pbr_extra = json::object()) {
 
 json data_uri_image(const std::string& bytes, const std::string& mime = "image/png") {
     return {{"uri", "data:" + mime + ";base64," + base64(bytes)}};
+}
+
+// A baseline JPEG claiming to be width x height in its SOF0 segment.
+std::string with_claimed_size(std::string jpeg, uint16_t width, uint16_t height) {
+    const size_t sof = jpeg.find("\xff\xc0");
+    jpeg[sof + 5] = char(height >> 8), jpeg[sof + 6] = char(height);
+    jpeg[sof + 7] = char(width >> 8), jpeg[sof + 8] = char(width);
+    return jpeg;
 }
 
 bool warned(const Scene& s, const std::string& needle) {
@@ -165,12 +177,21 @@ TEST(TextureLoading, UnusableTexturesWarnAndLeaveTheFactor) {
         json image;
         const char* warning;
     };
-    const std::string jpeg("\xff\xd8\xff\xe0\x00\x10JFIF\x00", 11);
+    const std::string jpeg("\xff\xd8\xff\xe0\x00\x10JFIF\x00", 11);  // its header cut short
+    const std::string gif("GIF89a\x01\x00\x01\x00\x00\x00\x00;", 14);
     std::string cut = png_bytes(2, 1, kCodes);
     cut.resize(cut.size() / 2);
     const Case cases[] = {
         {"missing file", textured_material(), {{"uri", "absent.png"}}, "could not be read"},
-        {"JPEG", textured_material(), data_uri_image(jpeg, "image/jpeg"), "is not a PNG"},
+        {"truncated JPEG", textured_material(), data_uri_image(jpeg, "image/jpeg"), "is not a readable JPEG"},
+        {"CMYK JPEG", textured_material(),
+         data_uri_image(jpeg_bytes(8, 8, JpegColours::Cmyk, std::vector<uint8_t>(8 * 8 * 4, 100)), "image/jpeg"),
+         "is not a readable JPEG: Unsupported color conversion"},
+        {"GIF", textured_material(), data_uri_image(gif, "image/gif"), "is neither a PNG nor a JPEG"},
+        {"huge JPEG", textured_material(),
+         data_uri_image(with_claimed_size(jpeg_bytes(8, 8, JpegColours::Grey, std::vector<uint8_t>(64, 7)), 65000, 65000),
+                        "image/jpeg"),
+         "65000 x 65000 pixels is more than 16777216"},
         {"truncated PNG", textured_material(), data_uri_image(cut), "is not a readable PNG"},
         {"second texcoord set",
          {{"name", "painted"},
@@ -190,28 +211,156 @@ TEST(TextureLoading, UnusableTexturesWarnAndLeaveTheFactor) {
     }
 }
 
-// extras kd/ka/ks replace the base colour, texture and all.
-TEST(TextureLoading, ExtrasCoefficientsReplaceTheTexture) {
+// A JPEG's colours arrive as an RGB image's do: sRGB codes to linear, top row first (four
+// flat quadrants tell the corners apart), greyscale to equal channels, alpha 1.
+TEST(TextureLoading, JpegDecodedFromSrgb) {
+    // Quality 100 quantises each DCT coefficient by 1 and a flat 8 x 8 block has only its DC
+    // term, so what is left is libjpeg's integer RGB -> YCbCr -> RGB conversion and its
+    // fixed-point DCT, each rounding by about half a code.
+    constexpr int kJpegCodeTolerance = 2;
+    const uint8_t quadrant[4][3] = {{200, 100, 50}, {10, 240, 128}, {255, 255, 255}, {0, 30, 90}};
+    std::vector<uint8_t> rgb;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x)
+            for (int c = 0; c < 3; ++c) rgb.push_back(quadrant[(y / 8) * 2 + x / 8][c]);
+    auto expect_code = [&](float value, int code) {
+        EXPECT_GE(value, srgb_decoded(std::max(code - kJpegCodeTolerance, 0)) - kDecodeTolerance) << code;
+        EXPECT_LE(value, srgb_decoded(std::min(code + kJpegCodeTolerance, 255)) + kDecodeTolerance) << code;
+    };
+    test::TempDir dir;
+    const Scene s = load_scene(dir.write(
+        "t.gltf", textured_scene(textured_material(),
+                                 data_uri_image(jpeg_bytes(16, 16, JpegColours::Rgb, rgb), "image/jpeg"))));
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    ASSERT_EQ(s.textures.size(), 1u);
+    const Texture& t = s.textures[0];
+    ASSERT_EQ(t.width, 16u);
+    ASSERT_EQ(t.height, 16u);
+    for (uint32_t y = 0; y < 16; ++y)
+        for (uint32_t x = 0; x < 16; ++x) {
+            const glm::vec4 texel = t.texel(x, y);
+            for (int c = 0; c < 3; ++c) expect_code(texel[c], quadrant[(y / 8) * 2 + x / 8][c]);
+            EXPECT_EQ(texel.a, 1.0f);
+        }
+    const Scene grey = load_scene(dir.write(
+        "g.gltf", textured_scene(textured_material(),
+                                 data_uri_image(jpeg_bytes(8, 8, JpegColours::Grey, std::vector<uint8_t>(64, 90)),
+                                                "image/jpeg"))));
+    ASSERT_EQ(grey.textures.size(), 1u);
+    const glm::vec4 g = grey.textures[0].texel(3, 5);
+    expect_code(g.r, 90);
+    EXPECT_EQ(g.r, g.g);
+    EXPECT_EQ(g.r, g.b);
+}
+
+// Emissive textures are colour (sRGB); occlusion is data, decoded linearly (its red channel
+// used), and the same image used both ways gives two textures. An emissive texture on a
+// material that does not emit (emissiveFactor's default 0) is not decoded at all.
+TEST(TextureLoading, EmissiveAndOcclusionTextures) {
     test::TempDir dir;
     json material = textured_material();
+    material["emissiveTexture"] = {{"index", 0}};
+    material["emissiveFactor"] = {1.0, 0.5, 2.0};
+    material["occlusionTexture"] = {{"index", 0}, {"strength", 0.25}};
+    const Scene s =
+        load_scene(dir.write("t.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    ASSERT_EQ(s.textures.size(), 2u);
+    const Material& m = s.materials[0];
+    ASSERT_GE(m.emissive_texture, 0);
+    ASSERT_GE(m.occlusion_texture, 0);
+    EXPECT_EQ(m.emissive_texture, m.base_color_texture);  // both sRGB: one texture
+    EXPECT_NE(m.occlusion_texture, m.base_color_texture);
+    EXPECT_EQ(m.occlusion_strength, 0.25f);
+    expect_test_image(s.textures[size_t(m.emissive_texture)]);
+    const Texture& occlusion = s.textures[size_t(m.occlusion_texture)];
+    for (int k = 0; k < 2; ++k)
+        for (int c = 0; c < 4; ++c)
+            EXPECT_NEAR(occlusion.texels[size_t(k)][c], kCodes[size_t(4 * k + c)] / 255.0, kDecodeTolerance);
+
+    json dark = material;
+    dark.erase("emissiveFactor");
+    dark["occlusionTexture"]["strength"] = 3.0;  // beyond glTF's [0, 1]: clamped
+    const Scene d = load_scene(dir.write("d.gltf", textured_scene(dark, data_uri_image(png_bytes(2, 1, kCodes)))));
+    EXPECT_EQ(d.materials[0].emissive_texture, -1);
+    EXPECT_EQ(d.materials[0].occlusion_strength, 1.0f);
+
+    // An unusable emissive texture: a warning, and the emission is the factor's.
+    json second_set = material;
+    second_set["pbrMetallicRoughness"] = json::object();
+    second_set["emissiveTexture"]["texCoord"] = 1;
+    second_set.erase("occlusionTexture");
+    const Scene w =
+        load_scene(dir.write("w.gltf", textured_scene(second_set, data_uri_image(png_bytes(2, 1, kCodes)))));
+    EXPECT_EQ(w.materials[0].emissive_texture, -1);
+    EXPECT_TRUE(warned(w, "emissiveTexture with TEXCOORD_1")) << ::testing::PrintToString(w.warnings);
+    EXPECT_TRUE(warned(w, "its emissive factor alone")) << ::testing::PrintToString(w.warnings);
+    EXPECT_FALSE(features_of(w).textures);
+}
+
+// A metallicRoughnessTexture is data (linear). The factors it scales are kept, and a texel of
+// 1 remakes exactly the coefficients the loader made from the factors (the two rules agree).
+// extras "ns" drops it, the exponent being given.
+TEST(TextureLoading, MetallicRoughnessTexture) {
+    test::TempDir dir;
+    json material = textured_material({{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}},
+                                       {"metallicFactor", 0.3},
+                                       {"roughnessFactor", 0.6},
+                                       {"metallicRoughnessTexture", {{"index", 0}}}});
+    const Scene s =
+        load_scene(dir.write("t.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    const Material& m = s.materials[0];
+    ASSERT_GE(m.metallic_roughness_texture, 0);
+    EXPECT_NE(m.metallic_roughness_texture, m.base_color_texture);  // linear, not sRGB
+    const Texture& mr = s.textures[size_t(m.metallic_roughness_texture)];
+    EXPECT_NEAR(mr.texels[0].g, 128 / 255.0, kDecodeTolerance);
+    EXPECT_EQ(m.base_color, glm::vec3(0.5f, 0.25f, 1.0f));
+    EXPECT_EQ(m.metallic, 0.3f);
+    EXPECT_EQ(m.roughness, 0.6f);
+    for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(m.f0_dielectric[c], 0.04f);  // ((1.5 - 1) / (1.5 + 1))^2 in float
+    const Material white = textured_material(s, m, {});
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_FLOAT_EQ(white.kd[c], m.kd[c]);
+        EXPECT_FLOAT_EQ(white.ks[c], m.ks[c]);
+    }
+    EXPECT_FLOAT_EQ(white.ns, m.ns);
+
+    material["extras"] = {{"ns", 40}};
+    const Scene given =
+        load_scene(dir.write("n.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
+    EXPECT_EQ(given.materials[0].metallic_roughness_texture, -1);
+    EXPECT_EQ(given.materials[0].ns, 40.0f);
+    EXPECT_GE(given.materials[0].base_color_texture, 0);
+}
+
+// extras kd/ka/ks replace the base colour, texture and all (the metallic-roughness one too).
+TEST(TextureLoading, ExtrasCoefficientsReplaceTheTexture) {
+    test::TempDir dir;
+    json material = textured_material({{"metallicRoughnessTexture", {{"index", 0}}}});
     material["extras"] = {{"kd", {0.5, 0.5, 0.5}}};
     const Scene s =
         load_scene(dir.write("t.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
     EXPECT_EQ(s.materials[0].base_color_texture, -1);
+    EXPECT_EQ(s.materials[0].metallic_roughness_texture, -1);
     EXPECT_EQ(s.materials[0].ks_base, glm::vec3(0.0f));
     EXPECT_TRUE(s.textures.empty());
 }
 
-// The shipped demo (scripts/make_textured_scene.py): its three textures, one per sampler
-// setting, all decoded, nothing to warn about.
+// The shipped demo (scripts/make_textured_scene.py): its three base colour textures, one per
+// sampler setting, and the sphere's metallic-roughness texture, all decoded, nothing to warn
+// about.
 TEST(TextureLoading, ShippedTexturedSceneLoadsEveryTexture) {
     const Scene s = load_scene(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/textured.gltf");
     EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
-    ASSERT_EQ(s.textures.size(), 3u);
+    ASSERT_EQ(s.textures.size(), 4u);
     EXPECT_EQ(s.textures[0].filter, TextureFilter::Nearest);       // the checkerboard
     EXPECT_EQ(s.textures[1].wrap_s, TextureWrap::ClampToEdge);     // the gradient
     EXPECT_EQ(s.textures[2].wrap_s, TextureWrap::MirroredRepeat);  // the stripes
+    EXPECT_EQ(s.textures[3].filter, TextureFilter::Nearest);       // the stripes' finishes
     for (const Material& m : s.materials) EXPECT_GE(m.base_color_texture, 0) << m.name;
+    ASSERT_EQ(s.materials.size(), 3u);
+    EXPECT_EQ(s.materials[2].metallic_roughness_texture, 3);
 }
 
 }  // namespace

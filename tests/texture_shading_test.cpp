@@ -1,7 +1,7 @@
-// Base colour textures in the direct pass: the kernels' float sampling (kernels/texture.h)
+// Material textures in the direct pass: the kernels' float sampling (kernels/texture.h)
 // against the double reference on every device, for each wrap mode and filter, on
-// coordinates far outside [0, 1] and on high-contrast texels; and the texture's colour
-// multiplying the material as Material::base_color_texture says.
+// coordinates far outside [0, 1] and on high-contrast texels, with base colour, emissive and
+// occlusion textures; and the texels changing the material as Material's texture rules say.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -26,6 +26,12 @@ Scene textured_scene() {
 
 class TextureShading : public test::OnEachDevice {};
 
+// Values a texture kind must move past the bound when it is left out (of the frame's 36864).
+// The emissive sphere is a small part of the frame: leaving its texture out moves about 430
+// values, the fewest of any kind here (occlusion about 13800, metallic-roughness 740 to 1330);
+// a texture that did nothing would move none.
+constexpr size_t kSeenTextureValues = 100;
+
 TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
     const Scene s = textured_scene();
     ASSERT_TRUE(features_of(s).textures);
@@ -45,13 +51,23 @@ TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
             const test::LightingComparison c = test::compare_lighting(kernel, reference);
             EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
             EXPECT_EQ(c.non_finite, 0u) << c.describe();
-            // The texture made a difference the check could see: the untextured frame is far
-            // outside the bound almost everywhere the ground is.
+            // The textures made a difference the check could see: the untextured frame is far
+            // outside the bound almost everywhere the ground is, and each kind of texture
+            // left out alone moves some values outside it too.
             Scene plain = s;
-            for (Material& m : plain.materials) m.base_color_texture = -1;
+            for (Material& m : plain.materials)
+                m.base_color_texture = m.emissive_texture = m.occlusion_texture = m.metallic_roughness_texture = -1;
             const test::LightingComparison untextured = test::compare_lighting(
                 reference_direct_lighting(plain, s.camera, g, settings).image, reference);
             EXPECT_GT(untextured.over_tolerance, c.values / 8) << untextured.describe();
+            for (int Material::*kind : {&Material::emissive_texture, &Material::occlusion_texture,
+                                        &Material::metallic_roughness_texture}) {
+                Scene without = s;
+                for (Material& m : without.materials) m.*kind = -1;
+                const test::LightingComparison left_out = test::compare_lighting(
+                    reference_direct_lighting(without, s.camera, g, settings).image, reference);
+                EXPECT_GT(left_out.over_tolerance, kSeenTextureValues) << left_out.describe();
+            }
         }
 }
 
@@ -77,15 +93,60 @@ TEST(TextureMaterial, TheTexelMultipliesTheBaseColour) {
     Material m = phong_material({0.5f, 0.25f, 1.0f}, {0.5f, 0.5f, 0.5f}, 10.0f);
     m.base_color_texture = 0;
     m.ks_base = {0.25f, 0.25f, 0.25f};
-    const Material white = textured_material(s, m, glm::dvec3(1.0));
+    const Material white = textured_material(s, m, {});
     EXPECT_EQ(white.kd, m.kd);
     EXPECT_EQ(white.ka, m.ka);
     EXPECT_EQ(white.ks, m.ks);
-    const Material half = textured_material(s, m, glm::dvec3(0.5, 0.0, 1.0));
+    const Material half = textured_material(s, m, {.base = {0.5, 0.0, 1.0}});
     EXPECT_EQ(half.kd, glm::vec3(0.25f, 0.0f, 1.0f));
     EXPECT_EQ(half.ks, glm::vec3(0.375f, 0.25f, 0.5f));  // 0.5 + 0.25 (t - 1)
     m.base_color_texture = -1;
-    EXPECT_EQ(textured_material(s, m, glm::dvec3(0.5)).kd, m.kd);  // untextured: unchanged
+    EXPECT_EQ(textured_material(s, m, {.base = glm::dvec3(0.5)}).kd, m.kd);  // untextured: unchanged
+}
+
+// An emissive texel multiplies the emission; an occlusion ao scales ka by 1 + strength (ao - 1),
+// and neither touches the other coefficients.
+TEST(TextureMaterial, EmissiveAndOcclusionTexels) {
+    Scene s;
+    s.textures = {Texture{}, Texture{}};
+    Material m = phong_material({0.5f, 0.25f, 1.0f}, {0.5f, 0.5f, 0.5f}, 10.0f);
+    m.emission = {2.0f, 1.0f, 0.5f};
+    m.emissive_texture = 0;
+    m.occlusion_texture = 1;
+    m.occlusion_strength = 0.5f;
+    const Material t = textured_material(s, m, {.base = glm::dvec3(0.25), .emissive = {0.5, 0.0, 1.0}, .occlusion = 0.5});
+    EXPECT_EQ(t.emission, glm::vec3(1.0f, 0.0f, 0.5f));
+    EXPECT_EQ(t.ka, m.ka * 0.75f);  // 1 + 0.5 (0.5 - 1)
+    EXPECT_EQ(t.kd, m.kd);          // no base colour texture: its texel is ignored
+    EXPECT_EQ(t.ks, m.ks);
+    m.occlusion_strength = 0.0f;
+    EXPECT_EQ(textured_material(s, m, {.occlusion = 0.0}).ka, m.ka);  // strength 0: no occlusion
+    m.occlusion_strength = 1.0f;
+    EXPECT_EQ(textured_material(s, m, {.occlusion = 0.0}).ka, glm::vec3(0.0f));
+}
+
+// A metallic-roughness texel scales the metallic (blue) and roughness (green) factors and the
+// coefficients follow from them as the loader's rules make them, by hand: base (0.5, 0.25, 1)
+// times the base texel (0.5, 1, 1), metal 0.5 x 1, roughness 0.5 x 0.5.
+TEST(TextureMaterial, MetallicRoughnessTexelRemakesTheCoefficients) {
+    Scene s;
+    s.textures = {Texture{}, Texture{}};
+    Material m = phong_material({0.1f, 0.1f, 0.1f}, {0.9f, 0.9f, 0.9f}, 3.0f);  // replaced wholly
+    m.base_color_texture = 0;
+    m.metallic_roughness_texture = 1;
+    m.base_color = {0.5f, 0.25f, 1.0f};
+    m.metallic = 0.5f, m.roughness = 0.5f;
+    m.f0_dielectric = glm::vec3(0.04f);
+    const Material t = textured_material(s, m, {.base = {0.5, 1.0, 1.0}, .metallic = 1.0, .roughness = 0.5});
+    EXPECT_EQ(t.kd, glm::vec3(0.125f, 0.125f, 0.5f));  // base (1 - 0.5)
+    EXPECT_EQ(t.ka, t.kd);
+    EXPECT_FLOAT_EQ(t.ks.x, 0.145f);  // 0.04 x 0.5 + 0.25 x 0.5
+    EXPECT_FLOAT_EQ(t.ks.z, 0.52f);
+    EXPECT_EQ(t.ns, 510.0f);  // 2 / 0.25^4 - 2
+    // Roughness 0 is the smoothest exponent, 1e6; roughness 1 the broadest, 1.
+    EXPECT_EQ(textured_material(s, m, {.roughness = 0.0}).ns, 1e6f);
+    m.roughness = 1.0f;
+    EXPECT_EQ(textured_material(s, m, {.roughness = 1.0}).ns, 1.0f);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, TextureShading, testing::ValuesIn(test::test_devices()),

@@ -325,8 +325,8 @@ void run_render(const RenderOptions& options) {
         light_if_unlit(scene, lit_options, leader);
         if (leader && !scene.textures.empty() && options.view == "lit" && !path && options.shading == "vertex")
             std::cerr << "clshade: warning: " << scene_name(options)
-                      << ": per-vertex shading does not sample textures; textured materials use their base colour "
-                         "factor alone (--shading fragment samples them)\n";
+                      << ": per-vertex shading does not sample textures; textured materials use their factors "
+                         "alone (--shading fragment samples them)\n";
 
         const std::vector<cl::Device> devices =
             several_devices ? choose_devices(options.device) : std::vector<cl::Device>{choose_device(options.device)};

@@ -49,6 +49,14 @@ std::vector<ClsMaterial> pack_materials(const std::vector<Material>& materials) 
         out.e_r = m.emission.r, out.e_g = m.emission.g, out.e_b = m.emission.b;
         out.base_texture = m.base_color_texture >= 0 ? uint32_t(m.base_color_texture) : CLS_NO_TEXTURE;
         out.ksb_r = m.ks_base.r, out.ksb_g = m.ks_base.g, out.ksb_b = m.ks_base.b;
+        out.emissive_texture = m.emissive_texture >= 0 ? uint32_t(m.emissive_texture) : CLS_NO_TEXTURE;
+        out.occlusion_texture = m.occlusion_texture >= 0 ? uint32_t(m.occlusion_texture) : CLS_NO_TEXTURE;
+        out.occlusion_strength = m.occlusion_strength;
+        out.metallic_roughness_texture =
+            m.metallic_roughness_texture >= 0 ? uint32_t(m.metallic_roughness_texture) : CLS_NO_TEXTURE;
+        out.base_r = m.base_color.r, out.base_g = m.base_color.g, out.base_b = m.base_color.b;
+        out.metallic = m.metallic, out.roughness = m.roughness;
+        out.f0_r = m.f0_dielectric.r, out.f0_g = m.f0_dielectric.g, out.f0_b = m.f0_dielectric.b;
         packed.push_back(out);
     }
     return packed;

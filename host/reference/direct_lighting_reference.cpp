@@ -85,12 +85,55 @@ Viewer viewer_of(const Camera& camera) {
     return v;
 }
 
-Material textured_material(const Scene& scene, const Material& m, dvec3 t) {
-    if (m.base_color_texture < 0 || size_t(m.base_color_texture) >= scene.textures.size()) return m;
+namespace {
+
+bool has_texture(const Scene& scene, int texture) {
+    return texture >= 0 && size_t(texture) < scene.textures.size();
+}
+
+// glTF roughness to the specular exponent (the loader's rule, docs/ARCHITECTURE.md
+// "Materials"), in double: with a = r^2, max(2 / a^2 - 2, 1), and 1e6 for the smoothest.
+double exponent_of_roughness(double r) {
+    r = std::clamp(r, 0.0, 1.0);
+    const double a2 = (r * r) * (r * r), largest = CLS_MAX_DERIVED_NS;
+    if (a2 <= 2.0 / (largest + 2.0)) return largest;
+    return std::clamp(2.0 / a2 - 2.0, double(CLS_MIN_DERIVED_NS), largest);
+}
+
+}  // namespace
+
+MaterialTexels material_texels(const Scene& scene, const Material& m, glm::dvec2 uv) {
+    MaterialTexels t;
+    if (has_texture(scene, m.base_color_texture))
+        t.base = dvec3(sample_texture(scene.textures[size_t(m.base_color_texture)], uv));
+    if (has_texture(scene, m.emissive_texture))
+        t.emissive = dvec3(sample_texture(scene.textures[size_t(m.emissive_texture)], uv));
+    if (has_texture(scene, m.occlusion_texture))
+        t.occlusion = sample_texture(scene.textures[size_t(m.occlusion_texture)], uv).x;
+    if (has_texture(scene, m.metallic_roughness_texture)) {
+        const glm::dvec4 mr = sample_texture(scene.textures[size_t(m.metallic_roughness_texture)], uv);
+        t.metallic = mr.z;
+        t.roughness = mr.y;
+    }
+    return t;
+}
+
+Material textured_material(const Scene& scene, const Material& m, const MaterialTexels& t) {
     Material out = m;
-    out.kd = glm::vec3(dvec3(m.kd) * t);
-    out.ka = glm::vec3(dvec3(m.ka) * t);
-    out.ks = glm::vec3(dvec3(m.ks) + dvec3(m.ks_base) * (t - 1.0));
+    if (has_texture(scene, m.metallic_roughness_texture)) {
+        const dvec3 base = dvec3(m.base_color) * (has_texture(scene, m.base_color_texture) ? t.base : dvec3(1.0));
+        const double metal = double(m.metallic) * t.metallic;
+        out.kd = out.ka = glm::vec3(base * (1.0 - metal));
+        out.ks = glm::vec3(dvec3(m.f0_dielectric) * (1.0 - metal) + base * metal);
+        out.ns = float(exponent_of_roughness(double(m.roughness) * t.roughness));
+    } else if (has_texture(scene, m.base_color_texture)) {
+        out.kd = glm::vec3(dvec3(m.kd) * t.base);
+        out.ka = glm::vec3(dvec3(m.ka) * t.base);
+        out.ks = glm::vec3(dvec3(m.ks) + dvec3(m.ks_base) * (t.base - 1.0));
+    }
+    if (has_texture(scene, m.emissive_texture)) out.emission = glm::vec3(dvec3(m.emission) * t.emissive);
+    if (has_texture(scene, m.occlusion_texture))
+        out.ka = glm::vec3(dvec3(out.ka) * (1.0 + double(m.occlusion_strength) * (t.occlusion - 1.0)));
     return out;
 }
 
@@ -102,9 +145,8 @@ glm::dvec2 reference_texcoord(const Scene& scene, uint32_t triangle, double b1, 
 
 Material material_at(const Scene& scene, uint32_t material, uint32_t triangle, double b1, double b2) {
     const Material& m = scene.materials[material];
-    if (m.base_color_texture < 0) return m;
-    const Texture& t = scene.textures[size_t(m.base_color_texture)];
-    return textured_material(scene, m, dvec3(sample_texture(t, reference_texcoord(scene, triangle, b1, b2))));
+    if (!m.textured()) return m;
+    return textured_material(scene, m, material_texels(scene, m, reference_texcoord(scene, triangle, b1, b2)));
 }
 
 ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s, dvec3 P, dvec3 N_in,
@@ -175,21 +217,41 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                 const Material& m = scene.materials[g.material[i]];
                 const dvec3 P{g.px[i], g.py[i], g.pz[i]}, N{g.nx[i], g.ny[i], g.nz[i]},
                     G{g.gx[i], g.gy[i], g.gz[i]};
-                if (m.base_color_texture < 0) {
+                if (!m.textured()) {
                     c = reference_shade_point(scene, s, P, N, G, viewer, m, bvh);
                 } else {
-                    const Texture& tex = scene.textures[size_t(m.base_color_texture)];
                     const glm::dvec2 uv = reference_texcoord(scene, g.triangle[i], g.b1[i], g.b2[i]);
-                    const dvec3 t(sample_texture(tex, uv));
+                    const MaterialTexels t = material_texels(scene, m, uv);
                     c = reference_shade_point(scene, s, P, N, G, viewer, textured_material(scene, m, t), bvh);
-                    // The colour grows with every texel channel: its rise at t + dt bounds
-                    // what a float kernel's coordinate error can do.
-                    const dvec3 dt = texel_change_bound(scene, tex, g.triangle[i], uv);
-                    const ShadedPoint moved = reference_shade_point(scene, s, P, N, G, viewer,
-                                                                    textured_material(scene, m, t + dt), bvh);
-                    const dvec3 rise = moved.colour - c.colour;
-                    frame.texture_error[g.pixel[i]] =
-                        float(std::fmin(std::max({rise.x, rise.y, rise.z}), float_max));
+                    // What a float kernel's coordinate error can do: the colour's change with
+                    // every texel moved by its change bound. The colour grows with the base
+                    // colour, emissive and occlusion channels, so those move up; metallic and
+                    // roughness move it either way, so both signs of each are tried (the
+                    // corners of the box of texel errors, where a change linear in them is
+                    // largest).
+                    auto change = [&](int texture) {
+                        return texture >= 0 ? texel_change_bound(scene, scene.textures[size_t(texture)],
+                                                                 g.triangle[i], uv)
+                                            : dvec3(0.0);
+                    };
+                    MaterialTexels up = t;
+                    up.base += change(m.base_color_texture);
+                    up.emissive += change(m.emissive_texture);
+                    up.occlusion += change(m.occlusion_texture).x;
+                    const dvec3 mr_change = change(m.metallic_roughness_texture);
+                    double bound = 0;
+                    const int corners = m.metallic_roughness_texture >= 0 ? 4 : 1;
+                    for (int k = 0; k < corners; ++k) {
+                        MaterialTexels corner = up;
+                        corner.metallic += (k & 1 ? -1.0 : 1.0) * mr_change.z;
+                        corner.roughness += (k & 2 ? -1.0 : 1.0) * mr_change.y;
+                        const dvec3 moved =
+                            reference_shade_point(scene, s, P, N, G, viewer, textured_material(scene, m, corner), bvh)
+                                .colour;
+                        const dvec3 d = glm::abs(moved - c.colour);
+                        bound = std::max({bound, d.x, d.y, d.z});
+                    }
+                    frame.texture_error[g.pixel[i]] = float(std::fmin(bound, float_max));
                 }
             } else {
                 const glm::uvec3 tri = scene.triangles[g.triangle[i]];

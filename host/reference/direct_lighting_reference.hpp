@@ -42,10 +42,22 @@ ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& se
                                   glm::dvec3 N, glm::dvec3 G, const Viewer& viewer, const Material& material,
                                   const Bvh* bvh = nullptr);
 
-// `m` with its base colour texture's colour at (u, v) applied (Material::base_color_texture's
-// rule, the texel sampled in double, the coefficients rounded to float as every coefficient
-// is); `m` itself when it has no texture.
-Material textured_material(const Scene& scene, const Material& m, glm::dvec3 texel);
+// What a material's textures hold at one point (sampled in double), 1 for each texture it
+// lacks: the base colour and emissive texels' colours, the occlusion texel's red channel, and
+// the metallic-roughness texel's blue (metallic) and green (roughness) channels.
+struct MaterialTexels {
+    glm::dvec3 base{1.0}, emissive{1.0};
+    double occlusion = 1.0;
+    double metallic = 1.0, roughness = 1.0;
+};
+
+// The texels of m's textures at texture coordinates uv.
+MaterialTexels material_texels(const Scene& scene, const Material& m, glm::dvec2 uv);
+
+// `m` with the texels of its textures applied (Material's rules for base_color_texture,
+// metallic_roughness_texture, emissive_texture and occlusion_texture, in double, the coefficients rounded to float as
+// every coefficient is); the texels of textures m does not have are ignored.
+Material textured_material(const Scene& scene, const Material& m, const MaterialTexels& texels);
 
 // A fragment's texture coordinates in double, from its G-buffer triangle and barycentrics.
 glm::dvec2 reference_texcoord(const Scene& scene, uint32_t triangle, double b1, double b2);

@@ -109,6 +109,11 @@ Vertex surface_at(const Scene& scene, const ReferenceHit& hit, dvec3 dir, bool& 
             hit.b1, hit.b2};
 }
 
+// The radiance the surface at x emits (its material's emission, textured there).
+dvec3 emission_at(const Scene& scene, const Vertex& x) {
+    return dvec3(material_at(scene, x.material, x.triangle, x.b1, x.b2).emission);
+}
+
 dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V) {
     const Scene& scene = c.scene;
     const auto& emitters = c.trace.emitters.emitters;
@@ -152,7 +157,8 @@ dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V)
                     if (!reference_any_hit(scene, c.trace.bvh, ray_from(origin, target - origin, 1.0))) {
                         const double pdf_l = e.pick * t * t / (e.area * cos_l);
                         const double pdf_b = bsdf_pdf(c, m, x.N, V, wi, p_spec);
-                        L += beta * fc * dvec3(e.le_r, e.le_g, e.le_b) * (pdf_l / (pdf_l * pdf_l + pdf_b * pdf_b));
+                        const dvec3 le = emission_at(scene, {Q, nl, nl, e.material, e.triangle, s * (1 - rl[2]), s * rl[2]});
+                        L += beta * fc * le * (pdf_l / (pdf_l * pdf_l + pdf_b * pdf_b));
                     }
                 }
             }
@@ -185,7 +191,7 @@ dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V)
         if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided)) {
             const ClsEmitter& e = emitters[emitter];
             const double pdf_l = e.pick * hit.t * hit.t / (e.area * std::fabs(glm::dot(Ng_front, wi)));
-            L += beta * dvec3(scene.materials[x.material].emission) * (pdf_b * pdf_b / (pdf_b * pdf_b + pdf_l * pdf_l));
+            L += beta * emission_at(scene, x) * (pdf_b * pdf_b / (pdf_b * pdf_b + pdf_l * pdf_l));
         }
         if (bounce + 1 >= c.settings.russian_roulette_depth) {
             const double q = std::min(max3(beta), 0.95);
@@ -222,7 +228,7 @@ Sample gbuffer_sample(const Context& c, const Viewer& viewer, const GBuffer& g, 
     if (!ref::normalize({g.nx[i], g.ny[i], g.nz[i]}, first.N, length)) first.N = first.Ng;
     dvec3 V = viewer.to_viewer;
     if (!viewer.orthographic && !ref::normalize(viewer.eye - first.P, V, length)) V = first.N;
-    return finite({dvec3(c.scene.materials[first.material].emission) + path(c, g.pixel[i], sample, first, V), 1.0});
+    return finite({emission_at(c.scene, first) + path(c, g.pixel[i], sample, first, V), 1.0});
 }
 
 
@@ -253,7 +259,7 @@ Sample camera_sample(const Context& c, const Camera& camera, const std::vector<f
     const uint32_t emitter = c.trace.emitters.triangle_emitter[hit.triangle];
     dvec3 L(0.0);
     if (emitter != CLS_NO_EMITTER && (front || c.trace.emitters.emitters[emitter].two_sided))
-        L = dvec3(c.scene.materials[first.material].emission);
+        L = emission_at(c.scene, first);
     return finite({L + path(c, pixel, sample, first, -dir), 1.0});
 }
 

@@ -31,7 +31,7 @@ FeatureSet features_of(const Scene& scene) {
         const Material& m = scene.materials[i];
         f.specular = f.specular || m.ks != glm::vec3(0.0f);
         f.emission = f.emission || m.emission != glm::vec3(0.0f);
-        f.textures = f.textures || m.base_color_texture >= 0;
+        f.textures = f.textures || m.textured();
         f.double_sided = f.double_sided || m.double_sided;
     }
     return f;

@@ -79,10 +79,10 @@ std::vector<glm::vec3> generate_normals(const std::vector<glm::vec3>& positions,
 Material convert_material(const tinygltf::Model& model, int index, const Context& ctx,
                           std::vector<std::string>& warnings);
 
-// base_color_textures.cpp: decodes the images of the materials' baseColorTexture into
-// scene.textures and turns each Material::base_color_texture into an index there (-1, with a
-// warning in scene.warnings, where the texture cannot be used).
-void load_base_color_textures(const tinygltf::Model& model, Scene& scene);
+// material_textures.cpp: decodes the images of the materials' base colour,
+// metallic-roughness, emissive and occlusion textures into scene.textures and turns each Material texture index into an index
+// there (-1, with a warning in scene.warnings, where the texture cannot be used).
+void load_material_textures(const tinygltf::Model& model, Scene& scene);
 Material default_material();
 
 // lights.cpp: KHR_lights_punctual light `index` placed by the node's world matrix.

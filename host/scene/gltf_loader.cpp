@@ -296,12 +296,12 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
                                     " are cut out by their materials' alphaMode"
                               : std::string("no triangles to render"));
     if (!any_texcoords_) scene_.texcoords.clear();
-    gltf::load_base_color_textures(m_, scene_);
+    gltf::load_material_textures(m_, scene_);
     if (scene_.texcoords.empty() && !scene_.textures.empty()) {
-        scene_.warnings.push_back("no primitive has TEXCOORD_0, so the base colour textures cannot be placed; "
-                                  "their materials use their base colour factor alone");
+        scene_.warnings.push_back("no primitive has TEXCOORD_0, so the textures cannot be placed; "
+                                  "their materials use their factors alone");
         scene_.textures.clear();
-        for (Material& m : scene_.materials) m.base_color_texture = -1;
+        for (Material& m : scene_.materials) m.base_color_texture = m.emissive_texture = m.occlusion_texture = m.metallic_roughness_texture = -1;
     }
     if (scene_.materials.empty()) scene_.materials.push_back(gltf::default_material());
 

@@ -9,8 +9,8 @@
 //    only, no "..", no absolute paths, no other schemes;
 //  - tinygltf's file-system callbacks are replaced by ones that refuse any path whose
 //    canonical form leaves the scene's folder (this also catches symbolic links);
-//  - images are kept encoded here; only those a material uses as baseColorTexture are
-//    decoded later (base_color_textures.cpp, libpng with a pixel limit), and a broken one
+//  - images are kept encoded here; only those a material uses as a texture are decoded
+//    later (material_textures.cpp, libpng or libjpeg with a pixel limit), and a broken one
 //    is a warning, not a failure.
 #include <algorithm>
 #include <array>
@@ -297,7 +297,7 @@ bool sandbox_write(std::string* err, const std::string&, const std::vector<unsig
 }
 
 // Keeps every image's encoded bytes (from a data: URI, a bufferView or a file in the scene's
-// folder) undecoded: base_color_textures.cpp decodes the ones a material uses, with its own
+// folder) undecoded: material_textures.cpp decodes the ones a material uses, with its own
 // size limits and messages, and an unused or broken image costs nothing here.
 bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
                       const unsigned char* bytes, int size, void*) {

@@ -1,7 +1,8 @@
 // glTF PBR metallic-roughness material -> clshade::Material (Phong-style coefficients).
 //
-// Mapping (the factors; of the textures, baseColorTexture multiplies the base colour, and
-// the others are kept as indices and not sampled yet):
+// Mapping (the factors; of the textures, baseColorTexture multiplies the base colour,
+// metallicRoughnessTexture the metallic and roughness factors, emissiveTexture the emission
+// and occlusionTexture the ambient term; normalTexture is checked and not sampled yet):
 //
 //   kd       = baseColorFactor.rgb · (1 - metallic)      (alpha is ignored; a metal has no
 //                                                         diffuse lobe: glTF's BRDF mixes the
@@ -22,9 +23,18 @@
 //   emission = emissiveFactor * KHR_materials_emissive_strength.emissiveStrength (default 1)
 //   double_sided       = doubleSided
 //   base_color_texture = pbrMetallicRoughness.baseColorTexture.index (-1: none; turned into
-//                        a Scene::textures index by base_color_textures.cpp), whose colour t
+//                        a Scene::textures index by material_textures.cpp), whose colour t
 //                        multiplies baseColor: kd·t, ka·t, and ks + ks_base·(t - 1) with
 //                        ks_base = baseColorFactor.rgb · metallic (the base colour's share of ks)
+//   metallic_roughness_texture = metallicRoughnessTexture.index (linear): at each point
+//                        metallic·t.b and roughness·t.g give kd, ka, ks and ns by the rules
+//                        above, from base_color = baseColorFactor.rgb (times the base colour
+//                        texel) and f0_dielectric, which the material keeps for it
+//   emissive_texture   = emissiveTexture.index when the emission is not 0: emission·t
+//   occlusion_texture  = occlusionTexture.index: ka·(1 + strength·(ao - 1)), ao the texture's
+//                        red channel (linear), strength = occlusionTexture.strength clamped to
+//                        [0, 1] (glTF's range), as glTF applies occlusion to indirect light only
+//                        (ambient here; direct lights are not occluded)
 //
 // Clamps and checks:
 //   - metallicFactor and roughnessFactor are clamped to [0, 1] (their glTF range).
@@ -38,7 +48,9 @@
 // `extras` overrides (applied last, each a number or, for colours, a 3-array, finite and
 // non-negative): "kd", "ka", "ks" and "ns". ka follows an overridden kd unless "ka" is
 // given too. An "ns" above 1e6 is clamped to 1e6 like a derived one. Any of kd, ka, ks given
-// replaces the base colour, texture and all: the material is then untextured.
+// replaces the base colour, texture and all: the material then has no base colour texture
+// and no metallic-roughness texture (the emissive and occlusion textures stay); "ns" given
+// drops the metallic-roughness texture too.
 //
 // Alpha (alphaMode, alphaCutoff; docs/ARCHITECTURE.md): OPAQUE ignores alpha; MASK cuts out
 // fragments whose alpha is below alphaCutoff (default 0.5); BLEND is rendered as MASK at 0.5,
@@ -57,8 +69,8 @@
 namespace clshade::gltf {
 namespace {
 
-constexpr float kMaxNs = 1e6f;
-constexpr double kMinDerivedNs = 1.0;  // the broadest lobe a roughness maps to (see above)
+constexpr float kMaxNs = CLS_MAX_DERIVED_NS;
+constexpr double kMinDerivedNs = CLS_MIN_DERIVED_NS;  // the broadest lobe a roughness maps to (see above)
 
 // Blinn-Phong exponent for a glTF roughness, clamped as documented above.
 float roughness_to_ns(float roughness) {
@@ -165,6 +177,10 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     m.ks = glm::mix(f0_dielectric, base, metallic);
     m.ks_base = base * metallic;
     m.ns = roughness_to_ns(roughness);
+    m.base_color = base;
+    m.metallic = metallic;
+    m.roughness = std::clamp(roughness, 0.0f, 1.0f);
+    m.f0_dielectric = f0_dielectric;
 
     const glm::vec3 emissive =
         colour(src.emissiveFactor, 3, glm::vec3(0.0f), ctx, what + " emissiveFactor");
@@ -186,6 +202,12 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     check_texture(src.occlusionTexture.index, model, ctx, what + " occlusionTexture");
     check_texture(src.emissiveTexture.index, model, ctx, what + " emissiveTexture");
     m.base_color_texture = pbr.baseColorTexture.index;
+    // An emissive texture multiplies emissiveFactor, whose default is 0: nothing to sample then.
+    if (m.emission != glm::vec3(0.0f)) m.emissive_texture = src.emissiveTexture.index;
+    m.occlusion_texture = src.occlusionTexture.index;
+    m.metallic_roughness_texture = pbr.metallicRoughnessTexture.index;
+    m.occlusion_strength = std::clamp(
+        factor(src.occlusionTexture.strength, false, ctx, what + " occlusionTexture.strength"), 0.0f, 1.0f);
 
     // Alpha: only baseColorFactor's (textures are not sampled), so a MASK material is either
     // wholly kept or wholly cut out.
@@ -210,12 +232,15 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     if (read_extras_vec3(src.extras, "kd", m.kd, ctx, what)) m.ka = m.kd, overridden = true;
     overridden = read_extras_vec3(src.extras, "ka", m.ka, ctx, what) || overridden;
     overridden = read_extras_vec3(src.extras, "ks", m.ks, ctx, what) || overridden;
+    float ns = 0.0f;
+    if (read_extras_number(src.extras, "ns", ns, ctx, what)) {
+        m.ns = std::min(ns, kMaxNs);
+        m.metallic_roughness_texture = -1;  // the exponent is given: roughness no longer makes it
+    }
     if (overridden) {
-        m.base_color_texture = -1;
+        m.base_color_texture = m.metallic_roughness_texture = -1;
         m.ks_base = glm::vec3(0.0f);
     }
-    float ns = 0.0f;
-    if (read_extras_number(src.extras, "ns", ns, ctx, what)) m.ns = std::min(ns, kMaxNs);
     return m;
 }
 

@@ -6,12 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace clshade {
+#include "scene/rgba8_image.hpp"
 
-struct Rgba8Image {
-    uint32_t width = 0, height = 0;
-    std::vector<uint8_t> rgba;  // width * height * 4, top row first
-};
+namespace clshade {
 
 // True when `bytes` start with the PNG signature.
 bool is_png(const std::vector<unsigned char>& bytes);

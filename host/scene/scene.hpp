@@ -28,6 +28,25 @@ struct Material {
     // (baseColorFactor * metallic), so that a texel of 1 gives the factors' coefficients.
     int base_color_texture = -1;
     glm::vec3 ks_base{0.0f};
+    // Scene::textures entry whose colour multiplies the emission (emissiveTexture; -1: none).
+    int emissive_texture = -1;
+    // Scene::textures entry whose red channel ao scales the ambient reflectance (glTF's
+    // occlusionTexture, linear): ka (1 + occlusion_strength (ao - 1)); -1: none.
+    int occlusion_texture = -1;
+    float occlusion_strength = 1.0f;  // in [0, 1]
+    // Scene::textures entry of the metallicRoughnessTexture (linear; -1: none). Its blue
+    // channel scales `metallic` and its green `roughness`, and the point's kd, ka, ks and ns
+    // are then made from these factors as the loader makes them from the material's
+    // (docs/ARCHITECTURE.md, "Materials"), with base_color times the base colour texel.
+    int metallic_roughness_texture = -1;
+    glm::vec3 base_color{0.8f};       // baseColorFactor.rgb
+    float metallic = 0.0f;            // metallicFactor, in [0, 1]
+    float roughness = 1.0f;           // roughnessFactor, in [0, 1]
+    glm::vec3 f0_dielectric{0.04f};   // the dielectric F0 (KHR_materials_specular and _ior)
+    bool textured() const {
+        return base_color_texture >= 0 || emissive_texture >= 0 || occlusion_texture >= 0 ||
+               metallic_roughness_texture >= 0;
+    }
     // alphaMode MASK (or BLEND, taken as MASK at 0.5) with a baseColorFactor alpha below the
     // cutoff: every fragment is cut out, so the loader leaves its triangles out.
     bool cut_out = false;
@@ -86,7 +105,7 @@ struct Scene {
 
     std::vector<MeshRange> meshes;
     std::vector<Material> materials;   // never empty once loaded
-    std::vector<Texture> textures;     // the materials' base colour textures, decoded
+    std::vector<Texture> textures;     // the materials' textures, decoded
     std::vector<Light> lights;
     glm::vec3 ambient{0.0f};           // ambient light intensity I_a (extras or --ambient)
 

@@ -24,9 +24,13 @@ EmitterTable build_emitters(const Scene& scene) {
         e.le_r = m.emission.r, e.le_g = m.emission.g, e.le_b = m.emission.b;
         e.area = float(area);
         e.two_sided = m.double_sided ? 1u : 0u;
+        e.triangle = static_cast<uint32_t>(t);
+        e.material = scene.triangle_material[t];
         table.triangle_emitter[t] = static_cast<uint32_t>(table.emitters.size());
         table.emitters.push_back(e);
         // A pure-blue emitter still has some luminance; fall back to area so none gets 0.
+        // An emissive texture (texels at most 1) only lowers the power: picking by the factor
+        // stays unbiased, each emitter's share merely less well matched.
         power.push_back((luminance > 0 ? luminance : 1e-6) * area * std::numbers::pi * (m.double_sided ? 2 : 1));
     }
     double total = 0;

@@ -78,6 +78,17 @@ void add_random_textures(Scene& s, uint32_t seed, float uv_scale) {
     s.materials[5].base_color_texture = 3;
     s.materials[6].base_color_texture = 0;
     s.materials[2].ks_base = s.materials[2].ks * 0.5f;
+    s.materials[3].emissive_texture = 3;  // the glowing sphere: emission times the texture
+    s.materials[5].occlusion_texture = 1, s.materials[5].occlusion_strength = 0.75f;
+    s.materials[1].occlusion_texture = 2;  // strength 1: ka times the red channel
+    // Metallic-roughness: a glossy half-metal (with its base colour texture too) and a nearly
+    // mirror-like metal whose roughness texels reach the exponent's 1e6 clamp.
+    s.materials[2].metallic_roughness_texture = 3;
+    s.materials[2].base_color = {0.6f, 0.6f, 0.95f};
+    s.materials[2].metallic = 0.7f, s.materials[2].roughness = 0.35f;
+    s.materials[4].metallic_roughness_texture = 2;
+    s.materials[4].base_color = {0.9f, 0.7f, 0.3f};
+    s.materials[4].metallic = 1.0f, s.materials[4].roughness = 0.08f;
 }
 
 std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kinds) {

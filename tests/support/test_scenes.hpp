@@ -29,12 +29,14 @@ enum LightKinds : unsigned { Directional = 1, Point = 2, Spot = 4, AllKinds = 7 
 // some with a range window, spot cones of varied width.
 std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kinds);
 
-// Base colour textures on lighting_test_scene() (or a scene built on it): texture
-// coordinates from each vertex's position (about -9 to 12 at uv_scale 1, so every wrap mode
-// wraps many times; -0.9 to 1.2 at 0.1, across the edges still, with texels several pixels
-// wide), and four random high-contrast textures of awkward sizes, one per wrap mode and
-// filter, on materials 0, 2 (half of its ks metal, so ks follows the texture too), 3, 5 (the
-// ground) and 6.
+// Textures on lighting_test_scene() (or a scene built on it): texture coordinates from each
+// vertex's position (about -9 to 12 at uv_scale 1, so every wrap mode wraps many times; -0.9
+// to 1.2 at 0.1, across the edges still, with texels several pixels wide), and four random
+// high-contrast textures of awkward sizes, one per wrap mode and filter: base colour on
+// materials 0, 2 (half of its ks metal, so ks follows the texture too), 3, 5 (the ground) and
+// 6; emissive on 3 (the one that glows); occlusion on 5 (strength 0.75) and 1 (strength 1);
+// metallic-roughness on 2 (a glossy half-metal) and 4 (a near-mirror metal: its exponents
+// reach the 1e6 clamp where the roughness texel is small).
 void add_random_textures(Scene& s, uint32_t seed, float uv_scale = 1.0f);
 
 // A G-buffer computed analytically by ray-sphere intersection (no rasterizer involved),

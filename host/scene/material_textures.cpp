@@ -1,0 +1,158 @@
+// Materials' textures (base colour, metallic-roughness, emissive, occlusion): each image
+// decoded (PNG or JPEG), its colours converted (sRGB to linear for colour, none for
+// metallic-roughness and occlusion, which glTF stores linear), the sampler read, one Scene::textures entry
+// per glTF texture and colour encoding used. What cannot be used (an image that is missing, in another format
+// or broken, a second texture coordinate set) gives a warning naming it and the material goes without that
+// texture, so the scene still renders.
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "scene/gltf_internal.hpp"
+#include "scene/jpeg_decode.hpp"
+#include "scene/png_decode.hpp"
+
+namespace clshade::gltf {
+
+namespace {
+
+// The most texels one texture may have (16 bytes each once decoded: 256 MiB).
+constexpr std::uint64_t kMaxTexturePixels = 1ull << 24;
+
+TextureWrap wrap_mode(int gl) {
+    if (gl == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE) return TextureWrap::ClampToEdge;
+    if (gl == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT) return TextureWrap::MirroredRepeat;
+    return TextureWrap::Repeat;  // 10497, and glTF's default when the sampler says nothing
+}
+
+// How an image's 8-bit codes become linear values: glTF stores colour textures (base colour,
+// emissive) in sRGB and data textures (metallic-roughness, occlusion) linearly.
+enum class Encoding { Srgb, Linear };
+
+// The code-to-value table: the sRGB transfer function's inverse (IEC 61966-2-1), in double,
+// or code / 255.
+std::vector<float> decode_table(Encoding encoding) {
+    std::vector<float> t(256);
+    for (int i = 0; i < 256; ++i) {
+        const double c = i / 255.0;
+        t[size_t(i)] = encoding == Encoding::Linear
+                           ? float(c)
+                           : float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+    }
+    return t;
+}
+
+// A material's texture slot, as the warnings name it.
+struct Slot {
+    const char* name;  // glTF's property
+    Encoding encoding;
+    const char* fallback;  // what the material does without it
+};
+
+constexpr Slot kBaseColor{"baseColorTexture", Encoding::Srgb, "its base colour factor alone"};
+constexpr Slot kEmissive{"emissiveTexture", Encoding::Srgb, "its emissive factor alone"};
+constexpr Slot kOcclusion{"occlusionTexture", Encoding::Linear, "no ambient occlusion"};
+constexpr Slot kMetallicRoughness{"metallicRoughnessTexture", Encoding::Linear,
+                                  "its metallic and roughness factors alone"};
+
+// Scene::textures index for glTF texture `index` decoded with an encoding, decoded on first
+// use; -1 with a warning when it cannot be used.
+class TextureCache {
+public:
+    TextureCache(const tinygltf::Model& model, Scene& scene) : model_(model), scene_(scene) {}
+
+    int get(int index, const Slot& slot, const std::string& user) {
+        const auto key = std::make_pair(index, slot.encoding);
+        const auto found = done_.find(key);
+        if (found != done_.end()) return found->second;
+        const int made = decode(index, slot, user);
+        done_[key] = made;
+        return made;
+    }
+
+private:
+    int decode(int index, const Slot& slot, const std::string& user) {
+        const tinygltf::Texture& tex = model_.textures[size_t(index)];
+        const std::string what = "texture " + std::to_string(index) + " (" + user + "'s " + slot.name + ")";
+        const std::string fallback = "; its materials use " + std::string(slot.fallback);
+        if (tex.source < 0)
+            return refuse(what + " has no PNG or JPEG source (an extension's image format)" + fallback);
+        const tinygltf::Image& image = model_.images[size_t(tex.source)];
+        const std::string image_what =
+            "image " + std::to_string(tex.source) +
+            (image.uri.empty() || image.uri.rfind("data:", 0) == 0 ? "" : " '" + image.uri + "'");
+        if (image.image.empty()) return refuse(what + ": " + image_what + " could not be read" + fallback);
+        Rgba8Image rgba;
+        std::string error;
+        if (is_png(image.image)) {
+            if (!decode_png(image.image, kMaxTexturePixels, rgba, error))
+                return refuse(what + ": " + image_what + " is not a readable PNG: " + error + fallback);
+        } else if (is_jpeg(image.image)) {
+            if (!decode_jpeg(image.image, kMaxTexturePixels, rgba, error))
+                return refuse(what + ": " + image_what + " is not a readable JPEG: " + error + fallback);
+        } else {
+            return refuse(what + ": " + image_what + " is neither a PNG nor a JPEG" + fallback);
+        }
+        Texture t;
+        t.width = rgba.width;
+        t.height = rgba.height;
+        const std::vector<float> value = decode_table(slot.encoding);
+        t.texels.resize(size_t(t.width) * t.height);
+        for (size_t i = 0; i < t.texels.size(); ++i) {
+            const uint8_t* p = &rgba.rgba[4 * i];
+            t.texels[i] = {value[p[0]], value[p[1]], value[p[2]], float(p[3]) / 255.0f};
+        }
+        if (tex.sampler >= 0) {
+            const tinygltf::Sampler& s = model_.samplers[size_t(tex.sampler)];
+            t.wrap_s = wrap_mode(s.wrapS);
+            t.wrap_t = wrap_mode(s.wrapT);
+            // Magnification decides; minification has no mip levels to use yet, so it blends
+            // the nearest four texels too (docs/ARCHITECTURE.md, "Textures").
+            if (s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST) t.filter = TextureFilter::Nearest;
+        }
+        scene_.textures.push_back(std::move(t));
+        return int(scene_.textures.size() - 1);
+    }
+
+    int refuse(const std::string& why) {
+        scene_.warnings.push_back(why);
+        return -1;
+    }
+
+    const tinygltf::Model& model_;
+    Scene& scene_;
+    std::map<std::pair<int, Encoding>, int> done_;
+};
+
+// Turns the material's glTF texture index `texture` (-1: none) for `slot` into a
+// Scene::textures index, or -1 with a warning when it cannot be used.
+void resolve(TextureCache& cache, Scene& scene, const Material& m, int& texture, int tex_coord,
+             const Slot& slot) {
+    if (texture < 0) return;
+    if (tex_coord != 0) {
+        scene.warnings.push_back("material '" + m.name + "' samples its " + slot.name + " with TEXCOORD_" +
+                                 std::to_string(tex_coord) + ", which is not read yet; it uses " +
+                                 slot.fallback);
+        texture = -1;
+        return;
+    }
+    texture = cache.get(texture, slot, "material '" + m.name + "'");
+}
+
+}  // namespace
+
+void load_material_textures(const tinygltf::Model& model, Scene& scene) {
+    TextureCache cache(model, scene);
+    for (size_t i = 0; i < scene.materials.size() && i < model.materials.size(); ++i) {
+        Material& m = scene.materials[i];
+        const tinygltf::Material& src = model.materials[i];
+        resolve(cache, scene, m, m.base_color_texture, src.pbrMetallicRoughness.baseColorTexture.texCoord,
+                kBaseColor);
+        resolve(cache, scene, m, m.emissive_texture, src.emissiveTexture.texCoord, kEmissive);
+        resolve(cache, scene, m, m.occlusion_texture, src.occlusionTexture.texCoord, kOcclusion);
+        resolve(cache, scene, m, m.metallic_roughness_texture,
+                src.pbrMetallicRoughness.metallicRoughnessTexture.texCoord, kMetallicRoughness);
+    }
+}
+
+}  // namespace clshade::gltf
