@@ -45,7 +45,7 @@ void check_promises(const Scene& s) {
             m.ns < 0)
             broken("finite material coefficients");
     for (const auto& m : s.materials)
-        for (int texture : {m.base_color_texture, m.emissive_texture, m.occlusion_texture, m.metallic_roughness_texture})
+        for (int texture : {m.base_color_texture.index, m.emissive_texture.index, m.occlusion_texture.index, m.metallic_roughness_texture.index})
             if (texture >= 0 && size_t(texture) >= s.textures.size()) broken("texture indices within the textures");
     for (const auto& m : s.materials)
         if (!(m.occlusion_strength >= 0 && m.occlusion_strength <= 1)) broken("occlusion strength in [0, 1]");
@@ -56,8 +56,19 @@ void check_promises(const Scene& s) {
             if (!(c.r >= 0 && c.r <= 1 && c.g >= 0 && c.g <= 1 && c.b >= 0 && c.b <= 1 && c.a >= 0 && c.a <= 1))
                 broken("texels in [0, 1]");
     }
-    if (!s.textures.empty() && s.texcoords.size() != s.positions.size())
-        broken("texture coordinates for every vertex of a textured scene");
+    for (const auto& m : s.materials)
+        for (const TextureRef* ref : {&m.base_color_texture, &m.emissive_texture, &m.occlusion_texture,
+                                      &m.metallic_roughness_texture})
+        {
+            if (ref->index >= 0 && (ref->texcoord > 1 || s.texcoord_set(ref->texcoord).size() != s.positions.size()))
+                broken("texture coordinates of its set for every vertex where a texture samples them");
+            const TextureTransform& t = ref->transform;
+            if (!std::isfinite(t.offset.x) || !std::isfinite(t.offset.y) || !std::isfinite(t.rotation) ||
+                !std::isfinite(t.scale.x) || !std::isfinite(t.scale.y))
+                broken("finite texture transforms");
+        }
+    for (const auto* set : {&s.texcoords, &s.texcoords1})
+        if (!set->empty() && set->size() != s.positions.size()) broken("a coordinate set empty or for every vertex");
     for (const auto& l : s.lights)
         if (!finite(l.color) || !std::isfinite(l.intensity) || !finite(l.position) || !finite(l.direction))
             broken("finite lights");

@@ -74,7 +74,7 @@ typedef struct ClsMaterial {
     cls_f32 ks_r, ks_g, ks_b;
     cls_f32 ns;
     cls_f32 e_r, e_g, e_b; /* emitted radiance */
-    /* CLS_HAS_TEXTURES: the ClsTexture whose texel t multiplies the base colour
+    /* CLS_HAS_TEXTURES: the ClsTexture (a material's use of a texture) whose texel t multiplies the base colour
      * (CLS_NO_TEXTURE: none): kd t, ka t and ks + ksb (t - 1) (host/scene/scene.hpp). */
     cls_u32 base_texture;
     cls_f32 ksb_r, ksb_g, ksb_b;
@@ -114,13 +114,21 @@ typedef struct ClsShadeParams {
 #define CLS_FILTER_LINEAR 1u
 #define CLS_NO_TEXTURE 0xffffffffu
 
-/* A texture's place in the texel buffer (linear RGBA, one float4 per texel, row by row from
- * the image's top) and its sampler. */
+/* A material's use of a texture: the texture's place in the texel buffer (linear RGBA, one
+ * float4 per texel, row by row from the image's top) and its sampler, the texture coordinate
+ * set it samples through and that set's KHR_texture_transform (host/scene/scene.hpp's
+ * TextureTransform: u' = offset + R (scale uv)). One per material and texture it uses, so
+ * several may share texels. */
 typedef struct ClsTexture {
     cls_u32 width, height;
     cls_u32 wrap_s, wrap_t; /* CLS_WRAP_* */
     cls_u32 filter;         /* CLS_FILTER_* */
     cls_u32 first;          /* its first texel in the buffer */
+    cls_u32 texcoord_first; /* its set's first vertex in the texture coordinate buffer */
+    cls_u32 transformed;    /* 0: the coordinates as they are (the rest unused) */
+    cls_f32 offset_u, offset_v;
+    cls_f32 cos_rotation, sin_rotation;
+    cls_f32 scale_u, scale_v;
 } ClsTexture;
 
 /* ---- BVH (host/bvh builds it, kernels/bvh_traverse.h walks it) ----------------------- */
@@ -269,6 +277,14 @@ typedef struct ClsTraceParams {
     X(ClsTexture, wrap_t, 3)           \
     X(ClsTexture, filter, 4)           \
     X(ClsTexture, first, 5)            \
+    X(ClsTexture, texcoord_first, 6)   \
+    X(ClsTexture, transformed, 7)      \
+    X(ClsTexture, offset_u, 8)         \
+    X(ClsTexture, offset_v, 9)         \
+    X(ClsTexture, cos_rotation, 10)    \
+    X(ClsTexture, sin_rotation, 11)    \
+    X(ClsTexture, scale_u, 12)         \
+    X(ClsTexture, scale_v, 13)         \
     X(ClsShadeParams, count, 0)        \
     X(ClsShadeParams, directional_count, 1) \
     X(ClsShadeParams, point_count, 2)  \
@@ -370,7 +386,7 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, forward_z, 31)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 29) S(ClsTexture, 6) S(ClsShadeParams, 13) \
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 29) S(ClsTexture, 14) S(ClsShadeParams, 13) \
     S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 18) \
     S(ClsTraceParams, 32)
 

@@ -49,13 +49,18 @@ inline float4 cls_sample_texture(global const ClsTexture* t, global const float4
     return top * (1.0f - fy) + bottom * fy;
 }
 
-/* Texture coordinates at barycentrics (b1, b2) of triangle `tri` (vertex 0 weighs 1 - b1 - b2). */
-inline float2 cls_texcoord(global const uint* triangles, global const float* texcoords, uint tri, float b1,
-                           float b2) {
+/* Texture coordinates of texture use t at barycentrics (b1, b2) of triangle `tri` (vertex 0
+ * weighs 1 - b1 - b2): its coordinate set's, transformed by its KHR_texture_transform. */
+inline float2 cls_texcoord(global const ClsTexture* t, global const uint* triangles, global const float* texcoords,
+                           uint tri, float b1, float b2) {
 #pragma OPENCL FP_CONTRACT OFF
-    const uint3 v = vload3(tri, triangles);
-    return vload2(v.x, texcoords) * (1.0f - b1 - b2) + vload2(v.y, texcoords) * b1 +
-           vload2(v.z, texcoords) * b2;
+    const uint3 v = vload3(tri, triangles) + t->texcoord_first;
+    const float2 uv = vload2(v.x, texcoords) * (1.0f - b1 - b2) + vload2(v.y, texcoords) * b1 +
+                      vload2(v.z, texcoords) * b2;
+    if (!t->transformed) return uv;
+    const float su = t->scale_u * uv.x, sv = t->scale_v * uv.y;
+    return (float2)(t->offset_u + (t->cos_rotation * su + t->sin_rotation * sv),
+                    t->offset_v + (t->cos_rotation * sv - t->sin_rotation * su));
 }
 
 /* The material texel t makes of *m (ClsMaterial's base_texture rule). */
@@ -69,7 +74,7 @@ inline void cls_apply_base_texel(ClsMaterial* m, float4 t) {
 /* The scene's textures, as the direct pass and the path tracer bind them. */
 typedef struct ClsTextures {
     global const uint* triangles;  /* 3 vertex ids per triangle */
-    global const float* texcoords; /* 2 per vertex */
+    global const float* texcoords; /* 2 per vertex: TEXCOORD_0, then TEXCOORD_1 (ClsTexture.texcoord_first) */
     global const ClsTexture* textures;
     global const float4* texels;
 } ClsTextures;
@@ -104,24 +109,28 @@ inline void cls_apply_occlusion(ClsMaterial* m, float ao) {
     m->ka_r *= k, m->ka_g *= k, m->ka_b *= k;
 }
 
+/* The texel of texture use `texture` at barycentrics (b1, b2) of triangle `tri`. */
+inline float4 cls_texel_at(const ClsTextures* x, uint texture, uint tri, float b1, float b2) {
+    global const ClsTexture* t = &x->textures[texture];
+    return cls_sample_texture(t, x->texels, cls_texcoord(t, x->triangles, x->texcoords, tri, b1, b2));
+}
+
 /* *m textured at barycentrics (b1, b2) of triangle `tri`, by each texture it has. */
 inline void cls_texture_material(const ClsTextures* x, ClsMaterial* m, uint tri, float b1, float b2) {
     if (m->base_texture == CLS_NO_TEXTURE && m->emissive_texture == CLS_NO_TEXTURE &&
         m->occlusion_texture == CLS_NO_TEXTURE && m->metallic_roughness_texture == CLS_NO_TEXTURE)
         return;
-    const float2 uv = cls_texcoord(x->triangles, x->texcoords, tri, b1, b2);
     float4 base_texel = (float4)(1.0f);
-    if (m->base_texture != CLS_NO_TEXTURE)
-        base_texel = cls_sample_texture(&x->textures[m->base_texture], x->texels, uv);
+    if (m->base_texture != CLS_NO_TEXTURE) base_texel = cls_texel_at(x, m->base_texture, tri, b1, b2);
     if (m->metallic_roughness_texture != CLS_NO_TEXTURE)
         cls_apply_metallic_roughness(m, (float3)(m->base_r, m->base_g, m->base_b) * base_texel.xyz,
-                                     cls_sample_texture(&x->textures[m->metallic_roughness_texture], x->texels, uv));
+                                     cls_texel_at(x, m->metallic_roughness_texture, tri, b1, b2));
     else if (m->base_texture != CLS_NO_TEXTURE)
         cls_apply_base_texel(m, base_texel);
     if (m->emissive_texture != CLS_NO_TEXTURE)
-        cls_apply_emissive_texel(m, cls_sample_texture(&x->textures[m->emissive_texture], x->texels, uv));
+        cls_apply_emissive_texel(m, cls_texel_at(x, m->emissive_texture, tri, b1, b2));
     if (m->occlusion_texture != CLS_NO_TEXTURE)
-        cls_apply_occlusion(m, cls_sample_texture(&x->textures[m->occlusion_texture], x->texels, uv).x);
+        cls_apply_occlusion(m, cls_texel_at(x, m->occlusion_texture, tri, b1, b2).x);
 }
 
 /* The emitted radiance `le` of an emitter's point at barycentrics (b1, b2) of triangle `tri`
@@ -129,8 +138,7 @@ inline void cls_texture_material(const ClsTextures* x, ClsMaterial* m, uint tri,
 inline float3 cls_textured_emission(const ClsTextures* x, global const ClsMaterial* m, float3 le, uint tri,
                                     float b1, float b2) {
     if (m->emissive_texture == CLS_NO_TEXTURE) return le;
-    const float2 uv = cls_texcoord(x->triangles, x->texcoords, tri, b1, b2);
-    return le * cls_sample_texture(&x->textures[m->emissive_texture], x->texels, uv).xyz;
+    return le * cls_texel_at(x, m->emissive_texture, tri, b1, b2).xyz;
 }
 
 #endif /* CLSHADE_TEXTURE_H */

@@ -72,7 +72,7 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
     // pass's test bounds pixel by pixel instead: texture_shading_test.cpp).
     if (texturing == Texturing::Textured) {
         test::add_random_textures(scene, 23, 0.1f);
-        scene.materials.back().emissive_texture = 3;
+        scene.materials.back().emissive_texture.index = 3;
     }
     if (projection == Projection::Orthographic) {
         scene.camera.orthographic = true;

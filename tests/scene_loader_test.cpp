@@ -527,7 +527,7 @@ TEST(SceneLoader, MapsDielectricPbrToPhong) {
     EXPECT_NEAR(m.ns, 30.0f, 1e-3f);  // alpha = 0.25, 2/alpha^2 - 2
     expect_near(m.emission, glm::vec3(0.1f, 0.2f, 0.3f));
     EXPECT_TRUE(m.double_sided);
-    EXPECT_EQ(m.base_color_texture, -1);
+    EXPECT_EQ(m.base_color_texture.index, -1);
 }
 
 TEST(SceneLoader, MapsMetalAndExtensions) {
@@ -554,7 +554,7 @@ TEST(SceneLoader, MapsMetalAndExtensions) {
     expect_near(metal.ks, glm::vec3(0.9f, 0.6f, 0.3f));  // metal F0 = base colour
     expect_near(metal.kd, glm::vec3(0.0f));              // a metal has no diffuse lobe
     EXPECT_EQ(metal.ns, 1.0f);                           // roughness 1 (default): the broadest lobe, not 0
-    EXPECT_EQ(metal.base_color_texture, -1);  // missing.png (tests/texture_loading_test.cpp)
+    EXPECT_EQ(metal.base_color_texture.index, -1);  // missing.png (tests/texture_loading_test.cpp)
     const Material& coated = s.materials[1];
     expect_near(coated.ks, glm::vec3(0.02f, 0.01f, 0.005f));  // 0.04 * colour * factor
     EXPECT_EQ(coated.ns, 1e6f);                               // roughness 0: clamped
@@ -597,11 +597,11 @@ TEST(SceneLoader, UnsupportedOptionalExtensionsAreWarnedOnce) {
     TempDir dir;
     Gltf g;
     g.scene({g.node({{"mesh", g.triangle_mesh(kTriangle, {}, -1)}})});
-    g.doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_lights_punctual", "KHR_materials_clearcoat",
-                               "KHR_texture_transform"};
+    g.doc["extensionsUsed"] = {"KHR_materials_sheen", "KHR_lights_punctual", "KHR_materials_clearcoat",
+                               "KHR_materials_sheen", "KHR_texture_transform"};
     const Scene s = load_text(dir, g.gltf());
     ASSERT_EQ(s.warnings.size(), 2u);
-    EXPECT_NE(s.warnings[0].find("KHR_texture_transform is not supported"), std::string::npos) << s.warnings[0];
+    EXPECT_NE(s.warnings[0].find("KHR_materials_sheen is not supported"), std::string::npos) << s.warnings[0];
     EXPECT_NE(s.warnings[1].find("KHR_materials_clearcoat"), std::string::npos) << s.warnings[1];
 }
 

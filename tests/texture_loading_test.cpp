@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/error.hpp"
 #include "reference/direct_lighting_reference.hpp"
 #include "scene/scene.hpp"
 #include "support/encoded_files.hpp"
@@ -33,11 +34,12 @@ double srgb_decoded(int code) {  // IEC 61966-2-1, by hand
     return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
-// One triangle with TEXCOORD_0 and material 0 = `material`; `image` is the images[0] entry
-// (its bytes in a data: URI, a bufferView or a file), `sampler` samplers[0] if not null.
-// Binary data goes into the buffer; `image_bytes` for a bufferView image are appended to it.
-std::string textured_scene(json material, json image, json sampler = nullptr,
-                           const std::string& image_bytes = "") {
+// One triangle with TEXCOORD_0 (and TEXCOORD_1, the same coordinates mirrored, if
+// `second_set`) and material 0 = `material`; `image` is the images[0] entry (its bytes in a
+// data: URI, a bufferView or a file), `sampler` samplers[0] if not null. Binary data goes into
+// the buffer; `image_bytes` for a bufferView image are appended to it.
+std::string textured_scene(json material, json image, json sampler = nullptr, const std::string& image_bytes = "",
+                           bool second_set = false) {
     std::string bin;
     const float positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     const float uvs[] = {0, 0, 1, 0, 0, 1};
@@ -49,21 +51,28 @@ std::string textured_scene(json material, json image, json sampler = nullptr,
         views.push_back({{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", image_bytes.size()}});
         bin += image_bytes;
     }
+    json attributes = {{"POSITION", 0}, {"TEXCOORD_0", 1}};
+    json accessors = json::array({{{"bufferView", 0},
+                                   {"componentType", 5126},
+                                   {"count", 3},
+                                   {"type", "VEC3"},
+                                   {"min", {0, 0, 0}},
+                                   {"max", {1, 1, 0}}},
+                                  {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}}});
+    if (second_set) {
+        const float mirrored[] = {1, 1, 0, 1, 1, 0};
+        views.push_back({{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", sizeof mirrored}});
+        bin.append(reinterpret_cast<const char*>(mirrored), sizeof mirrored);
+        accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
+        attributes["TEXCOORD_1"] = accessors.size() - 1;
+    }
     json doc = {
         {"asset", {{"version", "2.0"}}},
         {"buffers",
          {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
         {"bufferViews", views},
-        {"accessors",
-         {{{"bufferView", 0},
-           {"componentType", 5126},
-           {"count", 3},
-           {"type", "VEC3"},
-           {"min", {0, 0, 0}},
-           {"max", {1, 1, 0}}},
-          {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}}}},
-        {"meshes",
-         {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"material", 0}}}}}}},
+        {"accessors", accessors},
+        {"meshes", {{{"primitives", {{{"attributes", attributes}, {"material", 0}}}}}}},
         {"nodes", {{{"mesh", 0}}}},
         {"scenes", {{{"nodes", {0}}}}},
         {"scene", 0},
@@ -124,7 +133,7 @@ TEST(TextureLoading, DataUriPngDecodedFromSrgbWithItsSampler) {
     EXPECT_EQ(s.textures[0].wrap_s, TextureWrap::ClampToEdge);
     EXPECT_EQ(s.textures[0].wrap_t, TextureWrap::MirroredRepeat);
     EXPECT_EQ(s.textures[0].filter, TextureFilter::Nearest);
-    EXPECT_EQ(s.materials[0].base_color_texture, 0);
+    EXPECT_EQ(s.materials[0].base_color_texture.index, 0);
     EXPECT_TRUE(features_of(s).textures);
     EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
     // The texture coordinates reach the scene as written.
@@ -167,7 +176,7 @@ TEST(TextureLoading, MetallicShareOfSpecularIsKept) {
     const Material& m = s.materials[0];
     EXPECT_EQ(m.ks_base, glm::vec3(0.25f, 0.125f, 0.5f));  // base * metallic, exact
     EXPECT_EQ(m.kd, glm::vec3(0.25f, 0.125f, 0.5f));       // base * (1 - metallic)
-    EXPECT_EQ(m.base_color_texture, 0);
+    EXPECT_EQ(m.base_color_texture.index, 0);
 }
 
 TEST(TextureLoading, UnusableTexturesWarnAndLeaveTheFactor) {
@@ -197,14 +206,14 @@ TEST(TextureLoading, UnusableTexturesWarnAndLeaveTheFactor) {
          {{"name", "painted"},
           {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"texCoord", 1}}}}}},
          data_uri_image(png_bytes(2, 1, kCodes)),
-         "TEXCOORD_1, which is not read yet"},
+         "TEXCOORD_1, which no primitive has"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.what);
         test::TempDir dir;
         const Scene s = load_scene(dir.write("t.gltf", textured_scene(c.material, c.image)));
         EXPECT_TRUE(s.textures.empty());
-        EXPECT_EQ(s.materials[0].base_color_texture, -1);
+        EXPECT_EQ(s.materials[0].base_color_texture.index, -1);
         EXPECT_FALSE(features_of(s).textures);
         EXPECT_TRUE(warned(s, c.warning)) << ::testing::PrintToString(s.warnings);
         EXPECT_TRUE(warned(s, "base colour factor alone")) << ::testing::PrintToString(s.warnings);
@@ -267,13 +276,13 @@ TEST(TextureLoading, EmissiveAndOcclusionTextures) {
     EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
     ASSERT_EQ(s.textures.size(), 2u);
     const Material& m = s.materials[0];
-    ASSERT_GE(m.emissive_texture, 0);
-    ASSERT_GE(m.occlusion_texture, 0);
-    EXPECT_EQ(m.emissive_texture, m.base_color_texture);  // both sRGB: one texture
-    EXPECT_NE(m.occlusion_texture, m.base_color_texture);
+    ASSERT_GE(m.emissive_texture.index, 0);
+    ASSERT_GE(m.occlusion_texture.index, 0);
+    EXPECT_EQ(m.emissive_texture.index, m.base_color_texture.index);  // both sRGB: one texture
+    EXPECT_NE(m.occlusion_texture.index, m.base_color_texture.index);
     EXPECT_EQ(m.occlusion_strength, 0.25f);
-    expect_test_image(s.textures[size_t(m.emissive_texture)]);
-    const Texture& occlusion = s.textures[size_t(m.occlusion_texture)];
+    expect_test_image(s.textures[size_t(m.emissive_texture.index)]);
+    const Texture& occlusion = s.textures[size_t(m.occlusion_texture.index)];
     for (int k = 0; k < 2; ++k)
         for (int c = 0; c < 4; ++c)
             EXPECT_NEAR(occlusion.texels[size_t(k)][c], kCodes[size_t(4 * k + c)] / 255.0, kDecodeTolerance);
@@ -282,7 +291,7 @@ TEST(TextureLoading, EmissiveAndOcclusionTextures) {
     dark.erase("emissiveFactor");
     dark["occlusionTexture"]["strength"] = 3.0;  // beyond glTF's [0, 1]: clamped
     const Scene d = load_scene(dir.write("d.gltf", textured_scene(dark, data_uri_image(png_bytes(2, 1, kCodes)))));
-    EXPECT_EQ(d.materials[0].emissive_texture, -1);
+    EXPECT_EQ(d.materials[0].emissive_texture.index, -1);
     EXPECT_EQ(d.materials[0].occlusion_strength, 1.0f);
 
     // An unusable emissive texture: a warning, and the emission is the factor's.
@@ -292,7 +301,7 @@ TEST(TextureLoading, EmissiveAndOcclusionTextures) {
     second_set.erase("occlusionTexture");
     const Scene w =
         load_scene(dir.write("w.gltf", textured_scene(second_set, data_uri_image(png_bytes(2, 1, kCodes)))));
-    EXPECT_EQ(w.materials[0].emissive_texture, -1);
+    EXPECT_EQ(w.materials[0].emissive_texture.index, -1);
     EXPECT_TRUE(warned(w, "emissiveTexture with TEXCOORD_1")) << ::testing::PrintToString(w.warnings);
     EXPECT_TRUE(warned(w, "its emissive factor alone")) << ::testing::PrintToString(w.warnings);
     EXPECT_FALSE(features_of(w).textures);
@@ -311,9 +320,9 @@ TEST(TextureLoading, MetallicRoughnessTexture) {
         load_scene(dir.write("t.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
     EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
     const Material& m = s.materials[0];
-    ASSERT_GE(m.metallic_roughness_texture, 0);
-    EXPECT_NE(m.metallic_roughness_texture, m.base_color_texture);  // linear, not sRGB
-    const Texture& mr = s.textures[size_t(m.metallic_roughness_texture)];
+    ASSERT_GE(m.metallic_roughness_texture.index, 0);
+    EXPECT_NE(m.metallic_roughness_texture.index, m.base_color_texture.index);  // linear, not sRGB
+    const Texture& mr = s.textures[size_t(m.metallic_roughness_texture.index)];
     EXPECT_NEAR(mr.texels[0].g, 128 / 255.0, kDecodeTolerance);
     EXPECT_EQ(m.base_color, glm::vec3(0.5f, 0.25f, 1.0f));
     EXPECT_EQ(m.metallic, 0.3f);
@@ -329,9 +338,62 @@ TEST(TextureLoading, MetallicRoughnessTexture) {
     material["extras"] = {{"ns", 40}};
     const Scene given =
         load_scene(dir.write("n.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
-    EXPECT_EQ(given.materials[0].metallic_roughness_texture, -1);
+    EXPECT_EQ(given.materials[0].metallic_roughness_texture.index, -1);
     EXPECT_EQ(given.materials[0].ns, 40.0f);
-    EXPECT_GE(given.materials[0].base_color_texture, 0);
+    EXPECT_GE(given.materials[0].base_color_texture.index, 0);
+}
+
+// TEXCOORD_1 is read, and a texture may sample through it; KHR_texture_transform's offset,
+// rotation and scale are kept, and its texCoord replaces the textureInfo's. A set no
+// primitive has, or one past TEXCOORD_1, is a warning; a malformed transform an error.
+TEST(TextureLoading, SecondCoordinateSetAndTextureTransform) {
+    test::TempDir dir;
+    json material = textured_material();
+    material["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
+        {"KHR_texture_transform", {{"offset", {0.5, -1}}, {"rotation", 0.25}, {"scale", {2, 3}}, {"texCoord", 1}}}};
+    material["occlusionTexture"] = {{"index", 0}, {"texCoord", 1}};
+    const json image = data_uri_image(png_bytes(2, 1, kCodes));
+    json doc = json::parse(textured_scene(material, image, nullptr, "", true));
+    doc["extensionsUsed"] = {"KHR_texture_transform"};
+    const Scene s = load_scene(dir.write("t.gltf", doc.dump()));
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    ASSERT_EQ(s.texcoords1.size(), 3u);
+    EXPECT_EQ(s.texcoords1[0], glm::vec2(1, 1));
+    const Material& m = s.materials[0];
+    ASSERT_GE(m.base_color_texture.index, 0);
+    EXPECT_EQ(m.base_color_texture.texcoord, 1u);  // the transform's texCoord
+    EXPECT_EQ(m.base_color_texture.transform.offset, glm::vec2(0.5f, -1.0f));
+    EXPECT_EQ(m.base_color_texture.transform.rotation, 0.25f);
+    EXPECT_EQ(m.base_color_texture.transform.scale, glm::vec2(2.0f, 3.0f));
+    ASSERT_GE(m.occlusion_texture.index, 0);
+    EXPECT_EQ(m.occlusion_texture.texcoord, 1u);
+    EXPECT_TRUE(m.occlusion_texture.transform.identity());
+
+    const Scene one_set = load_scene(dir.write("o.gltf", textured_scene(material, image)));
+    EXPECT_EQ(one_set.materials[0].base_color_texture.index, -1);
+    EXPECT_EQ(one_set.materials[0].occlusion_texture.index, -1);
+    EXPECT_TRUE(warned(one_set, "baseColorTexture with TEXCOORD_1, which no primitive has"))
+        << ::testing::PrintToString(one_set.warnings);
+
+    json third = textured_material();
+    third["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 2;
+    const Scene t = load_scene(dir.write("3.gltf", textured_scene(third, image, nullptr, "", true)));
+    EXPECT_EQ(t.materials[0].base_color_texture.index, -1);
+    EXPECT_TRUE(warned(t, "TEXCOORD_2, which is not read")) << ::testing::PrintToString(t.warnings);
+
+    json broken = material;
+    broken["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"]["offset"] = {1};
+    EXPECT_THROW(
+        {
+            try {
+                load_scene(dir.write("b.gltf", textured_scene(broken, image, nullptr, "", true)));
+            } catch (const InputError& e) {
+                EXPECT_NE(std::string(e.what()).find("offset must be an array of 2 numbers"), std::string::npos)
+                    << e.what();
+                throw;
+            }
+        },
+        InputError);
 }
 
 // extras kd/ka/ks replace the base colour, texture and all (the metallic-roughness one too).
@@ -341,8 +403,8 @@ TEST(TextureLoading, ExtrasCoefficientsReplaceTheTexture) {
     material["extras"] = {{"kd", {0.5, 0.5, 0.5}}};
     const Scene s =
         load_scene(dir.write("t.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
-    EXPECT_EQ(s.materials[0].base_color_texture, -1);
-    EXPECT_EQ(s.materials[0].metallic_roughness_texture, -1);
+    EXPECT_EQ(s.materials[0].base_color_texture.index, -1);
+    EXPECT_EQ(s.materials[0].metallic_roughness_texture.index, -1);
     EXPECT_EQ(s.materials[0].ks_base, glm::vec3(0.0f));
     EXPECT_TRUE(s.textures.empty());
 }
@@ -358,9 +420,9 @@ TEST(TextureLoading, ShippedTexturedSceneLoadsEveryTexture) {
     EXPECT_EQ(s.textures[1].wrap_s, TextureWrap::ClampToEdge);     // the gradient
     EXPECT_EQ(s.textures[2].wrap_s, TextureWrap::MirroredRepeat);  // the stripes
     EXPECT_EQ(s.textures[3].filter, TextureFilter::Nearest);       // the stripes' finishes
-    for (const Material& m : s.materials) EXPECT_GE(m.base_color_texture, 0) << m.name;
+    for (const Material& m : s.materials) EXPECT_GE(m.base_color_texture.index, 0) << m.name;
     ASSERT_EQ(s.materials.size(), 3u);
-    EXPECT_EQ(s.materials[2].metallic_roughness_texture, 3);
+    EXPECT_EQ(s.materials[2].metallic_roughness_texture.index, 3);
 }
 
 }  // namespace

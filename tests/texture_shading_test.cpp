@@ -1,9 +1,12 @@
 // Material textures in the direct pass: the kernels' float sampling (kernels/texture.h)
 // against the double reference on every device, for each wrap mode and filter, on
-// coordinates far outside [0, 1] and on high-contrast texels, with base colour, emissive and
-// occlusion textures; and the texels changing the material as Material's texture rules say.
+// coordinates far outside [0, 1] and on high-contrast texels, with base colour,
+// metallic-roughness, emissive and occlusion textures through both coordinate sets and
+// KHR_texture_transforms; and the texels changing the material as Material's texture rules
+// say, and the transform as the extension's examples say.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "passes/direct_lighting.hpp"
@@ -56,14 +59,14 @@ TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
             // left out alone moves some values outside it too.
             Scene plain = s;
             for (Material& m : plain.materials)
-                m.base_color_texture = m.emissive_texture = m.occlusion_texture = m.metallic_roughness_texture = -1;
+                m.base_color_texture.index = m.emissive_texture.index = m.occlusion_texture.index = m.metallic_roughness_texture.index = -1;
             const test::LightingComparison untextured = test::compare_lighting(
                 reference_direct_lighting(plain, s.camera, g, settings).image, reference);
             EXPECT_GT(untextured.over_tolerance, c.values / 8) << untextured.describe();
-            for (int Material::*kind : {&Material::emissive_texture, &Material::occlusion_texture,
-                                        &Material::metallic_roughness_texture}) {
+            for (TextureRef Material::*kind : {&Material::emissive_texture, &Material::occlusion_texture,
+                                               &Material::metallic_roughness_texture}) {
                 Scene without = s;
-                for (Material& m : without.materials) m.*kind = -1;
+                for (Material& m : without.materials) (m.*kind).index = -1;
                 const test::LightingComparison left_out = test::compare_lighting(
                     reference_direct_lighting(without, s.camera, g, settings).image, reference);
                 EXPECT_GT(left_out.over_tolerance, kSeenTextureValues) << left_out.describe();
@@ -91,7 +94,7 @@ TEST(TextureMaterial, TheTexelMultipliesTheBaseColour) {
     Scene s;
     s.textures = {Texture{}};
     Material m = phong_material({0.5f, 0.25f, 1.0f}, {0.5f, 0.5f, 0.5f}, 10.0f);
-    m.base_color_texture = 0;
+    m.base_color_texture.index = 0;
     m.ks_base = {0.25f, 0.25f, 0.25f};
     const Material white = textured_material(s, m, {});
     EXPECT_EQ(white.kd, m.kd);
@@ -100,7 +103,7 @@ TEST(TextureMaterial, TheTexelMultipliesTheBaseColour) {
     const Material half = textured_material(s, m, {.base = {0.5, 0.0, 1.0}});
     EXPECT_EQ(half.kd, glm::vec3(0.25f, 0.0f, 1.0f));
     EXPECT_EQ(half.ks, glm::vec3(0.375f, 0.25f, 0.5f));  // 0.5 + 0.25 (t - 1)
-    m.base_color_texture = -1;
+    m.base_color_texture.index = -1;
     EXPECT_EQ(textured_material(s, m, {.base = glm::dvec3(0.5)}).kd, m.kd);  // untextured: unchanged
 }
 
@@ -111,8 +114,8 @@ TEST(TextureMaterial, EmissiveAndOcclusionTexels) {
     s.textures = {Texture{}, Texture{}};
     Material m = phong_material({0.5f, 0.25f, 1.0f}, {0.5f, 0.5f, 0.5f}, 10.0f);
     m.emission = {2.0f, 1.0f, 0.5f};
-    m.emissive_texture = 0;
-    m.occlusion_texture = 1;
+    m.emissive_texture.index = 0;
+    m.occlusion_texture.index = 1;
     m.occlusion_strength = 0.5f;
     const Material t = textured_material(s, m, {.base = glm::dvec3(0.25), .emissive = {0.5, 0.0, 1.0}, .occlusion = 0.5});
     EXPECT_EQ(t.emission, glm::vec3(1.0f, 0.0f, 0.5f));
@@ -132,8 +135,8 @@ TEST(TextureMaterial, MetallicRoughnessTexelRemakesTheCoefficients) {
     Scene s;
     s.textures = {Texture{}, Texture{}};
     Material m = phong_material({0.1f, 0.1f, 0.1f}, {0.9f, 0.9f, 0.9f}, 3.0f);  // replaced wholly
-    m.base_color_texture = 0;
-    m.metallic_roughness_texture = 1;
+    m.base_color_texture.index = 0;
+    m.metallic_roughness_texture.index = 1;
     m.base_color = {0.5f, 0.25f, 1.0f};
     m.metallic = 0.5f, m.roughness = 0.5f;
     m.f0_dielectric = glm::vec3(0.04f);
@@ -147,6 +150,32 @@ TEST(TextureMaterial, MetallicRoughnessTexelRemakesTheCoefficients) {
     EXPECT_EQ(textured_material(s, m, {.roughness = 0.0}).ns, 1e6f);
     m.roughness = 1.0f;
     EXPECT_EQ(textured_material(s, m, {.roughness = 1.0}).ns, 1.0f);
+}
+
+// KHR_texture_transform by the extension's own examples: offset (0, 1), rotation pi/2, scale
+// 0.5 samples the image's lower left quadrant rotated clockwise (the unit triangle's corners
+// land on (0, 1), (0, 0.5), (0.5, 1)); offset (0, 1) with scale (1, -1) flips v. Each through
+// its texture coordinate set.
+TEST(TextureTransform, TheExtensionsExamples) {
+    Scene s;
+    s.triangles = {{0, 1, 2}};
+    s.texcoords = {{0, 0}, {1, 0}, {0, 1}};
+    s.texcoords1 = {{0.2f, 0.3f}, {0.2f, 0.3f}, {0.2f, 0.3f}};
+    TextureRef quadrant;
+    quadrant.transform = {{0.0f, 1.0f}, float(std::numbers::pi / 2), {0.5f, 0.5f}};
+    constexpr double kRotationRounding = 1e-7;  // pi/2 rounded to float: cos is 4e-8, not 0
+    auto expect_at = [&](const TextureRef& ref, double b1, double b2, glm::dvec2 expected) {
+        const glm::dvec2 uv = reference_texcoord(s, ref, 0, b1, b2);
+        EXPECT_NEAR(uv.x, expected.x, kRotationRounding) << b1 << ", " << b2;
+        EXPECT_NEAR(uv.y, expected.y, kRotationRounding) << b1 << ", " << b2;
+    };
+    expect_at(quadrant, 0, 0, {0.0, 1.0});
+    expect_at(quadrant, 1, 0, {0.0, 0.5});
+    expect_at(quadrant, 0, 1, {0.5, 1.0});
+    TextureRef flipped;
+    flipped.texcoord = 1;
+    flipped.transform = {{0.0f, 1.0f}, 0.0f, {1.0f, -1.0f}};
+    expect_at(flipped, 0.25, 0.25, {0.2, 0.7});
 }
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, TextureShading, testing::ValuesIn(test::test_devices()),

@@ -42,7 +42,8 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     d.orthographic = camera.orthographic;
     d.to_viewer = to_viewer(camera);
     d.ambient = scene.ambient;
-    d.materials = compute.upload(pack_materials(scene.materials));
+    const PackedMaterials packed = pack_materials(scene);
+    d.materials = compute.upload(packed.materials);
     d.lights = compute.upload(lights.lights);
     d.positions = compute.upload(flatten(scene.positions));
     d.normals = compute.upload(flatten(scene.normals));
@@ -51,10 +52,9 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     for (const auto& t : scene.triangles) triangles.insert(triangles.end(), {t.x, t.y, t.z});
     d.triangles = compute.upload(triangles);
     d.vertex_material = compute.upload(vertex_materials(scene));
-    const PackedTextures textures = pack_textures(scene.textures);
-    d.textures = compute.upload(textures.textures);
-    d.texels = compute.upload(textures.texels);
-    d.texcoords = scene.texcoords.empty() ? compute.allocate(2 * sizeof(float)) : compute.upload(flatten(scene.texcoords));
+    d.textures = compute.upload(packed.textures);
+    d.texels = compute.upload(packed.texels);
+    d.texcoords = compute.upload(packed.texcoords);
     d.has_bvh = bvh != nullptr;
     if (bvh) {
         const WideBvh wide = collapse_bvh(*bvh);

@@ -94,7 +94,8 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     const size_t slots = statistics_.pixel.size();
     statistics_.samples.assign(slots, 0);
 
-    materials_ = compute.upload(pack_materials(scene.materials));
+    const PackedMaterials packed = pack_materials(scene);
+    materials_ = compute.upload(packed.materials);
     lights_ = compute.upload(lights.lights);
     emitters_ = compute.upload(trace.emitters.emitters);
     triangle_emitter_ = compute.upload(trace.emitters.triangle_emitter);
@@ -111,13 +112,9 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     for (const auto& t : scene.triangles) indices.insert(indices.end(), {t.x, t.y, t.z});
     triangles_ = compute.upload(indices);
     triangle_material_ = compute.upload(scene.triangle_material);
-    const PackedTextures textures = pack_textures(scene.textures);
-    textures_ = compute.upload(textures.textures);
-    texels_ = compute.upload(textures.texels);
-    std::vector<float> uv;
-    for (const glm::vec2& t : scene.texcoords) uv.insert(uv.end(), {t.x, t.y});
-    if (uv.empty()) uv = {0.0f, 0.0f};
-    texcoords_ = compute.upload(uv);
+    textures_ = compute.upload(packed.textures);
+    texels_ = compute.upload(packed.texels);
+    texcoords_ = compute.upload(packed.texcoords);
 
     const size_t bytes = std::max<size_t>(slots, 1) * sizeof(cl_float4);
     for (cl::Buffer* b : {&sum_, &sum_compensation_, &squares_, &squares_compensation_}) {

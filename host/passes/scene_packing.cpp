@@ -38,40 +38,57 @@ PackedLights pack_lights(const std::vector<Light>& lights) {
     return packed;
 }
 
-std::vector<ClsMaterial> pack_materials(const std::vector<Material>& materials) {
-    std::vector<ClsMaterial> packed;
-    for (const auto& m : materials) {
+PackedMaterials pack_materials(const Scene& scene) {
+    PackedMaterials packed;
+    // Every texture's texels once.
+    std::vector<uint32_t> first_texel;
+    for (const Texture& t : scene.textures) {
+        first_texel.push_back(uint32_t(packed.texels.size()));
+        for (const glm::vec4& c : t.texels) packed.texels.push_back({{c.r, c.g, c.b, c.a}});
+    }
+    const auto vertices = uint32_t(scene.positions.size());
+    const bool second_set = !scene.texcoords1.empty();
+    // One ClsTexture per texture a material uses, with its coordinate set and transform.
+    auto use = [&](const TextureRef& ref) -> uint32_t {
+        if (ref.index < 0 || size_t(ref.index) >= scene.textures.size()) return CLS_NO_TEXTURE;
+        const Texture& t = scene.textures[size_t(ref.index)];
+        ClsTexture out{};
+        out.width = t.width, out.height = t.height;
+        out.wrap_s = uint32_t(t.wrap_s), out.wrap_t = uint32_t(t.wrap_t), out.filter = uint32_t(t.filter);
+        out.first = first_texel[size_t(ref.index)];
+        out.texcoord_first = ref.texcoord == 1 && second_set ? vertices : 0;
+        out.transformed = ref.transform.identity() ? 0u : 1u;
+        out.offset_u = ref.transform.offset.x, out.offset_v = ref.transform.offset.y;
+        out.cos_rotation = float(std::cos(double(ref.transform.rotation)));
+        out.sin_rotation = float(std::sin(double(ref.transform.rotation)));
+        out.scale_u = ref.transform.scale.x, out.scale_v = ref.transform.scale.y;
+        packed.textures.push_back(out);
+        return uint32_t(packed.textures.size() - 1);
+    };
+    for (const auto& m : scene.materials) {
         ClsMaterial out{};
         out.ka_r = m.ka.r, out.ka_g = m.ka.g, out.ka_b = m.ka.b;
         out.kd_r = m.kd.r, out.kd_g = m.kd.g, out.kd_b = m.kd.b;
         out.ks_r = m.ks.r, out.ks_g = m.ks.g, out.ks_b = m.ks.b;
         out.ns = m.ns;
         out.e_r = m.emission.r, out.e_g = m.emission.g, out.e_b = m.emission.b;
-        out.base_texture = m.base_color_texture >= 0 ? uint32_t(m.base_color_texture) : CLS_NO_TEXTURE;
+        out.base_texture = use(m.base_color_texture);
         out.ksb_r = m.ks_base.r, out.ksb_g = m.ks_base.g, out.ksb_b = m.ks_base.b;
-        out.emissive_texture = m.emissive_texture >= 0 ? uint32_t(m.emissive_texture) : CLS_NO_TEXTURE;
-        out.occlusion_texture = m.occlusion_texture >= 0 ? uint32_t(m.occlusion_texture) : CLS_NO_TEXTURE;
+        out.emissive_texture = use(m.emissive_texture);
+        out.occlusion_texture = use(m.occlusion_texture);
         out.occlusion_strength = m.occlusion_strength;
-        out.metallic_roughness_texture =
-            m.metallic_roughness_texture >= 0 ? uint32_t(m.metallic_roughness_texture) : CLS_NO_TEXTURE;
+        out.metallic_roughness_texture = use(m.metallic_roughness_texture);
         out.base_r = m.base_color.r, out.base_g = m.base_color.g, out.base_b = m.base_color.b;
         out.metallic = m.metallic, out.roughness = m.roughness;
         out.f0_r = m.f0_dielectric.r, out.f0_g = m.f0_dielectric.g, out.f0_b = m.f0_dielectric.b;
-        packed.push_back(out);
+        packed.materials.push_back(out);
     }
-    return packed;
-}
-
-PackedTextures pack_textures(const std::vector<Texture>& textures) {
-    PackedTextures packed;
-    for (const Texture& t : textures) {
-        packed.textures.push_back({t.width, t.height, uint32_t(t.wrap_s), uint32_t(t.wrap_t),
-                                   uint32_t(t.filter), uint32_t(packed.texels.size())});
-        for (const glm::vec4& c : t.texels) packed.texels.push_back({{c.r, c.g, c.b, c.a}});
-    }
-    // Never empty, so both can always be uploaded (a scene without textures binds them unused).
-    if (packed.textures.empty()) packed.textures.push_back({1, 1, 0, 0, 0, 0});
+    for (const auto* set : {&scene.texcoords, &scene.texcoords1})
+        for (const glm::vec2& t : *set) packed.texcoords.insert(packed.texcoords.end(), {t.x, t.y});
+    // Never empty, so that all can always be uploaded (a scene without textures binds them unused).
+    if (packed.textures.empty()) packed.textures.push_back({1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 1});
     if (packed.texels.empty()) packed.texels.push_back({{1.0f, 1.0f, 1.0f, 1.0f}});
+    if (packed.texcoords.empty()) packed.texcoords = {0.0f, 0.0f};
     return packed;
 }
 

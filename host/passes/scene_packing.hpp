@@ -15,15 +15,19 @@ struct PackedLights {
 };
 
 PackedLights pack_lights(const std::vector<Light>& lights);
-std::vector<ClsMaterial> pack_materials(const std::vector<Material>& materials);
 
-// Every texture's texels in one buffer, each ClsTexture pointing at its own (both never
-// empty: a placeholder when there are no textures).
-struct PackedTextures {
+// The materials and what their textures need on the device: every texture's texels in one
+// buffer; one ClsTexture per texture a material uses (its texels, sampler, coordinate set and
+// transform), which the ClsMaterial texture fields index; the texture coordinates, TEXCOORD_0
+// for every vertex and then TEXCOORD_1 if the scene has it. None is empty (placeholders where
+// the scene has no textures).
+struct PackedMaterials {
+    std::vector<ClsMaterial> materials;
     std::vector<ClsTexture> textures;
     std::vector<cl_float4> texels;
+    std::vector<float> texcoords;
 };
-PackedTextures pack_textures(const std::vector<Texture>& textures);
+PackedMaterials pack_materials(const Scene& scene);
 
 // The material of each vertex (that of a triangle using it; 0 for unused vertices). Each
 // glTF primitive has its own vertices and one material, so this is well defined.

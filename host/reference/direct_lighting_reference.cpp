@@ -23,29 +23,49 @@ using ref::normalize;
 
 constexpr double float_max = FLT_MAX;
 
-// How far a float kernel may misplace texture coordinate u, in texels, for a texture `size`
-// texels wide: the interpolation w0 u0 + w1 u1 + w2 u2 (w0 = 1 - b1 - b2 itself two
-// roundings) makes about 8 roundings of 2^-24 relative to the largest |u_k| (at least 1, the
-// weights' size), and scaling by the size and taking half a texel off two more of the result
-// (< 2 size); twice that, for margin.
-double coordinate_error_texels(double largest_u, uint32_t size) {
-    constexpr double unit_roundoff = 0x1p-24;
-    return 2.0 * unit_roundoff * (8.0 * std::max(largest_u, 1.0) + 4.0) * size;
-}
+constexpr double unit_roundoff = 0x1p-24;
 
-// The most any channel of the texture's value can change per texel of coordinate, around
-// `uv`: the largest difference between the (wrapped) texels next to the sample point in each
-// direction, times the coordinate error in texels of that direction (for nearest filtering,
-// the whole difference to the neighbour where the error can cross a texel edge).
-dvec3 texel_change_bound(const Scene& scene, const Texture& t, uint32_t triangle, glm::dvec2 uv) {
+// How far a float kernel may misplace the texture coordinates (u, v) of texture use `ref` on
+// `triangle` before they are scaled to texels. The interpolation w0 u0 + w1 u1 + w2 u2 (w0 =
+// 1 - b1 - b2 itself two roundings) makes about 8 roundings of 2^-24 relative to the largest
+// |u_k| (at least 1, the weights' size). A KHR_texture_transform scales and rotates that
+// error, and adds its own: the two scalings, two rotation products, two sums and the offset,
+// each a rounding relative to at most |offset| + |s_u u| + |s_v v|, and cos and sin rounded
+// to float (relative to |s_u u| + |s_v v|). Twice all that, for margin.
+glm::dvec2 coordinate_error(const Scene& scene, const TextureRef& ref, uint32_t triangle) {
+    const std::vector<glm::vec2>& set = scene.texcoord_set(ref.texcoord);
     const glm::uvec3 v = scene.triangles[triangle];
     double largest_u = 0, largest_v = 0;
     for (int k = 0; k < 3; ++k) {
-        largest_u = std::max(largest_u, std::fabs(double(scene.texcoords[v[k]].x)));
-        largest_v = std::max(largest_v, std::fabs(double(scene.texcoords[v[k]].y)));
+        largest_u = std::max(largest_u, std::fabs(double(set[v[k]].x)));
+        largest_v = std::max(largest_v, std::fabs(double(set[v[k]].y)));
     }
-    const double ex = coordinate_error_texels(largest_u, t.width),
-                 ey = coordinate_error_texels(largest_v, t.height);
+    const double eu = 2.0 * unit_roundoff * 8.0 * std::max(largest_u, 1.0),
+                 ev = 2.0 * unit_roundoff * 8.0 * std::max(largest_v, 1.0);
+    const TextureTransform& t = ref.transform;
+    if (t.identity()) return {eu, ev};
+    const double c = std::fabs(std::cos(double(t.rotation))), s = std::fabs(std::sin(double(t.rotation)));
+    const double sx = std::fabs(double(t.scale.x)), sy = std::fabs(double(t.scale.y));
+    const double scaled = sx * std::max(largest_u, 1.0) + sy * std::max(largest_v, 1.0);
+    const double magnitude = std::max(std::fabs(double(t.offset.x)), std::fabs(double(t.offset.y))) + scaled;
+    const double own = 2.0 * unit_roundoff * (7.0 * magnitude + 2.0 * scaled);
+    return {c * sx * eu + s * sy * ev + own, c * sy * ev + s * sx * eu + own};
+}
+
+// The coordinate error in texels of a texture `size` texels wide: the error above times the
+// size, and scaling by the size and taking half a texel off add two roundings of the result
+// (< 2 size; twice that, for margin).
+double coordinate_error_texels(double error, uint32_t size) { return (error + 8.0 * unit_roundoff) * size; }
+
+// The most any channel of the texture's value can change per texel of coordinate, around
+// `uv` (texture use `ref`'s transformed coordinates): the largest difference between the
+// (wrapped) texels next to the sample point in each direction, times the coordinate error in
+// texels of that direction (for nearest filtering, the whole difference to the neighbour where
+// the error can cross a texel edge).
+dvec3 texel_change_bound(const Scene& scene, const TextureRef& ref, uint32_t triangle, glm::dvec2 uv) {
+    const Texture& t = scene.textures[size_t(ref.index)];
+    const glm::dvec2 error = coordinate_error(scene, ref, triangle);
+    const double ex = coordinate_error_texels(error.x, t.width), ey = coordinate_error_texels(error.y, t.height);
     // The texels around the sample point: a 3 x 3 neighbourhood covers the 2 x 2 of a bilinear
     // sample and of the sample moved by up to a texel either way.
     const double ru = reduce_texture_coordinate(uv.x, t.wrap_s),
@@ -102,16 +122,16 @@ double exponent_of_roughness(double r) {
 
 }  // namespace
 
-MaterialTexels material_texels(const Scene& scene, const Material& m, glm::dvec2 uv) {
+MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t triangle, double b1, double b2) {
+    auto sample = [&](const TextureRef& ref) {
+        return sample_texture(scene.textures[size_t(ref.index)], reference_texcoord(scene, ref, triangle, b1, b2));
+    };
     MaterialTexels t;
-    if (has_texture(scene, m.base_color_texture))
-        t.base = dvec3(sample_texture(scene.textures[size_t(m.base_color_texture)], uv));
-    if (has_texture(scene, m.emissive_texture))
-        t.emissive = dvec3(sample_texture(scene.textures[size_t(m.emissive_texture)], uv));
-    if (has_texture(scene, m.occlusion_texture))
-        t.occlusion = sample_texture(scene.textures[size_t(m.occlusion_texture)], uv).x;
-    if (has_texture(scene, m.metallic_roughness_texture)) {
-        const glm::dvec4 mr = sample_texture(scene.textures[size_t(m.metallic_roughness_texture)], uv);
+    if (has_texture(scene, m.base_color_texture.index)) t.base = dvec3(sample(m.base_color_texture));
+    if (has_texture(scene, m.emissive_texture.index)) t.emissive = dvec3(sample(m.emissive_texture));
+    if (has_texture(scene, m.occlusion_texture.index)) t.occlusion = sample(m.occlusion_texture).x;
+    if (has_texture(scene, m.metallic_roughness_texture.index)) {
+        const glm::dvec4 mr = sample(m.metallic_roughness_texture);
         t.metallic = mr.z;
         t.roughness = mr.y;
     }
@@ -120,33 +140,39 @@ MaterialTexels material_texels(const Scene& scene, const Material& m, glm::dvec2
 
 Material textured_material(const Scene& scene, const Material& m, const MaterialTexels& t) {
     Material out = m;
-    if (has_texture(scene, m.metallic_roughness_texture)) {
-        const dvec3 base = dvec3(m.base_color) * (has_texture(scene, m.base_color_texture) ? t.base : dvec3(1.0));
+    if (has_texture(scene, m.metallic_roughness_texture.index)) {
+        const dvec3 base = dvec3(m.base_color) * (has_texture(scene, m.base_color_texture.index) ? t.base : dvec3(1.0));
         const double metal = double(m.metallic) * t.metallic;
         out.kd = out.ka = glm::vec3(base * (1.0 - metal));
         out.ks = glm::vec3(dvec3(m.f0_dielectric) * (1.0 - metal) + base * metal);
         out.ns = float(exponent_of_roughness(double(m.roughness) * t.roughness));
-    } else if (has_texture(scene, m.base_color_texture)) {
+    } else if (has_texture(scene, m.base_color_texture.index)) {
         out.kd = glm::vec3(dvec3(m.kd) * t.base);
         out.ka = glm::vec3(dvec3(m.ka) * t.base);
         out.ks = glm::vec3(dvec3(m.ks) + dvec3(m.ks_base) * (t.base - 1.0));
     }
-    if (has_texture(scene, m.emissive_texture)) out.emission = glm::vec3(dvec3(m.emission) * t.emissive);
-    if (has_texture(scene, m.occlusion_texture))
+    if (has_texture(scene, m.emissive_texture.index)) out.emission = glm::vec3(dvec3(m.emission) * t.emissive);
+    if (has_texture(scene, m.occlusion_texture.index))
         out.ka = glm::vec3(dvec3(out.ka) * (1.0 + double(m.occlusion_strength) * (t.occlusion - 1.0)));
     return out;
 }
 
-glm::dvec2 reference_texcoord(const Scene& scene, uint32_t triangle, double b1, double b2) {
+glm::dvec2 reference_texcoord(const Scene& scene, const TextureRef& ref, uint32_t triangle, double b1, double b2) {
+    const std::vector<glm::vec2>& set = scene.texcoord_set(ref.texcoord);
     const glm::uvec3 v = scene.triangles[triangle];
-    return glm::dvec2(scene.texcoords[v.x]) * (1.0 - b1 - b2) + glm::dvec2(scene.texcoords[v.y]) * b1 +
-           glm::dvec2(scene.texcoords[v.z]) * b2;
+    const glm::dvec2 uv = glm::dvec2(set[v.x]) * (1.0 - b1 - b2) + glm::dvec2(set[v.y]) * b1 + glm::dvec2(set[v.z]) * b2;
+    const TextureTransform& t = ref.transform;
+    if (t.identity()) return uv;
+    // u' = offset + R (scale uv), R the rotation glTF viewers apply (scene.hpp, TextureTransform).
+    const double c = std::cos(double(t.rotation)), s = std::sin(double(t.rotation));
+    const double su = double(t.scale.x) * uv.x, sv = double(t.scale.y) * uv.y;
+    return {double(t.offset.x) + c * su + s * sv, double(t.offset.y) + c * sv - s * su};
 }
 
 Material material_at(const Scene& scene, uint32_t material, uint32_t triangle, double b1, double b2) {
     const Material& m = scene.materials[material];
     if (!m.textured()) return m;
-    return textured_material(scene, m, material_texels(scene, m, reference_texcoord(scene, triangle, b1, b2)));
+    return textured_material(scene, m, material_texels(scene, m, triangle, b1, b2));
 }
 
 ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s, dvec3 P, dvec3 N_in,
@@ -220,8 +246,7 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                 if (!m.textured()) {
                     c = reference_shade_point(scene, s, P, N, G, viewer, m, bvh);
                 } else {
-                    const glm::dvec2 uv = reference_texcoord(scene, g.triangle[i], g.b1[i], g.b2[i]);
-                    const MaterialTexels t = material_texels(scene, m, uv);
+                    const MaterialTexels t = material_texels(scene, m, g.triangle[i], g.b1[i], g.b2[i]);
                     c = reference_shade_point(scene, s, P, N, G, viewer, textured_material(scene, m, t), bvh);
                     // What a float kernel's coordinate error can do: the colour's change with
                     // every texel moved by its change bound. The colour grows with the base
@@ -229,10 +254,10 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                     // roughness move it either way, so both signs of each are tried (the
                     // corners of the box of texel errors, where a change linear in them is
                     // largest).
-                    auto change = [&](int texture) {
-                        return texture >= 0 ? texel_change_bound(scene, scene.textures[size_t(texture)],
-                                                                 g.triangle[i], uv)
-                                            : dvec3(0.0);
+                    auto change = [&](const TextureRef& ref) {
+                        if (ref.index < 0) return dvec3(0.0);
+                        return texel_change_bound(scene, ref, g.triangle[i],
+                                                  reference_texcoord(scene, ref, g.triangle[i], g.b1[i], g.b2[i]));
                     };
                     MaterialTexels up = t;
                     up.base += change(m.base_color_texture);
@@ -240,7 +265,7 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                     up.occlusion += change(m.occlusion_texture).x;
                     const dvec3 mr_change = change(m.metallic_roughness_texture);
                     double bound = 0;
-                    const int corners = m.metallic_roughness_texture >= 0 ? 4 : 1;
+                    const int corners = m.metallic_roughness_texture.index >= 0 ? 4 : 1;
                     for (int k = 0; k < corners; ++k) {
                         MaterialTexels corner = up;
                         corner.metallic += (k & 1 ? -1.0 : 1.0) * mr_change.z;

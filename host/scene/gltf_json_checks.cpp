@@ -20,7 +20,8 @@ namespace {
 // The extensions whose meaning clshade implements (host/scene/lights.cpp, materials.cpp).
 const std::set<std::string>& supported_extensions() {
     static const std::set<std::string> names{"KHR_lights_punctual", "KHR_materials_emissive_strength",
-                                             "KHR_materials_ior", "KHR_materials_specular"};
+                                             "KHR_materials_ior", "KHR_materials_specular",
+                                             "KHR_texture_transform"};
     return names;
 }
 

@@ -78,7 +78,7 @@ private:
     const Context& ctx_;
     Scene scene_;
     int default_material_ = -1;
-    bool any_texcoords_ = false;
+    bool any_texcoords_[2] = {false, false};  // some primitive has TEXCOORD_0, TEXCOORD_1
     std::map<std::uint32_t, std::size_t> cut_out_triangles_;  // per cut-out material: triangles left out
 };
 
@@ -193,11 +193,15 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
         }
     }
 
-    std::vector<glm::vec2> texcoords(count, glm::vec2(0.0f));
-    auto uv_it = prim.attributes.find("TEXCOORD_0");
-    if (uv_it != prim.attributes.end()) {
-        texcoords = gltf::read_texcoords(m_, uv_it->second, ctx_, what + " TEXCOORD_0");
-        any_texcoords_ = true;
+    std::vector<glm::vec2> texcoords[2];
+    for (int set = 0; set < 2; ++set) {
+        const std::string name = "TEXCOORD_" + std::to_string(set);
+        texcoords[set].assign(count, glm::vec2(0.0f));
+        auto uv_it = prim.attributes.find(name);
+        if (uv_it != prim.attributes.end()) {
+            texcoords[set] = gltf::read_texcoords(m_, uv_it->second, ctx_, what + " " + name);
+            any_texcoords_[set] = true;
+        }
     }
 
     const auto base = static_cast<std::uint32_t>(scene_.positions.size());
@@ -214,7 +218,8 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
     scene_.meshes.push_back(range);
     scene_.positions.insert(scene_.positions.end(), positions.begin(), positions.end());
     scene_.normals.insert(scene_.normals.end(), normals.begin(), normals.end());
-    scene_.texcoords.insert(scene_.texcoords.end(), texcoords.begin(), texcoords.end());
+    scene_.texcoords.insert(scene_.texcoords.end(), texcoords[0].begin(), texcoords[0].end());
+    scene_.texcoords1.insert(scene_.texcoords1.end(), texcoords[1].begin(), texcoords[1].end());
     for (const glm::uvec3& t : triangles) scene_.triangles.push_back(t + glm::uvec3(base));
     scene_.triangle_material.insert(scene_.triangle_material.end(), triangles.size(), material);
 }
@@ -295,14 +300,9 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
         ctx_.fail(cut_out > 0 ? "no triangles to render: all " + std::to_string(cut_out) +
                                     " are cut out by their materials' alphaMode"
                               : std::string("no triangles to render"));
-    if (!any_texcoords_) scene_.texcoords.clear();
-    gltf::load_material_textures(m_, scene_);
-    if (scene_.texcoords.empty() && !scene_.textures.empty()) {
-        scene_.warnings.push_back("no primitive has TEXCOORD_0, so the textures cannot be placed; "
-                                  "their materials use their factors alone");
-        scene_.textures.clear();
-        for (Material& m : scene_.materials) m.base_color_texture = m.emissive_texture = m.occlusion_texture = m.metallic_roughness_texture = -1;
-    }
+    if (!any_texcoords_[0]) scene_.texcoords.clear();
+    if (!any_texcoords_[1]) scene_.texcoords1.clear();
+    gltf::load_material_textures(m_, scene_);  // a texture whose set no primitive has: a warning
     if (scene_.materials.empty()) scene_.materials.push_back(gltf::default_material());
 
     scene_.bounds_min = scene_.bounds_max = scene_.positions.front();

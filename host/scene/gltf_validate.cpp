@@ -214,14 +214,13 @@ void validate_meshes(const Model& m, const Context& ctx) {
                     ctx.fail(what + ": attribute " + name +
                              " must be float VEC3 (wrong component type or type)");
                 }
-                if (name == "TEXCOORD_0") {
+                if (name == "TEXCOORD_0" || name == "TEXCOORD_1") {
                     const bool normalized_int =
                         a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
                                          a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
                     if (a.type != TINYGLTF_TYPE_VEC2 || !(is_float || normalized_int)) {
-                        ctx.fail(what +
-                                 ": attribute TEXCOORD_0 must be VEC2 of float or "
-                                 "normalized unsigned byte/short (wrong component type)");
+                        ctx.fail(what + ": attribute " + name +
+                                 " must be VEC2 of float or normalized unsigned byte/short (wrong component type)");
                     }
                 }
             }

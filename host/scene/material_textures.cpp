@@ -1,8 +1,9 @@
 // Materials' textures (base colour, metallic-roughness, emissive, occlusion): each image
 // decoded (PNG or JPEG), its colours converted (sRGB to linear for colour, none for
-// metallic-roughness and occlusion, which glTF stores linear), the sampler read, one Scene::textures entry
-// per glTF texture and colour encoding used. What cannot be used (an image that is missing, in another format
-// or broken, a second texture coordinate set) gives a warning naming it and the material goes without that
+// metallic-roughness and occlusion, which glTF stores linear), the sampler read, one
+// Scene::textures entry per glTF texture and colour encoding used. What cannot be used (an
+// image that is missing, in another format or broken; a texture coordinate set other than 0
+// and 1, or one no primitive has) gives a warning naming it and the material goes without that
 // texture, so the scene still renders.
 #include <cmath>
 #include <map>
@@ -124,19 +125,24 @@ private:
     std::map<std::pair<int, Encoding>, int> done_;
 };
 
-// Turns the material's glTF texture index `texture` (-1: none) for `slot` into a
-// Scene::textures index, or -1 with a warning when it cannot be used.
-void resolve(TextureCache& cache, Scene& scene, const Material& m, int& texture, int tex_coord,
-             const Slot& slot) {
-    if (texture < 0) return;
-    if (tex_coord != 0) {
+// Turns the material's glTF texture `ref` (index -1: none) for `slot` into a Scene::textures
+// index, or -1 with a warning when it cannot be used.
+void resolve(TextureCache& cache, Scene& scene, const Material& m, TextureRef& ref, const Slot& slot) {
+    if (ref.index < 0) return;
+    if (ref.texcoord > 1) {
         scene.warnings.push_back("material '" + m.name + "' samples its " + slot.name + " with TEXCOORD_" +
-                                 std::to_string(tex_coord) + ", which is not read yet; it uses " +
+                                 std::to_string(ref.texcoord) + ", which is not read (only TEXCOORD_0 and _1); it uses " +
                                  slot.fallback);
-        texture = -1;
+        ref.index = -1;
         return;
     }
-    texture = cache.get(texture, slot, "material '" + m.name + "'");
+    if (scene.texcoord_set(ref.texcoord).empty()) {
+        scene.warnings.push_back("material '" + m.name + "' samples its " + slot.name + " with TEXCOORD_" +
+                                 std::to_string(ref.texcoord) + ", which no primitive has; it uses " + slot.fallback);
+        ref.index = -1;
+        return;
+    }
+    ref.index = cache.get(ref.index, slot, "material '" + m.name + "'");
 }
 
 }  // namespace
@@ -145,13 +151,10 @@ void load_material_textures(const tinygltf::Model& model, Scene& scene) {
     TextureCache cache(model, scene);
     for (size_t i = 0; i < scene.materials.size() && i < model.materials.size(); ++i) {
         Material& m = scene.materials[i];
-        const tinygltf::Material& src = model.materials[i];
-        resolve(cache, scene, m, m.base_color_texture, src.pbrMetallicRoughness.baseColorTexture.texCoord,
-                kBaseColor);
-        resolve(cache, scene, m, m.emissive_texture, src.emissiveTexture.texCoord, kEmissive);
-        resolve(cache, scene, m, m.occlusion_texture, src.occlusionTexture.texCoord, kOcclusion);
-        resolve(cache, scene, m, m.metallic_roughness_texture,
-                src.pbrMetallicRoughness.metallicRoughnessTexture.texCoord, kMetallicRoughness);
+        resolve(cache, scene, m, m.base_color_texture, kBaseColor);
+        resolve(cache, scene, m, m.emissive_texture, kEmissive);
+        resolve(cache, scene, m, m.occlusion_texture, kOcclusion);
+        resolve(cache, scene, m, m.metallic_roughness_texture, kMetallicRoughness);
     }
 }
 

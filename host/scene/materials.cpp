@@ -119,6 +119,43 @@ void check_texture(int index, const tinygltf::Model& model, const Context& ctx,
     }
 }
 
+// Two numbers of an extension object (offset, scale), or `fallback` when absent.
+glm::vec2 ext_pair(const tinygltf::Value& ext, const char* key, glm::vec2 fallback, const Context& ctx,
+                   const std::string& what) {
+    if (!ext.Has(key)) return fallback;
+    const tinygltf::Value& v = ext.Get(key);
+    if (!v.IsArray() || v.ArrayLen() != 2 || !v.Get(0).IsNumber() || !v.Get(1).IsNumber())
+        ctx.fail(what + "." + key + " must be an array of 2 numbers");
+    return {factor(v.Get(0).GetNumberAsDouble(), false, ctx, what + "." + key),
+            factor(v.Get(1).GetNumberAsDouble(), false, ctx, what + "." + key)};
+}
+
+// A textureInfo as a TextureRef: its texture (checked), its texCoord, and its
+// KHR_texture_transform, whose texCoord (when given) replaces the textureInfo's.
+TextureRef texture_ref(int index, int tex_coord, const tinygltf::ExtensionMap& extensions,
+                       const tinygltf::Model& model, const Context& ctx, const std::string& what) {
+    check_texture(index, model, ctx, what);
+    TextureRef ref;
+    ref.index = index;
+    const auto found = extensions.find("KHR_texture_transform");
+    if (found != extensions.end()) {
+        const tinygltf::Value& ext = found->second;
+        const std::string ext_what = what + " KHR_texture_transform";
+        if (!ext.IsObject()) ctx.fail(ext_what + " must be an object");
+        ref.transform.offset = ext_pair(ext, "offset", glm::vec2(0.0f), ctx, ext_what);
+        ref.transform.rotation = ext_number(ext, "rotation", 0.0f, ctx, ext_what);
+        ref.transform.scale = ext_pair(ext, "scale", glm::vec2(1.0f), ctx, ext_what);
+        if (ext.Has("texCoord")) {
+            const tinygltf::Value& t = ext.Get("texCoord");
+            if (!t.IsInt()) ctx.fail(ext_what + ".texCoord must be an integer");
+            tex_coord = t.GetNumberAsInt();
+        }
+    }
+    if (tex_coord < 0) ctx.fail(what + ".texCoord must not be negative");
+    ref.texcoord = static_cast<uint32_t>(tex_coord);
+    return ref;
+}
+
 }  // namespace
 
 Material default_material() {
@@ -195,17 +232,18 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     }
     m.double_sided = src.doubleSided;
 
-    check_texture(pbr.baseColorTexture.index, model, ctx, what + " baseColorTexture");
-    check_texture(pbr.metallicRoughnessTexture.index, model, ctx,
-                  what + " metallicRoughnessTexture");
     check_texture(src.normalTexture.index, model, ctx, what + " normalTexture");
-    check_texture(src.occlusionTexture.index, model, ctx, what + " occlusionTexture");
-    check_texture(src.emissiveTexture.index, model, ctx, what + " emissiveTexture");
-    m.base_color_texture = pbr.baseColorTexture.index;
+    m.base_color_texture = texture_ref(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                                       pbr.baseColorTexture.extensions, model, ctx, what + " baseColorTexture");
+    m.metallic_roughness_texture =
+        texture_ref(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                    pbr.metallicRoughnessTexture.extensions, model, ctx, what + " metallicRoughnessTexture");
+    m.occlusion_texture = texture_ref(src.occlusionTexture.index, src.occlusionTexture.texCoord,
+                                      src.occlusionTexture.extensions, model, ctx, what + " occlusionTexture");
+    const TextureRef emissive_ref = texture_ref(src.emissiveTexture.index, src.emissiveTexture.texCoord,
+                                            src.emissiveTexture.extensions, model, ctx, what + " emissiveTexture");
     // An emissive texture multiplies emissiveFactor, whose default is 0: nothing to sample then.
-    if (m.emission != glm::vec3(0.0f)) m.emissive_texture = src.emissiveTexture.index;
-    m.occlusion_texture = src.occlusionTexture.index;
-    m.metallic_roughness_texture = pbr.metallicRoughnessTexture.index;
+    if (m.emission != glm::vec3(0.0f)) m.emissive_texture = emissive_ref;
     m.occlusion_strength = std::clamp(
         factor(src.occlusionTexture.strength, false, ctx, what + " occlusionTexture.strength"), 0.0f, 1.0f);
 
@@ -219,7 +257,7 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
         } else {
             warnings.push_back(what + " has alphaMode BLEND, rendered as MASK with cutoff 0.5 (no blending)");
         }
-        if (m.base_color_texture >= 0)
+        if (m.base_color_texture.index >= 0)
             warnings.push_back(what + ": the alpha of its baseColorTexture is not sampled yet; only "
                                       "baseColorFactor's alpha decides what is cut out");
         m.cut_out = alpha < cutoff;
@@ -235,10 +273,10 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     float ns = 0.0f;
     if (read_extras_number(src.extras, "ns", ns, ctx, what)) {
         m.ns = std::min(ns, kMaxNs);
-        m.metallic_roughness_texture = -1;  // the exponent is given: roughness no longer makes it
+        m.metallic_roughness_texture.index = -1;  // the exponent is given: roughness no longer makes it
     }
     if (overridden) {
-        m.base_color_texture = m.metallic_roughness_texture = -1;
+        m.base_color_texture.index = m.metallic_roughness_texture.index = -1;
         m.ks_base = glm::vec3(0.0f);
     }
     return m;

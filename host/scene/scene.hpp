@@ -13,6 +13,24 @@
 
 namespace clshade {
 
+// KHR_texture_transform of a material's texture coordinates before sampling: u' = offset +
+// R(rotation) (scale * uv), with R the rotation glTF viewers apply (glTF issue #1563: the
+// extension's GLSL listing has its sign wrong), u' = cos su + sin sv, v' = cos sv - sin su.
+struct TextureTransform {
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f;  // radians
+    glm::vec2 scale{1.0f};
+    bool identity() const { return offset == glm::vec2(0.0f) && rotation == 0.0f && scale == glm::vec2(1.0f); }
+};
+
+// How a material samples one of its textures: which, through which texture coordinate set,
+// after which transform.
+struct TextureRef {
+    int index = -1;         // Scene::textures entry; -1: none
+    uint32_t texcoord = 0;  // TEXCOORD_0 or TEXCOORD_1 (Scene::texcoord_set)
+    TextureTransform transform;
+};
+
 // Phong-style coefficients derived from a glTF PBR material (mapping in
 // docs/ARCHITECTURE.md, "Materials"); `extras` ka/kd/ks/ns override them.
 struct Material {
@@ -26,26 +44,26 @@ struct Material {
     // Scene::textures entry whose colour multiplies the base colour (-1: none): kd and ka by
     // it, and ks as ks + ks_base * (texture - 1), ks_base being the base colour's share of ks
     // (baseColorFactor * metallic), so that a texel of 1 gives the factors' coefficients.
-    int base_color_texture = -1;
+    TextureRef base_color_texture;
     glm::vec3 ks_base{0.0f};
     // Scene::textures entry whose colour multiplies the emission (emissiveTexture; -1: none).
-    int emissive_texture = -1;
+    TextureRef emissive_texture;
     // Scene::textures entry whose red channel ao scales the ambient reflectance (glTF's
     // occlusionTexture, linear): ka (1 + occlusion_strength (ao - 1)); -1: none.
-    int occlusion_texture = -1;
+    TextureRef occlusion_texture;
     float occlusion_strength = 1.0f;  // in [0, 1]
     // Scene::textures entry of the metallicRoughnessTexture (linear; -1: none). Its blue
     // channel scales `metallic` and its green `roughness`, and the point's kd, ka, ks and ns
     // are then made from these factors as the loader makes them from the material's
     // (docs/ARCHITECTURE.md, "Materials"), with base_color times the base colour texel.
-    int metallic_roughness_texture = -1;
+    TextureRef metallic_roughness_texture;
     glm::vec3 base_color{0.8f};       // baseColorFactor.rgb
     float metallic = 0.0f;            // metallicFactor, in [0, 1]
     float roughness = 1.0f;           // roughnessFactor, in [0, 1]
     glm::vec3 f0_dielectric{0.04f};   // the dielectric F0 (KHR_materials_specular and _ior)
     bool textured() const {
-        return base_color_texture >= 0 || emissive_texture >= 0 || occlusion_texture >= 0 ||
-               metallic_roughness_texture >= 0;
+        return base_color_texture.index >= 0 || emissive_texture.index >= 0 || occlusion_texture.index >= 0 ||
+               metallic_roughness_texture.index >= 0;
     }
     // alphaMode MASK (or BLEND, taken as MASK at 0.5) with a baseColorFactor alpha below the
     // cutoff: every fragment is cut out, so the loader leaves its triangles out.
@@ -99,7 +117,10 @@ struct Scene {
     // G-buffer is t.
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;    // unit, one per position
-    std::vector<glm::vec2> texcoords;  // empty, or one per position
+    // Texture coordinate sets TEXCOORD_0 and TEXCOORD_1: each empty (no primitive has it), or
+    // one per position (0, 0 for vertices of primitives without it).
+    std::vector<glm::vec2> texcoords, texcoords1;
+    const std::vector<glm::vec2>& texcoord_set(uint32_t n) const { return n == 0 ? texcoords : texcoords1; }
     std::vector<glm::uvec3> triangles;
     std::vector<uint32_t> triangle_material;
 

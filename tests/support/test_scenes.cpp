@@ -60,9 +60,12 @@ Texture random_texture(std::mt19937& rng, uint32_t width, uint32_t height, Textu
 
 void add_random_textures(Scene& s, uint32_t seed, float uv_scale) {
     s.texcoords.clear();
-    for (const glm::vec3& p : s.positions)
+    s.texcoords1.clear();
+    for (const glm::vec3& p : s.positions) {
         s.texcoords.push_back(
             uv_scale * glm::vec2(0.61f * p.x + 0.37f * p.z + 0.29f, -0.83f * p.y + 0.45f * p.z + 1.7f));
+        s.texcoords1.push_back(uv_scale * glm::vec2(0.5f * p.z - 0.7f * p.y + 0.1f, 0.9f * p.x + 0.2f * p.z - 0.4f));
+    }
     std::mt19937 rng(seed);
     s.textures = {
         random_texture(rng, 7, 5, TextureWrap::Repeat, TextureWrap::Repeat, TextureFilter::Linear),
@@ -72,23 +75,32 @@ void add_random_textures(Scene& s, uint32_t seed, float uv_scale) {
                        TextureFilter::Nearest),
         random_texture(rng, 16, 16, TextureWrap::Repeat, TextureWrap::MirroredRepeat, TextureFilter::Linear),
     };
-    s.materials[0].base_color_texture = 0;
-    s.materials[2].base_color_texture = 1;
-    s.materials[3].base_color_texture = 2;
-    s.materials[5].base_color_texture = 3;
-    s.materials[6].base_color_texture = 0;
+    s.materials[0].base_color_texture.index = 0;
+    s.materials[2].base_color_texture.index = 1;
+    s.materials[3].base_color_texture.index = 2;
+    s.materials[5].base_color_texture.index = 3;
+    s.materials[6].base_color_texture.index = 0;
     s.materials[2].ks_base = s.materials[2].ks * 0.5f;
-    s.materials[3].emissive_texture = 3;  // the glowing sphere: emission times the texture
-    s.materials[5].occlusion_texture = 1, s.materials[5].occlusion_strength = 0.75f;
-    s.materials[1].occlusion_texture = 2;  // strength 1: ka times the red channel
+    s.materials[3].emissive_texture.index = 3;  // the glowing sphere: emission times the texture
+    s.materials[5].occlusion_texture.index = 1, s.materials[5].occlusion_strength = 0.75f;
+    s.materials[1].occlusion_texture.index = 2;  // strength 1: ka times the red channel
     // Metallic-roughness: a glossy half-metal (with its base colour texture too) and a nearly
     // mirror-like metal whose roughness texels reach the exponent's 1e6 clamp.
-    s.materials[2].metallic_roughness_texture = 3;
+    s.materials[2].metallic_roughness_texture.index = 3;
     s.materials[2].base_color = {0.6f, 0.6f, 0.95f};
     s.materials[2].metallic = 0.7f, s.materials[2].roughness = 0.35f;
-    s.materials[4].metallic_roughness_texture = 2;
+    s.materials[4].metallic_roughness_texture.index = 2;
     s.materials[4].base_color = {0.9f, 0.7f, 0.3f};
     s.materials[4].metallic = 1.0f, s.materials[4].roughness = 0.08f;
+    // The second coordinate set (occlusion through it, as lightmapped assets do) and
+    // KHR_texture_transform: a rotation with a mirroring scale, one on the second set, one with
+    // the offset alone.
+    s.materials[5].occlusion_texture.texcoord = 1;
+    s.materials[0].base_color_texture.transform = {{0.25f, -0.5f}, 2.0f, {-1.0f, 1.5f}};
+    s.materials[2].metallic_roughness_texture.transform = {{0.3f, -0.2f}, 0.7f, {1.5f, 0.8f}};
+    s.materials[3].emissive_texture.texcoord = 1;
+    s.materials[3].emissive_texture.transform = {{-0.4f, 0.6f}, -1.1f, {0.7f, 1.2f}};
+    s.materials[6].base_color_texture.transform.offset = {0.37f, 0.11f};
 }
 
 std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kinds) {

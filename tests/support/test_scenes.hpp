@@ -36,7 +36,8 @@ std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kin
 // materials 0, 2 (half of its ks metal, so ks follows the texture too), 3, 5 (the ground) and
 // 6; emissive on 3 (the one that glows); occlusion on 5 (strength 0.75) and 1 (strength 1);
 // metallic-roughness on 2 (a glossy half-metal) and 4 (a near-mirror metal: its exponents
-// reach the 1e6 clamp where the roughness texel is small).
+// reach the 1e6 clamp where the roughness texel is small). A second coordinate set (another
+// projection) for 5's occlusion and 3's emission; KHR_texture_transforms on 0, 2, 3 and 6.
 void add_random_textures(Scene& s, uint32_t seed, float uv_scale = 1.0f);
 
 // A G-buffer computed analytically by ray-sphere intersection (no rasterizer involved),
