@@ -3,8 +3,8 @@
 # and UndefinedBehaviorSanitizer for a bounded time, and fails on the first crash, hang,
 # leak, sanitizer report, uncaught exception other than InputError, or broken promise.
 #   scripts/fuzz.sh [SECONDS]      (default 60; scripts/test.sh runs it)
-# The seed corpus: the scenes in scenes/ (up to 128 KiB) and every .gltf/.glb the loader's
-# tests (scene_loader_test, texture_loading_test) write (malformed and valid;
+# The seed corpus: the scenes in scenes/ and assimp-testmodels' glTF files (up to 128 KiB) and
+# every .gltf/.glb the loader's tests (scene_loader_test, texture_loading_test) write (malformed and valid;
 # tests/support/temp_dir.cpp copies them when CLSHADE_SAVE_SCENES_TO is set). New inputs
 # accumulate in build-fuzz/corpus between runs;
 # a failing input is saved in build-fuzz/crashes/ (replay: build-fuzz/fuzz/scene_loader_fuzzer FILE).
@@ -25,6 +25,10 @@ seeds="$out/seeds"
 rm -rf "$seeds"
 mkdir -p "$seeds" "$out/corpus" "$out/crashes"
 find scenes -name '*.gltf' -size -128k -exec cp {} "$seeds/" \;
+# Real files too: the glTF models of assimp-testmodels (Khronos samples, assimp's broken ones).
+samples=/usr/share/assimp/models/glTF2
+[ -d "$samples" ] && find "$samples" \( -name '*.gltf' -o -name '*.glb' \) -size -128k |
+  while read -r f; do cp "$f" "$seeds/khronos_$(echo "${f#$samples/}" | tr '/' '_')"; done
 if [ -f build/CMakeCache.txt ]; then
   cmake --build build -j"$(nproc)" --target scene_loader_test texture_loading_test >/dev/null
   CLSHADE_SAVE_SCENES_TO="$PWD/$seeds" build/tests/scene_loader_test >/dev/null

@@ -45,4 +45,16 @@ done
 $clshade render scenes/cornell.gltf --method path --model lambert --spp 256 --bounces 1 $size -o "$tmp/cornell_direct.png"
 oiiotool "$tmp/cornell_16.png" "$tmp/cornell_256.png" "$tmp/cornell_4096.png" --mosaic 3x1 -o $img/cornell_spp.png
 oiiotool "$tmp/cornell_direct.png" "$tmp/cornell_256.png" --mosaic 2x1 -o $img/cornell_direct_vs_gi.png
+# Khronos glTF samples as Debian ships them (assimp-testmodels, which scripts/setup.sh
+# installs), unlit in their files, so with the default headlight: a textured box, the
+# KHR_texture_transform test (every arrow on its green marker), an engine, and two coordinate
+# sets on one box.
+samples=/usr/share/assimp/models/glTF2
+for sample in BoxTextured-glTF/BoxTextured.gltf textureTransform/TextureTransformTest.gltf \
+              2CylinderEngine-glTF-Binary/2CylinderEngine.glb BoxTexcoords-glTF/boxTexcoords.gltf; do
+  $clshade render "$samples/$sample" --width 320 --height 240 -o "$tmp/$(basename "$sample").png" 2>/dev/null
+done
+oiiotool "$tmp/BoxTextured.gltf.png" "$tmp/TextureTransformTest.gltf.png" "$tmp/2CylinderEngine.glb.png" \
+         "$tmp/boxTexcoords.gltf.png" --mosaic 4x1 -o $img/khronos_samples.png
+echo "wrote $img/khronos_samples.png"
 echo "wrote $img/default.png $img/default_shadows.png $img/models.png $img/vertex_vs_fragment.png $img/cornell_spp.png $img/cornell_direct_vs_gi.png"

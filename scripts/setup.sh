@@ -14,6 +14,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libcli11-dev librandom123-dev
   libbenchmark-dev python3 python3-matplotlib
   libembree-dev
+  assimp-testmodels
   clang libclang-rt-14-dev
   libopenmpi-dev openmpi-bin
 )
