@@ -57,12 +57,12 @@ void check_promises(const Scene& s) {
                 broken("texels in [0, 1]");
     }
     for (const auto& m : s.materials)
-        for (const TextureRef* ref : {&m.base_color_texture, &m.emissive_texture, &m.occlusion_texture,
+        for (const clshade::TextureRef* ref : {&m.base_color_texture, &m.emissive_texture, &m.occlusion_texture,
                                       &m.metallic_roughness_texture})
         {
             if (ref->index >= 0 && (ref->texcoord > 1 || s.texcoord_set(ref->texcoord).size() != s.positions.size()))
                 broken("texture coordinates of its set for every vertex where a texture samples them");
-            const TextureTransform& t = ref->transform;
+            const clshade::TextureTransform& t = ref->transform;
             if (!std::isfinite(t.offset.x) || !std::isfinite(t.offset.y) || !std::isfinite(t.rotation) ||
                 !std::isfinite(t.scale.x) || !std::isfinite(t.scale.y))
                 broken("finite texture transforms");

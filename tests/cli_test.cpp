@@ -290,6 +290,23 @@ TEST(Cli, StaleTemporariesOfAKilledRunAreRemovedByTheNext) {
     EXPECT_TRUE(std::filesystem::exists(dir / "out.exr"));
 }
 
+// The Cornell box is lit by its emissive lamp alone: the direct pass shows the lamp and
+// lights nothing else, and says so (the image is as the scene asks: no default light); the
+// path tracer, which lights the box with it, does not warn.
+TEST(Cli, DirectPassWarnsWhenEmissionIsTheOnlyLight) {
+    test::TempDir dir;
+    const std::string cornell = quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
+    const std::string warning = "its only light is emissive materials";
+    auto direct = run_clshade("render " + cornell + " --width 16 --height 16 -o " + quoted(dir / "d.exr"));
+    EXPECT_EQ(direct.status, 0) << direct.output;
+    EXPECT_NE(direct.output.find(warning), std::string::npos) << direct.output;
+    EXPECT_EQ(direct.output.find("adding a headlight"), std::string::npos) << direct.output;
+    auto path = run_clshade("render " + cornell + " --method path --spp 2 --width 16 --height 16 -o " +
+                            quoted(dir / "p.exr"));
+    EXPECT_EQ(path.status, 0) << path.output;
+    EXPECT_EQ(path.output.find(warning), std::string::npos) << path.output;
+}
+
 // A scene with nothing that gives light (the Cornell box without its lamp, as most glTF
 // sample models are) is lit by a headlight by default, with a warning; --default-light none
 // renders it black, still with the warning; environment lights it from everywhere.

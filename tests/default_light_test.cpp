@@ -25,6 +25,13 @@ TEST(DefaultLight, LightSourcesAreLightsEmissionOrAmbient) {
     Scene with_emission = scene;
     with_emission.materials[0].emission = glm::vec3(0.0f, 2.0f, 0.0f);
     EXPECT_TRUE(has_light_sources(with_emission));
+    // Emission alone is what the direct pass warns about; with a light or ambient it is not.
+    EXPECT_TRUE(lit_only_by_emission(with_emission));
+    EXPECT_FALSE(lit_only_by_emission(scene));
+    EXPECT_FALSE(lit_only_by_emission(with_light));
+    Scene emission_and_ambient = with_emission;
+    emission_and_ambient.ambient = glm::vec3(0.1f);
+    EXPECT_FALSE(lit_only_by_emission(emission_and_ambient));
 }
 
 TEST(DefaultLight, HeadlightTravelsAlongTheView) {

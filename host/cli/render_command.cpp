@@ -208,6 +208,10 @@ void light_if_unlit(Scene& scene, RenderOptions& options, bool say_so) {
     const bool path = options.view == "lit" && options.method == "path";
     const bool environment = path && !options.environment.empty() &&
                              *std::max_element(options.environment.begin(), options.environment.end()) > 0;
+    if (say_so && options.view == "lit" && !path && lit_only_by_emission(scene))
+        std::cerr << "clshade: warning: " << scene_name(options)
+                  << ": its only light is emissive materials, which in the direct pass light nothing but "
+                     "themselves (--method path lights the scene with them; --ambient adds ambient light)\n";
     // The path tracer has no ambient term: ambient light alone leaves its image black.
     if (options.view != "lit" || has_light_sources(scene, !path) || environment) return;
     const DefaultLight light = parse_default_light(options.default_light);

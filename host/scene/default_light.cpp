@@ -30,6 +30,13 @@ bool has_light_sources(const Scene& scene, bool ambient_counts) {
     return false;
 }
 
+bool lit_only_by_emission(const Scene& scene) {
+    Scene without_emission;
+    without_emission.lights = scene.lights;
+    without_emission.ambient = scene.ambient;
+    return has_light_sources(scene) && !has_light_sources(without_emission);
+}
+
 Light headlight(const Camera& camera) {
     Light light;
     light.name = "headlight";

@@ -23,6 +23,10 @@ std::string to_string(DefaultLight light);
 // for the path tracer, which has no ambient term) an ambient term.
 bool has_light_sources(const Scene& scene, bool ambient_counts = true);
 
+// True when emissive materials are the scene's only light (no punctual light, no ambient
+// term): the direct pass then shows the emitters and lights nothing else.
+bool lit_only_by_emission(const Scene& scene);
+
 // The headlight for `camera`: directional, white, intensity 1, travelling along the view.
 Light headlight(const Camera& camera);
 
