@@ -51,12 +51,12 @@ inline float4 cls_sample_texture(global const ClsTexture* t, global const float4
 
 /* Texture coordinates of texture use t at barycentrics (b1, b2) of triangle `tri` (vertex 0
  * weighs 1 - b1 - b2): its coordinate set's, transformed by its KHR_texture_transform. */
-inline float2 cls_texcoord(global const ClsTexture* t, global const uint* triangles, global const float* texcoords,
-                           uint tri, float b1, float b2) {
+inline float2 cls_texcoord(global const ClsTexture* t, global const uint* triangles,
+                           global const float* texcoords, uint tri, float b1, float b2) {
 #pragma OPENCL FP_CONTRACT OFF
     const uint3 v = vload3(tri, triangles) + t->texcoord_first;
-    const float2 uv = vload2(v.x, texcoords) * (1.0f - b1 - b2) + vload2(v.y, texcoords) * b1 +
-                      vload2(v.z, texcoords) * b2;
+    const float2 uv =
+        vload2(v.x, texcoords) * (1.0f - b1 - b2) + vload2(v.y, texcoords) * b1 + vload2(v.z, texcoords) * b2;
     if (!t->transformed) return uv;
     const float su = t->scale_u * uv.x, sv = t->scale_v * uv.y;
     return (float2)(t->offset_u + (t->cos_rotation * su + t->sin_rotation * sv),

@@ -38,8 +38,8 @@ double srgb_decoded(int code) {  // IEC 61966-2-1, by hand
 // `second_set`) and material 0 = `material`; `image` is the images[0] entry (its bytes in a
 // data: URI, a bufferView or a file), `sampler` samplers[0] if not null. Binary data goes into
 // the buffer; `image_bytes` for a bufferView image are appended to it.
-std::string textured_scene(json material, json image, json sampler = nullptr, const std::string& image_bytes = "",
-                           bool second_set = false) {
+std::string textured_scene(json material, json image, json sampler = nullptr,
+                           const std::string& image_bytes = "", bool second_set = false) {
     std::string bin;
     const float positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     const float uvs[] = {0, 0, 1, 0, 0, 1};
@@ -52,18 +52,20 @@ std::string textured_scene(json material, json image, json sampler = nullptr, co
         bin += image_bytes;
     }
     json attributes = {{"POSITION", 0}, {"TEXCOORD_0", 1}};
-    json accessors = json::array({{{"bufferView", 0},
-                                   {"componentType", 5126},
-                                   {"count", 3},
-                                   {"type", "VEC3"},
-                                   {"min", {0, 0, 0}},
-                                   {"max", {1, 1, 0}}},
-                                  {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}}});
+    json accessors =
+        json::array({{{"bufferView", 0},
+                      {"componentType", 5126},
+                      {"count", 3},
+                      {"type", "VEC3"},
+                      {"min", {0, 0, 0}},
+                      {"max", {1, 1, 0}}},
+                     {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}}});
     if (second_set) {
         const float mirrored[] = {1, 1, 0, 1, 1, 0};
         views.push_back({{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", sizeof mirrored}});
         bin.append(reinterpret_cast<const char*>(mirrored), sizeof mirrored);
-        accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
+        accessors.push_back(
+            {{"bufferView", views.size() - 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
         attributes["TEXCOORD_1"] = accessors.size() - 1;
     }
     json doc = {
@@ -194,11 +196,13 @@ TEST(TextureLoading, UnusableTexturesWarnAndLeaveTheFactor) {
         {"missing file", textured_material(), {{"uri", "absent.png"}}, "could not be read"},
         {"truncated JPEG", textured_material(), data_uri_image(jpeg, "image/jpeg"), "is not a readable JPEG"},
         {"CMYK JPEG", textured_material(),
-         data_uri_image(jpeg_bytes(8, 8, JpegColours::Cmyk, std::vector<uint8_t>(8 * 8 * 4, 100)), "image/jpeg"),
+         data_uri_image(jpeg_bytes(8, 8, JpegColours::Cmyk, std::vector<uint8_t>(8 * 8 * 4, 100)),
+                        "image/jpeg"),
          "is not a readable JPEG: Unsupported color conversion"},
         {"GIF", textured_material(), data_uri_image(gif, "image/gif"), "is neither a PNG nor a JPEG"},
         {"huge JPEG", textured_material(),
-         data_uri_image(with_claimed_size(jpeg_bytes(8, 8, JpegColours::Grey, std::vector<uint8_t>(64, 7)), 65000, 65000),
+         data_uri_image(with_claimed_size(jpeg_bytes(8, 8, JpegColours::Grey, std::vector<uint8_t>(64, 7)),
+                                          65000, 65000),
                         "image/jpeg"),
          "65000 x 65000 pixels is more than 16777216"},
         {"truncated PNG", textured_material(), data_uri_image(cut), "is not a readable PNG"},
@@ -252,9 +256,9 @@ TEST(TextureLoading, JpegDecodedFromSrgb) {
             EXPECT_EQ(texel.a, 1.0f);
         }
     const Scene grey = load_scene(dir.write(
-        "g.gltf", textured_scene(textured_material(),
-                                 data_uri_image(jpeg_bytes(8, 8, JpegColours::Grey, std::vector<uint8_t>(64, 90)),
-                                                "image/jpeg"))));
+        "g.gltf", textured_scene(textured_material(), data_uri_image(jpeg_bytes(8, 8, JpegColours::Grey,
+                                                                                std::vector<uint8_t>(64, 90)),
+                                                                     "image/jpeg"))));
     ASSERT_EQ(grey.textures.size(), 1u);
     const glm::vec4 g = grey.textures[0].texel(3, 5);
     expect_code(g.r, 90);
@@ -290,7 +294,8 @@ TEST(TextureLoading, EmissiveAndOcclusionTextures) {
     json dark = material;
     dark.erase("emissiveFactor");
     dark["occlusionTexture"]["strength"] = 3.0;  // beyond glTF's [0, 1]: clamped
-    const Scene d = load_scene(dir.write("d.gltf", textured_scene(dark, data_uri_image(png_bytes(2, 1, kCodes)))));
+    const Scene d =
+        load_scene(dir.write("d.gltf", textured_scene(dark, data_uri_image(png_bytes(2, 1, kCodes)))));
     EXPECT_EQ(d.materials[0].emissive_texture.index, -1);
     EXPECT_EQ(d.materials[0].occlusion_strength, 1.0f);
 
@@ -327,7 +332,8 @@ TEST(TextureLoading, MetallicRoughnessTexture) {
     EXPECT_EQ(m.base_color, glm::vec3(0.5f, 0.25f, 1.0f));
     EXPECT_EQ(m.metallic, 0.3f);
     EXPECT_EQ(m.roughness, 0.6f);
-    for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(m.f0_dielectric[c], 0.04f);  // ((1.5 - 1) / (1.5 + 1))^2 in float
+    for (int c = 0; c < 3; ++c)
+        EXPECT_FLOAT_EQ(m.f0_dielectric[c], 0.04f);  // ((1.5 - 1) / (1.5 + 1))^2 in float
     const Material white = textured_material(s, m, {});
     for (int c = 0; c < 3; ++c) {
         EXPECT_FLOAT_EQ(white.kd[c], m.kd[c]);
@@ -350,7 +356,8 @@ TEST(TextureLoading, SecondCoordinateSetAndTextureTransform) {
     test::TempDir dir;
     json material = textured_material();
     material["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
-        {"KHR_texture_transform", {{"offset", {0.5, -1}}, {"rotation", 0.25}, {"scale", {2, 3}}, {"texCoord", 1}}}};
+        {"KHR_texture_transform",
+         {{"offset", {0.5, -1}}, {"rotation", 0.25}, {"scale", {2, 3}}, {"texCoord", 1}}}};
     material["occlusionTexture"] = {{"index", 0}, {"texCoord", 1}};
     const json image = data_uri_image(png_bytes(2, 1, kCodes));
     json doc = json::parse(textured_scene(material, image, nullptr, "", true));
@@ -388,7 +395,8 @@ TEST(TextureLoading, SecondCoordinateSetAndTextureTransform) {
             try {
                 load_scene(dir.write("b.gltf", textured_scene(broken, image, nullptr, "", true)));
             } catch (const InputError& e) {
-                EXPECT_NE(std::string(e.what()).find("offset must be an array of 2 numbers"), std::string::npos)
+                EXPECT_NE(std::string(e.what()).find("offset must be an array of 2 numbers"),
+                          std::string::npos)
                     << e.what();
                 throw;
             }

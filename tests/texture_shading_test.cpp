@@ -59,7 +59,8 @@ TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
             // left out alone moves some values outside it too.
             Scene plain = s;
             for (Material& m : plain.materials)
-                m.base_color_texture.index = m.emissive_texture.index = m.occlusion_texture.index = m.metallic_roughness_texture.index = -1;
+                m.base_color_texture.index = m.emissive_texture.index = m.occlusion_texture.index =
+                    m.metallic_roughness_texture.index = -1;
             const test::LightingComparison untextured = test::compare_lighting(
                 reference_direct_lighting(plain, s.camera, g, settings).image, reference);
             EXPECT_GT(untextured.over_tolerance, c.values / 8) << untextured.describe();
@@ -117,7 +118,8 @@ TEST(TextureMaterial, EmissiveAndOcclusionTexels) {
     m.emissive_texture.index = 0;
     m.occlusion_texture.index = 1;
     m.occlusion_strength = 0.5f;
-    const Material t = textured_material(s, m, {.base = glm::dvec3(0.25), .emissive = {0.5, 0.0, 1.0}, .occlusion = 0.5});
+    const Material t =
+        textured_material(s, m, {.base = glm::dvec3(0.25), .emissive = {0.5, 0.0, 1.0}, .occlusion = 0.5});
     EXPECT_EQ(t.emission, glm::vec3(1.0f, 0.0f, 0.5f));
     EXPECT_EQ(t.ka, m.ka * 0.75f);  // 1 + 0.5 (0.5 - 1)
     EXPECT_EQ(t.kd, m.kd);          // no base colour texture: its texel is ignored

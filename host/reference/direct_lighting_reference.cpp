@@ -55,7 +55,9 @@ glm::dvec2 coordinate_error(const Scene& scene, const TextureRef& ref, uint32_t 
 // The coordinate error in texels of a texture `size` texels wide: the error above times the
 // size, and scaling by the size and taking half a texel off add two roundings of the result
 // (< 2 size; twice that, for margin).
-double coordinate_error_texels(double error, uint32_t size) { return (error + 8.0 * unit_roundoff) * size; }
+double coordinate_error_texels(double error, uint32_t size) {
+    return (error + 8.0 * unit_roundoff) * size;
+}
 
 // The most any channel of the texture's value can change per texel of coordinate, around
 // `uv` (texture use `ref`'s transformed coordinates): the largest difference between the
@@ -65,7 +67,8 @@ double coordinate_error_texels(double error, uint32_t size) { return (error + 8.
 dvec3 texel_change_bound(const Scene& scene, const TextureRef& ref, uint32_t triangle, glm::dvec2 uv) {
     const Texture& t = scene.textures[size_t(ref.index)];
     const glm::dvec2 error = coordinate_error(scene, ref, triangle);
-    const double ex = coordinate_error_texels(error.x, t.width), ey = coordinate_error_texels(error.y, t.height);
+    const double ex = coordinate_error_texels(error.x, t.width),
+                 ey = coordinate_error_texels(error.y, t.height);
     // The texels around the sample point: a 3 x 3 neighbourhood covers the 2 x 2 of a bilinear
     // sample and of the sample moved by up to a texel either way.
     const double ru = reduce_texture_coordinate(uv.x, t.wrap_s),
@@ -122,9 +125,11 @@ double exponent_of_roughness(double r) {
 
 }  // namespace
 
-MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t triangle, double b1, double b2) {
+MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t triangle, double b1,
+                               double b2) {
     auto sample = [&](const TextureRef& ref) {
-        return sample_texture(scene.textures[size_t(ref.index)], reference_texcoord(scene, ref, triangle, b1, b2));
+        return sample_texture(scene.textures[size_t(ref.index)],
+                              reference_texcoord(scene, ref, triangle, b1, b2));
     };
     MaterialTexels t;
     if (has_texture(scene, m.base_color_texture.index)) t.base = dvec3(sample(m.base_color_texture));
@@ -141,7 +146,8 @@ MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t t
 Material textured_material(const Scene& scene, const Material& m, const MaterialTexels& t) {
     Material out = m;
     if (has_texture(scene, m.metallic_roughness_texture.index)) {
-        const dvec3 base = dvec3(m.base_color) * (has_texture(scene, m.base_color_texture.index) ? t.base : dvec3(1.0));
+        const dvec3 base =
+            dvec3(m.base_color) * (has_texture(scene, m.base_color_texture.index) ? t.base : dvec3(1.0));
         const double metal = double(m.metallic) * t.metallic;
         out.kd = out.ka = glm::vec3(base * (1.0 - metal));
         out.ks = glm::vec3(dvec3(m.f0_dielectric) * (1.0 - metal) + base * metal);
@@ -151,16 +157,19 @@ Material textured_material(const Scene& scene, const Material& m, const Material
         out.ka = glm::vec3(dvec3(m.ka) * t.base);
         out.ks = glm::vec3(dvec3(m.ks) + dvec3(m.ks_base) * (t.base - 1.0));
     }
-    if (has_texture(scene, m.emissive_texture.index)) out.emission = glm::vec3(dvec3(m.emission) * t.emissive);
+    if (has_texture(scene, m.emissive_texture.index))
+        out.emission = glm::vec3(dvec3(m.emission) * t.emissive);
     if (has_texture(scene, m.occlusion_texture.index))
         out.ka = glm::vec3(dvec3(out.ka) * (1.0 + double(m.occlusion_strength) * (t.occlusion - 1.0)));
     return out;
 }
 
-glm::dvec2 reference_texcoord(const Scene& scene, const TextureRef& ref, uint32_t triangle, double b1, double b2) {
+glm::dvec2 reference_texcoord(const Scene& scene, const TextureRef& ref, uint32_t triangle, double b1,
+                              double b2) {
     const std::vector<glm::vec2>& set = scene.texcoord_set(ref.texcoord);
     const glm::uvec3 v = scene.triangles[triangle];
-    const glm::dvec2 uv = glm::dvec2(set[v.x]) * (1.0 - b1 - b2) + glm::dvec2(set[v.y]) * b1 + glm::dvec2(set[v.z]) * b2;
+    const glm::dvec2 uv =
+        glm::dvec2(set[v.x]) * (1.0 - b1 - b2) + glm::dvec2(set[v.y]) * b1 + glm::dvec2(set[v.z]) * b2;
     const TextureTransform& t = ref.transform;
     if (t.identity()) return uv;
     // u' = offset + R (scale uv), R the rotation glTF viewers apply (scene.hpp, TextureTransform).
@@ -256,8 +265,9 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                     // largest).
                     auto change = [&](const TextureRef& ref) {
                         if (ref.index < 0) return dvec3(0.0);
-                        return texel_change_bound(scene, ref, g.triangle[i],
-                                                  reference_texcoord(scene, ref, g.triangle[i], g.b1[i], g.b2[i]));
+                        return texel_change_bound(
+                            scene, ref, g.triangle[i],
+                            reference_texcoord(scene, ref, g.triangle[i], g.b1[i], g.b2[i]));
                     };
                     MaterialTexels up = t;
                     up.base += change(m.base_color_texture);
@@ -270,9 +280,9 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                         MaterialTexels corner = up;
                         corner.metallic += (k & 1 ? -1.0 : 1.0) * mr_change.z;
                         corner.roughness += (k & 2 ? -1.0 : 1.0) * mr_change.y;
-                        const dvec3 moved =
-                            reference_shade_point(scene, s, P, N, G, viewer, textured_material(scene, m, corner), bvh)
-                                .colour;
+                        const dvec3 moved = reference_shade_point(scene, s, P, N, G, viewer,
+                                                                  textured_material(scene, m, corner), bvh)
+                                                .colour;
                         const dvec3 d = glm::abs(moved - c.colour);
                         bound = std::max({bound, d.x, d.y, d.z});
                     }

@@ -53,16 +53,18 @@ struct MaterialTexels {
 
 // The texels of m's textures at barycentrics (b1, b2) of `triangle`, each texture through its
 // own coordinate set and transform.
-MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t triangle, double b1, double b2);
+MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t triangle, double b1,
+                               double b2);
 
 // `m` with the texels of its textures applied (Material's rules for base_color_texture,
-// metallic_roughness_texture, emissive_texture and occlusion_texture, in double, the coefficients rounded to float as
-// every coefficient is); the texels of textures m does not have are ignored.
+// metallic_roughness_texture, emissive_texture and occlusion_texture, in double, the coefficients rounded to
+// float as every coefficient is); the texels of textures m does not have are ignored.
 Material textured_material(const Scene& scene, const Material& m, const MaterialTexels& texels);
 
 // A fragment's texture coordinates for texture use `ref` in double, from its G-buffer triangle
 // and barycentrics: ref's coordinate set interpolated, then its KHR_texture_transform.
-glm::dvec2 reference_texcoord(const Scene& scene, const TextureRef& ref, uint32_t triangle, double b1, double b2);
+glm::dvec2 reference_texcoord(const Scene& scene, const TextureRef& ref, uint32_t triangle, double b1,
+                              double b2);
 
 // scene.materials[material] as the surface at barycentrics (b1, b2) of `triangle` sees it:
 // textured there, if it has a texture (what the path reference uses at every vertex).

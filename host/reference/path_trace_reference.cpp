@@ -157,7 +157,8 @@ dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V)
                     if (!reference_any_hit(scene, c.trace.bvh, ray_from(origin, target - origin, 1.0))) {
                         const double pdf_l = e.pick * t * t / (e.area * cos_l);
                         const double pdf_b = bsdf_pdf(c, m, x.N, V, wi, p_spec);
-                        const dvec3 le = emission_at(scene, {Q, nl, nl, e.material, e.triangle, s * (1 - rl[2]), s * rl[2]});
+                        const dvec3 le = emission_at(
+                            scene, {Q, nl, nl, e.material, e.triangle, s * (1 - rl[2]), s * rl[2]});
                         L += beta * fc * le * (pdf_l / (pdf_l * pdf_l + pdf_b * pdf_b));
                     }
                 }

@@ -80,8 +80,8 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
                           std::vector<std::string>& warnings);
 
 // material_textures.cpp: decodes the images of the materials' base colour,
-// metallic-roughness, emissive and occlusion textures into scene.textures and turns each Material texture index into an index
-// there (-1, with a warning in scene.warnings, where the texture cannot be used).
+// metallic-roughness, emissive and occlusion textures into scene.textures and turns each Material texture
+// index into an index there (-1, with a warning in scene.warnings, where the texture cannot be used).
 void load_material_textures(const tinygltf::Model& model, Scene& scene);
 Material default_material();
 

@@ -78,7 +78,7 @@ private:
     const Context& ctx_;
     Scene scene_;
     int default_material_ = -1;
-    bool any_texcoords_[2] = {false, false};  // some primitive has TEXCOORD_0, TEXCOORD_1
+    bool any_texcoords_[2] = {false, false};                  // some primitive has TEXCOORD_0, TEXCOORD_1
     std::map<std::uint32_t, std::size_t> cut_out_triangles_;  // per cut-out material: triangles left out
 };
 

@@ -220,7 +220,8 @@ void validate_meshes(const Model& m, const Context& ctx) {
                                          a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
                     if (a.type != TINYGLTF_TYPE_VEC2 || !(is_float || normalized_int)) {
                         ctx.fail(what + ": attribute " + name +
-                                 " must be VEC2 of float or normalized unsigned byte/short (wrong component type)");
+                                 " must be VEC2 of float or normalized unsigned byte/short (wrong component "
+                                 "type)");
                     }
                 }
             }

@@ -131,14 +131,15 @@ void resolve(TextureCache& cache, Scene& scene, const Material& m, TextureRef& r
     if (ref.index < 0) return;
     if (ref.texcoord > 1) {
         scene.warnings.push_back("material '" + m.name + "' samples its " + slot.name + " with TEXCOORD_" +
-                                 std::to_string(ref.texcoord) + ", which is not read (only TEXCOORD_0 and _1); it uses " +
-                                 slot.fallback);
+                                 std::to_string(ref.texcoord) +
+                                 ", which is not read (only TEXCOORD_0 and _1); it uses " + slot.fallback);
         ref.index = -1;
         return;
     }
     if (scene.texcoord_set(ref.texcoord).empty()) {
         scene.warnings.push_back("material '" + m.name + "' samples its " + slot.name + " with TEXCOORD_" +
-                                 std::to_string(ref.texcoord) + ", which no primitive has; it uses " + slot.fallback);
+                                 std::to_string(ref.texcoord) + ", which no primitive has; it uses " +
+                                 slot.fallback);
         ref.index = -1;
         return;
     }

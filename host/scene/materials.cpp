@@ -39,8 +39,8 @@
 // Clamps and checks:
 //   - metallicFactor and roughnessFactor are clamped to [0, 1] (their glTF range).
 //   - ns is clamped to [1, 1e6] (extras "ns" may still ask for 0, a flat lobe, which the
-//     kernels evaluate with 0^0 = 1) and roughness at or below (2 / (1e6 + 2))^(1/4) ≈ 0.0376 gives ns = 1e6 (a mirror-like highlight that
-//     float pow() still evaluates without overflow trouble).
+//     kernels evaluate with 0^0 = 1) and roughness at or below (2 / (1e6 + 2))^(1/4) ≈ 0.0376 gives ns = 1e6
+//     (a mirror-like highlight that float pow() still evaluates without overflow trouble).
 //   - F0_dielectric is clamped to at most 1 per channel, as KHR_materials_specular says.
 //   - ior must be 0 or >= 1 (KHR_materials_ior); every factor must be finite, and colour,
 //     emissive and specular factors must not be negative; anything else is an InputError.
@@ -233,15 +233,18 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     m.double_sided = src.doubleSided;
 
     check_texture(src.normalTexture.index, model, ctx, what + " normalTexture");
-    m.base_color_texture = texture_ref(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-                                       pbr.baseColorTexture.extensions, model, ctx, what + " baseColorTexture");
+    m.base_color_texture =
+        texture_ref(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                    pbr.baseColorTexture.extensions, model, ctx, what + " baseColorTexture");
     m.metallic_roughness_texture =
         texture_ref(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
                     pbr.metallicRoughnessTexture.extensions, model, ctx, what + " metallicRoughnessTexture");
-    m.occlusion_texture = texture_ref(src.occlusionTexture.index, src.occlusionTexture.texCoord,
-                                      src.occlusionTexture.extensions, model, ctx, what + " occlusionTexture");
-    const TextureRef emissive_ref = texture_ref(src.emissiveTexture.index, src.emissiveTexture.texCoord,
-                                            src.emissiveTexture.extensions, model, ctx, what + " emissiveTexture");
+    m.occlusion_texture =
+        texture_ref(src.occlusionTexture.index, src.occlusionTexture.texCoord,
+                    src.occlusionTexture.extensions, model, ctx, what + " occlusionTexture");
+    const TextureRef emissive_ref =
+        texture_ref(src.emissiveTexture.index, src.emissiveTexture.texCoord, src.emissiveTexture.extensions,
+                    model, ctx, what + " emissiveTexture");
     // An emissive texture multiplies emissiveFactor, whose default is 0: nothing to sample then.
     if (m.emission != glm::vec3(0.0f)) m.emissive_texture = emissive_ref;
     m.occlusion_strength = std::clamp(

@@ -20,7 +20,9 @@ struct TextureTransform {
     glm::vec2 offset{0.0f};
     float rotation = 0.0f;  // radians
     glm::vec2 scale{1.0f};
-    bool identity() const { return offset == glm::vec2(0.0f) && rotation == 0.0f && scale == glm::vec2(1.0f); }
+    bool identity() const {
+        return offset == glm::vec2(0.0f) && rotation == 0.0f && scale == glm::vec2(1.0f);
+    }
 };
 
 // How a material samples one of its textures: which, through which texture coordinate set,
@@ -57,10 +59,10 @@ struct Material {
     // are then made from these factors as the loader makes them from the material's
     // (docs/ARCHITECTURE.md, "Materials"), with base_color times the base colour texel.
     TextureRef metallic_roughness_texture;
-    glm::vec3 base_color{0.8f};       // baseColorFactor.rgb
-    float metallic = 0.0f;            // metallicFactor, in [0, 1]
-    float roughness = 1.0f;           // roughnessFactor, in [0, 1]
-    glm::vec3 f0_dielectric{0.04f};   // the dielectric F0 (KHR_materials_specular and _ior)
+    glm::vec3 base_color{0.8f};      // baseColorFactor.rgb
+    float metallic = 0.0f;           // metallicFactor, in [0, 1]
+    float roughness = 1.0f;          // roughnessFactor, in [0, 1]
+    glm::vec3 f0_dielectric{0.04f};  // the dielectric F0 (KHR_materials_specular and _ior)
     bool textured() const {
         return base_color_texture.index >= 0 || emissive_texture.index >= 0 || occlusion_texture.index >= 0 ||
                metallic_roughness_texture.index >= 0;

@@ -1,5 +1,6 @@
 #include "support/encoded_files.hpp"
 
+#include <jpeglib.h>
 #include <png.h>
 
 #include <csetjmp>
@@ -7,8 +8,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
-
-#include <jpeglib.h>
 
 namespace clshade::test {
 
@@ -65,11 +64,14 @@ struct JpegWriteErrors {
     std::jmp_buf jump;
 };
 
-[[noreturn]] void jump_back(j_common_ptr info) { std::longjmp(reinterpret_cast<JpegWriteErrors*>(info->err)->jump, 1); }
+[[noreturn]] void jump_back(j_common_ptr info) {
+    std::longjmp(reinterpret_cast<JpegWriteErrors*>(info->err)->jump, 1);
+}
 
 }  // namespace
 
-std::string jpeg_bytes(uint32_t width, uint32_t height, JpegColours colours, const std::vector<uint8_t>& pixels) {
+std::string jpeg_bytes(uint32_t width, uint32_t height, JpegColours colours,
+                       const std::vector<uint8_t>& pixels) {
     jpeg_compress_struct info;
     JpegWriteErrors errors;
     unsigned char* buffer = nullptr;

@@ -19,6 +19,7 @@ enum class JpegColours { Grey = 1, Rgb = 3, Cmyk = 4 };
 
 // A baseline JPEG of `pixels` (width x height x the colours' bytes, top row first) at
 // quality 100 with no chroma subsampling, by libjpeg: as near the pixels as JPEG gets.
-std::string jpeg_bytes(uint32_t width, uint32_t height, JpegColours colours, const std::vector<uint8_t>& pixels);
+std::string jpeg_bytes(uint32_t width, uint32_t height, JpegColours colours,
+                       const std::vector<uint8_t>& pixels);
 
 }  // namespace clshade::test

@@ -64,7 +64,8 @@ void add_random_textures(Scene& s, uint32_t seed, float uv_scale) {
     for (const glm::vec3& p : s.positions) {
         s.texcoords.push_back(
             uv_scale * glm::vec2(0.61f * p.x + 0.37f * p.z + 0.29f, -0.83f * p.y + 0.45f * p.z + 1.7f));
-        s.texcoords1.push_back(uv_scale * glm::vec2(0.5f * p.z - 0.7f * p.y + 0.1f, 0.9f * p.x + 0.2f * p.z - 0.4f));
+        s.texcoords1.push_back(uv_scale *
+                               glm::vec2(0.5f * p.z - 0.7f * p.y + 0.1f, 0.9f * p.x + 0.2f * p.z - 0.4f));
     }
     std::mt19937 rng(seed);
     s.textures = {
