@@ -404,6 +404,18 @@ TEST(TextureLoading, SecondCoordinateSetAndTextureTransform) {
         InputError);
 }
 
+// A normal map is not sampled yet: the material says so once, and its image is not decoded.
+TEST(TextureLoading, NormalTextureIsNamedAsNotSampled) {
+    test::TempDir dir;
+    json material = textured_material();
+    material["normalTexture"] = {{"index", 0}, {"scale", 0.5}};
+    const Scene s =
+        load_scene(dir.write("t.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
+    ASSERT_EQ(s.warnings.size(), 1u) << ::testing::PrintToString(s.warnings);
+    EXPECT_NE(s.warnings[0].find("normalTexture is not sampled yet"), std::string::npos) << s.warnings[0];
+    EXPECT_EQ(s.textures.size(), 1u);  // the base colour texture alone
+}
+
 // extras kd/ka/ks replace the base colour, texture and all (the metallic-roughness one too).
 TEST(TextureLoading, ExtrasCoefficientsReplaceTheTexture) {
     test::TempDir dir;

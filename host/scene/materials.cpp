@@ -2,7 +2,7 @@
 //
 // Mapping (the factors; of the textures, baseColorTexture multiplies the base colour,
 // metallicRoughnessTexture the metallic and roughness factors, emissiveTexture the emission
-// and occlusionTexture the ambient term; normalTexture is checked and not sampled yet):
+// and occlusionTexture the ambient term; normalTexture is checked and not sampled yet, with a warning):
 //
 //   kd       = baseColorFactor.rgb · (1 - metallic)      (alpha is ignored; a metal has no
 //                                                         diffuse lobe: glTF's BRDF mixes the
@@ -233,6 +233,9 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     m.double_sided = src.doubleSided;
 
     check_texture(src.normalTexture.index, model, ctx, what + " normalTexture");
+    if (src.normalTexture.index >= 0)
+        warnings.push_back(what + ": its normalTexture is not sampled yet; it is shaded with its interpolated "
+                                  "vertex normals (no surface detail from the map)");
     m.base_color_texture =
         texture_ref(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
                     pbr.baseColorTexture.extensions, model, ctx, what + " baseColorTexture");
