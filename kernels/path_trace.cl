@@ -5,166 +5,9 @@
  * physical BRDFs of lighting.h (CLS_PHYSICAL=1) sampled by their lobes; Russian roulette
  * from rr_depth on. docs/PATH_TRACING.md states the estimator; the double-precision
  * reference (host/reference/path_trace_reference.cpp) computes the same one with the same
- * random numbers. */
-#include "bvh_traverse.h"
-#include "lighting.h"
-#include "ray_offset.h"
-#include "sampler.h"
-#include "sampling.h"
-#include "texture.h"
-
-/* Probability of sampling the specular lobe rather than the diffuse one. */
-inline float cls_specular_weight(const ClsMaterial* m)
-{
-#if CLS_HAS_SPECULAR && CLS_MODEL != CLS_MODEL_LAMBERT
-    const float s = m->ks_r + m->ks_g + m->ks_b, d = m->kd_r + m->kd_g + m->kd_b;
-    return s + d > 0.0f ? s / (s + d) : 0.0f;
-#else
-    return 0.0f;
-#endif
-}
-
-/* The pdf with which cls_sample_bsdf picks w_i (solid angle). */
-inline float cls_bsdf_pdf(float3 N, float3 V, float3 wi, float p_spec, float n)
-{
-    const float cos_i = dot(N, wi);
-    if (!(cos_i > 0.0f)) return 0.0f;
-    float pdf = (1.0f - p_spec) * cos_i / CLS_PI;
-#if CLS_HAS_SPECULAR && CLS_MODEL == CLS_MODEL_PHONG
-    if (p_spec > 0.0f) pdf += p_spec * cls_lobe_pdf(cls_deviation(wi, 2.0f * dot(N, V) * N - V), n);
-#elif CLS_HAS_SPECULAR && CLS_MODEL == CLS_MODEL_BLINN_PHONG
-    float3 H;
-    float length;
-    if (p_spec > 0.0f && cls_normalize(wi + V, &H, &length)) {
-        const float vh = dot(V, H);
-        if (vh > 0.0f) pdf += p_spec * cls_lobe_pdf(cls_deviation(N, H), n) / (4.0f * vh);
-    }
-#endif
-    return pdf;
-}
-
-/* Samples w_i: the specular lobe (around the mirror direction for Phong, the half vector
- * around N for Blinn-Phong) with probability p_spec, else the cosine hemisphere. */
-inline float3 cls_sample_bsdf(float3 N, float3 V, float p_spec, float n, float4 r)
-{
-#if CLS_HAS_SPECULAR && CLS_MODEL == CLS_MODEL_PHONG
-    if (r.x < p_spec) return cls_to_world(cls_sample_lobe(r.y, r.z, n), 2.0f * dot(N, V) * N - V);
-#elif CLS_HAS_SPECULAR && CLS_MODEL == CLS_MODEL_BLINN_PHONG
-    if (r.x < p_spec) {
-        const float3 H = cls_to_world(cls_sample_lobe(r.y, r.z, n), N);
-        return 2.0f * dot(V, H) * H - V;
-    }
-#endif
-    return cls_to_world(cls_sample_cosine(r.y, r.z), N);
-}
-
-/* f_r cos(theta) for direction wi: the direct pass's physical terms with unit irradiance. */
-inline float3 cls_f_cos(float3 N, float3 V, float3 wi, const ClsMaterial* m)
-{
-    return cls_reflect_light(N, V, wi, (float3)(1.0f), 1, m);
-}
-
-/* The filter's inverse CDF (host/stochastic/pixel_filter.hpp), interpolated linearly
- * between its `knots` entries: the offset from the pixel centre, in pixels, for u in [0, 1). */
-inline float cls_filter_offset(global const float* table, uint knots, float u)
-{
-    const float x = u * (float)(knots - 1u);
-    const uint k = min((uint)x, knots - 2u);
-    return mix(table[k], table[k + 1u], x - (float)k);
-}
-
-inline float cls_max3(float3 v) { return fmax(v.x, fmax(v.y, v.z)); }
-
-/* v with every component that overflowed clamped to FLT_MAX: radiance saturates like the
- * direct pass's products (docs/RELIABILITY.md). A NaN is kept, for the sample's final check
- * (fmin would turn it into FLT_MAX). */
-inline float3 cls_saturate(float3 v) { return select(v, (float3)(FLT_MAX), isgreater(v, (float3)(FLT_MAX))); }
-
-/* The power heuristic's weight for the strategy with pdf `a` against the one with pdf `b`,
- * a^2 / (a^2 + b^2), in a form whose squares cannot overflow (a pdf of 1e20 at a grazing
- * emitter would make Inf / Inf = NaN). */
-inline float cls_power_heuristic(float a, float b)
-{
-    if (!(a > 0.0f)) return 0.0f;
-    if (!(a > b)) {
-        const float r = a / b;
-        return r * r / (1.0f + r * r);
-    }
-    const float r = b / a;
-    return 1.0f / (1.0f + r * r);
-}
-
-/* A surface point: position, shading normal and geometric normal on the side the path
- * arrives from, material. */
-typedef struct ClsVertex {
-    float3 P, N, Ng;
-    uint material;
-    uint triangle; /* where on which triangle, for its texture (CLS_HAS_TEXTURES) */
-    float b1, b2;
-} ClsVertex;
-
-/* The material of the surface at x: textured there when it has a texture. */
-inline ClsMaterial cls_vertex_material(global const ClsMaterial* materials, const ClsTextures* textures,
-                                       const ClsVertex* x)
-{
-    ClsMaterial m = materials[x->material];
-#if CLS_HAS_TEXTURES
-    cls_texture_material(textures, &m, x->triangle, x->b1, x->b2);
-#endif
-    return m;
-}
-
-/* The radiance material `mi` emits at barycentrics (b1, b2) of triangle `tri`: its emission,
- * times its emissive texture there if it has one. */
-inline float3 cls_emission_at(global const ClsMaterial* materials, const ClsTextures* textures, uint mi,
-                              uint tri, float b1, float b2)
-{
-    global const ClsMaterial* m = &materials[mi];
-    const float3 le = (float3)(m->e_r, m->e_g, m->e_b);
-#if CLS_HAS_TEXTURES
-    return cls_textured_emission(textures, m, le, tri, b1, b2);
-#else
-    return le;
-#endif
-}
-
-/* Solid-angle pdf of light sampling the emitter `e` in direction wi at distance t, with
- * cos_l the cosine at the emitter. */
-inline float cls_light_pdf(global const ClsEmitter* e, float t, float cos_l)
-{
-    return e->pick * t * t / (e->area * cos_l);
-}
-
-/* The surface point a ray along `dir` hit at barycentrics (b1, b2) of `tri`: its shading
- * and geometric normals turned to the side the ray arrives from, and whether that is the
- * front (counter-clockwise) side. Ng_front is the unturned face normal. */
-inline void cls_surface_at(const ClsTriangle* tri, float b1, float b2, float3 dir, global const float* normals,
-                           global const uint* triangles, global const uint* triangle_material, ClsVertex* x,
-                           int* front, float3* Ng_front)
-{
-    const float3 v0 = (float3)(tri->v0_x, tri->v0_y, tri->v0_z);
-    const float3 e1 = (float3)(tri->v1_x, tri->v1_y, tri->v1_z) - v0;
-    const float3 e2 = (float3)(tri->v2_x, tri->v2_y, tri->v2_z) - v0;
-    float3 Ng = normalize(cross(e1, e2));
-    *Ng_front = Ng;
-    *front = dot(Ng, dir) < 0.0f;
-    const uint3 v = vload3(tri->id, triangles);
-    const float w0 = 1.0f - b1 - b2;
-    float3 N = w0 * vload3(v.x, normals) + b1 * vload3(v.y, normals) + b2 * vload3(v.z, normals);
-    if (!*front) {
-        Ng = -Ng;
-        N = -N;
-    }
-    float n_length;
-    if (!cls_normalize(N, &N, &n_length)) N = Ng;
-    x->P = v0 + b1 * e1 + b2 * e2;
-    x->N = N;
-    x->Ng = Ng;
-    x->material = triangle_material[tri->id];
-    x->triangle = tri->id;
-    x->b1 = b1;
-    x->b2 = b2;
-}
+ * random numbers. This file is the megakernel schedule, one path per work-item;
+ * kernels/path_wavefront.cl splits the same bounce loop into kernels over queues. */
+#include "path_common.h"
 
 inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, float3 V,
                        global const ClsMaterial* materials, global const ClsLight* lights,
@@ -181,63 +24,26 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
         const float4 rb = cls_sample4(p->seed, pix, s, bounce, CLS_BLOCK_BSDF);
         const float p_spec = cls_specular_weight(m);
         const float3 origin = cls_offset_ray_origin(x.P, x.Ng);
+        float3 dir, add;
+        float tmax;
 
-        /* Next-event estimation of every punctual light (deterministic: one shadow ray each). */
-        for (uint k = 0; k < light_count; ++k) {
-            float3 Ld, E;
-            if (!cls_light_at(&lights[k], x.P, &Ld, &E) || !(dot(Ld, x.Ng) > 0.0f)) continue;
-            const float3 contribution = cls_reflect_light(x.N, V, Ld, E, 1, m);
-            if (!(cls_max3(contribution) > 0.0f)) continue;
-            float distance = INFINITY;
-            if (lights[k].type != CLS_LIGHT_DIRECTIONAL)
-                distance = length((float3)(lights[k].px, lights[k].py, lights[k].pz) - origin);
-            if (!cls_trace_any(nodes, tris, origin, Ld, distance)) L = cls_saturate(L + beta * contribution);
-        }
-
+        /* Next-event estimation of every punctual light, then one emitter sample. */
+        for (uint k = 0; k < light_count; ++k)
+            if (cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &add) &&
+                !cls_trace_any(nodes, tris, origin, dir, tmax))
+                L = cls_saturate(L + add);
 #if CLS_HAS_EMISSION
-        /* One emitter sample, weighted against BSDF sampling by the power heuristic. */
-        if (p->emitter_count > 0) {
-            const float4 rl = cls_sample4(p->seed, pix, s, bounce, CLS_BLOCK_LIGHT);
-            global const ClsEmitter* e = &emitters[cls_pick_emitter(emitters, p->emitter_count, rl.x)];
-            const float3 e1 = (float3)(e->e1_x, e->e1_y, e->e1_z), e2 = (float3)(e->e2_x, e->e2_y, e->e2_z);
-            const float2 b = cls_sample_triangle(rl.y, rl.z);
-            const float3 nl = normalize(cross(e1, e2));
-            const float3 Q = (float3)(e->v0_x, e->v0_y, e->v0_z) + b.x * e1 + b.y * e2;
-            float3 wi;
-            float t;
-            if (cls_normalize(Q - x.P, &wi, &t) && dot(wi, x.Ng) > 0.0f) {
-                float cos_l = -dot(nl, wi);
-                if (e->two_sided) cos_l = fabs(cos_l);
-                const float3 fcos = cls_f_cos(x.N, V, wi, m);
-                if (cos_l > 0.0f && cls_max3(fcos) > 0.0f) {
-                    /* The target is offset off the emitter towards the point, so the shadow
-                     * ray stops short of the emitter without an epsilon. */
-                    const float3 target = cls_offset_ray_origin(Q, dot(nl, wi) < 0.0f ? nl : -nl);
-                    const float3 to_target = target - origin;
-                    if (!cls_trace_any(nodes, tris, origin, to_target, 1.0f)) {
-                        const float pdf_l = cls_light_pdf(e, t, cos_l);
-                        const float pdf_b = cls_bsdf_pdf(x.N, V, wi, p_spec, m->ns);
-                        const float w = cls_power_heuristic(pdf_l, pdf_b);
-                        /* saturated step by step: FLT_MAX * 0 is 0, Inf * 0 would be NaN */
-                        float3 le = (float3)(e->le_r, e->le_g, e->le_b);
-#if CLS_HAS_TEXTURES
-                        le = cls_textured_emission(textures, &materials[e->material], le, e->triangle, b.x, b.y);
-#endif
-                        const float3 f_le = cls_saturate(cls_saturate(beta * fcos) * le);
-                        L = cls_saturate(L + f_le * (pdf_l > 0.0f ? w / pdf_l : 0.0f));
-                    }
-                }
-            }
-        }
+        if (p->emitter_count > 0 &&
+            cls_emitter_estimate(p, pix, s, bounce, emitters, materials, textures, &x, V, m, p_spec, origin, beta,
+                                 &dir, &tmax, &add) &&
+            !cls_trace_any(nodes, tris, origin, dir, tmax))
+            L = cls_saturate(L + add);
 #endif
 
         /* Continue the path by sampling the BSDF. */
-        const float3 wi = normalize(cls_sample_bsdf(x.N, V, p_spec, m->ns, rb));
-        if (!(dot(wi, x.Ng) > 0.0f)) break;  /* below the surface: no light arrives that way */
-        const float pdf_b = cls_bsdf_pdf(x.N, V, wi, p_spec, m->ns);
-        if (!(pdf_b > 0.0f) || !isfinite(pdf_b)) break;  /* an infinite pdf carries no weight */
-        beta = cls_saturate(beta * cls_f_cos(x.N, V, wi, m) / pdf_b);
-
+        float3 wi;
+        float pdf_b;
+        if (!cls_continue_path(&x, V, m, p_spec, rb, &beta, &wi, &pdf_b)) break;
         float t, b1, b2;
         uint hit;
         if (!cls_trace_closest(nodes, tris, origin, wi, INFINITY, &t, &hit, &b1, &b2)) {
@@ -248,52 +54,20 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
         float3 Ng_front;
         const ClsTriangle hit_triangle = cls_hit_triangle(tris, hit);
         cls_surface_at(&hit_triangle, b1, b2, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
-        const ClsMaterial next = cls_vertex_material(materials, textures, &x);
-
+        material = cls_vertex_material(materials, textures, &x);
 #if CLS_HAS_EMISSION
-        const uint emitter = triangle_emitter[hit_triangle.id];
-        if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided)) {
-            const float pdf_l = cls_light_pdf(&emitters[emitter], t, fabs(dot(Ng_front, wi)));
-            const float w = cls_power_heuristic(pdf_b, pdf_l);
-            L = cls_saturate(L + cls_saturate(beta * (float3)(next.e_r, next.e_g, next.e_b)) * w);
-        }
+        L = cls_add_hit_emission(L, emitters, triangle_emitter, hit_triangle.id, front, Ng_front, wi, t, pdf_b, beta,
+                                 m);
 #endif
-        /* Russian roulette: survive with probability q, and weigh survivors by 1/q. */
-        if (bounce + 1 >= p->rr_depth) {
-            const float q = fmin(cls_max3(beta), 0.95f);
-            if (!(rb.w < q)) break;
-            beta = cls_saturate(beta / q);
-        }
-        material = next;
+        if (!cls_roulette(p, bounce, rb.w, &beta)) break;
         V = -wi;
     }
     return L;
 }
 
-/* Kahan-compensated sums: the running error stays at a float's rounding of the sum, however
- * many terms (1e5 samples per pixel lose nothing to the 24-bit mantissa). `c` holds the
- * negated low-order part lost so far. */
-inline void cls_kahan_add(float4* sum, float4* c, float4 x)
-{
-    const float4 y = x - *c;
-    const float4 t = *sum + y;
-    *c = (t - *sum) - y;
-    *sum = t;
-}
-
-/* Adds a pass's compensated sum (x, with its compensation xc) to the device's. */
-inline void cls_accumulate(global float4* sum, global float4* compensation, uint i, float4 x, float4 xc)
-{
-    const float4 y = x - (compensation[i] + xc);
-    const float4 t = sum[i] + y;
-    compensation[i] = (t - sum[i]) - y;
-    sum[i] = t;
-}
-
-/* Sample s of a pixel through the filter: a camera ray at the sampled sub-pixel position
- * (offsets drawn from the filter's inverse CDF, filter importance sampling), started on the
- * near plane as the rasterizer clips there. Returns 0 when it leaves the scene; else the
- * first vertex, the direction to the eye and the emission seen there. */
+/* Sample s of a pixel through the filter: its camera ray and the first vertex it finds.
+ * Returns 0 when it leaves the scene; else the vertex, the direction to the eye and the
+ * emission seen there. */
 inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global const float* filter,
                              global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
                              global const float* normals, global const uint* triangles,
@@ -301,45 +75,15 @@ inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global
                              global const ClsEmitter* emitters, global const uint* triangle_emitter,
                              const ClsTextures* textures, ClsVertex* x, float3* V, float3* Le)
 {
-    const float4 u = cls_sample4(p->seed, pixel, s, 0u, CLS_BLOCK_CAMERA);
-    const float sx = (float)(pixel % p->width) + 0.5f + cls_filter_offset(filter, p->filter_knots, u.x);
-    const float sy = (float)(pixel / p->width) + 0.5f + cls_filter_offset(filter, p->filter_knots, u.y);
-    const float3 d = (float3)(p->corner_x, p->corner_y, p->corner_z) + sx * (float3)(p->step_x_x, p->step_x_y, p->step_x_z) +
-                     sy * (float3)(p->step_y_x, p->step_y_y, p->step_y_z);
-    const float3 eye = (float3)(p->eye_x, p->eye_y, p->eye_z);
-#if CLS_ORTHOGRAPHIC
-    /* d is the offset in the image plane; the ray runs along the viewing axis from the near
-     * plane to the far one (an orthographic camera always has one). */
-    const float3 dir = (float3)(p->forward_x, p->forward_y, p->forward_z);
-    const float3 origin = eye + d + p->znear * dir;
-    const float tmax = p->zfar - p->znear;
-#else
-    float3 dir;
-    float d_length;
-    if (!cls_normalize(d, &dir, &d_length)) return 0;
-    /* d has unit depth along the viewing axis: z_near d is on the near plane. */
-    const float tmax = p->zfar > 0.0f ? (p->zfar - p->znear) * d_length : INFINITY;
-    const float3 origin = eye + p->znear * d;
-#endif
-    float t, b1, b2;
+    float3 origin, dir;
+    float tmax, t, b1, b2;
     uint hit;
+    if (!cls_camera_ray(p, pixel, s, filter, &origin, &dir, &tmax)) return 0;
     if (!cls_trace_closest(nodes, tris, origin, dir, tmax, &t, &hit, &b1, &b2)) return 0;
-    int front;
-    float3 Ng_front;
-    const ClsTriangle hit_triangle = cls_hit_triangle(tris, hit);
-    cls_surface_at(&hit_triangle, b1, b2, dir, normals, triangles, triangle_material, x, &front, &Ng_front);
-    *V = -dir;
-    *Le = (float3)(0.0f);
-#if CLS_HAS_EMISSION
-    const uint emitter = triangle_emitter[hit_triangle.id];
-    if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided))
-        *Le = cls_emission_at(materials, textures, x->material, x->triangle, x->b1, x->b2);
-#endif
+    cls_camera_hit(dir, hit, b1, b2, tris, normals, triangles, triangle_material, materials, emitters,
+                   triangle_emitter, textures, x, V, Le);
     return 1;
 }
-
-/* Luminance (Rec. 709), the quantity adaptive sampling tests. */
-inline float cls_luminance(float3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
 
 /* One pass: params.sample_count samples, from params.sample_begin on, for each pixel of the
  * work list `live` (indices into the tracer's pixel list: all pixels, or the pixels adaptive
@@ -377,21 +121,9 @@ kernel void path_trace(const ClsTraceParams params,
     const uint i = live[work];
     const ClsTextures textures = {triangles, texcoords, texture_list, texels};
 #if !CLS_CAMERA_RAYS
-    ClsVertex first;
-    first.triangle = triangle[i];
-    first.b1 = b1[i];
-    first.b2 = b2[i];
-    first.P = (float3)(px[i], py[i], pz[i]);
-    first.Ng = (float3)(gx[i], gy[i], gz[i]);
-    float length;
-    if (!cls_normalize((float3)(nx[i], ny[i], nz[i]), &first.N, &length)) first.N = first.Ng;
-    first.material = material[i];
-    float3 V;
-    if (!cls_view_direction(first.P, (float3)(params.eye_x, params.eye_y, params.eye_z),
-                            -(float3)(params.forward_x, params.forward_y, params.forward_z), &V))
-        V = first.N;
-    const float3 first_emission =
-        cls_emission_at(materials, &textures, first.material, first.triangle, first.b1, first.b2);
+    float3 V, first_emission;
+    const ClsVertex first = cls_gbuffer_vertex(&params, i, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1,
+                                               b2, materials, &textures, &V, &first_emission);
 #endif
 
     /* The pass's own sums are compensated too (a pass can hold hundreds of samples), and their
@@ -413,13 +145,7 @@ kernel void path_trace(const ClsTraceParams params,
         L = cls_saturate(L + cls_path(&params, pixel[i], s, first, V, materials, lights, emitters,
                                           triangle_emitter, nodes, tris, normals, triangles, triangle_material,
                                           &textures));
-        /* Every product above saturates at FLT_MAX, so L is finite and non-negative; a NaN
-         * from anything unforeseen counts as black, never as NaN. */
-        if (!all(isfinite(L))) L = (float3)(0.0f);
-        const float Y = fmin(cls_luminance(L), FLT_MAX);
-        /* Sums in units of CLS_SUM_SCALE; squares saturate where L^2 exceeds a float. */
-        cls_kahan_add(&total, &total_c, (float4)(L, 1.0f) * CLS_SUM_SCALE);
-        cls_kahan_add(&squares_total, &squares_c, fmin((float4)(L * L, Y * Y), (float4)(FLT_MAX)) * CLS_SUM_SCALE);
+        cls_add_sample(&total, &total_c, &squares_total, &squares_c, L);
     }
     cls_accumulate(sum, sum_compensation, i, total, total_c);
     cls_accumulate(squares, squares_compensation, i, squares_total, squares_c);

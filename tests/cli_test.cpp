@@ -522,6 +522,35 @@ TEST(Cli, EveryRenderRecordsHowItWasMade) {
     }
 }
 
+// The wavefront schedule renders the megakernel's image, bit for bit, through the whole
+// command (both first-hit modes), and says which schedule made it.
+TEST(Cli, WavefrontPathKernelRendersTheMegakernelsImage) {
+    test::TempDir dir;
+    for (const std::string filter : {"box", "none"}) {
+        SCOPED_TRACE(filter);
+        std::vector<Image> images;
+        for (const std::string kernel : {"megakernel", "wavefront"}) {
+            const auto out = dir / (kernel + "_" + filter + ".exr");
+            auto r = run_clshade("render " +
+                                 quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf") +
+                                 " --method path --width 32 --height 24 --spp 5 --filter " + filter +
+                                 " --path-kernel " + kernel + " -o " + quoted(out));
+            ASSERT_EQ(r.status, 0) << r.output;
+            images.push_back(read_image(out));
+            auto in = OIIO::ImageInput::open(out.string());
+            ASSERT_TRUE(in);
+            EXPECT_EQ(in->spec().get_string_attribute("clshade:path_kernel"), kernel);
+        }
+        EXPECT_EQ(images[0].rgba, images[1].rgba);
+        size_t lit = 0;
+        for (size_t i = 0; i < images[0].rgba.size(); i += 4) lit += images[0].rgba[i] > 0;
+        EXPECT_GT(lit, images[0].rgba.size() / 8);
+    }
+    auto bad = run_clshade("render --method path --path-kernel warp -o " + quoted(dir / "x.exr"));
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.output.find("--path-kernel"), std::string::npos) << bad.output;
+}
+
 // A PNG is opaque over black unless asked otherwise (viewers showed the transparent
 // background white); an EXR keeps alpha = coverage; --background composites every output.
 TEST(Cli, PngIsOpaqueByDefaultAndBackgroundComposites) {

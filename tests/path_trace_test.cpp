@@ -29,20 +29,6 @@ constexpr double divergent_pixel_fraction = 0.02;
 // same tolerance: their relative error says nothing about the estimator.
 constexpr double dark_pixel_fraction = 1e-3;
 
-Scene stochastic_test_scene(unsigned lights) {
-    Scene s = test::lighting_test_scene();
-    std::mt19937 rng(99);
-    s.lights = test::random_lights(rng, lights, test::AllKinds);
-    // An emissive panel above the spheres, facing down: an area light.
-    Material lamp;
-    lamp.kd = lamp.ka = glm::vec3(0.5f);
-    lamp.emission = {6.0f, 5.0f, 4.0f};
-    s.materials.push_back(lamp);
-    test::append_grid(s, {-2, 4, 1}, {0, 0, -2}, {4, 0, 0}, 2, uint32_t(s.materials.size() - 1));
-    test::finish_scene(s, {0.5f, 4.0f, 9.0f}, {0.0f, 0.8f, 0.0f});
-    return s;
-}
-
 // How each sample finds its first hit: the G-buffer's pixel centre, or a camera ray through
 // a Gaussian pixel filter (offsets up to 1.5 px, so neighbours' geometry is seen too).
 enum class FirstHit { PixelCentre, FilteredCameraRay };
@@ -65,7 +51,7 @@ class PathTraceSampleExact : public testing::TestWithParam<ExactParam> {};
 TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
     const auto& [device, model, sampler, first_hit, layout, projection, texturing] = GetParam();
     ComputeContext compute(all_devices().at(device.index));
-    Scene scene = stochastic_test_scene(3);
+    Scene scene = test::stochastic_test_scene(3);
     // Texels a few pixels wide: where a texel is a fraction of a pixel (uv_scale 1 here), the
     // float camera ray's hit and the double one's, apart by rounding, land on different texels
     // often enough to be a whole sample apart in 2.5 % of pixels (aliasing, which the direct
@@ -183,7 +169,7 @@ TEST_P(PathTrace, OneBounceWithPointLightsEqualsTheDirectPass) {
 TEST_P(PathTrace, WideAndBinaryBvhGiveTheSameImage) {
     const auto& [device, model] = GetParam();
     ComputeContext compute(all_devices().at(device.index));
-    Scene scene = stochastic_test_scene(3);
+    Scene scene = test::stochastic_test_scene(3);
     GBuffer g = rasterize(scene, scene.camera, 64, 36);
     TraceScene trace = prepare_trace_scene(scene);
     DeviceGBuffer dg = upload_gbuffer(compute, g);

@@ -39,16 +39,22 @@ std::vector<PathThroughput> measure(ComputeContext& compute, const std::string& 
     DeviceGBuffer dg = upload_gbuffer(compute, g);
     PathTraceSettings settings = settings_for(o, 1);
     std::vector<PathThroughput> rows;
-    for (BvhLayout layout : {BvhLayout::Wide, BvhLayout::Binary}) {
+    // The megakernel on both layouts, and the wavefront schedule on the wide one.
+    const std::pair<BvhLayout, PathKernel> kernels[] = {{BvhLayout::Wide, PathKernel::Megakernel},
+                                                        {BvhLayout::Binary, PathKernel::Megakernel},
+                                                        {BvhLayout::Wide, PathKernel::Wavefront}};
+    for (const auto& [layout, kernel] : kernels) {
         settings.bvh = layout;
+        settings.kernel = kernel;
         PathTracer tracer(compute, scene, trace, scene.camera, dg, settings);
         tracer.add_samples(1);  // builds the program and compiles the work-group function: untimed
         tracer.finish();
-        log << "bench: " << name << ": kernel (" << to_string(layout) << " BVH), " << o.samples << " spp\n";
+        log << "bench: " << name << ": " << to_string(kernel) << " (" << to_string(layout) << " BVH), "
+            << o.samples << " spp\n";
         const auto start = clock_type::now();
         tracer.add_samples(o.samples);
         tracer.finish();
-        rows.push_back({name, to_string(layout), scene.triangles.size(),
+        rows.push_back({name, to_string(layout), to_string(kernel), scene.triangles.size(),
                         double(g.covered()) * o.samples / seconds_since(start), 0});
     }
 
@@ -188,12 +194,13 @@ PathBenchResult run_path_benchmark(const PathBenchOptions& o, std::ostream& log)
 void print_path_table(std::ostream& out, const PathBenchResult& r) {
     char line[256];
     out << "Path tracing (Lambert, " << "bounces as given) on " << r.device << "\n";
-    std::snprintf(line, sizeof line, "%-10s %-7s %10s %16s %16s %8s\n", "scene", "BVH", "triangles", "kernel paths/s",
-                  "reference p/s", "ratio");
+    std::snprintf(line, sizeof line, "%-10s %-7s %-11s %10s %16s %16s %8s\n", "scene", "BVH", "kernel",
+                  "triangles", "kernel paths/s", "reference p/s", "ratio");
     out << line;
     for (const auto& t : r.throughput) {
-        std::snprintf(line, sizeof line, "%-10s %-7s %10llu %16.3g %16.3g %8.1f\n", t.scene.c_str(), t.bvh.c_str(),
-                      (unsigned long long)t.triangles, t.kernel_paths_per_second, t.reference_paths_per_second,
+        std::snprintf(line, sizeof line, "%-10s %-7s %-11s %10llu %16.3g %16.3g %8.1f\n", t.scene.c_str(),
+                      t.bvh.c_str(), t.kernel.c_str(), (unsigned long long)t.triangles,
+                      t.kernel_paths_per_second, t.reference_paths_per_second,
                       t.kernel_paths_per_second / t.reference_paths_per_second);
         out << line;
     }

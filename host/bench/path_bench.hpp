@@ -22,6 +22,7 @@ struct PathBenchOptions {
 
 struct PathThroughput {
     std::string scene, bvh;  // the kernel's BVH layout
+    std::string kernel;      // its schedule: megakernel or wavefront (PathKernel)
     uint64_t triangles = 0;
     double kernel_paths_per_second = 0, reference_paths_per_second = 0;
 };

@@ -80,6 +80,7 @@ PathTraceSettings path_trace_settings_of(const RenderOptions& options) {
     if (!options.environment.empty()) settings.environment = colour_of(options.environment);
     settings.sampler = parse_sampler(options.sampler);
     settings.bvh = parse_bvh_layout(options.bvh);
+    settings.kernel = parse_path_kernel(options.path_kernel);
     if (options.filter != "none") settings.filter = filter_of(options);
     return settings;
 }

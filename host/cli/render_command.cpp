@@ -258,6 +258,7 @@ void add_render_metadata(std::vector<std::pair<std::string, std::string>>& metad
         add("bounces", std::to_string(o.bounces));
         add("sampler", o.sampler);
         add("filter", o.filter);
+        add("path_kernel", o.path_kernel);
     }
     add("device", device);
     add("render_seconds", std::to_string(seconds));
@@ -508,6 +509,11 @@ Command add_render_command(CLI::App& app) {
                        "Path tracing: the hierarchy rays walk, wide (8 boxes per vector test) or binary (the first "
                        "kernels, for comparison); the same image either way")
         ->check(CLI::IsMember({"wide", "binary"}))
+        ->capture_default_str();
+    render->add_option("--path-kernel", options->path_kernel,
+                       "Path tracing: how the kernels schedule the paths, megakernel (one path per work-item) or "
+                       "wavefront (the bounce loop as kernels over queues); the same image either way, bit for bit")
+        ->check(CLI::IsMember({"megakernel", "wavefront"}))
         ->capture_default_str();
     render->add_option("--filter", options->filter,
                        "Path tracing: pixel filter for antialiasing (sub-pixel positions, camera rays), or none for "

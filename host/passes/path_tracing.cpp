@@ -76,12 +76,12 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
         validate_filter(*settings.filter);
         std::vector<float> table = filter_inverse_cdf(*settings.filter);
         params_.filter_knots = static_cast<uint32_t>(table.size());
-        filter_ = compute.upload(table);
+        buffers_.filter = compute.upload(table);
         statistics_.pixel.resize(size_t(gbuffer.width) * gbuffer.height);
         std::iota(statistics_.pixel.begin(), statistics_.pixel.end(), 0u);
-        pixel_ = compute.upload(statistics_.pixel);
+        buffers_.pixel = compute.upload(statistics_.pixel);
     } else {
-        filter_ = compute.allocate(4);
+        buffers_.filter = compute.allocate(4);
         // The pixel list lives on the device (the host's G-buffer may be gone by now).
         statistics_.pixel.resize(gbuffer.count);
         if (gbuffer.count)
@@ -89,57 +89,94 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
                 compute.queue().enqueueReadBuffer(gbuffer.pixel, CL_TRUE, 0, gbuffer.count * 4u,
                                                   statistics_.pixel.data());
             });
-        pixel_ = gbuffer.pixel;
+        buffers_.pixel = gbuffer.pixel;
     }
     const size_t slots = statistics_.pixel.size();
     statistics_.samples.assign(slots, 0);
 
     const PackedMaterials packed = pack_materials(scene);
-    materials_ = compute.upload(packed.materials);
-    lights_ = compute.upload(lights.lights);
-    emitters_ = compute.upload(trace.emitters.emitters);
-    triangle_emitter_ = compute.upload(trace.emitters.triangle_emitter);
+    buffers_.materials = compute.upload(packed.materials);
+    buffers_.lights = compute.upload(lights.lights);
+    buffers_.emitters = compute.upload(trace.emitters.emitters);
+    buffers_.triangle_emitter = compute.upload(trace.emitters.triangle_emitter);
     if (settings.bvh == BvhLayout::Wide) {
-        nodes_ = compute.upload(trace.wide.nodes);
-        triangles_bvh_ = compute.upload(trace.wide.blocks);
+        buffers_.nodes = compute.upload(trace.wide.nodes);
+        buffers_.triangles_bvh = compute.upload(trace.wide.blocks);
     } else {
-        nodes_ = compute.upload(trace.bvh.nodes);
-        triangles_bvh_ = compute.upload(trace.bvh.triangles);
+        buffers_.nodes = compute.upload(trace.bvh.nodes);
+        buffers_.triangles_bvh = compute.upload(trace.bvh.triangles);
     }
-    normals_ = compute.upload(flatten3(scene.normals));
+    buffers_.normals = compute.upload(flatten3(scene.normals));
     std::vector<uint32_t> indices;
     indices.reserve(scene.triangles.size() * 3);
     for (const auto& t : scene.triangles) indices.insert(indices.end(), {t.x, t.y, t.z});
-    triangles_ = compute.upload(indices);
-    triangle_material_ = compute.upload(scene.triangle_material);
-    textures_ = compute.upload(packed.textures);
-    texels_ = compute.upload(packed.texels);
-    texcoords_ = compute.upload(packed.texcoords);
+    buffers_.triangles = compute.upload(indices);
+    buffers_.triangle_material = compute.upload(scene.triangle_material);
+    buffers_.textures = compute.upload(packed.textures);
+    buffers_.texels = compute.upload(packed.texels);
+    buffers_.texcoords = compute.upload(packed.texcoords);
 
     const size_t bytes = std::max<size_t>(slots, 1) * sizeof(cl_float4);
-    for (cl::Buffer* b : {&sum_, &sum_compensation_, &squares_, &squares_compensation_}) {
+    for (cl::Buffer* b :
+         {&buffers_.sum, &buffers_.sum_compensation, &buffers_.squares, &buffers_.squares_compensation}) {
         *b = compute.allocate(bytes);
         with_cl_errors([&] { compute.queue().enqueueFillBuffer(*b, cl_float4{{0, 0, 0, 0}}, 0, bytes); });
     }
-    live_ = compute.allocate(std::max<size_t>(slots, 1) * sizeof(uint32_t));
+    buffers_.live = compute.allocate(std::max<size_t>(slots, 1) * sizeof(uint32_t));
     std::vector<uint32_t> every(slots);
     std::iota(every.begin(), every.end(), 0u);
     set_live(every);
 }
 
 void PathTracer::build() {
-    if (kernel_()) return;
-    cl::Program program =
-        compute_.program("kernels/path_trace.cl", trace_build_config(features_, settings_, orthographic_));
+    if (kernel_() || wavefront_) return;
+    const BuildConfig config = trace_build_config(features_, settings_, orthographic_);
+    if (settings_.kernel == PathKernel::Wavefront) {
+        cl::Program program = compute_.program("kernels/path_wavefront.cl", config);
+        // Shadow rays per vertex: one per punctual light, one emitter sample.
+        const uint32_t shadow_rays = params_.directional_count + params_.point_count + params_.spot_count +
+                                     (params_.emitter_count > 0 ? 1u : 0u);
+        wavefront_ = std::make_unique<WavefrontPaths>(compute_, program, buffers_, gbuffer_,
+                                                      settings_.filter.has_value(), shadow_rays,
+                                                      statistics_.pixel.size(), settings_.wave_paths);
+        return;
+    }
+    cl::Program program = compute_.program("kernels/path_trace.cl", config);
     with_cl_errors([&] {
         kernel_ = cl::Kernel(program, "path_trace");
-        set_buffer_args(kernel_, 1, {&live_, &pixel_, &gbuffer_.px, &gbuffer_.py, &gbuffer_.pz, &gbuffer_.nx,
-                                    &gbuffer_.ny, &gbuffer_.nz, &gbuffer_.gx, &gbuffer_.gy, &gbuffer_.gz,
-                                    &gbuffer_.material, &filter_, &materials_, &lights_, &emitters_,
-                                    &triangle_emitter_, &nodes_, &triangles_bvh_, &normals_, &triangles_,
-                                    &triangle_material_, &gbuffer_.triangle, &gbuffer_.b1, &gbuffer_.b2,
-                                    &texcoords_, &textures_, &texels_, &sum_, &sum_compensation_, &squares_,
-                                    &squares_compensation_});
+        set_buffer_args(kernel_, 1,
+                        {&buffers_.live,
+                         &buffers_.pixel,
+                         &gbuffer_.px,
+                         &gbuffer_.py,
+                         &gbuffer_.pz,
+                         &gbuffer_.nx,
+                         &gbuffer_.ny,
+                         &gbuffer_.nz,
+                         &gbuffer_.gx,
+                         &gbuffer_.gy,
+                         &gbuffer_.gz,
+                         &gbuffer_.material,
+                         &buffers_.filter,
+                         &buffers_.materials,
+                         &buffers_.lights,
+                         &buffers_.emitters,
+                         &buffers_.triangle_emitter,
+                         &buffers_.nodes,
+                         &buffers_.triangles_bvh,
+                         &buffers_.normals,
+                         &buffers_.triangles,
+                         &buffers_.triangle_material,
+                         &gbuffer_.triangle,
+                         &gbuffer_.b1,
+                         &gbuffer_.b2,
+                         &buffers_.texcoords,
+                         &buffers_.textures,
+                         &buffers_.texels,
+                         &buffers_.sum,
+                         &buffers_.sum_compensation,
+                         &buffers_.squares,
+                         &buffers_.squares_compensation});
     });
 }
 
@@ -148,7 +185,8 @@ void PathTracer::set_live(const std::vector<uint32_t>& slots) {
     live_count_ = slots.size();
     if (!slots.empty())
         with_cl_errors([&] {
-            compute_.queue().enqueueWriteBuffer(live_, CL_TRUE, 0, slots.size() * sizeof(uint32_t), slots.data());
+            compute_.queue().enqueueWriteBuffer(buffers_.live, CL_TRUE, 0, slots.size() * sizeof(uint32_t),
+                                                slots.data());
         });
 }
 
@@ -157,8 +195,12 @@ void PathTracer::warm_up() {
     ClsTraceParams none = params_;
     none.count = 0;
     none.sample_count = 0;
-    with_cl_errors([&] { kernel_.setArg(0, none); });
-    compute_.launch_1d(kernel_, 1);
+    if (wavefront_) {
+        wavefront_->warm_up(none);
+    } else {
+        with_cl_errors([&] { kernel_.setArg(0, none); });
+        compute_.launch_1d(kernel_, 1);
+    }
     finish();
 }
 
@@ -173,8 +215,12 @@ void PathTracer::add_samples(uint32_t samples) {
         throw InputError("sample indices past " + std::to_string(CLS_MAX_SAMPLES) + " (the most a frame has)");
     params_.sample_begin = next_sample_;
     params_.sample_count = samples;
-    with_cl_errors([&] { kernel_.setArg(0, params_); });
-    compute_.launch_1d(kernel_, live_count_);
+    if (wavefront_) {
+        wavefront_->add_samples(params_);
+    } else {
+        with_cl_errors([&] { kernel_.setArg(0, params_); });
+        compute_.launch_1d(kernel_, live_count_);
+    }
     // Every live pixel has had the same samples so far: those stopped earlier stay behind.
     for (uint32_t slot : live_slots_) statistics_.samples[slot] += samples;
     samples_done_ += samples;
@@ -199,11 +245,13 @@ const PixelStatistics& PathTracer::statistics() {
     const size_t bytes = slots * sizeof(cl_float4);
     if (slots)
         with_cl_errors([&] {
-            compute_.queue().enqueueReadBuffer(sum_, CL_FALSE, 0, bytes, statistics_.sum.data());
-            compute_.queue().enqueueReadBuffer(sum_compensation_, CL_FALSE, 0, bytes, statistics_.sum_compensation.data());
-            compute_.queue().enqueueReadBuffer(squares_compensation_, CL_FALSE, 0, bytes,
+            compute_.queue().enqueueReadBuffer(buffers_.sum, CL_FALSE, 0, bytes, statistics_.sum.data());
+            compute_.queue().enqueueReadBuffer(buffers_.sum_compensation, CL_FALSE, 0, bytes,
+                                               statistics_.sum_compensation.data());
+            compute_.queue().enqueueReadBuffer(buffers_.squares_compensation, CL_FALSE, 0, bytes,
                                                statistics_.squares_compensation.data());
-            compute_.queue().enqueueReadBuffer(squares_, CL_TRUE, 0, bytes, statistics_.squares.data());
+            compute_.queue().enqueueReadBuffer(buffers_.squares, CL_TRUE, 0, bytes,
+                                               statistics_.squares.data());
         });
     return statistics_;
 }

@@ -3,11 +3,14 @@
 // reference is reference_path_trace().
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "cl/compute_context.hpp"
 #include "image/image.hpp"
 #include "passes/device_gbuffer.hpp"
+#include "passes/path_buffers.hpp"
+#include "passes/path_wavefront.hpp"
 #include "scene/scene.hpp"
 #include "stochastic/pixel_statistics.hpp"
 #include "stochastic/trace_settings.hpp"
@@ -64,10 +67,9 @@ private:
     FeatureSet features_;
     bool orthographic_ = false;  // the camera's: built with CLS_ORTHOGRAPHIC
     ClsTraceParams params_{};
-    cl::Buffer pixel_, live_, filter_, materials_, lights_, emitters_, triangle_emitter_, nodes_, triangles_bvh_,
-        normals_, triangles_, triangle_material_, texcoords_, textures_, texels_;
-    cl::Buffer sum_, sum_compensation_, squares_, squares_compensation_;
-    cl::Kernel kernel_;
+    PathBuffers buffers_;
+    cl::Kernel kernel_;                          // the megakernel (PathKernel::Megakernel)
+    std::unique_ptr<WavefrontPaths> wavefront_;  // the wavefront schedule (PathKernel::Wavefront)
     PixelStatistics statistics_;       // pixel list and counts always current; sums when read
     std::vector<uint32_t> live_slots_;  // host copy of the work list
     size_t live_count_ = 0;

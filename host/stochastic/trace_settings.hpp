@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "bvh/bvh.hpp"
 #include "bvh/wide_bvh.hpp"
@@ -13,6 +14,14 @@
 #include "stochastic/sampler.hpp"
 
 namespace clshade {
+
+// How the kernels schedule the stochastic pass; the same samples either way, bit for bit.
+enum class PathKernel {
+    Megakernel,  // one path per work-item, the whole bounce loop in one kernel (kernels/path_trace.cl)
+    Wavefront,   // the bounce loop as kernels over queues of paths (kernels/path_wavefront.cl)
+};
+std::string to_string(PathKernel kernel);               // "megakernel", "wavefront"
+PathKernel parse_path_kernel(const std::string& name);  // InputError naming the choices otherwise
 
 struct PathTraceSettings {
     LightingModel model = LightingModel::BlinnPhong;  // BRDFs in the physical normalisation
@@ -31,6 +40,10 @@ struct PathTraceSettings {
     std::optional<PixelFilter> filter;
     // Which hierarchy the kernel walks (the same hits either way; the reference has its own).
     BvhLayout bvh = BvhLayout::Wide;
+    PathKernel kernel = PathKernel::Megakernel;
+    // Paths per wave of the wavefront schedule; 0: as many as the device holds, up to 2^20
+    // (passes/path_wavefront.hpp).
+    size_t wave_paths = 0;
 };
 
 // What the path tracer needs of the scene, built once on the host.

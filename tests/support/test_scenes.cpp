@@ -174,4 +174,18 @@ GBuffer analytic_sphere_gbuffer(uint32_t width, uint32_t height, float yfov, glm
     return g;
 }
 
+Scene stochastic_test_scene(unsigned lights) {
+    Scene s = test::lighting_test_scene();
+    std::mt19937 rng(99);
+    s.lights = test::random_lights(rng, lights, test::AllKinds);
+    // An emissive panel above the spheres, facing down: an area light.
+    Material lamp;
+    lamp.kd = lamp.ka = glm::vec3(0.5f);
+    lamp.emission = {6.0f, 5.0f, 4.0f};
+    s.materials.push_back(lamp);
+    test::append_grid(s, {-2, 4, 1}, {0, 0, -2}, {4, 0, 0}, 2, uint32_t(s.materials.size() - 1));
+    test::finish_scene(s, {0.5f, 4.0f, 9.0f}, {0.0f, 0.8f, 0.0f});
+    return s;
+}
+
 }  // namespace clshade::test

@@ -40,6 +40,10 @@ std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kin
 // projection) for 5's occlusion and 3's emission; KHR_texture_transforms on 0, 2, 3 and 6.
 void add_random_textures(Scene& s, uint32_t seed, float uv_scale = 1.0f);
 
+// lighting_test_scene() with `lights` random lights of every kind and an emissive panel
+// above the spheres, facing down (an area light): the path tracer's test scene.
+Scene stochastic_test_scene(unsigned lights);
+
 // A G-buffer computed analytically by ray-sphere intersection (no rasterizer involved),
 // for a camera at the origin looking down -z: exact positions and normals. Material 0.
 GBuffer analytic_sphere_gbuffer(uint32_t width, uint32_t height, float yfov, glm::vec3 centre, float radius);

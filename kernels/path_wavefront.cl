@@ -1,0 +1,293 @@
+/* The stochastic pass as a wavefront (issue 8): the megakernel's bounce loop
+ * (kernels/path_trace.cl) split into kernels over queues of live paths, the path state and
+ * its rays in structure-of-arrays buffers (one array per field group), so that each kernel
+ * does one thing over many paths. The host (host/passes/path_wavefront.cpp) runs, per wave of
+ * paths (one sample of a chunk of the live pixels):
+ *
+ *   wavefront_start    every path of the wave: its first vertex (the G-buffer's) queued for
+ *                      shading, or its camera ray queued for extension
+ *   wavefront_extend   closest hit of each queued ray
+ *   wavefront_shade    each queued path: what its last ray found (emission, environment,
+ *                      Russian roulette), then at its vertex the shadow rays of next-event
+ *                      estimation and the BSDF-sampled next ray; paths that go on are queued
+ *                      for extension, those with shadow rays for the shadow kernel
+ *   wavefront_shadow   any hit of each queued path's shadow rays, in light order, adding what
+ *                      the unblocked ones carry
+ *   wavefront_finish   every path of the wave: its sample added to its pixel's sums
+ *
+ * extend, shade and shadow repeat until no path is queued. Each kernel calls the step
+ * functions of path_common.h that the megakernel calls, in the same order per path, so both
+ * schedules give the same floats: every sample bit for bit (tests/path_wavefront_test.cpp). */
+#include "path_common.h"
+
+/* Where a path is (path_ids.w). */
+#define CLS_WF_AT_VERTEX 0u   /* at its G-buffer first vertex, nothing traced yet */
+#define CLS_WF_CAMERA_RAY 1u  /* its camera ray traced: ray_hit says what it found */
+#define CLS_WF_BOUNCE_RAY 2u  /* its BSDF-sampled ray traced: ray_hit says what it found */
+#define CLS_WF_DONE 3u        /* ended: its radiance is final */
+#define CLS_WF_UNSEEN 4u      /* its camera ray found nothing: no radiance, no coverage */
+
+/* ray_hit.x for a ray that left the scene (a hit's distance is never negative). */
+#define CLS_WF_MISS (-1.0f)
+
+/* counters[0]: paths queued by the last kernel that queues (start or shade); counters[1]:
+ * paths queued for the shadow kernel. */
+
+/* The path state, one entry per path of the wave. Vertex x: P, b1 in path_P; N, b2 in
+ * path_N; Ng in path_Ng; material, triangle, bounce and where (CLS_WF_*) in path_ids. The
+ * BSDF-sampled ray's pdf rides in path_Ng.w, its roulette number in path_V.w. */
+inline ClsVertex cls_wf_vertex(uint i, global const float4* path_P, global const float4* path_N,
+                               global const float4* path_Ng, global const uint4* path_ids)
+{
+    ClsVertex x;
+    const float4 P = path_P[i], N = path_N[i];
+    const uint4 ids = path_ids[i];
+    x.P = P.xyz;
+    x.b1 = P.w;
+    x.N = N.xyz;
+    x.b2 = N.w;
+    x.Ng = path_Ng[i].xyz;
+    x.material = ids.x;
+    x.triangle = ids.y;
+    return x;
+}
+
+inline void cls_wf_store_vertex(uint i, const ClsVertex* x, float pdf_b, global float4* path_P, global float4* path_N,
+                                global float4* path_Ng)
+{
+    path_P[i] = (float4)(x->P, x->b1);
+    path_N[i] = (float4)(x->N, x->b2);
+    path_Ng[i] = (float4)(x->Ng, pdf_b);
+}
+
+kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, const uint wave_count,
+                            const uint sample, const uint first_sample_of_pass,
+                            global const uint* restrict live, global const uint* restrict pixel,
+                            global const float* restrict px, global const float* restrict py,
+                            global const float* restrict pz, global const float* restrict nx,
+                            global const float* restrict ny, global const float* restrict nz,
+                            global const float* restrict gx, global const float* restrict gy,
+                            global const float* restrict gz, global const uint* restrict material,
+                            global const uint* restrict triangle, global const float* restrict b1,
+                            global const float* restrict b2, global const float* restrict filter,
+                            global const ClsMaterial* restrict materials, global const uint* restrict triangles,
+                            global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
+                            global const float4* restrict texels,
+                            global float4* restrict path_P, global float4* restrict path_N,
+                            global float4* restrict path_Ng, global float4* restrict path_V,
+                            global float4* restrict path_beta, global float4* restrict path_L,
+                            global float4* restrict path_Le, global uint4* restrict path_ids,
+                            global float4* restrict ray_origin, global float4* restrict ray_dir,
+                            global float4* restrict pass_sums, global uint* restrict queue,
+                            global uint* restrict counters)
+{
+    const uint w = get_global_id(0);
+    if (w >= wave_count) return;
+    const uint i = live[wave_first + w];
+    /* The pass's compensated sums (total, its compensation, squares, theirs) start at 0. */
+    if (first_sample_of_pass)
+        for (uint k = 0; k < 4u; ++k) pass_sums[4u * w + k] = (float4)(0.0f);
+    path_beta[w] = (float4)(1.0f, 1.0f, 1.0f, 0.0f);
+    path_L[w] = (float4)(0.0f);
+#if CLS_CAMERA_RAYS
+    float3 origin, dir;
+    float tmax;
+    if (!cls_camera_ray(&params, pixel[i], sample, filter, &origin, &dir, &tmax)) {
+        path_ids[w] = (uint4)(0u, 0u, 0u, CLS_WF_UNSEEN);
+        return;
+    }
+    ray_origin[w] = (float4)(origin, tmax);
+    ray_dir[w] = (float4)(dir, 0.0f);
+    path_ids[w] = (uint4)(0u, 0u, 0u, CLS_WF_CAMERA_RAY);
+#else
+    const ClsTextures textures = {triangles, texcoords, texture_list, texels};
+    float3 V, Le;
+    const ClsVertex x = cls_gbuffer_vertex(&params, i, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1, b2,
+                                           materials, &textures, &V, &Le);
+    path_Le[w] = (float4)(Le, 0.0f);
+    cls_wf_store_vertex(w, &x, 0.0f, path_P, path_N, path_Ng);
+    path_V[w] = (float4)(V, 0.0f);
+    path_ids[w] = (uint4)(x.material, x.triangle, 0u, CLS_WF_AT_VERTEX);
+#endif
+    queue[atomic_inc(&counters[0])] = w;
+}
+
+kernel void wavefront_extend(const uint count, global const uint* restrict queue,
+                             global const CLS_BVH_NODE* restrict nodes, global const CLS_BVH_TRIANGLES* restrict tris,
+                             global const float4* restrict ray_origin, global const float4* restrict ray_dir,
+                             global float4* restrict ray_hit)
+{
+    const uint q = get_global_id(0);
+    if (q >= count) return;
+    const uint w = queue[q];
+    const float4 o = ray_origin[w];
+    float t, b1, b2;
+    uint hit;
+    if (cls_trace_closest(nodes, tris, o.xyz, ray_dir[w].xyz, o.w, &t, &hit, &b1, &b2))
+        ray_hit[w] = (float4)(t, b1, b2, as_float(hit));
+    else
+        ray_hit[w] = (float4)(CLS_WF_MISS, 0.0f, 0.0f, 0.0f);
+}
+
+kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, const uint sample, const uint count,
+                            global const uint* restrict queue, global const uint* restrict live,
+                            global const uint* restrict pixel, global const ClsMaterial* restrict materials,
+                            global const ClsLight* restrict lights, global const ClsEmitter* restrict emitters,
+                            global const uint* restrict triangle_emitter, global const CLS_BVH_TRIANGLES* restrict tris,
+                            global const float* restrict normals, global const uint* restrict triangles,
+                            global const uint* restrict triangle_material, global const float* restrict texcoords,
+                            global const ClsTexture* restrict texture_list, global const float4* restrict texels,
+                            global float4* restrict path_P, global float4* restrict path_N,
+                            global float4* restrict path_Ng, global float4* restrict path_V,
+                            global float4* restrict path_beta, global float4* restrict path_L,
+                            global float4* restrict path_Le, global uint4* restrict path_ids,
+                            global float4* restrict ray_origin, global float4* restrict ray_dir,
+                            global const float4* restrict ray_hit, global float4* restrict shadow_ray,
+                            global float4* restrict shadow_add, global uint* restrict next_queue,
+                            global uint* restrict shadow_queue, global uint* restrict counters)
+{
+    const uint q = get_global_id(0);
+    if (q >= count) return;
+    const uint w = queue[q];
+    const uint pix = pixel[live[wave_first + w]];
+    const ClsTextures textures = {triangles, texcoords, texture_list, texels};
+    uint4 ids = path_ids[w];
+    uint bounce = ids.z;
+    ClsVertex x;
+    float3 V;
+    float3 beta = path_beta[w].xyz, L = path_L[w].xyz;
+
+    /* What the ray traced last found. */
+    if (ids.w == CLS_WF_CAMERA_RAY) {
+        const float4 h = ray_hit[w];
+        if (h.x == CLS_WF_MISS) {
+            path_ids[w].w = CLS_WF_UNSEEN;
+            return;
+        }
+        float3 Le;
+        cls_camera_hit(ray_dir[w].xyz, as_uint(h.w), h.y, h.z, tris, normals, triangles, triangle_material,
+                       materials, emitters, triangle_emitter, &textures, &x, &V, &Le);
+        path_Le[w] = (float4)(Le, 0.0f);
+    } else if (ids.w == CLS_WF_BOUNCE_RAY) {
+        const float4 h = ray_hit[w];
+        const float3 wi = ray_dir[w].xyz;
+        if (h.x == CLS_WF_MISS) {
+            path_L[w] = (float4)(cls_saturate(L + beta * (float3)(params.env_r, params.env_g, params.env_b)), 0.0f);
+            path_ids[w].w = CLS_WF_DONE;
+            return;
+        }
+        int front;
+        float3 Ng_front;
+        const ClsTriangle hit_triangle = cls_hit_triangle(tris, as_uint(h.w));
+        cls_surface_at(&hit_triangle, h.y, h.z, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
+#if CLS_HAS_EMISSION
+        const ClsMaterial next = cls_vertex_material(materials, &textures, &x);
+        L = cls_add_hit_emission(L, emitters, triangle_emitter, hit_triangle.id, front, Ng_front, wi, h.x,
+                                 path_Ng[w].w, beta, &next);
+#endif
+        const int survives = cls_roulette(&params, bounce, path_V[w].w, &beta);
+        ++bounce;
+        if (!survives) bounce = params.max_bounces; /* ends below, with what it has */
+        V = -wi;
+    } else {
+        x = cls_wf_vertex(w, path_P, path_N, path_Ng, path_ids);
+        V = path_V[w].xyz;
+    }
+    if (bounce >= params.max_bounces) {
+        path_L[w] = (float4)(L, 0.0f);
+        path_ids[w].w = CLS_WF_DONE;
+        return;
+    }
+
+    /* At vertex x of bounce `bounce`: next-event estimation's shadow rays, then the next ray. */
+    const ClsMaterial material = cls_vertex_material(materials, &textures, &x);
+    const ClsMaterial* m = &material;
+    const float4 rb = cls_sample4(params.seed, pix, sample, bounce, CLS_BLOCK_BSDF);
+    const float p_spec = cls_specular_weight(m);
+    const float3 origin = cls_offset_ray_origin(x.P, x.Ng);
+    const uint light_count = params.directional_count + params.point_count + params.spot_count;
+#if CLS_HAS_EMISSION
+    const uint rays = light_count + (params.emitter_count > 0 ? 1u : 0u); /* the host's count */
+#else
+    const uint rays = light_count;
+#endif
+    int shadowed = 0;
+    for (uint k = 0; k < rays; ++k) {
+        float3 dir, add;
+        float tmax;
+        int estimate;
+#if CLS_HAS_EMISSION
+        if (k == light_count)
+            estimate = cls_emitter_estimate(&params, pix, sample, bounce, emitters, materials, &textures, &x, V, m,
+                                            p_spec, origin, beta, &dir, &tmax, &add);
+        else
+#endif
+            estimate = cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &add);
+        /* tmax -1: nothing to trace for this light */
+        shadow_ray[w * rays + k] = estimate ? (float4)(dir, tmax) : (float4)(0.0f, 0.0f, 0.0f, -1.0f);
+        if (estimate) shadow_add[w * rays + k] = (float4)(add, 0.0f);
+        shadowed |= estimate;
+    }
+    if (shadowed) shadow_queue[atomic_inc(&counters[1])] = w;
+
+    float3 wi;
+    float pdf_b;
+    const int goes_on = cls_continue_path(&x, V, m, p_spec, rb, &beta, &wi, &pdf_b);
+    cls_wf_store_vertex(w, &x, goes_on ? pdf_b : 0.0f, path_P, path_N, path_Ng);
+    path_V[w] = (float4)(V, rb.w);
+    path_beta[w] = (float4)(beta, 0.0f);
+    path_L[w] = (float4)(L, 0.0f);
+    ray_origin[w] = (float4)(origin, INFINITY);
+    if (goes_on) {
+        ray_dir[w] = (float4)(wi, 0.0f);
+        path_ids[w] = (uint4)(x.material, x.triangle, bounce, CLS_WF_BOUNCE_RAY);
+        next_queue[atomic_inc(&counters[0])] = w;
+    } else {
+        path_ids[w] = (uint4)(x.material, x.triangle, bounce, CLS_WF_DONE);
+    }
+}
+
+kernel void wavefront_shadow(const uint count, const uint rays, global const uint* restrict queue,
+                             global const CLS_BVH_NODE* restrict nodes, global const CLS_BVH_TRIANGLES* restrict tris,
+                             global const float4* restrict ray_origin, global const float4* restrict shadow_ray,
+                             global const float4* restrict shadow_add, global float4* restrict path_L)
+{
+    const uint q = get_global_id(0);
+    if (q >= count) return;
+    const uint w = queue[q];
+    const float3 origin = ray_origin[w].xyz;
+    float3 L = path_L[w].xyz;
+    for (uint k = 0; k < rays; ++k) {
+        const float4 r = shadow_ray[w * rays + k];
+        if (r.w >= 0.0f && !cls_trace_any(nodes, tris, origin, r.xyz, r.w))
+            L = cls_saturate(L + shadow_add[w * rays + k].xyz);
+    }
+    path_L[w] = (float4)(L, 0.0f);
+}
+
+kernel void wavefront_finish(const uint wave_first, const uint wave_count, const uint last_sample_of_pass,
+                             global const uint* restrict live, global const float4* restrict path_L,
+                             global const float4* restrict path_Le, global const uint4* restrict path_ids,
+                             global float4* restrict pass_sums, global float4* restrict sum,
+                             global float4* restrict sum_compensation, global float4* restrict squares,
+                             global float4* restrict squares_compensation)
+{
+    const uint w = get_global_id(0);
+    if (w >= wave_count) return;
+    float4 total = pass_sums[4u * w], total_c = pass_sums[4u * w + 1u];
+    float4 squares_total = pass_sums[4u * w + 2u], squares_c = pass_sums[4u * w + 3u];
+    if (path_ids[w].w != CLS_WF_UNSEEN) {
+        const float3 L = cls_saturate(path_Le[w].xyz + path_L[w].xyz);
+        cls_add_sample(&total, &total_c, &squares_total, &squares_c, L);
+    }
+    if (last_sample_of_pass) {
+        const uint i = live[wave_first + w];
+        cls_accumulate(sum, sum_compensation, i, total, total_c);
+        cls_accumulate(squares, squares_compensation, i, squares_total, squares_c);
+    } else {
+        pass_sums[4u * w] = total;
+        pass_sums[4u * w + 1u] = total_c;
+        pass_sums[4u * w + 2u] = squares_total;
+        pass_sums[4u * w + 3u] = squares_c;
+    }
+}
