@@ -60,6 +60,36 @@ inline void cls_wf_store_vertex(uint i, const ClsVertex* x, float pdf_b, global 
     path_Ng[i] = (float4)(x->Ng, pdf_b);
 }
 
+/* The wave's path state and rays (see above), for the step functions below. */
+typedef struct ClsWavefrontState {
+    global float4 *P, *N, *Ng, *V, *beta, *L, *Le;
+    global uint4* ids;
+    global float4 *ray_origin, *ray_dir;
+    global const float4* ray_hit;
+    global float4 *shadow_ray, *shadow_add;
+} ClsWavefrontState;
+
+/* Appends path w to queue_a where take_a and to queue_b where take_b (counters[0] and [1]
+ * count them), with one global atomic per work-group and queue: a work-item's own atomic on
+ * a counter every core writes cost a quarter of the shading kernel's time. Each group's
+ * entries stay in work-item order. Every work-item of the group must call it. */
+inline void cls_wf_append(int take_a, int take_b, uint w, global uint* queue_a, global uint* queue_b,
+                          volatile global uint* counters, local uint* group_count, local uint* group_base)
+{
+    if (get_local_id(0) == 0) group_count[0] = group_count[1] = 0u;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    const uint slot_a = take_a ? atomic_inc(&group_count[0]) : 0u;
+    const uint slot_b = take_b ? atomic_inc(&group_count[1]) : 0u;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    if (get_local_id(0) == 0) {
+        group_base[0] = atomic_add(&counters[0], group_count[0]);
+        group_base[1] = atomic_add(&counters[1], group_count[1]);
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+    if (take_a) queue_a[group_base[0] + slot_a] = w;
+    if (take_b) queue_b[group_base[1] + slot_b] = w;
+}
+
 kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, const uint wave_count,
                             const uint sample, const uint first_sample_of_pass,
                             global const uint* restrict live, global const uint* restrict pixel,
@@ -81,35 +111,38 @@ kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, 
                             global float4* restrict pass_sums, global uint* restrict queue,
                             global uint* restrict counters)
 {
+    local uint group_count[2], group_base[2];
     const uint w = get_global_id(0);
-    if (w >= wave_count) return;
-    const uint i = live[wave_first + w];
-    /* The pass's compensated sums (total, its compensation, squares, theirs) start at 0. */
-    if (first_sample_of_pass)
-        for (uint k = 0; k < 4u; ++k) pass_sums[4u * w + k] = (float4)(0.0f);
-    path_beta[w] = (float4)(1.0f, 1.0f, 1.0f, 0.0f);
-    path_L[w] = (float4)(0.0f);
+    int queued = 0;
+    if (w < wave_count) {
+        const uint i = live[wave_first + w];
+        /* The pass's compensated sums (total, its compensation, squares, theirs) start at 0. */
+        if (first_sample_of_pass)
+            for (uint k = 0; k < 4u; ++k) pass_sums[4u * w + k] = (float4)(0.0f);
+        path_beta[w] = (float4)(1.0f, 1.0f, 1.0f, 0.0f);
+        path_L[w] = (float4)(0.0f);
 #if CLS_CAMERA_RAYS
-    float3 origin, dir;
-    float tmax;
-    if (!cls_camera_ray(&params, pixel[i], sample, filter, &origin, &dir, &tmax)) {
-        path_ids[w] = (uint4)(0u, 0u, 0u, CLS_WF_UNSEEN);
-        return;
-    }
-    ray_origin[w] = (float4)(origin, tmax);
-    ray_dir[w] = (float4)(dir, 0.0f);
-    path_ids[w] = (uint4)(0u, 0u, 0u, CLS_WF_CAMERA_RAY);
+        float3 origin, dir;
+        float tmax;
+        queued = cls_camera_ray(&params, pixel[i], sample, filter, &origin, &dir, &tmax);
+        if (queued) {
+            ray_origin[w] = (float4)(origin, tmax);
+            ray_dir[w] = (float4)(dir, 0.0f);
+        }
+        path_ids[w] = (uint4)(0u, 0u, 0u, queued ? CLS_WF_CAMERA_RAY : CLS_WF_UNSEEN);
 #else
-    const ClsTextures textures = {triangles, texcoords, texture_list, texels};
-    float3 V, Le;
-    const ClsVertex x = cls_gbuffer_vertex(&params, i, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1, b2,
-                                           materials, &textures, &V, &Le);
-    path_Le[w] = (float4)(Le, 0.0f);
-    cls_wf_store_vertex(w, &x, 0.0f, path_P, path_N, path_Ng);
-    path_V[w] = (float4)(V, 0.0f);
-    path_ids[w] = (uint4)(x.material, x.triangle, 0u, CLS_WF_AT_VERTEX);
+        const ClsTextures textures = {triangles, texcoords, texture_list, texels};
+        float3 V, Le;
+        const ClsVertex x = cls_gbuffer_vertex(&params, i, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1,
+                                               b2, materials, &textures, &V, &Le);
+        path_Le[w] = (float4)(Le, 0.0f);
+        cls_wf_store_vertex(w, &x, 0.0f, path_P, path_N, path_Ng);
+        path_V[w] = (float4)(V, 0.0f);
+        path_ids[w] = (uint4)(x.material, x.triangle, 0u, CLS_WF_AT_VERTEX);
+        queued = 1;
 #endif
-    queue[atomic_inc(&counters[0])] = w;
+    }
+    cls_wf_append(queued, 0, w, queue, queue, counters, group_count, group_base);
 }
 
 kernel void wavefront_extend(const uint count, global const uint* restrict queue,
@@ -129,6 +162,114 @@ kernel void wavefront_extend(const uint count, global const uint* restrict queue
         ray_hit[w] = (float4)(CLS_WF_MISS, 0.0f, 0.0f, 0.0f);
 }
 
+/* Shades path w of the queue: what its last ray found, then at its new vertex the shadow
+ * rays and the next ray. Returns which queues it joins (CLS_WF_TO_*). */
+#define CLS_WF_TO_EXTEND 1u
+#define CLS_WF_TO_SHADOW 2u
+inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample, const ClsWavefrontState* s,
+                         global const ClsMaterial* materials, global const ClsLight* lights,
+                         global const ClsEmitter* emitters, global const uint* triangle_emitter,
+                         global const CLS_BVH_TRIANGLES* tris, global const float* normals,
+                         global const uint* triangles, global const uint* triangle_material,
+                         const ClsTextures* textures)
+{
+    uint4 ids = s->ids[w];
+    uint bounce = ids.z;
+    ClsVertex x;
+    float3 V;
+    float3 beta = s->beta[w].xyz, L = s->L[w].xyz;
+
+    /* What the ray traced last found. */
+    if (ids.w == CLS_WF_CAMERA_RAY) {
+        const float4 h = s->ray_hit[w];
+        if (h.x == CLS_WF_MISS) {
+            s->ids[w].w = CLS_WF_UNSEEN;
+            return 0u;
+        }
+        float3 Le;
+        cls_camera_hit(s->ray_dir[w].xyz, as_uint(h.w), h.y, h.z, tris, normals, triangles, triangle_material,
+                       materials, emitters, triangle_emitter, textures, &x, &V, &Le);
+        s->Le[w] = (float4)(Le, 0.0f);
+    } else if (ids.w == CLS_WF_BOUNCE_RAY) {
+        const float4 h = s->ray_hit[w];
+        const float3 wi = s->ray_dir[w].xyz;
+        if (h.x == CLS_WF_MISS) {
+            s->L[w] = (float4)(cls_saturate(L + beta * (float3)(p->env_r, p->env_g, p->env_b)), 0.0f);
+            s->ids[w].w = CLS_WF_DONE;
+            return 0u;
+        }
+        int front;
+        float3 Ng_front;
+        const ClsTriangle hit_triangle = cls_hit_triangle(tris, as_uint(h.w));
+        cls_surface_at(&hit_triangle, h.y, h.z, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
+#if CLS_HAS_EMISSION
+        const ClsMaterial next = cls_vertex_material(materials, textures, &x);
+        L = cls_add_hit_emission(L, emitters, triangle_emitter, hit_triangle.id, front, Ng_front, wi, h.x,
+                                 s->Ng[w].w, beta, &next);
+#endif
+        const int survives = cls_roulette(p, bounce, s->V[w].w, &beta);
+        ++bounce;
+        if (!survives) bounce = p->max_bounces; /* ends below, with what it has */
+        V = -wi;
+    } else {
+        x = cls_wf_vertex(w, s->P, s->N, s->Ng, s->ids);
+        V = s->V[w].xyz;
+    }
+    if (bounce >= p->max_bounces) {
+        s->L[w] = (float4)(L, 0.0f);
+        s->ids[w].w = CLS_WF_DONE;
+        return 0u;
+    }
+
+    /* At vertex x of bounce `bounce`: next-event estimation's shadow rays, then the next ray. */
+    const ClsMaterial material = cls_vertex_material(materials, textures, &x);
+    const ClsMaterial* m = &material;
+    const float4 rb = cls_sample4(p->seed, pix, sample, bounce, CLS_BLOCK_BSDF);
+    const float p_spec = cls_specular_weight(m);
+    const float3 origin = cls_offset_ray_origin(x.P, x.Ng);
+    const uint light_count = p->directional_count + p->point_count + p->spot_count;
+#if CLS_HAS_EMISSION
+    const uint rays = light_count + (p->emitter_count > 0 ? 1u : 0u); /* the host's count */
+#else
+    const uint rays = light_count;
+#endif
+    int shadowed = 0;
+    for (uint k = 0; k < rays; ++k) {
+        float3 dir, add;
+        float tmax;
+        int estimate;
+#if CLS_HAS_EMISSION
+        if (k == light_count)
+            estimate = cls_emitter_estimate(p, pix, sample, bounce, emitters, materials, textures, &x, V, m,
+                                            p_spec, origin, beta, &dir, &tmax, &add);
+        else
+#endif
+            estimate = cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &add);
+        /* tmax -1: nothing to trace for this light */
+        s->shadow_ray[w * rays + k] = estimate ? (float4)(dir, tmax) : (float4)(0.0f, 0.0f, 0.0f, -1.0f);
+        if (estimate) s->shadow_add[w * rays + k] = (float4)(add, 0.0f);
+        shadowed |= estimate;
+    }
+    const uint shadow = shadowed ? CLS_WF_TO_SHADOW : 0u;
+
+    float3 wi;
+    float pdf_b;
+    const int goes_on = cls_continue_path(&x, V, m, p_spec, rb, &beta, &wi, &pdf_b);
+    cls_wf_store_vertex(w, &x, goes_on ? pdf_b : 0.0f, s->P, s->N, s->Ng);
+    s->V[w] = (float4)(V, rb.w);
+    s->beta[w] = (float4)(beta, 0.0f);
+    s->L[w] = (float4)(L, 0.0f);
+    s->ray_origin[w] = (float4)(origin, INFINITY);
+    if (goes_on) {
+        s->ray_dir[w] = (float4)(wi, 0.0f);
+        s->ids[w] = (uint4)(x.material, x.triangle, bounce, CLS_WF_BOUNCE_RAY);
+        return CLS_WF_TO_EXTEND | shadow;
+    }
+    s->ids[w] = (uint4)(x.material, x.triangle, bounce, CLS_WF_DONE);
+    return shadow;
+}
+
+
 kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, const uint sample, const uint count,
                             global const uint* restrict queue, global const uint* restrict live,
                             global const uint* restrict pixel, global const ClsMaterial* restrict materials,
@@ -146,105 +287,19 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
                             global float4* restrict shadow_add, global uint* restrict next_queue,
                             global uint* restrict shadow_queue, global uint* restrict counters)
 {
+    local uint group_count[2], group_base[2];
     const uint q = get_global_id(0);
-    if (q >= count) return;
-    const uint w = queue[q];
-    const uint pix = pixel[live[wave_first + w]];
-    const ClsTextures textures = {triangles, texcoords, texture_list, texels};
-    uint4 ids = path_ids[w];
-    uint bounce = ids.z;
-    ClsVertex x;
-    float3 V;
-    float3 beta = path_beta[w].xyz, L = path_L[w].xyz;
-
-    /* What the ray traced last found. */
-    if (ids.w == CLS_WF_CAMERA_RAY) {
-        const float4 h = ray_hit[w];
-        if (h.x == CLS_WF_MISS) {
-            path_ids[w].w = CLS_WF_UNSEEN;
-            return;
-        }
-        float3 Le;
-        cls_camera_hit(ray_dir[w].xyz, as_uint(h.w), h.y, h.z, tris, normals, triangles, triangle_material,
-                       materials, emitters, triangle_emitter, &textures, &x, &V, &Le);
-        path_Le[w] = (float4)(Le, 0.0f);
-    } else if (ids.w == CLS_WF_BOUNCE_RAY) {
-        const float4 h = ray_hit[w];
-        const float3 wi = ray_dir[w].xyz;
-        if (h.x == CLS_WF_MISS) {
-            path_L[w] = (float4)(cls_saturate(L + beta * (float3)(params.env_r, params.env_g, params.env_b)), 0.0f);
-            path_ids[w].w = CLS_WF_DONE;
-            return;
-        }
-        int front;
-        float3 Ng_front;
-        const ClsTriangle hit_triangle = cls_hit_triangle(tris, as_uint(h.w));
-        cls_surface_at(&hit_triangle, h.y, h.z, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
-#if CLS_HAS_EMISSION
-        const ClsMaterial next = cls_vertex_material(materials, &textures, &x);
-        L = cls_add_hit_emission(L, emitters, triangle_emitter, hit_triangle.id, front, Ng_front, wi, h.x,
-                                 path_Ng[w].w, beta, &next);
-#endif
-        const int survives = cls_roulette(&params, bounce, path_V[w].w, &beta);
-        ++bounce;
-        if (!survives) bounce = params.max_bounces; /* ends below, with what it has */
-        V = -wi;
-    } else {
-        x = cls_wf_vertex(w, path_P, path_N, path_Ng, path_ids);
-        V = path_V[w].xyz;
+    uint w = 0u, joins = 0u;
+    if (q < count) {
+        w = queue[q];
+        const ClsTextures textures = {triangles, texcoords, texture_list, texels};
+        const ClsWavefrontState s = {path_P, path_N, path_Ng, path_V, path_beta, path_L, path_Le, path_ids,
+                                     ray_origin, ray_dir, ray_hit, shadow_ray, shadow_add};
+        joins = cls_wf_shade(&params, w, pixel[live[wave_first + w]], sample, &s, materials, lights, emitters,
+                             triangle_emitter, tris, normals, triangles, triangle_material, &textures);
     }
-    if (bounce >= params.max_bounces) {
-        path_L[w] = (float4)(L, 0.0f);
-        path_ids[w].w = CLS_WF_DONE;
-        return;
-    }
-
-    /* At vertex x of bounce `bounce`: next-event estimation's shadow rays, then the next ray. */
-    const ClsMaterial material = cls_vertex_material(materials, &textures, &x);
-    const ClsMaterial* m = &material;
-    const float4 rb = cls_sample4(params.seed, pix, sample, bounce, CLS_BLOCK_BSDF);
-    const float p_spec = cls_specular_weight(m);
-    const float3 origin = cls_offset_ray_origin(x.P, x.Ng);
-    const uint light_count = params.directional_count + params.point_count + params.spot_count;
-#if CLS_HAS_EMISSION
-    const uint rays = light_count + (params.emitter_count > 0 ? 1u : 0u); /* the host's count */
-#else
-    const uint rays = light_count;
-#endif
-    int shadowed = 0;
-    for (uint k = 0; k < rays; ++k) {
-        float3 dir, add;
-        float tmax;
-        int estimate;
-#if CLS_HAS_EMISSION
-        if (k == light_count)
-            estimate = cls_emitter_estimate(&params, pix, sample, bounce, emitters, materials, &textures, &x, V, m,
-                                            p_spec, origin, beta, &dir, &tmax, &add);
-        else
-#endif
-            estimate = cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &add);
-        /* tmax -1: nothing to trace for this light */
-        shadow_ray[w * rays + k] = estimate ? (float4)(dir, tmax) : (float4)(0.0f, 0.0f, 0.0f, -1.0f);
-        if (estimate) shadow_add[w * rays + k] = (float4)(add, 0.0f);
-        shadowed |= estimate;
-    }
-    if (shadowed) shadow_queue[atomic_inc(&counters[1])] = w;
-
-    float3 wi;
-    float pdf_b;
-    const int goes_on = cls_continue_path(&x, V, m, p_spec, rb, &beta, &wi, &pdf_b);
-    cls_wf_store_vertex(w, &x, goes_on ? pdf_b : 0.0f, path_P, path_N, path_Ng);
-    path_V[w] = (float4)(V, rb.w);
-    path_beta[w] = (float4)(beta, 0.0f);
-    path_L[w] = (float4)(L, 0.0f);
-    ray_origin[w] = (float4)(origin, INFINITY);
-    if (goes_on) {
-        ray_dir[w] = (float4)(wi, 0.0f);
-        path_ids[w] = (uint4)(x.material, x.triangle, bounce, CLS_WF_BOUNCE_RAY);
-        next_queue[atomic_inc(&counters[0])] = w;
-    } else {
-        path_ids[w] = (uint4)(x.material, x.triangle, bounce, CLS_WF_DONE);
-    }
+    cls_wf_append(joins & CLS_WF_TO_EXTEND, joins & CLS_WF_TO_SHADOW, w, next_queue, shadow_queue, counters,
+                  group_count, group_base);
 }
 
 kernel void wavefront_shadow(const uint count, const uint rays, global const uint* restrict queue,
