@@ -172,11 +172,14 @@ inline void cls_surface_at(const ClsTriangle* tri, float b1, float b2, float3 di
  * ray finds. */
 
 /* Next-event estimation of a punctual light at x (deterministic: one shadow ray): the shadow
- * ray from `origin` along *dir up to *tmax (in units of |dir|), and *add, what it adds to the
- * path's radiance unless something blocks it (throughput beta applied). 0: it adds nothing,
- * no ray to trace. */
+ * ray from `origin` along *dir up to *tmax (in units of |dir|), and what it adds to the path's
+ * radiance unless something blocks it: *scale times *value, here the throughput beta times
+ * the light's reflected radiance. The caller adds them as L + scale * value, one expression,
+ * which the compiler may contract to a fused multiply-add as it did when this was written
+ * inline: both schedules and the earlier kernel give the same floats. 0: it adds nothing, no
+ * ray to trace. */
 inline int cls_light_estimate(global const ClsLight* light, const ClsVertex* x, float3 V, const ClsMaterial* m,
-                              float3 origin, float3 beta, float3* dir, float* tmax, float3* add)
+                              float3 origin, float3 beta, float3* dir, float* tmax, float3* scale, float3* value)
 {
     float3 Ld, E;
     if (!cls_light_at(light, x->P, &Ld, &E) || !(dot(Ld, x->Ng) > 0.0f)) return 0;
@@ -186,18 +189,20 @@ inline int cls_light_estimate(global const ClsLight* light, const ClsVertex* x, 
     if (light->type != CLS_LIGHT_DIRECTIONAL) distance = length((float3)(light->px, light->py, light->pz) - origin);
     *dir = Ld;
     *tmax = distance;
-    *add = beta * contribution;
+    *scale = beta;
+    *value = contribution;
     return 1;
 }
 
 #if CLS_HAS_EMISSION
 /* One emitter sample at x (random numbers: CLS_BLOCK_LIGHT of this bounce), weighted against
  * BSDF sampling by the power heuristic: its shadow ray (*tmax 1: the ray ends at the target)
- * and what it adds if unblocked, as cls_light_estimate. */
+ * and what it adds if unblocked, as cls_light_estimate (scale f L_e, value w / pdf). */
 inline int cls_emitter_estimate(const ClsTraceParams* p, uint pix, uint s, uint bounce,
                                 global const ClsEmitter* emitters, global const ClsMaterial* materials,
                                 const ClsTextures* textures, const ClsVertex* x, float3 V, const ClsMaterial* m,
-                                float p_spec, float3 origin, float3 beta, float3* dir, float* tmax, float3* add)
+                                float p_spec, float3 origin, float3 beta, float3* dir, float* tmax, float3* scale,
+                                float3* value)
 {
     const float4 rl = cls_sample4(p->seed, pix, s, bounce, CLS_BLOCK_LIGHT);
     global const ClsEmitter* e = &emitters[cls_pick_emitter(emitters, p->emitter_count, rl.x)];
@@ -225,8 +230,8 @@ inline int cls_emitter_estimate(const ClsTraceParams* p, uint pix, uint s, uint 
 #if CLS_HAS_TEXTURES
     le = cls_textured_emission(textures, &materials[e->material], le, e->triangle, b.x, b.y);
 #endif
-    const float3 f_le = cls_saturate(cls_saturate(beta * fcos) * le);
-    *add = f_le * (pdf_l > 0.0f ? w / pdf_l : 0.0f);
+    *scale = cls_saturate(cls_saturate(beta * fcos) * le);
+    *value = (float3)(pdf_l > 0.0f ? w / pdf_l : 0.0f);
     return 1;
 }
 #endif

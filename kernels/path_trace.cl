@@ -24,20 +24,20 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
         const float4 rb = cls_sample4(p->seed, pix, s, bounce, CLS_BLOCK_BSDF);
         const float p_spec = cls_specular_weight(m);
         const float3 origin = cls_offset_ray_origin(x.P, x.Ng);
-        float3 dir, add;
+        float3 dir, scale, value;
         float tmax;
 
         /* Next-event estimation of every punctual light, then one emitter sample. */
         for (uint k = 0; k < light_count; ++k)
-            if (cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &add) &&
+            if (cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &scale, &value) &&
                 !cls_trace_any(nodes, tris, origin, dir, tmax))
-                L = cls_saturate(L + add);
+                L = cls_saturate(L + scale * value);
 #if CLS_HAS_EMISSION
         if (p->emitter_count > 0 &&
             cls_emitter_estimate(p, pix, s, bounce, emitters, materials, textures, &x, V, m, p_spec, origin, beta,
-                                 &dir, &tmax, &add) &&
+                                 &dir, &tmax, &scale, &value) &&
             !cls_trace_any(nodes, tris, origin, dir, tmax))
-            L = cls_saturate(L + add);
+            L = cls_saturate(L + scale * value);
 #endif
 
         /* Continue the path by sampling the BSDF. */

@@ -66,7 +66,7 @@ typedef struct ClsWavefrontState {
     global uint4* ids;
     global float4 *ray_origin, *ray_dir;
     global const float4* ray_hit;
-    global float4 *shadow_ray, *shadow_add;
+    global float4 *shadow_ray, *shadow_scale, *shadow_value;
 } ClsWavefrontState;
 
 /* Appends path w to queue_a where take_a and to queue_b where take_b (counters[0] and [1]
@@ -235,19 +235,22 @@ inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample,
 #endif
     int shadowed = 0;
     for (uint k = 0; k < rays; ++k) {
-        float3 dir, add;
+        float3 dir, scale, value;
         float tmax;
         int estimate;
 #if CLS_HAS_EMISSION
         if (k == light_count)
             estimate = cls_emitter_estimate(p, pix, sample, bounce, emitters, materials, textures, &x, V, m,
-                                            p_spec, origin, beta, &dir, &tmax, &add);
+                                            p_spec, origin, beta, &dir, &tmax, &scale, &value);
         else
 #endif
-            estimate = cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &add);
+            estimate = cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &scale, &value);
         /* tmax -1: nothing to trace for this light */
         s->shadow_ray[w * rays + k] = estimate ? (float4)(dir, tmax) : (float4)(0.0f, 0.0f, 0.0f, -1.0f);
-        if (estimate) s->shadow_add[w * rays + k] = (float4)(add, 0.0f);
+        if (estimate) {
+            s->shadow_scale[w * rays + k] = (float4)(scale, 0.0f);
+            s->shadow_value[w * rays + k] = (float4)(value, 0.0f);
+        }
         shadowed |= estimate;
     }
     const uint shadow = shadowed ? CLS_WF_TO_SHADOW : 0u;
@@ -284,7 +287,8 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
                             global float4* restrict path_Le, global uint4* restrict path_ids,
                             global float4* restrict ray_origin, global float4* restrict ray_dir,
                             global const float4* restrict ray_hit, global float4* restrict shadow_ray,
-                            global float4* restrict shadow_add, global uint* restrict next_queue,
+                            global float4* restrict shadow_scale, global float4* restrict shadow_value,
+                            global uint* restrict next_queue,
                             global uint* restrict shadow_queue, global uint* restrict counters)
 {
     local uint group_count[2], group_base[2];
@@ -294,7 +298,7 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
         w = queue[q];
         const ClsTextures textures = {triangles, texcoords, texture_list, texels};
         const ClsWavefrontState s = {path_P, path_N, path_Ng, path_V, path_beta, path_L, path_Le, path_ids,
-                                     ray_origin, ray_dir, ray_hit, shadow_ray, shadow_add};
+                                     ray_origin, ray_dir, ray_hit, shadow_ray, shadow_scale, shadow_value};
         joins = cls_wf_shade(&params, w, pixel[live[wave_first + w]], sample, &s, materials, lights, emitters,
                              triangle_emitter, tris, normals, triangles, triangle_material, &textures);
     }
@@ -305,7 +309,8 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
 kernel void wavefront_shadow(const uint count, const uint rays, global const uint* restrict queue,
                              global const CLS_BVH_NODE* restrict nodes, global const CLS_BVH_TRIANGLES* restrict tris,
                              global const float4* restrict ray_origin, global const float4* restrict shadow_ray,
-                             global const float4* restrict shadow_add, global float4* restrict path_L)
+                             global const float4* restrict shadow_scale, global const float4* restrict shadow_value,
+                             global float4* restrict path_L)
 {
     const uint q = get_global_id(0);
     if (q >= count) return;
@@ -315,7 +320,7 @@ kernel void wavefront_shadow(const uint count, const uint rays, global const uin
     for (uint k = 0; k < rays; ++k) {
         const float4 r = shadow_ray[w * rays + k];
         if (r.w >= 0.0f && !cls_trace_any(nodes, tris, origin, r.xyz, r.w))
-            L = cls_saturate(L + shadow_add[w * rays + k].xyz);
+            L = cls_saturate(L + shadow_scale[w * rays + k].xyz * shadow_value[w * rays + k].xyz);
     }
     path_L[w] = (float4)(L, 0.0f);
 }

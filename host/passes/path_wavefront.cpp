@@ -11,9 +11,9 @@ namespace {
 // Bytes of state per path (kernels/path_wavefront.cl): eleven float4 / uint4 arrays (vertex,
 // direction to the eye, throughput, radiance, emission seen, ids, ray, hit), the pass's four
 // compensated sums, two queue slots and the shadow queue's, and per shadow ray its ray and
-// what it carries.
+// what it carries (a scale and a value, multiplied when it is added).
 constexpr size_t kPathStateBytes = 11 * 16 + 4 * 16 + 3 * 4;
-constexpr size_t kShadowRayBytes = 2 * 16;
+constexpr size_t kShadowRayBytes = 3 * 16;
 constexpr size_t kMaxWavePaths = size_t(1) << 20;
 
 }  // namespace
@@ -41,7 +41,8 @@ WavefrontPaths::WavefrontPaths(ComputeContext& compute, const cl::Program& progr
         *buffer = compute.allocate(v4);
     pass_sums_ = compute.allocate(4 * v4);
     shadow_ray_ = compute.allocate(std::max<size_t>(shadow_rays, 1) * v4);
-    shadow_add_ = compute.allocate(std::max<size_t>(shadow_rays, 1) * v4);
+    shadow_scale_ = compute.allocate(std::max<size_t>(shadow_rays, 1) * v4);
+    shadow_value_ = compute.allocate(std::max<size_t>(shadow_rays, 1) * v4);
     for (cl::Buffer* buffer : {&queue_[0], &queue_[1], &shadow_queue_}) *buffer = compute.allocate(wave_ * 4);
     counters_ = compute.allocate(2 * 4);
 
@@ -54,29 +55,23 @@ WavefrontPaths::WavefrontPaths(ComputeContext& compute, const cl::Program& progr
     });
     // The arguments that stay: everything after the per-launch scalars (and the queues,
     // which alternate, set per launch).
-    set_buffer_args(start_, 5, {&b.live,      &b.pixel,    &g.px,      &g.py,     &g.pz,        &g.nx,
-                                &g.ny,        &g.nz,       &g.gx,      &g.gy,     &g.gz,        &g.material,
-                                &g.triangle,  &g.b1,       &g.b2,      &b.filter, &b.materials, &b.triangles,
-                                &b.texcoords, &b.textures, &b.texels,  &path_P_,  &path_N_,     &path_Ng_,
-                                &path_V_,     &path_beta_, &path_L_,   &path_Le_, &path_ids_,   &ray_origin_,
-                                &ray_dir_,    &pass_sums_, &queue_[0], &counters_});
+    // clang-format off
+    set_buffer_args(start_, 5, {&b.live, &b.pixel,
+                                &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz,
+                                &g.material, &g.triangle, &g.b1, &g.b2, &b.filter,
+                                &b.materials, &b.triangles, &b.texcoords, &b.textures, &b.texels,
+                                &path_P_, &path_N_, &path_Ng_, &path_V_, &path_beta_, &path_L_, &path_Le_, &path_ids_,
+                                &ray_origin_, &ray_dir_, &pass_sums_, &queue_[0], &counters_});
     set_buffer_args(extend_, 2, {&b.nodes, &b.triangles_bvh, &ray_origin_, &ray_dir_, &ray_hit_});
-    set_buffer_args(shade_, 5, {&b.live,          &b.pixel,
-                                &b.materials,     &b.lights,
-                                &b.emitters,      &b.triangle_emitter,
-                                &b.triangles_bvh, &b.normals,
-                                &b.triangles,     &b.triangle_material,
-                                &b.texcoords,     &b.textures,
-                                &b.texels,        &path_P_,
-                                &path_N_,         &path_Ng_,
-                                &path_V_,         &path_beta_,
-                                &path_L_,         &path_Le_,
-                                &path_ids_,       &ray_origin_,
-                                &ray_dir_,        &ray_hit_,
-                                &shadow_ray_,     &shadow_add_});
-    set_buffer_args(shade_, 32, {&shadow_queue_, &counters_});
-    set_buffer_args(shadow_, 3,
-                    {&b.nodes, &b.triangles_bvh, &ray_origin_, &shadow_ray_, &shadow_add_, &path_L_});
+    set_buffer_args(shade_, 5, {&b.live, &b.pixel, &b.materials, &b.lights, &b.emitters, &b.triangle_emitter,
+                                &b.triangles_bvh, &b.normals, &b.triangles, &b.triangle_material,
+                                &b.texcoords, &b.textures, &b.texels,
+                                &path_P_, &path_N_, &path_Ng_, &path_V_, &path_beta_, &path_L_, &path_Le_, &path_ids_,
+                                &ray_origin_, &ray_dir_, &ray_hit_, &shadow_ray_, &shadow_scale_, &shadow_value_});
+    set_buffer_args(shade_, 33, {&shadow_queue_, &counters_});  // 32, the next queue, alternates
+    set_buffer_args(shadow_, 3, {&b.nodes, &b.triangles_bvh, &ray_origin_, &shadow_ray_, &shadow_scale_,
+                                 &shadow_value_, &path_L_});
+    // clang-format on
     set_buffer_args(finish_, 3,
                     {&b.live, &path_L_, &path_Le_, &path_ids_, &pass_sums_, &b.sum, &b.sum_compensation,
                      &b.squares, &b.squares_compensation});
@@ -94,7 +89,7 @@ void WavefrontPaths::warm_up(const ClsTraceParams& params) {
         start_.setArg(1, 0u), start_.setArg(2, 0u), start_.setArg(3, 0u), start_.setArg(4, 0u);
         extend_.setArg(0, 0u), extend_.setArg(1, queue_[0]);
         shade_.setArg(1, 0u), shade_.setArg(2, 0u), shade_.setArg(3, 0u);
-        shade_.setArg(4, queue_[0]), shade_.setArg(31, queue_[1]);
+        shade_.setArg(4, queue_[0]), shade_.setArg(32, queue_[1]);
         shadow_.setArg(0, 0u);
         finish_.setArg(0, 0u), finish_.setArg(1, 0u), finish_.setArg(2, 0u);
     });
@@ -140,7 +135,7 @@ void WavefrontPaths::run_wave(const ClsTraceParams& params, uint32_t first, uint
             queue.enqueueWriteBuffer(counters_, CL_FALSE, 0, sizeof zeros, &zeros);
             shade_.setArg(3, queued);
             shade_.setArg(4, queue_[current]);
-            shade_.setArg(31, queue_[1 - current]);
+            shade_.setArg(32, queue_[1 - current]);
         });
         compute_.launch_1d(shade_, queued);
         const Counts counts = read_counts();

@@ -50,7 +50,7 @@ private:
     cl::Kernel start_, extend_, shade_, shadow_, finish_;
     // Path state (one entry per path of a wave; the layout is kernels/path_wavefront.cl's).
     cl::Buffer path_P_, path_N_, path_Ng_, path_V_, path_beta_, path_L_, path_Le_, path_ids_;
-    cl::Buffer ray_origin_, ray_dir_, ray_hit_, shadow_ray_, shadow_add_, pass_sums_;
+    cl::Buffer ray_origin_, ray_dir_, ray_hit_, shadow_ray_, shadow_scale_, shadow_value_, pass_sums_;
     cl::Buffer queue_[2], shadow_queue_, counters_;
 };
 
