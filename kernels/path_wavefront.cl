@@ -5,17 +5,20 @@
  * paths (one sample of a chunk of the live pixels):
  *
  *   wavefront_start    every path of the wave: its first vertex (the G-buffer's) queued for
- *                      shading, or its camera ray queued for extension
- *   wavefront_extend   closest hit of each queued ray
+ *                      shading, or its camera ray queued for tracing
  *   wavefront_shade    each queued path: what its last ray found (emission, environment,
  *                      Russian roulette), then at its vertex the shadow rays of next-event
  *                      estimation and the BSDF-sampled next ray; paths that go on are queued
- *                      for extension, those with shadow rays for the shadow kernel
- *   wavefront_shadow   any hit of each queued path's shadow rays, in light order, adding what
- *                      the unblocked ones carry
+ *                      for the next shading, those with rays to trace for tracing
+ *   wavefront_trace    each queued path's shadow rays (any hit, in light order, adding what
+ *                      the unblocked ones carry), then its next ray (closest hit)
  *   wavefront_finish   every path of the wave: its sample added to its pixel's sums
  *
- * extend, shade and shadow repeat until no path is queued. Each kernel calls the step
+ * shade and trace repeat until no path is queued. One kernel traces a path's shadow rays and
+ * its next ray, which share an origin and meet the same BVH nodes: one launch and one pass
+ * over the queue fewer per bounce than separate shadow and extension kernels, which were
+ * measured 8 % slower on the Cornell box and no different on the 1M-triangle scene
+ * (docs/PERFORMANCE.md, "Path tracing"). Each kernel calls the step
  * functions of path_common.h that the megakernel calls, in the same order per path, so both
  * schedules give the same floats: every sample bit for bit (tests/path_wavefront_test.cpp). */
 #include "path_common.h"
@@ -30,8 +33,8 @@
 /* ray_hit.x for a ray that left the scene (a hit's distance is never negative). */
 #define CLS_WF_MISS (-1.0f)
 
-/* counters[0]: paths queued by the last kernel that queues (start or shade); counters[1]:
- * paths queued for the shadow kernel. */
+/* counters[0]: paths queued by the last kernel that queues (start or shade) for shading next;
+ * counters[1]: paths the shade kernel queued for tracing. */
 
 /* The path state, one entry per path of the wave. Vertex x: P, b1 in path_P; N, b2 in
  * path_N; Ng in path_Ng; material, triangle, bounce and where (CLS_WF_*) in path_ids. The
@@ -145,27 +148,10 @@ kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, 
     cls_wf_append(queued, 0, w, queue, queue, counters, group_count, group_base);
 }
 
-kernel void wavefront_extend(const uint count, global const uint* restrict queue,
-                             global const CLS_BVH_NODE* restrict nodes, global const CLS_BVH_TRIANGLES* restrict tris,
-                             global const float4* restrict ray_origin, global const float4* restrict ray_dir,
-                             global float4* restrict ray_hit)
-{
-    const uint q = get_global_id(0);
-    if (q >= count) return;
-    const uint w = queue[q];
-    const float4 o = ray_origin[w];
-    float t, b1, b2;
-    uint hit;
-    if (cls_trace_closest(nodes, tris, o.xyz, ray_dir[w].xyz, o.w, &t, &hit, &b1, &b2))
-        ray_hit[w] = (float4)(t, b1, b2, as_float(hit));
-    else
-        ray_hit[w] = (float4)(CLS_WF_MISS, 0.0f, 0.0f, 0.0f);
-}
-
 /* Shades path w of the queue: what its last ray found, then at its new vertex the shadow
  * rays and the next ray. Returns which queues it joins (CLS_WF_TO_*). */
-#define CLS_WF_TO_EXTEND 1u
-#define CLS_WF_TO_SHADOW 2u
+#define CLS_WF_TO_EXTEND 1u /* its next ray, to trace and shade */
+#define CLS_WF_TO_SHADOW 2u /* shadow rays to trace */
 inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample, const ClsWavefrontState* s,
                          global const ClsMaterial* materials, global const ClsLight* lights,
                          global const ClsEmitter* emitters, global const uint* triangle_emitter,
@@ -289,7 +275,7 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
                             global const float4* restrict ray_hit, global float4* restrict shadow_ray,
                             global float4* restrict shadow_scale, global float4* restrict shadow_value,
                             global uint* restrict next_queue,
-                            global uint* restrict shadow_queue, global uint* restrict counters)
+                            global uint* restrict trace_queue, global uint* restrict counters)
 {
     local uint group_count[2], group_base[2];
     const uint q = get_global_id(0);
@@ -302,27 +288,41 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
         joins = cls_wf_shade(&params, w, pixel[live[wave_first + w]], sample, &s, materials, lights, emitters,
                              triangle_emitter, tris, normals, triangles, triangle_material, &textures);
     }
-    cls_wf_append(joins & CLS_WF_TO_EXTEND, joins & CLS_WF_TO_SHADOW, w, next_queue, shadow_queue, counters,
-                  group_count, group_base);
+    cls_wf_append(joins & CLS_WF_TO_EXTEND, joins != 0u, w, next_queue, trace_queue, counters, group_count,
+                  group_base);
 }
 
-kernel void wavefront_shadow(const uint count, const uint rays, global const uint* restrict queue,
-                             global const CLS_BVH_NODE* restrict nodes, global const CLS_BVH_TRIANGLES* restrict tris,
-                             global const float4* restrict ray_origin, global const float4* restrict shadow_ray,
-                             global const float4* restrict shadow_scale, global const float4* restrict shadow_value,
-                             global float4* restrict path_L)
+kernel void wavefront_trace(const uint count, const uint rays, global const uint* restrict queue,
+                            global const CLS_BVH_NODE* restrict nodes, global const CLS_BVH_TRIANGLES* restrict tris,
+                            global const uint4* restrict path_ids, global const float4* restrict ray_origin,
+                            global const float4* restrict ray_dir, global float4* restrict ray_hit,
+                            global const float4* restrict shadow_ray, global const float4* restrict shadow_scale,
+                            global const float4* restrict shadow_value, global float4* restrict path_L)
 {
     const uint q = get_global_id(0);
     if (q >= count) return;
     const uint w = queue[q];
-    const float3 origin = ray_origin[w].xyz;
-    float3 L = path_L[w].xyz;
-    for (uint k = 0; k < rays; ++k) {
-        const float4 r = shadow_ray[w * rays + k];
-        if (r.w >= 0.0f && !cls_trace_any(nodes, tris, origin, r.xyz, r.w))
-            L = cls_saturate(L + shadow_scale[w * rays + k].xyz * shadow_value[w * rays + k].xyz);
+    const uint where = path_ids[w].w;
+    const float4 o = ray_origin[w];
+    /* Shaded at a vertex (not a camera ray): its shadow rays, in light order, from the origin
+     * its next ray shares. */
+    if (where != CLS_WF_CAMERA_RAY) {
+        float3 L = path_L[w].xyz;
+        for (uint k = 0; k < rays; ++k) {
+            const float4 r = shadow_ray[w * rays + k];
+            if (r.w >= 0.0f && !cls_trace_any(nodes, tris, o.xyz, r.xyz, r.w))
+                L = cls_saturate(L + shadow_scale[w * rays + k].xyz * shadow_value[w * rays + k].xyz);
+        }
+        path_L[w] = (float4)(L, 0.0f);
     }
-    path_L[w] = (float4)(L, 0.0f);
+    if (where == CLS_WF_CAMERA_RAY || where == CLS_WF_BOUNCE_RAY) {
+        float t, b1, b2;
+        uint hit;
+        if (cls_trace_closest(nodes, tris, o.xyz, ray_dir[w].xyz, o.w, &t, &hit, &b1, &b2))
+            ray_hit[w] = (float4)(t, b1, b2, as_float(hit));
+        else
+            ray_hit[w] = (float4)(CLS_WF_MISS, 0.0f, 0.0f, 0.0f);
+    }
 }
 
 kernel void wavefront_finish(const uint wave_first, const uint wave_count, const uint last_sample_of_pass,

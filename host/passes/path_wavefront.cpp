@@ -43,14 +43,13 @@ WavefrontPaths::WavefrontPaths(ComputeContext& compute, const cl::Program& progr
     shadow_ray_ = compute.allocate(std::max<size_t>(shadow_rays, 1) * v4);
     shadow_scale_ = compute.allocate(std::max<size_t>(shadow_rays, 1) * v4);
     shadow_value_ = compute.allocate(std::max<size_t>(shadow_rays, 1) * v4);
-    for (cl::Buffer* buffer : {&queue_[0], &queue_[1], &shadow_queue_}) *buffer = compute.allocate(wave_ * 4);
+    for (cl::Buffer* buffer : {&queue_[0], &queue_[1], &trace_queue_}) *buffer = compute.allocate(wave_ * 4);
     counters_ = compute.allocate(2 * 4);
 
     with_cl_errors([&] {
         start_ = cl::Kernel(program, "wavefront_start");
-        extend_ = cl::Kernel(program, "wavefront_extend");
+        trace_ = cl::Kernel(program, "wavefront_trace");
         shade_ = cl::Kernel(program, "wavefront_shade");
-        shadow_ = cl::Kernel(program, "wavefront_shadow");
         finish_ = cl::Kernel(program, "wavefront_finish");
     });
     // The arguments that stay: everything after the per-launch scalars (and the queues,
@@ -62,22 +61,20 @@ WavefrontPaths::WavefrontPaths(ComputeContext& compute, const cl::Program& progr
                                 &b.materials, &b.triangles, &b.texcoords, &b.textures, &b.texels,
                                 &path_P_, &path_N_, &path_Ng_, &path_V_, &path_beta_, &path_L_, &path_Le_, &path_ids_,
                                 &ray_origin_, &ray_dir_, &pass_sums_, &queue_[0], &counters_});
-    set_buffer_args(extend_, 2, {&b.nodes, &b.triangles_bvh, &ray_origin_, &ray_dir_, &ray_hit_});
     set_buffer_args(shade_, 5, {&b.live, &b.pixel, &b.materials, &b.lights, &b.emitters, &b.triangle_emitter,
                                 &b.triangles_bvh, &b.normals, &b.triangles, &b.triangle_material,
                                 &b.texcoords, &b.textures, &b.texels,
                                 &path_P_, &path_N_, &path_Ng_, &path_V_, &path_beta_, &path_L_, &path_Le_, &path_ids_,
                                 &ray_origin_, &ray_dir_, &ray_hit_, &shadow_ray_, &shadow_scale_, &shadow_value_});
-    set_buffer_args(shade_, 33, {&shadow_queue_, &counters_});  // 32, the next queue, alternates
-    set_buffer_args(shadow_, 3, {&b.nodes, &b.triangles_bvh, &ray_origin_, &shadow_ray_, &shadow_scale_,
-                                 &shadow_value_, &path_L_});
+    set_buffer_args(shade_, 33, {&trace_queue_, &counters_});  // 32, the next queue, alternates
+    set_buffer_args(trace_, 3, {&b.nodes, &b.triangles_bvh, &path_ids_, &ray_origin_, &ray_dir_, &ray_hit_,
+                                &shadow_ray_, &shadow_scale_, &shadow_value_, &path_L_});
     // clang-format on
     set_buffer_args(finish_, 3,
                     {&b.live, &path_L_, &path_Le_, &path_ids_, &pass_sums_, &b.sum, &b.sum_compensation,
                      &b.squares, &b.squares_compensation});
     with_cl_errors([&] {
-        shadow_.setArg(1, shadow_rays_);
-        shadow_.setArg(2, shadow_queue_);
+        trace_.setArg(1, shadow_rays_);
     });
 }
 
@@ -87,13 +84,12 @@ void WavefrontPaths::warm_up(const ClsTraceParams& params) {
     with_cl_errors([&] {
         for (cl::Kernel* k : {&start_, &shade_}) k->setArg(0, params);
         start_.setArg(1, 0u), start_.setArg(2, 0u), start_.setArg(3, 0u), start_.setArg(4, 0u);
-        extend_.setArg(0, 0u), extend_.setArg(1, queue_[0]);
+        trace_.setArg(0, 0u), trace_.setArg(2, queue_[0]);
         shade_.setArg(1, 0u), shade_.setArg(2, 0u), shade_.setArg(3, 0u);
         shade_.setArg(4, queue_[0]), shade_.setArg(32, queue_[1]);
-        shadow_.setArg(0, 0u);
         finish_.setArg(0, 0u), finish_.setArg(1, 0u), finish_.setArg(2, 0u);
     });
-    for (cl::Kernel* k : {&start_, &extend_, &shade_, &shadow_, &finish_}) compute_.launch_1d(*k, 1);
+    for (cl::Kernel* k : {&start_, &trace_, &shade_, &finish_}) compute_.launch_1d(*k, 1);
 }
 
 WavefrontPaths::Counts WavefrontPaths::read_counts() {
@@ -101,6 +97,14 @@ WavefrontPaths::Counts WavefrontPaths::read_counts() {
     with_cl_errors(
         [&] { compute_.queue().enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof counts, &counts); });
     return counts;
+}
+
+void WavefrontPaths::trace(const cl::Buffer& queue, uint32_t count) {
+    with_cl_errors([&] {
+        trace_.setArg(0, count);
+        trace_.setArg(2, queue);
+    });
+    compute_.launch_1d(trace_, count);
 }
 
 void WavefrontPaths::run_wave(const ClsTraceParams& params, uint32_t first, uint32_t count, uint32_t sample,
@@ -119,18 +123,10 @@ void WavefrontPaths::run_wave(const ClsTraceParams& params, uint32_t first, uint
         shade_.setArg(2, sample);
     });
     compute_.launch_1d(start_, count);
-    int current = 0;  // the queue start filled: camera rays to extend, or G-buffer vertices to shade
+    int current = 0;  // the queue start filled: camera rays to trace, or G-buffer vertices to shade
     uint32_t queued = read_counts().queued;
-    bool to_trace = camera_rays_;  // whether the queued paths' rays are yet to be traced
+    if (camera_rays_) trace(queue_[current], queued);
     while (queued > 0) {
-        if (to_trace) {
-            with_cl_errors([&] {
-                extend_.setArg(0, queued);
-                extend_.setArg(1, queue_[current]);
-            });
-            compute_.launch_1d(extend_, queued);
-        }
-        to_trace = true;
         with_cl_errors([&] {
             queue.enqueueWriteBuffer(counters_, CL_FALSE, 0, sizeof zeros, &zeros);
             shade_.setArg(3, queued);
@@ -139,10 +135,7 @@ void WavefrontPaths::run_wave(const ClsTraceParams& params, uint32_t first, uint
         });
         compute_.launch_1d(shade_, queued);
         const Counts counts = read_counts();
-        if (counts.shadowed > 0) {
-            with_cl_errors([&] { shadow_.setArg(0, counts.shadowed); });
-            compute_.launch_1d(shadow_, counts.shadowed);
-        }
+        trace(trace_queue_, counts.to_trace);
         current = 1 - current;
         queued = counts.queued;
     }

@@ -1,8 +1,8 @@
 // The stochastic pass's wavefront schedule (kernels/path_wavefront.cl, issue 8): the bounce
 // loop as kernels over queues of live paths, the path state in structure-of-arrays device
 // buffers sized for one wave. A pass of n samples over the live pixels runs, for each chunk
-// of at most wave_paths() pixels, n waves (one per sample): start, then extend / shade /
-// shadow until no path is left queued, then finish. The same samples as the megakernel,
+// of at most wave_paths() pixels, n waves (one per sample): start, then shade / trace until
+// no path is left queued, then finish. The same samples as the megakernel,
 // bit for bit (tests/path_wavefront_test.cpp). PathTracer owns it.
 #pragma once
 
@@ -39,19 +39,21 @@ private:
                   bool first_sample, bool last_sample);
     // The device's queue counters (kernels/path_wavefront.cl's `counters`).
     struct Counts {
-        cl_uint queued = 0, shadowed = 0;
+        cl_uint queued = 0, to_trace = 0;
     };
     Counts read_counts();
+    // Launches wavefront_trace over the first `count` paths of `queue`.
+    void trace(const cl::Buffer& queue, uint32_t count);
 
     ComputeContext& compute_;
     bool camera_rays_;  // CLS_CAMERA_RAYS: a wave starts with camera rays to trace
     uint32_t shadow_rays_;
     size_t wave_;
-    cl::Kernel start_, extend_, shade_, shadow_, finish_;
+    cl::Kernel start_, shade_, trace_, finish_;
     // Path state (one entry per path of a wave; the layout is kernels/path_wavefront.cl's).
     cl::Buffer path_P_, path_N_, path_Ng_, path_V_, path_beta_, path_L_, path_Le_, path_ids_;
     cl::Buffer ray_origin_, ray_dir_, ray_hit_, shadow_ray_, shadow_scale_, shadow_value_, pass_sums_;
-    cl::Buffer queue_[2], shadow_queue_, counters_;
+    cl::Buffer queue_[2], trace_queue_, counters_;
 };
 
 // Paths per wave by default: at most 2^20 (a 4K frame's 8.3M pixels in 8 waves), fewer where
