@@ -1,6 +1,7 @@
 // Tests of host/image: EXR and PNG files, sRGB encoding, atomic writes, error metrics and
 // the error heatmap.
 #include "image/image.hpp"
+#include "image/temp_file.hpp"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -284,6 +285,28 @@ TEST(ImageFiles, FailedWritesLeaveOlderFileAndNoTemporaries) {
     auto names = file_names(dir.path());
     std::sort(names.begin(), names.end());
     EXPECT_EQ(names, (std::vector<std::string>{"blocked.png", "older.exr"}));
+}
+
+// Text outputs (the benchmarks' JSON) go through a temporary file too: a complete new file,
+// or the older one untouched and no temporary left.
+TEST(ImageFiles, TextFilesAreWrittenWholeOrNotAtAll) {
+    TempDir dir;
+    auto file = dir / "bench.json";
+    write_file_atomically(file, "first\n");
+    EXPECT_EQ(file_text(file), "first\n");
+    write_file_atomically(file, "second, longer\n");
+    EXPECT_EQ(file_text(file), "second, longer\n");
+    EXPECT_EQ(file_names(dir.path()), std::vector<std::string>{"bench.json"});
+
+    EXPECT_THROW(write_file_atomically(dir / "no-such-folder" / "x.json", "x"), RuntimeError);
+    auto blocked = dir / "blocked.json";  // a non-empty folder: the final rename must fail
+    std::filesystem::create_directory(blocked);
+    dir.write("blocked.json/older.txt", "older contents");
+    EXPECT_THROW(write_file_atomically(blocked, "new"), RuntimeError);
+    EXPECT_EQ(file_text(blocked / "older.txt"), "older contents");
+    auto names = file_names(dir.path());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"bench.json", "blocked.json"}));
 }
 
 // Several outputs are written all or nothing, and reserved (their temporaries created)

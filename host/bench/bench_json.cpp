@@ -1,10 +1,10 @@
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "bench/bench_report.hpp"
 #include "bench/copy_pass.hpp"
 #include "common/error.hpp"
+#include "image/temp_file.hpp"
 
 namespace clshade {
 
@@ -79,10 +79,7 @@ void write_lighting_json(const std::filesystem::path& path, const LightingBenchR
                                         {"max_relative_error", c.error.max_relative},
                                         {"rmse", c.error.rmse}});
 
-    std::ofstream out(path);
-    out << j.dump(2) << '\n';
-    out.close();
-    if (!out) throw RuntimeError("could not write " + path.string());
+    write_file_atomically(path, j.dump(2) + '\n');  // never a half-written file
 }
 
 }  // namespace clshade

@@ -3,7 +3,6 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +10,7 @@
 #include "bench/convergence_scenes.hpp"
 #include "cl/compute_context.hpp"
 #include "common/error.hpp"
+#include "image/temp_file.hpp"
 #include "passes/progressive.hpp"
 #include "raster/gbuffer.hpp"
 
@@ -220,10 +220,7 @@ void write_convergence_json(const std::filesystem::path& path, const Convergence
                               {"rmse_spp_slope", std::isnan(m.rmse_spp_slope) ? json(nullptr) : json(m.rmse_spp_slope)},
                               {"curve", curve}});
     }
-    std::ofstream out(path);
-    out << j.dump(2) << '\n';
-    out.close();
-    if (!out) throw RuntimeError("could not write " + path.string());
+    write_file_atomically(path, j.dump(2) + '\n');  // never a half-written file
 }
 
 }  // namespace clshade

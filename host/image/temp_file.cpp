@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <random>
 #include <string>
 #include <system_error>
@@ -169,6 +170,17 @@ void TempFile::commit() {
         throw RuntimeError("cannot write " + destination_.string() + ": renaming " +
                            path_.string() + " into place failed: " + error.message());
     committed_ = true;
+}
+
+void write_file_atomically(const std::filesystem::path& destination, const std::string& contents) {
+    TempFile temp(destination);
+    {
+        std::ofstream out(temp.path(), std::ios::binary | std::ios::trunc);
+        out << contents;
+        out.close();
+        if (!out) throw RuntimeError("could not write " + destination.string() + " (writing " + temp.path().string() + ")");
+    }
+    temp.commit();
 }
 
 }  // namespace clshade

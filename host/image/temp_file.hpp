@@ -5,6 +5,7 @@
 #include <array>
 #include <atomic>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace clshade {
@@ -64,5 +65,10 @@ private:
     std::vector<StaleTemporary> stale_;
     bool committed_ = false;
 };
+
+// Writes `contents` to `destination` through a TempFile: the destination is replaced only by
+// a complete file, and left as it was (an older file kept) when anything fails. Throws
+// RuntimeError naming the file.
+void write_file_atomically(const std::filesystem::path& destination, const std::string& contents);
 
 }  // namespace clshade
