@@ -20,6 +20,7 @@ declare -A kernel_tests=(
   [gbuffer_view_test]='*MatchesReferenceForNormalsAndDepth*'
   [antialiased_direct_test]='*AntialiasedDirectReference.MatchesReference*'
   [path_trace_test]='*MatchesReferenceSampleForSample*blinn_phong_sobol_camera_rays_wide:*camera_rays_wide_textured'
+  [path_wavefront_test]='*small_waves*:WavefrontWaves.*'
   [texture_shading_test]='*MatchesTheReferenceForEveryModel*'
   [ray_trace_test]='*ClosestHitMatchesReferenceOnLightingScene*'
   [saturation_test]='*'
