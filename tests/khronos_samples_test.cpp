@@ -122,11 +122,7 @@ TEST_P(KhronosSampleShading, LoadedSamplesMatchTheReference) {
         const DeviceGBuffer dg = upload_gbuffer(compute(), g);
         LightingSettings settings;
         settings.background[0] = -7.0f;  // unwritten pixels show
-        const Image kernel = render_direct_lighting(compute(), ds, dg, settings);
-        const test::LightingComparison c =
-            test::compare_lighting(kernel, reference_direct_lighting(s, s.camera, g, settings));
-        EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
-        EXPECT_EQ(c.non_finite, 0u) << c.describe();
+        test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
         ++rendered;
     }
     std::printf("    %zu samples rendered\n", rendered);

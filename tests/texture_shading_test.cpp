@@ -49,11 +49,9 @@ TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
             settings.model = model;
             settings.normalization = normalization;
             settings.background[0] = -7.0f;  // unwritten pixels show
-            const Image kernel = render_direct_lighting(compute(), ds, dg, settings);
-            const ReferenceFrame reference = reference_direct_lighting(s, s.camera, g, settings);
-            const test::LightingComparison c = test::compare_lighting(kernel, reference);
-            EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
-            EXPECT_EQ(c.non_finite, 0u) << c.describe();
+            const test::DirectPassCheck check =
+                test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
+            const ReferenceFrame& reference = check.reference;
             // The textures made a difference the check could see: the untextured frame is far
             // outside the bound almost everywhere the ground is, and each kind of texture
             // left out alone moves some values outside it too.
@@ -63,7 +61,7 @@ TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
                     m.metallic_roughness_texture.index = -1;
             const test::LightingComparison untextured = test::compare_lighting(
                 reference_direct_lighting(plain, s.camera, g, settings).image, reference);
-            EXPECT_GT(untextured.over_tolerance, c.values / 8) << untextured.describe();
+            EXPECT_GT(untextured.over_tolerance, check.comparison.values / 8) << untextured.describe();
             for (TextureRef Material::*kind : {&Material::emissive_texture, &Material::occlusion_texture,
                                                &Material::metallic_roughness_texture}) {
                 Scene without = s;

@@ -1,5 +1,7 @@
 #include "support/lighting_check.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -40,6 +42,17 @@ std::string LightingComparison::describe() const {
         << " non-finite; worst error/bound " << worst_ratio << " at pixel " << worst_index / 4 << " channel "
         << worst_index % 4 << "; max relative error " << max_relative;
     return out.str();
+}
+
+DirectPassCheck expect_direct_pass_matches_reference(ComputeContext& compute, const Scene& s,
+                                                     const DeviceScene& ds, const DeviceGBuffer& dg,
+                                                     const GBuffer& g, const LightingSettings& settings) {
+    const Image kernel = render_direct_lighting(compute, ds, dg, settings);
+    DirectPassCheck check{reference_direct_lighting(s, s.camera, g, settings), {}};
+    check.comparison = compare_lighting(kernel, check.reference);
+    EXPECT_EQ(check.comparison.over_tolerance, 0u) << check.comparison.describe();
+    EXPECT_EQ(check.comparison.non_finite, 0u) << check.comparison.describe();
+    return check;
 }
 
 }  // namespace clshade::test

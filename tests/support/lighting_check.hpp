@@ -6,6 +6,7 @@
 #include <string>
 
 #include "image/image.hpp"
+#include "passes/direct_lighting.hpp"
 #include "reference/direct_lighting_reference.hpp"
 
 namespace clshade::test {
@@ -32,5 +33,17 @@ struct LightingComparison {
 };
 
 LightingComparison compare_lighting(const Image& kernel, const ReferenceFrame& reference);
+
+// The direct pass with `settings` on `compute` against its double-precision reference on the
+// same G-buffer `g` (uploaded as `dg`, the scene as `ds`): expects every value within the
+// bound and none NaN or infinite (reported with the caller's SCOPED_TRACE). Returns the
+// reference and the comparison, for checks of the caller's own.
+struct DirectPassCheck {
+    ReferenceFrame reference;
+    LightingComparison comparison;
+};
+DirectPassCheck expect_direct_pass_matches_reference(ComputeContext& compute, const Scene& s,
+                                                     const DeviceScene& ds, const DeviceGBuffer& dg,
+                                                     const GBuffer& g, const LightingSettings& settings);
 
 }  // namespace clshade::test
