@@ -10,8 +10,8 @@ namespace {
 
 // Bytes of state per path (kernels/path_wavefront.cl): eleven float4 / uint4 arrays (vertex,
 // direction to the eye, throughput, radiance, emission seen, ids, ray, hit), the pass's four
-// compensated sums, two queue slots and the shadow queue's, and per shadow ray its ray and
-// what it carries (a scale and a value, multiplied when it is added).
+// compensated sums, its slots in the two shading queues and the trace queue, and per shadow
+// ray its ray and what it carries (a scale and a value, multiplied when it is added).
 constexpr size_t kPathStateBytes = 11 * 16 + 4 * 16 + 3 * 4;
 constexpr size_t kShadowRayBytes = 3 * 16;
 constexpr size_t kMaxWavePaths = size_t(1) << 20;
