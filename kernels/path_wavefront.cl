@@ -164,6 +164,9 @@ inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample,
     ClsVertex x;
     float3 V;
     float3 beta = s->beta[w].xyz, L = s->L[w].xyz;
+    /* The vertex's material, once: a bounce ray's hit needs it for its emission already. */
+    ClsMaterial material;
+    int has_material = 0;
 
     /* What the ray traced last found. */
     if (ids.w == CLS_WF_CAMERA_RAY) {
@@ -189,9 +192,10 @@ inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample,
         const ClsTriangle hit_triangle = cls_hit_triangle(tris, as_uint(h.w));
         cls_surface_at(&hit_triangle, h.y, h.z, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
 #if CLS_HAS_EMISSION
-        const ClsMaterial next = cls_vertex_material(materials, textures, &x);
+        material = cls_vertex_material(materials, textures, &x);
+        has_material = 1;
         L = cls_add_hit_emission(L, emitters, triangle_emitter, hit_triangle.id, front, Ng_front, wi, h.x,
-                                 s->Ng[w].w, beta, &next);
+                                 s->Ng[w].w, beta, &material);
 #endif
         const int survives = cls_roulette(p, bounce, s->V[w].w, &beta);
         ++bounce;
@@ -208,7 +212,7 @@ inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample,
     }
 
     /* At vertex x of bounce `bounce`: next-event estimation's shadow rays, then the next ray. */
-    const ClsMaterial material = cls_vertex_material(materials, textures, &x);
+    if (!has_material) material = cls_vertex_material(materials, textures, &x);
     const ClsMaterial* m = &material;
     const float4 rb = cls_sample4(p->seed, pix, sample, bounce, CLS_BLOCK_BSDF);
     const float p_spec = cls_specular_weight(m);

@@ -1,7 +1,7 @@
 // The stochastic pass's wavefront schedule (kernels/path_wavefront.cl, issue 8): the bounce
 // loop as kernels over queues of live paths, the path state in structure-of-arrays device
 // buffers sized for one wave. A pass of n samples over the live pixels runs, for each chunk
-// of at most wave_paths() pixels, n waves (one per sample): start, then shade / trace until
+// of at most wavefront_wave_paths() pixels, n waves (one per sample): start, then shade / trace until
 // no path is left queued, then finish. The same samples as the megakernel,
 // bit for bit (tests/path_wavefront_test.cpp). PathTracer owns it.
 #pragma once
@@ -31,8 +31,6 @@ public:
     // Adds params.sample_count samples, from params.sample_begin on, to the first
     // params.count slots of the work list (enqueued; reads back only the queue counts).
     void add_samples(const ClsTraceParams& params);
-
-    size_t wave_paths() const { return wave_; }
 
 private:
     void run_wave(const ClsTraceParams& params, uint32_t first, uint32_t count, uint32_t sample,
