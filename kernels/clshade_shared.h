@@ -104,6 +104,13 @@ typedef struct ClsShadeParams {
     cls_f32 eye_x, eye_y, eye_z;
     cls_f32 ambient_r, ambient_g, ambient_b;
     cls_f32 to_viewer_x, to_viewer_y, to_viewer_z; /* CLS_ORTHOGRAPHIC: -(the view axis), unit */
+    /* The G-buffer's pixel rays (host/raster/gbuffer.hpp, PixelRays): one pixel's step right
+     * and down in the image plane of unit depth, and the viewing axis. A texture's footprint
+     * (kernels/texture.h) is where the next pixel's ray meets the surface's plane; all 0 in
+     * a G-buffer without pixel rays: no footprint, the finest level. */
+    cls_f32 step_x_x, step_x_y, step_x_z;
+    cls_f32 step_y_x, step_y_y, step_y_z;
+    cls_f32 forward_x, forward_y, forward_z;
 } ClsShadeParams;
 
 /* ---- textures (host/scene/texture.hpp; kernels/texture.h samples them) ------------- */
@@ -112,6 +119,11 @@ typedef struct ClsShadeParams {
 #define CLS_WRAP_MIRRORED_REPEAT 2u
 #define CLS_FILTER_NEAREST 0u
 #define CLS_FILTER_LINEAR 1u
+/* Between mip levels (glTF minFilter's mip-map part): the finest level only, the nearest
+ * level, or the blend of the two nearest (host/scene/texture.hpp, sample_texture_lod). */
+#define CLS_MIP_NONE 0u
+#define CLS_MIP_NEAREST 1u
+#define CLS_MIP_LINEAR 2u
 #define CLS_NO_TEXTURE 0xffffffffu
 
 /* A material's use of a texture: the texture's place in the texel buffer (linear RGBA, one
@@ -122,13 +134,17 @@ typedef struct ClsShadeParams {
 typedef struct ClsTexture {
     cls_u32 width, height;
     cls_u32 wrap_s, wrap_t; /* CLS_WRAP_* */
-    cls_u32 filter;         /* CLS_FILTER_* */
-    cls_u32 first;          /* its first texel in the buffer */
+    cls_u32 filter;         /* CLS_FILTER_*: magnification, and the texture without a footprint */
+    cls_u32 first;          /* its first texel in the buffer; levels 1, 2, ... follow level 0 */
     cls_u32 texcoord_first; /* its set's first vertex in the texture coordinate buffer */
     cls_u32 transformed;    /* 0: the coordinates as they are (the rest unused) */
     cls_f32 offset_u, offset_v;
     cls_f32 cos_rotation, sin_rotation;
     cls_f32 scale_u, scale_v;
+    /* Minification (a footprint's level of detail > 0): the filter within a level
+     * (CLS_FILTER_*) and between levels (CLS_MIP_*); level k is max(1, width >> k) by
+     * max(1, height >> k), levels of them (1: level 0 only). */
+    cls_u32 min_filter, mip_filter, levels;
 } ClsTexture;
 
 /* ---- BVH (host/bvh builds it, kernels/bvh_traverse.h walks it) ----------------------- */
@@ -285,6 +301,9 @@ typedef struct ClsTraceParams {
     X(ClsTexture, sin_rotation, 11)    \
     X(ClsTexture, scale_u, 12)         \
     X(ClsTexture, scale_v, 13)         \
+    X(ClsTexture, min_filter, 14)      \
+    X(ClsTexture, mip_filter, 15)      \
+    X(ClsTexture, levels, 16)          \
     X(ClsShadeParams, count, 0)        \
     X(ClsShadeParams, directional_count, 1) \
     X(ClsShadeParams, point_count, 2)  \
@@ -298,6 +317,15 @@ typedef struct ClsTraceParams {
     X(ClsShadeParams, to_viewer_x, 10) \
     X(ClsShadeParams, to_viewer_y, 11) \
     X(ClsShadeParams, to_viewer_z, 12) \
+    X(ClsShadeParams, step_x_x, 13)    \
+    X(ClsShadeParams, step_x_y, 14)    \
+    X(ClsShadeParams, step_x_z, 15)    \
+    X(ClsShadeParams, step_y_x, 16)    \
+    X(ClsShadeParams, step_y_y, 17)    \
+    X(ClsShadeParams, step_y_z, 18)    \
+    X(ClsShadeParams, forward_x, 19)   \
+    X(ClsShadeParams, forward_y, 20)   \
+    X(ClsShadeParams, forward_z, 21)   \
     X(ClsBvhNode, min_x, 0)            \
     X(ClsBvhNode, min_y, 1)            \
     X(ClsBvhNode, min_z, 2)            \
@@ -386,7 +414,7 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, forward_z, 31)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 29) S(ClsTexture, 14) S(ClsShadeParams, 13) \
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 29) S(ClsTexture, 17) S(ClsShadeParams, 22) \
     S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 18) \
     S(ClsTraceParams, 32)
 

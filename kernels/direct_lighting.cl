@@ -8,12 +8,24 @@
 #include "ray_offset.h"
 #include "texture.h"
 
-/* The G-buffer's triangle and barycentrics and the scene's textures, for materials with a base
- * colour texture (bound unused without CLS_HAS_TEXTURES). */
+/* The G-buffer's triangle and barycentrics and the scene's textures, for textured materials,
+ * with the vertex positions for their footprints (bound unused without CLS_HAS_TEXTURES). */
 #define CLS_TEXTURE_ARGS                                                                              \
     global const uint *restrict triangle, global const float *restrict b1, global const float *restrict b2, \
-        global const uint *restrict triangles, global const float *restrict texcoords,                   \
+        global const uint *restrict triangles, global const float *restrict positions,                   \
+        global const float *restrict texcoords,                                                          \
         global const ClsTexture *restrict texture_list, global const float4 *restrict texels
+
+#if CLS_HAS_TEXTURES
+/* The footprint of G-buffer sample P (geometric normal G) on triangle tri, from the pixel rays. */
+inline ClsFootprint cls_fragment_footprint(const ClsShadeParams* p, const ClsTextures* x, uint tri, float3 P, float3 G)
+{
+    return cls_barycentric_footprint(P, G, (float3)(p->eye_x, p->eye_y, p->eye_z),
+                                     (float3)(p->step_x_x, p->step_x_y, p->step_x_z),
+                                     (float3)(p->step_y_x, p->step_y_y, p->step_y_z),
+                                     (float3)(p->forward_x, p->forward_y, p->forward_z), x->positions, x->triangles, tri);
+}
+#endif
 
 /* The scene's BVH, for shadow rays when CLS_SHADOWS is 1 (otherwise unused). */
 typedef struct ClsOccluders {
@@ -100,8 +112,10 @@ kernel void shade_fragments(const ClsShadeParams params,
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
     ClsMaterial m = materials[material[i]];
 #if CLS_HAS_TEXTURES
-    const ClsTextures textures = {triangles, texcoords, texture_list, texels};
-    cls_texture_material(&textures, &m, triangle[i], b1[i], b2[i]);
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels};
+    const ClsFootprint fp = cls_fragment_footprint(&params, &textures, triangle[i], (float3)(px[i], py[i], pz[i]),
+                                                   (float3)(gx[i], gy[i], gz[i]));
+    cls_texture_material(&textures, &m, triangle[i], b1[i], b2[i], &fp);
 #endif
     const float3 colour = cls_shade_point((float3)(px[i], py[i], pz[i]), (float3)(nx[i], ny[i], nz[i]),
                                           (float3)(gx[i], gy[i], gz[i]), eye, &m, lights, &params, &occluders);
@@ -162,11 +176,14 @@ kernel void shade_fragments8(const ClsShadeParams params,
     for (int k = 0; k < 8; ++k) m[k] = &materials[material[8 * i + k]];
 #if CLS_HAS_TEXTURES
     /* Each lane's material textured as the scalar kernel textures it, then gathered. */
-    const ClsTextures textures = {triangles, texcoords, texture_list, texels};
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels};
     ClsMaterial lane[8];
     for (int k = 0; k < 8; ++k) {
+        const uint j = 8 * i + k;
         lane[k] = *m[k];
-        cls_texture_material(&textures, &lane[k], triangle[8 * i + k], b1[8 * i + k], b2[8 * i + k]);
+        const ClsFootprint fp =
+            cls_fragment_footprint(&params, &textures, triangle[j], (float3)(px[j], py[j], pz[j]), (float3)(gx[j], gy[j], gz[j]));
+        cls_texture_material(&textures, &lane[k], triangle[j], b1[j], b2[j], &fp);
     }
     const ClsMaterial8 m8 = cls8_private_materials(lane);
 #else

@@ -109,7 +109,7 @@ inline ClsMaterial cls_vertex_material(global const ClsMaterial* materials, cons
 {
     ClsMaterial m = materials[x->material];
 #if CLS_HAS_TEXTURES
-    cls_texture_material(textures, &m, x->triangle, x->b1, x->b2);
+    cls_texture_material(textures, &m, x->triangle, x->b1, x->b2, 0); /* the finest levels: the pixel's samples average the footprint */
 #endif
     return m;
 }

@@ -119,7 +119,7 @@ kernel void path_trace(const ClsTraceParams params,
     const uint work = get_global_id(0);
     if (work >= params.count) return;
     const uint i = live[work];
-    const ClsTextures textures = {triangles, texcoords, texture_list, texels};
+    const ClsTextures textures = {triangles, 0, texcoords, texture_list, texels};
 #if !CLS_CAMERA_RAYS
     float3 V, first_emission;
     const ClsVertex first = cls_gbuffer_vertex(&params, i, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1,

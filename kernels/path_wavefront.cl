@@ -134,7 +134,7 @@ kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, 
         }
         path_ids[w] = (uint4)(0u, 0u, 0u, queued ? CLS_WF_CAMERA_RAY : CLS_WF_UNSEEN);
 #else
-        const ClsTextures textures = {triangles, texcoords, texture_list, texels};
+        const ClsTextures textures = {triangles, 0, texcoords, texture_list, texels};
         float3 V, Le;
         const ClsVertex x = cls_gbuffer_vertex(&params, i, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1,
                                                b2, materials, &textures, &V, &Le);
@@ -286,7 +286,7 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
     uint w = 0u, joins = 0u;
     if (q < count) {
         w = queue[q];
-        const ClsTextures textures = {triangles, texcoords, texture_list, texels};
+        const ClsTextures textures = {triangles, 0, texcoords, texture_list, texels};
         const ClsWavefrontState s = {path_P, path_N, path_Ng, path_V, path_beta, path_L, path_Le, path_ids,
                                      ray_origin, ray_dir, ray_hit, shadow_ray, shadow_scale, shadow_value};
         joins = cls_wf_shade(&params, w, pixel[live[wave_first + w]], sample, &s, materials, lights, emitters,

@@ -1,8 +1,9 @@
 /* Material textures (host/scene/texture.hpp defines the sampling in double; this is the
  * same sequence of steps in float): a G-buffer sample's texture coordinates from its
- * triangle's vertices, the texels there (nearest or bilinear, each of the four wrapped on its
- * own) of the material's base colour, metallic-roughness, emissive and occlusion textures,
- * and the material they make. Compiled in with CLS_HAS_TEXTURES only. */
+ * triangle's vertices, its footprint and level of detail (the direct pass's), the texels
+ * there (nearest or bilinear on one level, each of the four wrapped on its own, and between
+ * mip levels nearest or blended) of the material's base colour, metallic-roughness, emissive
+ * and occlusion textures, and the material they make. Compiled in with CLS_HAS_TEXTURES only. */
 #ifndef CLSHADE_TEXTURE_H
 #define CLSHADE_TEXTURE_H
 
@@ -25,28 +26,54 @@ inline float cls_reduce_coordinate(float u, uint wrap) {
     return clamp(u, -1.0f, 2.0f);
 }
 
-inline float4 cls_texel(global const ClsTexture* t, global const float4* texels, uint x, uint y) {
-    return texels[t->first + y * t->width + x];
-}
-
-inline float4 cls_sample_texture(global const ClsTexture* t, global const float4* texels, float2 uv) {
+/* Level `level` of t (host/scene/texture.hpp: level k is max(1, width >> k) wide; levels
+ * follow each other from t->first) sampled with `filter` at uv. */
+inline float4 cls_sample_level(global const ClsTexture* t, global const float4* texels, uint level, uint filter,
+                               float2 uv) {
 #pragma OPENCL FP_CONTRACT OFF
-    const float x = cls_reduce_coordinate(uv.x, t->wrap_s) * (float)t->width;
-    const float y = cls_reduce_coordinate(uv.y, t->wrap_t) * (float)t->height;
-    if (t->filter == CLS_FILTER_NEAREST) {
-        return cls_texel(t, texels, cls_wrap_texel((int)floor(x), t->width, t->wrap_s),
-                         cls_wrap_texel((int)floor(y), t->height, t->wrap_t));
+    uint first = t->first, width = t->width, height = t->height;
+    for (uint k = 0; k < level; ++k) {
+        first += width * height;
+        width = max(1u, width / 2u), height = max(1u, height / 2u);
+    }
+    global const float4* level_texels = texels + first;
+    const float x = cls_reduce_coordinate(uv.x, t->wrap_s) * (float)width;
+    const float y = cls_reduce_coordinate(uv.y, t->wrap_t) * (float)height;
+    if (filter == CLS_FILTER_NEAREST) {
+        return level_texels[cls_wrap_texel((int)floor(y), height, t->wrap_t) * width +
+                            cls_wrap_texel((int)floor(x), width, t->wrap_s)];
     }
     const float xs = x - 0.5f, ys = y - 0.5f;
     const float x0 = floor(xs), y0 = floor(ys);
     const float fx = xs - x0, fy = ys - y0;
-    const uint i0 = cls_wrap_texel((int)x0, t->width, t->wrap_s),
-               i1 = cls_wrap_texel((int)x0 + 1, t->width, t->wrap_s);
-    const uint j0 = cls_wrap_texel((int)y0, t->height, t->wrap_t),
-               j1 = cls_wrap_texel((int)y0 + 1, t->height, t->wrap_t);
-    const float4 top = cls_texel(t, texels, i0, j0) * (1.0f - fx) + cls_texel(t, texels, i1, j0) * fx;
-    const float4 bottom = cls_texel(t, texels, i0, j1) * (1.0f - fx) + cls_texel(t, texels, i1, j1) * fx;
+    const uint i0 = cls_wrap_texel((int)x0, width, t->wrap_s), i1 = cls_wrap_texel((int)x0 + 1, width, t->wrap_s);
+    const uint j0 = cls_wrap_texel((int)y0, height, t->wrap_t) * width,
+               j1 = cls_wrap_texel((int)y0 + 1, height, t->wrap_t) * width;
+    const float4 top = level_texels[j0 + i0] * (1.0f - fx) + level_texels[j0 + i1] * fx;
+    const float4 bottom = level_texels[j1 + i0] * (1.0f - fx) + level_texels[j1 + i1] * fx;
     return top * (1.0f - fy) + bottom * fy;
+}
+
+/* t at uv without a footprint: level 0 with the magnification filter. */
+inline float4 cls_sample_texture(global const ClsTexture* t, global const float4* texels, float2 uv) {
+    return cls_sample_level(t, texels, 0u, t->filter, uv);
+}
+
+/* t at uv with level of detail lambda (sample_texture_lod's rules). */
+inline float4 cls_sample_texture_lod(global const ClsTexture* t, global const float4* texels, float2 uv,
+                                     float lambda) {
+#pragma OPENCL FP_CONTRACT OFF
+    if (!(lambda > 0.0f)) return cls_sample_texture(t, texels, uv);
+    const uint last = t->levels - 1u;
+    if (t->mip_filter == CLS_MIP_NONE) return cls_sample_level(t, texels, 0u, t->min_filter, uv);
+    if (t->mip_filter == CLS_MIP_NEAREST) {
+        const uint d = lambda >= (float)last ? last : lambda <= 0.5f ? 0u : (uint)(ceil(lambda + 0.5f) - 1.0f);
+        return cls_sample_level(t, texels, min(d, last), t->min_filter, uv);
+    }
+    if (lambda >= (float)last) return cls_sample_level(t, texels, last, t->min_filter, uv);
+    const float d = floor(lambda), f = lambda - d;
+    return cls_sample_level(t, texels, (uint)d, t->min_filter, uv) * (1.0f - f) +
+           cls_sample_level(t, texels, (uint)d + 1u, t->min_filter, uv) * f;
 }
 
 /* Texture coordinates of texture use t at barycentrics (b1, b2) of triangle `tri` (vertex 0
@@ -63,6 +90,78 @@ inline float2 cls_texcoord(global const ClsTexture* t, global const uint* triang
                     t->offset_v + (t->cos_rotation * sv - t->sin_rotation * su));
 }
 
+/* A fragment's footprint on its triangle (host/reference/texture_footprint.hpp defines it in
+ * double): how its barycentrics change from its pixel to the next one right (db.x = db1/dx,
+ * db.y = db2/dx) and down (db.z, db.w), where those pixels' rays meet the plane through P
+ * normal to G. `unbounded` where a next ray runs parallel to the plane or away from it. */
+typedef struct ClsFootprint {
+    float4 db;
+    int unbounded;
+} ClsFootprint;
+
+/* The point where the ray one pixel step s from the ray through P meets the plane through P
+ * normal to n, less P: perspective (r = P - eye, depth = r . forward) depth n x (s x r) /
+ * (n . r + depth n . s), the ray meeting the plane at a positive distance only when the
+ * denominator has n . r's sign; orthographic (f the viewing axis) n x (s x f) / (n . f). */
+inline int cls_pixel_step_on_plane(float3 n, float3 s, float3 r, float depth, float3 f, float3* step) {
+#pragma OPENCL FP_CONTRACT OFF
+#if CLS_ORTHOGRAPHIC
+    const float k = dot(n, f);
+    *step = cross(n, cross(s, f)) / k;
+    return k != 0.0f;
+#else
+    (void)f;
+    const float nr = dot(n, r), k = nr + depth * dot(n, s);
+    *step = (depth / k) * cross(n, cross(s, r));
+    return k / nr > 0.0f;
+#endif
+}
+
+inline ClsFootprint cls_barycentric_footprint(float3 P, float3 G, float3 eye, float3 step_x, float3 step_y,
+                                              float3 forward, global const float* positions,
+                                              global const uint* triangles, uint tri) {
+#pragma OPENCL FP_CONTRACT OFF
+    ClsFootprint fp = {(float4)(0.0f), 0};
+    if (all(step_x == 0.0f) && all(step_y == 0.0f)) return fp; /* no pixel rays: the finest level */
+    const uint3 v = vload3(tri, triangles);
+    const float3 p0 = vload3(v.x, positions);
+    const float3 e1 = vload3(v.y, positions) - p0, e2 = vload3(v.z, positions) - p0;
+    const float3 n = cross(e1, e2);
+    const float nn = dot(n, n);
+    if (!(nn > 0.0f)) return fp; /* no plane to map: the finest level */
+    const float3 r = P - eye;
+    const float depth = dot(r, forward);
+    float3 dx, dy;
+    if (!cls_pixel_step_on_plane(G, step_x, r, depth, forward, &dx) ||
+        !cls_pixel_step_on_plane(G, step_y, r, depth, forward, &dy)) {
+        fp.unbounded = 1;
+        return fp;
+    }
+    /* d = e1 db1 + e2 db2 for d in the plane: db1 = (d x e2) . n / n . n, db2 = (e1 x d) . n / n . n. */
+    fp.db = (float4)(dot(cross(dx, e2), n), dot(cross(e1, dx), n), dot(cross(dy, e2), n), dot(cross(e1, dy), n)) / nn;
+    return fp;
+}
+
+/* Texture use t's level of detail over footprint fp of triangle `tri` (texture_lod's rule):
+ * its coordinates' change, transformed by its KHR_texture_transform's linear part, in texels. */
+inline float cls_texture_lod(global const ClsTexture* t, global const uint* triangles, global const float* texcoords,
+                             uint tri, const ClsFootprint* fp) {
+#pragma OPENCL FP_CONTRACT OFF
+    if (fp->unbounded) return INFINITY;
+    const uint3 v = vload3(tri, triangles) + t->texcoord_first;
+    const float2 t0 = vload2(v.x, texcoords);
+    const float2 d1 = vload2(v.y, texcoords) - t0, d2 = vload2(v.z, texcoords) - t0;
+    float2 dx = d1 * fp->db.x + d2 * fp->db.y, dy = d1 * fp->db.z + d2 * fp->db.w;
+    if (t->transformed) {
+        const float2 sx = (float2)(t->scale_u, t->scale_v) * dx, sy = (float2)(t->scale_u, t->scale_v) * dy;
+        dx = (float2)(t->cos_rotation * sx.x + t->sin_rotation * sx.y, t->cos_rotation * sx.y - t->sin_rotation * sx.x);
+        dy = (float2)(t->cos_rotation * sy.x + t->sin_rotation * sy.y, t->cos_rotation * sy.y - t->sin_rotation * sy.x);
+    }
+    const float2 size = (float2)((float)t->width, (float)t->height);
+    dx = dx * size, dy = dy * size;
+    return 0.5f * log2(fmax(dot(dx, dx), dot(dy, dy)));
+}
+
 /* The material texel t makes of *m (ClsMaterial's base_texture rule). */
 inline void cls_apply_base_texel(ClsMaterial* m, float4 t) {
     m->kd_r *= t.x, m->kd_g *= t.y, m->kd_b *= t.z;
@@ -74,6 +173,7 @@ inline void cls_apply_base_texel(ClsMaterial* m, float4 t) {
 /* The scene's textures, as the direct pass and the path tracer bind them. */
 typedef struct ClsTextures {
     global const uint* triangles;  /* 3 vertex ids per triangle */
+    global const float* positions; /* 3 per vertex, for footprints (the direct pass's; 0 in the path tracer's) */
     global const float* texcoords; /* 2 per vertex: TEXCOORD_0, then TEXCOORD_1 (ClsTexture.texcoord_first) */
     global const ClsTexture* textures;
     global const float4* texels;
@@ -109,28 +209,33 @@ inline void cls_apply_occlusion(ClsMaterial* m, float ao) {
     m->ka_r *= k, m->ka_g *= k, m->ka_b *= k;
 }
 
-/* The texel of texture use `texture` at barycentrics (b1, b2) of triangle `tri`. */
-inline float4 cls_texel_at(const ClsTextures* x, uint texture, uint tri, float b1, float b2) {
+/* The texel of texture use `texture` at barycentrics (b1, b2) of triangle `tri`: over
+ * footprint fp, or at the finest level without one (fp 0). */
+inline float4 cls_texel_at(const ClsTextures* x, uint texture, uint tri, float b1, float b2, const ClsFootprint* fp) {
     global const ClsTexture* t = &x->textures[texture];
-    return cls_sample_texture(t, x->texels, cls_texcoord(t, x->triangles, x->texcoords, tri, b1, b2));
+    const float2 uv = cls_texcoord(t, x->triangles, x->texcoords, tri, b1, b2);
+    if (!fp) return cls_sample_texture(t, x->texels, uv);
+    return cls_sample_texture_lod(t, x->texels, uv, cls_texture_lod(t, x->triangles, x->texcoords, tri, fp));
 }
 
-/* *m textured at barycentrics (b1, b2) of triangle `tri`, by each texture it has. */
-inline void cls_texture_material(const ClsTextures* x, ClsMaterial* m, uint tri, float b1, float b2) {
+/* *m textured at barycentrics (b1, b2) of triangle `tri`, by each texture it has, over
+ * footprint fp (0: none, the finest levels). */
+inline void cls_texture_material(const ClsTextures* x, ClsMaterial* m, uint tri, float b1, float b2,
+                                 const ClsFootprint* fp) {
     if (m->base_texture == CLS_NO_TEXTURE && m->emissive_texture == CLS_NO_TEXTURE &&
         m->occlusion_texture == CLS_NO_TEXTURE && m->metallic_roughness_texture == CLS_NO_TEXTURE)
         return;
     float4 base_texel = (float4)(1.0f);
-    if (m->base_texture != CLS_NO_TEXTURE) base_texel = cls_texel_at(x, m->base_texture, tri, b1, b2);
+    if (m->base_texture != CLS_NO_TEXTURE) base_texel = cls_texel_at(x, m->base_texture, tri, b1, b2, fp);
     if (m->metallic_roughness_texture != CLS_NO_TEXTURE)
         cls_apply_metallic_roughness(m, (float3)(m->base_r, m->base_g, m->base_b) * base_texel.xyz,
-                                     cls_texel_at(x, m->metallic_roughness_texture, tri, b1, b2));
+                                     cls_texel_at(x, m->metallic_roughness_texture, tri, b1, b2, fp));
     else if (m->base_texture != CLS_NO_TEXTURE)
         cls_apply_base_texel(m, base_texel);
     if (m->emissive_texture != CLS_NO_TEXTURE)
-        cls_apply_emissive_texel(m, cls_texel_at(x, m->emissive_texture, tri, b1, b2));
+        cls_apply_emissive_texel(m, cls_texel_at(x, m->emissive_texture, tri, b1, b2, fp));
     if (m->occlusion_texture != CLS_NO_TEXTURE)
-        cls_apply_occlusion(m, cls_texel_at(x, m->occlusion_texture, tri, b1, b2).x);
+        cls_apply_occlusion(m, cls_texel_at(x, m->occlusion_texture, tri, b1, b2, fp).x);
 }
 
 /* The emitted radiance `le` of an emitter's point at barycentrics (b1, b2) of triangle `tri`
@@ -138,7 +243,7 @@ inline void cls_texture_material(const ClsTextures* x, ClsMaterial* m, uint tri,
 inline float3 cls_textured_emission(const ClsTextures* x, global const ClsMaterial* m, float3 le, uint tri,
                                     float b1, float b2) {
     if (m->emissive_texture == CLS_NO_TEXTURE) return le;
-    return le * cls_texel_at(x, m->emissive_texture, tri, b1, b2).xyz;
+    return le * cls_texel_at(x, m->emissive_texture, tri, b1, b2, 0).xyz;
 }
 
 #endif /* CLSHADE_TEXTURE_H */

@@ -46,11 +46,15 @@ class GltfBuilder:
         self.doc["materials"].append(m)
         return len(self.doc["materials"]) - 1
 
-    def texture(self, png, wrap_s=10497, wrap_t=10497, mag_filter=9729):
-        """A texture of PNG bytes (embedded as a data: URI) with its own sampler; its index."""
+    def texture(self, png, wrap_s=10497, wrap_t=10497, mag_filter=9729, min_filter=None):
+        """A texture of PNG bytes (embedded as a data: URI) with its own sampler (no minFilter
+        unless given: the viewer's choice); its index."""
         self.doc.setdefault("images", []).append(
             {"uri": "data:image/png;base64," + base64.b64encode(png).decode("ascii")})
-        self.doc.setdefault("samplers", []).append({"wrapS": wrap_s, "wrapT": wrap_t, "magFilter": mag_filter})
+        sampler = {"wrapS": wrap_s, "wrapT": wrap_t, "magFilter": mag_filter}
+        if min_filter is not None:
+            sampler["minFilter"] = min_filter
+        self.doc.setdefault("samplers", []).append(sampler)
         self.doc.setdefault("textures", []).append(
             {"source": len(self.doc["images"]) - 1, "sampler": len(self.doc["samplers"]) - 1})
         return len(self.doc["textures"]) - 1

@@ -21,6 +21,13 @@ $clshade render --shadows -o $img/default_shadows.png --width 640 --height 360
 $clshade render scenes/textured.gltf -o $img/textured.png --width 640 --height 360
 $clshade render scenes/textured.gltf --method path --spp 64 -o $img/textured_path.png --width 640 --height 360
 
+# Minification (scripts/measure_minification.py's scene): a checkerboard to the horizon at one
+# sample per pixel without mip levels (moire) and trilinear.
+python3 scripts/measure_minification.py --scenes "$tmp"
+$clshade render "$tmp/flat.gltf" -o "$tmp/flat.png" --width 480 --height 270
+$clshade render "$tmp/mip.gltf" -o "$tmp/mip.png" --width 480 --height 270
+oiiotool "$tmp/flat.png" "$tmp/mip.png" --mosaic 2x1 -o $img/minification.png
+
 # The three models of the source text on the default scene.
 for model in lambert phong blinn-phong; do
   $clshade render --model $model -o "$tmp/$model.png" --width 480 --height 270
@@ -57,4 +64,4 @@ done
 oiiotool "$tmp/BoxTextured.gltf.png" "$tmp/TextureTransformTest.gltf.png" "$tmp/2CylinderEngine.glb.png" \
          "$tmp/boxTexcoords.gltf.png" --mosaic 4x1 -o $img/khronos_samples.png
 echo "wrote $img/khronos_samples.png"
-echo "wrote $img/default.png $img/default_shadows.png $img/models.png $img/vertex_vs_fragment.png $img/cornell_spp.png $img/cornell_direct_vs_gi.png"
+echo "wrote $img/default.png $img/default_shadows.png $img/minification.png $img/models.png $img/vertex_vs_fragment.png $img/cornell_spp.png $img/cornell_direct_vs_gi.png"

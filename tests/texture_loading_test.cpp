@@ -151,6 +151,37 @@ TEST(TextureLoading, DefaultSamplerRepeatsAndBlends) {
     EXPECT_EQ(s.textures[0].wrap_s, TextureWrap::Repeat);
     EXPECT_EQ(s.textures[0].wrap_t, TextureWrap::Repeat);
     EXPECT_EQ(s.textures[0].filter, TextureFilter::Linear);
+    // No minFilter: trilinear, as the Khronos sample viewer does, with levels 2 x 1 and 1 x 1.
+    EXPECT_EQ(s.textures[0].min_filter, TextureFilter::Linear);
+    EXPECT_EQ(s.textures[0].mip_filter, MipFilter::Linear);
+    ASSERT_EQ(s.textures[0].levels(), 2u);
+    EXPECT_EQ(s.textures[0].level(1).width, 1u);
+}
+
+// Each glTF minFilter as the filter within a level and between levels; mip levels built only
+// where a rule between levels uses them.
+TEST(TextureLoading, MinificationFiltersFromTheSampler) {
+    struct Case {
+        int gl;
+        TextureFilter within;
+        MipFilter between;
+    };
+    const Case cases[] = {
+        {9728, TextureFilter::Nearest, MipFilter::None},    {9729, TextureFilter::Linear, MipFilter::None},
+        {9984, TextureFilter::Nearest, MipFilter::Nearest}, {9985, TextureFilter::Linear, MipFilter::Nearest},
+        {9986, TextureFilter::Nearest, MipFilter::Linear},  {9987, TextureFilter::Linear, MipFilter::Linear}};
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.gl);
+        test::TempDir dir;
+        const json sampler = {{"minFilter", c.gl}};
+        const Scene s = load_scene(dir.write(
+            "t.gltf", textured_scene(textured_material(), data_uri_image(png_bytes(2, 1, kCodes)), sampler)));
+        ASSERT_EQ(s.textures.size(), 1u);
+        EXPECT_EQ(s.textures[0].filter, TextureFilter::Linear);  // magnification unchanged
+        EXPECT_EQ(s.textures[0].min_filter, c.within);
+        EXPECT_EQ(s.textures[0].mip_filter, c.between);
+        EXPECT_EQ(s.textures[0].levels(), c.between == MipFilter::None ? 1u : 2u);
+    }
 }
 
 TEST(TextureLoading, PngFromABufferViewAndFromAFile) {

@@ -11,6 +11,7 @@
 
 #include "passes/direct_lighting.hpp"
 #include "reference/direct_lighting_reference.hpp"
+#include "scene/procedural.hpp"
 #include "support/devices.hpp"
 #include "support/lighting_check.hpp"
 #include "support/test_scenes.hpp"
@@ -34,6 +35,9 @@ class TextureShading : public test::OnEachDevice {};
 // values, the fewest of any kind here (occlusion about 13800, metallic-roughness 740 to 1330);
 // a texture that did nothing would move none.
 constexpr size_t kSeenTextureValues = 100;
+// Values the mip levels must move past the bound (the test textures are minified 5-11x at
+// 128 x 72, so nearly every textured value moves when they are left out).
+constexpr size_t kSeenMipValues = 1000;
 
 TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
     const Scene s = textured_scene();
@@ -62,6 +66,13 @@ TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
             const test::LightingComparison untextured = test::compare_lighting(
                 reference_direct_lighting(plain, s.camera, g, settings).image, reference);
             EXPECT_GT(untextured.over_tolerance, check.comparison.values / 8) << untextured.describe();
+            // The mip levels made a difference too: the frame with every texture at its
+            // finest level is outside the bound in many values.
+            Scene finest = s;
+            for (Texture& t : finest.textures) t.mips.clear();
+            const test::LightingComparison unfiltered = test::compare_lighting(
+                reference_direct_lighting(finest, s.camera, g, settings).image, reference);
+            EXPECT_GT(unfiltered.over_tolerance, kSeenMipValues) << unfiltered.describe();
             for (TextureRef Material::*kind : {&Material::emissive_texture, &Material::occlusion_texture,
                                                &Material::metallic_roughness_texture}) {
                 Scene without = s;
@@ -70,6 +81,65 @@ TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
                     reference_direct_lighting(without, s.camera, g, settings).image, reference);
                 EXPECT_GT(left_out.over_tolerance, kSeenTextureValues) << left_out.describe();
             }
+        }
+}
+
+// A ground plane to the horizon, seen from just above it, under a 64 x 64 texture repeated
+// many times: levels of detail from magnification up past the last level and to footprints
+// whose next ray misses the plane (the rows just below the horizon), at grazing angles; with
+// each minification rule, perspective and orthographic (tilted down, so the plane is grazed
+// at every row).
+Scene minified_ground(MipFilter mip, TextureFilter min_filter, bool orthographic) {
+    Scene s;
+    s.materials = {phong_material({0.8f, 0.7f, 0.6f}, {0.3f, 0.3f, 0.3f}, 40.0f, true)};
+    append_grid(s, {-400, 0, 20}, {800, 0, 0}, {0, 0, -800}, 16, 0);
+    for (const glm::vec3& p : s.positions)
+        s.texcoords.push_back(glm::vec2(0.37f * p.x + 0.11f * p.z, 0.41f * p.z));
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    Texture t;
+    t.width = t.height = 64;
+    for (int k = 0; k < 64 * 64; ++k)
+        t.texels.push_back(unit(rng) < 0.3f ? glm::vec4(0, 0, 0, 1)
+                                            : glm::vec4(unit(rng), unit(rng), unit(rng), 1));
+    t.mip_filter = mip;
+    t.min_filter = min_filter;
+    build_mip_levels(t);
+    s.textures = {t};
+    s.materials[0].base_color_texture.index = 0;
+    std::mt19937 light_rng(9);
+    s.lights = test::random_lights(light_rng, 3, test::AllKinds);
+    s.ambient = glm::vec3(0.2f);
+    finish_scene(s, {0.0f, 0.4f, 2.0f}, {0.0f, orthographic ? -2.0f : 0.3f, -20.0f});
+    s.camera.orthographic = orthographic;
+    s.camera.ymag = 1.5f;
+    if (orthographic) s.camera.zfar = 2000.0f;  // an orthographic camera needs a far plane
+    return s;
+}
+
+TEST_P(TextureShading, MipLevelsMatchTheReferenceFromMagnificationToGrazing) {
+    for (bool orthographic : {false, true})
+        for (auto [mip, min_filter] : {std::pair{MipFilter::Linear, TextureFilter::Linear},
+                                       std::pair{MipFilter::Nearest, TextureFilter::Nearest},
+                                       std::pair{MipFilter::Linear, TextureFilter::Nearest},
+                                       std::pair{MipFilter::None, TextureFilter::Linear}}) {
+            SCOPED_TRACE(std::string(orthographic ? "orthographic" : "perspective") + ", mip filter " +
+                         std::to_string(int(mip)) + ", min filter " + std::to_string(int(min_filter)));
+            const Scene s = minified_ground(mip, min_filter, orthographic);
+            const GBuffer g = rasterize(s, s.camera, 160, 90);
+            ASSERT_GT(g.covered(), 160u * 90u / 3);
+            const DeviceScene ds = upload_scene(compute(), s, s.camera);
+            const DeviceGBuffer dg = upload_gbuffer(compute(), g);
+            LightingSettings settings;
+            settings.background[0] = -7.0f;  // unwritten pixels show
+            const test::DirectPassCheck check =
+                test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
+            if (mip == MipFilter::None) continue;
+            Scene finest = s;
+            finest.textures[0].mips.clear();
+            const test::LightingComparison unfiltered = test::compare_lighting(
+                reference_direct_lighting(finest, s.camera, g, settings).image, check.reference);
+            EXPECT_GT(unfiltered.over_tolerance, kSeenMipValues) << unfiltered.describe();
         }
 }
 

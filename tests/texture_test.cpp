@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace clshade {
 namespace {
 
@@ -101,5 +103,98 @@ TEST(TextureSample, NearestTakesTheTexelUnderTheCoordinate) {
     EXPECT_EQ(sample_texture(t, {0.5, 5.0}), glm::dvec4(t.texel(2, 1)));    // clamped
 }
 
+// Mip levels: sizes halve rounding down to 1 (OpenGL's), and each texel is the box filter of
+// the texels its footprint covers, here by hand on the ramp (texel (x, y) = (x, y, 10x + y)).
+TEST(MipLevels, SizesAndBoxFilterByHand) {
+    EXPECT_EQ(next_level_size(8), 4u);
+    EXPECT_EQ(next_level_size(5), 2u);
+    EXPECT_EQ(next_level_size(1), 1u);
+    Texture t = ramp();
+    build_mip_levels(t);
+    ASSERT_EQ(t.levels(), 3u);  // 4 x 2, 2 x 1, 1 x 1
+    const TextureLevelView one = t.level(1), two = t.level(2);
+    ASSERT_EQ(one.width, 2u);
+    ASSERT_EQ(one.height, 1u);
+    ASSERT_EQ(two.width, 1u);
+    ASSERT_EQ(two.height, 1u);
+    // Level 1 texel 0: the mean of (0,0), (1,0), (0,1), (1,1); texel 1 of x = 2, 3.
+    EXPECT_EQ(one.texel(0, 0), glm::vec4(0.5f, 0.5f, 5.5f, 1.0f));
+    EXPECT_EQ(one.texel(1, 0), glm::vec4(2.5f, 0.5f, 25.5f, 1.0f));
+    EXPECT_EQ(two.texel(0, 0), glm::vec4(1.5f, 0.5f, 15.5f, 1.0f));
+}
+
+TEST(MipLevels, OddSizesWeighTheTexelsEachFootprintCovers) {
+    // 5 x 1 to 2 x 1: texel 0 covers [0, 2.5) of the five, so 0.4 t0 + 0.4 t1 + 0.2 t2;
+    // texel 1 covers [2.5, 5): 0.2 t2 + 0.4 t3 + 0.4 t4. Then 2 x 1 to 1 x 1: the mean.
+    Texture t;
+    t.width = 5, t.height = 1;
+    for (int x = 0; x < 5; ++x) t.texels.push_back({float(x * x), 1.0f, 0.0f, 1.0f});  // 0 1 4 9 16
+    build_mip_levels(t);
+    ASSERT_EQ(t.levels(), 3u);
+    EXPECT_FLOAT_EQ(t.level(1).texel(0, 0).x, 0.4f * 0 + 0.4f * 1 + 0.2f * 4);   // 1.2
+    EXPECT_FLOAT_EQ(t.level(1).texel(1, 0).x, 0.2f * 4 + 0.4f * 9 + 0.4f * 16);  // 10.8
+    EXPECT_FLOAT_EQ(t.level(2).texel(0, 0).x, 6.0f);                             // the mean of all 5
+    EXPECT_EQ(t.level(1).texel(1, 0).y, 1.0f);                                   // weights sum to 1
+    // 3 x 3 to 1 x 1: the mean of the nine.
+    Texture square;
+    square.width = square.height = 3;
+    for (int k = 0; k < 9; ++k) square.texels.push_back({float(k), 0.0f, 0.0f, 1.0f});
+    build_mip_levels(square);
+    ASSERT_EQ(square.levels(), 2u);
+    EXPECT_FLOAT_EQ(square.level(1).texel(0, 0).x, 4.0f);
+}
+
+// The level of detail: log2 of the longer footprint axis in level-0 texels.
+TEST(MipLevels, LevelOfDetailByHand) {
+    Texture t = ramp();  // 4 x 2
+    // du = 1/2 across (2 texels of 4), dv = 1/2 down (1 texel of 2): the longer is 2, lambda 1.
+    EXPECT_DOUBLE_EQ(texture_lod(t, {0.5, 0.0}, {0.0, 0.5}), 1.0);
+    // A diagonal step (3/4, 1/2) is (3, 1) texels: lambda = log2(sqrt(10)).
+    EXPECT_DOUBLE_EQ(texture_lod(t, {0.75, 0.5}, {0.0, 0.0}), 0.5 * std::log2(10.0));
+    EXPECT_EQ(texture_lod(t, {0.0, 0.0}, {0.0, 0.0}), -INFINITY);  // no footprint
+}
+
+// Which level each rule samples at which lambda (OpenGL 4.6, 8.14.3), on a texture whose
+// levels hold 0, 1, 2, ... in every texel, so the sample is the level (or the blend) itself.
+TEST(MipLevels, LevelSelectionByHand) {
+    Texture t;
+    t.width = 8, t.height = 8;  // levels 8, 4, 2, 1: four
+    t.texels.assign(64, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    build_mip_levels(t);
+    ASSERT_EQ(t.levels(), 4u);
+    for (uint32_t k = 1; k < t.levels(); ++k)
+        for (glm::vec4& texel : t.mips[k - 1].texels) texel = glm::vec4(float(k), 0.0f, 0.0f, 1.0f);
+    const glm::dvec2 uv(0.3, 0.7);
+    t.mip_filter = MipFilter::Nearest;
+    const double nearest[][2] = {{-1, 0},   {0, 0},    {0.5, 0}, {0.51, 1},
+                                 {1.49, 1}, {1.51, 2}, {2.6, 3}, {40, 3}};
+    for (const auto& [lambda, level] : nearest) {
+        SCOPED_TRACE(lambda);
+        EXPECT_EQ(sample_texture_lod(t, uv, lambda).x, level);
+    }
+    t.mip_filter = MipFilter::Linear;
+    const double linear[][2] = {{-1, 0},    {0.25, 0.25}, {1.0, 1.0}, {1.75, 1.75},
+                                {2.5, 2.5}, {3.0, 3.0},   {9, 3}};
+    for (const auto& [lambda, level] : linear) {
+        SCOPED_TRACE(lambda);
+        EXPECT_EQ(sample_texture_lod(t, uv, lambda).x, level);
+    }
+    t.mip_filter = MipFilter::None;
+    EXPECT_EQ(sample_texture_lod(t, uv, 2.5).x, 0.0);
+    EXPECT_EQ(sample_texture_lod(t, uv, INFINITY).x, 0.0);
+}
+
+// Magnification and minification filter apart: at lambda <= 0 (and without a footprint) the
+// magnification filter on level 0, above 0 the minification filter.
+TEST(MipLevels, MagnificationAndMinificationFilters) {
+    Texture t = ramp(TextureWrap::Repeat, TextureWrap::Repeat, TextureFilter::Nearest);
+    t.min_filter = TextureFilter::Linear;
+    t.mip_filter = MipFilter::None;
+    const glm::dvec2 uv(0.375, 0.5);  // x = 1.5 - 0.5 = 1: texel 1 exactly either way in x; y blends
+    EXPECT_EQ(sample_texture_lod(t, uv, 0.0), sample_texture(t, uv));
+    EXPECT_EQ(sample_texture_lod(t, uv, 0.0).y, 1.0);            // nearest: row 1 (y = 1.0 lands on it)
+    EXPECT_NEAR(sample_texture_lod(t, uv, 0.5).y, 0.5, kExact);  // linear: rows 0 and 1 half each
+    EXPECT_EQ(sample_texture_lod(t, uv, NAN), sample_texture(t, uv));
+}
 }  // namespace
 }  // namespace clshade

@@ -9,6 +9,7 @@ DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& g) {
     d.width = g.width;
     d.height = g.height;
     d.count = static_cast<uint32_t>(g.covered());
+    d.rays = g.rays;
     d.pixel = compute.upload(g.pixel);
     d.px = compute.upload(g.px);
     d.py = compute.upload(g.py);

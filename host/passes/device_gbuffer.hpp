@@ -9,6 +9,7 @@ namespace clshade {
 struct DeviceGBuffer {
     uint32_t width = 0, height = 0;
     uint32_t count = 0;  // covered pixels
+    PixelRays rays;      // GBuffer::rays, for texture footprints
     cl::Buffer pixel, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1, b2, depth;
 };
 

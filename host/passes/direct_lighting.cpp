@@ -9,7 +9,7 @@ namespace clshade {
 
 namespace {
 
-ClsShadeParams shade_params(const DeviceScene& scene, uint32_t count) {
+ClsShadeParams shade_params(const DeviceScene& scene, const DeviceGBuffer& g, uint32_t count) {
     ClsShadeParams p{};
     p.count = count;
     p.directional_count = scene.directional;
@@ -18,6 +18,10 @@ ClsShadeParams shade_params(const DeviceScene& scene, uint32_t count) {
     p.eye_x = scene.eye.x, p.eye_y = scene.eye.y, p.eye_z = scene.eye.z;
     p.ambient_r = scene.ambient.r, p.ambient_g = scene.ambient.g, p.ambient_b = scene.ambient.b;
     p.to_viewer_x = scene.to_viewer.x, p.to_viewer_y = scene.to_viewer.y, p.to_viewer_z = scene.to_viewer.z;
+    const glm::vec3 step_x(g.rays.step_x), step_y(g.rays.step_y), forward(g.rays.forward);
+    p.step_x_x = step_x.x, p.step_x_y = step_x.y, p.step_x_z = step_x.z;
+    p.step_y_x = step_y.x, p.step_y_y = step_y.y, p.step_y_z = step_y.z;
+    p.forward_x = forward.x, p.forward_y = forward.y, p.forward_z = forward.z;
     return p;
 }
 
@@ -87,7 +91,7 @@ LightMasks enqueue_light_culling(ComputeContext& compute, const cl::Program& pro
     if (out.tiles == 0 || out.words == 0) return out;
     with_cl_errors([&] {
         cl::Kernel cull(program, "cull_lights");
-        cull.setArg(0, shade_params(scene, g.count));
+        cull.setArg(0, shade_params(scene, g, g.count));
         const int next = set_buffer_args(cull, 1, {&g.px, &g.py, &g.pz, &scene.lights});
         cull.setArg(next, cl_uint(out.words));
         cull.setArg(next + 1, out.masks);
@@ -112,28 +116,50 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                                              ? enqueue_light_culling(compute, program, scene, g)
                                              : LightMasks{compute.allocate(sizeof(cl_uint)), 0};
                 cl::Kernel k8(program, "shade_fragments8");
-                k8.setArg(0, shade_params(scene, g.count));
+                k8.setArg(0, shade_params(scene, g, g.count));
                 const int next = set_buffer_args(k8, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx,
                                                          &g.gy, &g.gz, &g.material, &scene.materials, &scene.lights,
                                                          &masks.masks});
                 k8.setArg(next, cl_uint(masks.words));
-                set_buffer_args(k8, next + 1, {&g.triangle, &g.b1, &g.b2, &scene.triangles, &scene.texcoords,
-                                               &scene.textures, &scene.texels, &image});
+                set_buffer_args(k8, next + 1,
+                                {&g.triangle, &g.b1, &g.b2, &scene.triangles, &scene.positions,
+                                 &scene.texcoords, &scene.textures, &scene.texels, &image});
                 compute.launch_1d(k8, vector_groups);
             }
             cl::Kernel k(program, "shade_fragments");
-            k.setArg(0, shade_params(scene, g.count));
-            set_buffer_args(k, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz, &g.material,
-                               &scene.materials, &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &g.triangle,
-                               &g.b1, &g.b2, &scene.triangles, &scene.texcoords, &scene.textures, &scene.texels,
-                               &image});
+            k.setArg(0, shade_params(scene, g, g.count));
+            set_buffer_args(k, 1,
+                            {&g.pixel,
+                             &g.px,
+                             &g.py,
+                             &g.pz,
+                             &g.nx,
+                             &g.ny,
+                             &g.nz,
+                             &g.gx,
+                             &g.gy,
+                             &g.gz,
+                             &g.material,
+                             &scene.materials,
+                             &scene.lights,
+                             &scene.bvh_nodes,
+                             &scene.bvh_triangles,
+                             &g.triangle,
+                             &g.b1,
+                             &g.b2,
+                             &scene.triangles,
+                             &scene.positions,
+                             &scene.texcoords,
+                             &scene.textures,
+                             &scene.texels,
+                             &image});
             compute.launch_1d(k, g.count - 8 * vector_groups, 8 * vector_groups);
             return;
         }
         const size_t sides = scene.features.double_sided ? 2 : 1;
         cl::Buffer colours = compute.allocate(size_t(scene.vertex_count) * sides * sizeof(cl_float4));
         cl::Kernel shade(program, "shade_vertices");
-        shade.setArg(0, shade_params(scene, scene.vertex_count));
+        shade.setArg(0, shade_params(scene, g, scene.vertex_count));
         set_buffer_args(shade, 1, {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials,
                                    &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &colours});
         compute.launch_1d(shade, scene.vertex_count);

@@ -40,11 +40,17 @@ PackedLights pack_lights(const std::vector<Light>& lights) {
 
 PackedMaterials pack_materials(const Scene& scene) {
     PackedMaterials packed;
-    // Every texture's texels once.
+    // Every texture's texels once, level after level.
     std::vector<uint32_t> first_texel;
     for (const Texture& t : scene.textures) {
         first_texel.push_back(uint32_t(packed.texels.size()));
-        for (const glm::vec4& c : t.texels) packed.texels.push_back({{c.r, c.g, c.b, c.a}});
+        for (uint32_t k = 0; k < t.levels(); ++k) {
+            const TextureLevelView level = t.level(k);
+            for (size_t i = 0; i < size_t(level.width) * level.height; ++i) {
+                const glm::vec4& c = level.texels[i];
+                packed.texels.push_back({{c.r, c.g, c.b, c.a}});
+            }
+        }
     }
     const auto vertices = uint32_t(scene.positions.size());
     const bool second_set = !scene.texcoords1.empty();
@@ -62,6 +68,8 @@ PackedMaterials pack_materials(const Scene& scene) {
         out.cos_rotation = float(std::cos(double(ref.transform.rotation)));
         out.sin_rotation = float(std::sin(double(ref.transform.rotation)));
         out.scale_u = ref.transform.scale.x, out.scale_v = ref.transform.scale.y;
+        out.min_filter = uint32_t(t.min_filter), out.mip_filter = uint32_t(t.mip_filter),
+        out.levels = t.levels();
         packed.textures.push_back(out);
         return uint32_t(packed.textures.size() - 1);
     };
@@ -86,7 +94,12 @@ PackedMaterials pack_materials(const Scene& scene) {
     for (const auto* set : {&scene.texcoords, &scene.texcoords1})
         for (const glm::vec2& t : *set) packed.texcoords.insert(packed.texcoords.end(), {t.x, t.y});
     // Never empty, so that all can always be uploaded (a scene without textures binds them unused).
-    if (packed.textures.empty()) packed.textures.push_back({1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 1});
+    if (packed.textures.empty()) {
+        ClsTexture none{};
+        none.width = none.height = none.levels = 1;
+        none.cos_rotation = none.scale_u = none.scale_v = 1.0f;
+        packed.textures.push_back(none);
+    }
     if (packed.texels.empty()) packed.texels.push_back({{1.0f, 1.0f, 1.0f, 1.0f}});
     if (packed.texcoords.empty()) packed.texcoords = {0.0f, 0.0f};
     return packed;

@@ -10,8 +10,23 @@
 
 namespace clshade {
 
+// The rays of projection_matrix's pixels at image point (sx, sy) (pixel x spans [x, x + 1),
+// y = 0 is the top row), with v = corner + sx step_x + sy step_y:
+//   perspective: from the eye along v, a vector of unit depth along the viewing axis (so a
+//                point at view depth z is eye + z v);
+//   orthographic: from eye + v (v in the image plane through the eye) along `forward`.
+struct PixelRays {
+    glm::dvec3 corner{0.0}, step_x{0.0}, step_y{0.0};
+    bool orthographic = false;
+    glm::dvec3 forward{0, 0, -1};  // the viewing axis, unit
+};
+
 struct GBuffer {
     uint32_t width = 0, height = 0;
+    // The camera's pixel rays for this image (pixel_rays), where texture footprints come from
+    // (kernels/texture.h); a G-buffer made without a camera keeps the zero steps, which give
+    // no footprint (every texture sampled at its finest level).
+    PixelRays rays;
 
     // Sample i belongs to pixel pixel[i] = y * width + x (y = 0 is the top row).
     std::vector<uint32_t> pixel;
@@ -51,16 +66,6 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
 // The camera's projection for an image of this size (aspect 0 taken from the image).
 glm::mat4 projection_matrix(const Camera& camera, uint32_t width, uint32_t height);
 
-// The rays of projection_matrix's pixels at image point (sx, sy) (pixel x spans [x, x + 1),
-// y = 0 is the top row), with v = corner + sx step_x + sy step_y:
-//   perspective: from the eye along v, a vector of unit depth along the viewing axis (so a
-//                point at view depth z is eye + z v);
-//   orthographic: from eye + v (v in the image plane through the eye) along `forward`.
-struct PixelRays {
-    glm::dvec3 corner, step_x, step_y;
-    bool orthographic = false;
-    glm::dvec3 forward{0, 0, -1};  // the viewing axis, unit
-};
 PixelRays pixel_rays(const Camera& camera, uint32_t width, uint32_t height);
 
 }  // namespace clshade

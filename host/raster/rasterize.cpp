@@ -213,6 +213,7 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
     // 5. Attributes of the visible pixels.
     GBuffer out;
     resolve(scene, camera.view, frame, visible, threads, out);
+    out.rays = pixel_rays(camera, width, height);
     return out;
 }
 

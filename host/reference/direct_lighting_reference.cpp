@@ -1,16 +1,17 @@
 #include "reference/direct_lighting_reference.hpp"
 
-#include "bvh/ray_offset.hpp"
-#include "common/error.hpp"
-#include "reference/ray_reference.hpp"
-#include "reference/reference_shading.hpp"
-
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <numbers>
 #include <thread>
 #include <vector>
+
+#include "bvh/ray_offset.hpp"
+#include "common/error.hpp"
+#include "reference/ray_reference.hpp"
+#include "reference/reference_shading.hpp"
+#include "reference/texture_footprint.hpp"
 
 namespace clshade {
 
@@ -64,30 +65,32 @@ double coordinate_error_texels(double error, uint32_t size) {
 // (wrapped) texels next to the sample point in each direction, times the coordinate error in
 // texels of that direction (for nearest filtering, the whole difference to the neighbour where
 // the error can cross a texel edge).
-dvec3 texel_change_bound(const Scene& scene, const TextureRef& ref, uint32_t triangle, glm::dvec2 uv) {
-    const Texture& t = scene.textures[size_t(ref.index)];
+dvec3 texel_change_bound(const Scene& scene, const TextureRef& ref, uint32_t triangle, glm::dvec2 uv,
+                         uint32_t level_index, TextureFilter filter) {
+    const Texture& texture = scene.textures[size_t(ref.index)];
+    const TextureLevelView t = texture.level(level_index);
+    const TextureWrap wrap_s = texture.wrap_s, wrap_t = texture.wrap_t;
     const glm::dvec2 error = coordinate_error(scene, ref, triangle);
     const double ex = coordinate_error_texels(error.x, t.width),
                  ey = coordinate_error_texels(error.y, t.height);
     // The texels around the sample point: a 3 x 3 neighbourhood covers the 2 x 2 of a bilinear
     // sample and of the sample moved by up to a texel either way.
-    const double ru = reduce_texture_coordinate(uv.x, t.wrap_s),
-                 rv = reduce_texture_coordinate(uv.y, t.wrap_t);
+    const double ru = reduce_texture_coordinate(uv.x, wrap_s), rv = reduce_texture_coordinate(uv.y, wrap_t);
     const double x = ru * t.width - 0.5, y = rv * t.height - 0.5;
     const auto cx = int64_t(std::floor(x)), cy = int64_t(std::floor(y));
     dvec3 along_x(0.0), along_y(0.0);
     for (int64_t j = cy - 1; j <= cy + 2; ++j)
         for (int64_t i = cx - 1; i <= cx + 2; ++i) {
             const dvec3 here(
-                t.texel(wrap_texel_index(i, t.width, t.wrap_s), wrap_texel_index(j, t.height, t.wrap_t)));
+                t.texel(wrap_texel_index(i, t.width, wrap_s), wrap_texel_index(j, t.height, wrap_t)));
             const dvec3 right(
-                t.texel(wrap_texel_index(i + 1, t.width, t.wrap_s), wrap_texel_index(j, t.height, t.wrap_t)));
+                t.texel(wrap_texel_index(i + 1, t.width, wrap_s), wrap_texel_index(j, t.height, wrap_t)));
             const dvec3 below(
-                t.texel(wrap_texel_index(i, t.width, t.wrap_s), wrap_texel_index(j + 1, t.height, t.wrap_t)));
+                t.texel(wrap_texel_index(i, t.width, wrap_s), wrap_texel_index(j + 1, t.height, wrap_t)));
             along_x = glm::max(along_x, glm::abs(right - here));
             along_y = glm::max(along_y, glm::abs(below - here));
         }
-    if (t.filter == TextureFilter::Nearest) {
+    if (filter == TextureFilter::Nearest) {
         // A coordinate within the error of a texel edge may land on either side.
         const double px = ru * t.width, py = rv * t.height;
         const bool near_x = std::fabs(px - std::round(px)) <= ex,
@@ -95,6 +98,56 @@ dvec3 texel_change_bound(const Scene& scene, const TextureRef& ref, uint32_t tri
         return (near_x ? along_x : dvec3(0.0)) + (near_y ? along_y : dvec3(0.0));
     }
     return along_x * ex + along_y * ey;
+}
+
+// Lambda's breakpoints under t's filters (sample_texture_lod): 0, where magnification turns
+// into minification; the nearest level's switches at k + 1/2, or the blend's kinks at the
+// integers; the last level, from which on it is sampled alone.
+std::vector<double> lod_breakpoints(const Texture& t) {
+    std::vector<double> b{0.0};
+    const uint32_t last = t.levels() - 1;
+    if (t.mip_filter == MipFilter::None) return b;
+    for (uint32_t k = 0; k < last; ++k)
+        b.push_back(t.mip_filter == MipFilter::Nearest ? k + 0.5 : double(k + 1));
+    b.push_back(double(last));
+    return b;
+}
+
+// The most a texture use's value at `uv` can change between the reference and a float kernel
+// sampling it over footprint fp (or, without one, at its finest level): the texel change
+// bound of every level the kernel's level of detail may use (anywhere in lambda +- its error),
+// plus the most the value moves over that window of lambda. The value is linear in lambda
+// between breakpoints, or constant, so the window's ends and each breakpoint inside it from
+// both sides (1e-9 of a level away, a change below the texels' float rounding) find that most.
+dvec3 texture_change_bound(const Scene& scene, const TextureRef& ref, uint32_t triangle, glm::dvec2 uv,
+                           const TextureFootprint* fp) {
+    const Texture& t = scene.textures[size_t(ref.index)];
+    if (!fp) return texel_change_bound(scene, ref, triangle, uv, 0, t.filter);
+    const TextureLod lod = reference_texture_lod(scene, ref, triangle, *fp);
+    const bool anywhere = std::isinf(lod.error);
+    const double lo = anywhere ? -INFINITY : lod.lambda - lod.error,
+                 hi = anywhere ? INFINITY : lod.lambda + lod.error;
+    const glm::dvec4 here = sample_texture_lod(t, uv, lod.lambda);
+    dvec3 moves(0.0);
+    auto try_at = [&](double lambda) {
+        moves = glm::max(moves, dvec3(glm::abs(sample_texture_lod(t, uv, lambda) - here)));
+    };
+    try_at(lo);
+    try_at(hi);
+    for (double b : lod_breakpoints(t))
+        if (b >= lo && b <= hi)
+            for (double x : {b - 1e-9, b, b + 1e-9}) try_at(x);
+    dvec3 coordinates(0.0);
+    if (!(lo > 0)) coordinates = texel_change_bound(scene, ref, triangle, uv, 0, t.filter);
+    if (hi > 0) {
+        const uint32_t last = t.mip_filter == MipFilter::None ? 0 : t.levels() - 1;  // None minifies level 0
+        const double first = std::min(std::max(std::floor(std::max(lo, 0.0)) - 1.0, 0.0), double(last));
+        const double end = std::min(std::ceil(std::min(hi, double(last))) + 1.0, double(last));
+        for (auto k = uint32_t(first); k <= uint32_t(end); ++k)
+            coordinates =
+                glm::max(coordinates, texel_change_bound(scene, ref, triangle, uv, k, t.min_filter));
+    }
+    return moves + coordinates;
 }
 
 }  // namespace
@@ -125,11 +178,13 @@ double exponent_of_roughness(double r) {
 
 }  // namespace
 
-MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t triangle, double b1,
-                               double b2) {
+MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t triangle, double b1, double b2,
+                               const TextureFootprint* footprint) {
     auto sample = [&](const TextureRef& ref) {
-        return sample_texture(scene.textures[size_t(ref.index)],
-                              reference_texcoord(scene, ref, triangle, b1, b2));
+        const Texture& t = scene.textures[size_t(ref.index)];
+        const glm::dvec2 uv = reference_texcoord(scene, ref, triangle, b1, b2);
+        if (!footprint) return sample_texture(t, uv);
+        return sample_texture_lod(t, uv, reference_texture_lod(scene, ref, triangle, *footprint).lambda);
     };
     MaterialTexels t;
     if (has_texture(scene, m.base_color_texture.index)) t.base = dvec3(sample(m.base_color_texture));
@@ -255,7 +310,9 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                 if (!m.textured()) {
                     c = reference_shade_point(scene, s, P, N, G, viewer, m, bvh);
                 } else {
-                    const MaterialTexels t = material_texels(scene, m, g.triangle[i], g.b1[i], g.b2[i]);
+                    const TextureFootprint fp =
+                        reference_footprint(scene, g.rays, viewer.eye, g.triangle[i], P, G);
+                    const MaterialTexels t = material_texels(scene, m, g.triangle[i], g.b1[i], g.b2[i], &fp);
                     c = reference_shade_point(scene, s, P, N, G, viewer, textured_material(scene, m, t), bvh);
                     // What a float kernel's coordinate error can do: the colour's change with
                     // every texel moved by its change bound. The colour grows with the base
@@ -265,9 +322,9 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                     // largest).
                     auto change = [&](const TextureRef& ref) {
                         if (ref.index < 0) return dvec3(0.0);
-                        return texel_change_bound(
+                        return texture_change_bound(
                             scene, ref, g.triangle[i],
-                            reference_texcoord(scene, ref, g.triangle[i], g.b1[i], g.b2[i]));
+                            reference_texcoord(scene, ref, g.triangle[i], g.b1[i], g.b2[i]), &fp);
                     };
                     MaterialTexels up = t;
                     up.base += change(m.base_color_texture);

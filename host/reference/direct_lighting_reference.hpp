@@ -52,9 +52,11 @@ struct MaterialTexels {
 };
 
 // The texels of m's textures at barycentrics (b1, b2) of `triangle`, each texture through its
-// own coordinate set and transform.
-MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t triangle, double b1,
-                               double b2);
+// own coordinate set and transform: over `footprint` (texture_footprint.hpp), or without one at
+// their finest levels (as the path tracer samples them).
+struct TextureFootprint;
+MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t triangle, double b1, double b2,
+                               const TextureFootprint* footprint = nullptr);
 
 // `m` with the texels of its textures applied (Material's rules for base_color_texture,
 // metallic_roughness_texture, emissive_texture and occlusion_texture, in double, the coefficients rounded to

@@ -26,6 +26,30 @@ TextureWrap wrap_mode(int gl) {
     return TextureWrap::Repeat;  // 10497, and glTF's default when the sampler says nothing
 }
 
+// glTF's minFilter (OpenGL's codes) as the filter within a level and between levels; an
+// absent one (-1) or an unknown code keeps Texture's default, LINEAR_MIPMAP_LINEAR.
+void set_minification(int gl, Texture& t) {
+    switch (gl) {
+        case TINYGLTF_TEXTURE_FILTER_NEAREST:
+            t.min_filter = TextureFilter::Nearest, t.mip_filter = MipFilter::None;
+            break;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR:
+            t.min_filter = TextureFilter::Linear, t.mip_filter = MipFilter::None;
+            break;
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+            t.min_filter = TextureFilter::Nearest, t.mip_filter = MipFilter::Nearest;
+            break;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
+            t.min_filter = TextureFilter::Linear, t.mip_filter = MipFilter::Nearest;
+            break;
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
+            t.min_filter = TextureFilter::Nearest, t.mip_filter = MipFilter::Linear;
+            break;
+        default:  // TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR, or absent
+            t.min_filter = TextureFilter::Linear, t.mip_filter = MipFilter::Linear;
+    }
+}
+
 // How an image's 8-bit codes become linear values: glTF stores colour textures (base colour,
 // emissive) in sRGB and data textures (metallic-roughness, occlusion) linearly.
 enum class Encoding { Srgb, Linear };
@@ -107,10 +131,10 @@ private:
             const tinygltf::Sampler& s = model_.samplers[size_t(tex.sampler)];
             t.wrap_s = wrap_mode(s.wrapS);
             t.wrap_t = wrap_mode(s.wrapT);
-            // Magnification decides; minification has no mip levels to use yet, so it blends
-            // the nearest four texels too (docs/ARCHITECTURE.md, "Textures").
             if (s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST) t.filter = TextureFilter::Nearest;
+            set_minification(s.minFilter, t);
         }
+        if (t.mip_filter != MipFilter::None) build_mip_levels(t);
         scene_.textures.push_back(std::move(t));
         return int(scene_.textures.size() - 1);
     }

@@ -39,9 +39,9 @@ Scene lighting_test_scene() {
 namespace {
 
 // Random texels in [0, 1], one in eight exactly 0 (black patches are where a wrong weight
-// shows most), on a texture of an awkward size.
+// shows most), on a texture of an awkward size, with its mip levels.
 Texture random_texture(std::mt19937& rng, uint32_t width, uint32_t height, TextureWrap s, TextureWrap t,
-                       TextureFilter filter) {
+                       TextureFilter filter, TextureFilter min_filter, MipFilter mip_filter) {
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     Texture tex;
     tex.width = width;
@@ -53,6 +53,9 @@ Texture random_texture(std::mt19937& rng, uint32_t width, uint32_t height, Textu
     tex.wrap_s = s;
     tex.wrap_t = t;
     tex.filter = filter;
+    tex.min_filter = min_filter;
+    tex.mip_filter = mip_filter;
+    build_mip_levels(tex);
     return tex;
 }
 
@@ -68,13 +71,18 @@ void add_random_textures(Scene& s, uint32_t seed, float uv_scale) {
                                glm::vec2(0.5f * p.z - 0.7f * p.y + 0.1f, 0.9f * p.x + 0.2f * p.z - 0.4f));
     }
     std::mt19937 rng(seed);
+    // Each minification rule once: trilinear; nearest texel of the nearest level; magnified
+    // nearest but minified linear (a jump at lambda 0); bilinear on the nearest level.
+    using F = TextureFilter;
     s.textures = {
-        random_texture(rng, 7, 5, TextureWrap::Repeat, TextureWrap::Repeat, TextureFilter::Linear),
-        random_texture(rng, 4, 9, TextureWrap::MirroredRepeat, TextureWrap::ClampToEdge,
-                       TextureFilter::Linear),
-        random_texture(rng, 3, 3, TextureWrap::ClampToEdge, TextureWrap::MirroredRepeat,
-                       TextureFilter::Nearest),
-        random_texture(rng, 16, 16, TextureWrap::Repeat, TextureWrap::MirroredRepeat, TextureFilter::Linear),
+        random_texture(rng, 7, 5, TextureWrap::Repeat, TextureWrap::Repeat, F::Linear, F::Linear,
+                       MipFilter::Linear),
+        random_texture(rng, 4, 9, TextureWrap::MirroredRepeat, TextureWrap::ClampToEdge, F::Linear,
+                       F::Nearest, MipFilter::Nearest),
+        random_texture(rng, 3, 3, TextureWrap::ClampToEdge, TextureWrap::MirroredRepeat, F::Nearest,
+                       F::Linear, MipFilter::Linear),
+        random_texture(rng, 16, 16, TextureWrap::Repeat, TextureWrap::MirroredRepeat, F::Linear, F::Linear,
+                       MipFilter::Nearest),
     };
     s.materials[0].base_color_texture.index = 0;
     s.materials[2].base_color_texture.index = 1;

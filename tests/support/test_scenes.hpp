@@ -32,7 +32,9 @@ std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kin
 // Textures on lighting_test_scene() (or a scene built on it): texture coordinates from each
 // vertex's position (about -9 to 12 at uv_scale 1, so every wrap mode wraps many times; -0.9
 // to 1.2 at 0.1, across the edges still, with texels several pixels wide), and four random
-// high-contrast textures of awkward sizes, one per wrap mode and filter: base colour on
+// high-contrast textures of awkward sizes with their mip levels, one per wrap mode, filter and
+// minification rule (trilinear, nearest-nearest, nearest magnified and linear minified,
+// bilinear on the nearest level): base colour on
 // materials 0, 2 (half of its ks metal, so ks follows the texture too), 3, 5 (the ground) and
 // 6; emissive on 3 (the one that glows); occlusion on 5 (strength 0.75) and 1 (strength 1);
 // metallic-roughness on 2 (a glossy half-metal) and 4 (a near-mirror metal: its exponents
