@@ -17,13 +17,14 @@
         global const ClsTexture *restrict texture_list, global const float4 *restrict texels
 
 #if CLS_HAS_TEXTURES
-/* The footprint of G-buffer sample P (geometric normal G) on triangle tri, from the pixel rays. */
-inline ClsFootprint cls_fragment_footprint(const ClsShadeParams* p, const ClsTextures* x, uint tri, float3 P, float3 G)
+/* Where the footprint of G-buffer sample P (geometric normal G) comes from: it and the pixel rays. */
+inline ClsFootprintSource cls_fragment_footprint(const ClsShadeParams* p, float3 P, float3 G)
 {
-    return cls_barycentric_footprint(P, G, (float3)(p->eye_x, p->eye_y, p->eye_z),
-                                     (float3)(p->step_x_x, p->step_x_y, p->step_x_z),
-                                     (float3)(p->step_y_x, p->step_y_y, p->step_y_z),
-                                     (float3)(p->forward_x, p->forward_y, p->forward_z), x->positions, x->triangles, tri);
+    const ClsFootprintSource s = {P, G, (float3)(p->eye_x, p->eye_y, p->eye_z),
+                                  (float3)(p->step_x_x, p->step_x_y, p->step_x_z),
+                                  (float3)(p->step_y_x, p->step_y_y, p->step_y_z),
+                                  (float3)(p->forward_x, p->forward_y, p->forward_z)};
+    return s;
 }
 #endif
 
@@ -113,8 +114,7 @@ kernel void shade_fragments(const ClsShadeParams params,
     ClsMaterial m = materials[material[i]];
 #if CLS_HAS_TEXTURES
     const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels};
-    const ClsFootprint fp = cls_fragment_footprint(&params, &textures, triangle[i], (float3)(px[i], py[i], pz[i]),
-                                                   (float3)(gx[i], gy[i], gz[i]));
+    const ClsFootprintSource fp = cls_fragment_footprint(&params, (float3)(px[i], py[i], pz[i]), (float3)(gx[i], gy[i], gz[i]));
     cls_texture_material(&textures, &m, triangle[i], b1[i], b2[i], &fp);
 #endif
     const float3 colour = cls_shade_point((float3)(px[i], py[i], pz[i]), (float3)(nx[i], ny[i], nz[i]),
@@ -181,8 +181,8 @@ kernel void shade_fragments8(const ClsShadeParams params,
     for (int k = 0; k < 8; ++k) {
         const uint j = 8 * i + k;
         lane[k] = *m[k];
-        const ClsFootprint fp =
-            cls_fragment_footprint(&params, &textures, triangle[j], (float3)(px[j], py[j], pz[j]), (float3)(gx[j], gy[j], gz[j]));
+        const ClsFootprintSource fp =
+            cls_fragment_footprint(&params, (float3)(px[j], py[j], pz[j]), (float3)(gx[j], gy[j], gz[j]));
         cls_texture_material(&textures, &lane[k], triangle[j], b1[j], b2[j], &fp);
     }
     const ClsMaterial8 m8 = cls8_private_materials(lane);

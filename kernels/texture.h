@@ -102,17 +102,21 @@ typedef struct ClsFootprint {
 /* The point where the ray one pixel step s from the ray through P meets the plane through P
  * normal to n, less P: perspective (r = P - eye, depth = r . forward) depth n x (s x r) /
  * (n . r + depth n . s), the ray meeting the plane at a positive distance only when the
- * denominator has n . r's sign; orthographic (f the viewing axis) n x (s x f) / (n . f). */
-inline int cls_pixel_step_on_plane(float3 n, float3 s, float3 r, float depth, float3 f, float3* step) {
+ * denominator has n . r's sign; orthographic (f the viewing axis) n x (s x f) / (n . f). The
+ * triple products as s (n . r) - r (n . s): the dot products are needed anyway, and neither
+ * form cancels more than the other (host/reference/texture_footprint.cpp bounds it). */
+inline int cls_pixel_step_on_plane(float3 n, float3 s, float3 r, float depth, float nr, float3 f, float3* step) {
 #pragma OPENCL FP_CONTRACT OFF
+    const float ns = dot(n, s);
 #if CLS_ORTHOGRAPHIC
-    const float k = dot(n, f);
-    *step = cross(n, cross(s, f)) / k;
-    return k != 0.0f;
+    (void)r, (void)depth;
+    const float nf = nr; /* n . f, passed as nr */
+    *step = (s * nf - f * ns) / nf;
+    return nf != 0.0f;
 #else
     (void)f;
-    const float nr = dot(n, r), k = nr + depth * dot(n, s);
-    *step = (depth / k) * cross(n, cross(s, r));
+    const float k = nr + depth * ns;
+    *step = (depth / k) * (s * nr - r * ns);
     return k / nr > 0.0f;
 #endif
 }
@@ -128,17 +132,23 @@ inline ClsFootprint cls_barycentric_footprint(float3 P, float3 G, float3 eye, fl
     const float3 e1 = vload3(v.y, positions) - p0, e2 = vload3(v.z, positions) - p0;
     const float3 n = cross(e1, e2);
     const float nn = dot(n, n);
-    if (!(nn > 0.0f)) return fp; /* no plane to map: the finest level */
+    if (!(nn > 0.0f) || isinf(nn)) return fp; /* no plane to map (in float): the finest level */
     const float3 r = P - eye;
-    const float depth = dot(r, forward);
+#if CLS_ORTHOGRAPHIC
+    const float depth = 0.0f, nr = dot(G, forward);
+#else
+    const float depth = dot(r, forward), nr = dot(G, r);
+#endif
     float3 dx, dy;
-    if (!cls_pixel_step_on_plane(G, step_x, r, depth, forward, &dx) ||
-        !cls_pixel_step_on_plane(G, step_y, r, depth, forward, &dy)) {
+    if (!cls_pixel_step_on_plane(G, step_x, r, depth, nr, forward, &dx) ||
+        !cls_pixel_step_on_plane(G, step_y, r, depth, nr, forward, &dy)) {
         fp.unbounded = 1;
         return fp;
     }
-    /* d = e1 db1 + e2 db2 for d in the plane: db1 = (d x e2) . n / n . n, db2 = (e1 x d) . n / n . n. */
-    fp.db = (float4)(dot(cross(dx, e2), n), dot(cross(e1, dx), n), dot(cross(dy, e2), n), dot(cross(e1, dy), n)) / nn;
+    /* d = e1 db1 + e2 db2 for d in the plane: db1 = (d x e2) . n / n . n = d . (e2 x n) / n . n,
+     * db2 = (e1 x d) . n / n . n = d . (n x e1) / n . n. */
+    const float3 g1 = cross(e2, n), g2 = cross(n, e1);
+    fp.db = (float4)(dot(dx, g1), dot(dx, g2), dot(dy, g1), dot(dy, g2)) / nn;
     return fp;
 }
 
@@ -209,22 +219,49 @@ inline void cls_apply_occlusion(ClsMaterial* m, float ao) {
     m->ka_r *= k, m->ka_g *= k, m->ka_b *= k;
 }
 
-/* The texel of texture use `texture` at barycentrics (b1, b2) of triangle `tri`: over
- * footprint fp, or at the finest level without one (fp 0). */
-inline float4 cls_texel_at(const ClsTextures* x, uint texture, uint tri, float b1, float b2, const ClsFootprint* fp) {
+/* Whether texture use `texture` samples differently with a footprint: it has mip levels or
+ * minifies with another filter than it magnifies (else every level of detail gives level 0
+ * with its one filter, and no footprint is needed). */
+inline int cls_texture_minifies(const ClsTextures* x, uint texture) {
+    if (texture == CLS_NO_TEXTURE) return 0;
     global const ClsTexture* t = &x->textures[texture];
-    const float2 uv = cls_texcoord(t, x->triangles, x->texcoords, tri, b1, b2);
-    if (!fp) return cls_sample_texture(t, x->texels, uv);
-    return cls_sample_texture_lod(t, x->texels, uv, cls_texture_lod(t, x->triangles, x->texcoords, tri, fp));
+    return t->levels > 1u || t->min_filter != t->filter;
 }
 
-/* *m textured at barycentrics (b1, b2) of triangle `tri`, by each texture it has, over
- * footprint fp (0: none, the finest levels). */
+/* The texel of texture use `texture` at barycentrics (b1, b2) of triangle `tri`: over
+ * footprint fp, or at the finest level without one (fp 0). The coordinates and their changes
+ * come from the same loads of the triangle's texture coordinates (cls_texcoord's arithmetic). */
+inline float4 cls_texel_at(const ClsTextures* x, uint texture, uint tri, float b1, float b2, const ClsFootprint* fp) {
+    global const ClsTexture* t = &x->textures[texture];
+    if (!fp || !cls_texture_minifies(x, texture))
+        return cls_sample_texture(t, x->texels, cls_texcoord(t, x->triangles, x->texcoords, tri, b1, b2));
+    return cls_sample_texture_lod(t, x->texels, cls_texcoord(t, x->triangles, x->texcoords, tri, b1, b2),
+                                  cls_texture_lod(t, x->triangles, x->texcoords, tri, fp));
+}
+
+/* Where a fragment's footprint comes from (the direct pass's G-buffer sample and pixel rays;
+ * cls_barycentric_footprint). */
+typedef struct ClsFootprintSource {
+    float3 P, G, eye, step_x, step_y, forward;
+} ClsFootprintSource;
+
+/* *m textured at barycentrics (b1, b2) of triangle `tri`, by each texture it has: over the
+ * footprint `source` gives (computed only when one of them minifies), or without one (0) at
+ * their finest levels. */
 inline void cls_texture_material(const ClsTextures* x, ClsMaterial* m, uint tri, float b1, float b2,
-                                 const ClsFootprint* fp) {
+                                 const ClsFootprintSource* source) {
     if (m->base_texture == CLS_NO_TEXTURE && m->emissive_texture == CLS_NO_TEXTURE &&
         m->occlusion_texture == CLS_NO_TEXTURE && m->metallic_roughness_texture == CLS_NO_TEXTURE)
         return;
+    ClsFootprint footprint;
+    const ClsFootprint* fp = 0;
+    if (source && (cls_texture_minifies(x, m->base_texture) || cls_texture_minifies(x, m->emissive_texture) ||
+                   cls_texture_minifies(x, m->occlusion_texture) ||
+                   cls_texture_minifies(x, m->metallic_roughness_texture))) {
+        footprint = cls_barycentric_footprint(source->P, source->G, source->eye, source->step_x, source->step_y,
+                                              source->forward, x->positions, x->triangles, tri);
+        fp = &footprint;
+    }
     float4 base_texel = (float4)(1.0f);
     if (m->base_texture != CLS_NO_TEXTURE) base_texel = cls_texel_at(x, m->base_texture, tri, b1, b2, fp);
     if (m->metallic_roughness_texture != CLS_NO_TEXTURE)

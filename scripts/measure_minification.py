@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Measures what mip-mapping buys in the direct pass (docs/PERFORMANCE.md, "Minification"):
 a ground plane to the horizon under a fine checkerboard (a 256 x 256 texture of 2 x 2-texel
-squares, repeated 40 times), rendered with one sample per pixel trilinear (minFilter
-LINEAR_MIPMAP_LINEAR) and without mip levels (minFilter LINEAR), each compared with the same
+squares, repeated 40 times), rendered with one and with 16 samples per pixel (--aa), trilinear
+(minFilter LINEAR_MIPMAP_LINEAR) and without mip levels (minFilter LINEAR), each compared with the same
 scene without mip levels at --aa 256 (the pixel's box-filtered average of the finest level:
 what a minification filter approximates). Prints `clshade compare`'s figures and the kernel
 times. Usage: scripts/measure_minification.py [path to clshade] [width height]
@@ -55,12 +55,14 @@ def main():
         scene(d / "flat.gltf", LINEAR)
         size = ["--width", width, "--height", height]
         run([clshade, "render", str(d / "flat.gltf"), *size, "--aa", "256", "-o", str(d / "truth.exr")])
-        for name in ("mip", "flat"):
-            out = run([clshade, "render", str(d / f"{name}.gltf"), *size, "-o", str(d / f"{name}.exr")])
-            kernel = [s for s in (out.stdout + out.stderr).replace("\n", ", ").split(", ") if s.startswith("kernel")]
-            label = "trilinear (mip levels)" if name == "mip" else "bilinear, finest level only"
-            print(f"## {label}: {kernel[0] if kernel else ''}")
-            print(run([clshade, "compare", str(d / f"{name}.exr"), str(d / "truth.exr")]).stdout)
+        for aa in ("1", "16"):
+            for name in ("mip", "flat"):
+                image = d / f"{name}_{aa}.exr"
+                out = run([clshade, "render", str(d / f"{name}.gltf"), *size, "--aa", aa, "-o", str(image)])
+                kernel = [s for s in (out.stdout + out.stderr).replace("\n", ", ").split(", ") if s.startswith("kernel")]
+                label = "trilinear (mip levels)" if name == "mip" else "bilinear, finest level only"
+                print(f"## --aa {aa}, {label}: {kernel[0] if kernel else ''}")
+                print(run([clshade, "compare", str(image), str(d / "truth.exr")]).stdout)
 
 
 if __name__ == "__main__":

@@ -189,6 +189,28 @@ TEST(SubpixelOffset, RejectsNonFiniteAndFarOffsets) {
     }
 }
 
+// Each of N samples filters textures over its share of the pixel: footprint steps scaled by
+// 1 / sqrt(N), at least 1/8; bad scales are refused.
+TEST(SubpixelOffset, TextureFootprintShrinksWithTheSampleCount) {
+    EXPECT_EQ(antialiasing_footprint_scale(1), 1.0f);
+    EXPECT_EQ(antialiasing_footprint_scale(4), 0.5f);
+    EXPECT_EQ(antialiasing_footprint_scale(16), 0.25f);
+    EXPECT_EQ(antialiasing_footprint_scale(1024), 0.125f);
+    const Scene scene = screen_polygon_scene({{0, 0}, {0, 8}, {8, 8}, {8, 0}}, 8, 8, 2.0, {});
+    RasterOptions quarter;
+    quarter.footprint_scale = 0.25f;
+    const GBuffer one = rasterize(scene, scene.camera, 8, 8),
+                  shrunk = rasterize(scene, scene.camera, 8, 8, quarter);
+    EXPECT_EQ(shrunk.rays.step_x, 0.25 * one.rays.step_x);
+    EXPECT_EQ(shrunk.rays.step_y, 0.25 * one.rays.step_y);
+    EXPECT_EQ(shrunk.rays.corner, one.rays.corner);  // the pixels' rays themselves unchanged
+    for (float v : {-0.5f, 1.5f, std::numeric_limits<float>::quiet_NaN()}) {
+        RasterOptions bad;
+        bad.footprint_scale = v;
+        EXPECT_THROW(rasterize(scene, scene.camera, 8, 8, bad), InputError) << v;
+    }
+}
+
 // ---------------------------------------------------------------------------------------
 // On every device.
 
@@ -297,12 +319,14 @@ struct ReferenceCase {
     uint32_t samples;
     Shading shading;
     bool shadows;
+    bool textured = false;  // test::add_random_textures: mip-mapped, footprints shrunk per sample
 };
 
 const ReferenceCase reference_cases[] = {
     {"box_16_fragment", PixelFilterKind::Box, 16, Shading::Fragment, false},
     {"gaussian_4_vertex", PixelFilterKind::Gaussian, 4, Shading::Vertex, false},
     {"blackman_harris_5_fragment_shadows", PixelFilterKind::BlackmanHarris, 5, Shading::Fragment, true},
+    {"box_4_fragment_textured", PixelFilterKind::Box, 4, Shading::Fragment, false, true},
 };
 
 void PrintTo(const ReferenceCase& c, std::ostream* out) {
@@ -319,6 +343,7 @@ TEST_P(AntialiasedDirectReference, MatchesReference) {
     Scene scene = test::lighting_test_scene();
     std::mt19937 rng(2024);
     scene.lights = test::random_lights(rng, 6, test::AllKinds);
+    if (c.textured) test::add_random_textures(scene, 17);
     const Bvh bvh = build_bvh(scene);
     LightingSettings settings;
     settings.shading = c.shading;

@@ -52,6 +52,7 @@ Image render_direct_antialiased(ComputeContext& compute, const Scene& scene, con
         RasterOptions options;
         options.threads = raster_threads;
         options.subpixel_offset = offset;
+        options.footprint_scale = antialiasing_footprint_scale(uint32_t(offsets.size()));
         const GBuffer g = rasterize(scene, camera, width, height, options);
         return render_direct_lighting(compute, device_scene, upload_gbuffer(compute, g), settings);
     };

@@ -23,9 +23,10 @@ struct PixelRays {
 
 struct GBuffer {
     uint32_t width = 0, height = 0;
-    // The camera's pixel rays for this image (pixel_rays), where texture footprints come from
-    // (kernels/texture.h); a G-buffer made without a camera keeps the zero steps, which give
-    // no footprint (every texture sampled at its finest level).
+    // The camera's pixel rays for this image (pixel_rays), their steps scaled by
+    // RasterOptions::footprint_scale: where texture footprints come from (kernels/texture.h).
+    // A G-buffer made without a camera keeps the zero steps, which give no footprint (every
+    // texture sampled at its finest level).
     PixelRays rays;
 
     // Sample i belongs to pixel pixel[i] = y * width + x (y = 0 is the top row).
@@ -54,7 +55,15 @@ struct RasterOptions {
     // projection, as multi-sampling and temporal antialiasing use). Finite, each component
     // at most raster::kMaxSubpixelOffset pixels; {0, 0} gives bit for bit the unjittered image.
     glm::vec2 subpixel_offset{0.0f, 0.0f};
+    // Texture footprints (GBuffer::rays' steps) in pixels: 1 for one sample per pixel; less
+    // where several samples share the pixel (antialiasing_footprint_scale).
+    float footprint_scale = 1.0f;
 };
+
+// The footprint of each of `samples` samples spread over a pixel: 1 / sqrt(samples), at least
+// 1/8 (pbrt-v4's rule for its ray differentials), so that N samples, each filtered over its share
+// of the pixel, do not blur the texture N times over; 1 for one sample.
+float antialiasing_footprint_scale(uint32_t samples);
 
 // Rasterizes every triangle of the scene seen through `camera` into a width x height
 // G-buffer. Watertight (top-left fill rule on fixed-point coordinates), z-buffered,

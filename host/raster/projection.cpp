@@ -1,5 +1,5 @@
+#include <algorithm>
 #include <cmath>
-
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/matrix.hpp>
 
@@ -38,6 +38,10 @@ PixelRays pixel_rays(const Camera& camera, uint32_t width, uint32_t height) {
     const double half_height = std::tan(0.5 * double(camera.yfov)), half_width = half_height * aspect;
     return {forward - half_width * right + half_height * up, (2 * half_width / width) * right,
             (-2 * half_height / height) * up, false, forward};
+}
+
+float antialiasing_footprint_scale(uint32_t samples) {
+    return samples <= 1 ? 1.0f : std::max(0.125f, float(1.0 / std::sqrt(double(samples))));
 }
 
 }  // namespace clshade

@@ -51,6 +51,7 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
     validate_target(width, height);
     validate_camera(camera);
     validate_subpixel_offset(options.subpixel_offset);
+    validate_footprint_scale(options.footprint_scale);
     validate_scene(scene);
     const unsigned threads = thread_count(options.threads);
 
@@ -214,6 +215,8 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
     GBuffer out;
     resolve(scene, camera.view, frame, visible, threads, out);
     out.rays = pixel_rays(camera, width, height);
+    out.rays.step_x *= double(options.footprint_scale);
+    out.rays.step_y *= double(options.footprint_scale);
     return out;
 }
 

@@ -47,6 +47,11 @@ void validate_camera(const Camera& camera) {
                                  "single precision's range (coordinates near 3.4e38)");
 }
 
+void validate_footprint_scale(float scale) {
+    if (!(scale >= 0.0f && scale <= 1.0f))  // NaN fails too
+        throw InputError("texture footprint scale " + std::to_string(scale) + " must be in [0, 1]");
+}
+
 void validate_subpixel_offset(glm::vec2 offset) {
     // Written as !(ok) so that NaN fails too; infinity fails the bound.
     for (int k = 0; k < 2; ++k)

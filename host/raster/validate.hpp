@@ -20,6 +20,8 @@ constexpr float kMaxSubpixelOffset = 8.0f;
 void validate_target(uint32_t width, uint32_t height);
 void validate_camera(const Camera& camera);
 void validate_subpixel_offset(glm::vec2 offset);
+// RasterOptions::footprint_scale: in [0, 1] (0: no footprints).
+void validate_footprint_scale(float scale);
 // Index ranges: vertex indices, one material per triangle, material indices.
 void validate_scene(const Scene& scene);
 

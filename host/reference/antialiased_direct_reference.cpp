@@ -31,6 +31,7 @@ ReferenceFrame reference_direct_antialiased(const Scene& scene, const Camera& ca
         RasterOptions options;
         options.threads = threads;
         options.subpixel_offset = offset;
+        options.footprint_scale = antialiasing_footprint_scale(uint32_t(offsets.size()));
         const GBuffer g = rasterize(scene, camera, width, height, options);
         const ReferenceFrame frame =
             reference_direct_lighting(scene, camera, g, settings, threads, occluders);

@@ -32,8 +32,9 @@ bool step_on_plane(dvec3 n, dvec3 s, dvec3 r, double depth, dvec3 f, bool orthog
     if (orthographic) {
         const double k = glm::dot(n, f);
         const dvec3 num = glm::cross(n, glm::cross(s, f));
-        // n, f unit: k (3 products, 2 sums) within 4u; the double cross product 8u |s|.
-        const double dk = 4 * u, dnum = 8 * u * ls;
+        // n, f unit: k (3 products, 2 sums) within 4u, n . s within 4u |s|; the kernel's
+        // s (n . f) - f (n . s) from those and its three roundings, within 12u |s|.
+        const double dk = 4 * u, dnum = 12 * u * ls;
         trusted = std::fabs(k) > dk;
         if (k == 0) return false;
         step = num / k;
@@ -49,9 +50,10 @@ bool step_on_plane(dvec3 n, dvec3 s, dvec3 r, double depth, dvec3 f, bool orthog
     const dvec3 num = glm::cross(n, glm::cross(s, r));
     const double q = depth / k;
     step = q * num;
-    // s x r within 3u |s| |r| (r's own error included), n x (s x r) within 6u |s| |r|;
-    // q = depth / k from the errors of both and its division.
-    const double dnum = 6 * u * ls * lr;
+    // The kernel's s (n . r) - r (n . s) (n x (s x r) expanded) from n . r and n . s and r's
+    // errors and its three roundings: within 14u |s| |r|, 16u for margin; q = depth / k from
+    // the errors of both and its division.
+    const double dnum = 16 * u * ls * lr;
     const double dq = ddepth / std::fabs(k) + std::fabs(depth) * dk / (k * k) + u * std::fabs(q);
     error = std::fabs(q) * dnum + glm::length(num) * dq + u * glm::length(step);
     return true;
@@ -94,9 +96,10 @@ TextureFootprint reference_footprint(const Scene& scene, const PixelRays& rays, 
         fp.db_error = glm::dvec4(infinity);
         return fp;
     }
-    // db1 = (d x e2) . m / m . m with the edges within u |e|, m within 4u |e1| |e2|: within
-    // (|e2| / |m|) err(d) + B1 (10u + 12u c), B1 = |d| |e2| / |m| >= |db1|, c = |e1| |e2| / |m|
-    // (the triangle's condition); likewise db2 with e1.
+    // db1 = d . (e2 x m) / m . m (the kernel's form) with the edges within u |e|, m within
+    // 4u |e1| |e2|, e2 x m within |e2| |m| (4u c + 2u): within (|e2| / |m|) err(d) + B1 (10u +
+    // 12u c), B1 = |d| |e2| / |m| >= |db1|, c = |e1| |e2| / |m| (the triangle's condition);
+    // likewise db2 with e1.
     const double c = le1 * le2 / lm;
     auto db_error = [&](dvec3 d, double err, double edge) {
         return edge / lm * err + glm::length(d) * edge / lm * (10 * u + 12 * u * c);
