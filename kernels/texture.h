@@ -229,8 +229,8 @@ inline int cls_texture_minifies(const ClsTextures* x, uint texture) {
 }
 
 /* The texel of texture use `texture` at barycentrics (b1, b2) of triangle `tri`: over
- * footprint fp, or at the finest level without one (fp 0). The coordinates and their changes
- * come from the same loads of the triangle's texture coordinates (cls_texcoord's arithmetic). */
+ * footprint fp, or at the finest level without one (fp 0) or where the footprint cannot
+ * change what it samples. */
 inline float4 cls_texel_at(const ClsTextures* x, uint texture, uint tri, float b1, float b2, const ClsFootprint* fp) {
     global const ClsTexture* t = &x->textures[texture];
     if (!fp || !cls_texture_minifies(x, texture))
