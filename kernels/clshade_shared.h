@@ -88,6 +88,12 @@ typedef struct ClsMaterial {
     cls_f32 base_r, base_g, base_b;
     cls_f32 metallic, roughness;
     cls_f32 f0_r, f0_g, f0_b;
+    /* normal_texture (texel t) tilts the shading normal N to the unit vector along
+     * T x + B y + N z, (x, y, z) = ((2 t.x - 1) s, (2 t.y - 1) s, 2 t.z - 1), s = normal_scale,
+     * with the interpolated vertex tangent T made perpendicular to N and B = w cross(N, T)
+     * (host/scene/scene.hpp, Scene::tangents; kernels/texture.h, cls_normal_mapped). */
+    cls_u32 normal_texture;
+    cls_f32 normal_scale;
 } ClsMaterial;
 
 /* The specular exponent glTF roughness r in [0, 1] maps to (host/scene/materials.cpp):
@@ -287,6 +293,8 @@ typedef struct ClsTraceParams {
     X(ClsMaterial, f0_r, 26)           \
     X(ClsMaterial, f0_g, 27)           \
     X(ClsMaterial, f0_b, 28)           \
+    X(ClsMaterial, normal_texture, 29) \
+    X(ClsMaterial, normal_scale, 30)   \
     X(ClsTexture, width, 0)            \
     X(ClsTexture, height, 1)           \
     X(ClsTexture, wrap_s, 2)           \
@@ -414,7 +422,7 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, forward_z, 31)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 29) S(ClsTexture, 17) S(ClsShadeParams, 22) \
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 31) S(ClsTexture, 17) S(ClsShadeParams, 22) \
     S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 18) \
     S(ClsTraceParams, 32)
 

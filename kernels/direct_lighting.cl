@@ -9,12 +9,14 @@
 #include "texture.h"
 
 /* The G-buffer's triangle and barycentrics and the scene's textures, for textured materials,
- * with the vertex positions for their footprints (bound unused without CLS_HAS_TEXTURES). */
+ * with the vertex positions for their footprints and the vertex tangents for normal textures
+ * (bound unused without CLS_HAS_TEXTURES). */
 #define CLS_TEXTURE_ARGS                                                                              \
     global const uint *restrict triangle, global const float *restrict b1, global const float *restrict b2, \
         global const uint *restrict triangles, global const float *restrict positions,                   \
         global const float *restrict texcoords,                                                          \
-        global const ClsTexture *restrict texture_list, global const float4 *restrict texels
+        global const ClsTexture *restrict texture_list, global const float4 *restrict texels,            \
+        global const float4 *restrict tangents
 
 #if CLS_HAS_TEXTURES
 /* Where the footprint of G-buffer sample P (geometric normal G) comes from: it and the pixel rays. */
@@ -112,13 +114,14 @@ kernel void shade_fragments(const ClsShadeParams params,
     const ClsOccluders occluders = {nodes, tris};
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
     ClsMaterial m = materials[material[i]];
+    float3 N = (float3)(nx[i], ny[i], nz[i]);
 #if CLS_HAS_TEXTURES
-    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels};
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
     const ClsFootprintSource fp = cls_fragment_footprint(&params, (float3)(px[i], py[i], pz[i]), (float3)(gx[i], gy[i], gz[i]));
-    cls_texture_material(&textures, &m, triangle[i], b1[i], b2[i], &fp);
+    cls_texture_material(&textures, &m, triangle[i], b1[i], b2[i], &fp, &N);
 #endif
-    const float3 colour = cls_shade_point((float3)(px[i], py[i], pz[i]), (float3)(nx[i], ny[i], nz[i]),
-                                          (float3)(gx[i], gy[i], gz[i]), eye, &m, lights, &params, &occluders);
+    const float3 colour = cls_shade_point((float3)(px[i], py[i], pz[i]), N, (float3)(gx[i], gy[i], gz[i]), eye, &m,
+                                          lights, &params, &occluders);
     image[pixel[i]] = (float4)(colour, 1.0f);
 }
 
@@ -175,22 +178,26 @@ kernel void shade_fragments8(const ClsShadeParams params,
     global const ClsMaterial* m[8];
     for (int k = 0; k < 8; ++k) m[k] = &materials[material[8 * i + k]];
 #if CLS_HAS_TEXTURES
-    /* Each lane's material textured as the scalar kernel textures it, then gathered. */
-    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels};
+    /* Each lane's material (and normal) textured as the scalar kernel textures it, then gathered. */
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
     ClsMaterial lane[8];
+    float lane_nx[8], lane_ny[8], lane_nz[8];
     for (int k = 0; k < 8; ++k) {
         const uint j = 8 * i + k;
         lane[k] = *m[k];
         const ClsFootprintSource fp =
             cls_fragment_footprint(&params, (float3)(px[j], py[j], pz[j]), (float3)(gx[j], gy[j], gz[j]));
-        cls_texture_material(&textures, &lane[k], triangle[j], b1[j], b2[j], &fp);
+        float3 n = (float3)(nx[j], ny[j], nz[j]);
+        cls_texture_material(&textures, &lane[k], triangle[j], b1[j], b2[j], &fp, &n);
+        lane_nx[k] = n.x, lane_ny[k] = n.y, lane_nz[k] = n.z;
     }
     const ClsMaterial8 m8 = cls8_private_materials(lane);
+    const ClsVec8 N = cls8(vload8(0, lane_nx), vload8(0, lane_ny), vload8(0, lane_nz));
 #else
     const ClsMaterial8 m8 = cls8_materials(m);
+    const ClsVec8 N = cls8(vload8(i, nx), vload8(i, ny), vload8(i, nz));
 #endif
     const ClsVec8 P = cls8(vload8(i, px), vload8(i, py), vload8(i, pz));
-    const ClsVec8 N = cls8(vload8(i, nx), vload8(i, ny), vload8(i, nz));
     const ClsVec8 G = cls8(vload8(i, gx), vload8(i, gy), vload8(i, gz));
     const ClsVec8 c =
         cls8_shade(P, N, G, (float3)(params.eye_x, params.eye_y, params.eye_z), &m8, lights, &params, tile_mask);

@@ -103,13 +103,17 @@ typedef struct ClsVertex {
     float b1, b2;
 } ClsVertex;
 
-/* The material of the surface at x: textured there when it has a texture. */
+/* The material of the surface at x: textured there when it has a texture, and x's shading
+ * normal tilted by its normal texture (once per vertex: every vertex of a path is made with
+ * its interpolated normal and meets this once). */
 inline ClsMaterial cls_vertex_material(global const ClsMaterial* materials, const ClsTextures* textures,
-                                       const ClsVertex* x)
+                                       ClsVertex* x)
 {
     ClsMaterial m = materials[x->material];
 #if CLS_HAS_TEXTURES
-    cls_texture_material(textures, &m, x->triangle, x->b1, x->b2, 0); /* the finest levels: the pixel's samples average the footprint */
+    cls_texture_material(textures, &m, x->triangle, x->b1, x->b2, 0, 0); /* the finest levels: the pixel's samples average the footprint */
+    if (m.normal_texture != CLS_NO_TEXTURE)
+        x->N = cls_normal_mapped(textures, &m, x->triangle, x->b1, x->b2, 0, x->N, x->Ng);
 #endif
     return m;
 }

@@ -113,13 +113,15 @@ kernel void path_trace(const ClsTraceParams params,
                        global const uint* restrict triangle, global const float* restrict b1,
                        global const float* restrict b2, global const float* restrict texcoords,
                        global const ClsTexture* restrict texture_list, global const float4* restrict texels,
+                       /* the vertex positions and tangents, for normal textures */
+                       global const float* restrict positions, global const float4* restrict tangents,
                        global float4* restrict sum, global float4* restrict sum_compensation,
                        global float4* restrict squares, global float4* restrict squares_compensation)
 {
     const uint work = get_global_id(0);
     if (work >= params.count) return;
     const uint i = live[work];
-    const ClsTextures textures = {triangles, 0, texcoords, texture_list, texels};
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
 #if !CLS_CAMERA_RAYS
     float3 V, first_emission;
     const ClsVertex first = cls_gbuffer_vertex(&params, i, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1,

@@ -105,7 +105,8 @@ kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, 
                             global const float* restrict b2, global const float* restrict filter,
                             global const ClsMaterial* restrict materials, global const uint* restrict triangles,
                             global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
-                            global const float4* restrict texels,
+                            global const float4* restrict texels, global const float* restrict positions,
+                            global const float4* restrict tangents,
                             global float4* restrict path_P, global float4* restrict path_N,
                             global float4* restrict path_Ng, global float4* restrict path_V,
                             global float4* restrict path_beta, global float4* restrict path_L,
@@ -134,7 +135,7 @@ kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, 
         }
         path_ids[w] = (uint4)(0u, 0u, 0u, queued ? CLS_WF_CAMERA_RAY : CLS_WF_UNSEEN);
 #else
-        const ClsTextures textures = {triangles, 0, texcoords, texture_list, texels};
+        const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
         float3 V, Le;
         const ClsVertex x = cls_gbuffer_vertex(&params, i, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1,
                                                b2, materials, &textures, &V, &Le);
@@ -271,6 +272,7 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
                             global const float* restrict normals, global const uint* restrict triangles,
                             global const uint* restrict triangle_material, global const float* restrict texcoords,
                             global const ClsTexture* restrict texture_list, global const float4* restrict texels,
+                            global const float* restrict positions, global const float4* restrict tangents,
                             global float4* restrict path_P, global float4* restrict path_N,
                             global float4* restrict path_Ng, global float4* restrict path_V,
                             global float4* restrict path_beta, global float4* restrict path_L,
@@ -286,7 +288,7 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
     uint w = 0u, joins = 0u;
     if (q < count) {
         w = queue[q];
-        const ClsTextures textures = {triangles, 0, texcoords, texture_list, texels};
+        const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
         const ClsWavefrontState s = {path_P, path_N, path_Ng, path_V, path_beta, path_L, path_Le, path_ids,
                                      ray_origin, ray_dir, ray_hit, shadow_ray, shadow_scale, shadow_value};
         joins = cls_wf_shade(&params, w, pixel[live[wave_first + w]], sample, &s, materials, lights, emitters,

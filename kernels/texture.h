@@ -3,9 +3,12 @@
  * triangle's vertices, its footprint and level of detail (the direct pass's), the texels
  * there (nearest or bilinear on one level, each of the four wrapped on its own, and between
  * mip levels nearest or blended) of the material's base colour, metallic-roughness, emissive
- * and occlusion textures, and the material they make. Compiled in with CLS_HAS_TEXTURES only. */
+ * and occlusion textures, and the material they make; the normal texture's tilted shading
+ * normal. Compiled in with CLS_HAS_TEXTURES only. */
 #ifndef CLSHADE_TEXTURE_H
 #define CLSHADE_TEXTURE_H
+
+#include "lighting.h" /* cls_normalize */
 
 /* The texel column (or row) index i lands on in a texture `size` wide. */
 inline uint cls_wrap_texel(int i, uint size, uint wrap) {
@@ -183,10 +186,11 @@ inline void cls_apply_base_texel(ClsMaterial* m, float4 t) {
 /* The scene's textures, as the direct pass and the path tracer bind them. */
 typedef struct ClsTextures {
     global const uint* triangles;  /* 3 vertex ids per triangle */
-    global const float* positions; /* 3 per vertex, for footprints (the direct pass's; 0 in the path tracer's) */
+    global const float* positions; /* 3 per vertex: footprints (the direct pass) and normal textures' sides */
     global const float* texcoords; /* 2 per vertex: TEXCOORD_0, then TEXCOORD_1 (ClsTexture.texcoord_first) */
     global const ClsTexture* textures;
     global const float4* texels;
+    global const float4* tangents; /* 1 per vertex (Scene::tangents), for normal textures */
 } ClsTextures;
 
 /* glTF roughness r to the specular exponent (CLS_MIN_DERIVED_NS's rule, in float). */
@@ -245,19 +249,48 @@ typedef struct ClsFootprintSource {
     float3 P, G, eye, step_x, step_y, forward;
 } ClsFootprintSource;
 
+/* The shading normal m's normal texture makes of fragment normal N at barycentrics (b1, b2)
+ * of triangle `tri` (ClsMaterial's normal_texture rule), seen from the side of the G-buffer's
+ * geometric normal G: on a triangle seen from behind (G against the winding), N is the back
+ * side's normal, and the frame is built on the front side's (-N) and the result reversed, as
+ * the glTF sample viewer does. N itself where the frame degenerates (a zero normal, a tangent
+ * along N, a tilted normal of length 0). */
+inline float3 cls_normal_mapped(const ClsTextures* x, const ClsMaterial* m, uint tri, float b1, float b2,
+                                const ClsFootprint* fp, float3 N, float3 G) {
+    const float4 texel = cls_texel_at(x, m->normal_texture, tri, b1, b2, fp);
+    const float s = m->normal_scale;
+    const float3 t = (float3)((2.0f * texel.x - 1.0f) * s, (2.0f * texel.y - 1.0f) * s, 2.0f * texel.z - 1.0f);
+    const uint3 v = vload3(tri, x->triangles);
+    const float3 p0 = vload3(v.x, x->positions);
+    const float3 winding = cross(vload3(v.y, x->positions) - p0, vload3(v.z, x->positions) - p0);
+    const float side = dot(winding, G) < 0.0f ? -1.0f : 1.0f;
+    float3 n, tangent, tilted;
+    float length;
+    if (!cls_normalize(side * N, &n, &length)) return N;
+    const float w0 = 1.0f - b1 - b2;
+    const float4 T = w0 * x->tangents[v.x] + b1 * x->tangents[v.y] + b2 * x->tangents[v.z];
+    if (!cls_normalize(T.xyz - n * dot(n, T.xyz), &tangent, &length)) return N;
+    const float3 bitangent = (T.w < 0.0f ? -1.0f : 1.0f) * cross(n, tangent);
+    if (!cls_normalize(tangent * t.x + bitangent * t.y + n * t.z, &tilted, &length)) return N;
+    return side * tilted;
+}
+
 /* *m textured at barycentrics (b1, b2) of triangle `tri`, by each texture it has: over the
  * footprint `source` gives (computed only when one of them minifies), or without one (0) at
- * their finest levels. */
+ * their finest levels. With N (the fragment's shading normal) and `source` given, a normal
+ * texture tilts *N (cls_normal_mapped); without them it is not sampled. */
 inline void cls_texture_material(const ClsTextures* x, ClsMaterial* m, uint tri, float b1, float b2,
-                                 const ClsFootprintSource* source) {
+                                 const ClsFootprintSource* source, float3* N) {
+    const int normal_mapped = N && source && m->normal_texture != CLS_NO_TEXTURE;
     if (m->base_texture == CLS_NO_TEXTURE && m->emissive_texture == CLS_NO_TEXTURE &&
-        m->occlusion_texture == CLS_NO_TEXTURE && m->metallic_roughness_texture == CLS_NO_TEXTURE)
+        m->occlusion_texture == CLS_NO_TEXTURE && m->metallic_roughness_texture == CLS_NO_TEXTURE && !normal_mapped)
         return;
     ClsFootprint footprint;
     const ClsFootprint* fp = 0;
     if (source && (cls_texture_minifies(x, m->base_texture) || cls_texture_minifies(x, m->emissive_texture) ||
                    cls_texture_minifies(x, m->occlusion_texture) ||
-                   cls_texture_minifies(x, m->metallic_roughness_texture))) {
+                   cls_texture_minifies(x, m->metallic_roughness_texture) ||
+                   (normal_mapped && cls_texture_minifies(x, m->normal_texture)))) {
         footprint = cls_barycentric_footprint(source->P, source->G, source->eye, source->step_x, source->step_y,
                                               source->forward, x->positions, x->triangles, tri);
         fp = &footprint;
@@ -273,6 +306,7 @@ inline void cls_texture_material(const ClsTextures* x, ClsMaterial* m, uint tri,
         cls_apply_emissive_texel(m, cls_texel_at(x, m->emissive_texture, tri, b1, b2, fp));
     if (m->occlusion_texture != CLS_NO_TEXTURE)
         cls_apply_occlusion(m, cls_texel_at(x, m->occlusion_texture, tri, b1, b2, fp).x);
+    if (normal_mapped) *N = cls_normal_mapped(x, m, tri, b1, b2, fp, *N, source->G);
 }
 
 /* The emitted radiance `le` of an emitter's point at barycentrics (b1, b2) of triangle `tri`

@@ -32,13 +32,15 @@ class GltfBuilder:
         return len(self.doc["accessors"]) - 1
 
     def material(self, name, base_colour, extras=None, double_sided=False, texture=None, metallic=0.0,
-                 roughness=0.5, metallic_roughness_texture=None):
+                 roughness=0.5, metallic_roughness_texture=None, normal_texture=None, normal_scale=1.0):
         m = {"name": name, "pbrMetallicRoughness": {"baseColorFactor": list(base_colour) + [1.0],
                                                     "metallicFactor": metallic, "roughnessFactor": roughness}}
         if texture is not None:
             m["pbrMetallicRoughness"]["baseColorTexture"] = {"index": texture}
         if metallic_roughness_texture is not None:
             m["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {"index": metallic_roughness_texture}
+        if normal_texture is not None:
+            m["normalTexture"] = {"index": normal_texture, "scale": normal_scale}
         if extras:
             m["extras"] = extras
         if double_sided:

@@ -28,6 +28,15 @@ $clshade render "$tmp/flat.gltf" -o "$tmp/flat.png" --width 480 --height 270
 $clshade render "$tmp/mip.gltf" -o "$tmp/mip.png" --width 480 --height 270
 oiiotool "$tmp/flat.png" "$tmp/mip.png" --mosaic 2x1 -o $img/minification.png
 
+# Normal textures (scripts/make_normal_map_scene.py): a wall and a sphere without and with a
+# normal map of studs, lit from the upper left (each stud bright on that side), the direct
+# pass in the physical normalisation; then the path tracer on the studs (the sphere's shadow).
+python3 scripts/make_normal_map_scene.py "$tmp"
+$clshade render "$tmp/plain.gltf" --normalization physical -o "$tmp/plain.png" --width 480 --height 270
+$clshade render "$tmp/studs.gltf" --normalization physical -o "$tmp/studs.png" --width 480 --height 270
+$clshade render "$tmp/studs.gltf" --method path --spp 64 -o "$tmp/studs_path.png" --width 480 --height 270
+oiiotool "$tmp/plain.png" "$tmp/studs.png" "$tmp/studs_path.png" --mosaic 3x1 -o $img/normal_textures.png
+
 # The three models of the source text on the default scene.
 for model in lambert phong blinn-phong; do
   $clshade render --model $model -o "$tmp/$model.png" --width 480 --height 270

@@ -338,12 +338,12 @@ TEST(Cli, SceneWithoutLightsGetsADefaultLightAndAWarning) {
     EXPECT_EQ(mean_red("--default-light none"), 0.0);
 }
 
-// A quad in front of the automatic camera with a 2 x 2 texture, red | green over blue | white,
-// sampled NEAREST: the direct pass and the path tracer show the four colours in the four
-// quarters; per-vertex shading says it does not sample textures.
-TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
-    test::TempDir dir;
-    const std::vector<uint8_t> texels = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+// A quad in front of the automatic camera with a 2 x 2 RGBA texture (`texels`, row by row from
+// the top), sampled NEAREST, on material 0 = `material` with baseColorTexture 0 and metallic 0
+// added; the file's path in `dir`.
+std::filesystem::path textured_quad(const test::TempDir& dir, const std::vector<uint8_t>& texels,
+                                    nlohmann::json material = nlohmann::json::object()) {
+    material["pbrMetallicRoughness"] = {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.0}};
     const std::string png = test::png_bytes(2, 2, texels);
     std::string bin;
     const float positions[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
@@ -352,20 +352,28 @@ TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
     bin.append(reinterpret_cast<const char*>(positions), sizeof positions);
     bin.append(reinterpret_cast<const char*>(uvs), sizeof uvs);
     bin.append(reinterpret_cast<const char*>(indices), sizeof indices);
-    const nlohmann::json doc = {
+    nlohmann::json doc = {
         {"asset", {{"version", "2.0"}}},
-        {"buffers", {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + test::base64(bin)}}}},
+        {"buffers",
+         {{{"byteLength", bin.size()},
+           {"uri", "data:application/octet-stream;base64," + test::base64(bin)}}}},
         {"bufferViews",
          {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", sizeof positions}},
           {{"buffer", 0}, {"byteOffset", sizeof positions}, {"byteLength", sizeof uvs}},
           {{"buffer", 0}, {"byteOffset", sizeof positions + sizeof uvs}, {"byteLength", sizeof indices}}}},
         {"accessors",
-         {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {-1, -1, 0}},
+         {{{"bufferView", 0},
+           {"componentType", 5126},
+           {"count", 4},
+           {"type", "VEC3"},
+           {"min", {-1, -1, 0}},
            {"max", {1, 1, 0}}},
           {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
           {{"bufferView", 2}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
-        {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"material", 0}}}}}}},
-        {"materials", {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.0}}}}}},
+        {"meshes",
+         {{{"primitives",
+            {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"material", 0}}}}}}},
+        {"materials", {material}},
         {"textures", {{{"source", 0}, {"sampler", 0}}}},
         {"samplers", {{{"magFilter", 9728}}}},
         {"images", {{{"uri", "data:image/png;base64," + test::base64(png)}}}},
@@ -373,7 +381,15 @@ TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
         {"scenes", {{{"nodes", {0}}}}},
         {"scene", 0},
     };
-    const auto scene = dir.write("textured.gltf", doc.dump());
+    return dir.write("textured.gltf", doc.dump());
+}
+
+// The quad with red | green over blue | white: the direct pass and the path tracer show the four
+// colours in the four quarters; per-vertex shading says it does not sample textures.
+TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
+    test::TempDir dir;
+    const auto scene =
+        textured_quad(dir, {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255});
     auto r = run_clshade("render " + quoted(scene) + " --width 64 --height 64 --model lambert --ambient 1 "
                          "--default-light none -o " + quoted(dir / "out.exr"));
     ASSERT_EQ(r.status, 0) << r.output;
@@ -409,6 +425,34 @@ TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
                     quoted(dir / "vertex.exr"));
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("per-vertex shading does not sample textures"), std::string::npos) << r.output;
+}
+
+// alphaMode MASK on the quad: the green quarter's texels have alpha 0 and are cut out of the
+// G-buffer (the background shows there); the others (alpha 1) stay. No warning for the direct
+// pass without shadows; with --shadows the CLI says shadow rays still meet the quad whole.
+TEST(Cli, MaskTextureAlphaCutsFragmentsOut) {
+    test::TempDir dir;
+    const auto scene = textured_quad(dir, {255, 0, 0, 255, 0, 255, 0, 0, 0, 0, 255, 255, 255, 255, 255, 255},
+                                     {{"alphaMode", "MASK"}});
+    auto r = run_clshade("render " + quoted(scene) +
+                         " --width 64 --height 64 --model lambert --ambient 1 "
+                         "--default-light none --background 0.25,0.5,0.75 -o " +
+                         quoted(dir / "out.exr"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("alpha"), std::string::npos) << r.output;
+    const Image image = read_image(dir / "out.exr");
+    auto pixel = [&](double fx, double fy) {
+        const size_t at = (size_t(fy * 64) * 64 + size_t(fx * 64)) * 4;
+        return glm::vec3(image.rgba[at], image.rgba[at + 1], image.rgba[at + 2]);
+    };
+    EXPECT_EQ(pixel(0.4, 0.4), glm::vec3(1, 0, 0));
+    EXPECT_EQ(pixel(0.6, 0.4), glm::vec3(0.25f, 0.5f, 0.75f));  // cut out: the background
+    EXPECT_EQ(pixel(0.4, 0.6), glm::vec3(0, 0, 1));
+    EXPECT_EQ(pixel(0.6, 0.6), glm::vec3(1, 1, 1));
+    r = run_clshade("render " + quoted(scene) + " --width 16 --height 16 --shadows -o " +
+                    quoted(dir / "s.exr"));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("shadow rays still meet those triangles whole"), std::string::npos) << r.output;
 }
 
 // Parts of a frame's samples (render --sample-range) merge into the frame one process

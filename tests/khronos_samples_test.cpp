@@ -48,9 +48,9 @@ const std::map<std::string, size_t> kMustLoad = {
     {"BoxTexcoords-glTF/boxTexcoords.gltf", 2},
     {"cameras/Cameras.gltf", 0},
     {"textureTransform/TextureTransformTest.gltf", 5},
-    // Base colour (PNG), metallic-roughness and the labels' emissive texture; its normal maps
-    // (one a JPEG) are not sampled, so not decoded.
-    {"ClearCoat-glTF/ClearCoatTest.gltf", 3},
+    // Base colour (PNG), metallic-roughness and the labels' emissive texture, and the six
+    // glTF textures its normal maps use (one image a JPEG; each texture decoded once).
+    {"ClearCoat-glTF/ClearCoatTest.gltf", 9},
 };
 
 // Files that must be refused, and a phrase the refusal must contain.

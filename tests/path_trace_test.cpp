@@ -40,8 +40,9 @@ class PathTrace : public testing::TestWithParam<Param> {};
 // the viewer in the same direction from every point).
 enum class Projection { Perspective, Orthographic };
 void PrintTo(Projection v, std::ostream* out) { *out << (v == Projection::Perspective ? "perspective" : "orthographic"); }
-// The scene's materials as they are, or textured (test::add_random_textures, and the lamp
-// panel's emission through a texture, so that light sampling meets it).
+// The scene's materials as they are, or textured (test::add_random_textures and
+// add_random_normal_textures, and the lamp panel's emission through a texture, so that light
+// sampling meets it).
 enum class Texturing { None, Textured };
 void PrintTo(Texturing v, std::ostream* out) { *out << (v == Texturing::None ? "untextured" : "textured"); }
 using ExactParam =
@@ -58,6 +59,7 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
     // pass's test bounds pixel by pixel instead: texture_shading_test.cpp).
     if (texturing == Texturing::Textured) {
         test::add_random_textures(scene, 23, 0.1f);
+        test::add_random_normal_textures(scene, 31);
         scene.materials.back().emissive_texture.index = 3;
     }
     if (projection == Projection::Orthographic) {
@@ -111,6 +113,25 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
     std::printf("    %zu of %zu pixels diverge (%zu lit, %zu partly covered)\n", divergent, pixels.size(), lit, partial);
     EXPECT_GT(lit, pixels.size() / 2);
     EXPECT_LE(double(divergent), divergent_pixel_fraction * double(pixels.size()));
+    if (texturing == Texturing::Textured) {
+        // The normal textures mattered: without them the reference moves many more pixels
+        // past the tolerance than kernel and reference differ by.
+        Scene untilted = scene;
+        for (Material& m : untilted.materials) m.normal_texture.index = -1;
+        const ReferencePathFrame flat =
+            reference_path_trace(untilted, trace, scene.camera, g, settings, 0, 4);
+        size_t moved = 0;
+        for (uint32_t p : pixels)
+            for (int c = 0; c < 3; ++c) {
+                const double r = reference.mean.rgba[p * 4 + c], f = flat.mean.rgba[p * 4 + c];
+                if (std::fabs(r - f) >
+                    sample_exact_tolerance * std::max(r, dark_pixel_fraction * frame_max)) {
+                    ++moved;
+                    break;
+                }
+            }
+        EXPECT_GT(moved, 4 * divergent_pixel_fraction * double(pixels.size()));
+    }
     if (settings.filter) {
         EXPECT_GT(partial, 0u);  // the frame has edges: some pixels must be partly covered
     } else {

@@ -21,7 +21,7 @@ struct WavefrontCase {
     unsigned lights = 3;        // random punctual lights of every kind
     bool emitters = true;       // the scene's emissive panel (an area light)
     bool camera_rays = false;   // a pixel filter: first hits found by camera rays
-    bool textured = false;      // test::add_random_textures, the lamp's emission through a texture
+    bool textured = false;      // test::add_random_(normal_)textures, the lamp's emission through a texture
     bool orthographic = false;  // an orthographic camera in the scene's place
     LightingModel model = LightingModel::BlinnPhong;
     uint32_t bounces = 4;
@@ -78,6 +78,7 @@ TEST_P(Wavefront, GivesTheMegakernelsSamplesBitForBit) {
         for (Material& m : scene.materials) m.emission = glm::vec3(0.0f);  // the panel and the glowing sphere
     if (c.textured) {
         test::add_random_textures(scene, 23, 0.1f);
+        test::add_random_normal_textures(scene, 31);
         scene.materials.back().emissive_texture.index = 3;
     }
     if (c.orthographic) {

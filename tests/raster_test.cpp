@@ -676,6 +676,58 @@ TEST(Raster, DepthTestKeepsTheNearerTriangle) {
     }
 }
 
+// alphaMode MASK with a base colour texture: a quad at z = -1 (x, y in [-0.3, 0.3], u along
+// x) in front of a wall at z = -2, its texture four texels wide with alphas 0, 1, 0.6 and 0.7
+// (nearest), its baseColorFactor alpha 0.8 and cutoff 0.5: the fragments of quarters 0 and 2
+// (0.8 x 0.6 = 0.48) are cut out and show the wall; quarters 1 and 3 (0.8, 0.56) stay. Each
+// pixel's expected quarter comes from where its ray meets the quad's plane.
+TEST(Raster, TextureAlphaCutsOutMaskFragments) {
+    Scene s;
+    s.materials = {phong_material({0.5f, 0.5f, 0.5f}, {0, 0, 0}, 1.0f),
+                   phong_material({0.9f, 0.2f, 0.1f}, {0, 0, 0}, 1.0f)};
+    append_grid(s, {-4, -4, -2}, {8, 0, 0}, {0, 8, 0}, 1, 0);
+    append_grid(s, {-0.3f, -0.3f, -1}, {0.6f, 0, 0}, {0, 0.6f, 0}, 3, 1);
+    for (const glm::vec3& p : s.positions) s.texcoords.push_back({(p.x + 0.3f) / 0.6f, 0.5f});
+    Texture t;
+    t.width = 4;
+    t.height = 1;
+    const float alphas[4] = {0.0f, 1.0f, 0.6f, 0.7f};
+    for (float a : alphas) t.texels.push_back({1, 1, 1, a});
+    t.filter = t.min_filter = TextureFilter::Nearest;
+    t.mip_filter = MipFilter::None;
+    s.textures = {t};
+    s.materials[1].base_color_texture.index = 0;
+    s.materials[1].alpha_cutoff = 0.5f;
+    s.materials[1].base_alpha = 0.8f;
+    const uint32_t size = 64;
+    Camera camera = look_at({0, 0, 0}, {0, 0, -1}, {0, 1, 0});
+    camera.yfov = 0.8f;
+    const GBuffer g = rasterize(s, camera, size, size);
+    ASSERT_EQ(g.covered(), size_t(size) * size);  // the wall behind covers every pixel
+    const double half = std::tan(0.4);            // the view's half-extent at depth 1
+    size_t kept = 0, cut = 0;
+    for (size_t i = 0; i < g.covered(); ++i) {
+        const uint32_t x = g.pixel[i] % size, y = g.pixel[i] / size;
+        const double wx = ((x + 0.5) / (size / 2.0) - 1.0) * half,
+                     wy = (1.0 - (y + 0.5) / (size / 2.0)) * half;
+        if (std::fabs(wx) > 0.29 || std::fabs(wy) > 0.29) continue;  // near or outside the quad's edge
+        const double u = (wx + 0.3) / 0.6, quarter = 4.0 * u;
+        if (std::fabs(quarter - std::round(quarter)) < 0.05) continue;  // near a texel edge
+        const bool keeps = 0.8 * alphas[int(quarter)] >= 0.5;
+        EXPECT_EQ(s.triangle_material[g.triangle[i]], keeps ? 1u : 0u)
+            << "pixel " << x << ", " << y << " u " << u;
+        (keeps ? kept : cut)++;
+    }
+    EXPECT_GT(kept, 200u);
+    EXPECT_GT(cut, 200u);
+    // Without the test (OPAQUE) the whole quad is in front.
+    s.materials[1].alpha_cutoff = -1.0f;
+    const GBuffer opaque = rasterize(s, camera, size, size);
+    size_t front = 0;
+    for (size_t i = 0; i < opaque.covered(); ++i) front += s.triangle_material[opaque.triangle[i]] == 1;
+    EXPECT_GT(front, kept + cut);
+}
+
 TEST(Raster, DepthTieGoesToTheSmallerTriangleId) {
     // The same triangle twice (different materials, to tell them apart).
     Scene scene =

@@ -641,7 +641,7 @@ TEST(SceneLoader, ExtrasOverrideMaterial) {
     expect_near(s2.materials[0].ks, glm::vec3(1.0f));
 }
 
-// alphaMode with only baseColorFactor's alpha (textures are not sampled): a MASK (or BLEND,
+// alphaMode with only baseColorFactor's alpha (no texture): a MASK (or BLEND,
 // taken as MASK at 0.5) material below its cutoff is cut out wholly, so its triangles are left
 // out of the scene (raster, shadow and path rays alike), with a warning; OPAQUE ignores alpha.
 TEST(SceneLoader, AlphaMaskCutsOutMaterialsBelowTheirCutoff) {
@@ -695,7 +695,9 @@ TEST(SceneLoader, AlphaModeErrorsAndATexturedMaskAreReported) {
         expect_error_text(g.gltf(), "all 1 are cut out by their materials' alphaMode");
     }
     {
-        // A texture's alpha is not sampled: said so; the factor's alpha (0.8) keeps it.
+        // A MASK texture that cannot be used (the triangle has no TEXCOORD_0, and its image is
+        // missing): the warning names it, the factor's alpha (0.8) keeps the material, and no
+        // fragment is alpha-tested.
         Gltf g;
         json m = mask({{"alphaMode", "MASK"}});
         m["pbrMetallicRoughness"] = {{"baseColorFactor", {1.0, 1.0, 1.0, 0.8}}, {"baseColorTexture", {{"index", 0}}}};
@@ -706,8 +708,11 @@ TEST(SceneLoader, AlphaModeErrorsAndATexturedMaskAreReported) {
         TempDir dir;
         const Scene s = load_text(dir, g.gltf());
         EXPECT_EQ(s.triangles.size(), 1u);
+        EXPECT_FALSE(s.materials[0].alpha_tested());
         bool warned = false;
-        for (const std::string& w : s.warnings) warned = warned || w.find("baseColorTexture is not sampled") != std::string::npos;
+        for (const std::string& w : s.warnings)
+            warned = warned ||
+                     w.find("baseColorTexture with TEXCOORD_0, which no primitive has") != std::string::npos;
         EXPECT_TRUE(warned) << ::testing::PrintToString(s.warnings);
     }
     for (const auto& [extra, needle] : {std::pair{json{{"alphaMode", "GLASS"}}, "alphaMode 'GLASS' is none of"},

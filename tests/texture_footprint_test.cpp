@@ -18,6 +18,11 @@ constexpr double kLodTolerance = 1e-6;
 // The closed form against a direct intersection: the same geometry by two routes in double,
 // from float-rounded steps in the closed form: relative 1e-6 of the barycentric changes.
 constexpr double kRelativeTolerance = 1e-6;
+// The most the reference's bound on the kernel's level-of-detail error may be for a
+// well-conditioned footprint (a plane facing the camera): its counted roundings come to about
+// 5e-6 there; a bound 20x larger would mean it had grown with an ill-conditioning the case does
+// not have (and would no longer tell a level from its neighbour's blend weight to 1e-4).
+constexpr double kWellConditionedLodError = 1e-4;
 
 // One triangle p0 p1 p2 with texture coordinates t0 t1 t2 and a 256 x 128 texture.
 Scene one_triangle(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec2 t0, glm::vec2 t1, glm::vec2 t2) {
@@ -62,7 +67,7 @@ TEST(TextureFootprint, PlaneFacingTheCameraByHand) {
     const TextureLod lod = reference_texture_lod(s, s.materials[0].base_color_texture, 0, fp);
     EXPECT_NEAR(lod.lambda, std::log2(2.56), kLodTolerance);
     EXPECT_GT(lod.error, 0.0);
-    EXPECT_LT(lod.error, 1e-4);  // a well-conditioned footprint: the kernel's level is near
+    EXPECT_LT(lod.error, kWellConditionedLodError);  // a well-conditioned footprint: the kernel's level is near
     // Orthographic, ymag 2: a pixel step is 4 / 100 world units at any depth, the same lambda.
     const TextureFootprint ortho =
         reference_footprint(s, pixel_rays(straight_camera(true), 100, 100), glm::dvec3(0.0), 0, P, G);

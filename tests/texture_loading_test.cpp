@@ -39,7 +39,8 @@ double srgb_decoded(int code) {  // IEC 61966-2-1, by hand
 // data: URI, a bufferView or a file), `sampler` samplers[0] if not null. Binary data goes into
 // the buffer; `image_bytes` for a bufferView image are appended to it.
 std::string textured_scene(json material, json image, json sampler = nullptr,
-                           const std::string& image_bytes = "", bool second_set = false) {
+                           const std::string& image_bytes = "", bool second_set = false,
+                           const std::vector<float>& tangents = {}) {
     std::string bin;
     const float positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     const float uvs[] = {0, 0, 1, 0, 0, 1};
@@ -67,6 +68,15 @@ std::string textured_scene(json material, json image, json sampler = nullptr,
         accessors.push_back(
             {{"bufferView", views.size() - 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
         attributes["TEXCOORD_1"] = accessors.size() - 1;
+    }
+    if (!tangents.empty()) {  // 4 floats per vertex, or another count to make a wrong type
+        views.push_back({{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", tangents.size() * 4}});
+        bin.append(reinterpret_cast<const char*>(tangents.data()), tangents.size() * 4);
+        accessors.push_back({{"bufferView", views.size() - 1},
+                             {"componentType", 5126},
+                             {"count", 3},
+                             {"type", tangents.size() == 12 ? "VEC4" : "VEC3"}});
+        attributes["TANGENT"] = accessors.size() - 1;
     }
     json doc = {
         {"asset", {{"version", "2.0"}}},
@@ -435,16 +445,88 @@ TEST(TextureLoading, SecondCoordinateSetAndTextureTransform) {
         InputError);
 }
 
-// A normal map is not sampled yet: the material says so once, and its image is not decoded.
-TEST(TextureLoading, NormalTextureIsNamedAsNotSampled) {
+// A normal texture is decoded linearly (glTF stores normals so) with its scale; without a
+// TANGENT attribute the tangents are generated: for the triangle (0,0,0), (1,0,0), (0,1,0)
+// with coordinates (0,0), (1,0), (0,1), dP/du = +x, and v runs along +y, so the bitangent
+// w cross(+z, +x) = w (+y) must point along -v: w = -1.
+TEST(TextureLoading, NormalTextureDecodedLinearlyWithGeneratedTangents) {
     test::TempDir dir;
     json material = textured_material();
     material["normalTexture"] = {{"index", 0}, {"scale", 0.5}};
     const Scene s =
         load_scene(dir.write("t.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
-    ASSERT_EQ(s.warnings.size(), 1u) << ::testing::PrintToString(s.warnings);
-    EXPECT_NE(s.warnings[0].find("normalTexture is not sampled yet"), std::string::npos) << s.warnings[0];
-    EXPECT_EQ(s.textures.size(), 1u);  // the base colour texture alone
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    const Material& m = s.materials[0];
+    ASSERT_GE(m.normal_texture.index, 0);
+    EXPECT_EQ(m.normal_scale, 0.5f);
+    ASSERT_EQ(s.textures.size(), 2u);  // the same image as sRGB colour and as linear normals
+    const Texture& normals = s.textures[size_t(m.normal_texture.index)];
+    EXPECT_NEAR(normals.texels[0].y, 128.0 / 255.0, kDecodeTolerance);
+    EXPECT_NEAR(normals.texels[1].z, 1.0 / 255.0, kDecodeTolerance);
+    ASSERT_EQ(s.tangents.size(), 3u);
+    for (const glm::vec4& t : s.tangents) EXPECT_EQ(t, glm::vec4(1, 0, 0, -1));
+}
+
+// A TANGENT attribute is kept: its direction through the node's linear part, w reversed by a
+// mirroring node (the bitangent w cross(N, T) stays the mirror image of the file's).
+TEST(TextureLoading, TangentAttributeTransformedByTheNode) {
+    test::TempDir dir;
+    json material = textured_material();
+    material["normalTexture"] = {{"index", 0}};
+    const std::vector<float> tangents = {0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1};
+    json doc = json::parse(
+        textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)), nullptr, "", false, tangents));
+    doc["nodes"][0]["rotation"] = {0, 0, std::sqrt(0.5), std::sqrt(0.5)};  // 90 degrees about +z
+    const Scene turned = load_scene(dir.write("turned.gltf", doc.dump()));
+    ASSERT_EQ(turned.tangents.size(), 3u);
+    for (const glm::vec4& t : turned.tangents) {
+        EXPECT_NEAR(t.x, -1.0f, 1e-6f);  // +y turned to -x (a float rotation's rounding)
+        EXPECT_NEAR(t.y, 0.0f, 1e-6f);
+        EXPECT_EQ(t.w, 1.0f);
+    }
+    doc["nodes"][0].erase("rotation");
+    doc["nodes"][0]["scale"] = {-2, 1, 1};
+    const Scene mirrored = load_scene(dir.write("mirrored.gltf", doc.dump()));
+    for (const glm::vec4& t : mirrored.tangents) EXPECT_EQ(t, glm::vec4(0, 1, 0, -1));
+}
+
+TEST(TextureLoading, TangentOfTheWrongTypeIsAnError) {
+    test::TempDir dir;
+    json material = textured_material();
+    material["normalTexture"] = {{"index", 0}};
+    const std::vector<float> vec3_tangents = {1, 0, 0, 1, 0, 0, 1, 0, 0};
+    const auto path = dir.write("t.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)),
+                                                         nullptr, "", false, vec3_tangents));
+    try {
+        load_scene(path);
+        FAIL() << "a VEC3 TANGENT was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("TANGENT must be float VEC4"), std::string::npos) << e.what();
+    }
+}
+
+// alphaMode MASK with a base colour texture keeps its cutoff and factor alpha for the
+// rasteriser's per-fragment test (no warning now that texture alpha is sampled); OPAQUE has
+// no test; BLEND is MASK at 0.5, with its warning.
+TEST(TextureLoading, MaskWithATextureTestsTheTexturesAlpha) {
+    test::TempDir dir;
+    auto load = [&](json extra) {
+        json material = textured_material({{"baseColorFactor", {1.0, 1.0, 1.0, 0.9}}});
+        material.update(extra);
+        return load_scene(
+            dir.write("t.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
+    };
+    const Scene mask = load({{"alphaMode", "MASK"}, {"alphaCutoff", 0.3}});
+    EXPECT_TRUE(mask.warnings.empty()) << ::testing::PrintToString(mask.warnings);
+    EXPECT_TRUE(mask.materials[0].alpha_tested());
+    EXPECT_FLOAT_EQ(mask.materials[0].alpha_cutoff, 0.3f);
+    EXPECT_FLOAT_EQ(mask.materials[0].base_alpha, 0.9f);
+    EXPECT_FALSE(mask.materials[0].cut_out);
+    EXPECT_NEAR(mask.textures[0].texels[0].w, 200.0 / 255.0, kDecodeTolerance);  // alpha decoded linearly
+    EXPECT_FALSE(load({{"alphaMode", "OPAQUE"}}).materials[0].alpha_tested());
+    const Scene blend = load({{"alphaMode", "BLEND"}});
+    EXPECT_FLOAT_EQ(blend.materials[0].alpha_cutoff, 0.5f);
+    EXPECT_TRUE(warned(blend, "rendered as MASK with cutoff 0.5"));
 }
 
 // extras kd/ka/ks replace the base colour, texture and all (the metallic-roughness one too).

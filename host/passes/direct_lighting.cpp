@@ -59,6 +59,7 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     d.textures = compute.upload(packed.textures);
     d.texels = compute.upload(packed.texels);
     d.texcoords = compute.upload(packed.texcoords);
+    d.tangents = compute.upload(packed.tangents);
     d.has_bvh = bvh != nullptr;
     if (bvh) {
         const WideBvh wide = collapse_bvh(*bvh);
@@ -123,7 +124,7 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                 k8.setArg(next, cl_uint(masks.words));
                 set_buffer_args(k8, next + 1,
                                 {&g.triangle, &g.b1, &g.b2, &scene.triangles, &scene.positions,
-                                 &scene.texcoords, &scene.textures, &scene.texels, &image});
+                                 &scene.texcoords, &scene.textures, &scene.texels, &scene.tangents, &image});
                 compute.launch_1d(k8, vector_groups);
             }
             cl::Kernel k(program, "shade_fragments");
@@ -152,6 +153,7 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                              &scene.texcoords,
                              &scene.textures,
                              &scene.texels,
+                             &scene.tangents,
                              &image});
             compute.launch_1d(k, g.count - 8 * vector_groups, 8 * vector_groups);
             return;

@@ -21,9 +21,10 @@ struct DeviceScene {
     bool orthographic = false;      // the camera's: the program is built with CLS_ORTHOGRAPHIC
     glm::vec3 to_viewer{0, 0, 1};   // orthographic: -(the view axis)
     cl::Buffer materials, lights, positions, normals, triangles, vertex_material;
-    // The materials' textures (kernels/texture.h): coordinates of both sets, one ClsTexture per use, texels;
-    // placeholders when the scene has none.
-    cl::Buffer texcoords, textures, texels;
+    // The materials' textures (kernels/texture.h): coordinates of both sets, one ClsTexture per use, texels,
+    // the vertex tangents (float4, Scene::tangents) for normal textures; placeholders when the scene has
+    // none.
+    cl::Buffer texcoords, textures, texels, tangents;
     bool has_bvh = false;
     cl::Buffer bvh_nodes, bvh_triangles;  // the occluders' 8-wide BVH, when given (else placeholders)
 };

@@ -12,6 +12,8 @@ struct PathBuffers {
     cl::Buffer materials, lights, emitters, triangle_emitter;
     cl::Buffer nodes, triangles_bvh;  // the BVH the kernels walk (wide or binary)
     cl::Buffer normals, triangles, triangle_material, texcoords, textures, texels;
+    cl::Buffer positions,
+        tangents;  // 3 floats and a float4 per vertex, for normal textures (placeholders without)
     // The per-pixel running sums (compensated): radiance and coverage, squares.
     cl::Buffer sum, sum_compensation, squares, squares_compensation;
 };

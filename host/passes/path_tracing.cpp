@@ -115,6 +115,11 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     buffers_.textures = compute.upload(packed.textures);
     buffers_.texels = compute.upload(packed.texels);
     buffers_.texcoords = compute.upload(packed.texcoords);
+    buffers_.tangents = compute.upload(packed.tangents);
+    // Normal textures need the vertex positions (which side of a triangle a vertex sees); the
+    // BVH's triangles hold them otherwise.
+    buffers_.positions = scene.tangents.empty() ? compute.allocate(3 * sizeof(cl_float))
+                                                : compute.upload(flatten3(scene.positions));
 
     const size_t bytes = std::max<size_t>(slots, 1) * sizeof(cl_float4);
     for (cl::Buffer* b :
@@ -173,6 +178,8 @@ void PathTracer::build() {
                          &buffers_.texcoords,
                          &buffers_.textures,
                          &buffers_.texels,
+                         &buffers_.positions,
+                         &buffers_.tangents,
                          &buffers_.sum,
                          &buffers_.sum_compensation,
                          &buffers_.squares,

@@ -59,14 +59,18 @@ WavefrontPaths::WavefrontPaths(ComputeContext& compute, const cl::Program& progr
                                 &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz,
                                 &g.material, &g.triangle, &g.b1, &g.b2, &b.filter,
                                 &b.materials, &b.triangles, &b.texcoords, &b.textures, &b.texels,
+                                &b.positions, &b.tangents,
                                 &path_P_, &path_N_, &path_Ng_, &path_V_, &path_beta_, &path_L_, &path_Le_, &path_ids_,
                                 &ray_origin_, &ray_dir_, &pass_sums_, &queue_[0], &counters_});
-    set_buffer_args(shade_, 5, {&b.live, &b.pixel, &b.materials, &b.lights, &b.emitters, &b.triangle_emitter,
-                                &b.triangles_bvh, &b.normals, &b.triangles, &b.triangle_material,
-                                &b.texcoords, &b.textures, &b.texels,
-                                &path_P_, &path_N_, &path_Ng_, &path_V_, &path_beta_, &path_L_, &path_Le_, &path_ids_,
-                                &ray_origin_, &ray_dir_, &ray_hit_, &shadow_ray_, &shadow_scale_, &shadow_value_});
-    set_buffer_args(shade_, 33, {&trace_queue_, &counters_});  // 32, the next queue, alternates
+    shade_next_queue_arg_ =
+        set_buffer_args(shade_, 5, {&b.live, &b.pixel, &b.materials, &b.lights, &b.emitters, &b.triangle_emitter,
+                                    &b.triangles_bvh, &b.normals, &b.triangles, &b.triangle_material,
+                                    &b.texcoords, &b.textures, &b.texels, &b.positions, &b.tangents,
+                                    &path_P_, &path_N_, &path_Ng_, &path_V_, &path_beta_, &path_L_, &path_Le_,
+                                    &path_ids_, &ray_origin_, &ray_dir_, &ray_hit_, &shadow_ray_, &shadow_scale_,
+                                    &shadow_value_});
+    // The next queue (shade_next_queue_arg_) alternates; the trace queue and counters follow it.
+    set_buffer_args(shade_, shade_next_queue_arg_ + 1, {&trace_queue_, &counters_});
     set_buffer_args(trace_, 3, {&b.nodes, &b.triangles_bvh, &path_ids_, &ray_origin_, &ray_dir_, &ray_hit_,
                                 &shadow_ray_, &shadow_scale_, &shadow_value_, &path_L_});
     // clang-format on
@@ -86,7 +90,7 @@ void WavefrontPaths::warm_up(const ClsTraceParams& params) {
         start_.setArg(1, 0u), start_.setArg(2, 0u), start_.setArg(3, 0u), start_.setArg(4, 0u);
         trace_.setArg(0, 0u), trace_.setArg(2, queue_[0]);
         shade_.setArg(1, 0u), shade_.setArg(2, 0u), shade_.setArg(3, 0u);
-        shade_.setArg(4, queue_[0]), shade_.setArg(32, queue_[1]);
+        shade_.setArg(4, queue_[0]), shade_.setArg(shade_next_queue_arg_, queue_[1]);
         finish_.setArg(0, 0u), finish_.setArg(1, 0u), finish_.setArg(2, 0u);
     });
     for (cl::Kernel* k : {&start_, &trace_, &shade_, &finish_}) compute_.launch_1d(*k, 1);
@@ -131,7 +135,7 @@ void WavefrontPaths::run_wave(const ClsTraceParams& params, uint32_t first, uint
             queue.enqueueWriteBuffer(counters_, CL_FALSE, 0, sizeof zeros, &zeros);
             shade_.setArg(3, queued);
             shade_.setArg(4, queue_[current]);
-            shade_.setArg(32, queue_[1 - current]);
+            shade_.setArg(shade_next_queue_arg_, queue_[1 - current]);
         });
         compute_.launch_1d(shade_, queued);
         const Counts counts = read_counts();

@@ -48,6 +48,7 @@ private:
     uint32_t shadow_rays_;
     size_t wave_;
     cl::Kernel start_, shade_, trace_, finish_;
+    int shade_next_queue_arg_ = 0;  // wavefront_shade's argument for the queue it fills (alternates)
     // Path state (one entry per path of a wave; the layout is kernels/path_wavefront.cl's).
     cl::Buffer path_P_, path_N_, path_Ng_, path_V_, path_beta_, path_L_, path_Le_, path_ids_;
     cl::Buffer ray_origin_, ray_dir_, ray_hit_, shadow_ray_, shadow_scale_, shadow_value_, pass_sums_;

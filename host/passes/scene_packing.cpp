@@ -89,6 +89,8 @@ PackedMaterials pack_materials(const Scene& scene) {
         out.base_r = m.base_color.r, out.base_g = m.base_color.g, out.base_b = m.base_color.b;
         out.metallic = m.metallic, out.roughness = m.roughness;
         out.f0_r = m.f0_dielectric.r, out.f0_g = m.f0_dielectric.g, out.f0_b = m.f0_dielectric.b;
+        out.normal_texture = use(m.normal_texture);
+        out.normal_scale = m.normal_scale;
         packed.materials.push_back(out);
     }
     for (const auto* set : {&scene.texcoords, &scene.texcoords1})
@@ -102,6 +104,8 @@ PackedMaterials pack_materials(const Scene& scene) {
     }
     if (packed.texels.empty()) packed.texels.push_back({{1.0f, 1.0f, 1.0f, 1.0f}});
     if (packed.texcoords.empty()) packed.texcoords = {0.0f, 0.0f};
+    for (const glm::vec4& t : scene.tangents) packed.tangents.push_back({{t.x, t.y, t.z, t.w}});
+    if (packed.tangents.empty()) packed.tangents.push_back({{1.0f, 0.0f, 0.0f, 1.0f}});
     return packed;
 }
 

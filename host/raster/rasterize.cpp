@@ -15,6 +15,7 @@
 #include "raster/setup.hpp"
 #include "raster/tile_raster.hpp"
 #include "raster/validate.hpp"
+#include "scene/alpha_mask.hpp"
 
 namespace clshade {
 namespace {
@@ -30,6 +31,13 @@ constexpr size_t kMaxChunks = 64;
 struct Chunk {
     std::vector<SetupTriangle> triangles;
 };
+
+// The barycentric weight whose plane is e (SetupTriangle::e1 or e2) at the centre of pixel
+// (x, y) of depth key `key`: e / key in perspective, e itself orthographic (w = 1).
+double barycentric(const double (&e)[3], int32_t x, int32_t y, double key, const Frame& frame) {
+    const double w = frame.orthographic ? 1.0 : key;
+    return (e[0] * double(x) + e[1] * double(y) + e[2]) / w;
+}
 
 struct TileGrid {
     uint32_t columns = 0, rows = 0;
@@ -92,9 +100,11 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
             }
         });
 
-    std::vector<uint8_t> double_sided(scene.materials.size());
-    for (size_t m = 0; m < scene.materials.size(); ++m)
+    std::vector<uint8_t> double_sided(scene.materials.size()), alpha_tested(scene.materials.size());
+    for (size_t m = 0; m < scene.materials.size(); ++m) {
         double_sided[m] = scene.materials[m].double_sided;
+        alpha_tested[m] = scene.materials[m].alpha_tested();
+    }
 
     // 2. Triangle setup in chunks; each chunk counts its screen triangles per tile.
     const TileGrid grid{(width + kTileSize - 1) / kTileSize, (height + kTileSize - 1) / kTileSize};
@@ -178,12 +188,16 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
         std::fill(std::begin(winner), std::end(winner), nullptr);
         for (size_t k = tile_start[tile]; k < tile_start[tile + 1]; ++k) {
             const SetupTriangle& s = *bins[k];
+            const bool tested = alpha_tested[scene.triangle_material[s.triangle]];
             scan_triangle(s, rect, [&](int32_t x, int32_t y) {
                 double inv = s.s0 + s.sx * double(x) + s.sy * double(y);
                 size_t local = size_t(y - rect.y0) * kTileSize + size_t(x - rect.x0);
                 // Strict: on a tie the earlier (smaller) id stays. Also rejects inv <= 0
-                // (rounding at a near-plane edge) and NaN.
-                if (inv > inv_depth[local] && inv < std::numeric_limits<double>::infinity()) {
+                // (rounding at a near-plane edge) and NaN. A fragment its material's alpha
+                // test cuts out (MASK with a base colour texture) is not there at all.
+                if (inv > inv_depth[local] && inv < std::numeric_limits<double>::infinity() &&
+                    (!tested || alpha_keeps(scene, s.triangle, barycentric(s.e1, x, y, inv, frame),
+                                            barycentric(s.e2, x, y, inv, frame)))) {
                     inv_depth[local] = inv;
                     winner[local] = &s;
                 }
@@ -198,14 +212,12 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
                     visible.triangle[pixel] = kNoTriangle;
                     continue;
                 }
-                double inv = inv_depth[local], dx = double(x), dy = double(y);
+                const double inv = inv_depth[local];
                 visible.triangle[pixel] = s->triangle;
-                // The key is 1 / depth in perspective, 2 zfar - depth orthographic (SetupTriangle),
-                // where the planes are already the barycentrics (w = 1).
-                const double w = frame.orthographic ? 1.0 : inv;
+                // The key is 1 / depth in perspective, 2 zfar - depth orthographic (SetupTriangle).
                 visible.depth[pixel] = float(frame.orthographic ? 2 * frame.zfar - inv : 1.0 / inv);
-                visible.b1[pixel] = (s->e1[0] * dx + s->e1[1] * dy + s->e1[2]) / w;
-                visible.b2[pixel] = (s->e2[0] * dx + s->e2[1] * dy + s->e2[2]) / w;
+                visible.b1[pixel] = barycentric(s->e1, x, y, inv, frame);
+                visible.b2[pixel] = barycentric(s->e2, x, y, inv, frame);
                 visible.back[pixel] = s->back;
             }
         }

@@ -9,9 +9,11 @@
 
 #include "bvh/ray_offset.hpp"
 #include "common/error.hpp"
+#include "reference/normal_mapping.hpp"
 #include "reference/ray_reference.hpp"
 #include "reference/reference_shading.hpp"
 #include "reference/texture_footprint.hpp"
+#include "scene/alpha_mask.hpp"
 
 namespace clshade {
 
@@ -195,6 +197,7 @@ MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t t
         t.metallic = mr.z;
         t.roughness = mr.y;
     }
+    if (has_texture(scene, m.normal_texture.index)) t.normal = dvec3(sample(m.normal_texture));
     return t;
 }
 
@@ -221,16 +224,7 @@ Material textured_material(const Scene& scene, const Material& m, const Material
 
 glm::dvec2 reference_texcoord(const Scene& scene, const TextureRef& ref, uint32_t triangle, double b1,
                               double b2) {
-    const std::vector<glm::vec2>& set = scene.texcoord_set(ref.texcoord);
-    const glm::uvec3 v = scene.triangles[triangle];
-    const glm::dvec2 uv =
-        glm::dvec2(set[v.x]) * (1.0 - b1 - b2) + glm::dvec2(set[v.y]) * b1 + glm::dvec2(set[v.z]) * b2;
-    const TextureTransform& t = ref.transform;
-    if (t.identity()) return uv;
-    // u' = offset + R (scale uv), R the rotation glTF viewers apply (scene.hpp, TextureTransform).
-    const double c = std::cos(double(t.rotation)), s = std::sin(double(t.rotation));
-    const double su = double(t.scale.x) * uv.x, sv = double(t.scale.y) * uv.y;
-    return {double(t.offset.x) + c * su + s * sv, double(t.offset.y) + c * sv - s * su};
+    return texture_coordinate(scene, ref, triangle, b1, b2);
 }
 
 Material material_at(const Scene& scene, uint32_t material, uint32_t triangle, double b1, double b2) {
@@ -240,7 +234,8 @@ Material material_at(const Scene& scene, uint32_t material, uint32_t triangle, d
 }
 
 ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s, dvec3 P, dvec3 N_in,
-                                  dvec3 G_in, const Viewer& viewer, const Material& m, const Bvh* bvh) {
+                                  dvec3 G_in, const Viewer& viewer, const Material& m, const Bvh* bvh,
+                                  double normal_error) {
     if (s.shadows && !bvh) throw RuntimeError("reference shadows need the scene's BVH");
     ShadedPoint out;
     out.colour = clamp_finite(dvec3(m.emission) + dvec3(m.ka) * dvec3(scene.ambient));
@@ -270,6 +265,8 @@ ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s,
             ShadedPoint term = ref::reflect_light(s, m, N, V, has_view, in);
             out.colour = clamp_finite(out.colour + term.colour);
             out.error_scale += term.error_scale;
+            if (normal_error > 0)
+                out.normal_change += ref::normal_change_bound(s, m, N, V, has_view, in, normal_error);
         }
     }
     return out;
@@ -313,7 +310,6 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                     const TextureFootprint fp =
                         reference_footprint(scene, g.rays, viewer.eye, g.triangle[i], P, G);
                     const MaterialTexels t = material_texels(scene, m, g.triangle[i], g.b1[i], g.b2[i], &fp);
-                    c = reference_shade_point(scene, s, P, N, G, viewer, textured_material(scene, m, t), bvh);
                     // What a float kernel's coordinate error can do: the colour's change with
                     // every texel moved by its change bound. The colour grows with the base
                     // colour, emissive and occlusion channels, so those move up; metallic and
@@ -326,6 +322,21 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                             scene, ref, g.triangle[i],
                             reference_texcoord(scene, ref, g.triangle[i], g.b1[i], g.b2[i]), &fp);
                     };
+                    // A normal texture tilts the normal; how far the kernel's tilted normal
+                    // may be from it bounds the colour's change through the normal
+                    // (normal_change, added to the bound below: the normal's and the other
+                    // texels' changes are each small, and their joint effect is second order).
+                    dvec3 shading_normal = N;
+                    double normal_error = 0;
+                    if (m.normal_texture.index >= 0) {
+                        const MappedNormal mapped =
+                            reference_normal_mapped(scene, m, g.triangle[i], g.b1[i], g.b2[i], N, G, t.normal,
+                                                    change(m.normal_texture));
+                        shading_normal = mapped.normal;
+                        normal_error = mapped.error;
+                    }
+                    c = reference_shade_point(scene, s, P, shading_normal, G, viewer,
+                                              textured_material(scene, m, t), bvh, normal_error);
                     MaterialTexels up = t;
                     up.base += change(m.base_color_texture);
                     up.emissive += change(m.emissive_texture);
@@ -337,12 +348,13 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                         MaterialTexels corner = up;
                         corner.metallic += (k & 1 ? -1.0 : 1.0) * mr_change.z;
                         corner.roughness += (k & 2 ? -1.0 : 1.0) * mr_change.y;
-                        const dvec3 moved = reference_shade_point(scene, s, P, N, G, viewer,
+                        const dvec3 moved = reference_shade_point(scene, s, P, shading_normal, G, viewer,
                                                                   textured_material(scene, m, corner), bvh)
                                                 .colour;
                         const dvec3 d = glm::abs(moved - c.colour);
                         bound = std::max({bound, d.x, d.y, d.z});
                     }
+                    bound += std::max({c.normal_change.x, c.normal_change.y, c.normal_change.z});
                     frame.texture_error[g.pixel[i]] = float(std::fmin(bound, float_max));
                 }
             } else {

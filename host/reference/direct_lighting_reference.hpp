@@ -23,6 +23,9 @@ struct ShadedPoint {
     // by how much the lobe amplifies a direction error: about 0.61 sqrt(n) (the largest
     // n sqrt(2d) exp(-n d) over the deviation d), and 2/|L + V| for the half vector.
     glm::dvec3 error_scale{0.0};
+    // The most the colour may change, each channel, for a unit shading normal anywhere within
+    // reference_shade_point's normal_error (a chord) of N: a normal texture's uncertainty.
+    glm::dvec3 normal_change{0.0};
 };
 
 // Where the viewer is: at `eye`, or, for an orthographic camera, in the direction
@@ -38,15 +41,18 @@ Viewer viewer_of(const Camera& camera);
 // Outgoing light at one point: P position, N shading normal, G fallback normal, `viewer` who
 // sees it, `material` its coefficients (textured already, where it has a texture). With
 // settings.shadows, `bvh` gives the occluders (reference_any_hit: the reference's own traversal).
+// normal_error > 0 also bounds the colour's change for normals that far from N (normal_change).
 ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& settings, glm::dvec3 P,
                                   glm::dvec3 N, glm::dvec3 G, const Viewer& viewer, const Material& material,
-                                  const Bvh* bvh = nullptr);
+                                  const Bvh* bvh = nullptr, double normal_error = 0.0);
 
 // What a material's textures hold at one point (sampled in double), 1 for each texture it
-// lacks: the base colour and emissive texels' colours, the occlusion texel's red channel, and
-// the metallic-roughness texel's blue (metallic) and green (roughness) channels.
+// lacks: the base colour and emissive texels' colours, the occlusion texel's red channel, the
+// metallic-roughness texel's blue (metallic) and green (roughness) channels; and the normal
+// texel (applied apart from the material: reference_normal_mapped).
 struct MaterialTexels {
     glm::dvec3 base{1.0}, emissive{1.0};
+    glm::dvec3 normal{0.5, 0.5, 1.0};  // the normal texture's rgb (this default: the untilted normal)
     double occlusion = 1.0;
     double metallic = 1.0, roughness = 1.0;
 };

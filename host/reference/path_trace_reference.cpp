@@ -8,9 +8,10 @@
 
 #include "bvh/ray.hpp"
 #include "bvh/ray_offset.hpp"
+#include "raster/gbuffer.hpp"
+#include "reference/normal_mapping.hpp"
 #include "reference/ray_reference.hpp"
 #include "reference/reference_shading.hpp"
-#include "raster/gbuffer.hpp"
 #include "stochastic/sampler.hpp"
 
 namespace clshade {
@@ -114,6 +115,16 @@ dvec3 emission_at(const Scene& scene, const Vertex& x) {
     return dvec3(material_at(scene, x.material, x.triangle, x.b1, x.b2).emission);
 }
 
+// x's shading normal tilted by its material's normal texture at its finest level (the
+// kernel's rule: kernels/path_common.h, cls_vertex_material), or as it is without one.
+dvec3 normal_mapped_at(const Scene& scene, const Vertex& x) {
+    const Material& m = scene.materials[x.material];
+    if (m.normal_texture.index < 0) return x.N;
+    const glm::dvec2 uv = reference_texcoord(scene, m.normal_texture, x.triangle, x.b1, x.b2);
+    const dvec3 texel(sample_texture(scene.textures[size_t(m.normal_texture.index)], uv));
+    return reference_normal_mapped(scene, m, x.triangle, x.b1, x.b2, x.N, x.Ng, texel, dvec3(0.0)).normal;
+}
+
 dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V) {
     const Scene& scene = c.scene;
     const auto& emitters = c.trace.emitters.emitters;
@@ -121,6 +132,7 @@ dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V)
     dvec3 L(0.0), beta(1.0);
     for (uint32_t bounce = 0; bounce < c.settings.bounces; ++bounce) {
         const Material m = material_at(scene, x.material, x.triangle, x.b1, x.b2);
+        x.N = normal_mapped_at(scene, x);
         const auto rb = sample4(c.settings.sampler, seed, pixel, sample, bounce, block_bsdf);
         const double p_spec = specular_weight(c, m);
         const dvec3 origin(offset_ray_origin(glm::vec3(x.P), glm::vec3(x.Ng)));

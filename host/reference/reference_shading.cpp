@@ -96,5 +96,40 @@ ShadedPoint reflect_light(const LightingSettings& s, const Material& m, dvec3 N,
     return out;
 }
 
+dvec3 normal_change_bound(const LightingSettings& s, const Material& m, dvec3 N, dvec3 V, bool has_view,
+                          const Incident& in, double delta) {
+    const bool physical = s.normalization == Normalization::Physical;
+    const double pi = std::numbers::pi;
+    // The cosine moves by at most delta, and the diffuse term is monotone in it (clamped to
+    // [0, 1]): unlit on both sides of delta, it does not move at all.
+    const double c = glm::dot(N, in.L), cv = glm::dot(N, V);
+    const double cos_theta = std::clamp(c, 0.0, 1.0), cos_high = std::clamp(c + delta, 0.0, 1.0),
+                 cos_low = std::clamp(c - delta, 0.0, 1.0);
+    dvec3 change = dvec3(m.kd) * (physical ? 1.0 / pi : 1.0) * in.E *
+                   std::max(cos_high - cos_theta, cos_theta - cos_low);
+    const dvec3 ks(m.ks);
+    if (s.model == LightingModel::Lambert || !has_view || ks == dvec3(0.0)) return change;
+    if (!(c + delta > 0) || !(cv + delta > 0)) return change;  // no highlight for any such normal
+    const bool surely_lit = c - delta > 0 && cv - delta > 0, lit = c > 0 && cv > 0;
+    const double n = m.ns;
+    double x, spread, norm;
+    if (s.model == LightingModel::Phong) {
+        x = std::clamp(glm::dot(V, 2.0 * cos_theta * N - in.L), 0.0, 1.0);
+        spread = 4.0 * delta;  // R' - R = 2 ((c' - c) N' + c (N' - N))
+        norm = (n + 2.0) / (2.0 * pi);
+    } else {
+        dvec3 H;
+        double length = 0;
+        x = normalize(in.L + V, H, length) ? std::clamp(glm::dot(N, H), 0.0, 1.0) : 0.0;
+        spread = delta;
+        norm = (n + 8.0) / (8.0 * pi);
+    }
+    const dvec3 specular_scale = physical ? ks * norm * in.E : ks * in.E;
+    auto term = [&](double xx, double cc) { return pow01(xx, n) * (physical ? cc : 1.0); };
+    const double nominal = lit ? term(x, cos_theta) : 0.0;
+    const double highest = term(std::min(x + spread, 1.0), cos_high);
+    const double lowest = surely_lit ? term(std::max(x - spread, 0.0), cos_low) : 0.0;
+    return clamp_finite(change + specular_scale * std::max(highest - nominal, nominal - lowest));
+}
 
 }  // namespace clshade::ref

@@ -33,4 +33,13 @@ bool light_at(const Light& light, glm::dvec3 P, Incident& incident, bool inverse
 ShadedPoint reflect_light(const LightingSettings& settings, const Material& material, glm::dvec3 N, glm::dvec3 V,
                           bool has_view, const Incident& incident);
 
+// The most reflect_light's colour can change, each channel, for any unit normal within
+// `delta` (a chord) of N: the diffuse term by at most delta per unit of its scale (not at all
+// where it stays unlit); the
+// specular term, monotone in its lobe's argument x and (physical) its cosine, over the ranges
+// those take (x by at most 4 delta for Phong's reflected vector, delta for Blinn-Phong's
+// N.H), its guards (N.L > 0, N.V > 0) either way where delta can cross them.
+glm::dvec3 normal_change_bound(const LightingSettings& settings, const Material& material, glm::dvec3 N,
+                               glm::dvec3 V, bool has_view, const Incident& incident, double delta);
+
 }  // namespace clshade::ref

@@ -111,35 +111,43 @@ std::vector<double> read_accessor(const tinygltf::Model& m, int index, int compo
 
 }  // namespace
 
+namespace {
+
+// read_accessor's values, each required finite.
+std::vector<double> read_finite(const tinygltf::Model& model, int accessor, int components,
+                                const Context& ctx, const std::string& what) {
+    std::vector<double> raw = read_accessor(model, accessor, components, ctx, what);
+    for (std::size_t i = 0; i < raw.size(); ++i)
+        if (!std::isfinite(raw[i]))
+            ctx.fail(what + " element " + std::to_string(i / std::size_t(components)) +
+                     " is not finite (NaN or inf)");
+    return raw;
+}
+
+}  // namespace
+
 std::vector<glm::dvec3> read_float_vec3(const tinygltf::Model& model, int accessor,
                                         const Context& ctx, const std::string& what) {
-    const std::vector<double> raw = read_accessor(model, accessor, 3, ctx, what);
+    const std::vector<double> raw = read_finite(model, accessor, 3, ctx, what);
     std::vector<glm::dvec3> out(raw.size() / 3);
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        for (int c = 0; c < 3; ++c) {
-            const double v = raw[i * 3 + static_cast<std::size_t>(c)];
-            if (!std::isfinite(v)) {
-                ctx.fail(what + " element " + std::to_string(i) + " is not finite (NaN or inf)");
-            }
-            out[i][c] = v;
-        }
-    }
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {raw[3 * i], raw[3 * i + 1], raw[3 * i + 2]};
+    return out;
+}
+
+std::vector<glm::dvec4> read_float_vec4(const tinygltf::Model& model, int accessor, const Context& ctx,
+                                        const std::string& what) {
+    const std::vector<double> raw = read_finite(model, accessor, 4, ctx, what);
+    std::vector<glm::dvec4> out(raw.size() / 4);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = {raw[4 * i], raw[4 * i + 1], raw[4 * i + 2], raw[4 * i + 3]};
     return out;
 }
 
 std::vector<glm::vec2> read_texcoords(const tinygltf::Model& model, int accessor,
                                       const Context& ctx, const std::string& what) {
-    const std::vector<double> raw = read_accessor(model, accessor, 2, ctx, what);
+    const std::vector<double> raw = read_finite(model, accessor, 2, ctx, what);
     std::vector<glm::vec2> out(raw.size() / 2);
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        for (int c = 0; c < 2; ++c) {
-            const double v = raw[i * 2 + static_cast<std::size_t>(c)];
-            if (!std::isfinite(v)) {
-                ctx.fail(what + " element " + std::to_string(i) + " is not finite (NaN or inf)");
-            }
-            out[i][c] = static_cast<float>(v);
-        }
-    }
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {float(raw[2 * i]), float(raw[2 * i + 1])};
     return out;
 }
 

@@ -61,6 +61,8 @@ std::uint64_t accessor_element_size(int component_type, int type);
 // substitution and bufferView-less accessors handled). `what` names the data in messages.
 std::vector<glm::dvec3> read_float_vec3(const tinygltf::Model& model, int accessor,
                                         const Context& ctx, const std::string& what);
+std::vector<glm::dvec4> read_float_vec4(const tinygltf::Model& model, int accessor, const Context& ctx,
+                                        const std::string& what);
 std::vector<glm::vec2> read_texcoords(const tinygltf::Model& model, int accessor,
                                       const Context& ctx, const std::string& what);
 std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor,

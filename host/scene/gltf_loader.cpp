@@ -24,6 +24,7 @@
 
 #include "common/error.hpp"
 #include "scene/gltf_internal.hpp"
+#include "scene/tangents.hpp"
 
 namespace clshade {
 namespace {
@@ -80,6 +81,7 @@ private:
     int default_material_ = -1;
     bool any_texcoords_[2] = {false, false};                  // some primitive has TEXCOORD_0, TEXCOORD_1
     std::map<std::uint32_t, std::size_t> cut_out_triangles_;  // per cut-out material: triangles left out
+    std::vector<glm::vec4> tangents_;  // per vertex: TANGENT in world space, or w = 0 where none is given
 };
 
 std::vector<int> SceneBuilder::root_nodes(int& scene_index) const {
@@ -193,6 +195,23 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
         }
     }
 
+    // Tangents: xyz by the linear part (a tangent is a direction along the surface), w's sign
+    // reversed by a mirroring transform (the bitangent w cross(N, T) must stay the image of
+    // the local one). w = 0 marks a vertex whose tangent is generated (generate_tangents).
+    std::vector<glm::vec4> tangents(count, glm::vec4(0.0f));
+    auto tangent_it = prim.attributes.find("TANGENT");
+    if (tangent_it != prim.attributes.end()) {
+        const std::vector<glm::dvec4> t_local =
+            gltf::read_float_vec4(m_, tangent_it->second, ctx_, what + " TANGENT");
+        for (std::size_t i = 0; i < count; ++i) {
+            const glm::dvec3 t = linear * glm::dvec3(t_local[i]);
+            const double len = glm::length(t);
+            if (!(len > 0.0) || !std::isfinite(len)) continue;  // left to the generator
+            const float w = (t_local[i].w < 0.0) != (det < 0.0) ? -1.0f : 1.0f;
+            tangents[i] = glm::vec4(glm::vec3(t / len), w);
+        }
+    }
+
     std::vector<glm::vec2> texcoords[2];
     for (int set = 0; set < 2; ++set) {
         const std::string name = "TEXCOORD_" + std::to_string(set);
@@ -218,6 +237,7 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
     scene_.meshes.push_back(range);
     scene_.positions.insert(scene_.positions.end(), positions.begin(), positions.end());
     scene_.normals.insert(scene_.normals.end(), normals.begin(), normals.end());
+    tangents_.insert(tangents_.end(), tangents.begin(), tangents.end());
     scene_.texcoords.insert(scene_.texcoords.end(), texcoords[0].begin(), texcoords[0].end());
     scene_.texcoords1.insert(scene_.texcoords1.end(), texcoords[1].begin(), texcoords[1].end());
     for (const glm::uvec3& t : triangles) scene_.triangles.push_back(t + glm::uvec3(base));
@@ -304,6 +324,11 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
     if (!any_texcoords_[1]) scene_.texcoords1.clear();
     gltf::load_material_textures(m_, scene_);  // a texture whose set no primitive has: a warning
     if (scene_.materials.empty()) scene_.materials.push_back(gltf::default_material());
+    if (std::any_of(scene_.materials.begin(), scene_.materials.end(),
+                    [](const Material& m) { return m.normal_texture.index >= 0; })) {
+        scene_.tangents = std::move(tangents_);
+        generate_tangents(scene_);
+    }
 
     scene_.bounds_min = scene_.bounds_max = scene_.positions.front();
     for (const glm::vec3& p : scene_.positions) {

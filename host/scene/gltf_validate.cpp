@@ -214,6 +214,8 @@ void validate_meshes(const Model& m, const Context& ctx) {
                     ctx.fail(what + ": attribute " + name +
                              " must be float VEC3 (wrong component type or type)");
                 }
+                if (name == "TANGENT" && (!is_float || a.type != TINYGLTF_TYPE_VEC4))
+                    ctx.fail(what + ": attribute TANGENT must be float VEC4 (wrong component type or type)");
                 if (name == "TEXCOORD_0" || name == "TEXCOORD_1") {
                     const bool normalized_int =
                         a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||

@@ -1,6 +1,6 @@
-// Materials' textures (base colour, metallic-roughness, emissive, occlusion): each image
+// Materials' textures (base colour, metallic-roughness, emissive, occlusion, normal): each image
 // decoded (PNG or JPEG), its colours converted (sRGB to linear for colour, none for
-// metallic-roughness and occlusion, which glTF stores linear), the sampler read, one
+// metallic-roughness, occlusion and normal, which glTF stores linear), the sampler read, one
 // Scene::textures entry per glTF texture and colour encoding used. What cannot be used (an
 // image that is missing, in another format or broken; a texture coordinate set other than 0
 // and 1, or one no primitive has) gives a warning naming it and the material goes without that
@@ -77,6 +77,7 @@ struct Slot {
 constexpr Slot kBaseColor{"baseColorTexture", Encoding::Srgb, "its base colour factor alone"};
 constexpr Slot kEmissive{"emissiveTexture", Encoding::Srgb, "its emissive factor alone"};
 constexpr Slot kOcclusion{"occlusionTexture", Encoding::Linear, "no ambient occlusion"};
+constexpr Slot kNormal{"normalTexture", Encoding::Linear, "its interpolated vertex normals"};
 constexpr Slot kMetallicRoughness{"metallicRoughnessTexture", Encoding::Linear,
                                   "its metallic and roughness factors alone"};
 
@@ -180,6 +181,7 @@ void load_material_textures(const tinygltf::Model& model, Scene& scene) {
         resolve(cache, scene, m, m.emissive_texture, kEmissive);
         resolve(cache, scene, m, m.occlusion_texture, kOcclusion);
         resolve(cache, scene, m, m.metallic_roughness_texture, kMetallicRoughness);
+        resolve(cache, scene, m, m.normal_texture, kNormal);
     }
 }
 

@@ -2,7 +2,7 @@
 //
 // Mapping (the factors; of the textures, baseColorTexture multiplies the base colour,
 // metallicRoughnessTexture the metallic and roughness factors, emissiveTexture the emission
-// and occlusionTexture the ambient term; normalTexture is checked and not sampled yet, with a warning):
+// and occlusionTexture the ambient term; normalTexture tilts the shading normal, scene.hpp):
 //
 //   kd       = baseColorFactor.rgb · (1 - metallic)      (alpha is ignored; a metal has no
 //                                                         diffuse lobe: glTF's BRDF mixes the
@@ -54,10 +54,11 @@
 //
 // Alpha (alphaMode, alphaCutoff; docs/ARCHITECTURE.md): OPAQUE ignores alpha; MASK cuts out
 // fragments whose alpha is below alphaCutoff (default 0.5); BLEND is rendered as MASK at 0.5,
-// with a warning. Only baseColorFactor's alpha is known (textures are not sampled), so a
-// material is cut out wholly (Material::cut_out: the loader leaves its triangles out of the
-// scene, hence out of the raster, shadow and path rays alike) or not at all; a textured one
-// gets a warning that its texture's alpha is not used. Another alphaMode is an InputError.
+// with a warning. A material whose baseColorFactor alpha is below the cutoff is cut out wholly
+// (Material::cut_out: the loader leaves its triangles out of the scene, hence out of the
+// raster, shadow and path rays alike; texels are at most 1). With a baseColorTexture, each
+// fragment is tested with the texture's alpha too (Material::alpha_cutoff, base_alpha; the
+// rasteriser tests, host/scene/alpha_mask.hpp). Another alphaMode is an InputError.
 //
 // A primitive without a material uses default_material(): kd 0.8, ka = kd, ks 0, ns 1.
 #include <algorithm>
@@ -232,10 +233,10 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     }
     m.double_sided = src.doubleSided;
 
-    check_texture(src.normalTexture.index, model, ctx, what + " normalTexture");
-    if (src.normalTexture.index >= 0)
-        warnings.push_back(what + ": its normalTexture is not sampled yet; it is shaded with its interpolated "
-                                  "vertex normals (no surface detail from the map)");
+    m.normal_texture = texture_ref(src.normalTexture.index, src.normalTexture.texCoord,
+                                   src.normalTexture.extensions, model, ctx, what + " normalTexture");
+    m.normal_scale = static_cast<float>(src.normalTexture.scale);
+    if (!std::isfinite(m.normal_scale)) ctx.fail(what + " normalTexture.scale is not finite");
     m.base_color_texture =
         texture_ref(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
                     pbr.baseColorTexture.extensions, model, ctx, what + " baseColorTexture");
@@ -263,10 +264,11 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
         } else {
             warnings.push_back(what + " has alphaMode BLEND, rendered as MASK with cutoff 0.5 (no blending)");
         }
-        if (m.base_color_texture.index >= 0)
-            warnings.push_back(what + ": the alpha of its baseColorTexture is not sampled yet; only "
-                                      "baseColorFactor's alpha decides what is cut out");
         m.cut_out = alpha < cutoff;
+        if (m.base_color_texture.index >= 0) {  // the texture's alpha decides per fragment
+            m.alpha_cutoff = cutoff;
+            m.base_alpha = alpha;
+        }
     } else if (src.alphaMode != "OPAQUE" && !src.alphaMode.empty()) {
         ctx.fail(what + " alphaMode '" + src.alphaMode + "' is none of OPAQUE, MASK, BLEND");
     }

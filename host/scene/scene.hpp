@@ -63,13 +63,25 @@ struct Material {
     float metallic = 0.0f;           // metallicFactor, in [0, 1]
     float roughness = 1.0f;          // roughnessFactor, in [0, 1]
     glm::vec3 f0_dielectric{0.04f};  // the dielectric F0 (KHR_materials_specular and _ior)
+    // Scene::textures entry of the normalTexture (linear; -1: none): its texel t gives the
+    // tangent-space normal ((2 t.r - 1) s, (2 t.g - 1) s, 2 t.b - 1), s = normal_scale, in the
+    // frame of the vertex tangents (Scene::tangents), the shading normal and their bitangent
+    // (docs/ARCHITECTURE.md, "Normal textures"). The direct pass's fragment shading uses it.
+    TextureRef normal_texture;
+    float normal_scale = 1.0f;  // normalTexture.scale
     bool textured() const {
         return base_color_texture.index >= 0 || emissive_texture.index >= 0 || occlusion_texture.index >= 0 ||
-               metallic_roughness_texture.index >= 0;
+               metallic_roughness_texture.index >= 0 || normal_texture.index >= 0;
     }
     // alphaMode MASK (or BLEND, taken as MASK at 0.5) with a baseColorFactor alpha below the
     // cutoff: every fragment is cut out, so the loader leaves its triangles out.
     bool cut_out = false;
+    // alphaMode MASK (or BLEND) with a base colour texture: a fragment is cut out where
+    // base_alpha (baseColorFactor's alpha) times the texture's alpha there (its finest level,
+    // magFilter) is below alpha_cutoff (host/scene/alpha_mask.hpp). Negative: no such test.
+    float alpha_cutoff = -1.0f;
+    float base_alpha = 1.0f;
+    bool alpha_tested() const { return alpha_cutoff >= 0.0f && base_color_texture.index >= 0; }
 };
 
 // A contiguous run of triangles that came from one glTF mesh primitive.
@@ -123,6 +135,11 @@ struct Scene {
     // one per position (0, 0 for vertices of primitives without it).
     std::vector<glm::vec2> texcoords, texcoords1;
     const std::vector<glm::vec2>& texcoord_set(uint32_t n) const { return n == 0 ? texcoords : texcoords1; }
+    // Tangents for normal textures: empty when no material has one, else one per position,
+    // xyz a unit vector along the normal texture's +u (perpendicular to the vertex normal) and
+    // w = +-1, the bitangent being w cross(normal, xyz) (glTF's TANGENT, transformed to world
+    // space, or generated where a primitive has none: host/scene/tangents.cpp).
+    std::vector<glm::vec4> tangents;
     std::vector<glm::uvec3> triangles;
     std::vector<uint32_t> triangle_material;
 

@@ -1,9 +1,10 @@
 #include "support/test_scenes.hpp"
 
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
 
-#include <glm/gtc/matrix_transform.hpp>
+#include "scene/tangents.hpp"
 
 namespace clshade::test {
 
@@ -110,6 +111,52 @@ void add_random_textures(Scene& s, uint32_t seed, float uv_scale) {
     s.materials[3].emissive_texture.texcoord = 1;
     s.materials[3].emissive_texture.transform = {{-0.4f, 0.6f}, -1.1f, {0.7f, 1.2f}};
     s.materials[6].base_color_texture.transform.offset = {0.37f, 0.11f};
+}
+
+namespace {
+
+Texture random_normal_texture(std::mt19937& rng, uint32_t width, uint32_t height, TextureWrap wrap,
+                              TextureFilter filter, MipFilter mip_filter) {
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f), upper(0.5f, 1.0f);
+    Texture tex;
+    tex.width = width;
+    tex.height = height;
+    for (uint32_t i = 0; i < width * height; ++i)
+        tex.texels.push_back(i == width + 1 ? glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)
+                                            : glm::vec4(unit(rng), unit(rng), upper(rng), 1.0f));
+    tex.wrap_s = tex.wrap_t = wrap;
+    tex.filter = tex.min_filter = filter;
+    tex.mip_filter = mip_filter;
+    build_mip_levels(tex);
+    return tex;
+}
+
+}  // namespace
+
+void add_random_normal_textures(Scene& s, uint32_t seed) {
+    std::mt19937 rng(seed);
+    const auto first = int(s.textures.size());
+    s.textures.push_back(
+        random_normal_texture(rng, 9, 6, TextureWrap::Repeat, TextureFilter::Linear, MipFilter::Linear));
+    s.textures.push_back(random_normal_texture(rng, 5, 5, TextureWrap::MirroredRepeat, TextureFilter::Nearest,
+                                               MipFilter::Nearest));
+    auto map = [&](uint32_t material, int texture, uint32_t set, float scale) {
+        s.materials[material].normal_texture.index = first + texture;
+        s.materials[material].normal_texture.texcoord = set;
+        s.materials[material].normal_scale = scale;
+    };
+    map(1, 0, 0, 1.0f);
+    map(2, 1, 1, 0.6f);
+    map(3, 0, 0, 0.3f);
+    map(5, 1, 0, 1.5f);
+    map(6, 0, 0, 0.8f);
+    s.materials[6].normal_texture.transform.rotation = 0.9f;
+    std::normal_distribution<float> gauss;
+    s.tangents.assign(s.positions.size(), glm::vec4(0.0f));
+    for (size_t v = 0; v < s.tangents.size(); v += 7)
+        s.tangents[v] = glm::vec4(glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng))),
+                                  rng() % 2 ? 1.0f : -1.0f);
+    generate_tangents(s);
 }
 
 std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kinds) {

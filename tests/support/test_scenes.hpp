@@ -42,6 +42,16 @@ std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kin
 // projection) for 5's occlusion and 3's emission; KHR_texture_transforms on 0, 2, 3 and 6.
 void add_random_textures(Scene& s, uint32_t seed, float uv_scale = 1.0f);
 
+// Normal textures on a scene add_random_textures made: two random normal maps (blue in
+// [0.5, 1], red and green anywhere: tilts up to about 63 degrees, some below the horizon of
+// the light or the viewer; one texel each of (0.5, 0.5, 0.5), the degenerate zero normal), with
+// their mip levels, on materials 1 (scale 1), 2 (0.6, through the second set), 3 (its
+// 1000 exponent; scale 0.3), 5 (the ground; scale 1.5, past unit tilts) and 6 (the
+// double-sided panel seen from behind; scale 0.8, rotated by a transform); tangents generated,
+// but for every seventh vertex, whose tangent is given: a random direction (not perpendicular
+// to the normal, so the kernel's Gram-Schmidt matters) of random handedness.
+void add_random_normal_textures(Scene& s, uint32_t seed);
+
 // lighting_test_scene() with `lights` random lights of every kind and an emissive panel
 // above the spheres, facing down (an area light): the path tracer's test scene.
 Scene stochastic_test_scene(unsigned lights);

@@ -1,0 +1,22 @@
+// Texture coordinates in double, and the alpha test of alphaMode MASK with a base colour
+// texture (Material::alpha_cutoff): which fragments of a triangle are cut out.
+#pragma once
+
+#include <cstdint>
+#include <glm/glm.hpp>
+
+#include "scene/scene.hpp"
+
+namespace clshade {
+
+// Texture use `ref`'s coordinates at barycentrics (b1, b2) of `triangle`, in double: its
+// coordinate set interpolated, then its KHR_texture_transform (scene.hpp, TextureTransform).
+glm::dvec2 texture_coordinate(const Scene& scene, const TextureRef& ref, uint32_t triangle, double b1,
+                              double b2);
+
+// False where the alpha test of the triangle's material cuts the point out: base_alpha times
+// the base colour texture's alpha there (finest level, its magFilter) below alpha_cutoff.
+// True for materials without the test.
+bool alpha_keeps(const Scene& scene, uint32_t triangle, double b1, double b2);
+
+}  // namespace clshade
