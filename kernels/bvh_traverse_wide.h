@@ -34,10 +34,11 @@ inline float4 cls_exact_sign_det4(float4 a, float4 b, float4 c, float4 d)
  * taken in order as the one-at-a-time loop takes them (each against the bound the lanes
  * before it left), so the hit, t and barycentrics are the scalar loop's to the bit. A lane
  * that fails against the bound on entry fails against every lower one (the product
- * t_best * |det| only falls with t_best). Returns the lane of the last hit taken, -1 for none;
- * with `first_only`, stops at the first. */
-inline int cls_intersect_block(const ClsRay* r, global const ClsTriangleBlock* blk, uint lanes, int first_only,
-                               float* t_best, float* b1, float* b2)
+ * t_best * |det| only falls with t_best). A lane the mask cuts out is passed, as the scalar
+ * test passes it. Returns the lane of the last hit taken, -1 for none; with `first_only`,
+ * stops at the first. */
+inline int cls_intersect_block(const ClsRay* r, global const ClsTriangleBlock* blk, uint lanes,
+                               const ClsAlphaMask* mask, int first_only, float* t_best, float* b1, float* b2)
 {
 #pragma OPENCL FP_CONTRACT OFF
     const float4 Ax = vload4(0, blk->v0_x) - r->o.x, Ay = vload4(0, blk->v0_y) - r->o.y;
@@ -83,9 +84,11 @@ inline int cls_intersect_block(const ClsRay* r, global const ClsTriangleBlock* b
         const float inv = 1.0f / det_k[k];
         const float t = T_k[k] * inv;
         if (!(t < *t_best)) continue; /* the division rounded up onto the bound */
+        const float hit_b1 = v_k[k] * inv, hit_b2 = w_k[k] * inv;
+        if (!cls_alpha_keeps(mask, blk->id[k], hit_b1, hit_b2)) continue;
         *t_best = t;
-        *b1 = v_k[k] * inv;
-        *b2 = w_k[k] * inv;
+        *b1 = hit_b1;
+        *b2 = hit_b2;
         taken = k;
         if (first_only) break;
     }
@@ -126,8 +129,9 @@ typedef struct ClsWideEntry {
 } ClsWideEntry;
 
 /* The same query as cls_trace; *triangle_index is a slot of `blocks` (cls_hit_triangle). */
-inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks, float3 origin,
-                          float3 dir, float tmax, int any, float* t, uint* triangle_index, float* b1, float* b2)
+inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks,
+                          const ClsAlphaMask* mask, float3 origin, float3 dir, float tmax, int any, float* t,
+                          uint* triangle_index, float* b1, float* b2)
 {
     ClsRay r;
     if (!cls_make_ray(origin, dir, tmax, &r)) return 0;
@@ -148,7 +152,7 @@ inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTrian
             for (uint b = first_block, left = e.count; left > 0; ++b) {
                 const uint lanes = min(left, (uint)CLS_LEAF_LANES);
                 left -= lanes;
-                const int lane = cls_intersect_block(&r, &blocks[b], lanes, any, &t_best, b1, b2);
+                const int lane = cls_intersect_block(&r, &blocks[b], lanes, mask, any, &t_best, b1, b2);
                 if (lane >= 0) {
                     hit = 1;
                     *triangle_index = b * CLS_LEAF_LANES + (uint)lane;

@@ -30,13 +30,14 @@ typedef struct ClsViewParams {
 } ClsViewParams;
 
 /* ---- direct_lighting.cl ------------------------------------------------------------ */
-/* Compile-time choices (-D, from host/passes/lighting_config.cpp):
+/* Compile-time choices (-D, from host/passes/lighting_settings.cpp):
  *   CLS_MODEL          CLS_MODEL_LAMBERT | CLS_MODEL_PHONG | CLS_MODEL_BLINN_PHONG
  *   CLS_PHYSICAL       0: the source text's formulas; 1: normalised BRDFs x cos (docs/LIGHTING.md)
  *   CLS_POW_FORM       CLS_POW_EXP_LOG1P | CLS_POW_POWR | CLS_POW_POW | CLS_POW_EXP2_LOG2 |
  *                      CLS_POW_POLYNOMIAL
  *   CLS_HAS_DIRECTIONAL, CLS_HAS_POINT, CLS_HAS_SPOT, CLS_HAS_SPECULAR, CLS_HAS_AMBIENT,
- *   CLS_HAS_EMISSION, CLS_HAS_DOUBLE_SIDED   0 or 1: what the scene needs; 0 compiles it out */
+ *   CLS_HAS_EMISSION, CLS_HAS_TEXTURES, CLS_HAS_ALPHA_MASK, CLS_HAS_DOUBLE_SIDED
+ *                      0 or 1: what the scene needs; 0 compiles it out */
 #define CLS_MODEL_LAMBERT 0
 #define CLS_MODEL_PHONG 1
 #define CLS_MODEL_BLINN_PHONG 2
@@ -94,6 +95,10 @@ typedef struct ClsMaterial {
      * (host/scene/scene.hpp, Scene::tangents; kernels/texture.h, cls_normal_mapped). */
     cls_u32 normal_texture;
     cls_f32 normal_scale;
+    /* CLS_HAS_ALPHA_MASK: a point is cut out (rays pass it) where base_alpha times the
+     * base_texture texel's alpha (finest level, magnification filter) is below alpha_cutoff;
+     * alpha_cutoff < 0: no test (host/scene/alpha_mask.hpp; kernels/alpha_mask.h). */
+    cls_f32 alpha_cutoff, base_alpha;
 } ClsMaterial;
 
 /* The specular exponent glTF roughness r in [0, 1] maps to (host/scene/materials.cpp):
@@ -295,6 +300,8 @@ typedef struct ClsTraceParams {
     X(ClsMaterial, f0_b, 28)           \
     X(ClsMaterial, normal_texture, 29) \
     X(ClsMaterial, normal_scale, 30)   \
+    X(ClsMaterial, alpha_cutoff, 31)   \
+    X(ClsMaterial, base_alpha, 32)     \
     X(ClsTexture, width, 0)            \
     X(ClsTexture, height, 1)           \
     X(ClsTexture, wrap_s, 2)           \
@@ -422,7 +429,7 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, forward_z, 31)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 31) S(ClsTexture, 17) S(ClsShadeParams, 22) \
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 33) S(ClsTexture, 17) S(ClsShadeParams, 22) \
     S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 18) \
     S(ClsTraceParams, 32)
 

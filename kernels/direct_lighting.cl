@@ -30,10 +30,12 @@ inline ClsFootprintSource cls_fragment_footprint(const ClsShadeParams* p, float3
 }
 #endif
 
-/* The scene's BVH, for shadow rays when CLS_SHADOWS is 1 (otherwise unused). */
+/* The scene's BVH, for shadow rays when CLS_SHADOWS is 1 (otherwise unused), and with
+ * CLS_HAS_ALPHA_MASK the alpha test that lets them pass cut-out points (else 0). */
 typedef struct ClsOccluders {
     global const CLS_BVH_NODE* nodes;
     global const CLS_BVH_TRIANGLES* tris;
+    const ClsAlphaMask* mask;
 } ClsOccluders;
 
 /* Whether `light` (unit direction L from P) reaches P: always without CLS_SHADOWS; else a
@@ -44,7 +46,7 @@ inline int cls_unoccluded(const ClsOccluders* occluders, global const ClsLight* 
     const float3 origin = cls_offset_ray_origin(P, dot(L, G) >= 0.0f ? G : -G);
     float distance = INFINITY;
     if (light->type != CLS_LIGHT_DIRECTIONAL) distance = length((float3)(light->px, light->py, light->pz) - origin);
-    return !cls_trace_any(occluders->nodes, occluders->tris, origin, L, distance);
+    return !cls_trace_any(occluders->nodes, occluders->tris, occluders->mask, origin, L, distance);
 #else
     return 1;
 #endif
@@ -106,17 +108,24 @@ kernel void shade_fragments(const ClsShadeParams params,
                             global const ClsLight* restrict lights,
                             global const CLS_BVH_NODE* restrict nodes,
                             global const CLS_BVH_TRIANGLES* restrict tris,
+                            /* each scene triangle's material, for the alpha test of shadow rays */
+                            global const uint* restrict triangle_material,
                             CLS_TEXTURE_ARGS,
                             global float4* restrict image)
 {
     const uint i = get_global_id(0);
     if (i >= params.count) return;
-    const ClsOccluders occluders = {nodes, tris};
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
+#if CLS_HAS_ALPHA_MASK
+    const ClsAlphaMask mask = {materials, triangle_material, &textures};
+    const ClsOccluders occluders = {nodes, tris, &mask};
+#else
+    const ClsOccluders occluders = {nodes, tris, 0};
+#endif
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
     ClsMaterial m = materials[material[i]];
     float3 N = (float3)(nx[i], ny[i], nz[i]);
 #if CLS_HAS_TEXTURES
-    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
     const ClsFootprintSource fp = cls_fragment_footprint(&params, (float3)(px[i], py[i], pz[i]), (float3)(gx[i], gy[i], gz[i]));
     cls_texture_material(&textures, &m, triangle[i], b1[i], b2[i], &fp, &N);
 #endif
@@ -218,11 +227,22 @@ kernel void shade_vertices(const ClsShadeParams params,
                            global const ClsLight* restrict lights,
                            global const CLS_BVH_NODE* restrict nodes,
                            global const CLS_BVH_TRIANGLES* restrict tris,
+                           /* for the alpha test of shadow rays: each scene triangle's material
+                            * and vertices, the texture coordinates and the textures */
+                           global const uint* restrict triangle_material, global const uint* restrict triangles,
+                           global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
+                           global const float4* restrict texels,
                            global float4* restrict colours)
 {
     const uint v = get_global_id(0);
     if (v >= params.count) return;
-    const ClsOccluders occluders = {nodes, tris};
+#if CLS_HAS_ALPHA_MASK
+    const ClsTextures textures = {triangles, 0, texcoords, texture_list, texels, 0};
+    const ClsAlphaMask mask = {materials, triangle_material, &textures};
+    const ClsOccluders occluders = {nodes, tris, &mask};
+#else
+    const ClsOccluders occluders = {nodes, tris, 0};
+#endif
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
     const float3 P = vload3(v, positions), N = vload3(v, normals);
     const ClsMaterial m = materials[vertex_material[v]];

@@ -214,6 +214,10 @@ inline int cls_emitter_estimate(const ClsTraceParams* p, uint pix, uint s, uint 
     const float2 b = cls_sample_triangle(rl.y, rl.z);
     const float3 nl = normalize(cross(e1, e2));
     const float3 Q = (float3)(e->v0_x, e->v0_y, e->v0_z) + b.x * e1 + b.y * e2;
+#if CLS_HAS_ALPHA_MASK
+    /* A point its material's alpha cuts out emits nothing (and no ray can hit it). */
+    if (!cls_material_keeps(&materials[e->material], textures, e->triangle, b.x, b.y)) return 0;
+#endif
     float3 wi;
     float t;
     if (!cls_normalize(Q - x->P, &wi, &t) || !(dot(wi, x->Ng) > 0.0f)) return 0;

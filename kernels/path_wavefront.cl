@@ -300,6 +300,11 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
 
 kernel void wavefront_trace(const uint count, const uint rays, global const uint* restrict queue,
                             global const CLS_BVH_NODE* restrict nodes, global const CLS_BVH_TRIANGLES* restrict tris,
+                            /* the alpha test's materials and textures (CLS_HAS_ALPHA_MASK; else unused) */
+                            global const ClsMaterial* restrict materials,
+                            global const uint* restrict triangle_material, global const uint* restrict triangles,
+                            global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
+                            global const float4* restrict texels,
                             global const uint4* restrict path_ids, global const float4* restrict ray_origin,
                             global const float4* restrict ray_dir, global float4* restrict ray_hit,
                             global const float4* restrict shadow_ray, global const float4* restrict shadow_scale,
@@ -310,13 +315,20 @@ kernel void wavefront_trace(const uint count, const uint rays, global const uint
     const uint w = queue[q];
     const uint where = path_ids[w].w;
     const float4 o = ray_origin[w];
+#if CLS_HAS_ALPHA_MASK
+    const ClsTextures textures = {triangles, 0, texcoords, texture_list, texels, 0};
+    const ClsAlphaMask alpha_mask = {materials, triangle_material, &textures};
+    const ClsAlphaMask* mask = &alpha_mask;
+#else
+    const ClsAlphaMask* mask = 0;
+#endif
     /* Shaded at a vertex (not a camera ray): its shadow rays, in light order, from the origin
      * its next ray shares. */
     if (where != CLS_WF_CAMERA_RAY) {
         float3 L = path_L[w].xyz;
         for (uint k = 0; k < rays; ++k) {
             const float4 r = shadow_ray[w * rays + k];
-            if (r.w >= 0.0f && !cls_trace_any(nodes, tris, o.xyz, r.xyz, r.w))
+            if (r.w >= 0.0f && !cls_trace_any(nodes, tris, mask, o.xyz, r.xyz, r.w))
                 L = cls_saturate(L + shadow_scale[w * rays + k].xyz * shadow_value[w * rays + k].xyz);
         }
         path_L[w] = (float4)(L, 0.0f);
@@ -324,7 +336,7 @@ kernel void wavefront_trace(const uint count, const uint rays, global const uint
     if (where == CLS_WF_CAMERA_RAY || where == CLS_WF_BOUNCE_RAY) {
         float t, b1, b2;
         uint hit;
-        if (cls_trace_closest(nodes, tris, o.xyz, ray_dir[w].xyz, o.w, &t, &hit, &b1, &b2))
+        if (cls_trace_closest(nodes, tris, mask, o.xyz, ray_dir[w].xyz, o.w, &t, &hit, &b1, &b2))
             ray_hit[w] = (float4)(t, b1, b2, as_float(hit));
         else
             ray_hit[w] = (float4)(CLS_WF_MISS, 0.0f, 0.0f, 0.0f);

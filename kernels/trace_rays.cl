@@ -2,7 +2,8 @@
  *   trace_closest_rays  closest hit: t, barycentrics and the scene's triangle index
  *   trace_any_rays      occlusion: 1 if anything is hit with 0 < t < tmax
  *   bvh_stack_size      reports CLS_BVH_STACK_SIZE, so the host can check it against kBvhMaxDepth
- * A ray is origin_tmax[i] = (origin, tmax) and direction[i] = (dir, unused). */
+ * A ray is origin_tmax[i] = (origin, tmax) and direction[i] = (dir, unused). Every triangle is
+ * opaque here (no alpha mask): these queries see the geometry alone. */
 #include "bvh_traverse.h"
 
 #define CLS_NO_HIT 0xffffffffu
@@ -20,7 +21,7 @@ kernel void trace_closest_rays(const uint count,
     const float4 o = origin_tmax[i];
     float t = 0.0f, b1 = 0.0f, b2 = 0.0f;
     uint slot = 0;
-    if (cls_trace_closest(nodes, tris, o.xyz, direction[i].xyz, o.w, &t, &slot, &b1, &b2)) {
+    if (cls_trace_closest(nodes, tris, 0, o.xyz, direction[i].xyz, o.w, &t, &slot, &b1, &b2)) {
         hit[i] = (float4)(t, b1, b2, 0.0f);
         triangle[i] = cls_hit_triangle(tris, slot).id;
     } else {
@@ -39,7 +40,7 @@ kernel void trace_any_rays(const uint count,
     const uint i = get_global_id(0);
     if (i >= count) return;
     const float4 o = origin_tmax[i];
-    occluded[i] = (uchar)cls_trace_any(nodes, tris, o.xyz, direction[i].xyz, o.w);
+    occluded[i] = (uchar)cls_trace_any(nodes, tris, 0, o.xyz, direction[i].xyz, o.w);
 }
 
 kernel void bvh_stack_size(global uint* out)

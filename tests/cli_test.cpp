@@ -428,8 +428,8 @@ TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
 }
 
 // alphaMode MASK on the quad: the green quarter's texels have alpha 0 and are cut out of the
-// G-buffer (the background shows there); the others (alpha 1) stay. No warning for the direct
-// pass without shadows; with --shadows the CLI says shadow rays still meet the quad whole.
+// G-buffer (the background shows there); the others (alpha 1) stay. No warning about alpha, with
+// or without shadows: shadow rays and paths test it too (tests/alpha_mask_test.cpp).
 TEST(Cli, MaskTextureAlphaCutsFragmentsOut) {
     test::TempDir dir;
     const auto scene = textured_quad(dir, {255, 0, 0, 255, 0, 255, 0, 0, 0, 0, 255, 255, 255, 255, 255, 255},
@@ -452,7 +452,7 @@ TEST(Cli, MaskTextureAlphaCutsFragmentsOut) {
     r = run_clshade("render " + quoted(scene) + " --width 16 --height 16 --shadows -o " +
                     quoted(dir / "s.exr"));
     EXPECT_EQ(r.status, 0) << r.output;
-    EXPECT_NE(r.output.find("shadow rays still meet those triangles whole"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("alpha"), std::string::npos) << r.output;
 }
 
 // Parts of a frame's samples (render --sample-range) merge into the frame one process

@@ -42,9 +42,15 @@ enum class Projection { Perspective, Orthographic };
 void PrintTo(Projection v, std::ostream* out) { *out << (v == Projection::Perspective ? "perspective" : "orthographic"); }
 // The scene's materials as they are, or textured (test::add_random_textures and
 // add_random_normal_textures, and the lamp panel's emission through a texture, so that light
-// sampling meets it).
-enum class Texturing { None, Textured };
-void PrintTo(Texturing v, std::ostream* out) { *out << (v == Texturing::None ? "untextured" : "textured"); }
+// sampling meets it), or textured with alpha masks (test::add_random_alpha_masks, the lamp
+// panel's too: every kind of ray passes cut-out points, and light sampling meets them).
+enum class Texturing { None, Textured, AlphaMasked };
+const char* to_string(Texturing v) {
+    return v == Texturing::None ? "untextured" : v == Texturing::Textured ? "textured" : "alpha_masked";
+}
+void PrintTo(Texturing v, std::ostream* out) {
+    *out << to_string(v);
+}
 using ExactParam =
     std::tuple<test::TestDevice, LightingModel, SamplerKind, FirstHit, BvhLayout, Projection, Texturing>;
 class PathTraceSampleExact : public testing::TestWithParam<ExactParam> {};
@@ -61,6 +67,10 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
         test::add_random_textures(scene, 23, 0.1f);
         test::add_random_normal_textures(scene, 31);
         scene.materials.back().emissive_texture.index = 3;
+    }
+    if (texturing == Texturing::AlphaMasked) {
+        test::add_random_textures(scene, 23, 0.1f);
+        test::add_random_alpha_masks(scene, 37, int(scene.materials.size() - 1));
     }
     if (projection == Projection::Orthographic) {
         scene.camera.orthographic = true;
@@ -125,6 +135,24 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
             for (int c = 0; c < 3; ++c) {
                 const double r = reference.mean.rgba[p * 4 + c], f = flat.mean.rgba[p * 4 + c];
                 if (std::fabs(r - f) >
+                    sample_exact_tolerance * std::max(r, dark_pixel_fraction * frame_max)) {
+                    ++moved;
+                    break;
+                }
+            }
+        EXPECT_GT(moved, 4 * divergent_pixel_fraction * double(pixels.size()));
+    }
+    if (texturing == Texturing::AlphaMasked) {
+        // The masks mattered to the traced rays: with every triangle whole (the same first
+        // hits), the reference moves many more pixels than kernel and reference differ by.
+        Scene whole = scene;
+        for (Material& m : whole.materials) m.alpha_cutoff = -1.0f;
+        const ReferencePathFrame opaque = reference_path_trace(whole, trace, scene.camera, g, settings, 0, 4);
+        size_t moved = 0;
+        for (uint32_t p : pixels)
+            for (int c = 0; c < 4; ++c) {
+                const double r = reference.mean.rgba[p * 4 + c], o = opaque.mean.rgba[p * 4 + c];
+                if (std::fabs(r - o) >
                     sample_exact_tolerance * std::max(r, dark_pixel_fraction * frame_max)) {
                     ++moved;
                     break;
@@ -228,7 +256,7 @@ std::string exact_param_name(const testing::TestParamInfo<ExactParam>& info) {
     std::string name = param_name({{device, model}, info.index}) + "_" + to_string(sampler) +
                        (first_hit == FirstHit::PixelCentre ? "_pixel_centre" : "_camera_rays") + "_" +
                        to_string(layout) + (projection == Projection::Orthographic ? "_orthographic" : "") +
-                       (texturing == Texturing::Textured ? "_textured" : "");
+                       (texturing == Texturing::None ? "" : std::string("_") + to_string(texturing));
     for (auto& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return name;
@@ -265,6 +293,17 @@ INSTANTIATE_TEST_SUITE_P(Textured, PathTraceSampleExact,
                                           testing::Values(FirstHit::PixelCentre, FirstHit::FilteredCameraRay),
                                           testing::Values(BvhLayout::Wide), testing::Values(Projection::Perspective),
                                           testing::Values(Texturing::Textured)),
+                         exact_param_name);
+
+// Alpha masks on camera, bounce, shadow and emitter rays, through both BVH layouts' traversals.
+INSTANTIATE_TEST_SUITE_P(AlphaMasked, PathTraceSampleExact,
+                         testing::Combine(testing::ValuesIn(test::test_devices()),
+                                          testing::Values(LightingModel::BlinnPhong),
+                                          testing::Values(SamplerKind::Sobol),
+                                          testing::Values(FirstHit::PixelCentre, FirstHit::FilteredCameraRay),
+                                          testing::Values(BvhLayout::Wide, BvhLayout::Binary),
+                                          testing::Values(Projection::Perspective),
+                                          testing::Values(Texturing::AlphaMasked)),
                          exact_param_name);
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, PathTrace,

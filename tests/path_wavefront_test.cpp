@@ -22,6 +22,7 @@ struct WavefrontCase {
     bool emitters = true;       // the scene's emissive panel (an area light)
     bool camera_rays = false;   // a pixel filter: first hits found by camera rays
     bool textured = false;      // test::add_random_(normal_)textures, the lamp's emission through a texture
+    bool alpha_masked = false;  // test::add_random_textures and add_random_alpha_masks (the lamp's too)
     bool orthographic = false;  // an orthographic camera in the scene's place
     LightingModel model = LightingModel::BlinnPhong;
     uint32_t bounces = 4;
@@ -40,6 +41,8 @@ std::vector<WavefrontCase> cases() {
     all.push_back({.name = "camera_rays", .camera_rays = true});
     all.push_back({.name = "textured_pixel_centre", .textured = true});
     all.push_back({.name = "textured_camera_rays", .camera_rays = true, .textured = true});
+    all.push_back({.name = "alpha_masked_camera_rays", .camera_rays = true, .alpha_masked = true});
+    all.push_back({.name = "alpha_masked_small_waves", .alpha_masked = true, .wave_paths = 83});
     all.push_back({.name = "orthographic_camera_rays", .camera_rays = true, .orthographic = true});
     all.push_back({.name = "lambert", .model = LightingModel::Lambert});
     all.push_back({.name = "phong_camera_rays", .camera_rays = true, .model = LightingModel::Phong});
@@ -80,6 +83,10 @@ TEST_P(Wavefront, GivesTheMegakernelsSamplesBitForBit) {
         test::add_random_textures(scene, 23, 0.1f);
         test::add_random_normal_textures(scene, 31);
         scene.materials.back().emissive_texture.index = 3;
+    }
+    if (c.alpha_masked) {
+        test::add_random_textures(scene, 23, 0.1f);
+        test::add_random_alpha_masks(scene, 37, int(scene.materials.size() - 1));
     }
     if (c.orthographic) {
         scene.camera.orthographic = true;

@@ -328,14 +328,6 @@ void run_render(const RenderOptions& options) {
                       << ": the path tracer has no ambient term; the scene's ambient light is ignored "
                          "(uniform light from everywhere is --environment)\n";
         light_if_unlit(scene, lit_options, leader);
-        if (leader && (path || options.shadows) &&
-            std::any_of(scene.materials.begin(), scene.materials.end(),
-                        [](const Material& m) { return m.alpha_tested(); }))
-            std::cerr << "clshade: warning: " << scene_name(options)
-                      << ": a base colour texture's alpha (alphaMode MASK) cuts fragments out of the "
-                         "G-buffer only; "
-                      << (path ? "rays the path tracer traces" : "shadow rays")
-                      << " still meet those triangles whole\n";
         if (leader && !scene.textures.empty() && options.view == "lit" && !path && options.shading == "vertex")
             std::cerr << "clshade: warning: " << scene_name(options)
                       << ": per-vertex shading does not sample textures; textured materials use their factors "

@@ -56,6 +56,7 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     for (const auto& t : scene.triangles) triangles.insert(triangles.end(), {t.x, t.y, t.z});
     d.triangles = compute.upload(triangles);
     d.vertex_material = compute.upload(vertex_materials(scene));
+    d.triangle_material = compute.upload(scene.triangle_material);
     d.textures = compute.upload(packed.textures);
     d.texels = compute.upload(packed.texels);
     d.texcoords = compute.upload(packed.texcoords);
@@ -145,6 +146,7 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                              &scene.lights,
                              &scene.bvh_nodes,
                              &scene.bvh_triangles,
+                             &scene.triangle_material,
                              &g.triangle,
                              &g.b1,
                              &g.b2,
@@ -162,8 +164,10 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
         cl::Buffer colours = compute.allocate(size_t(scene.vertex_count) * sides * sizeof(cl_float4));
         cl::Kernel shade(program, "shade_vertices");
         shade.setArg(0, shade_params(scene, g, scene.vertex_count));
-        set_buffer_args(shade, 1, {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials,
-                                   &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &colours});
+        set_buffer_args(shade, 1,
+                        {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials,
+                         &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &scene.triangle_material,
+                         &scene.triangles, &scene.texcoords, &scene.textures, &scene.texels, &colours});
         compute.launch_1d(shade, scene.vertex_count);
 
         cl::Kernel interpolate(program, "interpolate_vertex_colours");

@@ -67,6 +67,7 @@ BuildConfig lighting_build_config(const FeatureSet& f, const LightingSettings& s
         {"CLS_HAS_AMBIENT", all || f.ambient},
         {"CLS_HAS_EMISSION", all || f.emission},
         {"CLS_HAS_TEXTURES", all || f.textures},
+        {"CLS_HAS_ALPHA_MASK", all || f.alpha_mask},  // traced rays pass where texture alpha cuts out
         {"CLS_HAS_DOUBLE_SIDED", all || f.double_sided},
         {"CLS_SHADOWS", s.shadows},
         {"CLS_BVH_WIDE", 1},  // shadow rays walk the 8-wide BVH (upload_scene uploads it)

@@ -71,8 +71,9 @@ WavefrontPaths::WavefrontPaths(ComputeContext& compute, const cl::Program& progr
                                     &shadow_value_});
     // The next queue (shade_next_queue_arg_) alternates; the trace queue and counters follow it.
     set_buffer_args(shade_, shade_next_queue_arg_ + 1, {&trace_queue_, &counters_});
-    set_buffer_args(trace_, 3, {&b.nodes, &b.triangles_bvh, &path_ids_, &ray_origin_, &ray_dir_, &ray_hit_,
-                                &shadow_ray_, &shadow_scale_, &shadow_value_, &path_L_});
+    set_buffer_args(trace_, 3, {&b.nodes, &b.triangles_bvh, &b.materials, &b.triangle_material, &b.triangles,
+                                &b.texcoords, &b.textures, &b.texels, &path_ids_, &ray_origin_, &ray_dir_,
+                                &ray_hit_, &shadow_ray_, &shadow_scale_, &shadow_value_, &path_L_});
     // clang-format on
     set_buffer_args(finish_, 3,
                     {&b.live, &path_L_, &path_Le_, &path_ids_, &pass_sums_, &b.sum, &b.sum_compensation,

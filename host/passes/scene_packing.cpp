@@ -91,6 +91,8 @@ PackedMaterials pack_materials(const Scene& scene) {
         out.f0_r = m.f0_dielectric.r, out.f0_g = m.f0_dielectric.g, out.f0_b = m.f0_dielectric.b;
         out.normal_texture = use(m.normal_texture);
         out.normal_scale = m.normal_scale;
+        out.alpha_cutoff = m.alpha_tested() ? m.alpha_cutoff : -1.0f;
+        out.base_alpha = m.base_alpha;
         packed.materials.push_back(out);
     }
     for (const auto* set : {&scene.texcoords, &scene.texcoords1})

@@ -12,6 +12,7 @@
 #include "reference/normal_mapping.hpp"
 #include "reference/ray_reference.hpp"
 #include "reference/reference_shading.hpp"
+#include "scene/alpha_mask.hpp"
 #include "stochastic/sampler.hpp"
 
 namespace clshade {
@@ -160,7 +161,9 @@ dvec3 path(const Context& c, uint32_t pixel, uint32_t sample, Vertex x, dvec3 V)
             const dvec3 Q = dvec3(e.v0_x, e.v0_y, e.v0_z) + s * (1 - rl[2]) * e1 + s * rl[2] * e2;
             dvec3 wi;
             double t;
-            if (ref::normalize(Q - x.P, wi, t) && glm::dot(wi, x.Ng) > 0) {
+            // A point its material's alpha cuts out emits nothing (and no ray can hit it).
+            const bool kept = alpha_keeps(scene, e.triangle, s * (1 - rl[2]), s * rl[2]);
+            if (kept && ref::normalize(Q - x.P, wi, t) && glm::dot(wi, x.Ng) > 0) {
                 double cos_l = -glm::dot(nl, wi);
                 if (e.two_sided) cos_l = std::fabs(cos_l);
                 const dvec3 fc = f_cos(c, m, x.N, V, wi);

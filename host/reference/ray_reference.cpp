@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "scene/alpha_mask.hpp"
 
 namespace clshade {
 
@@ -94,7 +95,7 @@ ReferenceHit trace(const Scene& scene, const Bvh& bvh, const Ray& ray) {
         if (n.count > 0) {
             for (uint32_t i = n.first; i < n.first + n.count; ++i) {
                 const ReferenceHit h = reference_intersect_triangle(scene, bvh.triangles[i].id, ray, t_best);
-                if (!h.hit) continue;
+                if (!h.hit || !alpha_keeps(scene, h.triangle, h.b1, h.b2)) continue;  // cut out: passed
                 best = h;
                 t_best = h.t;
                 if (Any) return best;

@@ -2,6 +2,8 @@
 // triangles (through ClsTriangle::id, not the BVH's float copies), with its own slab test
 // and its own triangle test: signed volumes (scalar triple products) in double rather than
 // the kernel's shear transform in float, so that a bug in either cannot hide in shared code.
+// A hit is a point the triangle's material keeps: where texture alpha cuts it out
+// (alphaMode MASK, host/scene/alpha_mask.hpp) the ray passes, as the rasteriser cuts it out.
 #pragma once
 
 #include <cstdint>
@@ -23,10 +25,10 @@ struct ReferenceHit {
 // direction, zero direction, NaN or non-positive tmax) miss here too.
 ReferenceHit reference_closest_hit(const Scene& scene, const Bvh& bvh, const Ray& ray);
 
-// Whether any triangle has 0 < t < ray.tmax.
+// Whether any triangle has a kept point with 0 < t < ray.tmax.
 bool reference_any_hit(const Scene& scene, const Bvh& bvh, const Ray& ray);
 
-// One triangle alone (no BVH): a hit with 0 < t < tmax, or none.
+// One triangle alone (no BVH): a hit with 0 < t < tmax, or none (alpha not tested).
 ReferenceHit reference_intersect_triangle(const Scene& scene, uint32_t triangle, const Ray& ray, double tmax);
 
 }  // namespace clshade

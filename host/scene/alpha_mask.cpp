@@ -19,6 +19,10 @@ glm::dvec2 texture_coordinate(const Scene& scene, const TextureRef& ref, uint32_
 }
 
 bool alpha_keeps(const Scene& scene, uint32_t triangle, double b1, double b2) {
+    // Geometry without materials (the ray tests' bare meshes) has nothing to test.
+    if (triangle >= scene.triangle_material.size() ||
+        scene.triangle_material[triangle] >= scene.materials.size())
+        return true;
     const Material& m = scene.materials[scene.triangle_material[triangle]];
     if (!m.alpha_tested()) return true;
     const Texture& t = scene.textures[size_t(m.base_color_texture.index)];

@@ -16,7 +16,7 @@ glm::dvec2 texture_coordinate(const Scene& scene, const TextureRef& ref, uint32_
 
 // False where the alpha test of the triangle's material cuts the point out: base_alpha times
 // the base colour texture's alpha there (finest level, its magFilter) below alpha_cutoff.
-// True for materials without the test.
+// True for materials without the test, and for a triangle without a material.
 bool alpha_keeps(const Scene& scene, uint32_t triangle, double b1, double b2);
 
 }  // namespace clshade

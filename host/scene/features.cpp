@@ -32,6 +32,7 @@ FeatureSet features_of(const Scene& scene) {
         f.specular = f.specular || m.ks != glm::vec3(0.0f);
         f.emission = f.emission || m.emission != glm::vec3(0.0f);
         f.textures = f.textures || m.textured();
+        f.alpha_mask = f.alpha_mask || m.alpha_tested();
         f.double_sided = f.double_sided || m.double_sided;
     }
     return f;

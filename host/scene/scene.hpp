@@ -177,6 +177,7 @@ struct FeatureSet {
     bool specular = false;       // any material with ks != 0
     bool emission = false;       // any material with emission != 0
     bool textures = false;       // any material with a texture
+    bool alpha_mask = false;     // any material whose texture's alpha cuts out (Material::alpha_tested)
     bool double_sided = false;   // any double-sided material
 
     uint32_t light_count() const { return directional_lights + point_lights + spot_lights; }

@@ -229,6 +229,27 @@ GBuffer analytic_sphere_gbuffer(uint32_t width, uint32_t height, float yfov, glm
     return g;
 }
 
+void add_random_alpha_masks(Scene& s, uint32_t seed, int lamp) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (size_t t = 0; t < 4; ++t) {
+        for (glm::vec4& texel : s.textures[t].texels) texel.a = unit(rng);
+        build_mip_levels(s.textures[t]);
+    }
+    auto mask = [&](int material, float cutoff, float base_alpha) {
+        s.materials[size_t(material)].alpha_cutoff = cutoff;
+        s.materials[size_t(material)].base_alpha = base_alpha;
+    };
+    mask(0, 0.5f, 1.0f);
+    mask(3, 0.3f, 0.8f);
+    mask(5, 0.25f, 1.0f);
+    mask(6, 0.6f, 1.0f);
+    if (lamp >= 0) {
+        s.materials[size_t(lamp)].base_color_texture.index = 3;
+        mask(lamp, 0.5f, 1.0f);
+    }
+}
+
 Scene stochastic_test_scene(unsigned lights) {
     Scene s = test::lighting_test_scene();
     std::mt19937 rng(99);

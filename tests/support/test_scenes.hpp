@@ -52,6 +52,14 @@ void add_random_textures(Scene& s, uint32_t seed, float uv_scale = 1.0f);
 // to the normal, so the kernel's Gram-Schmidt matters) of random handedness.
 void add_random_normal_textures(Scene& s, uint32_t seed);
 
+// alphaMode MASK on a scene add_random_textures made: every texel of its four textures given
+// a random alpha in [0, 1] (the colours stay), and the texture alpha test on materials 0
+// (cutoff 0.5), 3 (the glowing sphere: cutoff 0.3 with a base alpha of 0.8), 5 (the ground:
+// cutoff 0.25, holes through which rays leave the scene) and 6 (the double-sided panel: 0.6);
+// and with `lamp` >= 0, on that material (an emitter: base colour texture 3, cutoff 0.5), so
+// that light sampling meets cut-out points.
+void add_random_alpha_masks(Scene& s, uint32_t seed, int lamp = -1);
+
 // lighting_test_scene() with `lights` random lights of every kind and an emissive panel
 // above the spheres, facing down (an area light): the path tracer's test scene.
 Scene stochastic_test_scene(unsigned lights);
