@@ -32,7 +32,8 @@ class GltfBuilder:
         return len(self.doc["accessors"]) - 1
 
     def material(self, name, base_colour, extras=None, double_sided=False, texture=None, metallic=0.0,
-                 roughness=0.5, metallic_roughness_texture=None, normal_texture=None, normal_scale=1.0):
+                 roughness=0.5, metallic_roughness_texture=None, normal_texture=None, normal_scale=1.0,
+                 alpha_mode=None, alpha_cutoff=None):
         m = {"name": name, "pbrMetallicRoughness": {"baseColorFactor": list(base_colour) + [1.0],
                                                     "metallicFactor": metallic, "roughnessFactor": roughness}}
         if texture is not None:
@@ -41,6 +42,10 @@ class GltfBuilder:
             m["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {"index": metallic_roughness_texture}
         if normal_texture is not None:
             m["normalTexture"] = {"index": normal_texture, "scale": normal_scale}
+        if alpha_mode is not None:
+            m["alphaMode"] = alpha_mode
+        if alpha_cutoff is not None:
+            m["alphaCutoff"] = alpha_cutoff
         if extras:
             m["extras"] = extras
         if double_sided:

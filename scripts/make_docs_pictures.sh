@@ -37,6 +37,14 @@ $clshade render "$tmp/studs.gltf" --normalization physical -o "$tmp/studs.png" -
 $clshade render "$tmp/studs.gltf" --method path --spp 64 -o "$tmp/studs_path.png" --width 480 --height 270
 oiiotool "$tmp/plain.png" "$tmp/studs.png" "$tmp/studs_path.png" --mosaic 3x1 -o $img/normal_textures.png
 
+# Alpha masks (scripts/make_alpha_mask_scene.py): a board with round holes of texture alpha 0
+# (alphaMode MASK) lit from behind; the holes are cut out of the G-buffer, and the shadow rays
+# (direct pass, --shadows) and the path tracer's rays pass them, so its shadow has them too.
+python3 scripts/make_alpha_mask_scene.py "$tmp"
+$clshade render "$tmp/fence.gltf" --shadows --normalization physical -o "$tmp/fence.png" --width 480 --height 270
+$clshade render "$tmp/fence.gltf" --method path --spp 64 -o "$tmp/fence_path.png" --width 480 --height 270
+oiiotool "$tmp/fence.png" "$tmp/fence_path.png" --mosaic 2x1 -o $img/alpha_mask.png
+
 # The three models of the source text on the default scene.
 for model in lambert phong blinn-phong; do
   $clshade render --model $model -o "$tmp/$model.png" --width 480 --height 270

@@ -22,13 +22,15 @@ NEAREST, LINEAR = 9728, 9729
 
 
 def png(width, height, pixel):
-    """An 8-bit RGB PNG; pixel(x, y) gives (r, g, b) in 0..255, y = 0 the top row."""
+    """An 8-bit PNG; pixel(x, y) gives (r, g, b) or (r, g, b, a) in 0..255 (RGB or RGBA; every
+    pixel the same kind), y = 0 the top row."""
     rows = b"".join(b"\0" + bytes(c for x in range(width) for c in pixel(x, y)) for y in range(height))
+    colour_type = 6 if len(pixel(0, 0)) == 4 else 2
 
     def chunk(kind, data):
         return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
 
-    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    header = struct.pack(">IIBBBBB", width, height, 8, colour_type, 0, 0, 0)
     return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(rows, 9)) + chunk(b"IEND", b"")
 
 
