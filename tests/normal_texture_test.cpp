@@ -68,6 +68,29 @@ TEST(Tangents, FollowTheTextureAndPointTheBitangentUpTheImage) {
     }
 }
 
+// Generated tangents turn with the normal texture's KHR_texture_transform (as the glTF sample
+// viewer derives them, from the coordinates the texture is sampled at). A quarter turn maps
+// (u, v) to u' = v, v' = -u (scene.hpp, TextureTransform): on the quad (u along +x, v along -y)
+// the texture's +u' runs along -y and +v' along -x, so T = -y, and w cross(+z, -y) = w (+x)
+// must point along -v' = +x: w = +1. With the u scale -1 too, u' = v and v' = u: T = -y still,
+// and -v' = -x gives w = -1 (a mirrored frame).
+TEST(Tangents, TurnWithTheNormalTexturesTransform) {
+    Scene s = quad_scene(false, false);
+    add_constant_normal_texture(s, {0.5f, 0.5f, 1.0f}, 1.0f);
+    const float quarter_turn = float(std::numbers::pi / 2);
+    for (const float u_scale : {1.0f, -1.0f}) {
+        s.materials[0].normal_texture.transform = {{0.3f, -0.2f}, quarter_turn, {u_scale, 1.0f}};
+        s.tangents.clear();
+        generate_tangents(s);
+        for (const glm::vec4& t : s.tangents) {
+            EXPECT_NEAR(t.x, 0.0f, kTangentTolerance);
+            EXPECT_NEAR(t.y, -1.0f, kTangentTolerance);
+            EXPECT_NEAR(t.z, 0.0f, kTangentTolerance);
+            EXPECT_EQ(t.w, u_scale);
+        }
+    }
+}
+
 // Two triangles meet at vertex 0 with corner angles pi/2 and pi/4. By hand: triangle 0 (uv
 // (0,0), (1,0), (0,1) at (0,0,0), (1,0,0), (0,1,0)) has dP/du = +x; triangle 1 (uv (0,0),
 // (0,1), (-1,0) at (0,0,0), (0,1,0), (-1,1,0)): du = (e1 d2.v - e2 d1.v) / det with e1 =

@@ -8,7 +8,10 @@
 // up in the image (glTF's +Y of a tangent-space normal; texture coordinates run down the
 // image): w = -1 where the summed bitangent lies on cross(N, T)'s side. MikkTSpace would
 // split a vertex whose triangles disagree on that side (a mirrored UV seam); here such a
-// vertex takes the side of the larger sum. The sums are in double.
+// vertex takes the side of the larger sum. The sums are in double. The coordinates are the
+// ones the texture is sampled at, after its KHR_texture_transform (its rotation and scale turn
+// and mirror the frame; the offset moves nothing), as the glTF sample viewer derives tangents
+// it is not given; a file's TANGENT is kept as it is, as the viewer keeps it.
 #include "scene/tangents.hpp"
 
 #include <cmath>
@@ -31,6 +34,15 @@ glm::dvec3 any_perpendicular(glm::dvec3 n) {
     return glm::normalize(glm::cross(axis, n));
 }
 
+// A step d in texture coordinates after transform t's linear part: the scale, then the
+// rotation as texture_coordinate (host/scene/alpha_mask.cpp) applies it.
+glm::dvec2 transformed_step(const TextureTransform& t, glm::dvec2 d) {
+    if (t.rotation == 0.0f && t.scale == glm::vec2(1.0f)) return d;
+    const double c = std::cos(double(t.rotation)), s = std::sin(double(t.rotation));
+    const double su = double(t.scale.x) * d.x, sv = double(t.scale.y) * d.y;
+    return {c * su + s * sv, c * sv - s * su};
+}
+
 }  // namespace
 
 void generate_tangents(Scene& scene) {
@@ -43,7 +55,9 @@ void generate_tangents(Scene& scene) {
         const std::vector<glm::vec2>& uv = scene.texcoord_set(m.normal_texture.texcoord);
         const glm::uvec3 v = scene.triangles[t];
         const glm::dvec3 p0(scene.positions[v.x]), p1(scene.positions[v.y]), p2(scene.positions[v.z]);
-        const glm::dvec2 t0(uv[v.x]), d1 = glm::dvec2(uv[v.y]) - t0, d2 = glm::dvec2(uv[v.z]) - t0;
+        const glm::dvec2 t0(uv[v.x]);
+        const glm::dvec2 d1 = transformed_step(m.normal_texture.transform, glm::dvec2(uv[v.y]) - t0);
+        const glm::dvec2 d2 = transformed_step(m.normal_texture.transform, glm::dvec2(uv[v.z]) - t0);
         const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
         const double det = d1.x * d2.y - d2.x * d1.y;
         if (!(std::fabs(det) > 0.0)) continue;  // the texture is degenerate here: no direction
