@@ -102,28 +102,24 @@ TEST_P(LightCulling, ChangesNoBitOfTheImageAndStaysWithinTheReferenceBound) {
         scene.lights = culling_lights(g, 5);
         const DeviceScene device_scene = upload_scene(compute(), scene, scene.camera);
         ASSERT_GT(device_scene.features.ranged_lights, 60u);
-        for (LightingModel model : {LightingModel::Lambert, LightingModel::Phong, LightingModel::BlinnPhong})
-            for (Normalization normalization : {Normalization::Classic, Normalization::Physical}) {
-                SCOPED_TRACE(to_string(model) + ", " + to_string(normalization));
-                LightingSettings settings;
-                settings.model = model;
-                settings.normalization = normalization;
-                settings.background[0] = -1.0f, settings.background[3] = 0.5f;  // unwritten pixels show
-                ASSERT_TRUE(culls_lights(device_scene, settings));
-                const Image culled = render_direct_lighting(compute(), device_scene, device_g, settings);
-                settings.cull_lights = false;
-                ASSERT_FALSE(culls_lights(device_scene, settings));
-                const Image every_light = render_direct_lighting(compute(), device_scene, device_g, settings);
-                ASSERT_EQ(culled.rgba.size(), every_light.rgba.size());
-                size_t differing = 0;
-                for (size_t i = 0; i < culled.rgba.size(); ++i)
-                    differing += std::memcmp(&culled.rgba[i], &every_light.rgba[i], sizeof(float)) != 0;
-                EXPECT_EQ(differing, 0u);
-                const test::LightingComparison c = test::compare_lighting(
-                    culled, reference_direct_lighting(scene, scene.camera, g, settings));
-                EXPECT_EQ(c.non_finite, 0u) << c.describe();
-                EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
-            }
+        LightingSettings base;
+        base.background[0] = -1.0f, base.background[3] = 0.5f;  // unwritten pixels show
+        test::for_every_model_and_normalization(base, [&](LightingSettings settings) {
+            ASSERT_TRUE(culls_lights(device_scene, settings));
+            const Image culled = render_direct_lighting(compute(), device_scene, device_g, settings);
+            settings.cull_lights = false;
+            ASSERT_FALSE(culls_lights(device_scene, settings));
+            const Image every_light = render_direct_lighting(compute(), device_scene, device_g, settings);
+            ASSERT_EQ(culled.rgba.size(), every_light.rgba.size());
+            size_t differing = 0;
+            for (size_t i = 0; i < culled.rgba.size(); ++i)
+                differing += std::memcmp(&culled.rgba[i], &every_light.rgba[i], sizeof(float)) != 0;
+            EXPECT_EQ(differing, 0u);
+            const test::LightingComparison c =
+                test::compare_lighting(culled, reference_direct_lighting(scene, scene.camera, g, settings));
+            EXPECT_EQ(c.non_finite, 0u) << c.describe();
+            EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
+        });
     }
 }
 

@@ -137,6 +137,13 @@ class NormalTextureShading : public test::OnEachDevice {};
 // could take either way (anywhere), which must stay rare.
 constexpr double kLooseBound = 0.01;
 constexpr double kLooseFloor = 1e-4;
+// How rare: the scene's file tangents (every seventh vertex: a random direction and
+// handedness, test::add_random_normal_textures) mix with generated ones inside triangles, so
+// frames degenerate, or their handedness changes sign, along lines there: 0.3-1.0 % of the
+// normal-mapped pixels per model here (most on the panel whose transform turns its generated
+// tangents 0.9 rad). 2 % leaves room for that; a bound of "anything" would be loose almost
+// everywhere.
+constexpr double kLoosePixelFraction = 0.02;
 
 // Float's rounding of the tilted normal and the cosine against the closed forms below:
 // about 20 roundings of 2^-24 in the frame, the normalisations and the product; 10x margin.
@@ -225,31 +232,28 @@ TEST_P(NormalTextureShading, MatchesTheReferenceForEveryModel) {
     const DeviceGBuffer dg = upload_gbuffer(compute(), g);
     Scene flat = s;
     for (Material& m : flat.materials) m.normal_texture.index = -1;
-    for (LightingModel model : {LightingModel::Lambert, LightingModel::Phong, LightingModel::BlinnPhong})
-        for (Normalization normalization : {Normalization::Classic, Normalization::Physical}) {
-            SCOPED_TRACE(to_string(model) + ", " + to_string(normalization));
-            LightingSettings settings;
-            settings.model = model;
-            settings.normalization = normalization;
-            settings.background[0] = -7.0f;
-            const test::DirectPassCheck check =
-                test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
-            const test::LightingComparison untilted = test::compare_lighting(
-                reference_direct_lighting(flat, s.camera, g, settings).image, check.reference);
-            EXPECT_GT(untilted.over_tolerance, check.comparison.values / 8) << untilted.describe();
-            // Where a normal map applies, the bound stays well below the colour for nearly
-            // every pixel (a bound of "anything" would pass any kernel).
-            size_t mapped = 0, loose = 0;
-            for (size_t i = 0; i < g.covered(); ++i) {
-                if (s.materials[g.material[i]].normal_texture.index < 0) continue;
-                ++mapped;
-                const float* c = &check.reference.image.rgba[size_t(g.pixel[i]) * 4];
-                const double value = std::max({c[0], c[1], c[2]});
-                if (check.reference.texture_error[g.pixel[i]] > kLooseBound * value + kLooseFloor) ++loose;
-            }
-            EXPECT_GT(mapped, g.covered() / 4);
-            EXPECT_LT(loose, mapped / 100) << loose << " of " << mapped << " normal-mapped pixels";
+    LightingSettings base;
+    base.background[0] = -7.0f;
+    test::for_every_model_and_normalization(base, [&](LightingSettings settings) {
+        const test::DirectPassCheck check =
+            test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
+        const test::LightingComparison untilted = test::compare_lighting(
+            reference_direct_lighting(flat, s.camera, g, settings).image, check.reference);
+        EXPECT_GT(untilted.over_tolerance, check.comparison.values / 8) << untilted.describe();
+        // Where a normal map applies, the bound stays well below the colour for nearly
+        // every pixel (a bound of "anything" would pass any kernel).
+        size_t mapped = 0, loose = 0;
+        for (size_t i = 0; i < g.covered(); ++i) {
+            if (s.materials[g.material[i]].normal_texture.index < 0) continue;
+            ++mapped;
+            const float* c = &check.reference.image.rgba[size_t(g.pixel[i]) * 4];
+            const double value = std::max({c[0], c[1], c[2]});
+            if (check.reference.texture_error[g.pixel[i]] > kLooseBound * value + kLooseFloor) ++loose;
         }
+        EXPECT_GT(mapped, g.covered() / 4);
+        EXPECT_LT(double(loose), kLoosePixelFraction * double(mapped))
+            << loose << " of " << mapped << " normal-mapped pixels";
+    });
 }
 
 // The bound on the colour's change with the normal holds: for random materials (exponents

@@ -123,42 +123,36 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
     std::printf("    %zu of %zu pixels diverge (%zu lit, %zu partly covered)\n", divergent, pixels.size(), lit, partial);
     EXPECT_GT(lit, pixels.size() / 2);
     EXPECT_LE(double(divergent), divergent_pixel_fraction * double(pixels.size()));
+    // Pixels where the reference of a changed scene (the same first hits) differs from this
+    // one's as a divergent pixel does: in colour past the tolerance, or in coverage.
+    auto pixels_moved_by = [&](const Scene& changed) {
+        const ReferencePathFrame other =
+            reference_path_trace(changed, trace, scene.camera, g, settings, 0, 4);
+        size_t moved = 0;
+        for (uint32_t p : pixels) {
+            const float* r = &reference.mean.rgba[p * 4];
+            const float* o = &other.mean.rgba[p * 4];
+            bool differs = r[3] != o[3];
+            for (int c = 0; c < 3; ++c)
+                differs |= std::fabs(r[c] - o[c]) >
+                           sample_exact_tolerance * std::max<double>(r[c], dark_pixel_fraction * frame_max);
+            moved += differs;
+        }
+        return moved;
+    };
     if (texturing == Texturing::Textured) {
         // The normal textures mattered: without them the reference moves many more pixels
         // past the tolerance than kernel and reference differ by.
         Scene untilted = scene;
         for (Material& m : untilted.materials) m.normal_texture.index = -1;
-        const ReferencePathFrame flat =
-            reference_path_trace(untilted, trace, scene.camera, g, settings, 0, 4);
-        size_t moved = 0;
-        for (uint32_t p : pixels)
-            for (int c = 0; c < 3; ++c) {
-                const double r = reference.mean.rgba[p * 4 + c], f = flat.mean.rgba[p * 4 + c];
-                if (std::fabs(r - f) >
-                    sample_exact_tolerance * std::max(r, dark_pixel_fraction * frame_max)) {
-                    ++moved;
-                    break;
-                }
-            }
-        EXPECT_GT(moved, 4 * divergent_pixel_fraction * double(pixels.size()));
+        EXPECT_GT(pixels_moved_by(untilted), 4 * divergent_pixel_fraction * double(pixels.size()));
     }
     if (texturing == Texturing::AlphaMasked) {
-        // The masks mattered to the traced rays: with every triangle whole (the same first
-        // hits), the reference moves many more pixels than kernel and reference differ by.
+        // The masks mattered to the traced rays: with every triangle whole, the reference
+        // moves many more pixels than kernel and reference differ by.
         Scene whole = scene;
         for (Material& m : whole.materials) m.alpha_cutoff = -1.0f;
-        const ReferencePathFrame opaque = reference_path_trace(whole, trace, scene.camera, g, settings, 0, 4);
-        size_t moved = 0;
-        for (uint32_t p : pixels)
-            for (int c = 0; c < 4; ++c) {
-                const double r = reference.mean.rgba[p * 4 + c], o = opaque.mean.rgba[p * 4 + c];
-                if (std::fabs(r - o) >
-                    sample_exact_tolerance * std::max(r, dark_pixel_fraction * frame_max)) {
-                    ++moved;
-                    break;
-                }
-            }
-        EXPECT_GT(moved, 4 * divergent_pixel_fraction * double(pixels.size()));
+        EXPECT_GT(pixels_moved_by(whole), 4 * divergent_pixel_fraction * double(pixels.size()));
     }
     if (settings.filter) {
         EXPECT_GT(partial, 0u);  // the frame has edges: some pixels must be partly covered

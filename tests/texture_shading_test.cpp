@@ -46,42 +46,38 @@ TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
     ASSERT_GT(g.covered(), 128u * 72u / 2);
     const DeviceScene ds = upload_scene(compute(), s, s.camera);
     const DeviceGBuffer dg = upload_gbuffer(compute(), g);
-    for (LightingModel model : {LightingModel::Lambert, LightingModel::Phong, LightingModel::BlinnPhong})
-        for (Normalization normalization : {Normalization::Classic, Normalization::Physical}) {
-            SCOPED_TRACE(to_string(model) + ", " + to_string(normalization));
-            LightingSettings settings;
-            settings.model = model;
-            settings.normalization = normalization;
-            settings.background[0] = -7.0f;  // unwritten pixels show
-            const test::DirectPassCheck check =
-                test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
-            const ReferenceFrame& reference = check.reference;
-            // The textures made a difference the check could see: the untextured frame is far
-            // outside the bound almost everywhere the ground is, and each kind of texture
-            // left out alone moves some values outside it too.
-            Scene plain = s;
-            for (Material& m : plain.materials)
-                m.base_color_texture.index = m.emissive_texture.index = m.occlusion_texture.index =
-                    m.metallic_roughness_texture.index = -1;
-            const test::LightingComparison untextured = test::compare_lighting(
-                reference_direct_lighting(plain, s.camera, g, settings).image, reference);
-            EXPECT_GT(untextured.over_tolerance, check.comparison.values / 8) << untextured.describe();
-            // The mip levels made a difference too: the frame with every texture at its
-            // finest level is outside the bound in many values.
-            Scene finest = s;
-            for (Texture& t : finest.textures) t.mips.clear();
-            const test::LightingComparison unfiltered = test::compare_lighting(
-                reference_direct_lighting(finest, s.camera, g, settings).image, reference);
-            EXPECT_GT(unfiltered.over_tolerance, kSeenMipValues) << unfiltered.describe();
-            for (TextureRef Material::*kind : {&Material::emissive_texture, &Material::occlusion_texture,
-                                               &Material::metallic_roughness_texture}) {
-                Scene without = s;
-                for (Material& m : without.materials) (m.*kind).index = -1;
-                const test::LightingComparison left_out = test::compare_lighting(
-                    reference_direct_lighting(without, s.camera, g, settings).image, reference);
-                EXPECT_GT(left_out.over_tolerance, kSeenTextureValues) << left_out.describe();
-            }
+    LightingSettings base;
+    base.background[0] = -7.0f;  // unwritten pixels show
+    test::for_every_model_and_normalization(base, [&](LightingSettings settings) {
+        const test::DirectPassCheck check =
+            test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
+        const ReferenceFrame& reference = check.reference;
+        // The textures made a difference the check could see: the untextured frame is far
+        // outside the bound almost everywhere the ground is, and each kind of texture
+        // left out alone moves some values outside it too.
+        Scene plain = s;
+        for (Material& m : plain.materials)
+            m.base_color_texture.index = m.emissive_texture.index = m.occlusion_texture.index =
+                m.metallic_roughness_texture.index = -1;
+        const test::LightingComparison untextured =
+            test::compare_lighting(reference_direct_lighting(plain, s.camera, g, settings).image, reference);
+        EXPECT_GT(untextured.over_tolerance, check.comparison.values / 8) << untextured.describe();
+        // The mip levels made a difference too: the frame with every texture at its
+        // finest level is outside the bound in many values.
+        Scene finest = s;
+        for (Texture& t : finest.textures) t.mips.clear();
+        const test::LightingComparison unfiltered =
+            test::compare_lighting(reference_direct_lighting(finest, s.camera, g, settings).image, reference);
+        EXPECT_GT(unfiltered.over_tolerance, kSeenMipValues) << unfiltered.describe();
+        for (TextureRef Material::*kind : {&Material::emissive_texture, &Material::occlusion_texture,
+                                           &Material::metallic_roughness_texture}) {
+            Scene without = s;
+            for (Material& m : without.materials) (m.*kind).index = -1;
+            const test::LightingComparison left_out = test::compare_lighting(
+                reference_direct_lighting(without, s.camera, g, settings).image, reference);
+            EXPECT_GT(left_out.over_tolerance, kSeenTextureValues) << left_out.describe();
         }
+    });
 }
 
 // A ground plane to the horizon, seen from just above it, under a 64 x 64 texture repeated

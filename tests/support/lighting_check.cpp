@@ -55,4 +55,16 @@ DirectPassCheck expect_direct_pass_matches_reference(ComputeContext& compute, co
     return check;
 }
 
+void for_every_model_and_normalization(const LightingSettings& base,
+                                       const std::function<void(LightingSettings)>& check) {
+    for (LightingModel model : {LightingModel::Lambert, LightingModel::Phong, LightingModel::BlinnPhong})
+        for (Normalization normalization : {Normalization::Classic, Normalization::Physical}) {
+            SCOPED_TRACE(to_string(model) + ", " + to_string(normalization));
+            LightingSettings settings = base;
+            settings.model = model;
+            settings.normalization = normalization;
+            check(settings);
+        }
+}
+
 }  // namespace clshade::test

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cfloat>
+#include <functional>
 #include <string>
 
 #include "image/image.hpp"
@@ -45,5 +46,10 @@ struct DirectPassCheck {
 DirectPassCheck expect_direct_pass_matches_reference(ComputeContext& compute, const Scene& s,
                                                      const DeviceScene& ds, const DeviceGBuffer& dg,
                                                      const GBuffer& g, const LightingSettings& settings);
+
+// Calls `check` with `base` set to each lighting model and normalisation in turn, every pair
+// once, each under a SCOPED_TRACE that names it.
+void for_every_model_and_normalization(const LightingSettings& base,
+                                       const std::function<void(LightingSettings)>& check);
 
 }  // namespace clshade::test
