@@ -19,9 +19,11 @@ declare -A kernel_tests=(
   [direct_lighting_test]='*WholeFrameMatchesReference*'
   [gbuffer_view_test]='*MatchesReferenceForNormalsAndDepth*'
   [antialiased_direct_test]='*AntialiasedDirectReference.MatchesReference*'
-  [path_trace_test]='*MatchesReferenceSampleForSample*blinn_phong_sobol_camera_rays_wide:*camera_rays_wide_textured'
+  [path_trace_test]='*MatchesReferenceSampleForSample*blinn_phong_sobol_camera_rays_wide:*camera_rays_wide_textured:*camera_rays_wide_alpha_masked'
   [path_wavefront_test]='*small_waves*:WavefrontWaves.*'
   [texture_shading_test]='*MatchesTheReferenceForEveryModel*'
+  [normal_texture_test]='Tangents.*:*NormalTextureShading.MatchesTheReferenceForEveryModel*'
+  [alpha_mask_test]='*'
   [ray_trace_test]='*ClosestHitMatchesReferenceOnLightingScene*'
   [saturation_test]='*'
 )

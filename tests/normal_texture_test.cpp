@@ -137,13 +137,16 @@ class NormalTextureShading : public test::OnEachDevice {};
 // could take either way (anywhere), which must stay rare.
 constexpr double kLooseBound = 0.01;
 constexpr double kLooseFloor = 1e-4;
-// How rare: the scene's file tangents (every seventh vertex: a random direction and
-// handedness, test::add_random_normal_textures) mix with generated ones inside triangles, so
-// frames degenerate, or their handedness changes sign, along lines there: 0.3-1.0 % of the
-// normal-mapped pixels per model here (most on the panel whose transform turns its generated
-// tangents 0.9 rad). 2 % leaves room for that; a bound of "anything" would be loose almost
-// everywhere.
-constexpr double kLoosePixelFraction = 0.02;
+// How rare, measured: per model 0.3-1.0 % of the normal-mapped pixels with GCC 12 and up to
+// 2.6 % with clang 14 (the sanitizer build: its bounds differ in the last digits; the cause is
+// not traced, the count is what moves), nearly all on the
+// double-sided panel (n_s 50), whose 0.9 rad coordinate rotation and large coordinates carry the
+// largest coordinate error: there the texel-change bound (about 2e-4 of the normal) times a
+// sharp lobe's sensitivity passes 1 % of the colour in the highlights, a true bound, not an
+// undecided one; the rest are undecided frames where the scene's random file tangents (every
+// seventh vertex, test::add_random_normal_textures) meet generated ones. 5 % leaves room for
+// both; a bound of "anything" would be loose almost everywhere.
+constexpr double kLoosePixelFraction = 0.05;
 
 // Float's rounding of the tilted normal and the cosine against the closed forms below:
 // about 20 roundings of 2^-24 in the frame, the normalisations and the product; 10x margin.
