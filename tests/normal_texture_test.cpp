@@ -131,22 +131,25 @@ TEST(Tangents, AGivenTangentIsKept) {
 
 class NormalTextureShading : public test::OnEachDevice {};
 
-// A pixel's bound counts as loose beyond 1 % of its colour (plus 1e-4 for dark pixels, whose
-// values are about 0.01 to 1 here): a normal texel's coordinate error moves the normal by
-// about 1e-4 or less at these texture sizes, so a bound that large means a decision float
-// could take either way (anywhere), which must stay rare.
+// The bounds must stay informative (a bound of "anything" would pass any kernel). A pixel's
+// colour bound counts as loose beyond 1 % of its colour (plus 1e-4 for dark pixels, whose
+// values are about 0.01 to 1 here).
 constexpr double kLooseBound = 0.01;
 constexpr double kLooseFloor = 1e-4;
-// How rare, measured: per model 0.3-1.0 % of the normal-mapped pixels with GCC 12 and up to
-// 2.6 % with clang 14 (the sanitizer build: its bounds differ in the last digits; the cause is
-// not traced, the count is what moves), nearly all on the
-// double-sided panel (n_s 50), whose 0.9 rad coordinate rotation and large coordinates carry the
-// largest coordinate error: there the texel-change bound (about 2e-4 of the normal) times a
-// sharp lobe's sensitivity passes 1 % of the colour in the highlights, a true bound, not an
-// undecided one; the rest are undecided frames where the scene's random file tangents (every
-// seventh vertex, test::add_random_normal_textures) meet generated ones. 5 % leaves room for
-// both; a bound of "anything" would be loose almost everywhere.
+// Loose colour bounds, measured: per model 0.3-1.0 % of the normal-mapped pixels with GCC 12,
+// up to 2.6 % with clang 14 (the sanitizer build; its bounds differ in the last digits, the
+// cause not traced). Nearly all are on the double-sided panel (n_s 50), whose 0.9 rad
+// coordinate rotation and large coordinates carry the largest coordinate error: there the
+// normal's bound (about 2e-4) times a sharp lobe's sensitivity passes 1 % of the colour in
+// the highlights, a true bound. 5 % leaves room for both compilers.
 constexpr double kLoosePixelFraction = 0.05;
+// The normal's own bound (MappedNormal::error) is the sturdier measure: past 0.01 (the chord of
+// 0.6 degrees; anywhere is 2) it means a decision float could take either way (a degenerate
+// frame or handedness where the scene's random file tangents, every seventh vertex, meet
+// generated ones). Measured: 1 of 5734 normal-mapped pixels with GCC and with clang; 0.2 % is
+// ten times that.
+constexpr double kUndecidedNormalBound = 0.01;
+constexpr double kUndecidedPixelFraction = 0.002;
 
 // Float's rounding of the tilted normal and the cosine against the closed forms below:
 // about 20 roundings of 2^-24 in the frame, the normalisations and the product; 10x margin.
@@ -245,17 +248,20 @@ TEST_P(NormalTextureShading, MatchesTheReferenceForEveryModel) {
         EXPECT_GT(untilted.over_tolerance, check.comparison.values / 8) << untilted.describe();
         // Where a normal map applies, the bound stays well below the colour for nearly
         // every pixel (a bound of "anything" would pass any kernel).
-        size_t mapped = 0, loose = 0;
+        size_t mapped = 0, loose = 0, undecided = 0;
         for (size_t i = 0; i < g.covered(); ++i) {
             if (s.materials[g.material[i]].normal_texture.index < 0) continue;
             ++mapped;
             const float* c = &check.reference.image.rgba[size_t(g.pixel[i]) * 4];
             const double value = std::max({c[0], c[1], c[2]});
             if (check.reference.texture_error[g.pixel[i]] > kLooseBound * value + kLooseFloor) ++loose;
+            undecided += check.reference.normal_error[g.pixel[i]] > kUndecidedNormalBound;
         }
         EXPECT_GT(mapped, g.covered() / 4);
         EXPECT_LT(double(loose), kLoosePixelFraction * double(mapped))
             << loose << " of " << mapped << " normal-mapped pixels";
+        EXPECT_LT(double(undecided), kUndecidedPixelFraction * double(mapped))
+            << undecided << " of " << mapped << " normal-mapped pixels with an undecided normal";
     });
 }
 

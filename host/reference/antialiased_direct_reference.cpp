@@ -1,6 +1,7 @@
 #include "reference/antialiased_direct_reference.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "common/error.hpp"
 #include "raster/gbuffer.hpp"
@@ -27,6 +28,7 @@ ReferenceFrame reference_direct_antialiased(const Scene& scene, const Camera& ca
     const std::vector<glm::vec2> offsets = reference_antialiasing_offsets(samples, filter);
     const size_t pixels = size_t(width) * height;
     std::vector<double> colour(pixels * 4, 0.0), error(pixels, 0.0), texture_error(pixels, 0.0);
+    std::vector<float> normal_error(pixels, 0.0f);  // the largest of the samples'
     for (const glm::vec2& offset : offsets) {
         RasterOptions options;
         options.threads = threads;
@@ -38,8 +40,11 @@ ReferenceFrame reference_direct_antialiased(const Scene& scene, const Camera& ca
         for (size_t i = 0; i < colour.size(); ++i) colour[i] += frame.image.rgba[i];
         for (size_t p = 0; p < pixels; ++p) error[p] += frame.error_scale[p];
         for (size_t p = 0; p < pixels; ++p) texture_error[p] += frame.texture_error[p];
+        for (size_t p = 0; p < pixels; ++p)
+            normal_error[p] = std::max(normal_error[p], frame.normal_error[p]);
     }
-    ReferenceFrame mean{Image(width, height), std::vector<float>(pixels), std::vector<float>(pixels)};
+    ReferenceFrame mean{Image(width, height), std::vector<float>(pixels), std::vector<float>(pixels),
+                        std::move(normal_error)};
     const double n = double(offsets.size());
     for (size_t i = 0; i < colour.size(); ++i) mean.image.rgba[i] = float(colour[i] / n);
     for (size_t p = 0; p < pixels; ++p) mean.error_scale[p] = float(error[p] / n);

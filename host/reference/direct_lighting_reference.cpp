@@ -275,8 +275,9 @@ ShadedPoint reference_shade_point(const Scene& scene, const LightingSettings& s,
 ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camera, const GBuffer& g,
                                          const LightingSettings& s, unsigned threads, const Bvh* bvh) {
     if (s.shadows && !bvh) throw RuntimeError("reference shadows need the scene's BVH");  // before any thread
-    ReferenceFrame frame{Image(g.width, g.height), std::vector<float>(size_t(g.width) * g.height, 0.0f),
-                         std::vector<float>(size_t(g.width) * g.height, 0.0f)};
+    const size_t pixels = size_t(g.width) * g.height;
+    ReferenceFrame frame{Image(g.width, g.height), std::vector<float>(pixels, 0.0f),
+                         std::vector<float>(pixels, 0.0f), std::vector<float>(pixels, 0.0f)};
     Image& image = frame.image;
     for (size_t p = 0; p < image.rgba.size(); ++p) image.rgba[p] = s.background[p % 4];
     const Viewer viewer = viewer_of(camera);
@@ -334,6 +335,7 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                                                     change(m.normal_texture));
                         shading_normal = mapped.normal;
                         normal_error = mapped.error;
+                        frame.normal_error[g.pixel[i]] = float(mapped.error);
                     }
                     c = reference_shade_point(scene, s, P, shading_normal, G, viewer,
                                               textured_material(scene, m, t), bvh, normal_error);

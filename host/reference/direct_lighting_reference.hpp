@@ -85,6 +85,11 @@ struct ReferenceFrame {
     // and scaling) may move the colour: the colour at the texel moved by its largest change
     // over that coordinate error, less the colour (0 for untextured pixels).
     std::vector<float> texture_error;
+    // Per pixel, the bound on how far a float kernel's normal-mapped shading normal may be from
+    // the reference's (a chord between unit vectors; 2, anywhere, where float may decide a sign
+    // or a degenerate frame differently; MappedNormal::error). 0 without a normal texture and
+    // in vertex shading (which does not sample textures).
+    std::vector<float> normal_error;
 };
 
 // The whole frame, as the kernel computes it (fragment or vertex shading), on `threads`
