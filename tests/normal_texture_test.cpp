@@ -183,44 +183,63 @@ void expect_lit_by_the_tilt(ComputeContext& compute, Scene s, glm::vec3 eye, glm
 
 TEST_P(NormalTextureShading, TheTiltLightsAQuadAsTheFrameSays) {
     const double tilt = 0.5 / std::sqrt(1.25);  // n = (0.5, 0, 1) / |.|, L along the tilt
-    {
-        SCOPED_TRACE("red: towards +u (+x); the untilted quad would be unlit");
-        Scene s = quad_scene(false, false);
-        add_constant_normal_texture(s, {0.75f, 0.5f, 1.0f}, 1.0f);
-        expect_lit_by_the_tilt(compute(), s, {0, 0, 5}, {1, 0, 0}, tilt);
-    }
-    {
-        SCOPED_TRACE("green: up the image (+y)");
-        Scene s = quad_scene(false, false);
-        add_constant_normal_texture(s, {0.5f, 0.75f, 1.0f}, 1.0f);
-        expect_lit_by_the_tilt(compute(), s, {0, 0, 5}, {0, 1, 0}, tilt);
-    }
-    {
-        SCOPED_TRACE("the scale multiplies red and green: 2 (0.625 - 0.5) 2 = 0.5");
-        Scene s = quad_scene(false, false);
-        add_constant_normal_texture(s, {0.625f, 0.5f, 1.0f}, 2.0f);
-        expect_lit_by_the_tilt(compute(), s, {0, 0, 5}, {1, 0, 0}, tilt);
-    }
-    {
-        SCOPED_TRACE("a mirrored mapping: +u is -x, and green still points up the image");
-        Scene s = quad_scene(true, false);
-        add_constant_normal_texture(s, {0.75f, 0.5f, 1.0f}, 1.0f);
-        expect_lit_by_the_tilt(compute(), s, {0, 0, 5}, {-1, 0, 0}, tilt);
-        Scene up = quad_scene(true, false);
-        add_constant_normal_texture(up, {0.5f, 0.75f, 1.0f}, 1.0f);
-        expect_lit_by_the_tilt(compute(), up, {0, 0, 5}, {0, 1, 0}, tilt);
-    }
-    {
-        SCOPED_TRACE("the back of a double-sided quad: the whole tilted normal reversed");
-        Scene s = quad_scene(false, true);
-        add_constant_normal_texture(s, {0.75f, 0.5f, 1.0f}, 1.0f);
-        expect_lit_by_the_tilt(compute(), s, {0, 0, -5}, {-1, 0, 0}, tilt);
-    }
-    {
-        SCOPED_TRACE("a zero tilted normal (texel 0.5 everywhere): the interpolated normal");
-        Scene s = quad_scene(false, false);
-        add_constant_normal_texture(s, {0.5f, 0.5f, 0.5f}, 1.0f);
-        expect_lit_by_the_tilt(compute(), s, {0, 0, 5}, glm::normalize(glm::vec3(1, 0, 1)), std::sqrt(0.5));
+    struct Case {
+        const char* what;
+        bool mirrored, double_sided;
+        glm::vec3 texel;
+        float scale;
+        glm::vec3 eye, to_light;  // where the camera is; the light's direction, along the tilt
+        double cosine;            // of the light with the tilted normal
+    };
+    const Case cases[] = {
+        {"red: towards +u (+x); the untilted quad would be unlit",
+         false,
+         false,
+         {0.75f, 0.5f, 1.0f},
+         1.0f,
+         {0, 0, 5},
+         {1, 0, 0},
+         tilt},
+        {"green: up the image (+y)", false, false, {0.5f, 0.75f, 1.0f}, 1.0f, {0, 0, 5}, {0, 1, 0}, tilt},
+        {"the scale multiplies red and green: 2 (0.625 - 0.5) 2 = 0.5",
+         false,
+         false,
+         {0.625f, 0.5f, 1.0f},
+         2.0f,
+         {0, 0, 5},
+         {1, 0, 0},
+         tilt},
+        {"a mirrored mapping: +u is -x", true, false, {0.75f, 0.5f, 1.0f}, 1.0f, {0, 0, 5}, {-1, 0, 0}, tilt},
+        {"a mirrored mapping: green still points up the image",
+         true,
+         false,
+         {0.5f, 0.75f, 1.0f},
+         1.0f,
+         {0, 0, 5},
+         {0, 1, 0},
+         tilt},
+        {"the back of a double-sided quad: the whole tilted normal reversed",
+         false,
+         true,
+         {0.75f, 0.5f, 1.0f},
+         1.0f,
+         {0, 0, -5},
+         {-1, 0, 0},
+         tilt},
+        {"a zero tilted normal (texel 0.5 everywhere): the interpolated normal",
+         false,
+         false,
+         {0.5f, 0.5f, 0.5f},
+         1.0f,
+         {0, 0, 5},
+         glm::normalize(glm::vec3(1, 0, 1)),
+         std::sqrt(0.5)},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.what);
+        Scene s = quad_scene(c.mirrored, c.double_sided);
+        add_constant_normal_texture(s, c.texel, c.scale);
+        expect_lit_by_the_tilt(compute(), s, c.eye, c.to_light, c.cosine);
     }
 }
 
