@@ -56,12 +56,13 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     for (const auto& t : scene.triangles) triangles.insert(triangles.end(), {t.x, t.y, t.z});
     d.triangles = compute.upload(triangles);
     d.vertex_material = compute.upload(vertex_materials(scene));
-    d.triangle_material = compute.upload(scene.triangle_material);
     d.textures = compute.upload(packed.textures);
     d.texels = compute.upload(packed.texels);
     d.texcoords = compute.upload(packed.texcoords);
     d.tangents = compute.upload(packed.tangents);
     d.has_bvh = bvh != nullptr;
+    // Shadow rays alone read the triangles' materials (their alpha test): no shadows, no upload.
+    d.triangle_material = bvh ? compute.upload(scene.triangle_material) : compute.allocate(sizeof(cl_uint));
     if (bvh) {
         const WideBvh wide = collapse_bvh(*bvh);
         d.bvh_nodes = compute.upload(wide.nodes);

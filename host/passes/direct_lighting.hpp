@@ -21,7 +21,9 @@ struct DeviceScene {
     bool orthographic = false;      // the camera's: the program is built with CLS_ORTHOGRAPHIC
     glm::vec3 to_viewer{0, 0, 1};   // orthographic: -(the view axis)
     cl::Buffer materials, lights, positions, normals, triangles, vertex_material;
-    cl::Buffer triangle_material;  // per triangle: the alpha test of shadow rays (CLS_HAS_ALPHA_MASK)
+    // Per triangle, for the alpha test of shadow rays (CLS_HAS_ALPHA_MASK); uploaded with the BVH
+    // only (else a placeholder).
+    cl::Buffer triangle_material;
     // The materials' textures (kernels/texture.h): coordinates of both sets, one ClsTexture per use, texels,
     // the vertex tangents (float4, Scene::tangents) for normal textures; placeholders when the scene has
     // none.
