@@ -12,24 +12,24 @@
 typedef struct ClsAlphaMask {
     global const ClsMaterial* materials;
     global const uint* triangle_material; /* per scene triangle (ClsTriangle.id) */
-    const ClsTextures* textures;          /* triangles, texcoords, textures and texels are read */
-} ClsAlphaMask;
+    const ClsTextures* textures;          /* triangles, texcoords and textures are read */
+} ClsAlphaMask;                           /* (and the texels, which travel beside: texel_source.h) */
 
 /* Whether material m keeps the point at barycentrics (b1, b2) of triangle `tri`: always
  * without the test, else where base_alpha times the texture's alpha reaches the cutoff. */
-inline int cls_material_keeps(global const ClsMaterial* m, const ClsTextures* textures, uint tri, float b1,
-                              float b2)
+inline int cls_material_keeps(global const ClsMaterial* m, const ClsTextures* textures, CLS_TEXELS texels, uint tri,
+                              float b1, float b2)
 {
     if (!(m->alpha_cutoff >= 0.0f)) return 1;
-    const float alpha = cls_texel_at(textures, m->base_texture, tri, b1, b2, 0).w;
+    const float alpha = cls_texel_at(textures, texels, m->base_texture, tri, b1, b2, 0).w;
     return m->base_alpha * alpha >= m->alpha_cutoff;
 }
 
 /* cls_material_keeps for triangle `tri`'s own material; every point without a mask (0). */
-inline int cls_alpha_keeps(const ClsAlphaMask* mask, uint tri, float b1, float b2)
+inline int cls_alpha_keeps(const ClsAlphaMask* mask, CLS_TEXELS texels, uint tri, float b1, float b2)
 {
     if (!mask) return 1;
-    return cls_material_keeps(&mask->materials[mask->triangle_material[tri]], mask->textures, tri, b1, b2);
+    return cls_material_keeps(&mask->materials[mask->triangle_material[tri]], mask->textures, texels, tri, b1, b2);
 }
 
 #endif /* CLSHADE_ALPHA_MASK_H */

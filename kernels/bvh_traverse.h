@@ -2,16 +2,17 @@
  * and ClsWideNode, 8-wide, in clshade_shared.h; method and citations: docs/BVH.md).
  *
  *   int cls_trace_closest(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
- *                         const ClsAlphaMask* mask, float3 origin, float3 dir, float tmax,
- *                         float* t, uint* triangle_index, float* b1, float* b2);
+ *                         const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin, float3 dir,
+ *                         float tmax, float* t, uint* triangle_index, float* b1, float* b2);
  *   int cls_trace_any(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
- *                     const ClsAlphaMask* mask, float3 origin, float3 dir, float tmax);
+ *                     const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin, float3 dir, float tmax);
  *
  * A hit is a point origin + t dir with 0 < t < tmax (tmax may be +inf; dir need not be unit,
  * t is in units of |dir|) that the alpha test keeps: with CLS_HAS_ALPHA_MASK and a mask
- * (alpha_mask.h), the points texture alpha cuts out are passed; without, `mask` is unused
- * (pass 0). triangle_index is a position in `tris` (cls_hit_triangle reads it;
- * its id is the scene's index);
+ * (alpha_mask.h), the points texture alpha cuts out are passed (their texels read from
+ * `texels`, texel_source.h); without, `mask` and `texels` are unused (pass 0).
+ * triangle_index is a position in `tris` (cls_hit_triangle reads it; its id is the scene's
+ * index);
  * b1, b2 are the barycentric weights of vertices 1 and 2. A ray with a NaN or infinite origin
  * or direction component, a zero direction or a NaN or non-positive tmax misses. Both loops
  * end for any input: each node is entered at most once (the hierarchy is a tree), so they
@@ -20,6 +21,7 @@
 #define CLSHADE_BVH_TRAVERSE_H
 
 #include "clshade_shared.h"
+#include "texel_source.h"
 
 #if CLS_HAS_ALPHA_MASK
 #include "alpha_mask.h"
@@ -28,9 +30,9 @@
 typedef struct ClsAlphaMask {
     int unused;
 } ClsAlphaMask;
-inline int cls_alpha_keeps(const ClsAlphaMask* mask, uint tri, float b1, float b2)
+inline int cls_alpha_keeps(const ClsAlphaMask* mask, CLS_TEXELS texels, uint tri, float b1, float b2)
 {
-    (void)mask, (void)tri, (void)b1, (void)b2;
+    (void)mask, (void)texels, (void)tri, (void)b1, (void)b2;
     return 1;
 }
 #endif
@@ -103,7 +105,7 @@ inline float cls_exact_sign_det(float a, float b, float c, float d)
 /* Intersects triangle `tri`; on a hit with 0 < t < *t_best that the mask keeps updates
  * *t_best, *b1, *b2. */
 inline int cls_intersect_triangle(const ClsRay* r, global const ClsTriangle* tri, const ClsAlphaMask* mask,
-                                  float* t_best, float* b1, float* b2)
+                                  CLS_TEXELS texels, float* t_best, float* b1, float* b2)
 {
     /* The edge functions below must be computed as written: a contracted a*b - c*d is no
      * longer the exact negation of the same edge seen from the neighbouring triangle. */
@@ -136,7 +138,7 @@ inline int cls_intersect_triangle(const ClsRay* r, global const ClsTriangle* tri
     const float t = T * inv;
     if (!(t < *t_best)) return 0; /* the division rounded up onto the bound */
     const float hit_b1 = v * inv, hit_b2 = w * inv;
-    if (!cls_alpha_keeps(mask, tri->id, hit_b1, hit_b2)) return 0; /* cut out: the ray goes on */
+    if (!cls_alpha_keeps(mask, texels, tri->id, hit_b1, hit_b2)) return 0; /* cut out: the ray goes on */
     *t_best = t;
     *b1 = hit_b1;
     *b2 = hit_b2;
@@ -159,8 +161,8 @@ inline float cls_enter_box(const ClsRay* r, global const ClsBvhNode* n, float t_
 
 /* The shared loop: `any` stops at the first hit. */
 inline int cls_trace(global const ClsBvhNode* nodes, global const ClsTriangle* tris, const ClsAlphaMask* mask,
-                     float3 origin, float3 dir, float tmax, int any, float* t, uint* triangle_index, float* b1,
-                     float* b2)
+                     CLS_TEXELS texels, float3 origin, float3 dir, float tmax, int any, float* t,
+                     uint* triangle_index, float* b1, float* b2)
 {
     ClsRay r;
     if (!cls_make_ray(origin, dir, tmax, &r)) return 0;
@@ -176,7 +178,7 @@ inline int cls_trace(global const ClsBvhNode* nodes, global const ClsTriangle* t
         global const ClsBvhNode* n = &nodes[node];
         if (n->count > 0) {
             for (uint i = n->first; i < n->first + n->count; ++i) {
-                if (cls_intersect_triangle(&r, &tris[i], mask, &t_best, b1, b2)) {
+                if (cls_intersect_triangle(&r, &tris[i], mask, texels, &t_best, b1, b2)) {
                     hit = 1;
                     *triangle_index = i;
                     if (any) {
@@ -242,18 +244,18 @@ inline ClsTriangle cls_hit_triangle(global const CLS_BVH_TRIANGLES* tris, uint t
 }
 
 inline int cls_trace_closest(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
-                             const ClsAlphaMask* mask, float3 origin, float3 dir, float tmax, float* t,
-                             uint* triangle_index, float* b1, float* b2)
+                             const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin, float3 dir, float tmax,
+                             float* t, uint* triangle_index, float* b1, float* b2)
 {
-    return CLS_TRACE(nodes, tris, mask, origin, dir, tmax, 0, t, triangle_index, b1, b2);
+    return CLS_TRACE(nodes, tris, mask, texels, origin, dir, tmax, 0, t, triangle_index, b1, b2);
 }
 
 inline int cls_trace_any(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
-                         const ClsAlphaMask* mask, float3 origin, float3 dir, float tmax)
+                         const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin, float3 dir, float tmax)
 {
     float t, b1, b2;
     uint i;
-    return CLS_TRACE(nodes, tris, mask, origin, dir, tmax, 1, &t, &i, &b1, &b2);
+    return CLS_TRACE(nodes, tris, mask, texels, origin, dir, tmax, 1, &t, &i, &b1, &b2);
 }
 
 #endif /* CLSHADE_BVH_TRAVERSE_H */

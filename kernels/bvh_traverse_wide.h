@@ -38,7 +38,8 @@ inline float4 cls_exact_sign_det4(float4 a, float4 b, float4 c, float4 d)
  * test passes it. Returns the lane of the last hit taken, -1 for none; with `first_only`,
  * stops at the first. */
 inline int cls_intersect_block(const ClsRay* r, global const ClsTriangleBlock* blk, uint lanes,
-                               const ClsAlphaMask* mask, int first_only, float* t_best, float* b1, float* b2)
+                               const ClsAlphaMask* mask, CLS_TEXELS texels, int first_only, float* t_best,
+                               float* b1, float* b2)
 {
 #pragma OPENCL FP_CONTRACT OFF
     const float4 Ax = vload4(0, blk->v0_x) - r->o.x, Ay = vload4(0, blk->v0_y) - r->o.y;
@@ -85,7 +86,7 @@ inline int cls_intersect_block(const ClsRay* r, global const ClsTriangleBlock* b
         const float t = T_k[k] * inv;
         if (!(t < *t_best)) continue; /* the division rounded up onto the bound */
         const float hit_b1 = v_k[k] * inv, hit_b2 = w_k[k] * inv;
-        if (!cls_alpha_keeps(mask, blk->id[k], hit_b1, hit_b2)) continue;
+        if (!cls_alpha_keeps(mask, texels, blk->id[k], hit_b1, hit_b2)) continue;
         *t_best = t;
         *b1 = hit_b1;
         *b2 = hit_b2;
@@ -130,8 +131,8 @@ typedef struct ClsWideEntry {
 
 /* The same query as cls_trace; *triangle_index is a slot of `blocks` (cls_hit_triangle). */
 inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks,
-                          const ClsAlphaMask* mask, float3 origin, float3 dir, float tmax, int any, float* t,
-                          uint* triangle_index, float* b1, float* b2)
+                          const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin, float3 dir, float tmax,
+                          int any, float* t, uint* triangle_index, float* b1, float* b2)
 {
     ClsRay r;
     if (!cls_make_ray(origin, dir, tmax, &r)) return 0;
@@ -152,7 +153,7 @@ inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTrian
             for (uint b = first_block, left = e.count; left > 0; ++b) {
                 const uint lanes = min(left, (uint)CLS_LEAF_LANES);
                 left -= lanes;
-                const int lane = cls_intersect_block(&r, &blocks[b], lanes, mask, any, &t_best, b1, b2);
+                const int lane = cls_intersect_block(&r, &blocks[b], lanes, mask, texels, any, &t_best, b1, b2);
                 if (lane >= 0) {
                     hit = 1;
                     *triangle_index = b * CLS_LEAF_LANES + (uint)lane;

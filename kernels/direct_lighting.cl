@@ -1,7 +1,9 @@
 /* Direct lighting passes over the G-buffer (lighting.h does the shading):
  *   shade_fragments   per covered pixel, with the interpolated normal (fragment shading)
  *   shade_vertices    per vertex, front and (for double-sided scenes) back side
- *   interpolate_vertex_colours  per covered pixel, from the vertex colours (Gouraud) */
+ *   interpolate_vertex_colours  per covered pixel, from the vertex colours (Gouraud)
+ *   shade_vertex_light, interpolate_vertex_light  the same for textured scenes: the light per
+ *                     vertex, the material per pixel */
 #include "bvh_traverse.h"
 #include "lighting.h"
 #include "lighting8.h"
@@ -15,7 +17,7 @@
     global const uint *restrict triangle, global const float *restrict b1, global const float *restrict b2, \
         global const uint *restrict triangles, global const float *restrict positions,                   \
         global const float *restrict texcoords,                                                          \
-        global const ClsTexture *restrict texture_list, global const float4 *restrict texels,            \
+        global const ClsTexture *restrict texture_list, CLS_TEXELS texels,            \
         global const float4 *restrict tangents
 
 #if CLS_HAS_TEXTURES
@@ -31,7 +33,8 @@ inline ClsFootprintSource cls_fragment_footprint(const ClsShadeParams* p, float3
 #endif
 
 /* The scene's BVH, for shadow rays when CLS_SHADOWS is 1 (otherwise unused), and with
- * CLS_HAS_ALPHA_MASK the alpha test that lets them pass cut-out points (else 0). */
+ * CLS_HAS_ALPHA_MASK the alpha test that lets them pass cut-out points (else 0), whose texels
+ * travel beside (texel_source.h). */
 typedef struct ClsOccluders {
     global const CLS_BVH_NODE* nodes;
     global const CLS_BVH_TRIANGLES* tris;
@@ -40,36 +43,32 @@ typedef struct ClsOccluders {
 
 /* Whether `light` (unit direction L from P) reaches P: always without CLS_SHADOWS; else a
  * shadow ray from P, offset to the light's side of the surface (normal G), up to the light. */
-inline int cls_unoccluded(const ClsOccluders* occluders, global const ClsLight* light, float3 P, float3 G, float3 L)
+inline int cls_unoccluded(const ClsOccluders* occluders, CLS_TEXELS texels, global const ClsLight* light, float3 P,
+                          float3 G, float3 L)
 {
 #if CLS_SHADOWS
     const float3 origin = cls_offset_ray_origin(P, dot(L, G) >= 0.0f ? G : -G);
     float distance = INFINITY;
     if (light->type != CLS_LIGHT_DIRECTIONAL) distance = length((float3)(light->px, light->py, light->pz) - origin);
-    return !cls_trace_any(occluders->nodes, occluders->tris, occluders->mask, origin, L, distance);
+    return !cls_trace_any(occluders->nodes, occluders->tris, occluders->mask, texels, origin, L, distance);
 #else
+    (void)texels;
     return 1;
 #endif
 }
 
 
-/* Outgoing light at P with shading normal N (fallback G) seen from `eye`. */
-inline float3 cls_shade_point(float3 P, float3 N_in, float3 G_in, float3 eye,
-                              const ClsMaterial* m, global const ClsLight* lights,
-                              const ClsShadeParams* params, const ClsOccluders* occluders)
+/* Adds the light of every light reaching P (shading normal N_in, fallback G_in), seen from
+ * `eye`, as material m reflects it, to *colour, light by light (each sum clamped to FLT_MAX);
+ * with m2 given, also as m2 reflects it to *colour2, over the same shadow rays. Adds nothing
+ * where there is no usable normal. */
+inline void cls_add_reflected(float3 P, float3 N_in, float3 G_in, float3 eye, const ClsMaterial* m,
+                              const ClsMaterial* m2, global const ClsLight* lights, const ClsShadeParams* params,
+                              const ClsOccluders* occluders, CLS_TEXELS texels, float3* colour, float3* colour2)
 {
-    float3 colour = (float3)(0.0f);
-#if CLS_HAS_EMISSION
-    colour += (float3)(m->e_r, m->e_g, m->e_b);
-#endif
-#if CLS_HAS_AMBIENT
-    colour = cls_clamp_finite(colour + (float3)(m->ka_r, m->ka_g, m->ka_b) *
-                              (float3)(params->ambient_r, params->ambient_g, params->ambient_b));
-#endif
     float3 N = (float3)(0.0f), V = (float3)(0.0f); /* V stays unused when there is no view direction */
     float length;
-    if (!cls_normalize(N_in, &N, &length) && !cls_normalize(G_in, &N, &length))
-        return colour;  /* no usable normal: ambient and emission only */
+    if (!cls_normalize(N_in, &N, &length) && !cls_normalize(G_in, &N, &length)) return;
     const int has_view =
         cls_view_direction(P, eye, (float3)(params->to_viewer_x, params->to_viewer_y, params->to_viewer_z), &V);
     float3 G;
@@ -79,8 +78,10 @@ inline float3 cls_shade_point(float3 P, float3 N_in, float3 G_in, float3 eye,
 #if CLS_HAS_DIRECTIONAL
     for (uint i = 0; i < params->directional_count; ++i) {
         float3 L, E;
-        if (cls_light_at(&lights[i], P, &L, &E) && cls_unoccluded(occluders, &lights[i], P, G, L))
-            colour = cls_clamp_finite(colour + cls_reflect_light(N, V, L, E, has_view, m));
+        if (cls_light_at(&lights[i], P, &L, &E) && cls_unoccluded(occluders, texels, &lights[i], P, G, L)) {
+            *colour = cls_clamp_finite(*colour + cls_reflect_light(N, V, L, E, has_view, m));
+            if (m2) *colour2 = cls_clamp_finite(*colour2 + cls_reflect_light(N, V, L, E, has_view, m2));
+        }
     }
 #endif
     first += params->directional_count;
@@ -88,10 +89,36 @@ inline float3 cls_shade_point(float3 P, float3 N_in, float3 G_in, float3 eye,
     const uint end = first + params->point_count + params->spot_count;
     for (uint i = first; i < end; ++i) {
         float3 L, E;
-        if (cls_light_at(&lights[i], P, &L, &E) && cls_unoccluded(occluders, &lights[i], P, G, L))
-            colour = cls_clamp_finite(colour + cls_reflect_light(N, V, L, E, has_view, m));
+        if (cls_light_at(&lights[i], P, &L, &E) && cls_unoccluded(occluders, texels, &lights[i], P, G, L)) {
+            *colour = cls_clamp_finite(*colour + cls_reflect_light(N, V, L, E, has_view, m));
+            if (m2) *colour2 = cls_clamp_finite(*colour2 + cls_reflect_light(N, V, L, E, has_view, m2));
+        }
     }
 #endif
+}
+
+/* Emission and ambient light of material m: what a point gives without any light. */
+inline float3 cls_unlit(const ClsMaterial* m, const ClsShadeParams* params)
+{
+    float3 colour = (float3)(0.0f);
+#if CLS_HAS_EMISSION
+    colour += (float3)(m->e_r, m->e_g, m->e_b);
+#endif
+#if CLS_HAS_AMBIENT
+    colour = cls_clamp_finite(colour + (float3)(m->ka_r, m->ka_g, m->ka_b) *
+                              (float3)(params->ambient_r, params->ambient_g, params->ambient_b));
+#endif
+    return colour;
+}
+
+/* Outgoing light at P with shading normal N (fallback G) seen from `eye`. */
+inline float3 cls_shade_point(float3 P, float3 N_in, float3 G_in, float3 eye,
+                              const ClsMaterial* m, global const ClsLight* lights,
+                              const ClsShadeParams* params, const ClsOccluders* occluders,
+                              CLS_TEXELS texels)
+{
+    float3 colour = cls_unlit(m, params);
+    cls_add_reflected(P, N_in, G_in, eye, m, 0, lights, params, occluders, texels, &colour, 0);
     return colour;
 }
 
@@ -115,7 +142,7 @@ kernel void shade_fragments(const ClsShadeParams params,
 {
     const uint i = get_global_id(0);
     if (i >= params.count) return;
-    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
 #if CLS_HAS_ALPHA_MASK
     const ClsAlphaMask mask = {materials, triangle_material, &textures};
     const ClsOccluders occluders = {nodes, tris, &mask};
@@ -127,10 +154,10 @@ kernel void shade_fragments(const ClsShadeParams params,
     float3 N = (float3)(nx[i], ny[i], nz[i]);
 #if CLS_HAS_TEXTURES
     const ClsFootprintSource fp = cls_fragment_footprint(&params, (float3)(px[i], py[i], pz[i]), (float3)(gx[i], gy[i], gz[i]));
-    cls_texture_material(&textures, &m, triangle[i], b1[i], b2[i], &fp, &N);
+    cls_texture_material(&textures, texels, &m, triangle[i], b1[i], b2[i], &fp, &N);
 #endif
     const float3 colour = cls_shade_point((float3)(px[i], py[i], pz[i]), N, (float3)(gx[i], gy[i], gz[i]), eye, &m,
-                                          lights, &params, &occluders);
+                                          lights, &params, &occluders, texels);
     image[pixel[i]] = (float4)(colour, 1.0f);
 }
 
@@ -188,7 +215,7 @@ kernel void shade_fragments8(const ClsShadeParams params,
     for (int k = 0; k < 8; ++k) m[k] = &materials[material[8 * i + k]];
 #if CLS_HAS_TEXTURES
     /* Each lane's material (and normal) textured as the scalar kernel textures it, then gathered. */
-    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
     ClsMaterial lane[8];
     float lane_nx[8], lane_ny[8], lane_nz[8];
     for (int k = 0; k < 8; ++k) {
@@ -197,7 +224,7 @@ kernel void shade_fragments8(const ClsShadeParams params,
         const ClsFootprintSource fp =
             cls_fragment_footprint(&params, (float3)(px[j], py[j], pz[j]), (float3)(gx[j], gy[j], gz[j]));
         float3 n = (float3)(nx[j], ny[j], nz[j]);
-        cls_texture_material(&textures, &lane[k], triangle[j], b1[j], b2[j], &fp, &n);
+        cls_texture_material(&textures, texels, &lane[k], triangle[j], b1[j], b2[j], &fp, &n);
         lane_nx[k] = n.x, lane_ny[k] = n.y, lane_nz[k] = n.z;
     }
     const ClsMaterial8 m8 = cls8_private_materials(lane);
@@ -231,13 +258,13 @@ kernel void shade_vertices(const ClsShadeParams params,
                             * and vertices, the texture coordinates and the textures */
                            global const uint* restrict triangle_material, global const uint* restrict triangles,
                            global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
-                           global const float4* restrict texels,
+                           CLS_TEXELS texels,
                            global float4* restrict colours)
 {
     const uint v = get_global_id(0);
     if (v >= params.count) return;
 #if CLS_HAS_ALPHA_MASK
-    const ClsTextures textures = {triangles, 0, texcoords, texture_list, texels, 0};
+    const ClsTextures textures = {triangles, 0, texcoords, texture_list, 0};
     const ClsAlphaMask mask = {materials, triangle_material, &textures};
     const ClsOccluders occluders = {nodes, tris, &mask};
 #else
@@ -246,10 +273,37 @@ kernel void shade_vertices(const ClsShadeParams params,
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
     const float3 P = vload3(v, positions), N = vload3(v, normals);
     const ClsMaterial m = materials[vertex_material[v]];
-    colours[v] = (float4)(cls_shade_point(P, N, (float3)(0.0f), eye, &m, lights, &params, &occluders), 1.0f);
+    colours[v] = (float4)(cls_shade_point(P, N, (float3)(0.0f), eye, &m, lights, &params, &occluders, texels), 1.0f);
 #if CLS_HAS_DOUBLE_SIDED
-    colours[params.count + v] = (float4)(cls_shade_point(P, -N, (float3)(0.0f), eye, &m, lights, &params, &occluders), 1.0f);
+    colours[params.count + v] =
+        (float4)(cls_shade_point(P, -N, (float3)(0.0f), eye, &m, lights, &params, &occluders, texels), 1.0f);
 #endif
+}
+
+/* Where pixel i's triangle (vertices v) takes its vertex values: 0, the front sides, or with
+ * CLS_HAS_DOUBLE_SIDED vertex_count, the back sides, where the triangle is seen from behind.
+ * The G-buffer's geometric normal (gx, gy, gz) is the winding normal, reversed where the
+ * triangle is seen from behind: comparing the two tells which. */
+inline uint cls_vertex_side(uint3 v, global const float* positions, float gx, float gy, float gz, uint vertex_count)
+{
+#if CLS_HAS_DOUBLE_SIDED
+    const float3 p0 = vload3(v.x, positions);
+    const float3 winding = cross(vload3(v.y, positions) - p0, vload3(v.z, positions) - p0);
+    if (dot(winding, (float3)(gx, gy, gz)) < 0.0f) return vertex_count;
+#else
+    (void)v, (void)positions, (void)gx, (void)gy, (void)gz, (void)vertex_count;
+#endif
+    return 0u;
+}
+
+/* values[first + v.x], [.. v.y], [.. v.z] interpolated at barycentrics (b1, b2). The
+ * rasterizer's barycentrics can lie a little outside [0, 1] (a pixel centre inside the snapped
+ * triangle, a hair outside the exact one; or b1 + b2 a rounding over 1): each weight is
+ * clamped at 0, so that no colour comes out negative. */
+inline float4 cls_interpolate_vertices(global const float4* values, uint first, uint3 v, float b1, float b2)
+{
+    const float w1 = fmax(b1, 0.0f), w2 = fmax(b2, 0.0f), w0 = fmax(1.0f - b1 - b2, 0.0f);
+    return w0 * values[first + v.x] + w1 * values[first + v.y] + w2 * values[first + v.z];
 }
 
 kernel void interpolate_vertex_colours(const uint count,
@@ -266,20 +320,103 @@ kernel void interpolate_vertex_colours(const uint count,
 {
     const uint i = get_global_id(0);
     if (i >= count) return;
-    const uint t = triangle[i];
-    const uint3 v = vload3(t, triangles);
-    uint side = 0;
-#if CLS_HAS_DOUBLE_SIDED
-    /* The G-buffer's geometric normal is the winding normal, reversed where the triangle is
-     * seen from behind: comparing the two tells which side of the vertices to use. */
-    const float3 p0 = vload3(v.x, positions);
-    const float3 winding = cross(vload3(v.y, positions) - p0, vload3(v.z, positions) - p0);
-    if (dot(winding, (float3)(gx[i], gy[i], gz[i])) < 0.0f) side = vertex_count;
-#endif
-    /* The rasterizer's barycentrics can lie a little outside [0, 1] (a pixel centre inside
-     * the snapped triangle, a hair outside the exact one; or b1 + b2 a rounding over 1): each
-     * weight is clamped at 0, so that no colour comes out negative. */
-    const float w1 = fmax(b1[i], 0.0f), w2 = fmax(b2[i], 0.0f), w0 = fmax(1.0f - b1[i] - b2[i], 0.0f);
-    const float4 c = w0 * colours[side + v.x] + w1 * colours[side + v.y] + w2 * colours[side + v.z];
+    const uint3 v = vload3(triangle[i], triangles);
+    const uint side = cls_vertex_side(v, positions, gx[i], gy[i], gz[i], vertex_count);
+    const float4 c = cls_interpolate_vertices(colours, side, v, b1[i], b2[i]);
     image[pixel[i]] = (float4)(fmin(c.xyz, (float3)(FLT_MAX)), 1.0f);  /* 3 colours of FLT_MAX may sum past it */
 }
+
+#if CLS_HAS_TEXTURES
+/* Vertex shading of a textured scene: Gouraud's lighting per vertex, the material per fragment.
+ * shade_vertex_light gives each vertex (and side, as shade_vertices) the light its material
+ * reflects with unit coefficients: diffuse (kd 1) in light[side + v], specular (ks 1, the
+ * material's exponent) in light[sides * count + side + v], sides 2 with CLS_HAS_DOUBLE_SIDED,
+ * else 1. interpolate_vertex_light interpolates both per pixel and weights them by the
+ * fragment's textured material: e + ka ambient + kd diffuse + ks specular. The reflection is
+ * linear in kd and ks, so an untextured material gets the colour shade_vertices would give
+ * (to rounding); what stays per vertex is the lobe's exponent (the roughness factor, not its
+ * texture) and the normal (no normal texture). */
+kernel void shade_vertex_light(const ClsShadeParams params,
+                               global const float* restrict positions, global const float* restrict normals,
+                               global const uint* restrict vertex_material,
+                               global const ClsMaterial* restrict materials,
+                               global const ClsLight* restrict lights,
+                               global const CLS_BVH_NODE* restrict nodes,
+                               global const CLS_BVH_TRIANGLES* restrict tris,
+                               /* for the alpha test of shadow rays, as shade_vertices */
+                               global const uint* restrict triangle_material, global const uint* restrict triangles,
+                               global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
+                               CLS_TEXELS texels,
+                               global float4* restrict light)
+{
+    const uint v = get_global_id(0);
+    if (v >= params.count) return;
+#if CLS_HAS_ALPHA_MASK
+    const ClsTextures textures = {triangles, 0, texcoords, texture_list, 0};
+    const ClsAlphaMask mask = {materials, triangle_material, &textures};
+    const ClsOccluders occluders = {nodes, tris, &mask};
+#else
+    const ClsOccluders occluders = {nodes, tris, 0};
+#endif
+    const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
+    const float3 P = vload3(v, positions), N = vload3(v, normals);
+    ClsMaterial diffuse = materials[vertex_material[v]];
+    diffuse.kd_r = diffuse.kd_g = diffuse.kd_b = 1.0f;
+    diffuse.ks_r = diffuse.ks_g = diffuse.ks_b = 0.0f;
+    ClsMaterial specular = diffuse;
+    specular.kd_r = specular.kd_g = specular.kd_b = 0.0f;
+    specular.ks_r = specular.ks_g = specular.ks_b = 1.0f;
+#if CLS_HAS_DOUBLE_SIDED
+    const uint sides = 2u;
+#else
+    const uint sides = 1u;
+#endif
+    for (uint side = 0; side < sides; ++side) {
+        float3 d = (float3)(0.0f), sp = (float3)(0.0f);
+        cls_add_reflected(P, side ? -N : N, (float3)(0.0f), eye, &diffuse, &specular, lights, &params, &occluders,
+                          texels, &d, &sp);
+        light[side * params.count + v] = (float4)(d, 1.0f);
+        light[(sides + side) * params.count + v] = (float4)(sp, 1.0f);
+    }
+}
+
+kernel void interpolate_vertex_light(const ClsShadeParams params,
+                                     const uint vertex_count,
+                                     global const uint* restrict pixel,
+                                     global const float* restrict px, global const float* restrict py,
+                                     global const float* restrict pz,
+                                     global const float* restrict gx, global const float* restrict gy,
+                                     global const float* restrict gz,
+                                     global const uint* restrict material,
+                                     global const ClsMaterial* restrict materials,
+                                     CLS_TEXTURE_ARGS,
+                                     global const float4* restrict light,
+                                     global float4* restrict image)
+{
+    const uint i = get_global_id(0);
+    if (i >= params.count) return;
+    const uint3 v = vload3(triangle[i], triangles);
+    const uint side = cls_vertex_side(v, positions, gx[i], gy[i], gz[i], vertex_count);
+#if CLS_HAS_DOUBLE_SIDED
+    const uint specular_first = 2u * vertex_count;
+#else
+    const uint specular_first = vertex_count;
+#endif
+    const float3 G = (float3)(gx[i], gy[i], gz[i]);
+    const ClsFootprintSource fp = cls_fragment_footprint(&params, (float3)(px[i], py[i], pz[i]), G);
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
+    ClsMaterial m = materials[material[i]];
+    cls_texture_material(&textures, texels, &m, triangle[i], b1[i], b2[i], &fp, 0);
+    /* (Each interpolated value clamped: 3 values of FLT_MAX may sum past it.) */
+    const float3 d = cls_clamp_finite(cls_interpolate_vertices(light, side, v, b1[i], b2[i]).xyz);
+    float3 colour = cls_unlit(&m, &params);
+    colour = cls_clamp_finite(colour + cls_clamp_finite((float3)(m.kd_r, m.kd_g, m.kd_b) * d));
+#if CLS_HAS_SPECULAR && CLS_MODEL != CLS_MODEL_LAMBERT
+    const float3 sp = cls_clamp_finite(cls_interpolate_vertices(light, specular_first + side, v, b1[i], b2[i]).xyz);
+    colour = cls_clamp_finite(colour + cls_clamp_finite((float3)(m.ks_r, m.ks_g, m.ks_b) * sp));
+#else
+    (void)specular_first;
+#endif
+    image[pixel[i]] = (float4)(colour, 1.0f);
+}
+#endif

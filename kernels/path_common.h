@@ -107,26 +107,26 @@ typedef struct ClsVertex {
  * normal tilted by its normal texture (once per vertex: every vertex of a path is made with
  * its interpolated normal and meets this once). */
 inline ClsMaterial cls_vertex_material(global const ClsMaterial* materials, const ClsTextures* textures,
-                                       ClsVertex* x)
+                                       CLS_TEXELS texels, ClsVertex* x)
 {
     ClsMaterial m = materials[x->material];
 #if CLS_HAS_TEXTURES
-    cls_texture_material(textures, &m, x->triangle, x->b1, x->b2, 0, 0); /* the finest levels: the pixel's samples average the footprint */
+    cls_texture_material(textures, texels, &m, x->triangle, x->b1, x->b2, 0, 0); /* the finest levels: the pixel's samples average the footprint */
     if (m.normal_texture != CLS_NO_TEXTURE)
-        x->N = cls_normal_mapped(textures, &m, x->triangle, x->b1, x->b2, 0, x->N, x->Ng);
+        x->N = cls_normal_mapped(textures, texels, &m, x->triangle, x->b1, x->b2, 0, x->N, x->Ng);
 #endif
     return m;
 }
 
 /* The radiance material `mi` emits at barycentrics (b1, b2) of triangle `tri`: its emission,
  * times its emissive texture there if it has one. */
-inline float3 cls_emission_at(global const ClsMaterial* materials, const ClsTextures* textures, uint mi,
-                              uint tri, float b1, float b2)
+inline float3 cls_emission_at(global const ClsMaterial* materials, const ClsTextures* textures,
+                              CLS_TEXELS texels, uint mi, uint tri, float b1, float b2)
 {
     global const ClsMaterial* m = &materials[mi];
     const float3 le = (float3)(m->e_r, m->e_g, m->e_b);
 #if CLS_HAS_TEXTURES
-    return cls_textured_emission(textures, m, le, tri, b1, b2);
+    return cls_textured_emission(textures, texels, m, le, tri, b1, b2);
 #else
     return le;
 #endif
@@ -204,8 +204,8 @@ inline int cls_light_estimate(global const ClsLight* light, const ClsVertex* x, 
  * and what it adds if unblocked, as cls_light_estimate (scale f L_e, value w / pdf). */
 inline int cls_emitter_estimate(const ClsTraceParams* p, uint pix, uint s, uint bounce,
                                 global const ClsEmitter* emitters, global const ClsMaterial* materials,
-                                const ClsTextures* textures, const ClsVertex* x, float3 V, const ClsMaterial* m,
-                                float p_spec, float3 origin, float3 beta, float3* dir, float* tmax, float3* scale,
+                                const ClsTextures* textures, CLS_TEXELS texels, const ClsVertex* x, float3 V,
+                                const ClsMaterial* m, float p_spec, float3 origin, float3 beta, float3* dir, float* tmax, float3* scale,
                                 float3* value)
 {
     const float4 rl = cls_sample4(p->seed, pix, s, bounce, CLS_BLOCK_LIGHT);
@@ -216,7 +216,7 @@ inline int cls_emitter_estimate(const ClsTraceParams* p, uint pix, uint s, uint 
     const float3 Q = (float3)(e->v0_x, e->v0_y, e->v0_z) + b.x * e1 + b.y * e2;
 #if CLS_HAS_ALPHA_MASK
     /* A point its material's alpha cuts out emits nothing (and no ray can hit it). */
-    if (!cls_material_keeps(&materials[e->material], textures, e->triangle, b.x, b.y)) return 0;
+    if (!cls_material_keeps(&materials[e->material], textures, texels, e->triangle, b.x, b.y)) return 0;
 #endif
     float3 wi;
     float t;
@@ -236,7 +236,7 @@ inline int cls_emitter_estimate(const ClsTraceParams* p, uint pix, uint s, uint 
     /* saturated step by step: FLT_MAX * 0 is 0, Inf * 0 would be NaN */
     float3 le = (float3)(e->le_r, e->le_g, e->le_b);
 #if CLS_HAS_TEXTURES
-    le = cls_textured_emission(textures, &materials[e->material], le, e->triangle, b.x, b.y);
+    le = cls_textured_emission(textures, texels, &materials[e->material], le, e->triangle, b.x, b.y);
 #endif
     *scale = cls_saturate(cls_saturate(beta * fcos) * le);
     *value = (float3)(pdf_l > 0.0f ? w / pdf_l : 0.0f);
@@ -355,7 +355,7 @@ inline void cls_camera_hit(float3 dir, uint hit, float b1, float b2, global cons
                            global const float* normals, global const uint* triangles,
                            global const uint* triangle_material, global const ClsMaterial* materials,
                            global const ClsEmitter* emitters, global const uint* triangle_emitter,
-                           const ClsTextures* textures, ClsVertex* x, float3* V, float3* Le)
+                           const ClsTextures* textures, CLS_TEXELS texels, ClsVertex* x, float3* V, float3* Le)
 {
     int front;
     float3 Ng_front;
@@ -366,7 +366,7 @@ inline void cls_camera_hit(float3 dir, uint hit, float b1, float b2, global cons
 #if CLS_HAS_EMISSION
     const uint emitter = triangle_emitter[hit_triangle.id];
     if (emitter != CLS_NO_EMITTER && (front || emitters[emitter].two_sided))
-        *Le = cls_emission_at(materials, textures, x->material, x->triangle, x->b1, x->b2);
+        *Le = cls_emission_at(materials, textures, texels, x->material, x->triangle, x->b1, x->b2);
 #endif
 }
 
@@ -377,8 +377,8 @@ inline ClsVertex cls_gbuffer_vertex(const ClsTraceParams* p, uint i, global cons
                                     global const float* nz, global const float* gx, global const float* gy,
                                     global const float* gz, global const uint* material, global const uint* triangle,
                                     global const float* b1, global const float* b2,
-                                    global const ClsMaterial* materials, const ClsTextures* textures, float3* V,
-                                    float3* Le)
+                                    global const ClsMaterial* materials, const ClsTextures* textures,
+                                    CLS_TEXELS texels, float3* V, float3* Le)
 {
     ClsVertex x;
     x.triangle = triangle[i];
@@ -392,7 +392,7 @@ inline ClsVertex cls_gbuffer_vertex(const ClsTraceParams* p, uint i, global cons
     if (!cls_view_direction(x.P, (float3)(p->eye_x, p->eye_y, p->eye_z), -(float3)(p->forward_x, p->forward_y, p->forward_z),
                             V))
         *V = x.N;
-    *Le = cls_emission_at(materials, textures, x.material, x.triangle, x.b1, x.b2);
+    *Le = cls_emission_at(materials, textures, texels, x.material, x.triangle, x.b1, x.b2);
     return x;
 }
 

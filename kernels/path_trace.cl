@@ -14,11 +14,11 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
                        global const ClsEmitter* emitters, global const uint* triangle_emitter,
                        global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
                        global const float* normals, global const uint* triangles,
-                       global const uint* triangle_material, const ClsTextures* textures,
+                       global const uint* triangle_material, const ClsTextures* textures, CLS_TEXELS texels,
                        const ClsAlphaMask* mask)
 {
     float3 L = (float3)(0.0f), beta = (float3)(1.0f);
-    ClsMaterial material = cls_vertex_material(materials, textures, &x);
+    ClsMaterial material = cls_vertex_material(materials, textures, texels, &x);
     const ClsMaterial* m = &material;
     const uint light_count = p->directional_count + p->point_count + p->spot_count;
     for (uint bounce = 0; bounce < p->max_bounces; ++bounce) {
@@ -31,13 +31,13 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
         /* Next-event estimation of every punctual light, then one emitter sample. */
         for (uint k = 0; k < light_count; ++k)
             if (cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &scale, &value) &&
-                !cls_trace_any(nodes, tris, mask, origin, dir, tmax))
+                !cls_trace_any(nodes, tris, mask, texels, origin, dir, tmax))
                 L = cls_saturate(L + scale * value);
 #if CLS_HAS_EMISSION
         if (p->emitter_count > 0 &&
-            cls_emitter_estimate(p, pix, s, bounce, emitters, materials, textures, &x, V, m, p_spec, origin, beta,
-                                 &dir, &tmax, &scale, &value) &&
-            !cls_trace_any(nodes, tris, mask, origin, dir, tmax))
+            cls_emitter_estimate(p, pix, s, bounce, emitters, materials, textures, texels, &x, V, m, p_spec, origin,
+                                 beta, &dir, &tmax, &scale, &value) &&
+            !cls_trace_any(nodes, tris, mask, texels, origin, dir, tmax))
             L = cls_saturate(L + scale * value);
 #endif
 
@@ -47,7 +47,7 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
         if (!cls_continue_path(&x, V, m, p_spec, rb, &beta, &wi, &pdf_b)) break;
         float t, b1, b2;
         uint hit;
-        if (!cls_trace_closest(nodes, tris, mask, origin, wi, INFINITY, &t, &hit, &b1, &b2)) {
+        if (!cls_trace_closest(nodes, tris, mask, texels, origin, wi, INFINITY, &t, &hit, &b1, &b2)) {
             L = cls_saturate(L + beta * (float3)(p->env_r, p->env_g, p->env_b));
             break;
         }
@@ -55,7 +55,7 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
         float3 Ng_front;
         const ClsTriangle hit_triangle = cls_hit_triangle(tris, hit);
         cls_surface_at(&hit_triangle, b1, b2, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
-        material = cls_vertex_material(materials, textures, &x);
+        material = cls_vertex_material(materials, textures, texels, &x);
 #if CLS_HAS_EMISSION
         L = cls_add_hit_emission(L, emitters, triangle_emitter, hit_triangle.id, front, Ng_front, wi, t, pdf_b, beta,
                                  m);
@@ -74,16 +74,16 @@ inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global
                              global const float* normals, global const uint* triangles,
                              global const uint* triangle_material, global const ClsMaterial* materials,
                              global const ClsEmitter* emitters, global const uint* triangle_emitter,
-                             const ClsTextures* textures, const ClsAlphaMask* mask, ClsVertex* x, float3* V,
-                             float3* Le)
+                             const ClsTextures* textures, CLS_TEXELS texels, const ClsAlphaMask* mask, ClsVertex* x,
+                             float3* V, float3* Le)
 {
     float3 origin, dir;
     float tmax, t, b1, b2;
     uint hit;
     if (!cls_camera_ray(p, pixel, s, filter, &origin, &dir, &tmax)) return 0;
-    if (!cls_trace_closest(nodes, tris, mask, origin, dir, tmax, &t, &hit, &b1, &b2)) return 0;
+    if (!cls_trace_closest(nodes, tris, mask, texels, origin, dir, tmax, &t, &hit, &b1, &b2)) return 0;
     cls_camera_hit(dir, hit, b1, b2, tris, normals, triangles, triangle_material, materials, emitters,
-                   triangle_emitter, textures, x, V, Le);
+                   triangle_emitter, textures, texels, x, V, Le);
     return 1;
 }
 
@@ -114,7 +114,7 @@ kernel void path_trace(const ClsTraceParams params,
                        /* the G-buffer's triangle and barycentrics, and the scene's textures */
                        global const uint* restrict triangle, global const float* restrict b1,
                        global const float* restrict b2, global const float* restrict texcoords,
-                       global const ClsTexture* restrict texture_list, global const float4* restrict texels,
+                       global const ClsTexture* restrict texture_list, CLS_TEXELS texels,
                        /* the vertex positions and tangents, for normal textures */
                        global const float* restrict positions, global const float4* restrict tangents,
                        global float4* restrict sum, global float4* restrict sum_compensation,
@@ -123,7 +123,7 @@ kernel void path_trace(const ClsTraceParams params,
     const uint work = get_global_id(0);
     if (work >= params.count) return;
     const uint i = live[work];
-    const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
 #if CLS_HAS_ALPHA_MASK
     const ClsAlphaMask alpha_mask = {materials, triangle_material, &textures};
     const ClsAlphaMask* mask = &alpha_mask;
@@ -133,7 +133,7 @@ kernel void path_trace(const ClsTraceParams params,
 #if !CLS_CAMERA_RAYS
     float3 V, first_emission;
     const ClsVertex first = cls_gbuffer_vertex(&params, i, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1,
-                                               b2, materials, &textures, &V, &first_emission);
+                                               b2, materials, &textures, texels, &V, &first_emission);
 #endif
 
     /* The pass's own sums are compensated too (a pass can hold hundreds of samples), and their
@@ -146,7 +146,7 @@ kernel void path_trace(const ClsTraceParams params,
         ClsVertex first;
         float3 V, L;
         if (!cls_camera_vertex(&params, pixel[i], s, filter, nodes, tris, normals, triangles, triangle_material,
-                               materials, emitters, triangle_emitter, &textures, mask, &first, &V, &L))
+                               materials, emitters, triangle_emitter, &textures, texels, mask, &first, &V, &L))
             continue;  /* nothing seen: no radiance, no coverage */
 #else
         /* a G-buffer first hit faces the camera: its emission is seen */
@@ -154,7 +154,7 @@ kernel void path_trace(const ClsTraceParams params,
 #endif
         L = cls_saturate(L + cls_path(&params, pixel[i], s, first, V, materials, lights, emitters,
                                           triangle_emitter, nodes, tris, normals, triangles, triangle_material,
-                                          &textures, mask));
+                                          &textures, texels, mask));
         cls_add_sample(&total, &total_c, &squares_total, &squares_c, L);
     }
     cls_accumulate(sum, sum_compensation, i, total, total_c);

@@ -105,7 +105,7 @@ kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, 
                             global const float* restrict b2, global const float* restrict filter,
                             global const ClsMaterial* restrict materials, global const uint* restrict triangles,
                             global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
-                            global const float4* restrict texels, global const float* restrict positions,
+                            CLS_TEXELS texels, global const float* restrict positions,
                             global const float4* restrict tangents,
                             global float4* restrict path_P, global float4* restrict path_N,
                             global float4* restrict path_Ng, global float4* restrict path_V,
@@ -135,10 +135,10 @@ kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, 
         }
         path_ids[w] = (uint4)(0u, 0u, 0u, queued ? CLS_WF_CAMERA_RAY : CLS_WF_UNSEEN);
 #else
-        const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
+        const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
         float3 V, Le;
         const ClsVertex x = cls_gbuffer_vertex(&params, i, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1,
-                                               b2, materials, &textures, &V, &Le);
+                                               b2, materials, &textures, texels, &V, &Le);
         path_Le[w] = (float4)(Le, 0.0f);
         cls_wf_store_vertex(w, &x, 0.0f, path_P, path_N, path_Ng);
         path_V[w] = (float4)(V, 0.0f);
@@ -158,7 +158,7 @@ inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample,
                          global const ClsEmitter* emitters, global const uint* triangle_emitter,
                          global const CLS_BVH_TRIANGLES* tris, global const float* normals,
                          global const uint* triangles, global const uint* triangle_material,
-                         const ClsTextures* textures)
+                         const ClsTextures* textures, CLS_TEXELS texels)
 {
     uint4 ids = s->ids[w];
     uint bounce = ids.z;
@@ -178,7 +178,7 @@ inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample,
         }
         float3 Le;
         cls_camera_hit(s->ray_dir[w].xyz, as_uint(h.w), h.y, h.z, tris, normals, triangles, triangle_material,
-                       materials, emitters, triangle_emitter, textures, &x, &V, &Le);
+                       materials, emitters, triangle_emitter, textures, texels, &x, &V, &Le);
         s->Le[w] = (float4)(Le, 0.0f);
     } else if (ids.w == CLS_WF_BOUNCE_RAY) {
         const float4 h = s->ray_hit[w];
@@ -193,7 +193,7 @@ inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample,
         const ClsTriangle hit_triangle = cls_hit_triangle(tris, as_uint(h.w));
         cls_surface_at(&hit_triangle, h.y, h.z, wi, normals, triangles, triangle_material, &x, &front, &Ng_front);
 #if CLS_HAS_EMISSION
-        material = cls_vertex_material(materials, textures, &x);
+        material = cls_vertex_material(materials, textures, texels, &x);
         has_material = 1;
         L = cls_add_hit_emission(L, emitters, triangle_emitter, hit_triangle.id, front, Ng_front, wi, h.x,
                                  s->Ng[w].w, beta, &material);
@@ -213,7 +213,7 @@ inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample,
     }
 
     /* At vertex x of bounce `bounce`: next-event estimation's shadow rays, then the next ray. */
-    if (!has_material) material = cls_vertex_material(materials, textures, &x);
+    if (!has_material) material = cls_vertex_material(materials, textures, texels, &x);
     const ClsMaterial* m = &material;
     const float4 rb = cls_sample4(p->seed, pix, sample, bounce, CLS_BLOCK_BSDF);
     const float p_spec = cls_specular_weight(m);
@@ -231,7 +231,7 @@ inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample,
         int estimate;
 #if CLS_HAS_EMISSION
         if (k == light_count)
-            estimate = cls_emitter_estimate(p, pix, sample, bounce, emitters, materials, textures, &x, V, m,
+            estimate = cls_emitter_estimate(p, pix, sample, bounce, emitters, materials, textures, texels, &x, V, m,
                                             p_spec, origin, beta, &dir, &tmax, &scale, &value);
         else
 #endif
@@ -271,7 +271,7 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
                             global const uint* restrict triangle_emitter, global const CLS_BVH_TRIANGLES* restrict tris,
                             global const float* restrict normals, global const uint* restrict triangles,
                             global const uint* restrict triangle_material, global const float* restrict texcoords,
-                            global const ClsTexture* restrict texture_list, global const float4* restrict texels,
+                            global const ClsTexture* restrict texture_list, CLS_TEXELS texels,
                             global const float* restrict positions, global const float4* restrict tangents,
                             global float4* restrict path_P, global float4* restrict path_N,
                             global float4* restrict path_Ng, global float4* restrict path_V,
@@ -288,11 +288,11 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
     uint w = 0u, joins = 0u;
     if (q < count) {
         w = queue[q];
-        const ClsTextures textures = {triangles, positions, texcoords, texture_list, texels, tangents};
+        const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
         const ClsWavefrontState s = {path_P, path_N, path_Ng, path_V, path_beta, path_L, path_Le, path_ids,
                                      ray_origin, ray_dir, ray_hit, shadow_ray, shadow_scale, shadow_value};
         joins = cls_wf_shade(&params, w, pixel[live[wave_first + w]], sample, &s, materials, lights, emitters,
-                             triangle_emitter, tris, normals, triangles, triangle_material, &textures);
+                             triangle_emitter, tris, normals, triangles, triangle_material, &textures, texels);
     }
     cls_wf_append(joins & CLS_WF_TO_EXTEND, joins != 0u, w, next_queue, trace_queue, counters, group_count,
                   group_base);
@@ -304,7 +304,7 @@ kernel void wavefront_trace(const uint count, const uint rays, global const uint
                             global const ClsMaterial* restrict materials,
                             global const uint* restrict triangle_material, global const uint* restrict triangles,
                             global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
-                            global const float4* restrict texels,
+                            CLS_TEXELS texels,
                             global const uint4* restrict path_ids, global const float4* restrict ray_origin,
                             global const float4* restrict ray_dir, global float4* restrict ray_hit,
                             global const float4* restrict shadow_ray, global const float4* restrict shadow_scale,
@@ -316,7 +316,7 @@ kernel void wavefront_trace(const uint count, const uint rays, global const uint
     const uint where = path_ids[w].w;
     const float4 o = ray_origin[w];
 #if CLS_HAS_ALPHA_MASK
-    const ClsTextures textures = {triangles, 0, texcoords, texture_list, texels, 0};
+    const ClsTextures textures = {triangles, 0, texcoords, texture_list, 0};
     const ClsAlphaMask alpha_mask = {materials, triangle_material, &textures};
     const ClsAlphaMask* mask = &alpha_mask;
 #else
@@ -328,7 +328,7 @@ kernel void wavefront_trace(const uint count, const uint rays, global const uint
         float3 L = path_L[w].xyz;
         for (uint k = 0; k < rays; ++k) {
             const float4 r = shadow_ray[w * rays + k];
-            if (r.w >= 0.0f && !cls_trace_any(nodes, tris, mask, o.xyz, r.xyz, r.w))
+            if (r.w >= 0.0f && !cls_trace_any(nodes, tris, mask, texels, o.xyz, r.xyz, r.w))
                 L = cls_saturate(L + shadow_scale[w * rays + k].xyz * shadow_value[w * rays + k].xyz);
         }
         path_L[w] = (float4)(L, 0.0f);
@@ -336,7 +336,7 @@ kernel void wavefront_trace(const uint count, const uint rays, global const uint
     if (where == CLS_WF_CAMERA_RAY || where == CLS_WF_BOUNCE_RAY) {
         float t, b1, b2;
         uint hit;
-        if (cls_trace_closest(nodes, tris, mask, o.xyz, ray_dir[w].xyz, o.w, &t, &hit, &b1, &b2))
+        if (cls_trace_closest(nodes, tris, mask, texels, o.xyz, ray_dir[w].xyz, o.w, &t, &hit, &b1, &b2))
             ray_hit[w] = (float4)(t, b1, b2, as_float(hit));
         else
             ray_hit[w] = (float4)(CLS_WF_MISS, 0.0f, 0.0f, 0.0f);

@@ -9,6 +9,7 @@
 #define CLSHADE_TEXTURE_H
 
 #include "lighting.h" /* cls_normalize */
+#include "texel_source.h"
 
 /* The texel column (or row) index i lands on in a texture `size` wide. */
 inline uint cls_wrap_texel(int i, uint size, uint wrap) {
@@ -31,7 +32,7 @@ inline float cls_reduce_coordinate(float u, uint wrap) {
 
 /* Level `level` of t (host/scene/texture.hpp: level k is max(1, width >> k) wide; levels
  * follow each other from t->first) sampled with `filter` at uv. */
-inline float4 cls_sample_level(global const ClsTexture* t, global const float4* texels, uint level, uint filter,
+inline float4 cls_sample_level(global const ClsTexture* t, CLS_TEXELS texels, uint level, uint filter,
                                float2 uv) {
 #pragma OPENCL FP_CONTRACT OFF
     uint first = t->first, width = t->width, height = t->height;
@@ -39,31 +40,30 @@ inline float4 cls_sample_level(global const ClsTexture* t, global const float4* 
         first += width * height;
         width = max(1u, width / 2u), height = max(1u, height / 2u);
     }
-    global const float4* level_texels = texels + first;
     const float x = cls_reduce_coordinate(uv.x, t->wrap_s) * (float)width;
     const float y = cls_reduce_coordinate(uv.y, t->wrap_t) * (float)height;
     if (filter == CLS_FILTER_NEAREST) {
-        return level_texels[cls_wrap_texel((int)floor(y), height, t->wrap_t) * width +
-                            cls_wrap_texel((int)floor(x), width, t->wrap_s)];
+        return cls_texel(texels, first + cls_wrap_texel((int)floor(y), height, t->wrap_t) * width +
+                                     cls_wrap_texel((int)floor(x), width, t->wrap_s));
     }
     const float xs = x - 0.5f, ys = y - 0.5f;
     const float x0 = floor(xs), y0 = floor(ys);
     const float fx = xs - x0, fy = ys - y0;
     const uint i0 = cls_wrap_texel((int)x0, width, t->wrap_s), i1 = cls_wrap_texel((int)x0 + 1, width, t->wrap_s);
-    const uint j0 = cls_wrap_texel((int)y0, height, t->wrap_t) * width,
-               j1 = cls_wrap_texel((int)y0 + 1, height, t->wrap_t) * width;
-    const float4 top = level_texels[j0 + i0] * (1.0f - fx) + level_texels[j0 + i1] * fx;
-    const float4 bottom = level_texels[j1 + i0] * (1.0f - fx) + level_texels[j1 + i1] * fx;
+    const uint j0 = first + cls_wrap_texel((int)y0, height, t->wrap_t) * width,
+               j1 = first + cls_wrap_texel((int)y0 + 1, height, t->wrap_t) * width;
+    const float4 top = cls_texel(texels, j0 + i0) * (1.0f - fx) + cls_texel(texels, j0 + i1) * fx;
+    const float4 bottom = cls_texel(texels, j1 + i0) * (1.0f - fx) + cls_texel(texels, j1 + i1) * fx;
     return top * (1.0f - fy) + bottom * fy;
 }
 
 /* t at uv without a footprint: level 0 with the magnification filter. */
-inline float4 cls_sample_texture(global const ClsTexture* t, global const float4* texels, float2 uv) {
+inline float4 cls_sample_texture(global const ClsTexture* t, CLS_TEXELS texels, float2 uv) {
     return cls_sample_level(t, texels, 0u, t->filter, uv);
 }
 
 /* t at uv with level of detail lambda (sample_texture_lod's rules). */
-inline float4 cls_sample_texture_lod(global const ClsTexture* t, global const float4* texels, float2 uv,
+inline float4 cls_sample_texture_lod(global const ClsTexture* t, CLS_TEXELS texels, float2 uv,
                                      float lambda) {
 #pragma OPENCL FP_CONTRACT OFF
     if (!(lambda > 0.0f)) return cls_sample_texture(t, texels, uv);
@@ -188,8 +188,7 @@ typedef struct ClsTextures {
     global const uint* triangles;  /* 3 vertex ids per triangle */
     global const float* positions; /* 3 per vertex: footprints (the direct pass) and normal textures' sides */
     global const float* texcoords; /* 2 per vertex: TEXCOORD_0, then TEXCOORD_1 (ClsTexture.texcoord_first) */
-    global const ClsTexture* textures;
-    global const float4* texels;
+    global const ClsTexture* textures;  /* the texels travel beside (texel_source.h) */
     global const float4* tangents; /* 1 per vertex (Scene::tangents), for normal textures */
 } ClsTextures;
 
@@ -235,11 +234,12 @@ inline int cls_texture_minifies(const ClsTextures* x, uint texture) {
 /* The texel of texture use `texture` at barycentrics (b1, b2) of triangle `tri`: over
  * footprint fp, or at the finest level without one (fp 0) or where the footprint cannot
  * change what it samples. */
-inline float4 cls_texel_at(const ClsTextures* x, uint texture, uint tri, float b1, float b2, const ClsFootprint* fp) {
+inline float4 cls_texel_at(const ClsTextures* x, CLS_TEXELS texels, uint texture, uint tri, float b1, float b2,
+                           const ClsFootprint* fp) {
     global const ClsTexture* t = &x->textures[texture];
     if (!fp || !cls_texture_minifies(x, texture))
-        return cls_sample_texture(t, x->texels, cls_texcoord(t, x->triangles, x->texcoords, tri, b1, b2));
-    return cls_sample_texture_lod(t, x->texels, cls_texcoord(t, x->triangles, x->texcoords, tri, b1, b2),
+        return cls_sample_texture(t, texels, cls_texcoord(t, x->triangles, x->texcoords, tri, b1, b2));
+    return cls_sample_texture_lod(t, texels, cls_texcoord(t, x->triangles, x->texcoords, tri, b1, b2),
                                   cls_texture_lod(t, x->triangles, x->texcoords, tri, fp));
 }
 
@@ -255,9 +255,9 @@ typedef struct ClsFootprintSource {
  * side's normal, and the frame is built on the front side's (-N) and the result reversed, as
  * the glTF sample viewer does. N itself where the frame degenerates (a zero normal, a tangent
  * along N, a tilted normal of length 0). */
-inline float3 cls_normal_mapped(const ClsTextures* x, const ClsMaterial* m, uint tri, float b1, float b2,
-                                const ClsFootprint* fp, float3 N, float3 G) {
-    const float4 texel = cls_texel_at(x, m->normal_texture, tri, b1, b2, fp);
+inline float3 cls_normal_mapped(const ClsTextures* x, CLS_TEXELS texels, const ClsMaterial* m, uint tri, float b1,
+                                float b2, const ClsFootprint* fp, float3 N, float3 G) {
+    const float4 texel = cls_texel_at(x, texels, m->normal_texture, tri, b1, b2, fp);
     const float s = m->normal_scale;
     const float3 t = (float3)((2.0f * texel.x - 1.0f) * s, (2.0f * texel.y - 1.0f) * s, 2.0f * texel.z - 1.0f);
     const uint3 v = vload3(tri, x->triangles);
@@ -279,7 +279,7 @@ inline float3 cls_normal_mapped(const ClsTextures* x, const ClsMaterial* m, uint
  * footprint `source` gives (computed only when one of them minifies), or without one (0) at
  * their finest levels. With N (the fragment's shading normal) and `source` given, a normal
  * texture tilts *N (cls_normal_mapped); without them it is not sampled. */
-inline void cls_texture_material(const ClsTextures* x, ClsMaterial* m, uint tri, float b1, float b2,
+inline void cls_texture_material(const ClsTextures* x, CLS_TEXELS texels, ClsMaterial* m, uint tri, float b1, float b2,
                                  const ClsFootprintSource* source, float3* N) {
     const int normal_mapped = N && source && m->normal_texture != CLS_NO_TEXTURE;
     if (m->base_texture == CLS_NO_TEXTURE && m->emissive_texture == CLS_NO_TEXTURE &&
@@ -296,25 +296,25 @@ inline void cls_texture_material(const ClsTextures* x, ClsMaterial* m, uint tri,
         fp = &footprint;
     }
     float4 base_texel = (float4)(1.0f);
-    if (m->base_texture != CLS_NO_TEXTURE) base_texel = cls_texel_at(x, m->base_texture, tri, b1, b2, fp);
+    if (m->base_texture != CLS_NO_TEXTURE) base_texel = cls_texel_at(x, texels, m->base_texture, tri, b1, b2, fp);
     if (m->metallic_roughness_texture != CLS_NO_TEXTURE)
         cls_apply_metallic_roughness(m, (float3)(m->base_r, m->base_g, m->base_b) * base_texel.xyz,
-                                     cls_texel_at(x, m->metallic_roughness_texture, tri, b1, b2, fp));
+                                     cls_texel_at(x, texels, m->metallic_roughness_texture, tri, b1, b2, fp));
     else if (m->base_texture != CLS_NO_TEXTURE)
         cls_apply_base_texel(m, base_texel);
     if (m->emissive_texture != CLS_NO_TEXTURE)
-        cls_apply_emissive_texel(m, cls_texel_at(x, m->emissive_texture, tri, b1, b2, fp));
+        cls_apply_emissive_texel(m, cls_texel_at(x, texels, m->emissive_texture, tri, b1, b2, fp));
     if (m->occlusion_texture != CLS_NO_TEXTURE)
-        cls_apply_occlusion(m, cls_texel_at(x, m->occlusion_texture, tri, b1, b2, fp).x);
-    if (normal_mapped) *N = cls_normal_mapped(x, m, tri, b1, b2, fp, *N, source->G);
+        cls_apply_occlusion(m, cls_texel_at(x, texels, m->occlusion_texture, tri, b1, b2, fp).x);
+    if (normal_mapped) *N = cls_normal_mapped(x, texels, m, tri, b1, b2, fp, *N, source->G);
 }
 
 /* The emitted radiance `le` of an emitter's point at barycentrics (b1, b2) of triangle `tri`
  * whose material is m: times its emissive texture's texel there, if it has one. */
-inline float3 cls_textured_emission(const ClsTextures* x, global const ClsMaterial* m, float3 le, uint tri,
-                                    float b1, float b2) {
+inline float3 cls_textured_emission(const ClsTextures* x, CLS_TEXELS texels, global const ClsMaterial* m, float3 le,
+                                    uint tri, float b1, float b2) {
     if (m->emissive_texture == CLS_NO_TEXTURE) return le;
-    return le * cls_texel_at(x, m->emissive_texture, tri, b1, b2, 0).xyz;
+    return le * cls_texel_at(x, texels, m->emissive_texture, tri, b1, b2, 0).xyz;
 }
 
 #endif /* CLSHADE_TEXTURE_H */

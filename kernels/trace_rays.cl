@@ -21,7 +21,7 @@ kernel void trace_closest_rays(const uint count,
     const float4 o = origin_tmax[i];
     float t = 0.0f, b1 = 0.0f, b2 = 0.0f;
     uint slot = 0;
-    if (cls_trace_closest(nodes, tris, 0, o.xyz, direction[i].xyz, o.w, &t, &slot, &b1, &b2)) {
+    if (cls_trace_closest(nodes, tris, 0, 0, o.xyz, direction[i].xyz, o.w, &t, &slot, &b1, &b2)) {
         hit[i] = (float4)(t, b1, b2, 0.0f);
         triangle[i] = cls_hit_triangle(tris, slot).id;
     } else {
@@ -40,7 +40,7 @@ kernel void trace_any_rays(const uint count,
     const uint i = get_global_id(0);
     if (i >= count) return;
     const float4 o = origin_tmax[i];
-    occluded[i] = (uchar)cls_trace_any(nodes, tris, 0, o.xyz, direction[i].xyz, o.w);
+    occluded[i] = (uchar)cls_trace_any(nodes, tris, 0, 0, o.xyz, direction[i].xyz, o.w);
 }
 
 kernel void bvh_stack_size(global uint* out)

@@ -26,6 +26,8 @@ declare -A kernel_tests=(
   [alpha_mask_test]='*'
   [ray_trace_test]='*ClosestHitMatchesReferenceOnLightingScene*'
   [saturation_test]='*'
+  [texel_storage_test]='*TheDirectPassGivesTheSameColours*:TexelStorageNames.*'
+  [vertex_shading_test]='*UnspecialisedProgramGivesTheSameImage*'
 )
 
 CC=clang CXX=clang++ cmake -S . -B "$out" -DCMAKE_BUILD_TYPE=RelWithDebInfo \

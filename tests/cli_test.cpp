@@ -385,7 +385,8 @@ std::filesystem::path textured_quad(const test::TempDir& dir, const std::vector<
 }
 
 // The quad with red | green over blue | white: the direct pass and the path tracer show the four
-// colours in the four quarters; per-vertex shading says it does not sample textures.
+// colours in the four quarters, and so does per-vertex shading (the light per vertex, the
+// texture per pixel), without a warning: the quad has no roughness or normal texture.
 TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
     test::TempDir dir;
     const auto scene =
@@ -421,10 +422,32 @@ TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
     EXPECT_GT(path_pixel(0.6, 0.4).g, 0.1f);
     EXPECT_EQ(path_pixel(0.4, 0.6).r, 0.0f);
     EXPECT_GT(path_pixel(0.4, 0.6).b, 0.1f);
-    r = run_clshade("render " + quoted(scene) + " --width 16 --height 16 --shading vertex --ambient 1 -o " +
+    r = run_clshade("render " + quoted(scene) +
+                    " --width 64 --height 64 --model lambert --ambient 1 "
+                    "--default-light none --shading vertex -o " +
                     quoted(dir / "vertex.exr"));
-    EXPECT_EQ(r.status, 0) << r.output;
-    EXPECT_NE(r.output.find("per-vertex shading does not sample textures"), std::string::npos) << r.output;
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("textures"), std::string::npos) << r.output;
+    const Image vertex = read_image(dir / "vertex.exr");
+    EXPECT_EQ(pixel(vertex, 0.4, 0.4), glm::vec3(1, 0, 0));
+    EXPECT_EQ(pixel(vertex, 0.6, 0.4), glm::vec3(0, 1, 0));
+    EXPECT_EQ(pixel(vertex, 0.4, 0.6), glm::vec3(0, 0, 1));
+    EXPECT_EQ(pixel(vertex, 0.6, 0.6), glm::vec3(1, 1, 1));
+}
+
+// What per-vertex shading leaves per vertex is said where it matters: scenes/textured.gltf's
+// metallic-roughness texture shapes fragment highlights, not vertex ones. Textures in both
+// passes and both storages give the same image bit for bit (tests/texel_storage_test.cpp).
+TEST(Cli, VertexShadingSaysWhichTexturesStayPerVertex) {
+    test::TempDir dir;
+    const std::string textured = quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/textured.gltf");
+    auto r = run_clshade("render " + textured + " --width 32 --height 18 --shading vertex -o " +
+                         quoted(dir / "v.exr"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("roughness textures do not shape the highlight"), std::string::npos) << r.output;
+    r = run_clshade("render " + textured + " --width 32 --height 18 -o " + quoted(dir / "f.exr"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("roughness textures"), std::string::npos) << r.output;
 }
 
 // alphaMode MASK on the quad: the green quarter's texels have alpha 0 and are cut out of the

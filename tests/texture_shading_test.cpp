@@ -80,6 +80,32 @@ TEST_P(TextureShading, MatchesTheReferenceForEveryModel) {
     });
 }
 
+// Vertex shading of the textured scene (the light per vertex, the textured material per
+// pixel) against the reference, which makes the same split in double, for every model: the
+// textures show, and the vertex light is shared with the untextured rule (an untextured
+// material's colour is the one shade_vertices gives, to rounding, both checked against the
+// reference).
+TEST_P(TextureShading, VertexShadingMatchesTheReferenceForEveryModel) {
+    const Scene s = textured_scene();
+    const GBuffer g = rasterize(s, s.camera, 128, 72);
+    const DeviceScene ds = upload_scene(compute(), s, s.camera);
+    const DeviceGBuffer dg = upload_gbuffer(compute(), g);
+    LightingSettings base;
+    base.shading = Shading::Vertex;
+    base.background[0] = -7.0f;  // unwritten pixels show
+    test::for_every_model_and_normalization(base, [&](LightingSettings settings) {
+        const test::DirectPassCheck check =
+            test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
+        Scene plain = s;
+        for (Material& m : plain.materials)
+            m.base_color_texture.index = m.emissive_texture.index = m.occlusion_texture.index =
+                m.metallic_roughness_texture.index = -1;
+        const test::LightingComparison untextured = test::compare_lighting(
+            reference_direct_lighting(plain, s.camera, g, settings).image, check.reference);
+        EXPECT_GT(untextured.over_tolerance, check.comparison.values / 8) << untextured.describe();
+    });
+}
+
 // A ground plane to the horizon, seen from just above it, under a 64 x 64 texture repeated
 // many times: levels of detail from magnification up past the last level and to footprints
 // whose next ray misses the plane (the rows just below the horizon), at grazing angles; with
@@ -146,11 +172,14 @@ TEST_P(TextureShading, UnspecialisedProgramGivesTheSameImage) {
     const GBuffer g = rasterize(s, s.camera, 64, 36);
     const DeviceScene ds = upload_scene(compute(), s, s.camera);
     const DeviceGBuffer dg = upload_gbuffer(compute(), g);
-    LightingSettings specialised, everything;
-    everything.specialize = false;
-    const Image a = render_direct_lighting(compute(), ds, dg, specialised);
-    const Image b = render_direct_lighting(compute(), ds, dg, everything);
-    EXPECT_EQ(a.rgba, b.rgba);
+    for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
+        LightingSettings specialised, everything;
+        specialised.shading = everything.shading = shading;
+        everything.specialize = false;
+        const Image a = render_direct_lighting(compute(), ds, dg, specialised);
+        const Image b = render_direct_lighting(compute(), ds, dg, everything);
+        EXPECT_EQ(a.rgba, b.rgba) << to_string(shading);
+    }
 }
 
 // A white texel leaves every coefficient as the factors made it; a texel t scales kd and ka

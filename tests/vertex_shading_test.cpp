@@ -61,6 +61,27 @@ TEST_P(VertexShading, ConvergesToFragmentShadingAsTessellationGrows) {
     EXPECT_LT(rmse.back(), rmse.front() / 10);
 }
 
+// A program with every feature built in shades the back side of every vertex too: the pass
+// must give it room for them even where the scene has no double-sided material (it once sized
+// the vertex colours by the scene's features alone, and the kernel wrote past them), and the
+// image is the specialised one's.
+TEST_P(VertexShading, UnspecialisedProgramGivesTheSameImage) {
+    Scene scene = sphere_at_detail(32);
+    ASSERT_FALSE(features_of(scene).double_sided);
+    const GBuffer g = rasterize(scene, scene.camera, 96, 96);
+    const DeviceGBuffer dg = upload_gbuffer(compute(), g);
+    const DeviceScene ds = upload_scene(compute(), scene, scene.camera);
+    LightingSettings specialised, everything;
+    specialised.shading = everything.shading = Shading::Vertex;
+    everything.specialize = false;
+    const Image a = render_direct_lighting(compute(), ds, dg, specialised);
+    const Image b = render_direct_lighting(compute(), ds, dg, everything);
+    EXPECT_EQ(a.rgba, b.rgba);
+    size_t lit = 0;
+    for (uint32_t p : g.pixel) lit += a.rgba[size_t(p) * 4] > 0.0f;
+    EXPECT_GT(lit, g.covered() / 2);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllDevices, VertexShading, testing::ValuesIn(test::test_devices()),
                          test::device_test_name);
 

@@ -121,9 +121,9 @@ void ComputeContext::launch_1d(cl::Kernel& kernel, size_t count, size_t first) {
     });
 }
 
-int set_buffer_args(cl::Kernel& kernel, int first, std::initializer_list<const cl::Buffer*> buffers) {
+int set_buffer_args(cl::Kernel& kernel, int first, std::initializer_list<const cl::Memory*> buffers) {
     with_cl_errors([&] {
-        for (const cl::Buffer* b : buffers) kernel.setArg(first++, *b);
+        for (const cl::Memory* b : buffers) kernel.setArg(first++, *b);
     });
     return first;
 }

@@ -72,7 +72,8 @@ private:
     std::string cache_identity_;  // device, driver and platform: the binary cache key's prefix
 };
 
-// Sets consecutive buffer arguments of `kernel` from index `first` on; returns the next index.
-int set_buffer_args(cl::Kernel& kernel, int first, std::initializer_list<const cl::Buffer*> buffers);
+// Sets consecutive memory-object arguments (buffers, or an image such as DeviceTexels::source)
+// of `kernel` from index `first` on; returns the next index.
+int set_buffer_args(cl::Kernel& kernel, int first, std::initializer_list<const cl::Memory*> buffers);
 
 }  // namespace clshade

@@ -81,6 +81,7 @@ PathTraceSettings path_trace_settings_of(const RenderOptions& options) {
     settings.sampler = parse_sampler(options.sampler);
     settings.bvh = parse_bvh_layout(options.bvh);
     settings.kernel = parse_path_kernel(options.path_kernel);
+    settings.texels = parse_texel_storage(options.texels);
     if (options.filter != "none") settings.filter = filter_of(options);
     return settings;
 }

@@ -55,6 +55,7 @@ LightingSettings lighting_settings_of(const RenderOptions& options) {
     lighting.power = parse_power(options.power);
     lighting.accuracy = options.fast_math ? AccuracyMode::FastMath : AccuracyMode::Exact;
     lighting.shadows = options.shadows;
+    lighting.texels = parse_texel_storage(options.texels);
     lighting.falloff = options.falloff == "none" ? Falloff::None : Falloff::InverseSquare;
     return lighting;
 }
@@ -129,7 +130,9 @@ Image render_direct_or_view(const RenderOptions& options, const Scene& scene, co
         });
     DeviceScene device_scene;
     if (lit)
-        device_scene = timer.time("upload scene", [&] { return upload_scene(compute, scene, scene.camera, occluders); });
+        device_scene = timer.time("upload scene", [&] {
+            return upload_scene(compute, scene, scene.camera, occluders, lighting.texels);
+        });
     timer.time("build", [&] {
         if (lit) build_direct_lighting(compute, device_scene, lighting);
         else compute.program("kernels/gbuffer_view.cl");
@@ -328,10 +331,15 @@ void run_render(const RenderOptions& options) {
                       << ": the path tracer has no ambient term; the scene's ambient light is ignored "
                          "(uniform light from everywhere is --environment)\n";
         light_if_unlit(scene, lit_options, leader);
-        if (leader && !scene.textures.empty() && options.view == "lit" && !path && options.shading == "vertex")
-            std::cerr << "clshade: warning: " << scene_name(options)
-                      << ": per-vertex shading does not sample textures; textured materials use their factors "
-                         "alone (--shading fragment samples them)\n";
+        if (leader && options.view == "lit" && !path && options.shading == "vertex" &&
+            std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) {
+                return m.normal_texture.index >= 0 || m.metallic_roughness_texture.index >= 0;
+            }))
+            std::cerr
+                << "clshade: warning: " << scene_name(options)
+                << ": per-vertex shading lights the vertices with each material's factors: its textures "
+                   "colour every pixel, but roughness textures do not shape the highlight and normal "
+                   "textures do not tilt the normal (--shading fragment applies both)\n";
 
         const std::vector<cl::Device> devices =
             several_devices ? choose_devices(options.device) : std::vector<cl::Device>{choose_device(options.device)};
@@ -514,6 +522,14 @@ Command add_render_command(CLI::App& app) {
                        "Path tracing: how the kernels schedule the paths, megakernel (one path per work-item) or "
                        "wavefront (the bounce loop as kernels over queues); the same image either way, bit for bit")
         ->check(CLI::IsMember({"megakernel", "wavefront"}))
+        ->capture_default_str();
+    render
+        ->add_option(
+            "--texels", options->texels,
+            "Where the kernels read textures from: buffer, image (a 1D image over the same buffer, through "
+            "the device's texture cache; an error where the device cannot) or auto (image on devices other "
+            "than CPUs that support it); the same image either way, bit for bit")
+        ->check(CLI::IsMember({"auto", "buffer", "image"}))
         ->capture_default_str();
     render->add_option("--filter", options->filter,
                        "Path tracing: pixel filter for antialiasing (sub-pixel positions, camera rays), or none for "

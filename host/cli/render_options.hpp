@@ -23,7 +23,7 @@ struct RenderOptions {
     std::string method = "direct";
     uint32_t spp = 64, seed = 1, bounces = 5;
     double time_limit = 0;
-    std::string sampler = "sobol", filter = "box", bvh = "wide", path_kernel = "megakernel";
+    std::string sampler = "sobol", filter = "box", bvh = "wide", path_kernel = "megakernel", texels = "auto";
     double filter_width = 0;  // 0: the filter's default
     double noise_threshold = 0, noise_floor = 1.0, target_error = 0;
     uint32_t min_spp = 16;

@@ -44,7 +44,7 @@ Image render_direct_antialiased(ComputeContext& compute, const Scene& scene, con
     // Before the first rasterisation rather than in the first sample's enqueue.
     if (settings.shadows && !occluders)
         throw RuntimeError("antialiased shadows need the scene's BVH (occluders)");
-    const DeviceScene device_scene = upload_scene(compute, scene, camera, occluders);
+    const DeviceScene device_scene = upload_scene(compute, scene, camera, occluders, settings.texels);
     // Every sample's enqueue finds this program in the context's cache.
     build_direct_lighting(compute, device_scene, settings);
 

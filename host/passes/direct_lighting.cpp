@@ -36,7 +36,8 @@ std::vector<float> flatten(const std::vector<T>& vectors) {
 
 }  // namespace
 
-DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Camera& camera, const Bvh* bvh) {
+DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Camera& camera, const Bvh* bvh,
+                         TexelStorage texel_storage) {
     DeviceScene d;
     d.features = features_of(scene);
     PackedLights lights = pack_lights(scene.lights);
@@ -57,7 +58,7 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     d.triangles = compute.upload(triangles);
     d.vertex_material = compute.upload(vertex_materials(scene));
     d.textures = compute.upload(packed.textures);
-    d.texels = compute.upload(packed.texels);
+    d.texels = upload_texels(compute, packed.texels, d.features.textures, texel_storage);
     d.texcoords = compute.upload(packed.texcoords);
     d.tangents = compute.upload(packed.tangents);
     d.has_bvh = bvh != nullptr;
@@ -78,6 +79,7 @@ cl::Program build_direct_lighting(ComputeContext& compute, const DeviceScene& sc
                                   const LightingSettings& settings) {
     BuildConfig config = lighting_build_config(scene.features, settings);
     config.defines.emplace_back("CLS_ORTHOGRAPHIC", scene.orthographic);
+    config.defines.emplace_back("CLS_TEXELS_IN_IMAGE", scene.texels.in_image);
     return compute.program("kernels/direct_lighting.cl", config);
 }
 
@@ -124,9 +126,10 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                                                          &g.gy, &g.gz, &g.material, &scene.materials, &scene.lights,
                                                          &masks.masks});
                 k8.setArg(next, cl_uint(masks.words));
-                set_buffer_args(k8, next + 1,
-                                {&g.triangle, &g.b1, &g.b2, &scene.triangles, &scene.positions,
-                                 &scene.texcoords, &scene.textures, &scene.texels, &scene.tangents, &image});
+                set_buffer_args(
+                    k8, next + 1,
+                    {&g.triangle, &g.b1, &g.b2, &scene.triangles, &scene.positions, &scene.texcoords,
+                     &scene.textures, &scene.texels.source, &scene.tangents, &image});
                 compute.launch_1d(k8, vector_groups);
             }
             cl::Kernel k(program, "shade_fragments");
@@ -155,20 +158,61 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                              &scene.positions,
                              &scene.texcoords,
                              &scene.textures,
-                             &scene.texels,
+                             &scene.texels.source,
                              &scene.tangents,
                              &image});
             compute.launch_1d(k, g.count - 8 * vector_groups, 8 * vector_groups);
             return;
         }
-        const size_t sides = scene.features.double_sided ? 2 : 1;
+        // Both sides of every vertex wherever the program has back sides (an unspecialised one
+        // does, whatever the scene).
+        const size_t sides = builds_double_sided(scene.features, settings) ? 2 : 1;
+        if (scene.features.textures) {
+            // The light per vertex (diffuse and specular, each side), the textured material per pixel.
+            cl::Buffer light = compute.allocate(size_t(scene.vertex_count) * sides * 2 * sizeof(cl_float4));
+            cl::Kernel shade(program, "shade_vertex_light");
+            shade.setArg(0, shade_params(scene, g, scene.vertex_count));
+            set_buffer_args(
+                shade, 1,
+                {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials, &scene.lights,
+                 &scene.bvh_nodes, &scene.bvh_triangles, &scene.triangle_material, &scene.triangles,
+                 &scene.texcoords, &scene.textures, &scene.texels.source, &light});
+            compute.launch_1d(shade, scene.vertex_count);
+            cl::Kernel interpolate(program, "interpolate_vertex_light");
+            interpolate.setArg(0, shade_params(scene, g, g.count));
+            interpolate.setArg(1, cl_uint(scene.vertex_count));
+            set_buffer_args(interpolate, 2,
+                            {&g.pixel,
+                             &g.px,
+                             &g.py,
+                             &g.pz,
+                             &g.gx,
+                             &g.gy,
+                             &g.gz,
+                             &g.material,
+                             &scene.materials,
+                             &g.triangle,
+                             &g.b1,
+                             &g.b2,
+                             &scene.triangles,
+                             &scene.positions,
+                             &scene.texcoords,
+                             &scene.textures,
+                             &scene.texels.source,
+                             &scene.tangents,
+                             &light,
+                             &image});
+            compute.launch_1d(interpolate, g.count);
+            return;
+        }
         cl::Buffer colours = compute.allocate(size_t(scene.vertex_count) * sides * sizeof(cl_float4));
         cl::Kernel shade(program, "shade_vertices");
         shade.setArg(0, shade_params(scene, g, scene.vertex_count));
-        set_buffer_args(shade, 1,
-                        {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials,
-                         &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &scene.triangle_material,
-                         &scene.triangles, &scene.texcoords, &scene.textures, &scene.texels, &colours});
+        set_buffer_args(
+            shade, 1,
+            {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials, &scene.lights,
+             &scene.bvh_nodes, &scene.bvh_triangles, &scene.triangle_material, &scene.triangles,
+             &scene.texcoords, &scene.textures, &scene.texels.source, &colours});
         compute.launch_1d(shade, scene.vertex_count);
 
         cl::Kernel interpolate(program, "interpolate_vertex_colours");

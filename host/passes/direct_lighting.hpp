@@ -8,6 +8,7 @@
 #include "image/image.hpp"
 #include "passes/device_gbuffer.hpp"
 #include "passes/lighting_settings.hpp"
+#include "passes/texel_storage.hpp"
 #include "scene/scene.hpp"
 
 namespace clshade {
@@ -24,17 +25,19 @@ struct DeviceScene {
     // Per triangle, for the alpha test of shadow rays (CLS_HAS_ALPHA_MASK); uploaded with the BVH
     // only (else a placeholder).
     cl::Buffer triangle_material;
-    // The materials' textures (kernels/texture.h): coordinates of both sets, one ClsTexture per use, texels,
-    // the vertex tangents (float4, Scene::tangents) for normal textures; placeholders when the scene has
-    // none.
-    cl::Buffer texcoords, textures, texels, tangents;
+    // The materials' textures (kernels/texture.h): coordinates of both sets, one ClsTexture per use, texels
+    // (in a buffer or an image: texel_storage.hpp), the vertex tangents (float4, Scene::tangents) for normal
+    // textures; placeholders when the scene has none.
+    cl::Buffer texcoords, textures, tangents;
+    DeviceTexels texels;
     bool has_bvh = false;
     cl::Buffer bvh_nodes, bvh_triangles;  // the occluders' 8-wide BVH, when given (else placeholders)
 };
 
-// `bvh`, if given, is uploaded for shadow rays (LightingSettings::shadows).
+// `bvh`, if given, is uploaded for shadow rays (LightingSettings::shadows); `texels` says where
+// the kernels read the textures from.
 DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Camera& camera,
-                         const Bvh* bvh = nullptr);
+                         const Bvh* bvh = nullptr, TexelStorage texels = TexelStorage::Auto);
 
 // Builds the specialised program now (so callers can time the build apart from the run).
 cl::Program build_direct_lighting(ComputeContext& compute, const DeviceScene& scene,

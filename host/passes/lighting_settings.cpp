@@ -32,6 +32,8 @@ const std::pair<const char*, Shading> shadings[] = {{"fragment", Shading::Fragme
 const std::pair<const char*, PowerForm> powers[] = {
     {"exp-log1p", PowerForm::Exp1p}, {"powr", PowerForm::Powr}, {"pow", PowerForm::Pow}, {"exp2-log2", PowerForm::Exp2Log2},
     {"polynomial", PowerForm::Polynomial}};
+const std::pair<const char*, TexelStorage> texel_storages[] = {
+    {"auto", TexelStorage::Auto}, {"buffer", TexelStorage::Buffer}, {"image", TexelStorage::Image}};
 
 }  // namespace
 
@@ -39,10 +41,16 @@ LightingModel parse_model(const std::string& name) { return parse(name, "lightin
 Normalization parse_normalization(const std::string& name) { return parse(name, "normalization", normalizations); }
 Shading parse_shading(const std::string& name) { return parse(name, "shading", shadings); }
 PowerForm parse_power(const std::string& name) { return parse(name, "power form", powers); }
+TexelStorage parse_texel_storage(const std::string& name) {
+    return parse(name, "texel storage", texel_storages);
+}
 std::string to_string(LightingModel model) { return name_of(model, models); }
 std::string to_string(Normalization normalization) { return name_of(normalization, normalizations); }
 std::string to_string(Shading shading) { return name_of(shading, shadings); }
 std::string to_string(PowerForm power) { return name_of(power, powers); }
+std::string to_string(TexelStorage storage) {
+    return name_of(storage, texel_storages);
+}
 
 BuildConfig lighting_build_config(const FeatureSet& f, const LightingSettings& s) {
     BuildConfig config;
@@ -66,15 +74,22 @@ BuildConfig lighting_build_config(const FeatureSet& f, const LightingSettings& s
         {"CLS_HAS_SPECULAR", (all || f.specular) && s.model != LightingModel::Lambert},
         {"CLS_HAS_AMBIENT", all || f.ambient},
         {"CLS_HAS_EMISSION", all || f.emission},
-        {"CLS_HAS_TEXTURES", all || f.textures},
+        {"CLS_HAS_TEXTURES", builds_textures(f, s)},
         {"CLS_HAS_ALPHA_MASK", all || f.alpha_mask},  // traced rays pass where texture alpha cuts out
-        {"CLS_HAS_DOUBLE_SIDED", all || f.double_sided},
+        {"CLS_HAS_DOUBLE_SIDED", builds_double_sided(f, s)},
         {"CLS_SHADOWS", s.shadows},
         {"CLS_BVH_WIDE", 1},  // shadow rays walk the 8-wide BVH (upload_scene uploads it)
         {"CLS_FALLOFF_NONE", s.falloff == Falloff::None},
         {"CLS_CULL_LIGHTS", s.cull_lights && (all || f.ranged_lights > 0)},
     };
     return config;
+}
+
+bool builds_double_sided(const FeatureSet& f, const LightingSettings& s) {
+    return !s.specialize || f.double_sided;
+}
+bool builds_textures(const FeatureSet& f, const LightingSettings& s) {
+    return !s.specialize || f.textures;
 }
 
 }  // namespace clshade

@@ -19,6 +19,14 @@ enum class PowerForm { Exp1p, Powr, Pow, Exp2Log2, Polynomial };
 // or not at all (the source text's point light, "I_l" whatever the distance).
 enum class Falloff { InverseSquare, None };
 
+// Where the kernels read texels from (passes/texel_storage.hpp uploads them; the same colours
+// either way).
+enum class TexelStorage {
+    Auto,    // an image on a device that reports image support and is not a CPU, else the buffer
+    Buffer,  // the buffer on every device
+    Image,   // an image, or InputError where the device cannot hold the texels in one
+};
+
 struct LightingSettings {
     LightingModel model = LightingModel::BlinnPhong;
     Normalization normalization = Normalization::Classic;
@@ -35,6 +43,8 @@ struct LightingSettings {
     // the same image to the bit). Off evaluates every light everywhere, to measure the gain.
     bool cull_lights = true;
     float background[4] = {0, 0, 0, 0};  // uncovered pixels
+    // What callers of upload_scene ask it for (the scene on the device holds the choice).
+    TexelStorage texels = TexelStorage::Auto;
 };
 
 // "lambert", "phong", "blinn-phong" and so on, for the CLI and messages; parse_* throw
@@ -43,14 +53,21 @@ LightingModel parse_model(const std::string& name);
 Normalization parse_normalization(const std::string& name);
 Shading parse_shading(const std::string& name);
 PowerForm parse_power(const std::string& name);
+TexelStorage parse_texel_storage(const std::string& name);
 std::string to_string(LightingModel model);
 std::string to_string(Normalization normalization);
 std::string to_string(Shading shading);
 std::string to_string(PowerForm power);
+std::string to_string(TexelStorage storage);
 
 // The build options that specialise kernels/direct_lighting.cl for this scene and setting:
 // light kinds, specular, ambient, emission and double-sided materials the scene lacks
 // compile out.
 BuildConfig lighting_build_config(const FeatureSet& features, const LightingSettings& settings);
+
+// Whether that build has double-sided materials' back sides (CLS_HAS_DOUBLE_SIDED: vertex
+// shading shades both sides of every vertex) and the texture code (CLS_HAS_TEXTURES).
+bool builds_double_sided(const FeatureSet& features, const LightingSettings& settings);
+bool builds_textures(const FeatureSet& features, const LightingSettings& settings);
 
 }  // namespace clshade

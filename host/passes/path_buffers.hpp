@@ -4,6 +4,7 @@
 #pragma once
 
 #include "cl/opencl.hpp"
+#include "passes/texel_storage.hpp"
 
 namespace clshade {
 
@@ -11,7 +12,8 @@ struct PathBuffers {
     cl::Buffer pixel, live, filter;  // pixel list, work list (slots of `pixel`), filter inverse CDF
     cl::Buffer materials, lights, emitters, triangle_emitter;
     cl::Buffer nodes, triangles_bvh;  // the BVH the kernels walk (wide or binary)
-    cl::Buffer normals, triangles, triangle_material, texcoords, textures, texels;
+    cl::Buffer normals, triangles, triangle_material, texcoords, textures;
+    DeviceTexels texels;  // in a buffer or an image (PathTraceSettings::texels)
     cl::Buffer positions,
         tangents;  // 3 floats and a float4 per vertex, for normal textures (placeholders without)
     // The per-pixel running sums (compensated): radiance and coverage, squares.

@@ -113,7 +113,7 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     buffers_.triangles = compute.upload(indices);
     buffers_.triangle_material = compute.upload(scene.triangle_material);
     buffers_.textures = compute.upload(packed.textures);
-    buffers_.texels = compute.upload(packed.texels);
+    buffers_.texels = upload_texels(compute, packed.texels, features_.textures, settings.texels);
     buffers_.texcoords = compute.upload(packed.texcoords);
     buffers_.tangents = compute.upload(packed.tangents);
     // Normal textures need the vertex positions (which side of a triangle a vertex sees); the
@@ -135,7 +135,8 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
 
 void PathTracer::build() {
     if (kernel_() || wavefront_) return;
-    const BuildConfig config = trace_build_config(features_, settings_, orthographic_);
+    BuildConfig config = trace_build_config(features_, settings_, orthographic_);
+    config.defines.emplace_back("CLS_TEXELS_IN_IMAGE", buffers_.texels.in_image);
     if (settings_.kernel == PathKernel::Wavefront) {
         cl::Program program = compute_.program("kernels/path_wavefront.cl", config);
         // Shadow rays per vertex: one per punctual light, one emitter sample.
@@ -177,7 +178,7 @@ void PathTracer::build() {
                          &gbuffer_.b2,
                          &buffers_.texcoords,
                          &buffers_.textures,
-                         &buffers_.texels,
+                         &buffers_.texels.source,
                          &buffers_.positions,
                          &buffers_.tangents,
                          &buffers_.sum,

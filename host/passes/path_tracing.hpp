@@ -49,6 +49,8 @@ public:
     void set_live(const std::vector<uint32_t>& slots);
     size_t live_count() const { return live_count_; }
     const std::vector<uint32_t>& live() const { return live_slots_; }
+    // Whether the kernels read the texels from an image (PathTraceSettings::texels).
+    bool texels_in_image() const { return buffers_.texels.in_image; }
 
     // The device's running sums with each pixel's sample count (reads them back).
     const PixelStatistics& statistics();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <thread>
 #include <vector>
@@ -227,6 +228,31 @@ glm::dvec2 reference_texcoord(const Scene& scene, const TextureRef& ref, uint32_
     return texture_coordinate(scene, ref, triangle, b1, b2);
 }
 
+// The most any channel of the colour `shade` makes of m's textured material (its texels t,
+// giving `colour`) can move when each texel moves by its change bound (`change`). The colour
+// grows with the base colour, emissive and occlusion channels, so those move up; metallic and
+// roughness move it either way, so both signs of each are tried (the corners of the box of
+// texel errors, where a change linear in them is largest).
+double texel_change_colour_bound(const Scene& scene, const Material& m, const MaterialTexels& t,
+                                 const std::function<dvec3(const TextureRef&)>& change,
+                                 const std::function<dvec3(const Material&)>& shade, dvec3 colour) {
+    MaterialTexels up = t;
+    up.base += change(m.base_color_texture);
+    up.emissive += change(m.emissive_texture);
+    up.occlusion += change(m.occlusion_texture).x;
+    const dvec3 mr_change = change(m.metallic_roughness_texture);
+    double bound = 0;
+    const int corners = m.metallic_roughness_texture.index >= 0 ? 4 : 1;
+    for (int k = 0; k < corners; ++k) {
+        MaterialTexels corner = up;
+        corner.metallic += (k & 1 ? -1.0 : 1.0) * mr_change.z;
+        corner.roughness += (k & 2 ? -1.0 : 1.0) * mr_change.y;
+        const dvec3 d = glm::abs(shade(textured_material(scene, m, corner)) - colour);
+        bound = std::max({bound, d.x, d.y, d.z});
+    }
+    return bound;
+}
+
 Material material_at(const Scene& scene, uint32_t material, uint32_t triangle, double b1, double b2) {
     const Material& m = scene.materials[material];
     if (!m.textured()) return m;
@@ -282,19 +308,39 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
     for (size_t p = 0; p < image.rgba.size(); ++p) image.rgba[p] = s.background[p % 4];
     const Viewer viewer = viewer_of(camera);
 
-    // Vertex shading: every vertex once per side, as the kernel does.
-    std::vector<ShadedPoint> front, back;
+    // Vertex shading: every vertex once per side, as the kernel does. In a textured scene
+    // (the kernel's shade_vertex_light and interpolate_vertex_light) the vertices carry the
+    // light their material reflects with unit coefficients, diffuse (front, back) and specular
+    // (front_specular, back_specular), and each pixel weights them by its textured material;
+    // otherwise they carry the colour.
+    const bool light_per_vertex = s.shading == Shading::Vertex && features_of(scene).textures;
+    std::vector<ShadedPoint> front, back, front_specular, back_specular;
     std::vector<uint32_t> vertex_material(scene.positions.size(), 0);
     for (size_t t = 0; t < scene.triangles.size(); ++t)
         for (int k = 0; k < 3; ++k) vertex_material[scene.triangles[t][k]] = scene.triangle_material[t];
     if (s.shading == Shading::Vertex) {
         front.resize(scene.positions.size());
         back.resize(scene.positions.size());
+        if (light_per_vertex)
+            front_specular.resize(scene.positions.size()), back_specular.resize(scene.positions.size());
         for (size_t v = 0; v < scene.positions.size(); ++v) {
             dvec3 P(scene.positions[v]), N(scene.normals[v]);
             const Material& m = scene.materials[vertex_material[v]];
-            front[v] = reference_shade_point(scene, s, P, N, dvec3(0.0), viewer, m, bvh);
-            back[v] = reference_shade_point(scene, s, P, -N, dvec3(0.0), viewer, m, bvh);
+            if (!light_per_vertex) {
+                front[v] = reference_shade_point(scene, s, P, N, dvec3(0.0), viewer, m, bvh);
+                back[v] = reference_shade_point(scene, s, P, -N, dvec3(0.0), viewer, m, bvh);
+                continue;
+            }
+            Material diffuse = m;
+            diffuse.kd = glm::vec3(1.0f);
+            diffuse.ks = diffuse.ka = diffuse.emission = glm::vec3(0.0f);
+            Material specular = diffuse;
+            specular.kd = glm::vec3(0.0f);
+            specular.ks = glm::vec3(1.0f);
+            front[v] = reference_shade_point(scene, s, P, N, dvec3(0.0), viewer, diffuse, bvh);
+            back[v] = reference_shade_point(scene, s, P, -N, dvec3(0.0), viewer, diffuse, bvh);
+            front_specular[v] = reference_shade_point(scene, s, P, N, dvec3(0.0), viewer, specular, bvh);
+            back_specular[v] = reference_shade_point(scene, s, P, -N, dvec3(0.0), viewer, specular, bvh);
         }
     }
 
@@ -339,23 +385,13 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                     }
                     c = reference_shade_point(scene, s, P, shading_normal, G, viewer,
                                               textured_material(scene, m, t), bvh, normal_error);
-                    MaterialTexels up = t;
-                    up.base += change(m.base_color_texture);
-                    up.emissive += change(m.emissive_texture);
-                    up.occlusion += change(m.occlusion_texture).x;
-                    const dvec3 mr_change = change(m.metallic_roughness_texture);
-                    double bound = 0;
-                    const int corners = m.metallic_roughness_texture.index >= 0 ? 4 : 1;
-                    for (int k = 0; k < corners; ++k) {
-                        MaterialTexels corner = up;
-                        corner.metallic += (k & 1 ? -1.0 : 1.0) * mr_change.z;
-                        corner.roughness += (k & 2 ? -1.0 : 1.0) * mr_change.y;
-                        const dvec3 moved = reference_shade_point(scene, s, P, shading_normal, G, viewer,
-                                                                  textured_material(scene, m, corner), bvh)
-                                                .colour;
-                        const dvec3 d = glm::abs(moved - c.colour);
-                        bound = std::max({bound, d.x, d.y, d.z});
-                    }
+                    double bound = texel_change_colour_bound(
+                        scene, m, t, change,
+                        [&](const Material& moved) {
+                            return reference_shade_point(scene, s, P, shading_normal, G, viewer, moved, bvh)
+                                .colour;
+                        },
+                        c.colour);
                     bound += std::max({c.normal_change.x, c.normal_change.y, c.normal_change.z});
                     frame.texture_error[g.pixel[i]] = float(std::fmin(bound, float_max));
                 }
@@ -365,13 +401,53 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                 const dvec3 winding =
                     glm::cross(dvec3(scene.positions[tri.y]) - p0, dvec3(scene.positions[tri.z]) - p0);
                 const bool seen_from_behind = glm::dot(winding, dvec3(g.gx[i], g.gy[i], g.gz[i])) < 0;
-                const auto& colours = seen_from_behind ? back : front;
                 // Each weight clamped at 0, as the kernel does: no negative colour.
                 const double b1 = g.b1[i], b2 = g.b2[i];
                 const double w1 = std::max(0.0, b1), w2 = std::max(0.0, b2), w0 = std::max(0.0, 1.0 - b1 - b2);
-                c.colour = w0 * colours[tri.x].colour + w1 * colours[tri.y].colour + w2 * colours[tri.z].colour;
-                c.error_scale = w0 * colours[tri.x].error_scale + w1 * colours[tri.y].error_scale +
-                                w2 * colours[tri.z].error_scale;
+                const auto interpolate = [&](const std::vector<ShadedPoint>& values) {
+                    ShadedPoint p;
+                    p.colour =
+                        w0 * values[tri.x].colour + w1 * values[tri.y].colour + w2 * values[tri.z].colour;
+                    p.error_scale = w0 * values[tri.x].error_scale + w1 * values[tri.y].error_scale +
+                                    w2 * values[tri.z].error_scale;
+                    return p;
+                };
+                if (!light_per_vertex) {
+                    c = interpolate(seen_from_behind ? back : front);
+                } else {
+                    const ShadedPoint d = interpolate(seen_from_behind ? back : front);
+                    const ShadedPoint sp = interpolate(seen_from_behind ? back_specular : front_specular);
+                    const auto weigh = [&](const Material& m, bool error) {
+                        const dvec3 unlit =
+                            clamp_finite(dvec3(m.emission) + dvec3(m.ka) * dvec3(scene.ambient));
+                        return error ? unlit + dvec3(m.kd) * d.error_scale + dvec3(m.ks) * sp.error_scale
+                                     : clamp_finite(unlit + dvec3(m.kd) * d.colour + dvec3(m.ks) * sp.colour);
+                    };
+                    const Material& m = scene.materials[g.material[i]];
+                    if (!m.textured()) {
+                        c.colour = weigh(m, false);
+                        c.error_scale = weigh(m, true);
+                    } else {
+                        const dvec3 P{g.px[i], g.py[i], g.pz[i]}, G{g.gx[i], g.gy[i], g.gz[i]};
+                        const TextureFootprint fp =
+                            reference_footprint(scene, g.rays, viewer.eye, g.triangle[i], P, G);
+                        const MaterialTexels t = material_texels(scene, m, g.triangle[i], b1, b2, &fp);
+                        const Material textured = textured_material(scene, m, t);
+                        c.colour = weigh(textured, false);
+                        c.error_scale = weigh(textured, true);
+                        const auto change = [&](const TextureRef& ref) {
+                            if (ref.index < 0) return dvec3(0.0);
+                            return texture_change_bound(scene, ref, g.triangle[i],
+                                                        reference_texcoord(scene, ref, g.triangle[i], b1, b2),
+                                                        &fp);
+                        };
+                        frame.texture_error[g.pixel[i]] = float(std::fmin(
+                            texel_change_colour_bound(
+                                scene, m, t, change,
+                                [&](const Material& moved) { return weigh(moved, false); }, c.colour),
+                            float_max));
+                    }
+                }
             }
             float* out = &image.rgba[size_t(g.pixel[i]) * 4];
             for (int k = 0; k < 3; ++k) out[k] = static_cast<float>(std::fmin(c.colour[k], float_max));

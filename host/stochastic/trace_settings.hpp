@@ -44,6 +44,9 @@ struct PathTraceSettings {
     // Paths per wave of the wavefront schedule; 0: as many as the device holds, up to 2^20
     // (passes/path_wavefront.hpp).
     size_t wave_paths = 0;
+    // Where the kernels read the textures from (the same samples either way; the reference
+    // reads its own).
+    TexelStorage texels = TexelStorage::Auto;
 };
 
 // What the path tracer needs of the scene, built once on the host.
