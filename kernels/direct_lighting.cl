@@ -2,8 +2,8 @@
  *   shade_fragments   per covered pixel, with the interpolated normal (fragment shading)
  *   shade_vertices    per vertex, front and (for double-sided scenes) back side
  *   interpolate_vertex_colours  per covered pixel, from the vertex colours (Gouraud)
- *   shade_vertex_light, interpolate_vertex_light  the same for textured scenes: the light per
- *                     vertex, the material per pixel */
+ *   interpolate_vertex_light  the same for textured scenes, from the vertices' light
+ *                     (shade_vertices' split_light), with the material per pixel */
 #include "bvh_traverse.h"
 #include "lighting.h"
 #include "lighting8.h"
@@ -244,8 +244,12 @@ kernel void shade_fragments8(const ClsShadeParams params,
     for (int k = 0; k < 8; ++k) image[pixel[8 * i + k]] = (float4)(r[k], g[k], b[k], 1.0f);
 }
 
-/* colours[v] is the front side of vertex v; with CLS_HAS_DOUBLE_SIDED, colours[count + v]
- * is its back side (normal reversed), used where a double-sided triangle is seen from behind. */
+/* Per vertex v and side (the front; with CLS_HAS_DOUBLE_SIDED also the back, the normal
+ * reversed, used where a double-sided triangle is seen from behind): with split_light 0 its
+ * colour, out[side * count + v]; with split_light 1 (textured scenes: interpolate_vertex_light)
+ * the light its material reflects with unit coefficients, diffuse (kd 1, ks 0) in
+ * out[side * count + v] and specular (kd 0, ks 1, the material's exponent) in
+ * out[(sides + side) * count + v], sides being 2 with CLS_HAS_DOUBLE_SIDED, else 1. */
 kernel void shade_vertices(const ClsShadeParams params,
                            global const float* restrict positions, /* xyz per vertex */
                            global const float* restrict normals,   /* xyz per vertex */
@@ -259,7 +263,8 @@ kernel void shade_vertices(const ClsShadeParams params,
                            global const uint* restrict triangle_material, global const uint* restrict triangles,
                            global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
                            CLS_TEXELS texels,
-                           global float4* restrict colours)
+                           const uint split_light,
+                           global float4* restrict out)
 {
     const uint v = get_global_id(0);
     if (v >= params.count) return;
@@ -273,11 +278,30 @@ kernel void shade_vertices(const ClsShadeParams params,
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
     const float3 P = vload3(v, positions), N = vload3(v, normals);
     const ClsMaterial m = materials[vertex_material[v]];
-    colours[v] = (float4)(cls_shade_point(P, N, (float3)(0.0f), eye, &m, lights, &params, &occluders, texels), 1.0f);
+    ClsMaterial diffuse = m;
+    diffuse.kd_r = diffuse.kd_g = diffuse.kd_b = 1.0f;
+    diffuse.ks_r = diffuse.ks_g = diffuse.ks_b = 0.0f;
+    ClsMaterial specular = diffuse;
+    specular.kd_r = specular.kd_g = specular.kd_b = 0.0f;
+    specular.ks_r = specular.ks_g = specular.ks_b = 1.0f;
 #if CLS_HAS_DOUBLE_SIDED
-    colours[params.count + v] =
-        (float4)(cls_shade_point(P, -N, (float3)(0.0f), eye, &m, lights, &params, &occluders, texels), 1.0f);
+    const uint sides = 2u;
+#else
+    const uint sides = 1u;
 #endif
+    for (uint side = 0; side < sides; ++side) {
+        const float3 n = side ? -N : N;
+        if (!split_light) {
+            out[side * params.count + v] =
+                (float4)(cls_shade_point(P, n, (float3)(0.0f), eye, &m, lights, &params, &occluders, texels), 1.0f);
+            continue;
+        }
+        float3 d = (float3)(0.0f), sp = (float3)(0.0f);
+        cls_add_reflected(P, n, (float3)(0.0f), eye, &diffuse, &specular, lights, &params, &occluders, texels, &d,
+                          &sp);
+        out[side * params.count + v] = (float4)(d, 1.0f);
+        out[(sides + side) * params.count + v] = (float4)(sp, 1.0f);
+    }
 }
 
 /* Where pixel i's triangle (vertices v) takes its vertex values: 0, the front sides, or with
@@ -327,59 +351,13 @@ kernel void interpolate_vertex_colours(const uint count,
 }
 
 #if CLS_HAS_TEXTURES
-/* Vertex shading of a textured scene: Gouraud's lighting per vertex, the material per fragment.
- * shade_vertex_light gives each vertex (and side, as shade_vertices) the light its material
- * reflects with unit coefficients: diffuse (kd 1) in light[side + v], specular (ks 1, the
- * material's exponent) in light[sides * count + side + v], sides 2 with CLS_HAS_DOUBLE_SIDED,
- * else 1. interpolate_vertex_light interpolates both per pixel and weights them by the
- * fragment's textured material: e + ka ambient + kd diffuse + ks specular. The reflection is
- * linear in kd and ks, so an untextured material gets the colour shade_vertices would give
- * (to rounding); what stays per vertex is the lobe's exponent (the roughness factor, not its
+/* Vertex shading of a textured scene: Gouraud's lighting per vertex, the material per pixel.
+ * shade_vertices (split_light 1) gave each vertex the diffuse and specular light its material
+ * reflects with unit coefficients; this interpolates both per pixel and weights them by the
+ * pixel's textured material: e + ka ambient + kd diffuse + ks specular. The reflection is
+ * linear in kd and ks, so an untextured material gets the colour split_light 0 gives (to
+ * rounding); what stays per vertex is the lobe's exponent (the roughness factor, not its
  * texture) and the normal (no normal texture). */
-kernel void shade_vertex_light(const ClsShadeParams params,
-                               global const float* restrict positions, global const float* restrict normals,
-                               global const uint* restrict vertex_material,
-                               global const ClsMaterial* restrict materials,
-                               global const ClsLight* restrict lights,
-                               global const CLS_BVH_NODE* restrict nodes,
-                               global const CLS_BVH_TRIANGLES* restrict tris,
-                               /* for the alpha test of shadow rays, as shade_vertices */
-                               global const uint* restrict triangle_material, global const uint* restrict triangles,
-                               global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
-                               CLS_TEXELS texels,
-                               global float4* restrict light)
-{
-    const uint v = get_global_id(0);
-    if (v >= params.count) return;
-#if CLS_HAS_ALPHA_MASK
-    const ClsTextures textures = {triangles, 0, texcoords, texture_list, 0};
-    const ClsAlphaMask mask = {materials, triangle_material, &textures};
-    const ClsOccluders occluders = {nodes, tris, &mask};
-#else
-    const ClsOccluders occluders = {nodes, tris, 0};
-#endif
-    const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
-    const float3 P = vload3(v, positions), N = vload3(v, normals);
-    ClsMaterial diffuse = materials[vertex_material[v]];
-    diffuse.kd_r = diffuse.kd_g = diffuse.kd_b = 1.0f;
-    diffuse.ks_r = diffuse.ks_g = diffuse.ks_b = 0.0f;
-    ClsMaterial specular = diffuse;
-    specular.kd_r = specular.kd_g = specular.kd_b = 0.0f;
-    specular.ks_r = specular.ks_g = specular.ks_b = 1.0f;
-#if CLS_HAS_DOUBLE_SIDED
-    const uint sides = 2u;
-#else
-    const uint sides = 1u;
-#endif
-    for (uint side = 0; side < sides; ++side) {
-        float3 d = (float3)(0.0f), sp = (float3)(0.0f);
-        cls_add_reflected(P, side ? -N : N, (float3)(0.0f), eye, &diffuse, &specular, lights, &params, &occluders,
-                          texels, &d, &sp);
-        light[side * params.count + v] = (float4)(d, 1.0f);
-        light[(sides + side) * params.count + v] = (float4)(sp, 1.0f);
-    }
-}
-
 kernel void interpolate_vertex_light(const ClsShadeParams params,
                                      const uint vertex_count,
                                      global const uint* restrict pixel,

@@ -167,17 +167,22 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
         // Both sides of every vertex wherever the program has back sides (an unspecialised one
         // does, whatever the scene).
         const size_t sides = builds_double_sided(scene.features, settings) ? 2 : 1;
-        if (scene.features.textures) {
-            // The light per vertex (diffuse and specular, each side), the textured material per pixel.
-            cl::Buffer light = compute.allocate(size_t(scene.vertex_count) * sides * 2 * sizeof(cl_float4));
-            cl::Kernel shade(program, "shade_vertex_light");
-            shade.setArg(0, shade_params(scene, g, scene.vertex_count));
-            set_buffer_args(
-                shade, 1,
-                {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials, &scene.lights,
-                 &scene.bvh_nodes, &scene.bvh_triangles, &scene.triangle_material, &scene.triangles,
-                 &scene.texcoords, &scene.textures, &scene.texels.source, &light});
-            compute.launch_1d(shade, scene.vertex_count);
+        // Textured scenes: the light per vertex (diffuse and specular, each side), the textured
+        // material per pixel. Otherwise the colour per vertex.
+        const bool split_light = scene.features.textures;
+        cl::Buffer vertex_values =
+            compute.allocate(size_t(scene.vertex_count) * sides * (split_light ? 2 : 1) * sizeof(cl_float4));
+        cl::Kernel shade(program, "shade_vertices");
+        shade.setArg(0, shade_params(scene, g, scene.vertex_count));
+        const int next =
+            set_buffer_args(shade, 1,
+                            {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials,
+                             &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &scene.triangle_material,
+                             &scene.triangles, &scene.texcoords, &scene.textures, &scene.texels.source});
+        shade.setArg(next, cl_uint(split_light));
+        shade.setArg(next + 1, vertex_values);
+        compute.launch_1d(shade, scene.vertex_count);
+        if (split_light) {
             cl::Kernel interpolate(program, "interpolate_vertex_light");
             interpolate.setArg(0, shade_params(scene, g, g.count));
             interpolate.setArg(1, cl_uint(scene.vertex_count));
@@ -200,26 +205,17 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                              &scene.textures,
                              &scene.texels.source,
                              &scene.tangents,
-                             &light,
+                             &vertex_values,
                              &image});
             compute.launch_1d(interpolate, g.count);
             return;
         }
-        cl::Buffer colours = compute.allocate(size_t(scene.vertex_count) * sides * sizeof(cl_float4));
-        cl::Kernel shade(program, "shade_vertices");
-        shade.setArg(0, shade_params(scene, g, scene.vertex_count));
-        set_buffer_args(
-            shade, 1,
-            {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials, &scene.lights,
-             &scene.bvh_nodes, &scene.bvh_triangles, &scene.triangle_material, &scene.triangles,
-             &scene.texcoords, &scene.textures, &scene.texels.source, &colours});
-        compute.launch_1d(shade, scene.vertex_count);
-
         cl::Kernel interpolate(program, "interpolate_vertex_colours");
         interpolate.setArg(0, cl_uint(g.count));
         interpolate.setArg(1, cl_uint(scene.vertex_count));
-        set_buffer_args(interpolate, 2, {&g.pixel, &g.triangle, &g.b1, &g.b2, &g.gx, &g.gy, &g.gz, &scene.triangles,
-                                     &scene.positions, &colours, &image});
+        set_buffer_args(interpolate, 2,
+                        {&g.pixel, &g.triangle, &g.b1, &g.b2, &g.gx, &g.gy, &g.gz, &scene.triangles,
+                         &scene.positions, &vertex_values, &image});
         compute.launch_1d(interpolate, g.count);
     });
     return image;

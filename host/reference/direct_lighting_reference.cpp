@@ -308,11 +308,11 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
     for (size_t p = 0; p < image.rgba.size(); ++p) image.rgba[p] = s.background[p % 4];
     const Viewer viewer = viewer_of(camera);
 
-    // Vertex shading: every vertex once per side, as the kernel does. In a textured scene
-    // (the kernel's shade_vertex_light and interpolate_vertex_light) the vertices carry the
-    // light their material reflects with unit coefficients, diffuse (front, back) and specular
-    // (front_specular, back_specular), and each pixel weights them by its textured material;
-    // otherwise they carry the colour.
+    // Vertex shading: every vertex once per side, as the kernel does. In a textured scene (the
+    // kernel's shade_vertices with split_light, and interpolate_vertex_light) the vertices carry
+    // the light their material reflects with unit coefficients, diffuse (front, back) and
+    // specular (front_specular, back_specular), and each pixel weights them by its textured
+    // material; otherwise they carry the colour.
     const bool light_per_vertex = s.shading == Shading::Vertex && features_of(scene).textures;
     std::vector<ShadedPoint> front, back, front_specular, back_specular;
     std::vector<uint32_t> vertex_material(scene.positions.size(), 0);
