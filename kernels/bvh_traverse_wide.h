@@ -178,12 +178,16 @@ inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTrian
         const float8 t1 = fmin(fmin(tfx, tfy), fmin(tfz, (float8)(t_best))) * CLS_SLAB_ROUNDING;
         const int8 inside = islessequal(t0, t1); /* -1 in the lanes whose box the ray enters */
         float enter[8];
-        int lane_hit[8];
         vstore8(t0, 0, enter);
-        vstore8(inside, 0, lane_hit);
+        /* The lanes hit as bits, visited lowest first: a loop over the children hit alone, where
+         * a test per lane cost a mispredicted branch for most of them (docs/BVH.md). */
+        const int8 lane_bits = inside & (int8)(1, 2, 4, 8, 16, 32, 64, 128);
+        const int4 bits4 = lane_bits.lo | lane_bits.hi;
+        const int2 bits2 = bits4.lo | bits4.hi;
         const uint base = sp;
-        for (int k = 0; k < CLS_WIDE_ARITY; ++k) {
-            if (!lane_hit[k] || sp >= CLS_WIDE_STACK_SIZE) continue; /* (full only for a broken tree) */
+        for (uint bits = (uint)(bits2.x | bits2.y); bits != 0u; bits &= bits - 1u) {
+            const int k = 31 - (int)clz(bits & (0u - bits));
+            if (sp >= CLS_WIDE_STACK_SIZE) break; /* (full only for a broken tree) */
             const ClsWideEntry c = (ClsWideEntry){n->first[k], n->count[k], enter[k]};
             cls_prefetch_child(nodes, blocks, c.first, c.count);
             uint j = sp++;
