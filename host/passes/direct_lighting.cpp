@@ -34,6 +34,14 @@ std::vector<float> flatten(const std::vector<T>& vectors) {
     return out;
 }
 
+// Binds kernels/direct_lighting.cl's CLS_TEXTURE_ARGS from index `first`: the G-buffer's
+// triangle and barycentrics and the scene's textures. Returns the next index.
+int set_texture_args(cl::Kernel& kernel, int first, const DeviceGBuffer& g, const DeviceScene& scene) {
+    return set_buffer_args(kernel, first,
+                           {&g.triangle, &g.b1, &g.b2, &scene.triangles, &scene.positions, &scene.texcoords,
+                            &scene.textures, &scene.texels.source, &scene.tangents});
+}
+
 }  // namespace
 
 DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Camera& camera, const Bvh* bvh,
@@ -126,41 +134,17 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                                                          &g.gy, &g.gz, &g.material, &scene.materials, &scene.lights,
                                                          &masks.masks});
                 k8.setArg(next, cl_uint(masks.words));
-                set_buffer_args(
-                    k8, next + 1,
-                    {&g.triangle, &g.b1, &g.b2, &scene.triangles, &scene.positions, &scene.texcoords,
-                     &scene.textures, &scene.texels.source, &scene.tangents, &image});
+                k8.setArg(set_texture_args(k8, next + 1, g, scene), image);
                 compute.launch_1d(k8, vector_groups);
             }
             cl::Kernel k(program, "shade_fragments");
             k.setArg(0, shade_params(scene, g, g.count));
-            set_buffer_args(k, 1,
-                            {&g.pixel,
-                             &g.px,
-                             &g.py,
-                             &g.pz,
-                             &g.nx,
-                             &g.ny,
-                             &g.nz,
-                             &g.gx,
-                             &g.gy,
-                             &g.gz,
-                             &g.material,
-                             &scene.materials,
-                             &scene.lights,
-                             &scene.bvh_nodes,
-                             &scene.bvh_triangles,
-                             &scene.triangle_material,
-                             &g.triangle,
-                             &g.b1,
-                             &g.b2,
-                             &scene.triangles,
-                             &scene.positions,
-                             &scene.texcoords,
-                             &scene.textures,
-                             &scene.texels.source,
-                             &scene.tangents,
-                             &image});
+            const int next =
+                set_buffer_args(k, 1,
+                                {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz,
+                                 &g.material, &scene.materials, &scene.lights, &scene.bvh_nodes,
+                                 &scene.bvh_triangles, &scene.triangle_material});
+            k.setArg(set_texture_args(k, next, g, scene), image);
             compute.launch_1d(k, g.count - 8 * vector_groups, 8 * vector_groups);
             return;
         }
@@ -186,27 +170,11 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
             cl::Kernel interpolate(program, "interpolate_vertex_light");
             interpolate.setArg(0, shade_params(scene, g, g.count));
             interpolate.setArg(1, cl_uint(scene.vertex_count));
-            set_buffer_args(interpolate, 2,
-                            {&g.pixel,
-                             &g.px,
-                             &g.py,
-                             &g.pz,
-                             &g.gx,
-                             &g.gy,
-                             &g.gz,
-                             &g.material,
-                             &scene.materials,
-                             &g.triangle,
-                             &g.b1,
-                             &g.b2,
-                             &scene.triangles,
-                             &scene.positions,
-                             &scene.texcoords,
-                             &scene.textures,
-                             &scene.texels.source,
-                             &scene.tangents,
-                             &vertex_values,
-                             &image});
+            const int textures_index = set_buffer_args(
+                interpolate, 2,
+                {&g.pixel, &g.px, &g.py, &g.pz, &g.gx, &g.gy, &g.gz, &g.material, &scene.materials});
+            const int light_index = set_texture_args(interpolate, textures_index, g, scene);
+            set_buffer_args(interpolate, light_index, {&vertex_values, &image});
             compute.launch_1d(interpolate, g.count);
             return;
         }
