@@ -230,7 +230,8 @@ kernel void shade_fragments8(const ClsShadeParams params,
     const ClsMaterial8 m8 = cls8_private_materials(lane);
     const ClsVec8 N = cls8(vload8(0, lane_nx), vload8(0, lane_ny), vload8(0, lane_nz));
 #else
-    const ClsMaterial8 m8 = cls8_materials(m);
+    const uint8 ids = vload8(i, material);
+    const ClsMaterial8 m8 = all(ids == (uint8)(ids.s0)) ? cls8_uniform_material(m[0]) : cls8_materials(m);
     const ClsVec8 N = cls8(vload8(i, nx), vload8(i, ny), vload8(i, nz));
 #endif
     const ClsVec8 P = cls8(vload8(i, px), vload8(i, py), vload8(i, pz));

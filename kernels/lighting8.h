@@ -6,6 +6,7 @@
 #ifndef CLSHADE_LIGHTING8_H
 #define CLSHADE_LIGHTING8_H
 
+#include "force_inline.h"
 #include "light_culling.h"
 #include "lighting.h"
 
@@ -35,7 +36,7 @@ inline ClsVec8 cls8_clamp_finite(ClsVec8 v)
  * vector cost 5 % of a 16-light Blinn-Phong frame (docs/PERFORMANCE.md). |v|^2 stays in
  * [1, 12] (2^-48 to 2^8 for the components beyond the clamp), so 1e-30 and 1e30 still
  * normalise. */
-inline int8 cls8_normalize(ClsVec8 v, ClsVec8* unit, float8* length)
+CLS_FORCE_INLINE int8 cls8_normalize(ClsVec8 v, ClsVec8* unit, float8* length)
 {
     const float8 m = fmax(fmax(fabs(v.x), fabs(v.y)), fabs(v.z));
     const int8 ok = (m > 0.0f) & isfinite(m);
@@ -98,8 +99,13 @@ inline ClsMaterial8 cls8_materials(global const ClsMaterial* m[8]) { return CLS_
 
 inline ClsMaterial8 cls8_private_materials(const ClsMaterial m[8]) { return CLS_MATERIAL8(m, CLS_GATHER8_PRIVATE); }
 
+/* One material in every lane: the same values as gathering it eight times, for one load per
+ * field instead of eight (8 consecutive pixels mostly show one surface). */
+#define CLS_SPLAT8(m, field) ((float8)((m)->field))
+inline ClsMaterial8 cls8_uniform_material(global const ClsMaterial* m) { return CLS_MATERIAL8(m, CLS_SPLAT8); }
+
 /* cls_light_at for one light (uniform across lanes) at the lanes' points. */
-inline int8 cls8_light_at(global const ClsLight* light, ClsVec8 P, ClsVec8* L, ClsVec8* E)
+CLS_FORCE_INLINE int8 cls8_light_at(global const ClsLight* light, ClsVec8 P, ClsVec8* L, ClsVec8* E)
 {
     const float3 colour = (float3)(light->r, light->g, light->b);
     if (light->type == CLS_LIGHT_DIRECTIONAL) {
@@ -132,8 +138,8 @@ inline int8 cls8_light_at(global const ClsLight* light, ClsVec8 P, ClsVec8* L, C
 }
 
 /* cls_reflect_light per lane; lanes outside `mask` give 0. */
-inline ClsVec8 cls8_reflect_light(ClsVec8 N, ClsVec8 V, ClsVec8 L, ClsVec8 E, int8 mask, int8 has_view,
-                                  const ClsMaterial8* m)
+CLS_FORCE_INLINE ClsVec8 cls8_reflect_light(ClsVec8 N, ClsVec8 V, ClsVec8 L, ClsVec8 E, int8 mask,
+                                            int8 has_view, const ClsMaterial8* m)
 {
     float8 cos_theta = cls8_dot(N, L);
     const int8 lit = mask & (cos_theta > 0.0f);
@@ -176,8 +182,8 @@ inline ClsVec8 cls8_reflect_light(ClsVec8 N, ClsVec8 V, ClsVec8 L, ClsVec8 E, in
 }
 
 /* Adds light `light` to the lanes it reaches; a light that reaches no lane costs no lobe. */
-inline void cls8_add_light(global const ClsLight* light, ClsVec8 P, ClsVec8 N, ClsVec8 V, int8 has_normal,
-                           int8 has_view, const ClsMaterial8* m, ClsVec8* colour)
+CLS_FORCE_INLINE void cls8_add_light(global const ClsLight* light, ClsVec8 P, ClsVec8 N, ClsVec8 V,
+                                     int8 has_normal, int8 has_view, const ClsMaterial8* m, ClsVec8* colour)
 {
     ClsVec8 L, E;
     const int8 reaches = cls8_light_at(light, P, &L, &E) & has_normal;
@@ -190,9 +196,9 @@ inline void cls8_add_light(global const ClsLight* light, ClsVec8 P, ClsVec8 N, C
  * CLS_CULL_LIGHTS, `tile_mask` is the mask cull_lights made for the lanes' tile: only the
  * lights in it whose range reaches the lanes' own bounding box are evaluated, in the same
  * order, which changes no bit of the result (light_culling.h). */
-inline ClsVec8 cls8_shade(ClsVec8 P, ClsVec8 N_in, ClsVec8 G_in, float3 eye, const ClsMaterial8* m,
-                          global const ClsLight* lights, const ClsShadeParams* params,
-                          global const uint* tile_mask)
+CLS_FORCE_INLINE ClsVec8 cls8_shade(ClsVec8 P, ClsVec8 N_in, ClsVec8 G_in, float3 eye, const ClsMaterial8* m,
+                                    global const ClsLight* lights, const ClsShadeParams* params,
+                                    global const uint* tile_mask)
 {
     ClsVec8 colour = cls8_splat((float3)(0.0f));
 #if CLS_HAS_EMISSION
@@ -202,12 +208,18 @@ inline ClsVec8 cls8_shade(ClsVec8 P, ClsVec8 N_in, ClsVec8 G_in, float3 eye, con
     colour = cls8_clamp_finite(cls8_add(colour, cls8(m->ka.x * params->ambient_r, m->ka.y * params->ambient_g,
                                                      m->ka.z * params->ambient_b)));
 #endif
-    ClsVec8 N, G, V;
+    ClsVec8 N, V;
     float8 length;
     const int8 has_n = cls8_normalize(N_in, &N, &length);
-    const int8 has_g = cls8_normalize(G_in, &G, &length);
-    N = cls8_select(G, N, has_n);
-    const int8 has_normal = has_n | has_g; /* else: ambient and emission only */
+    int8 has_normal = has_n; /* else: ambient and emission only */
+    if (!all(has_n)) {
+        /* The geometric normal stands in where the shading normal is unusable; normalised only
+         * then, since the lanes' shading normals nearly always are. */
+        ClsVec8 G;
+        const int8 has_g = cls8_normalize(G_in, &G, &length);
+        N = cls8_select(G, N, has_n);
+        has_normal |= has_g;
+    }
 #if CLS_ORTHOGRAPHIC
     V = cls8_splat((float3)(params->to_viewer_x, params->to_viewer_y, params->to_viewer_z));
     const int8 has_view = (int8)(-1);
