@@ -61,6 +61,7 @@ TEST(Cli, ReferenceOptionReportsTheError) {
     auto r = run_clshade("render --width 64 --height 36 --reference --model phong -o " + quoted(dir / "a.exr"));
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("error against the double-precision reference: max relative"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(channels at least 0.001 of the brightest)"), std::string::npos) << r.output;
 }
 
 TEST(Cli, DevicesListsEachDevice) {

@@ -20,6 +20,7 @@ FrameError frame_error(const Image& kernel, const Image& reference, const std::v
             const double error = std::isfinite(k) ? std::abs(k - r) : std::numeric_limits<double>::infinity();
             sum_squared += error * error;
             if (r >= floor && r > 0) e.max_relative = std::max(e.max_relative, error / r);
+            if (error > e.max_absolute) e.max_absolute = error, e.worst_pixel = p;
         }
     e.rmse = pixels.empty() ? 0 : std::sqrt(sum_squared / double(pixels.size() * 3));
     return e;

@@ -15,6 +15,10 @@ struct FrameError {
     // below that a relative error says more about a near-black pixel than about the kernel.
     double max_relative = 0;
     double rmse = 0;  // over all colour channels of covered pixels, in the image's units
+    // The largest |kernel - reference| of any channel, and its pixel (an index into the image;
+    // the first such pixel, 0 when `pixels` is empty). Infinite for a non-finite kernel value.
+    double max_absolute = 0;
+    uint32_t worst_pixel = 0;
 };
 
 inline constexpr double relative_floor = 1e-3;

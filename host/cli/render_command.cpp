@@ -1,20 +1,21 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <exception>
-#include <optional>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
+#include "bench/frame_error.hpp"
 #include "bvh/bvh.hpp"
 #include "cl/compute_context.hpp"
 #include "cli/commands.hpp"
-#include "cli/number_checks.hpp"
 #include "cli/default_scene.hpp"
 #include "cli/distributed.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/job_progress.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/path_render.hpp"
 #include "cli/render_options.hpp"
 #include "common/error.hpp"
@@ -26,11 +27,11 @@
 #include "passes/direct_lighting.hpp"
 #include "passes/gbuffer_view.hpp"
 #include "passes/progressive.hpp"
-#include "reference/direct_lighting_reference.hpp"
 #include "raster/gbuffer.hpp"
+#include "reference/direct_lighting_reference.hpp"
 #include "scene/default_light.hpp"
-#include "stochastic/partial_frame.hpp"
 #include "scene/scene.hpp"
+#include "stochastic/partial_frame.hpp"
 
 namespace clshade {
 
@@ -97,25 +98,17 @@ std::string describe_pass(const RenderOptions& o) {
            (o.aa > 1 ? ", " + std::to_string(o.aa) + " sub-pixel positions, " + o.filter + " filter" : "");
 }
 
-// Error of the kernel's frame against the double-precision reference, over covered pixels.
-void print_reference_error(const Image& kernel, const Image& reference) {
-    double max_relative = 0, sum_squared = 0, worst = -1;
-    size_t count = 0, worst_pixel = 0;
-    for (size_t p = 0; p < reference.rgba.size() / 4; ++p) {
-        if (reference.rgba[p * 4 + 3] == 0) continue;  // uncovered
-        for (int c = 0; c < 3; ++c) {
-            const double k = kernel.rgba[p * 4 + c], r = reference.rgba[p * 4 + c];
-            const double error = std::abs(k - r);
-            sum_squared += error * error;
-            ++count;
-            if (r > 0) max_relative = std::max(max_relative, error / r);
-            if (error > worst) worst = error, worst_pixel = p;
-        }
-    }
-    const double rmse = count ? std::sqrt(sum_squared / double(count)) : 0;
-    std::cout << "error against the double-precision reference: max relative " << max_relative << ", RMSE " << rmse
-              << ", worst pixel (" << worst_pixel % reference.width << ", " << worst_pixel / reference.width
-              << ") off by " << std::max(worst, 0.0) << '\n';
+// Error of the kernel's frame against the double-precision reference, over the covered pixels,
+// in the benchmark's figures (bench/frame_error.hpp): the relative error only where the
+// reference is at least relative_floor of the frame's brightest channel, since over a
+// near-black pixel it measures the pixel, not the kernel (textured scenes have many).
+void print_reference_error(const Image& kernel, const Image& reference,
+                           const std::vector<uint32_t>& covered) {
+    const FrameError e = frame_error(kernel, reference, covered);
+    std::cout << "error against the double-precision reference: max relative " << e.max_relative
+              << " (channels at least " << relative_floor << " of the brightest), RMSE " << e.rmse
+              << ", worst pixel (" << e.worst_pixel % reference.width << ", "
+              << e.worst_pixel / reference.width << ") off by " << e.max_absolute << '\n';
 }
 
 // The direct-lighting pass, or a G-buffer view.
@@ -383,7 +376,7 @@ void run_render(const RenderOptions& options) {
             ReferenceFrame reference = timer.time("reference", [&] {
                 return reference_direct_lighting(scene, scene.camera, gbuffer, lighting, 0, occluders);
             });
-            print_reference_error(image, reference.image);
+            print_reference_error(image, reference.image, gbuffer.pixel);
         }
     } catch (...) {
         if (!distributed) throw;
