@@ -57,6 +57,33 @@ inline int cls_unoccluded(const ClsOccluders* occluders, CLS_TEXELS texels, glob
 #endif
 }
 
+#if CLS_SHADOWS
+/* What the shadow rays of a group of 8 lanes (shade_fragments8) start from: each lane's point,
+ * and its geometric normal (or shading normal, where the geometric one is unusable) normalised
+ * as cls_add_reflected normalises it, so that each lane's shadow ray is the scalar kernel's
+ * to the bit and sees the same occluders. */
+typedef struct ClsLaneShadows {
+    const ClsOccluders* occluders;
+    float3 P[8], G[8];
+} ClsLaneShadows;
+
+/* The lanes among `lanes` that `light` reaches unoccluded: per lane, the scalar kernel's light
+ * direction and shadow ray (and its test of whether the light reaches at all). */
+int8 cls8_unoccluded(const ClsLaneShadows* shadows, CLS_TEXELS texels, global const ClsLight* light, int8 lanes)
+{
+    int lane[8], visible[8];
+    vstore8(lanes, 0, lane);
+    for (int k = 0; k < 8; ++k) {
+        float3 L, E;
+        visible[k] = lane[k] && cls_light_at(light, shadows->P[k], &L, &E) &&
+                             cls_unoccluded(shadows->occluders, texels, light, shadows->P[k], shadows->G[k], L)
+                         ? -1
+                         : 0;
+    }
+    return vload8(0, visible);
+}
+#endif
+
 
 /* Adds the light of every light reaching P (shading normal N_in, fallback G_in), seen from
  * `eye`, as material m reflects it, to *colour, light by light (each sum clamped to FLT_MAX);
@@ -189,8 +216,8 @@ kernel void cull_lights(const ClsShadeParams params,
 }
 
 /* Fragment shading of covered pixels 8 i .. 8 i + 7 in float8 lanes (lighting8.h), for
- * 8 i + 7 < params.count; the host shades the remainder, and every frame with shadows, with
- * shade_fragments. */
+ * 8 i + 7 < params.count; the host shades the remainder with shade_fragments. With CLS_SHADOWS
+ * each lane's shadow rays are the scalar kernel's (ClsLaneShadows). */
 kernel void shade_fragments8(const ClsShadeParams params,
                              global const uint* restrict pixel,
                              global const float* restrict px, global const float* restrict py,
@@ -202,6 +229,10 @@ kernel void shade_fragments8(const ClsShadeParams params,
                              global const uint* restrict material,
                              global const ClsMaterial* restrict materials,
                              global const ClsLight* restrict lights,
+                             global const CLS_BVH_NODE* restrict nodes,
+                             global const CLS_BVH_TRIANGLES* restrict tris,
+                             /* each scene triangle's material, for the alpha test of shadow rays */
+                             global const uint* restrict triangle_material,
                              /* cull_lights' masks (unused without CLS_CULL_LIGHTS) */
                              global const uint* restrict light_masks,
                              const uint mask_words,
@@ -236,8 +267,43 @@ kernel void shade_fragments8(const ClsShadeParams params,
 #endif
     const ClsVec8 P = cls8(vload8(i, px), vload8(i, py), vload8(i, pz));
     const ClsVec8 G = cls8(vload8(i, gx), vload8(i, gy), vload8(i, gz));
-    const ClsVec8 c =
-        cls8_shade(P, N, G, (float3)(params.eye_x, params.eye_y, params.eye_z), &m8, lights, &params, tile_mask);
+#if CLS_SHADOWS
+    const ClsTextures shadow_textures = {triangles, positions, texcoords, texture_list, tangents};
+#if CLS_HAS_ALPHA_MASK
+    const ClsAlphaMask mask = {materials, triangle_material, &shadow_textures};
+    const ClsOccluders occluders = {nodes, tris, &mask};
+#else
+    (void)shadow_textures;
+    const ClsOccluders occluders = {nodes, tris, 0};
+#endif
+    ClsLaneShadows shadows;
+    shadows.occluders = &occluders;
+    {
+        float n_x[8], n_y[8], n_z[8];
+        vstore8(N.x, 0, n_x);
+        vstore8(N.y, 0, n_y);
+        vstore8(N.z, 0, n_z);
+        for (int k = 0; k < 8; ++k) {
+            const uint j = 8 * i + k;
+            float length;
+            float3 n, g;
+            const float3 g_in = (float3)(gx[j], gy[j], gz[j]);
+            shadows.P[k] = (float3)(px[j], py[j], pz[j]);
+            /* cls_add_reflected's normals: a lane with neither never reaches a light. */
+            if (!cls_normalize((float3)(n_x[k], n_y[k], n_z[k]), &n, &length)) n = g_in;
+            if (!cls_normalize(g_in, &g, &length)) g = n;
+            shadows.G[k] = g;
+        }
+    }
+    const ClsLaneShadows* lane_shadows = &shadows;
+#else
+    (void)nodes;
+    (void)tris;
+    (void)triangle_material;
+    const struct ClsLaneShadows* lane_shadows = 0;
+#endif
+    const ClsVec8 c = cls8_shade(P, N, G, (float3)(params.eye_x, params.eye_y, params.eye_z), &m8, lights, &params,
+                                 tile_mask, lane_shadows, texels);
     float r[8], g[8], b[8];
     vstore8(c.x, 0, r);
     vstore8(c.y, 0, g);

@@ -9,6 +9,17 @@
 #include "force_inline.h"
 #include "light_culling.h"
 #include "lighting.h"
+#include "texel_source.h"
+
+/* Shadows (CLS_SHADOWS): the kernel that includes this file defines ClsLaneShadows (what the
+ * lanes' shadow rays need) and cls8_unoccluded, the lanes among `lanes` that `light` reaches
+ * unoccluded (direct_lighting.cl: each lane's shadow ray traced as the scalar kernel traces
+ * it). Without shadows neither is used. */
+struct ClsLaneShadows;
+#if CLS_SHADOWS
+int8 cls8_unoccluded(const struct ClsLaneShadows* shadows, CLS_TEXELS texels, global const ClsLight* light,
+                     int8 lanes);
+#endif
 
 typedef struct ClsVec8 {
     float8 x, y, z;
@@ -181,24 +192,34 @@ CLS_FORCE_INLINE ClsVec8 cls8_reflect_light(ClsVec8 N, ClsVec8 V, ClsVec8 L, Cls
     return cls8_select(cls8_splat((float3)(0.0f)), result, lit);
 }
 
-/* Adds light `light` to the lanes it reaches; a light that reaches no lane costs no lobe. */
+/* Adds light `light` to the lanes it reaches (with CLS_SHADOWS, unoccluded); a light that
+ * reaches no lane costs no shadow ray and no lobe. */
 CLS_FORCE_INLINE void cls8_add_light(global const ClsLight* light, ClsVec8 P, ClsVec8 N, ClsVec8 V,
-                                     int8 has_normal, int8 has_view, const ClsMaterial8* m, ClsVec8* colour)
+                                     int8 has_normal, int8 has_view, const ClsMaterial8* m,
+                                     const struct ClsLaneShadows* shadows, CLS_TEXELS texels, ClsVec8* colour)
 {
     ClsVec8 L, E;
-    const int8 reaches = cls8_light_at(light, P, &L, &E) & has_normal;
+    int8 reaches = cls8_light_at(light, P, &L, &E) & has_normal;
     if (!any(reaches)) return;
+#if CLS_SHADOWS
+    reaches = cls8_unoccluded(shadows, texels, light, reaches);
+    if (!any(reaches)) return;
+#else
+    (void)shadows;
+    (void)texels;
+#endif
     const ClsVec8 c = cls8_reflect_light(N, V, L, E, reaches, has_view, m);
     *colour = cls8_select(*colour, cls8_clamp_finite(cls8_add(*colour, c)), reaches);
 }
 
-/* cls_shade_point for 8 lanes, without shadows (the scalar kernel handles those). With
+/* cls_shade_point for 8 lanes; with CLS_SHADOWS, `shadows` traces the lanes' shadow rays. With
  * CLS_CULL_LIGHTS, `tile_mask` is the mask cull_lights made for the lanes' tile: only the
  * lights in it whose range reaches the lanes' own bounding box are evaluated, in the same
  * order, which changes no bit of the result (light_culling.h). */
 CLS_FORCE_INLINE ClsVec8 cls8_shade(ClsVec8 P, ClsVec8 N_in, ClsVec8 G_in, float3 eye, const ClsMaterial8* m,
                                     global const ClsLight* lights, const ClsShadeParams* params,
-                                    global const uint* tile_mask)
+                                    global const uint* tile_mask, const struct ClsLaneShadows* shadows,
+                                    CLS_TEXELS texels)
 {
     ClsVec8 colour = cls8_splat((float3)(0.0f));
 #if CLS_HAS_EMISSION
@@ -239,11 +260,12 @@ CLS_FORCE_INLINE ClsVec8 cls8_shade(ClsVec8 P, ClsVec8 N_in, ClsVec8 G_in, float
         for (uint bits = tile_mask[w]; bits != 0u; bits &= bits - 1u) {
             const uint i = 32u * w + (31u - clz(bits & (0u - bits)));
             if (cls_light_may_reach_box(&lights[i], box))
-                cls8_add_light(&lights[i], P, N, V, has_normal, has_view, m, &colour);
+                cls8_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
         }
     }
 #else
-    for (uint i = 0; i < count; ++i) cls8_add_light(&lights[i], P, N, V, has_normal, has_view, m, &colour);
+    for (uint i = 0; i < count; ++i)
+        cls8_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
 #endif
     return colour;
 }

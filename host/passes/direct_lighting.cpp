@@ -122,17 +122,20 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
     cl::Program program = build_direct_lighting(compute, scene, settings);
     with_cl_errors([&] {
         if (settings.shading == Shading::Fragment) {
-            // Groups of 8 pixels in float8 lanes, the rest (and shadowed frames) one by one.
-            const size_t vector_groups = settings.shadows ? 0 : g.count / 8;
+            // Groups of 8 pixels in float8 lanes (their shadow rays one lane at a time), the rest
+            // one by one.
+            const size_t vector_groups = g.count / 8;
             if (vector_groups > 0) {
                 const LightMasks masks = culls_lights(scene, settings)
                                              ? enqueue_light_culling(compute, program, scene, g)
                                              : LightMasks{compute.allocate(sizeof(cl_uint)), 0};
                 cl::Kernel k8(program, "shade_fragments8");
                 k8.setArg(0, shade_params(scene, g, g.count));
-                const int next = set_buffer_args(k8, 1, {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx,
-                                                         &g.gy, &g.gz, &g.material, &scene.materials, &scene.lights,
-                                                         &masks.masks});
+                const int next =
+                    set_buffer_args(k8, 1,
+                                    {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz,
+                                     &g.material, &scene.materials, &scene.lights, &scene.bvh_nodes,
+                                     &scene.bvh_triangles, &scene.triangle_material, &masks.masks});
                 k8.setArg(next, cl_uint(masks.words));
                 k8.setArg(set_texture_args(k8, next + 1, g, scene), image);
                 compute.launch_1d(k8, vector_groups);
