@@ -14,7 +14,7 @@ if ! command -v clang++ >/dev/null; then
 fi
 # Host-only suites run whole; kernel suites run one test per pass.
 host_tests=(scene_loader_test raster_test image_test cli_test bvh_test pixel_filter_test sampler_test texture_test
-            texture_loading_test khronos_samples_test)
+            texture_loading_test khronos_samples_test frame_error_test)
 declare -A kernel_tests=(
   [direct_lighting_test]='*WholeFrameMatchesReference*'
   [gbuffer_view_test]='*MatchesReferenceForNormalsAndDepth*'
