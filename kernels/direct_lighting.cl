@@ -41,6 +41,18 @@ typedef struct ClsOccluders {
     const ClsAlphaMask* mask;
 } ClsOccluders;
 
+/* Declares `occluders`: the scene's BVH, with the alpha test of shadow rays where the scene has
+ * one (through `textures`, a ClsTextures that must stay in scope; unused without the test).
+ * For the kernels below, whose arguments are named nodes, tris, materials and
+ * triangle_material. */
+#if CLS_HAS_ALPHA_MASK
+#define CLS_DECLARE_OCCLUDERS(textures)                                                  \
+    const ClsAlphaMask occluder_mask = {materials, triangle_material, &(textures)};      \
+    const ClsOccluders occluders = {nodes, tris, &occluder_mask}
+#else
+#define CLS_DECLARE_OCCLUDERS(textures) const ClsOccluders occluders = {nodes, tris, 0}
+#endif
+
 /* Whether `light` (unit direction L from P) reaches P: always without CLS_SHADOWS; else a
  * shadow ray from P, offset to the light's side of the surface (normal G), up to the light. */
 inline int cls_unoccluded(const ClsOccluders* occluders, CLS_TEXELS texels, global const ClsLight* light, float3 P,
@@ -170,12 +182,7 @@ kernel void shade_fragments(const ClsShadeParams params,
     const uint i = get_global_id(0);
     if (i >= params.count) return;
     const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
-#if CLS_HAS_ALPHA_MASK
-    const ClsAlphaMask mask = {materials, triangle_material, &textures};
-    const ClsOccluders occluders = {nodes, tris, &mask};
-#else
-    const ClsOccluders occluders = {nodes, tris, 0};
-#endif
+    CLS_DECLARE_OCCLUDERS(textures);
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
     ClsMaterial m = materials[material[i]];
     float3 N = (float3)(nx[i], ny[i], nz[i]);
@@ -268,14 +275,10 @@ kernel void shade_fragments8(const ClsShadeParams params,
     const ClsVec8 P = cls8(vload8(i, px), vload8(i, py), vload8(i, pz));
     const ClsVec8 G = cls8(vload8(i, gx), vload8(i, gy), vload8(i, gz));
 #if CLS_SHADOWS
-    const ClsTextures shadow_textures = {triangles, positions, texcoords, texture_list, tangents};
 #if CLS_HAS_ALPHA_MASK
-    const ClsAlphaMask mask = {materials, triangle_material, &shadow_textures};
-    const ClsOccluders occluders = {nodes, tris, &mask};
-#else
-    (void)shadow_textures;
-    const ClsOccluders occluders = {nodes, tris, 0};
+    const ClsTextures shadow_textures = {triangles, positions, texcoords, texture_list, tangents};
 #endif
+    CLS_DECLARE_OCCLUDERS(shadow_textures);
     ClsLaneShadows shadows;
     shadows.occluders = &occluders;
     {
@@ -337,11 +340,8 @@ kernel void shade_vertices(const ClsShadeParams params,
     if (v >= params.count) return;
 #if CLS_HAS_ALPHA_MASK
     const ClsTextures textures = {triangles, 0, texcoords, texture_list, 0};
-    const ClsAlphaMask mask = {materials, triangle_material, &textures};
-    const ClsOccluders occluders = {nodes, tris, &mask};
-#else
-    const ClsOccluders occluders = {nodes, tris, 0};
 #endif
+    CLS_DECLARE_OCCLUDERS(textures);
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
     const float3 P = vload3(v, positions), N = vload3(v, normals);
     const ClsMaterial m = materials[vertex_material[v]];
