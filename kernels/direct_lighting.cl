@@ -289,13 +289,12 @@ kernel void shade_fragments8(const ClsShadeParams params,
         for (int k = 0; k < 8; ++k) {
             const uint j = 8 * i + k;
             float length;
-            float3 n, g;
-            const float3 g_in = (float3)(gx[j], gy[j], gz[j]);
             shadows.P[k] = (float3)(px[j], py[j], pz[j]);
-            /* cls_add_reflected's normals: a lane with neither never reaches a light. */
-            if (!cls_normalize((float3)(n_x[k], n_y[k], n_z[k]), &n, &length)) n = g_in;
-            if (!cls_normalize(g_in, &g, &length)) g = n;
-            shadows.G[k] = g;
+            /* cls_add_reflected's G: the geometric normal, else the shading one (a lane with
+             * neither never reaches a light, so what stays here is never read). */
+            if (!cls_normalize((float3)(gx[j], gy[j], gz[j]), &shadows.G[k], &length) &&
+                !cls_normalize((float3)(n_x[k], n_y[k], n_z[k]), &shadows.G[k], &length))
+                shadows.G[k] = (float3)(0.0f);
         }
     }
     const ClsLaneShadows* lane_shadows = &shadows;
