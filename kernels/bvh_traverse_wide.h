@@ -129,13 +129,12 @@ typedef struct ClsWideEntry {
     float t; /* where the ray enters its box */
 } ClsWideEntry;
 
-/* The same query as cls_trace; *triangle_index is a slot of `blocks` (cls_hit_triangle). */
-inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks,
-                          const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin, float3 dir, float tmax,
-                          int any, float* t, uint* triangle_index, float* b1, float* b2)
+/* cls_trace_wide for a ray cls_make_ray accepted. */
+inline int cls_traverse_wide(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks,
+                             const ClsAlphaMask* mask, CLS_TEXELS texels, const ClsRay* ray, float tmax, int any,
+                             float* t, uint* triangle_index, float* b1, float* b2)
 {
-    ClsRay r;
-    if (!cls_make_ray(origin, dir, tmax, &r)) return 0;
+    const ClsRay r = *ray;
     float t_best = tmax;
     int hit = 0;
     ClsWideEntry stack[CLS_WIDE_STACK_SIZE];
@@ -202,6 +201,16 @@ inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTrian
     }
     if (hit) *t = t_best;
     return hit;
+}
+
+/* The same query as cls_trace; *triangle_index is a slot of `blocks` (cls_hit_triangle). */
+inline int cls_trace_wide(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks,
+                          const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin, float3 dir, float tmax,
+                          int any, float* t, uint* triangle_index, float* b1, float* b2)
+{
+    ClsRay r;
+    if (!cls_make_ray(origin, dir, tmax, &r)) return 0;
+    return cls_traverse_wide(nodes, blocks, mask, texels, &r, tmax, any, t, triangle_index, b1, b2);
 }
 
 #endif /* CLSHADE_BVH_TRAVERSE_WIDE_H */

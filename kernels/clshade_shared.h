@@ -194,6 +194,10 @@ typedef struct ClsTriangleBlock {
     cls_u32 id[4]; /* the lane's index into Scene::triangles */
 } ClsTriangleBlock;
 
+/* Rays a work-item of the packet kernels takes (kernels/bvh_traverse_packet.h,
+ * host/bvh/ray_tracer.cpp): one per lane of a float8 over the wide node's children. */
+#define CLS_PACKET_RAYS 8
+
 /* A triangle in BVH order, with its index into Scene::triangles. */
 typedef struct ClsTriangle {
     cls_f32 v0_x, v0_y, v0_z;

@@ -2,7 +2,8 @@
 // and edges never slip through; a ray from inside always hits), no self-intersection of rays
 // leaving a surface through cls_offset_ray_origin at scene scales 1e-3, 1 and 1e5 while a
 // nearby parallel surface is still hit, +-0 direction components and axis-aligned rays, and
-// NaN / infinite rays that miss without hanging.
+// NaN / infinite rays that miss without hanging; on the wide BVH both one ray a work-item and
+// ray packets.
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -43,6 +44,17 @@ glm::vec3 random_unit(std::mt19937& rng) {
         const float l = glm::length(v);
         if (l > 1e-3f) return v / l;
     }
+}
+
+// The kernels each test runs: one ray a work-item, and over the wide BVH ray packets too
+// (RayGrouping::Packets, which trace 8 rays together where they share an origin and signs).
+std::vector<RayGrouping> groupings(BvhLayout layout) {
+    if (layout == BvhLayout::Wide) return {RayGrouping::Single, RayGrouping::Packets};
+    return {RayGrouping::Single};
+}
+
+std::string grouping_name(RayGrouping g) {
+    return g == RayGrouping::Packets ? "packets" : "one ray a work-item";
 }
 
 // Subdivided icosahedron with shared vertices: closed, every edge in two triangles.
@@ -118,18 +130,28 @@ void expect_watertight(ComputeContext& compute, BvhLayout layout, const Scene& s
             }
         }
     for (int i = 0; i < 20000; ++i) rays.push_back({inside, random_unit(rng)});
-    RayTracer tracer(compute, bvh, {}, layout);
-    const std::vector<RayHit> hits = tracer.closest(rays);
-    const std::vector<uint8_t> any = tracer.any(rays);
-    size_t kernel_misses = 0, any_misses = 0, reference_misses = 0;
-    for (size_t i = 0; i < rays.size(); ++i) {
-        kernel_misses += !hits[i].hit();
-        any_misses += !any[i];
-        reference_misses += !reference_closest_hit(s, bvh, rays[i]).hit;
+    // Bundles of 8 close directions from inside, as packets take them (one origin, mostly one
+    // sign per axis).
+    for (int bundle = 0; bundle < 1000; ++bundle) {
+        const glm::vec3 axis = random_unit(rng);
+        for (int k = 0; k < 8; ++k) rays.push_back({inside, axis + 0.02f * random_unit(rng)});
     }
-    EXPECT_EQ(kernel_misses, 0u) << "of " << rays.size() << " rays";
-    EXPECT_EQ(any_misses, 0u);
+    size_t reference_misses = 0;
+    for (const Ray& r : rays) reference_misses += !reference_closest_hit(s, bvh, r).hit;
     EXPECT_EQ(reference_misses, 0u);
+    for (RayGrouping g : groupings(layout)) {
+        SCOPED_TRACE(grouping_name(g));
+        RayTracer tracer(compute, bvh, {}, layout, g);
+        const std::vector<RayHit> hits = tracer.closest(rays);
+        const std::vector<uint8_t> any = tracer.any(rays);
+        size_t kernel_misses = 0, any_misses = 0;
+        for (size_t i = 0; i < rays.size(); ++i) {
+            kernel_misses += !hits[i].hit();
+            any_misses += !any[i];
+        }
+        EXPECT_EQ(kernel_misses, 0u) << "of " << rays.size() << " rays";
+        EXPECT_EQ(any_misses, 0u);
+    }
 }
 
 TEST_P(RayRobustness, IcosphereIsWatertight) {
@@ -172,21 +194,25 @@ TEST_P(RayRobustness, AxisAlignedRaysWithSignedZeros) {
                         rays.push_back({o, d});
                         expected_t.push_back(4.0f);
                     }
-    RayTracer tracer(compute(), bvh, {}, layout());
-    const std::vector<RayHit> hits = tracer.closest(rays);
-    const std::vector<uint8_t> any = tracer.any(rays);
-    for (size_t i = 0; i < rays.size(); ++i) {
-        ASSERT_TRUE(hits[i].hit()) << "ray " << i << " from " << rays[i].origin.x << ", " << rays[i].origin.y << ", "
-                                   << rays[i].origin.z;
-        EXPECT_EQ(hits[i].t, expected_t[i]) << "ray " << i;  // exact: axis-aligned, power-of-two coordinates
-        EXPECT_EQ(any[i], 1) << "ray " << i;
-        const ReferenceHit ref = reference_closest_hit(s, bvh, rays[i]);
-        ASSERT_TRUE(ref.hit) << "ray " << i;
-        EXPECT_EQ(ref.t, 4.0) << "ray " << i;
-        // The sign of a zero component must not change anything.
-        if (i % 4 != 0) {
-            EXPECT_EQ(hits[i].triangle, hits[i - i % 4].triangle) << "ray " << i;
-            EXPECT_EQ(hits[i].t, hits[i - i % 4].t) << "ray " << i;
+    for (RayGrouping g : groupings(layout())) {
+        SCOPED_TRACE(grouping_name(g));
+        RayTracer tracer(compute(), bvh, {}, layout(), g);
+        const std::vector<RayHit> hits = tracer.closest(rays);
+        const std::vector<uint8_t> any = tracer.any(rays);
+        for (size_t i = 0; i < rays.size(); ++i) {
+            ASSERT_TRUE(hits[i].hit()) << "ray " << i << " from " << rays[i].origin.x << ", "
+                                       << rays[i].origin.y << ", " << rays[i].origin.z;
+            EXPECT_EQ(hits[i].t, expected_t[i])
+                << "ray " << i;  // exact: axis-aligned, power-of-two coordinates
+            EXPECT_EQ(any[i], 1) << "ray " << i;
+            const ReferenceHit ref = reference_closest_hit(s, bvh, rays[i]);
+            ASSERT_TRUE(ref.hit) << "ray " << i;
+            EXPECT_EQ(ref.t, 4.0) << "ray " << i;
+            // The sign of a zero component must not change anything.
+            if (i % 4 != 0) {
+                EXPECT_EQ(hits[i].triangle, hits[i - i % 4].triangle) << "ray " << i;
+                EXPECT_EQ(hits[i].t, hits[i - i % 4].t) << "ray " << i;
+            }
         }
     }
 }
@@ -223,16 +249,19 @@ TEST_P(RayRobustness, BadRaysMissAndTheKernelFinishes) {
         rays.push_back({good_o, 1e-30f * good_d, inf});  // tiny but valid direction (t ~ 4e30)
         should_hit.push_back(true);
     }
-    RayTracer tracer(compute(), bvh, {}, layout());
-    const auto start = std::chrono::steady_clock::now();
-    const std::vector<RayHit> hits = tracer.closest(rays);
-    const std::vector<uint8_t> any = tracer.any(rays);
-    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-    EXPECT_LT(took.count(), kMaxBadBatchSeconds);
-    for (size_t i = 0; i < rays.size(); ++i) {
-        EXPECT_EQ(hits[i].hit(), should_hit[i]) << "ray " << i;
-        EXPECT_EQ(bool(any[i]), should_hit[i]) << "ray " << i;
-        EXPECT_EQ(reference_closest_hit(s, bvh, rays[i]).hit, should_hit[i]) << "ray " << i;
+    for (RayGrouping g : groupings(layout())) {
+        SCOPED_TRACE(grouping_name(g));
+        RayTracer tracer(compute(), bvh, {}, layout(), g);
+        const auto start = std::chrono::steady_clock::now();
+        const std::vector<RayHit> hits = tracer.closest(rays);
+        const std::vector<uint8_t> any = tracer.any(rays);
+        const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+        EXPECT_LT(took.count(), kMaxBadBatchSeconds);
+        for (size_t i = 0; i < rays.size(); ++i) {
+            EXPECT_EQ(hits[i].hit(), should_hit[i]) << "ray " << i;
+            EXPECT_EQ(bool(any[i]), should_hit[i]) << "ray " << i;
+            EXPECT_EQ(reference_closest_hit(s, bvh, rays[i]).hit, should_hit[i]) << "ray " << i;
+        }
     }
 }
 
@@ -310,40 +339,49 @@ void expect_no_self_hits(ComputeContext& compute, BvhLayout layout, float scale,
         kinds.push_back(kind);
         source.push_back(t);
     }
-    RayTracer tracer(compute, bvh, {}, layout);
-    const std::vector<RayHit> hits = tracer.closest(rays);
-    size_t self = 0, sphere_hits_from_outside = 0, missed_plane = 0, counted_plane = 0;
-    for (size_t i = 0; i < rays.size(); ++i) {
-        const RayHit& h = hits[i];
-        if (h.hit() && h.triangle == source[i]) ++self;
-        switch (kinds[i]) {
-        case SphereOut:  // a convex mesh: nothing of it lies outside a face
-            sphere_hits_from_outside += h.hit() && h.triangle < o.sphere_end;
-            break;
-        case SphereIn:  // must cross the sphere's far side
-            EXPECT_TRUE(h.hit() && h.triangle < o.sphere_end) << "ray " << i;
-            break;
-        case TowardB:
-        case BackToA: {
-            // Only rays that land well inside the other plane's grid count.
-            const glm::vec3 at = rays[i].origin + (kPlaneGap * scale / glm::dot(rays[i].direction, kinds[i] == TowardB ? o.plane_normal : -o.plane_normal)) * rays[i].direction;
-            const glm::vec3 rel = (at - scale * (where - glm::vec3(2.0f, 0.0f, 2.0f))) / scale;
-            if (rel.x < 0.1f || rel.x > 3.9f || rel.z < 0.1f || rel.z > 3.9f) break;
-            ++counted_plane;
-            const bool on_other = kinds[i] == TowardB ? h.triangle >= o.plane_a_end
-                                                      : (h.triangle >= o.sphere_end && h.triangle < o.plane_a_end);
-            missed_plane += !(h.hit() && on_other);
-            break;
+    for (RayGrouping g : groupings(layout)) {
+        SCOPED_TRACE(grouping_name(g));
+        RayTracer tracer(compute, bvh, {}, layout, g);
+        const std::vector<RayHit> hits = tracer.closest(rays);
+        size_t self = 0, sphere_hits_from_outside = 0, missed_plane = 0, counted_plane = 0;
+        for (size_t i = 0; i < rays.size(); ++i) {
+            const RayHit& h = hits[i];
+            if (h.hit() && h.triangle == source[i]) ++self;
+            switch (kinds[i]) {
+                case SphereOut:  // a convex mesh: nothing of it lies outside a face
+                    sphere_hits_from_outside += h.hit() && h.triangle < o.sphere_end;
+                    break;
+                case SphereIn:  // must cross the sphere's far side
+                    EXPECT_TRUE(h.hit() && h.triangle < o.sphere_end) << "ray " << i;
+                    break;
+                case TowardB:
+                case BackToA: {
+                    // Only rays that land well inside the other plane's grid count.
+                    const glm::vec3 at =
+                        rays[i].origin + (kPlaneGap * scale /
+                                          glm::dot(rays[i].direction,
+                                                   kinds[i] == TowardB ? o.plane_normal : -o.plane_normal)) *
+                                             rays[i].direction;
+                    const glm::vec3 rel = (at - scale * (where - glm::vec3(2.0f, 0.0f, 2.0f))) / scale;
+                    if (rel.x < 0.1f || rel.x > 3.9f || rel.z < 0.1f || rel.z > 3.9f) break;
+                    ++counted_plane;
+                    const bool on_other = kinds[i] == TowardB
+                                              ? h.triangle >= o.plane_a_end
+                                              : (h.triangle >= o.sphere_end && h.triangle < o.plane_a_end);
+                    missed_plane += !(h.hit() && on_other);
+                    break;
+                }
+                case AwayFromB:  // must not hit its own plane
+                    EXPECT_FALSE(h.hit() && h.triangle >= o.sphere_end && h.triangle < o.plane_a_end)
+                        << "ray " << i;
+                    break;
+            }
         }
-        case AwayFromB:  // must not hit its own plane
-            EXPECT_FALSE(h.hit() && h.triangle >= o.sphere_end && h.triangle < o.plane_a_end) << "ray " << i;
-            break;
-        }
+        EXPECT_EQ(self, 0u);
+        EXPECT_EQ(sphere_hits_from_outside, 0u);
+        EXPECT_EQ(missed_plane, 0u) << "of " << counted_plane;
+        EXPECT_GT(counted_plane, 1000u);
     }
-    EXPECT_EQ(self, 0u);
-    EXPECT_EQ(sphere_hits_from_outside, 0u);
-    EXPECT_EQ(missed_plane, 0u) << "of " << counted_plane;
-    EXPECT_GT(counted_plane, 1000u);
 }
 
 TEST_P(RayRobustness, OffsetRaysNeverHitTheirOwnSurface) {

@@ -328,6 +328,150 @@ TEST_P(RayLayouts, WideLeafBlocksGiveTheBinaryTraversalsHitsToTheBit) {
     EXPECT_EQ(wide.any(rays), binary.any(rays));
 }
 
+// Ray packets (RayGrouping::Packets, kernels/bvh_traverse_packet.h) against the same wide BVH
+// traced one ray a work-item: every ray tests the triangles its own traversal reaches with the
+// same arithmetic, so the same hits to the bit (apart from true ties, which the packet's visiting
+// order may break the other way) and the same any-hit answers.
+constexpr size_t kPacketRays = CLS_PACKET_RAYS;
+
+// What cls_packet_coherent decides for rays [first, first + 8): at least two valid rays with one
+// origin, one sign per axis and no zero direction component.
+bool coherent_packet(const std::vector<Ray>& rays, size_t first) {
+    std::vector<const Ray*> valid;
+    for (size_t i = first; i < std::min(rays.size(), first + kPacketRays); ++i) {
+        const Ray& r = rays[i];
+        bool finite = true;
+        for (int a = 0; a < 3; ++a)
+            finite = finite && std::isfinite(r.origin[a]) && std::isfinite(r.direction[a]);
+        if (finite && r.tmax > 0.0f && r.direction != glm::vec3(0.0f)) valid.push_back(&r);
+    }
+    if (valid.size() < 2) return false;
+    for (const Ray* r : valid)
+        for (int a = 0; a < 3; ++a)
+            if (r->origin[a] != valid[0]->origin[a] ||
+                std::signbit(r->direction[a]) != std::signbit(valid[0]->direction[a]) ||
+                r->direction[a] == 0.0f || !std::isfinite(1.0f / r->direction[a]))
+                return false;
+    return true;
+}
+
+TEST_P(RayLayouts, PacketsGiveTheSingleRayTraversalsHitsToTheBit) {
+    Scene s;
+    for (int i = 0; i < 9; ++i)
+        test::append_uv_sphere(s, glm::vec3(float(i % 3) * 2.2f, float(i / 3) * 2.2f, 0.0f), 1.0f, 96, 48, 0);
+    test::append_grid(s, {-2, -2, -1.2f}, {8, 0, 0}, {0, 8, 0}, 16, 0);
+    for (int copy = 0; copy < 13; ++copy)
+        test::add_triangle(s, {-1.5f, 5, 1.5f}, {-0.5f, 5, 1.5f}, {-1.5f, 6, 1.5f});
+    test::finish_scene(s, {2.2f, 2.2f, 9.0f}, {2.2f, 2.2f, 0.0f});
+    const Bvh bvh = build_bvh(s);
+    const glm::vec3 eye = s.camera.position;
+    const glm::mat4 to_world = glm::inverse(s.camera.view);
+    std::vector<Ray> rays;
+    // Camera rays through pixel centres in row order: eight neighbours a packet.
+    const uint32_t width = 96, height = 64;
+    const float h = std::tan(0.5f * s.camera.yfov);
+    for (uint32_t y = 0; y < height; ++y)
+        for (uint32_t x = 0; x < width; ++x) {
+            const float fx = (2.0f * (float(x) + 0.5f) / float(width) - 1.0f) * h * 1.5f;
+            const float fy = (1.0f - 2.0f * (float(y) + 0.5f) / float(height)) * h;
+            rays.push_back({eye, glm::vec3(to_world * glm::vec4(fx, fy, -1.0f, 0.0f))});
+        }
+    // From the eye exactly at vertices, eight at a time (the exact-sign fallback in packets),
+    // and at the stack of 13 coincident triangles (ties the lowest index wins).
+    for (size_t v = 0; v < s.positions.size(); v += 37) rays.push_back({eye, s.positions[v] - eye});
+    for (int i = 0; i < 64; ++i)
+        rays.push_back({eye, glm::vec3(-1.2f + 0.01f * float(i % 8), 5.3f, 1.5f) - eye});
+    // Awkward members of shared-origin groups: no direction, NaN, tmax 0 and negative, segments
+    // ending before the surface, then a zero direction component (the group is traced one by one).
+    const glm::vec3 d = rays[width * height / 2].direction;
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const std::vector<Ray> awkward = {{eye, d},
+                                      {eye, glm::vec3(0.0f)},
+                                      {eye, glm::vec3(nan, d.y, d.z)},
+                                      {eye, d, 0.0f},
+                                      {eye, d, -1.0f},
+                                      {eye, d, 0.1f},
+                                      {eye, d * 1.001f},
+                                      {eye, d * 0.999f, 1e30f},
+                                      {eye, d},
+                                      {eye, {d.x, 0.0f, d.z}},
+                                      {eye, d * 2.0f},
+                                      {eye, d * 0.5f, 2.0f}};
+    rays.insert(rays.end(), awkward.begin(), awkward.end());
+    // Incoherent rays (traced one by one) and a last, short group.
+    const std::vector<Ray> mixed = lighting_rays(s, bvh, 9);
+    rays.insert(rays.end(), mixed.begin(), mixed.end());
+    while (rays.size() % kPacketRays != 5) rays.pop_back();
+
+    size_t coherent = 0;
+    for (size_t first = 0; first < rays.size(); first += kPacketRays)
+        coherent += coherent_packet(rays, first);
+    ASSERT_GE(coherent, size_t(width * height / kPacketRays));  // most groups do go through the packet path
+    ASSERT_LT(coherent, rays.size() / kPacketRays);             // and some do not
+
+    RayTracer single(compute(), bvh, {}, BvhLayout::Wide);
+    RayTracer packets(compute(), bvh, {}, BvhLayout::Wide, RayGrouping::Packets);
+    const std::vector<RayHit> a = single.closest(rays), p = packets.closest(rays);
+    ASSERT_EQ(a.size(), p.size());
+    size_t hits = 0, ties = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+        ASSERT_EQ(p[i].hit(), a[i].hit()) << "ray " << i;
+        if (!a[i].hit()) continue;
+        ++hits;
+        if (p[i].triangle != a[i].triangle) {
+            ++ties;  // as in the test above: a true tie at a shared edge or vertex
+            EXPECT_TRUE(near_grazing(s, p[i].triangle, rays[i]) && near_grazing(s, a[i].triangle, rays[i]))
+                << "ray " << i << ": triangles " << p[i].triangle << " and " << a[i].triangle;
+            EXPECT_NEAR(p[i].t, a[i].t, kTieTUlps * std::numeric_limits<float>::epsilon() * a[i].t)
+                << "ray " << i;
+            continue;
+        }
+        EXPECT_EQ(std::bit_cast<uint32_t>(p[i].t), std::bit_cast<uint32_t>(a[i].t)) << "ray " << i;
+        EXPECT_EQ(std::bit_cast<uint32_t>(p[i].b1), std::bit_cast<uint32_t>(a[i].b1)) << "ray " << i;
+        EXPECT_EQ(std::bit_cast<uint32_t>(p[i].b2), std::bit_cast<uint32_t>(a[i].b2)) << "ray " << i;
+    }
+    EXPECT_GT(hits, rays.size() / 3);
+    EXPECT_LE(ties, hits / 20);
+    std::cout << rays.size() << " rays, " << coherent << " coherent packets, " << hits << " hits, " << ties
+              << " ties\n";
+    EXPECT_EQ(packets.any(rays), single.any(rays));
+
+    // Any hit with bounds that differ within a packet: each camera ray cut before its closest
+    // hit (unoccluded) or just beyond it (occluded), alternately, so packets end ray by ray.
+    std::vector<Ray> shadow(rays.begin(), rays.begin() + width * height);
+    std::vector<uint8_t> expected(shadow.size());
+    for (size_t i = 0; i < shadow.size(); ++i) {
+        if (!a[i].hit()) continue;
+        shadow[i].tmax = (i % 3 == 0 ? 0.5f : 1.01f) * a[i].t;
+        expected[i] = i % 3 != 0;
+    }
+    EXPECT_EQ(packets.any(shadow), expected);
+}
+
+TEST_P(RayLayouts, PacketsOnAnEmptyBvhAndOneTriangle) {
+    // The first two share an origin and signs (a packet); the third has no direction.
+    const std::vector<Ray> rays = {{{0.2f, 0.2f, 1}, {0.05f, 0.05f, -1}},
+                                   {{0.2f, 0.2f, 1}, {0.1f, 0.1f, -1}},
+                                   {{0, 0, 0}, {0, 0, 0.0f}}};
+    RayTracer none(compute(), build_bvh(Scene{}), {}, BvhLayout::Wide, RayGrouping::Packets);
+    for (const RayHit& h : none.closest(rays)) EXPECT_FALSE(h.hit());
+    for (uint8_t o : none.any(rays)) EXPECT_EQ(o, 0);
+    Scene one;
+    one.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    one.triangles = {{0, 1, 2}};
+    RayTracer tracer(compute(), build_bvh(one), {}, BvhLayout::Wide, RayGrouping::Packets);
+    const std::vector<RayHit> h = tracer.closest(rays);
+    ASSERT_TRUE(h[0].hit() && h[1].hit());
+    EXPECT_FLOAT_EQ(h[0].t, 1.0f);
+    EXPECT_FLOAT_EQ(h[0].b1, 0.25f);
+    EXPECT_FLOAT_EQ(h[1].b1, 0.3f);
+    EXPECT_FLOAT_EQ(h[1].b2, 0.3f);
+    EXPECT_FALSE(h[2].hit());
+    EXPECT_EQ(tracer.any(rays), (std::vector<uint8_t>{1, 1, 0}));
+    EXPECT_THROW(RayTracer(compute(), build_bvh(one), {}, BvhLayout::Binary, RayGrouping::Packets),
+                 InputError);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllDevices, RayLayouts, testing::ValuesIn(test::test_devices()), test::device_test_name);
 
 }  // namespace

@@ -147,6 +147,9 @@ struct Bench {
         const std::string device = "kernel (" + result.device + ")";
         std::vector<KernelVariant> kernels;
         kernels.push_back({device + " wide8", std::make_unique<RayTracer>(compute, bvh, BuildConfig{}, BvhLayout::Wide)});
+        kernels.push_back(
+            {device + " wide8 packets", std::make_unique<RayTracer>(compute, bvh, BuildConfig{},
+                                                                    BvhLayout::Wide, RayGrouping::Packets)});
         kernels.push_back({device + " binary", std::make_unique<RayTracer>(compute, bvh, BuildConfig{}, BvhLayout::Binary)});
         if (options.build_option_variants) {
             BuildConfig daz, mad, nsz;

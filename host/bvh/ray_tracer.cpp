@@ -12,8 +12,11 @@ constexpr const char* kSource = "kernels/trace_rays.cl";
 
 }  // namespace
 
-RayTracer::RayTracer(ComputeContext& compute, const Bvh& bvh, const BuildConfig& config, BvhLayout layout)
-    : compute_(compute) {
+RayTracer::RayTracer(ComputeContext& compute, const Bvh& bvh, const BuildConfig& config, BvhLayout layout,
+                     RayGrouping grouping)
+    : compute_(compute), grouping_(grouping) {
+    if (grouping == RayGrouping::Packets && layout != BvhLayout::Wide)
+        throw InputError("ray packets need the wide BVH (--bvh wide)");
     if (layout == BvhLayout::Wide) {
         const WideBvh wide = collapse_bvh(bvh);
         nodes_ = compute.upload(wide.nodes);
@@ -26,8 +29,9 @@ RayTracer::RayTracer(ComputeContext& compute, const Bvh& bvh, const BuildConfig&
     with_layout.defines.emplace_back("CLS_BVH_WIDE", layout == BvhLayout::Wide ? 1 : 0);
     cl::Program program = compute.program(kSource, with_layout);
     with_cl_errors([&] {
-        closest_ = cl::Kernel(program, "trace_closest_rays");
-        any_ = cl::Kernel(program, "trace_any_rays");
+        const bool packets = grouping == RayGrouping::Packets;
+        closest_ = cl::Kernel(program, packets ? "trace_closest_packets" : "trace_closest_rays");
+        any_ = cl::Kernel(program, packets ? "trace_any_packets" : "trace_any_rays");
         stack_size_ = cl::Kernel(program, "bvh_stack_size");
     });
 }
@@ -55,6 +59,11 @@ void RayTracer::ensure_outputs(uint32_t count) {
     occluded_ = compute_.allocate(size_t(output_capacity_), CL_MEM_WRITE_ONLY);
 }
 
+size_t RayTracer::work_items(uint32_t rays) const {
+    constexpr size_t kPacketRays = CLS_PACKET_RAYS;
+    return grouping_ == RayGrouping::Packets ? (size_t(rays) + kPacketRays - 1) / kPacketRays : rays;
+}
+
 void RayTracer::launch_closest(const DeviceRays& rays) {
     ensure_outputs(rays.count);
     with_cl_errors([&] {
@@ -66,7 +75,7 @@ void RayTracer::launch_closest(const DeviceRays& rays) {
         closest_.setArg(5, hits_);
         closest_.setArg(6, hit_triangles_);
     });
-    compute_.launch_1d(closest_, rays.count);
+    compute_.launch_1d(closest_, work_items(rays.count));
 }
 
 void RayTracer::launch_any(const DeviceRays& rays) {
@@ -79,7 +88,7 @@ void RayTracer::launch_any(const DeviceRays& rays) {
         any_.setArg(4, triangles_);
         any_.setArg(5, occluded_);
     });
-    compute_.launch_1d(any_, rays.count);
+    compute_.launch_1d(any_, work_items(rays.count));
 }
 
 std::vector<RayHit> RayTracer::read_closest(const DeviceRays& rays) {
@@ -129,7 +138,7 @@ uint32_t RayTracer::device_stack_size() {
     with_cl_errors([&] {
         stack_size_.setArg(0, out);
         compute_.launch_1d(stack_size_, 1);
-                compute_.queue().enqueueReadBuffer(out, CL_TRUE, 0, sizeof(cl_uint), &value);
+        compute_.queue().enqueueReadBuffer(out, CL_TRUE, 0, sizeof(cl_uint), &value);
     });
     return value;
 }

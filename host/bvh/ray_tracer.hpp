@@ -18,12 +18,21 @@ struct DeviceRays {
     cl::Buffer origin_tmax, direction;
 };
 
+// How the kernels take the rays of a batch.
+enum class RayGrouping {
+    Single,   // one ray a work-item
+    Packets,  // 8 consecutive rays a work-item, traced as a packet where they share an origin and
+              // direction signs (kernels/bvh_traverse_packet.h; the wide BVH only): for coherent
+              // rays, a camera's in pixel order
+};
+
 class RayTracer {
 public:
     // Uploads `bvh` (collapsed to 8 wide first for BvhLayout::Wide) and builds the kernels.
-    // Throws KernelBuildError or InputError (too large for the device).
+    // Throws KernelBuildError, or InputError (too large for the device; packets over the
+    // binary BVH).
     RayTracer(ComputeContext& compute, const Bvh& bvh, const BuildConfig& config = {},
-              BvhLayout layout = BvhLayout::Wide);
+              BvhLayout layout = BvhLayout::Wide, RayGrouping grouping = RayGrouping::Single);
 
     std::vector<RayHit> closest(const std::vector<Ray>& rays);
     std::vector<uint8_t> any(const std::vector<Ray>& rays);  // 1: something within (0, tmax)
@@ -40,8 +49,10 @@ public:
 
 private:
     void ensure_outputs(uint32_t count);
+    size_t work_items(uint32_t rays) const;  // one a ray, or one a packet
 
     ComputeContext& compute_;
+    RayGrouping grouping_;
     cl::Buffer nodes_, triangles_;
     cl::Kernel closest_, any_, stack_size_;
     uint32_t output_capacity_ = 0;
