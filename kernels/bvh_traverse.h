@@ -51,15 +51,20 @@ typedef struct ClsRay {
     float3 o;      /* origin */
     float3 inv;    /* 1 / dir, with IEEE infinities for +-0 components */
     int3 neg;      /* -1 where inv < 0 (sign bit of dir, so -0 counts as negative) */
-    float3 shear0, shear1, shear2; /* rows of the Woop et al. shear-and-scale transform */
+    /* The Woop et al. shear-and-scale transform: the permuted axes kx, ky, kz, the shear
+     * sx = dir[kx] / dir[kz], sy = dir[ky] / dir[kz], the scale sz = 1 / dir[kz], and the origin's
+     * coordinates on the permuted axes. */
+    int kx, ky, kz;
+    float sx, sy, sz;
+    float okx, oky, okz;
 } ClsRay;
 
-inline float3 cls_unit_axis(int k) { return (float3)(k == 0 ? 1.0f : 0.0f, k == 1 ? 1.0f : 0.0f, k == 2 ? 1.0f : 0.0f); }
+inline float cls_axis_of(float3 v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); }
 
 /* Woop, Benthin and Wald 2013, "Watertight Ray/Triangle Intersection", JCGT 2(1): the ray
  * becomes the +z axis through a permutation (kz: the largest |dir| component, kx, ky the next
- * two, swapped when dir[kz] < 0 to keep the winding) and a shear; written here as three rows
- * of a matrix so that no vector component is indexed at run time. */
+ * two, swapped when dir[kz] < 0 to keep the winding) and a shear. The triangle tests read a
+ * vertex's permuted coordinates straight from memory (cls_triangle_coord, cls_block_coord). */
 inline int cls_make_ray(float3 origin, float3 dir, float tmax, ClsRay* r)
 {
     if (!all(isfinite(origin)) || !all(isfinite(dir)) || !(tmax > 0.0f)) return 0;
@@ -74,22 +79,28 @@ inline int cls_make_ray(float3 origin, float3 dir, float tmax, ClsRay* r)
         kx = ky;
         ky = k;
     }
-    const float dx = kx == 0 ? dir.x : (kx == 1 ? dir.y : dir.z);
-    const float dy = ky == 0 ? dir.x : (ky == 1 ? dir.y : dir.z);
-    const float sx = dx / dz, sy = dy / dz, sz = 1.0f / dz;
-    const float3 ex = cls_unit_axis(kx), ey = cls_unit_axis(ky), ez = cls_unit_axis(kz);
-    r->shear0 = ex - sx * ez; /* x' = v[kx] - sx v[kz] */
-    r->shear1 = ey - sy * ez; /* y' = v[ky] - sy v[kz] */
-    r->shear2 = sz * ez;      /* z' = sz v[kz] */
+    r->kx = kx;
+    r->ky = ky;
+    r->kz = kz;
+    r->sx = cls_axis_of(dir, kx) / dz;
+    r->sy = cls_axis_of(dir, ky) / dz;
+    r->sz = 1.0f / dz;
+    r->okx = cls_axis_of(origin, kx);
+    r->oky = cls_axis_of(origin, ky);
+    r->okz = cls_axis_of(origin, kz);
     r->o = origin;
     r->inv = 1.0f / dir;
     r->neg = signbit(dir);
     return 1;
 }
 
-/* Row times vector, written out: whatever rounding it does is the same for every triangle
- * that shares the vertex, which is all watertightness needs of the transform. */
-inline float cls_row(float3 m, float3 v) { return v.x * m.x + v.y * m.y + v.z * m.z; }
+/* Coordinate k (0 x, 1 y, 2 z) of vertex v (0, 1, 2) of a triangle: ClsTriangle stores v0_x,
+ * v0_y, v0_z, v1_x, ... as consecutive floats (clshade_shared.h; the offsets are checked on
+ * every device by tests/shared_layout_test), so it is float 3 v + k. */
+inline float cls_triangle_coord(global const ClsTriangle* tri, int v, int k)
+{
+    return ((global const float*)tri)[3 * v + k];
+}
 
 /* a*d - b*c with the sign of the exact value (0 only when it is exactly 0, barring underflow):
  * Kahan's algorithm with fma, relative error below 2 ulp (Jeannerod, Louvet and Muller 2013).
@@ -110,12 +121,18 @@ inline int cls_intersect_triangle(const ClsRay* r, global const ClsTriangle* tri
     /* The edge functions below must be computed as written: a contracted a*b - c*d is no
      * longer the exact negation of the same edge seen from the neighbouring triangle. */
 #pragma OPENCL FP_CONTRACT OFF
-    const float3 A = (float3)(tri->v0_x, tri->v0_y, tri->v0_z) - r->o;
-    const float3 B = (float3)(tri->v1_x, tri->v1_y, tri->v1_z) - r->o;
-    const float3 C = (float3)(tri->v2_x, tri->v2_y, tri->v2_z) - r->o;
-    const float ax = cls_row(r->shear0, A), ay = cls_row(r->shear1, A);
-    const float bx = cls_row(r->shear0, B), by = cls_row(r->shear1, B);
-    const float cx = cls_row(r->shear0, C), cy = cls_row(r->shear1, C);
+    /* Each vertex relative to the origin on the permuted axes, then sheared: a function of the
+     * vertex and the ray alone, so every triangle that shares the vertex sees the same
+     * values, which is all watertightness needs of the transform. */
+    const float Akx = cls_triangle_coord(tri, 0, r->kx) - r->okx, Aky = cls_triangle_coord(tri, 0, r->ky) - r->oky;
+    const float Akz = cls_triangle_coord(tri, 0, r->kz) - r->okz;
+    const float Bkx = cls_triangle_coord(tri, 1, r->kx) - r->okx, Bky = cls_triangle_coord(tri, 1, r->ky) - r->oky;
+    const float Bkz = cls_triangle_coord(tri, 1, r->kz) - r->okz;
+    const float Ckx = cls_triangle_coord(tri, 2, r->kx) - r->okx, Cky = cls_triangle_coord(tri, 2, r->ky) - r->oky;
+    const float Ckz = cls_triangle_coord(tri, 2, r->kz) - r->okz;
+    const float ax = Akx - r->sx * Akz, ay = Aky - r->sy * Akz;
+    const float bx = Bkx - r->sx * Bkz, by = Bky - r->sy * Bkz;
+    const float cx = Ckx - r->sx * Ckz, cy = Cky - r->sy * Ckz;
     float u = cx * by - cy * bx;
     float v = ax * cy - ay * cx;
     float w = bx * ay - by * ax;
@@ -129,7 +146,7 @@ inline int cls_intersect_triangle(const ClsRay* r, global const ClsTriangle* tri
     if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return 0;
     const float det = u + v + w;
     if (det == 0.0f) return 0;
-    const float az = cls_row(r->shear2, A), bz = cls_row(r->shear2, B), cz = cls_row(r->shear2, C);
+    const float az = r->sz * Akz, bz = r->sz * Bkz, cz = r->sz * Ckz;
     const float T = u * az + v * bz + w * cz;
     /* 0 < T/det < t_best without dividing: compare with det's sign folded in. */
     const float sdet = fabs(det), sT = det < 0.0f ? -T : T;

@@ -16,8 +16,13 @@
 #define CLS_WIDE_STACK_SIZE (7 * CLS_BVH_STACK_SIZE + 1)
 #endif
 
-/* x*m.x + y*m.y + z*m.z in each lane: cls_row's arithmetic, in its order. */
-inline float4 cls_row4(float3 m, float4 x, float4 y, float4 z) { return x * m.x + y * m.y + z * m.z; }
+/* Coordinate k of vertex v of a block's four triangles: ClsTriangleBlock stores v0_x[4],
+ * v0_y[4], v0_z[4], v1_x[4], ... consecutively (clshade_shared.h; offsets checked on every
+ * device by tests/shared_layout_test), so it is the (3 v + k)-th float4. */
+inline float4 cls_block_coord(global const ClsTriangleBlock* blk, int v, int k)
+{
+    return vload4(3 * v + k, (global const float*)blk);
+}
 
 /* cls_exact_sign_det in each lane. */
 inline float4 cls_exact_sign_det4(float4 a, float4 b, float4 c, float4 d)
@@ -42,15 +47,15 @@ inline int cls_intersect_block(const ClsRay* r, global const ClsTriangleBlock* b
                                float* b1, float* b2)
 {
 #pragma OPENCL FP_CONTRACT OFF
-    const float4 Ax = vload4(0, blk->v0_x) - r->o.x, Ay = vload4(0, blk->v0_y) - r->o.y;
-    const float4 Az = vload4(0, blk->v0_z) - r->o.z;
-    const float4 Bx = vload4(0, blk->v1_x) - r->o.x, By = vload4(0, blk->v1_y) - r->o.y;
-    const float4 Bz = vload4(0, blk->v1_z) - r->o.z;
-    const float4 Cx = vload4(0, blk->v2_x) - r->o.x, Cy = vload4(0, blk->v2_y) - r->o.y;
-    const float4 Cz = vload4(0, blk->v2_z) - r->o.z;
-    const float4 ax = cls_row4(r->shear0, Ax, Ay, Az), ay = cls_row4(r->shear1, Ax, Ay, Az);
-    const float4 bx = cls_row4(r->shear0, Bx, By, Bz), by = cls_row4(r->shear1, Bx, By, Bz);
-    const float4 cx = cls_row4(r->shear0, Cx, Cy, Cz), cy = cls_row4(r->shear1, Cx, Cy, Cz);
+    const float4 Akx = cls_block_coord(blk, 0, r->kx) - r->okx, Aky = cls_block_coord(blk, 0, r->ky) - r->oky;
+    const float4 Akz = cls_block_coord(blk, 0, r->kz) - r->okz;
+    const float4 Bkx = cls_block_coord(blk, 1, r->kx) - r->okx, Bky = cls_block_coord(blk, 1, r->ky) - r->oky;
+    const float4 Bkz = cls_block_coord(blk, 1, r->kz) - r->okz;
+    const float4 Ckx = cls_block_coord(blk, 2, r->kx) - r->okx, Cky = cls_block_coord(blk, 2, r->ky) - r->oky;
+    const float4 Ckz = cls_block_coord(blk, 2, r->kz) - r->okz;
+    const float4 ax = Akx - r->sx * Akz, ay = Aky - r->sy * Akz;
+    const float4 bx = Bkx - r->sx * Bkz, by = Bky - r->sy * Bkz;
+    const float4 cx = Ckx - r->sx * Ckz, cy = Cky - r->sy * Ckz;
     float4 u = cx * by - cy * bx;
     float4 v = ax * cy - ay * cx;
     float4 w = bx * ay - by * ax;
@@ -63,8 +68,7 @@ inline int cls_intersect_block(const ClsRay* r, global const ClsTriangleBlock* b
     }
     const int4 mixed_signs = ((u < 0.0f) | (v < 0.0f) | (w < 0.0f)) & ((u > 0.0f) | (v > 0.0f) | (w > 0.0f));
     const float4 det = u + v + w;
-    const float4 az = cls_row4(r->shear2, Ax, Ay, Az), bz = cls_row4(r->shear2, Bx, By, Bz);
-    const float4 cz = cls_row4(r->shear2, Cx, Cy, Cz);
+    const float4 az = r->sz * Akz, bz = r->sz * Bkz, cz = r->sz * Ckz;
     const float4 T = u * az + v * bz + w * cz;
     const float4 sdet = fabs(det), sT = select(T, -T, det < 0.0f);
     const int4 in_block = (int4)(0, 1, 2, 3) < (int4)((int)lanes);

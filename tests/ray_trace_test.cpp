@@ -330,8 +330,9 @@ TEST_P(RayLayouts, WideLeafBlocksGiveTheBinaryTraversalsHitsToTheBit) {
 
 // Ray packets (RayGrouping::Packets, kernels/bvh_traverse_packet.h) against the same wide BVH
 // traced one ray a work-item: every ray tests the triangles its own traversal reaches with the
-// same arithmetic, so the same hits to the bit (apart from true ties, which the packet's visiting
-// order may break the other way) and the same any-hit answers.
+// same arithmetic, so the same hits to the bit (apart from ties between triangles that share a
+// vertex or edge, which the packet's visiting order may break the other way) and the same
+// any-hit answers.
 constexpr size_t kPacketRays = CLS_PACKET_RAYS;
 
 // What cls_packet_coherent decides for rays [first, first + 8): at least two valid rays with one
@@ -353,6 +354,13 @@ bool coherent_packet(const std::vector<Ray>& rays, size_t first) {
                 r->direction[a] == 0.0f || !std::isfinite(1.0f / r->direction[a]))
                 return false;
     return true;
+}
+
+bool share_a_vertex(const Scene& s, uint32_t t1, uint32_t t2) {
+    const Triangle a = triangle_of(s, t1), b = triangle_of(s, t2);
+    for (const glm::dvec3& p : {a.a, a.b, a.c})
+        if (p == b.a || p == b.b || p == b.c) return true;
+    return false;
 }
 
 TEST_P(RayLayouts, PacketsGiveTheSingleRayTraversalsHitsToTheBit) {
@@ -419,8 +427,12 @@ TEST_P(RayLayouts, PacketsGiveTheSingleRayTraversalsHitsToTheBit) {
         if (!a[i].hit()) continue;
         ++hits;
         if (p[i].triangle != a[i].triangle) {
-            ++ties;  // as in the test above: a true tie at a shared edge or vertex
-            EXPECT_TRUE(near_grazing(s, p[i].triangle, rays[i]) && near_grazing(s, a[i].triangle, rays[i]))
+            // A tie: two triangles around a vertex or along an edge the ray meets (rays aimed at
+            // a vertex reach it at t = 1 in each triangle around it, give or take an ulp). Which
+            // is kept depends on the order they are tested in, since each test's check against
+            // the bound and its rounded division decide within an ulp; the two orders differ.
+            ++ties;
+            EXPECT_TRUE(share_a_vertex(s, p[i].triangle, a[i].triangle))
                 << "ray " << i << ": triangles " << p[i].triangle << " and " << a[i].triangle;
             EXPECT_NEAR(p[i].t, a[i].t, kTieTUlps * std::numeric_limits<float>::epsilon() * a[i].t)
                 << "ray " << i;
