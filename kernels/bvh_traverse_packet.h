@@ -16,7 +16,10 @@
  *
  * Rays that do not share an origin and direction signs, or have a zero direction component
  * (an infinite inverse, which makes the products above NaN), are traced one by one with
- * cls_traverse_wide, as is a packet of a single ray. */
+ * cls_traverse_wide, as is a packet of a single ray.
+ *
+ * Only trace_rays.cl uses packets, without an alpha mask; with one, each ray's candidates would
+ * pass through cls_intersect_block's alpha test as they do alone, but no test covers that. */
 #ifndef CLSHADE_BVH_TRAVERSE_PACKET_H
 #define CLSHADE_BVH_TRAVERSE_PACKET_H
 

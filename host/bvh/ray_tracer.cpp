@@ -16,7 +16,7 @@ RayTracer::RayTracer(ComputeContext& compute, const Bvh& bvh, const BuildConfig&
                      RayGrouping grouping)
     : compute_(compute), grouping_(grouping) {
     if (grouping == RayGrouping::Packets && layout != BvhLayout::Wide)
-        throw InputError("ray packets need the wide BVH (--bvh wide)");
+        throw InputError("ray packets need the wide BVH (BvhLayout::Wide)");
     if (layout == BvhLayout::Wide) {
         const WideBvh wide = collapse_bvh(bvh);
         nodes_ = compute.upload(wide.nodes);
