@@ -32,8 +32,6 @@ typedef struct ClsPacketEntry {
     uint rays;         /* the rays that test it, as bits */
 } ClsPacketEntry;
 
-inline int cls_lowest_bit(uint bits) { return 31 - (int)clz(bits & (0u - bits)); }
-
 inline float cls_max8(float8 v)
 {
     const float4 a = fmax(v.lo, v.hi);
@@ -46,15 +44,6 @@ inline float cls_min8(float8 v)
     const float4 a = fmin(v.lo, v.hi);
     const float2 b = fmin(a.lo, a.hi);
     return fmin(b.x, b.y);
-}
-
-/* The lanes of a comparison result as bits. */
-inline uint cls_lane_bits8(int8 lanes)
-{
-    const int8 bits = lanes & (int8)(1, 2, 4, 8, 16, 32, 64, 128);
-    const int4 b4 = bits.lo | bits.hi;
-    const int2 b2 = b4.lo | b4.hi;
-    return (uint)(b2.x | b2.y);
 }
 
 /* 1 where the rays of `live` (at least two, each accepted by cls_make_ray) can be traced as

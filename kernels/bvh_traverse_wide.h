@@ -127,6 +127,18 @@ inline void cls_prefetch_child(global const ClsWideNode* nodes, global const Cls
     CLS_PREFETCH_LINE(p + 192);
 }
 
+/* The index of the lowest set bit (bits != 0). */
+inline int cls_lowest_bit(uint bits) { return 31 - (int)clz(bits & (0u - bits)); }
+
+/* The lanes of a comparison result (-1 where true) as bits, lane k as bit k. */
+inline uint cls_lane_bits8(int8 lanes)
+{
+    const int8 bits = lanes & (int8)(1, 2, 4, 8, 16, 32, 64, 128);
+    const int4 b4 = bits.lo | bits.hi;
+    const int2 b2 = b4.lo | b4.hi;
+    return (uint)(b2.x | b2.y);
+}
+
 /* A deferred child: a wide node (count 0) or a leaf's slots. */
 typedef struct ClsWideEntry {
     uint first, count;
@@ -184,12 +196,9 @@ inline int cls_traverse_wide(global const ClsWideNode* nodes, global const ClsTr
         vstore8(t0, 0, enter);
         /* The lanes hit as bits, visited lowest first: a loop over the children hit alone, where
          * a test per lane cost a mispredicted branch for most of them (docs/BVH.md). */
-        const int8 lane_bits = inside & (int8)(1, 2, 4, 8, 16, 32, 64, 128);
-        const int4 bits4 = lane_bits.lo | lane_bits.hi;
-        const int2 bits2 = bits4.lo | bits4.hi;
         const uint base = sp;
-        for (uint bits = (uint)(bits2.x | bits2.y); bits != 0u; bits &= bits - 1u) {
-            const int k = 31 - (int)clz(bits & (0u - bits));
+        for (uint bits = cls_lane_bits8(inside); bits != 0u; bits &= bits - 1u) {
+            const int k = cls_lowest_bit(bits);
             if (sp >= CLS_WIDE_STACK_SIZE) break; /* (full only for a broken tree) */
             const ClsWideEntry c = (ClsWideEntry){n->first[k], n->count[k], enter[k]};
             cls_prefetch_child(nodes, blocks, c.first, c.count);
