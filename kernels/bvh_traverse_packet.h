@@ -11,8 +11,9 @@
  * leaf child is then tested ray by ray with the single-ray slab test (the same operations in
  * lanes, so the same answer), and each ray that enters it tests its triangles with
  * cls_intersect_block. Every ray therefore tests every triangle its own traversal
- * (cls_traverse_wide) reaches, with the same arithmetic: the same hits, apart from true ties,
- * which the packet's visiting order may break the other way; the same any-hit answers.
+ * (cls_traverse_wide) reaches, with the same arithmetic: the same hits, apart from ties
+ * between triangles around a shared vertex or edge (t equal to an ulp or so), which the
+ * packet's visiting order may break the other way (docs/BVH.md); the same any-hit answers.
  *
  * Rays that do not share an origin and direction signs, or have a zero direction component
  * (an infinite inverse, which makes the products above NaN), are traced one by one with
