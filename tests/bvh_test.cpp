@@ -1,15 +1,19 @@
 // The BVH builder: structure valid for random soups, tessellated spheres and degenerate
 // sets; depth bounded whatever the input; deterministic; SAH better than a median split;
 // the kernel's stack as deep as the builder's bound on every device.
+#include "bvh/bvh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
-#include <gtest/gtest.h>
-
-#include "bvh/bvh.hpp"
+#include "bvh/bvh_box.hpp"
 #include "bvh/bvh_validate.hpp"
 #include "bvh/ray_tracer.hpp"
 #include "bvh/wide_bvh.hpp"
@@ -133,6 +137,54 @@ TEST(Bvh, DepthStaysBoundedForAdversarialInput) {
 
 // ---- the 8-wide collapse -------------------------------------------------------------------
 
+// The SAH cost of a collapse's inner nodes: the half areas of its wide nodes' boxes (the root's,
+// and every inner child's), in double. The leaves are the binary BVH's whatever the collapse.
+double wide_node_area(const WideBvh& wide, const Bvh& bvh) {
+    double area = box_of(bvh.nodes[0]).half_area();
+    for (const ClsWideNode& n : wide.nodes)
+        for (int k = 0; k < CLS_WIDE_ARITY; ++k) {
+            if (n.first[k] == CLS_WIDE_EMPTY || n.count[k] > 0) continue;
+            BvhBox b;
+            b.grow(glm::vec3(n.lo_x[k], n.lo_y[k], n.lo_z[k]));
+            b.grow(glm::vec3(n.hi_x[k], n.hi_y[k], n.hi_z[k]));
+            area += b.half_area();
+        }
+    return area;
+}
+
+// The greedy rule the collapse used before (Wald et al. 2008; Embree's BVH8 from BVH2): while a
+// node has fewer than 8 children, the inner child of largest area opens. Returns the wide
+// nodes it makes under binary node `root`, and adds their areas to `area`.
+size_t greedy_wide_nodes(const Bvh& bvh, uint32_t root, double* area = nullptr) {
+    const auto leaf = [&](uint32_t n) { return bvh.nodes[n].count > 0; };
+    if (area) *area += box_of(bvh.nodes[root]).half_area();
+    if (leaf(root)) return 1;
+    std::vector<uint32_t> children = {root + 1, bvh.nodes[root].first};
+    while (children.size() < CLS_WIDE_ARITY) {
+        size_t best = children.size();
+        double best_area = -1;
+        for (size_t k = 0; k < children.size(); ++k)
+            if (!leaf(children[k]) && box_of(bvh.nodes[children[k]]).half_area() > best_area)
+                best = k, best_area = box_of(bvh.nodes[children[k]]).half_area();
+        if (best == children.size()) break;
+        const uint32_t n = children[best];
+        children[best] = n + 1;
+        children.insert(children.begin() + std::ptrdiff_t(best) + 1, bvh.nodes[n].first);
+    }
+    size_t nodes = 1;
+    for (uint32_t c : children)
+        if (!leaf(c)) nodes += greedy_wide_nodes(bvh, c, area);
+    return nodes;
+}
+
+// The collapse's costs are summed in float; the test sums them in double. A float sum of a few
+// hundred thousand positive terms is within 2^-24 x the term count of the exact one: this
+// bounds the optimum's lead over any other cut that rounding can hide.
+constexpr double kFloatSumSlack = 1e-3;
+// The spheres' collapse has at most this fraction of the greedy rule's nodes (measured: 0.6 on
+// the 1M-triangle sphere grid of bench rays; a regression to the greedy rule gives 1).
+constexpr double kDpNodesAtMost = 0.8;
+
 void expect_valid_wide(const Bvh& bvh) {
     const WideBvh wide = collapse_bvh(bvh);
     for (const auto& p : wide_bvh_problems(wide, bvh)) ADD_FAILURE() << p;
@@ -147,25 +199,78 @@ TEST(WideBvh, CollapsesRandomSoupsAndSpheres) {
     for (int i = 0; i < 4; ++i) test::append_uv_sphere(spheres, glm::vec3(3.0f * float(i), 0, 0), 1.0f, 64, 32, 0);
     const Bvh bvh = build_bvh(spheres);
     expect_valid_wide(bvh);
-    // The greedy rule fills a node to 8 children unless every child is a leaf; the tree is
-    // far shallower than the binary one.
+    // The tree is far shallower than the binary one, and its nodes are fuller than the greedy
+    // rule's (most children of the greedy collapse's lowest nodes are leaves, few of them).
     const WideBvh wide = collapse_bvh(bvh);
     size_t slots = 0;
-    for (const ClsWideNode& n : wide.nodes) {
-        int used = 0, inner = 0;
-        for (int k = 0; k < CLS_WIDE_ARITY; ++k) {
-            used += n.first[k] != CLS_WIDE_EMPTY;
-            inner += n.first[k] != CLS_WIDE_EMPTY && n.count[k] == 0;
-        }
-        slots += size_t(used);
-        if (inner > 0) {
-            EXPECT_EQ(used, CLS_WIDE_ARITY);
-        }
-    }
+    for (const ClsWideNode& n : wide.nodes)
+        for (int k = 0; k < CLS_WIDE_ARITY; ++k) slots += n.first[k] != CLS_WIDE_EMPTY;
+    EXPECT_LT(double(wide.nodes.size()), kDpNodesAtMost * double(greedy_wide_nodes(bvh, 0)));
     std::printf("    %zu wide nodes, %.2f children each, depth %u (binary %u), %.2f block slots per triangle\n",
                 wide.nodes.size(), double(slots) / double(wide.nodes.size()), wide.depth, bvh_stats(bvh).depth,
                 double(wide.slot_triangle.size()) / double(bvh.triangles.size()));
     EXPECT_LT(wide.depth, bvh_stats(bvh).depth / 2);
+}
+
+// The collapse's cut is the cheapest of all: on BVHs small enough to try every set of inner
+// nodes as the wide nodes (each must then hold at most 8 children), none has a smaller area.
+TEST(WideBvh, CollapseIsTheCheapestCutOfSmallTrees) {
+    for (uint32_t seed = 1; seed <= 12; ++seed) {
+        SCOPED_TRACE(seed);
+        const Bvh bvh = build_bvh(random_soup(18 + 3 * seed, seed));
+        std::vector<uint32_t> inner;
+        for (uint32_t n = 1; n < bvh.nodes.size(); ++n)
+            if (bvh.nodes[n].count == 0) inner.push_back(n);
+        ASSERT_LE(inner.size(), 20u) << "too many subsets to try";
+        std::vector<char> is_wide(bvh.nodes.size());
+        double best = std::numeric_limits<double>::infinity();
+        for (uint32_t set = 0; set < (1u << inner.size()); ++set) {
+            std::fill(is_wide.begin(), is_wide.end(), 0);
+            is_wide[0] = 1;
+            double area = box_of(bvh.nodes[0]).half_area();
+            for (size_t i = 0; i < inner.size(); ++i)
+                if (set >> i & 1u) is_wide[inner[i]] = 1, area += box_of(bvh.nodes[inner[i]]).half_area();
+            // Every wide node's children: the first leaves or wide nodes below it.
+            bool fits = true;
+            for (uint32_t w = 0; w < bvh.nodes.size() && fits; ++w) {
+                if (!is_wide[w]) continue;
+                size_t children = 0;
+                std::vector<uint32_t> open = {w + 1, bvh.nodes[w].first};
+                while (!open.empty()) {
+                    const uint32_t n = open.back();
+                    open.pop_back();
+                    if (bvh.nodes[n].count > 0 || is_wide[n]) {
+                        ++children;
+                    } else {
+                        open.push_back(n + 1);
+                        open.push_back(bvh.nodes[n].first);
+                    }
+                }
+                fits = children <= CLS_WIDE_ARITY;
+            }
+            if (fits) best = std::min(best, area);
+        }
+        const WideBvh wide = collapse_bvh(bvh);
+        for (const auto& p : wide_bvh_problems(wide, bvh)) ADD_FAILURE() << p;
+        EXPECT_LE(wide_node_area(wide, bvh), best * (1 + kFloatSumSlack));
+        EXPECT_GE(wide_node_area(wide, bvh), best * (1 - kFloatSumSlack));
+    }
+}
+
+// On larger trees: never worse than the greedy rule, and better on the spheres.
+TEST(WideBvh, CollapseCostsNoMoreThanTheGreedyRule) {
+    Scene spheres;
+    for (int i = 0; i < 4; ++i)
+        test::append_uv_sphere(spheres, glm::vec3(3.0f * float(i), 0, 0), 1.0f, 64, 32, 0);
+    for (const Scene& s : {random_soup(3000, 5), random_soup(20000, 6), spheres}) {
+        const Bvh bvh = build_bvh(s);
+        double greedy = 0;
+        const size_t greedy_nodes = greedy_wide_nodes(bvh, 0, &greedy);
+        const WideBvh wide = collapse_bvh(bvh);
+        std::printf("    %zu triangles: %zu wide nodes, area %.4g (greedy rule: %zu, %.4g)\n",
+                    s.triangles.size(), wide.nodes.size(), wide_node_area(wide, bvh), greedy_nodes, greedy);
+        EXPECT_LE(wide_node_area(wide, bvh), greedy * (1 + kFloatSumSlack));
+    }
 }
 
 TEST(WideBvh, EmptySceneAndOneTriangle) {

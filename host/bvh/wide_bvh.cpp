@@ -45,6 +45,7 @@ public:
         for (const ClsBvhNode& n : nodes_) leaves += n.count > 0;
         out_.blocks.reserve(triangles_.size() / CLS_LEAF_LANES + leaves);
         out_.slot_triangle.reserve(out_.blocks.capacity() * CLS_LEAF_LANES);
+        choose_cuts();
         // The root is a leaf only for a tiny scene: it becomes the one child of the root.
         fill(0, 0, 1);
         return std::move(out_);
@@ -53,24 +54,66 @@ public:
 private:
     bool is_leaf(uint32_t n) const { return nodes_[n].count > 0; }
 
-    // Fills wide node `slot` with the binary subtree under binary node `root`.
+    // The cheapest way to hold binary subtree n in at most `slots` (1..8) children of the
+    // wide node above it: as one child (a leaf, or a wide node of its own), or opened into
+    // its two subtrees' children with `split` of the slots going to the left one.
+    struct Cut {
+        float area = 0;     // the summed surface areas of the wide nodes it makes (SAH cost)
+        uint8_t split = 0;  // 0: one child; else the left subtree's slots
+    };
+    Cut& cut(uint32_t n, uint32_t slots) { return cuts_[size_t(n) * CLS_WIDE_ARITY + (slots - 1)]; }
+
+    // Chooses every cut bottom up (children follow their parent in the depth-first order, so
+    // a reverse sweep meets them first). A wide node is visited by the rays that enter its
+    // box, so the sum of the wide nodes' areas is the SAH cost of the inner nodes (the leaves
+    // are the binary BVH's either way); the optimum over all cuts is the dynamic program of
+    // Ylitie, Karras and Laine 2017 ("Efficient incoherent ray traversal on GPUs through
+    // compressed wide BVHs") without its leaf merging. Ties keep the first choice found.
+    void choose_cuts() {
+        cuts_.assign(nodes_.size() * CLS_WIDE_ARITY, Cut{});
+        own_split_.assign(nodes_.size(), 0);
+        for (uint32_t n = uint32_t(nodes_.size()); n-- > 0;) {
+            if (is_leaf(n)) continue;
+            const uint32_t left = n + 1, right = nodes_[n].first;
+            // Opened into i slots: the best division between the two subtrees.
+            Cut opened[CLS_WIDE_ARITY + 1];
+            for (uint32_t i = 2; i <= CLS_WIDE_ARITY; ++i) {
+                opened[i] = {std::numeric_limits<float>::infinity(), 0};
+                for (uint32_t j = 1; j < i; ++j) {
+                    const float a = cut(left, j).area + cut(right, i - j).area;
+                    if (a < opened[i].area) opened[i] = {a, uint8_t(j)};
+                }
+            }
+            const float own = float(box_of(nodes_[n]).half_area()) + opened[CLS_WIDE_ARITY].area;
+            own_split_[n] = opened[CLS_WIDE_ARITY].split;
+            cut(n, 1) = {own, 0};
+            for (uint32_t i = 2; i <= CLS_WIDE_ARITY; ++i)
+                cut(n, i) = opened[i].area < own ? opened[i] : Cut{own, 0};
+        }
+    }
+
+    // The children subtree n gives in `slots`: binary nodes, each a leaf or a new wide node.
+    void collect(uint32_t n, uint32_t slots, std::vector<uint32_t>& children) {
+        const uint8_t split = is_leaf(n) ? 0 : cut(n, slots).split;
+        if (split == 0) {
+            children.push_back(n);
+            return;
+        }
+        collect(n + 1, split, children);
+        collect(nodes_[n].first, slots - split, children);
+    }
+
+    // Fills wide node `slot` with the binary subtree under binary node `root`, opened into
+    // up to 8 children as its cut chose.
     void fill(uint32_t slot, uint32_t root, uint32_t level) {
         out_.depth = std::max(out_.depth, level);
-        std::vector<uint32_t> children{root};
-        if (!is_leaf(root)) children = {root + 1, nodes_[root].first};
-        while (children.size() < CLS_WIDE_ARITY) {
-            // The inner child of largest area opens up (the first such, for determinism).
-            size_t best = children.size();
-            double best_area = -1;
-            for (size_t k = 0; k < children.size(); ++k) {
-                if (is_leaf(children[k])) continue;
-                const double area = box_of(nodes_[children[k]]).half_area();
-                if (area > best_area) best = k, best_area = area;
-            }
-            if (best == children.size()) break;
-            const uint32_t n = children[best];
-            children[best] = n + 1;
-            children.insert(children.begin() + std::ptrdiff_t(best) + 1, nodes_[n].first);
+        std::vector<uint32_t> children;
+        if (is_leaf(root)) {
+            children.push_back(root);
+        } else {
+            const uint32_t left_slots = own_split_[root];
+            collect(root + 1, left_slots, children);
+            collect(nodes_[root].first, CLS_WIDE_ARITY - left_slots, children);
         }
         for (size_t k = 0; k < children.size(); ++k) {
             const ClsBvhNode& c = nodes_[children[k]];
@@ -112,6 +155,8 @@ private:
 
     const std::vector<ClsBvhNode>& nodes_;
     const std::vector<ClsTriangle>& triangles_;
+    std::vector<Cut> cuts_;           // cut(n, slots), filled by choose_cuts()
+    std::vector<uint8_t> own_split_;  // a wide node at n: the slots its left subtree takes
     WideBvh out_;
 };
 

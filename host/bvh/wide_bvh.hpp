@@ -36,10 +36,11 @@ struct WideBvh {
     uint32_t depth = 0;  // levels of wide nodes (the root alone: 1)
 };
 
-// Collapses `bvh`, its leaves' triangles copied into blocks. Each node takes the binary
-// subtree under it greedily: while it has fewer than 8 children, the inner child with the
-// largest surface area is replaced by its two children. Deterministic. The depth never
-// exceeds the binary BVH's.
+// Collapses `bvh`, its leaves' triangles copied into blocks. Which binary nodes become wide
+// nodes is chosen by dynamic programming (Ylitie, Karras and Laine 2017) to minimise the
+// summed surface area of the wide nodes, the SAH cost of the inner levels, with at most 8
+// children each; a node's children keep the binary tree's left-to-right order.
+// Deterministic. The depth never exceeds the binary BVH's.
 WideBvh collapse_bvh(const Bvh& bvh);
 
 }  // namespace clshade
