@@ -1,6 +1,7 @@
 #include "bench/ray_bench.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <iomanip>
 #include <memory>
@@ -36,19 +37,23 @@ double median_ms(unsigned repeats, Body&& body) {
     return n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
 }
 
-// Runs body(begin, end) over [0, count) in `threads` contiguous chunks.
+// Runs body(begin, end) over [0, count) on `threads` threads, each taking the next chunk of
+// kChunkRays until none is left. Rays in pixel order cost very different amounts from one part
+// of the image to another (sky, floor, spheres), so halves fixed in advance leave one thread
+// idle while the other finishes: that made two-threaded Embree look slower than it is.
 template <class Body>
 void parallel_chunks(size_t count, unsigned threads, Body&& body) {
     if (threads <= 1) {
         body(size_t(0), count);
         return;
     }
+    constexpr size_t kChunkRays = 1024;  // a few hundred microseconds of work: claiming is free
+    std::atomic<size_t> next{0};
+    const auto worker = [&] {
+        for (size_t b; (b = next.fetch_add(kChunkRays)) < count;) body(b, std::min(count, b + kChunkRays));
+    };
     std::vector<std::thread> pool;
-    const size_t chunk = (count + threads - 1) / threads;
-    for (unsigned t = 0; t < threads; ++t) {
-        const size_t b = std::min(count, t * chunk), e = std::min(count, b + chunk);
-        pool.emplace_back([&body, b, e] { body(b, e); });
-    }
+    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (auto& th : pool) th.join();
 }
 
