@@ -61,7 +61,9 @@ private:
         float area = 0;     // the summed surface areas of the wide nodes it makes (SAH cost)
         uint8_t split = 0;  // 0: one child; else the left subtree's slots
     };
-    Cut& cut(uint32_t n, uint32_t slots) { return cuts_[size_t(n) * CLS_WIDE_ARITY + (slots - 1)]; }
+    // Inner nodes only: a leaf is always one child and makes no wide node (area 0).
+    Cut& cut(uint32_t n, uint32_t slots) { return cuts_[size_t(inner_[n]) * CLS_WIDE_ARITY + (slots - 1)]; }
+    float area(uint32_t n, uint32_t slots) { return is_leaf(n) ? 0.0f : cut(n, slots).area; }
 
     // Chooses every cut bottom up (children follow their parent in the depth-first order, so
     // a reverse sweep meets them first). A wide node is visited by the rays that enter its
@@ -70,8 +72,12 @@ private:
     // Ylitie, Karras and Laine 2017 ("Efficient incoherent ray traversal on GPUs through
     // compressed wide BVHs") without its leaf merging. Ties keep the first choice found.
     void choose_cuts() {
-        cuts_.assign(nodes_.size() * CLS_WIDE_ARITY, Cut{});
-        own_split_.assign(nodes_.size(), 0);
+        inner_.resize(nodes_.size());
+        uint32_t inner = 0;
+        for (uint32_t n = 0; n < nodes_.size(); ++n)
+            if (!is_leaf(n)) inner_[n] = inner++;
+        cuts_.resize(size_t(inner) * CLS_WIDE_ARITY);
+        own_split_.resize(inner);
         for (uint32_t n = uint32_t(nodes_.size()); n-- > 0;) {
             if (is_leaf(n)) continue;
             const uint32_t left = n + 1, right = nodes_[n].first;
@@ -80,12 +86,12 @@ private:
             for (uint32_t i = 2; i <= CLS_WIDE_ARITY; ++i) {
                 opened[i] = {std::numeric_limits<float>::infinity(), 0};
                 for (uint32_t j = 1; j < i; ++j) {
-                    const float a = cut(left, j).area + cut(right, i - j).area;
+                    const float a = area(left, j) + area(right, i - j);
                     if (a < opened[i].area) opened[i] = {a, uint8_t(j)};
                 }
             }
             const float own = float(box_of(nodes_[n]).half_area()) + opened[CLS_WIDE_ARITY].area;
-            own_split_[n] = opened[CLS_WIDE_ARITY].split;
+            own_split_[inner_[n]] = opened[CLS_WIDE_ARITY].split;
             cut(n, 1) = {own, 0};
             for (uint32_t i = 2; i <= CLS_WIDE_ARITY; ++i)
                 cut(n, i) = opened[i].area < own ? opened[i] : Cut{own, 0};
@@ -111,7 +117,7 @@ private:
         if (is_leaf(root)) {
             children.push_back(root);
         } else {
-            const uint32_t left_slots = own_split_[root];
+            const uint32_t left_slots = own_split_[inner_[root]];
             collect(root + 1, left_slots, children);
             collect(nodes_[root].first, CLS_WIDE_ARITY - left_slots, children);
         }
@@ -155,8 +161,9 @@ private:
 
     const std::vector<ClsBvhNode>& nodes_;
     const std::vector<ClsTriangle>& triangles_;
-    std::vector<Cut> cuts_;           // cut(n, slots), filled by choose_cuts()
-    std::vector<uint8_t> own_split_;  // a wide node at n: the slots its left subtree takes
+    std::vector<uint32_t> inner_;     // a binary node's index among the inner nodes
+    std::vector<Cut> cuts_;           // cut(n, slots) of the inner nodes, made by choose_cuts()
+    std::vector<uint8_t> own_split_;  // a wide node at inner node n: the slots of its left subtree
     WideBvh out_;
 };
 
