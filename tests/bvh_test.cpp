@@ -177,9 +177,10 @@ size_t greedy_wide_nodes(const Bvh& bvh, uint32_t root, double* area = nullptr) 
     return nodes;
 }
 
-// The collapse's costs are summed in float; the test sums them in double. A float sum of a few
-// hundred thousand positive terms is within 2^-24 x the term count of the exact one: this
-// bounds the optimum's lead over any other cut that rounding can hide.
+// The collapse sums its costs in float, the test in double. A float sum of n positive terms is
+// within n 2^-24 of the exact one, relatively; the sums here have fewer terms than the largest
+// tree has binary nodes (about 14,000), so 14,000 x 2^-24 = 8.3e-4 < 1e-3 covers the rounding,
+// and any cut that much cheaper than the collapse's would be a real miss.
 constexpr double kFloatSumSlack = 1e-3;
 // The spheres' collapse has at most this fraction of the greedy rule's nodes (measured: 0.6 on
 // the 1M-triangle sphere grid of bench rays; a regression to the greedy rule gives 1).
