@@ -42,7 +42,12 @@
 #define CLS_DECISION_LIGHT 5u    /* 2D */
 #define CLS_DECISIONS_PER_BOUNCE 8u
 
-inline uint cls_reverse_bits(uint x)
+/* The integer steps work on four lanes at once, each lane by the same operations as one word
+ * alone, so every lane's word is the scalar chain's to the bit: a block's four numbers are
+ * independent chains, and in lanes the sampler's share of a Cornell-box path's time fell from
+ * 15 % to 11 % (docs/PERFORMANCE.md, "The sampler in lanes"). Words the four lanes share (the
+ * pixel's key, the reversed sample index) are computed in all four. */
+inline uint4 cls_reverse_bits4(uint4 x)
 {
     x = (x << 16) | (x >> 16);
     x = ((x & 0x00ff00ffu) << 8) | ((x & 0xff00ff00u) >> 8);
@@ -52,7 +57,7 @@ inline uint cls_reverse_bits(uint x)
 }
 
 /* Chris Wellons' "lowbias32" integer hash: the keys of the scrambles. */
-inline uint cls_hash(uint x)
+inline uint4 cls_hash4(uint4 x)
 {
     x ^= x >> 16;
     x *= 0x7feb352du;
@@ -65,7 +70,7 @@ inline uint cls_hash(uint x)
  * Laine-Karras construction with Nathan Vegdahl's constants (the improved hash of Burley's
  * paper's follow-up). Applied to bit-reversed words it is an Owen (nested uniform)
  * scramble: digit k of a fraction is flipped by a function of the digits above it. */
-inline uint cls_laine_karras(uint x, uint seed)
+inline uint4 cls_laine_karras4(uint4 x, uint4 seed)
 {
     x ^= x * 0x3d20adeau;
     x += seed;
@@ -73,11 +78,6 @@ inline uint cls_laine_karras(uint x, uint seed)
     x ^= x * 0x05526c56u;
     x ^= x * 0x53a22864u;
     return x;
-}
-
-inline uint cls_owen_scramble(uint x, uint seed)
-{
-    return cls_reverse_bits(cls_laine_karras(cls_reverse_bits(x), seed));
 }
 
 /* The second Sobol' dimension (primitive polynomial x + 1, all m_i = 1), bit-reversed: its
@@ -88,7 +88,7 @@ inline uint cls_owen_scramble(uint x, uint seed)
  * reverse_bits of the loop's result, exactly (tests/sampler_test.cpp checks the kernel's
  * points against the host's loop). The first dimension is the van der Corput sequence,
  * reverse_bits(i). */
-inline uint cls_sobol_second_reversed(uint i)
+inline uint4 cls_sobol_second_reversed4(uint4 i)
 {
     i ^= (i >> 1) & 0x55555555u;
     i ^= (i >> 2) & 0x33333333u;
@@ -98,26 +98,29 @@ inline uint cls_sobol_second_reversed(uint i)
     return i;
 }
 
-/* The keys of one decision of one pixel: index shuffle, then the value scrambles. */
-inline uint cls_decision_key(uint seed, uint pixel, uint bounce, uint decision)
-{
-    return cls_hash(cls_hash(cls_hash(seed) ^ pixel) ^ (bounce * CLS_DECISIONS_PER_BOUNCE + decision));
-}
+inline float4 cls_u01_4(uint4 x) { return convert_float4(x >> 8) * 0x1.0p-24f; }
 
-inline float cls_sobol_1d(uint key, uint sample)
-{
-    const uint index = cls_owen_scramble(sample, key);
-    /* owen(reverse(index)) = reverse(laine_karras(index)): one reversal saved */
-    return cls_u01(cls_reverse_bits(cls_laine_karras(index, cls_hash(key ^ 0x9e3779b9u))));
-}
+/* Mixed into a decision's key for the value scramble of its first and second dimension. */
+#define CLS_SALT_FIRST 0x9e3779b9u
+#define CLS_SALT_SECOND 0x7f4a7c15u
 
-inline float2 cls_sobol_2d(uint key, uint sample)
+/* Four values of one pixel's sample in lanes: lane k is the first dimension (second[k] = 0)
+ * or the second (-1) of decision decision[k] of `bounce`. Each decision's key is
+ *   key = hash(hash(hash(seed) ^ pixel) ^ (bounce * CLS_DECISIONS_PER_BOUNCE + decision)),
+ * its shuffled index the Owen scramble of the sample index with that key,
+ *   index = reverse(laine_karras(reverse(sample), key)),
+ * and a dimension's value the Owen scramble of the index's point in it with its own key,
+ *   reverse(laine_karras(point, hash(key ^ salt))), point = index or second_reversed(index),
+ * (owen(reverse(index)) = reverse(laine_karras(index)): the first dimension's reversals cancel),
+ * with salt CLS_SALT_FIRST or CLS_SALT_SECOND for the dimension. */
+inline float4 cls_sobol4(uint seed, uint pixel, uint sample, uint bounce, uint4 decision, int4 second)
 {
-    const uint index = cls_owen_scramble(sample, key);
-    const uint x = cls_reverse_bits(cls_laine_karras(index, cls_hash(key ^ 0x9e3779b9u)));
-    /* owen(second(index)) = reverse(laine_karras(reverse(second(index)))) */
-    const uint y = cls_reverse_bits(cls_laine_karras(cls_sobol_second_reversed(index), cls_hash(key ^ 0x7f4a7c15u)));
-    return (float2)(cls_u01(x), cls_u01(y));
+    const uint4 pixel_key = cls_hash4(cls_hash4((uint4)(seed)) ^ pixel);
+    const uint4 key = cls_hash4(pixel_key ^ ((uint4)(bounce * CLS_DECISIONS_PER_BOUNCE) + decision));
+    const uint4 index = cls_reverse_bits4(cls_laine_karras4(cls_reverse_bits4((uint4)(sample)), key));
+    const uint4 point = select(index, cls_sobol_second_reversed4(index), second);
+    const uint4 salt = select((uint4)(CLS_SALT_FIRST), (uint4)(CLS_SALT_SECOND), second);
+    return cls_u01_4(cls_reverse_bits4(cls_laine_karras4(point, cls_hash4(key ^ salt))));
 }
 
 /* The four numbers of one block (see above), from the sampler chosen at build time. */
@@ -125,15 +128,21 @@ inline float4 cls_sample4(uint seed, uint pixel, uint sample, uint bounce, uint 
 {
 #if CLS_SAMPLER == CLS_SAMPLER_SOBOL
     if (block == CLS_BLOCK_BSDF) {
-        const float2 d = cls_sobol_2d(cls_decision_key(seed, pixel, bounce, CLS_DECISION_BSDF), sample);
-        return (float4)(cls_sobol_1d(cls_decision_key(seed, pixel, bounce, CLS_DECISION_LOBE), sample), d,
-                        cls_sobol_1d(cls_decision_key(seed, pixel, bounce, CLS_DECISION_ROULETTE), sample));
+        /* lanes: lobe choice, direction u, Russian roulette, direction v */
+        const float4 v = cls_sobol4(seed, pixel, sample, bounce,
+                                    (uint4)(CLS_DECISION_LOBE, CLS_DECISION_BSDF, CLS_DECISION_ROULETTE, CLS_DECISION_BSDF),
+                                    (int4)(0, 0, 0, -1));
+        return v.xywz;
     }
     if (block == CLS_BLOCK_LIGHT) {
-        const float2 q = cls_sobol_2d(cls_decision_key(seed, pixel, bounce, CLS_DECISION_LIGHT), sample);
-        return (float4)(cls_sobol_1d(cls_decision_key(seed, pixel, bounce, CLS_DECISION_EMITTER), sample), q, 0.0f);
+        /* lanes: emitter choice, point u, point v, (unused: the emitter choice again) */
+        const float4 v = cls_sobol4(seed, pixel, sample, bounce,
+                                    (uint4)(CLS_DECISION_EMITTER, CLS_DECISION_LIGHT, CLS_DECISION_LIGHT, CLS_DECISION_EMITTER),
+                                    (int4)(0, 0, -1, 0));
+        return (float4)(v.xyz, 0.0f);
     }
-    return (float4)(cls_sobol_2d(cls_decision_key(seed, pixel, bounce, CLS_DECISION_CAMERA), sample), 0.0f, 0.0f);
+    const float4 v = cls_sobol4(seed, pixel, sample, bounce, (uint4)(CLS_DECISION_CAMERA), (int4)(0, -1, 0, 0));
+    return (float4)(v.xy, 0.0f, 0.0f);
 #else
     return cls_random4(seed, pixel, sample, bounce, block);
 #endif
