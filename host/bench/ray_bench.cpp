@@ -202,6 +202,8 @@ RayBenchResult run_ray_benchmark(const RayBenchOptions& options, std::ostream& l
     WideBvh wide;
     result.collapse_ms = median_ms(3, [&] { wide = collapse_bvh(bvh); });
     result.large_wide_nodes = wide.nodes.size();
+    for (const ClsWideNode& n : wide.nodes)
+        for (int k = 0; k < CLS_WIDE_ARITY; ++k) result.large_wide_children += n.first[k] != CLS_WIDE_EMPTY;
     result.large_wide_depth = wide.depth;
     log << "  build_bvh: " << result.build_ms_parallel << " ms (2 threads at the top), " << result.build_ms_serial
         << " ms (1 thread)\n";
@@ -213,8 +215,10 @@ void print_ray_table(std::ostream& out, const RayBenchResult& r) {
     out << "device: " << r.device << "\nembree: " << r.embree << "\nlarge scene: " << r.large_triangles
         << " triangles, BVH " << r.large_nodes << " nodes, depth " << r.large_depth << ", SAH cost "
         << std::setprecision(4) << r.large_sah_cost << "; build " << std::fixed << std::setprecision(0)
-        << r.build_ms_parallel << " ms (parallel top levels), " << r.build_ms_serial << " ms (serial); 8-wide: "
-        << r.large_wide_nodes << " nodes, depth " << r.large_wide_depth << ", collapse " << std::setprecision(1)
+        << r.build_ms_parallel << " ms (parallel top levels), " << r.build_ms_serial
+        << " ms (serial); 8-wide: " << r.large_wide_nodes << " nodes (" << std::setprecision(2)
+        << double(r.large_wide_children) / double(std::max<size_t>(1, r.large_wide_nodes))
+        << " children each), depth " << r.large_wide_depth << ", collapse " << std::setprecision(1)
         << r.collapse_ms << " ms\n\n";
     out << "| scene | rays | query | tracer | rays | hits | ms | Mrays/s |\n|---|---|---|---|---:|---:|---:|---:|\n";
     for (const RayBenchCase& c : r.cases)

@@ -40,6 +40,7 @@ struct RayBenchResult {
     double build_ms_serial = 0;
     double collapse_ms = 0;         // collapse_bvh of the large scene's BVH to 8 wide
     size_t large_wide_nodes = 0;
+    size_t large_wide_children = 0;  // the wide nodes' used slots (leaves and inner children)
     uint32_t large_wide_depth = 0;
     size_t large_nodes = 0;
     uint32_t large_depth = 0;
