@@ -258,7 +258,8 @@ TEST(WideBvh, CollapseIsTheCheapestCutOfSmallTrees) {
     }
 }
 
-// On larger trees: never worse than the greedy rule, and better on the spheres.
+// On larger trees: never worse than the greedy rule (that it makes fewer nodes on the spheres is
+// CollapsesRandomSoupsAndSpheres' check).
 TEST(WideBvh, CollapseCostsNoMoreThanTheGreedyRule) {
     Scene spheres;
     for (int i = 0; i < 4; ++i)
