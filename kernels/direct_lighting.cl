@@ -6,7 +6,7 @@
  *                     (shade_vertices' split_light), with the material per pixel */
 #include "bvh_traverse.h"
 #include "lighting.h"
-#include "lighting8.h"
+#include "lighting_lanes.h"
 #include "ray_offset.h"
 #include "texture.h"
 
@@ -70,29 +70,30 @@ inline int cls_unoccluded(const ClsOccluders* occluders, CLS_TEXELS texels, glob
 }
 
 #if CLS_SHADOWS
-/* What the shadow rays of a group of 8 lanes (shade_fragments8) start from: each lane's point,
+/* What the shadow rays of a group of lanes (shade_fragment_lanes) start from: each lane's point,
  * and its geometric normal (or shading normal, where the geometric one is unusable) normalised
  * as cls_add_reflected normalises it, so that each lane's shadow ray is the scalar kernel's
  * to the bit and sees the same occluders. */
 typedef struct ClsLaneShadows {
     const ClsOccluders* occluders;
-    float3 P[8], G[8];
+    float3 P[CLS_LANES], G[CLS_LANES];
 } ClsLaneShadows;
 
 /* The lanes among `lanes` that `light` reaches unoccluded: per lane, the scalar kernel's light
  * direction and shadow ray (and its test of whether the light reaches at all). */
-int8 cls8_unoccluded(const ClsLaneShadows* shadows, CLS_TEXELS texels, global const ClsLight* light, int8 lanes)
+cls_intl clsl_unoccluded(const ClsLaneShadows* shadows, CLS_TEXELS texels, global const ClsLight* light,
+                         cls_intl lanes)
 {
-    int lane[8], visible[8];
-    vstore8(lanes, 0, lane);
-    for (int k = 0; k < 8; ++k) {
+    int lane[CLS_LANES], visible[CLS_LANES];
+    cls_vstorel(lanes, 0, lane);
+    for (int k = 0; k < CLS_LANES; ++k) {
         float3 L, E;
         visible[k] = lane[k] && cls_light_at(light, shadows->P[k], &L, &E) &&
                              cls_unoccluded(shadows->occluders, texels, light, shadows->P[k], shadows->G[k], L)
                          ? -1
                          : 0;
     }
-    return vload8(0, visible);
+    return cls_vloadl(0, visible);
 }
 #endif
 
@@ -197,8 +198,8 @@ kernel void shade_fragments(const ClsShadeParams params,
 
 /* Light culling (light_culling.h): for tile t, covered pixels CLS_CULL_TILE t onwards (up to
  * `count`), the mask of the lights that may reach the bounding box of their positions (range
- * and spot cone), in mask_words words of 32 bits. shade_fragments8 then tests only those
- * lights' ranges against each group of 8. */
+ * and spot cone), in mask_words words of 32 bits. shade_fragment_lanes then tests only those
+ * lights' ranges against each group of lanes (CLS_CULL_TILE is a multiple of CLS_LANES). */
 kernel void cull_lights(const ClsShadeParams params,
                         global const float* restrict px, global const float* restrict py,
                         global const float* restrict pz,
@@ -222,42 +223,42 @@ kernel void cull_lights(const ClsShadeParams params,
     }
 }
 
-/* Fragment shading of covered pixels 8 i .. 8 i + 7 in float8 lanes (lighting8.h), for
- * 8 i + 7 < params.count; the host shades the remainder with shade_fragments. With CLS_SHADOWS
- * each lane's shadow rays are the scalar kernel's (ClsLaneShadows). */
-kernel void shade_fragments8(const ClsShadeParams params,
-                             global const uint* restrict pixel,
-                             global const float* restrict px, global const float* restrict py,
-                             global const float* restrict pz,
-                             global const float* restrict nx, global const float* restrict ny,
-                             global const float* restrict nz,
-                             global const float* restrict gx, global const float* restrict gy,
-                             global const float* restrict gz,
-                             global const uint* restrict material,
-                             global const ClsMaterial* restrict materials,
-                             global const ClsLight* restrict lights,
-                             global const CLS_BVH_NODE* restrict nodes,
-                             global const CLS_BVH_TRIANGLES* restrict tris,
-                             /* each scene triangle's material, for the alpha test of shadow rays */
-                             global const uint* restrict triangle_material,
-                             /* cull_lights' masks (unused without CLS_CULL_LIGHTS) */
-                             global const uint* restrict light_masks,
-                             const uint mask_words,
-                             CLS_TEXTURE_ARGS,
-                             global float4* restrict image)
+/* Fragment shading of covered pixels L i .. L i + L - 1 in L = CLS_LANES lanes (lighting_lanes.h),
+ * for L i + L - 1 < params.count; the host shades the remainder with shade_fragments. With
+ * CLS_SHADOWS each lane's shadow rays are the scalar kernel's (ClsLaneShadows). */
+kernel void shade_fragment_lanes(const ClsShadeParams params,
+                                 global const uint* restrict pixel,
+                                 global const float* restrict px, global const float* restrict py,
+                                 global const float* restrict pz,
+                                 global const float* restrict nx, global const float* restrict ny,
+                                 global const float* restrict nz,
+                                 global const float* restrict gx, global const float* restrict gy,
+                                 global const float* restrict gz,
+                                 global const uint* restrict material,
+                                 global const ClsMaterial* restrict materials,
+                                 global const ClsLight* restrict lights,
+                                 global const CLS_BVH_NODE* restrict nodes,
+                                 global const CLS_BVH_TRIANGLES* restrict tris,
+                                 /* each scene triangle's material, for the alpha test of shadow rays */
+                                 global const uint* restrict triangle_material,
+                                 /* cull_lights' masks (unused without CLS_CULL_LIGHTS) */
+                                 global const uint* restrict light_masks,
+                                 const uint mask_words,
+                                 CLS_TEXTURE_ARGS,
+                                 global float4* restrict image)
 {
     const uint i = get_global_id(0);
-    if (8 * i + 7 >= params.count) return;
-    global const uint* tile_mask = light_masks + (8u * i / CLS_CULL_TILE) * mask_words;
-    global const ClsMaterial* m[8];
-    for (int k = 0; k < 8; ++k) m[k] = &materials[material[8 * i + k]];
+    if (CLS_LANES * i + (CLS_LANES - 1) >= params.count) return;
+    global const uint* tile_mask = light_masks + (CLS_LANES * i / CLS_CULL_TILE) * mask_words;
+    global const ClsMaterial* m[CLS_LANES];
+    for (int k = 0; k < CLS_LANES; ++k) m[k] = &materials[material[CLS_LANES * i + k]];
 #if CLS_HAS_TEXTURES
     /* Each lane's material (and normal) textured as the scalar kernel textures it, then gathered. */
     const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
-    ClsMaterial lane[8];
-    float lane_nx[8], lane_ny[8], lane_nz[8];
-    for (int k = 0; k < 8; ++k) {
-        const uint j = 8 * i + k;
+    ClsMaterial lane[CLS_LANES];
+    float lane_nx[CLS_LANES], lane_ny[CLS_LANES], lane_nz[CLS_LANES];
+    for (int k = 0; k < CLS_LANES; ++k) {
+        const uint j = CLS_LANES * i + k;
         lane[k] = *m[k];
         const ClsFootprintSource fp =
             cls_fragment_footprint(&params, (float3)(px[j], py[j], pz[j]), (float3)(gx[j], gy[j], gz[j]));
@@ -265,15 +266,15 @@ kernel void shade_fragments8(const ClsShadeParams params,
         cls_texture_material(&textures, texels, &lane[k], triangle[j], b1[j], b2[j], &fp, &n);
         lane_nx[k] = n.x, lane_ny[k] = n.y, lane_nz[k] = n.z;
     }
-    const ClsMaterial8 m8 = cls8_private_materials(lane);
-    const ClsVec8 N = cls8(vload8(0, lane_nx), vload8(0, lane_ny), vload8(0, lane_nz));
+    const ClsMaterialL lane_materials = clsl_private_materials(lane);
+    const ClsVecL N = clsl(cls_vloadl(0, lane_nx), cls_vloadl(0, lane_ny), cls_vloadl(0, lane_nz));
 #else
-    const uint8 ids = vload8(i, material);
-    const ClsMaterial8 m8 = all(ids == (uint8)(ids.s0)) ? cls8_uniform_material(m[0]) : cls8_materials(m);
-    const ClsVec8 N = cls8(vload8(i, nx), vload8(i, ny), vload8(i, nz));
+    const cls_uintl ids = cls_vloadl(i, material);
+    const ClsMaterialL lane_materials = all(ids == (cls_uintl)(ids.s0)) ? clsl_uniform_material(m[0]) : clsl_materials(m);
+    const ClsVecL N = clsl(cls_vloadl(i, nx), cls_vloadl(i, ny), cls_vloadl(i, nz));
 #endif
-    const ClsVec8 P = cls8(vload8(i, px), vload8(i, py), vload8(i, pz));
-    const ClsVec8 G = cls8(vload8(i, gx), vload8(i, gy), vload8(i, gz));
+    const ClsVecL P = clsl(cls_vloadl(i, px), cls_vloadl(i, py), cls_vloadl(i, pz));
+    const ClsVecL G = clsl(cls_vloadl(i, gx), cls_vloadl(i, gy), cls_vloadl(i, gz));
 #if CLS_SHADOWS
 #if CLS_HAS_ALPHA_MASK
     const ClsTextures shadow_textures = {triangles, positions, texcoords, texture_list, tangents};
@@ -282,12 +283,12 @@ kernel void shade_fragments8(const ClsShadeParams params,
     ClsLaneShadows shadows;
     shadows.occluders = &occluders;
     {
-        float n_x[8], n_y[8], n_z[8];
-        vstore8(N.x, 0, n_x);
-        vstore8(N.y, 0, n_y);
-        vstore8(N.z, 0, n_z);
-        for (int k = 0; k < 8; ++k) {
-            const uint j = 8 * i + k;
+        float n_x[CLS_LANES], n_y[CLS_LANES], n_z[CLS_LANES];
+        cls_vstorel(N.x, 0, n_x);
+        cls_vstorel(N.y, 0, n_y);
+        cls_vstorel(N.z, 0, n_z);
+        for (int k = 0; k < CLS_LANES; ++k) {
+            const uint j = CLS_LANES * i + k;
             float length;
             shadows.P[k] = (float3)(px[j], py[j], pz[j]);
             /* cls_add_reflected's G: the geometric normal, else the shading one (a lane with
@@ -304,13 +305,13 @@ kernel void shade_fragments8(const ClsShadeParams params,
     (void)triangle_material;
     const struct ClsLaneShadows* lane_shadows = 0;
 #endif
-    const ClsVec8 c = cls8_shade(P, N, G, (float3)(params.eye_x, params.eye_y, params.eye_z), &m8, lights, &params,
+    const ClsVecL c = clsl_shade(P, N, G, (float3)(params.eye_x, params.eye_y, params.eye_z), &lane_materials, lights, &params,
                                  tile_mask, lane_shadows, texels);
-    float r[8], g[8], b[8];
-    vstore8(c.x, 0, r);
-    vstore8(c.y, 0, g);
-    vstore8(c.z, 0, b);
-    for (int k = 0; k < 8; ++k) image[pixel[8 * i + k]] = (float4)(r[k], g[k], b[k], 1.0f);
+    float r[CLS_LANES], g[CLS_LANES], b[CLS_LANES];
+    cls_vstorel(c.x, 0, r);
+    cls_vstorel(c.y, 0, g);
+    cls_vstorel(c.z, 0, b);
+    for (int k = 0; k < CLS_LANES; ++k) image[pixel[CLS_LANES * i + k]] = (float4)(r[k], g[k], b[k], 1.0f);
 }
 
 /* Per vertex v and side (the front; with CLS_HAS_DOUBLE_SIDED also the back, the normal

@@ -1,5 +1,6 @@
 /* The specular lobe's power x^n = exp(n log1p(-d)) (d = 1 - x in [0, 1), n > 0) with exp and
- * log1p written out for the only arguments the lobe gives them, in float and in float8:
+ * log1p written out for the only arguments the lobe gives them, in float and in float8 and
+ * float16 lanes:
  * log1p of -d with d in [0, 1) is a log of x = 1 - d in [2^-24, 1] plus the rounding of 1 - d
  * carried as a correction, and exp of z <= 0 needs neither overflow nor infinity handling.
  * The library's routines accept every float, NaN and infinity, and check for them lane by
@@ -23,7 +24,7 @@
 #ifndef CLSHADE_LOBE_POLYNOMIAL_H
 #define CLSHADE_LOBE_POLYNOMIAL_H
 
-/* T: float or float8; IT: the int type of the same width; SUFFIX names the pair. */
+/* T: float, float8 or float16; IT: the int type of the same width; SUFFIX names the pair. */
 #define CLS_DEFINE_LOBE_POLYNOMIAL(T, IT, SUFFIX)                                                          \
     inline T cls_log1p_neg##SUFFIX(T d)                                                                    \
     {                                                                                                      \
@@ -55,5 +56,11 @@
 
 CLS_DEFINE_LOBE_POLYNOMIAL(float, int, )
 CLS_DEFINE_LOBE_POLYNOMIAL(float8, int8, 8)
+/* (clang warns that a float16 argument's ABI differs without AVX-512: these are inline and never
+ * cross an ABI boundary.) */
+#ifdef __clang__
+#pragma clang diagnostic ignored "-Wpsabi"
+#endif
+CLS_DEFINE_LOBE_POLYNOMIAL(float16, int16, 16)
 
 #endif /* CLSHADE_LOBE_POLYNOMIAL_H */

@@ -1,12 +1,15 @@
 // The direct-lighting kernels against the double-precision reference over whole frames of
 // a non-trivial scene: every model x normalisation x shading, each light kind alone, mixed,
 // and 0 to 32 lights, on every OpenCL device.
+#include "passes/direct_lighting.hpp"
+
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include "bvh/bvh.hpp"
-#include "passes/direct_lighting.hpp"
+#include "common/error.hpp"
 #include "raster/gbuffer.hpp"
 #include "reference/direct_lighting_reference.hpp"
 #include "support/devices.hpp"
@@ -162,6 +165,82 @@ TEST_P(DirectLightingNoFalloff, MatchesReferenceAndIgnoresDistance) {
             EXPECT_NEAR(pixel[c], m.kd[c] * 2.0f, known_answer_tolerance * m.kd[c] * 2.0f) << "distance " << distance;
     }
 }
+
+// The fragment kernel in 8 lanes (the width other devices than CPUs take) and in 16 (CPUs'):
+// each lane computes the same either way, so the frames are the same to the bit, with and
+// without shadows, culled ranged lights and textures, and the 8-lane frame matches the
+// reference (every other test here checks the device's own width against it).
+class FragmentLanes : public test::OnEachDevice {};
+
+bool same_bits(const Image& a, const Image& b) {
+    return a.rgba.size() == b.rgba.size() &&
+           std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
+}
+
+TEST_P(FragmentLanes, EightAndSixteenGiveTheSameFrame) {
+    // What differs between the widths is how lanes are filled (one material splatted or each
+    // lane's gathered, textured materials copied lane by lane), culled and shadowed, so each of
+    // those paths is taken; the models' arithmetic is the same per lane at either width. (Each
+    // case builds its own program: a few cases keep the suite's cold builds short.)
+    struct Case {
+        LightingModel model;
+        Normalization normalization;
+        bool shadows, textured;
+    };
+    const Case cases[] = {{LightingModel::BlinnPhong, Normalization::Physical, false, false},
+                          {LightingModel::Phong, Normalization::Classic, false, true},
+                          {LightingModel::Lambert, Normalization::Classic, true, false},
+                          {LightingModel::BlinnPhong, Normalization::Classic, true, true}};
+    for (const Case& k : cases) {
+        SCOPED_TRACE(to_string(k.model) + ", " + to_string(k.normalization) + (k.shadows ? ", shadows" : "") +
+                     (k.textured ? ", textured" : ""));
+        Scene scene = test::lighting_test_scene();
+        if (k.textured) test::add_random_textures(scene, 29);
+        std::mt19937 rng(2468);
+        scene.lights = test::random_lights(rng, 12, test::AllKinds);  // a third of the lamps ranged
+        // 173 x 97: remainders past the last group of 8 and of 16 for the scalar kernel.
+        const GBuffer g = rasterize(scene, scene.camera, 173, 97);
+        ASSERT_NE(g.covered() % 16, 0u);
+        ASSERT_NE(g.covered() % 8, 0u);
+        const Bvh bvh = build_bvh(scene);
+        const DeviceScene device_scene = upload_scene(compute(), scene, scene.camera, &bvh);
+        const DeviceGBuffer device_g = upload_gbuffer(compute(), g);
+        LightingSettings settings;
+        settings.model = k.model;
+        settings.normalization = k.normalization;
+        settings.shadows = k.shadows;
+        settings.background[0] = -1.0f, settings.background[3] = 0.5f;  // unwritten pixels show
+        settings.fragment_lanes = 8;
+        const Image eight = render_direct_lighting(compute(), device_scene, device_g, settings);
+        settings.fragment_lanes = 16;
+        const Image sixteen = render_direct_lighting(compute(), device_scene, device_g, settings);
+        EXPECT_TRUE(same_bits(eight, sixteen));
+        if (k.shadows) continue;  // WithShadowsMatchesReference holds shadowed frames to their bound
+        const ReferenceFrame reference = reference_direct_lighting(scene, scene.camera, g, settings);
+        const test::LightingComparison c = test::compare_lighting(eight, reference);
+        EXPECT_EQ(c.non_finite, 0u) << c.describe();
+        EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
+    }
+}
+
+TEST_P(FragmentLanes, OtherWidthsAreRefused) {
+    Scene scene = test::lighting_test_scene();
+    const GBuffer g = rasterize(scene, scene.camera, 17, 9);
+    const DeviceScene device_scene = upload_scene(compute(), scene, scene.camera);
+    const DeviceGBuffer device_g = upload_gbuffer(compute(), g);
+    for (unsigned lanes : {1u, 4u, 12u, 32u}) {
+        LightingSettings settings;
+        settings.fragment_lanes = lanes;
+        EXPECT_THROW(render_direct_lighting(compute(), device_scene, device_g, settings), InputError)
+            << lanes;
+    }
+    LightingSettings settings;
+    const unsigned chosen = fragment_lanes(compute(), settings);
+    EXPECT_TRUE(chosen == 8 || chosen == 16) << chosen;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, FragmentLanes, testing::ValuesIn(test::test_devices()),
+                         test::device_test_name);
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, DirectLightingNoFalloff, testing::ValuesIn(test::test_devices()),
                          test::device_test_name);

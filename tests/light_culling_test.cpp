@@ -1,5 +1,5 @@
 // Light culling in the direct pass (kernels/light_culling.h): skipping the ranged lights that
-// cannot reach a tile or a group of 8 pixels must change no bit of the image, must skip only
+// cannot reach a tile or a group of pixels in lanes must change no bit of the image, must skip only
 // lights that are out of range of every pixel they are skipped for, and must skip many of
 // them when ranges are short. On every device, on a scene placed at the origin and far from
 // it (where coordinates round to ~0.004 and ranges are 0.2 to 3: the rounding the margin
@@ -181,7 +181,7 @@ TEST_P(LightCulling, TileMasksDropOnlyLightsOutOfRangeAndMostOfThoseWithShortRan
         // 1.5 rows of the image, whose box spans the depth of the scene: 53 % of the pairs are
         // culled at this size
         // (a mask that kept every light would cull none). A third is the floor asked for;
-        // the groups of 8 then cull far more within each tile.
+        // the groups of lanes then cull far more within each tile.
         EXPECT_GT(culled_pairs, ranged_pairs / 3) << culled_pairs << " of " << ranged_pairs;
         // Some of the spots turned away are culled by their cones (~60 pairs here: a tile's
         // strip-shaped box has a large bounding sphere, which the cone test uses).

@@ -192,7 +192,7 @@ TEST_P(PathTrace, OneBounceWithPointLightsEqualsTheDirectPass) {
     direct.model = model;
     direct.normalization = Normalization::Physical;
     Image deterministic = render_direct_lighting(compute, upload_scene(compute, scene, scene.camera), dg, direct);
-    // Both are float computations of the same sum (the direct pass in float8 lanes, the path
+    // Both are float computations of the same sum (the direct pass in vector lanes, the path
     // tracer one pixel at a time): each must lie within the float error bound of the
     // double-precision direct reference, and so they agree with each other to twice that.
     ReferenceFrame reference = reference_direct_lighting(scene, scene.camera, g, direct);

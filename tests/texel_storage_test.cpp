@@ -92,7 +92,7 @@ TEST_P(TexelStorageOnEachDevice, MoreTexelsThanTheDevicesImagesHoldAreRefused) {
 TEST_P(TexelStorageOnEachDevice, TheDirectPassGivesTheSameColours) {
     const Scene s = direct_scene();
     const Bvh bvh = build_bvh(s);
-    // 161 x 91: groups of 8 pixels for the float8 kernel and a remainder for the scalar one.
+    // 161 x 91: groups of 8 or 16 pixels for the lanes kernel and a remainder for the scalar one.
     const GBuffer g = rasterize(s, s.camera, 161, 91);
     const DeviceGBuffer dg = upload_gbuffer(compute(), g);
     const DeviceScene in_buffer = upload_scene(compute(), s, s.camera, &bvh, TexelStorage::Buffer);

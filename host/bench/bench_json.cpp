@@ -26,6 +26,7 @@ json case_json(const LightingCase& c, const LightingBenchResult& r) {
               {"kernel", timing_json(c.kernel, r.covered)},
               {"copy", timing_json(c.copy, r.covered)},
               {"kernel_over_copy", c.kernel.median_ms / c.copy.median_ms}};
+    if (c.lanes > 0) j["lanes"] = c.lanes;
     if (c.reference) {
         j["reference"] = timing_json(*c.reference, r.covered);
         j["reference_over_kernel"] = c.reference->median_ms / c.kernel.median_ms;
@@ -69,6 +70,13 @@ void write_lighting_json(const std::filesystem::path& path, const LightingBenchR
         k["culled"] = c.culled;
         k["same_as_unculled"] = c.same_as_unculled.value_or(false);
         j["culling"].push_back(k);
+    }
+
+    j["lanes"] = json::array();
+    for (const auto& c : r.lanes) {
+        json k = case_json(c, r);
+        k["same_as_other_width"] = c.same_as_unculled.value_or(false);
+        j["lanes"].push_back(k);
     }
 
     j["gbuffer_layouts"] = json::array();

@@ -93,6 +93,20 @@ void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
         }
         out << '\n';
     }
+    if (!r.lanes.empty()) {
+        out << "lanes (blinn-phong, fragment; the fragment kernel's pixels per work-item, round robin):\n"
+            << format("%-8s %-6s %10s %10s %8s %10s %s\n", "lights", "lanes", "kernel ms", "Mpixel/s",
+                      "k/copy", "vs 8", "same image");
+        const double* eight_ms = nullptr;
+        for (const auto& c : r.lanes) {
+            if (c.lanes == 8) eight_ms = &c.kernel.median_ms;
+            out << format("%-8u %-6u %10.2f %10.1f %8.2f %10.2f %s\n", c.lights, c.lanes, c.kernel.median_ms,
+                          mpixels_per_s(r.covered, c.kernel.median_ms), c.kernel.median_ms / c.copy.median_ms,
+                          eight_ms ? c.kernel.median_ms / *eight_ms : NAN,
+                          c.same_as_unculled.value_or(false) ? "bit for bit" : "DIFFERENT");
+        }
+        out << "(256 lights: the culling table's ranged lamps, culled)\n\n";
+    }
     if (!r.layouts.empty()) {
         const double float_ms = r.layouts.front().copy.median_ms;
         out << "G-buffer layouts (each layout's copy, kernel only, round robin; error: blinn-phong, fragment,\n"

@@ -94,6 +94,7 @@ Trial prepare(const Frame& f, const LightingSettings& settings, unsigned lights)
     t.result.specialized = settings.specialize;
     t.result.culled = settings.cull_lights;
     t.result.lights = lights;
+    if (settings.shading == Shading::Fragment) t.result.lanes = fragment_lanes(f.compute, settings);
     build_direct_lighting(f.compute, f.device_scene, settings);
     DeviceGBuffer warm_up = f.device_gbuffer;
     warm_up.count = std::min(warm_up.count, warm_up_items);
@@ -198,7 +199,7 @@ void measure_skips(const Frame& f, std::ostream& progress, LightingBenchResult& 
 
 // The copy baseline over every case's samples.
 void finish_copy_timing(LightingBenchResult& r) {
-    for (const auto* cases : {&r.cases, &r.power_forms, &r.skips, &r.culling})
+    for (const auto* cases : {&r.cases, &r.power_forms, &r.skips, &r.culling, &r.lanes})
         for (const auto& c : *cases)
             r.copy.samples_ms.insert(r.copy.samples_ms.end(), c.copy.samples_ms.begin(), c.copy.samples_ms.end());
     r.copy.median_ms = median(r.copy.samples_ms);
@@ -228,6 +229,31 @@ void measure_culling(const Frame& f, std::ostream& progress, LightingBenchResult
         trials[i].result.error = frame_error(images[i], reference, f.gbuffer.pixel);
         trials[i].result.same_as_unculled = same;
         r.culling.push_back(trials[i].result);
+    }
+}
+
+// The fragment kernel in 8 lanes and in 16 (LightingSettings::fragment_lanes), round robin, and
+// whether the two images are the same to the bit (each lane computes the same either way). Their
+// error against the reference is the main table's, at the device's width.
+void measure_lanes(const Frame& f, std::ostream& progress, LightingBenchResult& r) {
+    const auto lights = unsigned(f.scene.lights.size());
+    progress << "bench: lanes: blinn-phong, " << lights << " lights, 8 and 16 lanes ..." << std::endl;
+    std::vector<Trial> trials;
+    for (unsigned lanes : {8u, 16u}) {
+        LightingSettings s;
+        s.fragment_lanes = lanes;
+        trials.push_back(prepare(f, s, lights));
+    }
+    for (unsigned k = 0; k < f.repeats; ++k)
+        for (auto& trial : trials) sample(f, trial);
+    std::vector<Image> images;
+    for (auto& trial : trials) images.push_back(conclude(f, trial));
+    const bool same =
+        images[0].rgba.size() == images[1].rgba.size() &&
+        std::memcmp(images[0].rgba.data(), images[1].rgba.data(), images[0].rgba.size() * sizeof(float)) == 0;
+    for (auto& trial : trials) {
+        trial.result.same_as_unculled = same;
+        r.lanes.push_back(trial.result);
     }
 }
 
@@ -272,6 +298,8 @@ LightingBenchResult run_lighting_bench(const LightingBenchOptions& o, std::ostre
         lit.lights = bench_lamps(lamps, scene.bounds_min, scene.bounds_max);
         const DeviceScene device_scene = upload_scene(compute, lit, lit.camera);
         measure_culling({compute, lit, gbuffer, device_gbuffer, device_scene, o.repeats}, progress, r);
+        if (lamps == lamp_counts[std::size(lamp_counts) - 1])
+            measure_lanes({compute, lit, gbuffer, device_gbuffer, device_scene, o.repeats}, progress, r);
     }
     if (o.culling_only) {
         finish_copy_timing(r);
@@ -282,6 +310,7 @@ LightingBenchResult run_lighting_bench(const LightingBenchOptions& o, std::ostre
         const DeviceScene device_scene = upload_scene(compute, scene, scene.camera);
         const Frame frame{compute, scene, gbuffer, device_gbuffer, device_scene, o.repeats};
         measure_light_count(frame, lights, o.reference_repeats, progress, r);
+        if (lights == 1 || lights == 16) measure_lanes(frame, progress, r);
     }
     {
         Scene matte = scene;

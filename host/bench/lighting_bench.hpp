@@ -39,8 +39,10 @@ struct LightingCase {
     Timing copy;                     // the copy with fill, each sample just before a kernel one
     std::optional<Timing> reference; // reference_direct_lighting on all cores
     std::optional<FrameError> error; // kernel against that reference
-    // Culling rows: whether this row's image equals the other row's (culled / not) to the bit.
+    // Culling and lanes rows: whether this row's image equals its partner row's (culled / not;
+    // 8 / 16 lanes) to the bit.
     std::optional<bool> same_as_unculled;
+    unsigned lanes = 0;  // the fragment kernel's (fragment_lanes()); 0 for vertex shading
 };
 
 struct LightingBenchResult {
@@ -58,6 +60,9 @@ struct LightingBenchResult {
     // blinn-phong, fragment, under bench_lamps(n) for n in 64, 256: culled, then every light
     // evaluated everywhere, for each n.
     std::vector<LightingCase> culling;
+    // blinn-phong, fragment, with 1 and 16 lights and under bench_lamps(256): the fragment
+    // kernel in 8 lanes, then in 16, for each.
+    std::vector<LightingCase> lanes;
     // Candidate smaller G-buffers (gbuffer_layouts.hpp): their copies, and the error of the
     // blinn-phong fragment pass at 4 lights on what each decodes to.
     std::vector<GBufferLayoutCase> layouts;

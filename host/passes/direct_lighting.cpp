@@ -83,9 +83,20 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     return d;
 }
 
+unsigned fragment_lanes(const ComputeContext& compute, const LightingSettings& settings) {
+    if (settings.fragment_lanes == 8 || settings.fragment_lanes == 16) return settings.fragment_lanes;
+    if (settings.fragment_lanes != 0)
+        throw InputError("fragment lanes must be 8 or 16 (or 0 for the device's choice), not " +
+                         std::to_string(settings.fragment_lanes));
+    const bool cpu = with_cl_errors(
+        [&] { return (compute.device().getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0; });
+    return cpu ? 16 : 8;
+}
+
 cl::Program build_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
                                   const LightingSettings& settings) {
     BuildConfig config = lighting_build_config(scene.features, settings);
+    config.defines.emplace_back("CLS_LANES", int(fragment_lanes(compute, settings)));
     config.defines.emplace_back("CLS_ORTHOGRAPHIC", scene.orthographic);
     config.defines.emplace_back("CLS_TEXELS_IN_IMAGE", scene.texels.in_image);
     return compute.program("kernels/direct_lighting.cl", config);
@@ -122,14 +133,15 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
     cl::Program program = build_direct_lighting(compute, scene, settings);
     with_cl_errors([&] {
         if (settings.shading == Shading::Fragment) {
-            // Groups of 8 pixels in float8 lanes (their shadow rays one lane at a time), the rest
+            // Groups of pixels in vector lanes (their shadow rays one lane at a time), the rest
             // one by one.
-            const size_t vector_groups = g.count / 8;
+            const size_t lanes = fragment_lanes(compute, settings);
+            const size_t vector_groups = g.count / lanes;
             if (vector_groups > 0) {
                 const LightMasks masks = culls_lights(scene, settings)
                                              ? enqueue_light_culling(compute, program, scene, g)
                                              : LightMasks{compute.allocate(sizeof(cl_uint)), 0};
-                cl::Kernel k8(program, "shade_fragments8");
+                cl::Kernel k8(program, "shade_fragment_lanes");
                 k8.setArg(0, shade_params(scene, g, g.count));
                 const int next =
                     set_buffer_args(k8, 1,
@@ -148,7 +160,7 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                                  &g.material, &scene.materials, &scene.lights, &scene.bvh_nodes,
                                  &scene.bvh_triangles, &scene.triangle_material});
             k.setArg(set_texture_args(k, next, g, scene), image);
-            compute.launch_1d(k, g.count - 8 * vector_groups, 8 * vector_groups);
+            compute.launch_1d(k, g.count - lanes * vector_groups, lanes * vector_groups);
             return;
         }
         // Both sides of every vertex wherever the program has back sides (an unspecialised one
@@ -194,10 +206,10 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
 
 void warm_up_direct_lighting(ComputeContext& compute, const DeviceScene& scene, const DeviceGBuffer& gbuffer,
                              const LightingSettings& settings) {
-    // The first 9 covered pixels (a group of 8 lanes and one for the scalar kernel), written
-    // into a 9 x 1 image of their own: no frame-sized image to allocate and fill.
+    // The first covered pixels of a group in lanes and one for the scalar kernel, written into
+    // an image of their own: no frame-sized image to allocate and fill.
     DeviceGBuffer few = gbuffer;
-    few.count = std::min(few.count, 9u);
+    few.count = std::min(few.count, fragment_lanes(compute, settings) + 1);
     std::vector<cl_uint> slots(few.count);
     for (cl_uint i = 0; i < few.count; ++i) slots[i] = i;
     few.pixel = compute.upload(slots);

@@ -39,13 +39,20 @@ struct DeviceScene {
 DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Camera& camera,
                          const Bvh* bvh = nullptr, TexelStorage texels = TexelStorage::Auto);
 
+// The lanes of the fragment kernel (CLS_LANES) on this device: LightingSettings::fragment_lanes
+// when set (InputError unless 8 or 16), else 16 on a CPU, whose work on a group is a chain of
+// dependent square roots, divisions, log1p and exp longer than its out-of-order window: 16 floats
+// are two 8-wide chains to overlap with AVX2, one register with AVX-512 (docs/PERFORMANCE.md,
+// "Sixteen lanes"); 8 elsewhere, unmeasured there.
+unsigned fragment_lanes(const ComputeContext& compute, const LightingSettings& settings);
+
 // Builds the specialised program now (so callers can time the build apart from the run).
 cl::Program build_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
                                   const LightingSettings& settings);
 
 // Light culling (kernels/light_culling.h): per tile of CLS_CULL_TILE consecutive covered
 // pixels, a mask of the lights that may reach the tile (bit k % 32 of word k / 32 for packed
-// light k), which the float8 fragment kernel narrows per group of 8 pixels.
+// light k), which the fragment kernel narrows per group of pixels in lanes.
 struct LightMasks {
     cl::Buffer masks;       // tiles x words
     uint32_t words = 0;     // per tile: ceil(lights / 32)

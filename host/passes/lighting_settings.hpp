@@ -39,9 +39,14 @@ struct LightingSettings {
     // Compile out what the scene lacks (light kinds, specular, ambient, emission, double-sided
     // materials). Off builds every feature in, to measure what the skips save.
     bool specialize = true;
-    // Skip, per group of 8 pixels, the ranged lights that cannot reach it (fragment shading;
-    // the same image to the bit). Off evaluates every light everywhere, to measure the gain.
+    // Skip, per group of pixels in lanes, the ranged lights that cannot reach it (fragment
+    // shading; the same image to the bit). Off evaluates every light everywhere, to measure the
+    // gain.
     bool cull_lights = true;
+    // Covered pixels one work-item of the fragment kernel shades together in vector lanes: 8 or
+    // 16, or 0 for the device's choice (fragment_lanes() in passes/direct_lighting.hpp). The
+    // same image at either width, bit for bit.
+    unsigned fragment_lanes = 0;
     float background[4] = {0, 0, 0, 0};  // uncovered pixels
     // What callers of upload_scene ask it for (the scene on the device holds the choice).
     TexelStorage texels = TexelStorage::Auto;

@@ -1,0 +1,329 @@
+/* lighting.h's fragment shading for CLS_LANES (8 or 16) consecutive covered pixels at once, in
+ * vector lanes over the G-buffer's structure of arrays: PoCL does not vectorise the scalar kernel
+ * across work-items (its light loop and guards defeat the implicit vectoriser), while explicit
+ * vector types reach the CPU's SIMD width. Every guard of lighting.h is here as a lane mask and
+ * select() instead of a branch; tests compare both paths, at both widths, with the reference.
+ *
+ * Why 16 lanes on a CPU whose vectors hold 8 floats (docs/PERFORMANCE.md, "Sixteen lanes"): a
+ * group's work is one long chain of dependent square roots, divisions, log1p and exp, longer than
+ * the out-of-order window, so 8 lanes leave the core waiting on latencies; float16 becomes two
+ * independent 8-wide operations side by side, two chains to overlap. Each lane computes exactly
+ * what it computes at 8, so the width changes no pixel. The host picks the width
+ * (LightingSettings::fragment_lanes). */
+#ifndef CLSHADE_LIGHTING_LANES_H
+#define CLSHADE_LIGHTING_LANES_H
+
+#ifndef CLS_LANES
+#define CLS_LANES 8
+#endif
+/* The lane types and the functions named by their width. */
+#if CLS_LANES == 8
+#define cls_floatl float8
+#define cls_intl int8
+#define cls_uintl uint8
+#define cls_vloadl vload8
+#define cls_vstorel vstore8
+#define cls_as_intl as_int8
+#define cls_as_floatl as_float8
+#define clsl_power_polynomial cls_power_polynomial8
+/* E(k, m, f) for each lane k, comma separated. */
+#define CLS_EACH_LANE(E, m, f) \
+    E(0, m, f), E(1, m, f), E(2, m, f), E(3, m, f), E(4, m, f), E(5, m, f), E(6, m, f), E(7, m, f)
+#elif CLS_LANES == 16
+#define cls_floatl float16
+#define cls_intl int16
+#define cls_uintl uint16
+#define cls_vloadl vload16
+#define cls_vstorel vstore16
+#define cls_as_intl as_int16
+#define cls_as_floatl as_float16
+#define clsl_power_polynomial cls_power_polynomial16
+#define CLS_EACH_LANE(E, m, f)                                                                  \
+    E(0, m, f), E(1, m, f), E(2, m, f), E(3, m, f), E(4, m, f), E(5, m, f), E(6, m, f), E(7, m, f), \
+        E(8, m, f), E(9, m, f), E(10, m, f), E(11, m, f), E(12, m, f), E(13, m, f), E(14, m, f),    \
+        E(15, m, f)
+/* clang warns that a 16-float argument's ABI differs without AVX-512; these helpers are inlined
+ * into the kernel and never cross an ABI boundary. */
+#ifdef __clang__
+#pragma clang diagnostic ignored "-Wpsabi"
+#endif
+#else
+#error "CLS_LANES must be 8 or 16"
+#endif
+
+#include "force_inline.h"
+#include "light_culling.h"
+#include "lighting.h"
+#include "texel_source.h"
+
+/* Shadows (CLS_SHADOWS): the kernel that includes this file defines ClsLaneShadows (what the
+ * lanes' shadow rays need) and clsl_unoccluded, the lanes among `lanes` that `light` reaches
+ * unoccluded (direct_lighting.cl: each lane's shadow ray traced as the scalar kernel traces
+ * it). Without shadows neither is used. */
+struct ClsLaneShadows;
+#if CLS_SHADOWS
+cls_intl clsl_unoccluded(const struct ClsLaneShadows* shadows, CLS_TEXELS texels, global const ClsLight* light,
+                     cls_intl lanes);
+#endif
+
+typedef struct ClsVecL {
+    cls_floatl x, y, z;
+} ClsVecL;
+
+inline ClsVecL clsl(cls_floatl x, cls_floatl y, cls_floatl z) { ClsVecL v = {x, y, z}; return v; }
+inline ClsVecL clsl_splat(float3 v) { return clsl((cls_floatl)(v.x), (cls_floatl)(v.y), (cls_floatl)(v.z)); }
+inline ClsVecL clsl_sub(ClsVecL a, ClsVecL b) { return clsl(a.x - b.x, a.y - b.y, a.z - b.z); }
+inline ClsVecL clsl_add(ClsVecL a, ClsVecL b) { return clsl(a.x + b.x, a.y + b.y, a.z + b.z); }
+inline ClsVecL clsl_scale(ClsVecL a, cls_floatl s) { return clsl(a.x * s, a.y * s, a.z * s); }
+inline cls_floatl clsl_dot(ClsVecL a, ClsVecL b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline ClsVecL clsl_select(ClsVecL if_false, ClsVecL if_true, cls_intl mask)
+{
+    return clsl(select(if_false.x, if_true.x, mask), select(if_false.y, if_true.y, mask),
+                select(if_false.z, if_true.z, mask));
+}
+inline ClsVecL clsl_clamp_finite(ClsVecL v)
+{
+    return clsl(fmin(v.x, (cls_floatl)(FLT_MAX)), fmin(v.y, (cls_floatl)(FLT_MAX)),
+                fmin(v.z, (cls_floatl)(FLT_MAX)));
+}
+
+/* cls_normalize per lane, the mask saying which lanes had a usable vector; scaled first by the
+ * power of two 2^-k below the largest component (k clamped to [-125, 125]) rather than divided
+ * by the component: the scaling is exact and a multiplication, where three divisions per
+ * vector cost 5 % of a 16-light Blinn-Phong frame (docs/PERFORMANCE.md). |v|^2 stays in
+ * [1, 12] (2^-48 to 2^8 for the components beyond the clamp), so 1e-30 and 1e30 still
+ * normalise. */
+CLS_FORCE_INLINE cls_intl clsl_normalize(ClsVecL v, ClsVecL* unit, cls_floatl* length)
+{
+    const cls_floatl m = fmax(fmax(fabs(v.x), fabs(v.y)), fabs(v.z));
+    const cls_intl ok = (m > 0.0f) & isfinite(m);
+    const cls_intl e = clamp(cls_as_intl(m) >> 23, 2, 252);
+    const ClsVecL s = clsl_scale(v, cls_as_floatl((254 - e) << 23));
+    const cls_floatl l = sqrt(clsl_dot(s, s));
+    *unit = clsl(s.x / l, s.y / l, s.z / l);
+    *length = l * cls_as_floatl(e << 23);
+    return ok;
+}
+
+inline cls_floatl clsl_deviation(ClsVecL a, ClsVecL b)
+{
+    const ClsVecL t = clsl_sub(a, b);
+    return 0.5f * clsl_dot(t, t);
+}
+
+/* cls_lobe per lane. */
+inline cls_floatl clsl_lobe(cls_floatl d, cls_floatl n)
+{
+    const cls_floatl dc = clamp(d, 0.0f, 1.0f);
+#if CLS_POW_FORM == CLS_POW_EXP_LOG1P
+    const cls_floatl y = exp(n * log1p(-dc));
+#elif CLS_POW_FORM == CLS_POW_POLYNOMIAL
+    const cls_floatl y = clsl_power_polynomial(dc, n);
+#elif CLS_POW_FORM == CLS_POW_EXP2_LOG2
+    const cls_floatl y = exp2(n * log2(1.0f - dc));
+#elif CLS_POW_FORM == CLS_POW_POW
+    const cls_floatl y = pow(1.0f - dc, n);
+#else
+    const cls_floatl y = powr(1.0f - dc, n);
+#endif
+    return select(select(y, (cls_floatl)(0.0f), d >= 1.0f), (cls_floatl)(1.0f), n == 0.0f);
+}
+
+/* The material coefficients of the lanes. */
+typedef struct ClsMaterialL {
+    ClsVecL ka, kd, ks, e;
+    cls_floatl ns;
+} ClsMaterialL;
+
+/* One field of the lanes' materials: through pointers into global memory, or from copies in
+ * private memory (the fragment kernel's textured materials). */
+#define CLS_LANE_FIELD(k, m, f) m[k]->f
+#define CLS_LANE_PRIVATE_FIELD(k, m, f) m[k].f
+#define CLS_GATHER_LANES(m, field) ((cls_floatl)(CLS_EACH_LANE(CLS_LANE_FIELD, m, field)))
+#define CLS_GATHER_LANES_PRIVATE(m, field) \
+    ((cls_floatl)(CLS_EACH_LANE(CLS_LANE_PRIVATE_FIELD, m, field)))
+
+/* The ClsMaterialL of the lanes' materials m, each field gathered by GATHER(m, field). */
+#define CLS_MATERIAL_LANES(m, GATHER)                                                \
+    (ClsMaterialL)                                                                   \
+    {                                                                                \
+        clsl(GATHER(m, ka_r), GATHER(m, ka_g), GATHER(m, ka_b)),                     \
+            clsl(GATHER(m, kd_r), GATHER(m, kd_g), GATHER(m, kd_b)),                 \
+            clsl(GATHER(m, ks_r), GATHER(m, ks_g), GATHER(m, ks_b)),                 \
+            clsl(GATHER(m, e_r), GATHER(m, e_g), GATHER(m, e_b)), GATHER(m, ns)      \
+    }
+
+inline ClsMaterialL clsl_materials(global const ClsMaterial* m[CLS_LANES])
+{
+    return CLS_MATERIAL_LANES(m, CLS_GATHER_LANES);
+}
+
+inline ClsMaterialL clsl_private_materials(const ClsMaterial m[CLS_LANES])
+{
+    return CLS_MATERIAL_LANES(m, CLS_GATHER_LANES_PRIVATE);
+}
+
+/* One material in every lane: the same values as gathering it once per lane, for one load per
+ * field instead of one per lane (consecutive pixels mostly show one surface). */
+#define CLS_SPLAT_LANES(m, field) ((cls_floatl)((m)->field))
+inline ClsMaterialL clsl_uniform_material(global const ClsMaterial* m)
+{
+    return CLS_MATERIAL_LANES(m, CLS_SPLAT_LANES);
+}
+
+/* cls_light_at for one light (uniform across lanes) at the lanes' points. */
+CLS_FORCE_INLINE cls_intl clsl_light_at(global const ClsLight* light, ClsVecL P, ClsVecL* L, ClsVecL* E)
+{
+    const float3 colour = (float3)(light->r, light->g, light->b);
+    if (light->type == CLS_LIGHT_DIRECTIONAL) {
+        *L = clsl_splat(-(float3)(light->dx, light->dy, light->dz));
+        *E = clsl_splat(colour);
+        return (cls_intl)(-1);
+    }
+    cls_floatl d;
+    cls_intl ok = clsl_normalize(clsl_sub(clsl_splat((float3)(light->px, light->py, light->pz)), P), L, &d);
+    d = fmax(d, CLS_MIN_LIGHT_DISTANCE);
+#if CLS_FALLOFF_NONE
+    cls_floatl attenuation = (cls_floatl)(1.0f);
+#else
+    cls_floatl attenuation = 1.0f / (d * d);
+#endif
+    if (light->range > 0.0f) {
+        const cls_floatl r = d / light->range;
+        const cls_floatl r2 = r * r;
+        attenuation *= clamp(1.0f - r2 * r2, 0.0f, 1.0f);
+    }
+    if (light->type == CLS_LIGHT_SPOT) {
+        const cls_floatl cd = -clsl_dot(clsl_splat((float3)(light->dx, light->dy, light->dz)), *L);
+        const cls_floatl a = clamp(cd * light->spot_scale + light->spot_offset, 0.0f, 1.0f);
+        attenuation *= a * a;
+    }
+    ok &= attenuation > 0.0f;
+    *E = clsl_clamp_finite(clsl((cls_floatl)(colour.x) * attenuation, (cls_floatl)(colour.y) * attenuation,
+                                (cls_floatl)(colour.z) * attenuation));
+    return ok;
+}
+
+/* cls_reflect_light per lane; lanes outside `mask` give 0. */
+CLS_FORCE_INLINE ClsVecL clsl_reflect_light(ClsVecL N, ClsVecL V, ClsVecL L, ClsVecL E, cls_intl mask,
+                                            cls_intl has_view, const ClsMaterialL* m)
+{
+    cls_floatl cos_theta = clsl_dot(N, L);
+    const cls_intl lit = mask & (cos_theta > 0.0f);
+    cos_theta = fmin(cos_theta, 1.0f);
+#if CLS_PHYSICAL
+    const cls_floatl diffuse_scale = cos_theta / CLS_PI;
+#else
+    const cls_floatl diffuse_scale = cos_theta;
+#endif
+    ClsVecL result = clsl_clamp_finite(clsl(m->kd.x * diffuse_scale * E.x, m->kd.y * diffuse_scale * E.y,
+                                            m->kd.z * diffuse_scale * E.z));
+#if CLS_HAS_SPECULAR && CLS_MODEL != CLS_MODEL_LAMBERT
+    const cls_intl has_ks = (m->ks.x != 0.0f) | (m->ks.y != 0.0f) | (m->ks.z != 0.0f);
+    const cls_intl specular = lit & has_view & (clsl_dot(N, V) > 0.0f) & has_ks;
+#if CLS_MODEL == CLS_MODEL_PHONG
+    const ClsVecL R = clsl_sub(clsl_scale(N, 2.0f * cos_theta), L);
+    const cls_floatl d = clsl_deviation(V, R);
+#if CLS_PHYSICAL
+    const cls_floatl norm = (m->ns + 2.0f) / (2.0f * CLS_PI) * cos_theta;
+#endif
+#else
+    ClsVecL H;
+    cls_floatl h_length;
+    const cls_intl has_h = clsl_normalize(clsl_add(L, V), &H, &h_length);
+    const cls_floatl d = select((cls_floatl)(1.0f), clsl_deviation(N, H), has_h);
+#if CLS_PHYSICAL
+    const cls_floatl norm = (m->ns + 8.0f) / (8.0f * CLS_PI) * cos_theta;
+#endif
+#endif
+    const cls_floatl lobe = clsl_lobe(d, m->ns);
+#if CLS_PHYSICAL
+    const cls_floatl s = lobe * norm;
+#else
+    const cls_floatl s = lobe;
+#endif
+    const ClsVecL spec = clsl_clamp_finite(clsl(m->ks.x * s * E.x, m->ks.y * s * E.y, m->ks.z * s * E.z));
+    result = clsl_select(result, clsl_clamp_finite(clsl_add(result, spec)), specular);
+#endif
+    return clsl_select(clsl_splat((float3)(0.0f)), result, lit);
+}
+
+/* Adds light `light` to the lanes it reaches (with CLS_SHADOWS, unoccluded); a light that
+ * reaches no lane costs no shadow ray and no lobe. */
+CLS_FORCE_INLINE void clsl_add_light(global const ClsLight* light, ClsVecL P, ClsVecL N, ClsVecL V,
+                                     cls_intl has_normal, cls_intl has_view, const ClsMaterialL* m,
+                                     const struct ClsLaneShadows* shadows, CLS_TEXELS texels, ClsVecL* colour)
+{
+    ClsVecL L, E;
+    cls_intl reaches = clsl_light_at(light, P, &L, &E) & has_normal;
+    if (!any(reaches)) return;
+#if CLS_SHADOWS
+    reaches = clsl_unoccluded(shadows, texels, light, reaches);
+    if (!any(reaches)) return;
+#else
+    (void)shadows;
+    (void)texels;
+#endif
+    const ClsVecL c = clsl_reflect_light(N, V, L, E, reaches, has_view, m);
+    *colour = clsl_select(*colour, clsl_clamp_finite(clsl_add(*colour, c)), reaches);
+}
+
+/* cls_shade_point for the lanes; with CLS_SHADOWS, `shadows` traces the lanes' shadow rays. With
+ * CLS_CULL_LIGHTS, `tile_mask` is the mask cull_lights made for the lanes' tile: only the
+ * lights in it whose range reaches the lanes' own bounding box are evaluated, in the same
+ * order, which changes no bit of the result (light_culling.h). */
+CLS_FORCE_INLINE ClsVecL clsl_shade(ClsVecL P, ClsVecL N_in, ClsVecL G_in, float3 eye, const ClsMaterialL* m,
+                                    global const ClsLight* lights, const ClsShadeParams* params,
+                                    global const uint* tile_mask, const struct ClsLaneShadows* shadows,
+                                    CLS_TEXELS texels)
+{
+    ClsVecL colour = clsl_splat((float3)(0.0f));
+#if CLS_HAS_EMISSION
+    colour = clsl_add(colour, m->e);
+#endif
+#if CLS_HAS_AMBIENT
+    colour = clsl_clamp_finite(clsl_add(colour, clsl(m->ka.x * params->ambient_r, m->ka.y * params->ambient_g,
+                                                     m->ka.z * params->ambient_b)));
+#endif
+    ClsVecL N, V;
+    cls_floatl length;
+    const cls_intl has_n = clsl_normalize(N_in, &N, &length);
+    cls_intl has_normal = has_n; /* else: ambient and emission only */
+    if (!all(has_n)) {
+        /* The geometric normal stands in where the shading normal is unusable; normalised only
+         * then, since the lanes' shading normals nearly always are. */
+        ClsVecL G;
+        const cls_intl has_g = clsl_normalize(G_in, &G, &length);
+        N = clsl_select(G, N, has_n);
+        has_normal |= has_g;
+    }
+#if CLS_ORTHOGRAPHIC
+    V = clsl_splat((float3)(params->to_viewer_x, params->to_viewer_y, params->to_viewer_z));
+    const cls_intl has_view = (cls_intl)(-1);
+#else
+    const cls_intl has_view = clsl_normalize(clsl_sub(clsl_splat(eye), P), &V, &length);
+#endif
+    const uint count = params->directional_count + params->point_count + params->spot_count;
+#if CLS_CULL_LIGHTS
+    float x[CLS_LANES], y[CLS_LANES], z[CLS_LANES];
+    cls_vstorel(P.x, 0, x);
+    cls_vstorel(P.y, 0, y);
+    cls_vstorel(P.z, 0, z);
+    ClsBox box = cls_empty_box();
+    for (int k = 0; k < CLS_LANES; ++k) box = cls_box_add(box, (float3)(x[k], y[k], z[k]));
+    for (uint w = 0; 32u * w < count; ++w) {
+        /* the lights of this word in the tile's mask, lowest index first */
+        for (uint bits = tile_mask[w]; bits != 0u; bits &= bits - 1u) {
+            const uint i = 32u * w + (31u - clz(bits & (0u - bits)));
+            if (cls_light_may_reach_box(&lights[i], box))
+                clsl_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
+        }
+    }
+#else
+    for (uint i = 0; i < count; ++i)
+        clsl_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
+#endif
+    return colour;
+}
+
+#endif /* CLSHADE_LIGHTING_LANES_H */
