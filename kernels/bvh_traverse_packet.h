@@ -16,8 +16,9 @@
  * packet's visiting order may break the other way (docs/BVH.md); the same any-hit answers.
  *
  * Rays that do not share an origin and direction signs, or have a zero direction component
- * (an infinite inverse, which makes the products above NaN), are traced one by one with
- * cls_traverse_wide, as is a packet of a single ray.
+ * (an infinite inverse, which makes the products above NaN), are traced two at a time with
+ * cls_traverse_wide_pair (each ray's own single-ray traversal, the two interleaved step by
+ * step), a last odd one and a packet of a single ray with cls_traverse_wide.
  *
  * Only trace_rays.cl uses packets, without an alpha mask; with one, each ray's candidates would
  * pass through cls_intersect_block's alpha test as they do alone, but no test covers that. */
@@ -178,7 +179,7 @@ inline uint cls_traverse_packet(global const ClsWideNode* nodes, global const Cl
 }
 
 /* Up to CLS_PACKET_RAYS rays with cls_trace_wide's contract each (ray k: origin[k], dir[k],
- * tmax[k], for k < count): as one packet where cls_packet_coherent allows, else one by one.
+ * tmax[k], for k < count): as one packet where cls_packet_coherent allows, else in pairs.
  * Returns the rays hit as bits; t[k], triangle_index[k], b1[k], b2[k] are set for each. */
 inline uint cls_trace_wide8(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks,
                             const ClsAlphaMask* mask, CLS_TEXELS texels, const float3* origin, const float3* dir,
@@ -193,12 +194,26 @@ inline uint cls_trace_wide8(global const ClsWideNode* nodes, global const ClsTri
         for (int k = 0; k < CLS_PACKET_RAYS; ++k) t[k] = (live >> k) & 1u ? tmax[k] : 0.0f;
         return cls_traverse_packet(nodes, blocks, mask, texels, ray, live, any_hit, t, triangle_index, b1, b2);
     }
+    /* Incoherent: two rays at a time, their steps interleaved, the last one alone. */
     uint hits = 0u;
-    for (uint bits = live; bits != 0u; bits &= bits - 1u) {
+    uint bits = live;
+    while (bits != 0u) {
         const int k = cls_lowest_bit(bits);
-        if (cls_traverse_wide(nodes, blocks, mask, texels, &ray[k], tmax[k], any_hit, &t[k], &triangle_index[k],
-                              &b1[k], &b2[k]))
-            hits |= 1u << k;
+        bits &= bits - 1u;
+        if (bits == 0u) {
+            if (cls_traverse_wide(nodes, blocks, mask, texels, &ray[k], tmax[k], any_hit, &t[k], &triangle_index[k],
+                                  &b1[k], &b2[k]))
+                hits |= 1u << k;
+            break;
+        }
+        const int j = cls_lowest_bit(bits);
+        bits &= bits - 1u;
+        float pt[2], pb1[2], pb2[2];
+        uint pslot[2];
+        const uint pair = cls_traverse_wide_pair(nodes, blocks, mask, texels, &ray[k], &ray[j], tmax[k], tmax[j],
+                                                 any_hit, pt, pslot, pb1, pb2);
+        if (pair & 1u) t[k] = pt[0], triangle_index[k] = pslot[0], b1[k] = pb1[0], b2[k] = pb2[0], hits |= 1u << k;
+        if (pair & 2u) t[j] = pt[1], triangle_index[j] = pslot[1], b1[j] = pb1[1], b2[j] = pb2[1], hits |= 1u << j;
     }
     return hits;
 }

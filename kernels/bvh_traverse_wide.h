@@ -9,6 +9,8 @@
 #ifndef CLSHADE_BVH_TRAVERSE_WIDE_H
 #define CLSHADE_BVH_TRAVERSE_WIDE_H
 
+#include "force_inline.h"
+
 /* Each visited node replaces itself by at most 8 children, so the stack never holds more than
  * 7 per level below the root plus one: 7 x kBvhMaxDepth + 1 (host/bvh/bvh.hpp; a wide tree is
  * never deeper than the binary one it is collapsed from). */
@@ -145,75 +147,136 @@ typedef struct ClsWideEntry {
     float t; /* where the ray enters its box */
 } ClsWideEntry;
 
+/* One ray's query under way: its stack of deferred children and the nearest hit so far. */
+typedef struct ClsWideQuery {
+    ClsRay r;
+    float t_best;
+    int any, hit;
+    uint triangle_index;
+    float b1, b2;
+    uint sp;
+    ClsWideEntry stack[CLS_WIDE_STACK_SIZE];
+} ClsWideQuery;
+
+inline void cls_wide_begin(ClsWideQuery* q, const ClsRay* ray, float tmax, int any)
+{
+    q->r = *ray;
+    q->t_best = tmax;
+    q->any = any;
+    q->hit = 0;
+    q->sp = 0;
+    q->stack[q->sp++] = (ClsWideEntry){0u, 0u, 0.0f};
+}
+
+/* Takes the query's next deferred child: a leaf's blocks tested in order, each in lanes, or a
+ * node's eight boxes tested at once and the children entered pushed. Returns 0 once the query
+ * is over (nothing deferred, or an any-hit query's first hit found). */
+CLS_FORCE_INLINE int cls_wide_step(ClsWideQuery* q, global const ClsWideNode* nodes,
+                                   global const ClsTriangleBlock* blocks, const ClsAlphaMask* mask,
+                                   CLS_TEXELS texels)
+{
+    if (q->sp == 0) return 0;
+    const ClsWideEntry e = q->stack[--q->sp];
+    /* The entry distance carries the slab test's rounding: compare it as the test does. */
+    if (!(e.t <= q->t_best * CLS_SLAB_ROUNDING)) return 1;
+    const ClsRay* r = &q->r;
+    if (e.count > 0) {
+        /* A leaf: its blocks in order, each tested in lanes. */
+        const uint first_block = e.first / CLS_LEAF_LANES;
+        for (uint b = first_block, left = e.count; left > 0; ++b) {
+            const uint lanes = min(left, (uint)CLS_LEAF_LANES);
+            left -= lanes;
+            const int lane = cls_intersect_block(r, &blocks[b], lanes, mask, texels, q->any, &q->t_best, &q->b1,
+                                                 &q->b2);
+            if (lane >= 0) {
+                q->hit = 1;
+                q->triangle_index = b * CLS_LEAF_LANES + (uint)lane;
+                if (q->any) return 0;
+            }
+        }
+        return 1;
+    }
+    global const ClsWideNode* n = &nodes[e.first];
+    const float8 lx = vload8(0, n->lo_x), hx = vload8(0, n->hi_x);
+    const float8 ly = vload8(0, n->lo_y), hy = vload8(0, n->hi_y);
+    const float8 lz = vload8(0, n->lo_z), hz = vload8(0, n->hi_z);
+    const float8 ox = (float8)(r->o.x), oy = (float8)(r->o.y), oz = (float8)(r->o.z);
+    const float8 ix = (float8)(r->inv.x), iy = (float8)(r->inv.y), iz = (float8)(r->inv.z);
+    /* Near and far planes by the ray's direction signs, as cls_enter_box chooses them; an
+     * empty slot (lo +inf, hi -inf) enters at +inf and leaves at -inf: never hit. */
+    const float8 tnx = ((r->neg.x ? hx : lx) - ox) * ix, tfx = ((r->neg.x ? lx : hx) - ox) * ix;
+    const float8 tny = ((r->neg.y ? hy : ly) - oy) * iy, tfy = ((r->neg.y ? ly : hy) - oy) * iy;
+    const float8 tnz = ((r->neg.z ? hz : lz) - oz) * iz, tfz = ((r->neg.z ? lz : hz) - oz) * iz;
+    const float8 t0 = fmax(fmax(tnx, tny), fmax(tnz, (float8)(0.0f)));
+    const float8 t1 = fmin(fmin(tfx, tfy), fmin(tfz, (float8)(q->t_best))) * CLS_SLAB_ROUNDING;
+    const int8 inside = islessequal(t0, t1); /* -1 in the lanes whose box the ray enters */
+    float enter[8];
+    vstore8(t0, 0, enter);
+    /* The lanes hit as bits, visited lowest first: a loop over the children hit alone, where
+     * a test per lane cost a mispredicted branch for most of them (docs/BVH.md). */
+    const uint base = q->sp;
+    for (uint bits = cls_lane_bits8(inside); bits != 0u; bits &= bits - 1u) {
+        const int k = cls_lowest_bit(bits);
+        if (q->sp >= CLS_WIDE_STACK_SIZE) break; /* (full only for a broken tree) */
+        const ClsWideEntry c = (ClsWideEntry){n->first[k], n->count[k], enter[k]};
+        cls_prefetch_child(nodes, blocks, c.first, c.count);
+        uint j = q->sp++;
+        /* Closest hit: insertion keeps this node's children sorted, farthest deepest. Any
+         * hit: every hit ends the query, so order only matters for speed; none is kept. */
+        while (!q->any && j > base && q->stack[j - 1].t < c.t) {
+            q->stack[j] = q->stack[j - 1];
+            --j;
+        }
+        q->stack[j] = c;
+    }
+    return 1;
+}
+
+/* The query's answer, in cls_trace_wide's terms. */
+inline int cls_wide_result(const ClsWideQuery* q, float* t, uint* triangle_index, float* b1, float* b2)
+{
+    if (!q->hit) return 0;
+    *t = q->t_best;
+    *triangle_index = q->triangle_index;
+    *b1 = q->b1;
+    *b2 = q->b2;
+    return 1;
+}
+
 /* cls_trace_wide for a ray cls_make_ray accepted. */
 inline int cls_traverse_wide(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks,
                              const ClsAlphaMask* mask, CLS_TEXELS texels, const ClsRay* ray, float tmax, int any,
                              float* t, uint* triangle_index, float* b1, float* b2)
 {
-    const ClsRay r = *ray;
-    float t_best = tmax;
-    int hit = 0;
-    ClsWideEntry stack[CLS_WIDE_STACK_SIZE];
-    uint sp = 0;
-    stack[sp++] = (ClsWideEntry){0u, 0u, 0.0f};
-    const float8 ox = (float8)(r.o.x), oy = (float8)(r.o.y), oz = (float8)(r.o.z);
-    const float8 ix = (float8)(r.inv.x), iy = (float8)(r.inv.y), iz = (float8)(r.inv.z);
-    while (sp > 0) {
-        const ClsWideEntry e = stack[--sp];
-        /* The entry distance carries the slab test's rounding: compare it as the test does. */
-        if (!(e.t <= t_best * CLS_SLAB_ROUNDING)) continue;
-        if (e.count > 0) {
-            /* A leaf: its blocks in order, each tested in lanes. */
-            const uint first_block = e.first / CLS_LEAF_LANES;
-            for (uint b = first_block, left = e.count; left > 0; ++b) {
-                const uint lanes = min(left, (uint)CLS_LEAF_LANES);
-                left -= lanes;
-                const int lane = cls_intersect_block(&r, &blocks[b], lanes, mask, texels, any, &t_best, b1, b2);
-                if (lane >= 0) {
-                    hit = 1;
-                    *triangle_index = b * CLS_LEAF_LANES + (uint)lane;
-                    if (any) {
-                        *t = t_best;
-                        return 1;
-                    }
-                }
-            }
-            continue;
-        }
-        global const ClsWideNode* n = &nodes[e.first];
-        const float8 lx = vload8(0, n->lo_x), hx = vload8(0, n->hi_x);
-        const float8 ly = vload8(0, n->lo_y), hy = vload8(0, n->hi_y);
-        const float8 lz = vload8(0, n->lo_z), hz = vload8(0, n->hi_z);
-        /* Near and far planes by the ray's direction signs, as cls_enter_box chooses them; an
-         * empty slot (lo +inf, hi -inf) enters at +inf and leaves at -inf: never hit. */
-        const float8 tnx = ((r.neg.x ? hx : lx) - ox) * ix, tfx = ((r.neg.x ? lx : hx) - ox) * ix;
-        const float8 tny = ((r.neg.y ? hy : ly) - oy) * iy, tfy = ((r.neg.y ? ly : hy) - oy) * iy;
-        const float8 tnz = ((r.neg.z ? hz : lz) - oz) * iz, tfz = ((r.neg.z ? lz : hz) - oz) * iz;
-        const float8 t0 = fmax(fmax(tnx, tny), fmax(tnz, (float8)(0.0f)));
-        const float8 t1 = fmin(fmin(tfx, tfy), fmin(tfz, (float8)(t_best))) * CLS_SLAB_ROUNDING;
-        const int8 inside = islessequal(t0, t1); /* -1 in the lanes whose box the ray enters */
-        float enter[8];
-        vstore8(t0, 0, enter);
-        /* The lanes hit as bits, visited lowest first: a loop over the children hit alone, where
-         * a test per lane cost a mispredicted branch for most of them (docs/BVH.md). */
-        const uint base = sp;
-        for (uint bits = cls_lane_bits8(inside); bits != 0u; bits &= bits - 1u) {
-            const int k = cls_lowest_bit(bits);
-            if (sp >= CLS_WIDE_STACK_SIZE) break; /* (full only for a broken tree) */
-            const ClsWideEntry c = (ClsWideEntry){n->first[k], n->count[k], enter[k]};
-            cls_prefetch_child(nodes, blocks, c.first, c.count);
-            uint j = sp++;
-            /* Closest hit: insertion keeps this node's children sorted, farthest deepest. Any
-             * hit: every hit ends the query, so order only matters for speed; none is kept. */
-            while (!any && j > base && stack[j - 1].t < c.t) {
-                stack[j] = stack[j - 1];
-                --j;
-            }
-            stack[j] = c;
-        }
+    ClsWideQuery q;
+    cls_wide_begin(&q, ray, tmax, any);
+    while (cls_wide_step(&q, nodes, blocks, mask, texels)) {
     }
-    if (hit) *t = t_best;
-    return hit;
+    return cls_wide_result(&q, t, triangle_index, b1, b2);
+}
+
+/* Two rays' cls_traverse_wide, their steps interleaved: each ray's queries are the same
+ * operations in the same order as alone, so each gets the same answer to the bit, while the
+ * out-of-order core overlaps one ray's node loads and dependent arithmetic with the other's
+ * (docs/BVH.md, "Two rays at a time"). Returns the rays hit as bits (ray a bit 0, b bit 1). */
+inline uint cls_traverse_wide_pair(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks,
+                                   const ClsAlphaMask* mask, CLS_TEXELS texels, const ClsRay* ray_a,
+                                   const ClsRay* ray_b, float tmax_a, float tmax_b, int any, float* t,
+                                   uint* triangle_index, float* b1, float* b2)
+{
+    ClsWideQuery a, b;
+    cls_wide_begin(&a, ray_a, tmax_a, any);
+    cls_wide_begin(&b, ray_b, tmax_b, any);
+    int more_a = 1, more_b = 1;
+    while (more_a & more_b) {
+        more_a = cls_wide_step(&a, nodes, blocks, mask, texels);
+        more_b = cls_wide_step(&b, nodes, blocks, mask, texels);
+    }
+    while (more_a) more_a = cls_wide_step(&a, nodes, blocks, mask, texels);
+    while (more_b) more_b = cls_wide_step(&b, nodes, blocks, mask, texels);
+    uint hits = (uint)cls_wide_result(&a, &t[0], &triangle_index[0], &b1[0], &b2[0]);
+    hits |= (uint)cls_wide_result(&b, &t[1], &triangle_index[1], &b1[1], &b2[1]) << 1;
+    return hits;
 }
 
 /* The same query as cls_trace; *triangle_index is a slot of `blocks` (cls_hit_triangle). */

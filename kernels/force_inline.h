@@ -1,5 +1,5 @@
 /* CLS_FORCE_INLINE: a function the kernel compiler must inline. PoCL's clang leaves the
- * float8 shading helpers (lighting8.h) out of line, so every call passes its ClsVec8
+ * vector shading helpers (lighting_lanes.h) out of line, so every call passes its ClsVecL
  * arguments through the stack; inlined (with two smaller changes), the 16-light Blinn-Phong
  * pass took 0.84x the time (docs/PERFORMANCE.md, "Inlined lane helpers"). Inlining changes no
  * result: each expression keeps its own operations and contraction. Other compilers get plain
