@@ -53,15 +53,27 @@ typedef struct ClsOccluders {
 #define CLS_DECLARE_OCCLUDERS(textures) const ClsOccluders occluders = {nodes, tris, 0}
 #endif
 
-/* Whether `light` (unit direction L from P) reaches P: always without CLS_SHADOWS; else a
- * shadow ray from P, offset to the light's side of the surface (normal G), up to the light. */
+#if CLS_SHADOWS
+/* The shadow ray from P towards `light` (unit direction L): offset to the light's side of the
+ * surface (normal G), up to the light (or without end for a directional one). */
+inline float3 cls_shadow_origin(global const ClsLight* light, float3 P, float3 G, float3 L, float* distance)
+{
+    const float3 origin = cls_offset_ray_origin(P, dot(L, G) >= 0.0f ? G : -G);
+    *distance = INFINITY;
+    if (light->type != CLS_LIGHT_DIRECTIONAL)
+        *distance = length((float3)(light->px, light->py, light->pz) - origin);
+    return origin;
+}
+#endif
+
+/* Whether `light` (unit direction L from P) reaches P: always without CLS_SHADOWS; else no
+ * occluder on the shadow ray (cls_shadow_origin). */
 inline int cls_unoccluded(const ClsOccluders* occluders, CLS_TEXELS texels, global const ClsLight* light, float3 P,
                           float3 G, float3 L)
 {
 #if CLS_SHADOWS
-    const float3 origin = cls_offset_ray_origin(P, dot(L, G) >= 0.0f ? G : -G);
-    float distance = INFINITY;
-    if (light->type != CLS_LIGHT_DIRECTIONAL) distance = length((float3)(light->px, light->py, light->pz) - origin);
+    float distance;
+    const float3 origin = cls_shadow_origin(light, P, G, L, &distance);
     return !cls_trace_any(occluders->nodes, occluders->tris, occluders->mask, texels, origin, L, distance);
 #else
     (void)texels;
@@ -79,6 +91,31 @@ typedef struct ClsLaneShadows {
     float3 P[CLS_LANES], G[CLS_LANES];
 } ClsLaneShadows;
 
+/* cls_trace_any for two rays a and b; returns the rays hit as bits (a bit 0, b bit 1). On the
+ * 8-wide BVH the two traversals are interleaved step by step (cls_traverse_wide_pair: each
+ * ray's own traversal, so each answer is the one it gets alone); on the binary one, one after
+ * the other. */
+inline uint cls_trace_any_pair(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
+                               const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin_a, float3 dir_a,
+                               float tmax_a, float3 origin_b, float3 dir_b, float tmax_b)
+{
+#if CLS_BVH_WIDE
+    ClsRay a, b;
+    const int ok_a = cls_make_ray(origin_a, dir_a, tmax_a, &a), ok_b = cls_make_ray(origin_b, dir_b, tmax_b, &b);
+    float t[2], b1[2], b2[2];
+    uint i[2];
+    if (ok_a && ok_b)
+        return cls_traverse_wide_pair(nodes, tris, mask, texels, &a, &b, tmax_a, tmax_b, 1, t, i, b1, b2);
+    uint hits = 0u;
+    if (ok_a) hits |= (uint)cls_traverse_wide(nodes, tris, mask, texels, &a, tmax_a, 1, t, i, b1, b2);
+    if (ok_b) hits |= (uint)cls_traverse_wide(nodes, tris, mask, texels, &b, tmax_b, 1, t, i, b1, b2) << 1;
+    return hits;
+#else
+    return (uint)cls_trace_any(nodes, tris, mask, texels, origin_a, dir_a, tmax_a) |
+           (uint)cls_trace_any(nodes, tris, mask, texels, origin_b, dir_b, tmax_b) << 1;
+#endif
+}
+
 /* The lanes among `lanes` that `light` reaches unoccluded: per lane, the scalar kernel's light
  * direction and shadow ray (and its test of whether the light reaches at all). */
 cls_intl clsl_unoccluded(const ClsLaneShadows* shadows, CLS_TEXELS texels, global const ClsLight* light,
@@ -86,12 +123,31 @@ cls_intl clsl_unoccluded(const ClsLaneShadows* shadows, CLS_TEXELS texels, globa
 {
     int lane[CLS_LANES], visible[CLS_LANES];
     cls_vstorel(lanes, 0, lane);
+    /* Each lane the light reaches gets the scalar kernel's shadow ray; the rays are then traced
+     * two at a time (cls_trace_any_pair: interleaved, each its own answer). */
+    float3 origin[CLS_LANES], dir[CLS_LANES];
+    float distance[CLS_LANES];
+    int traced[CLS_LANES];
+    int count = 0;
     for (int k = 0; k < CLS_LANES; ++k) {
         float3 L, E;
-        visible[k] = lane[k] && cls_light_at(light, shadows->P[k], &L, &E) &&
-                             cls_unoccluded(shadows->occluders, texels, light, shadows->P[k], shadows->G[k], L)
-                         ? -1
-                         : 0;
+        visible[k] = 0;
+        if (!lane[k] || !cls_light_at(light, shadows->P[k], &L, &E)) continue;
+        origin[count] = cls_shadow_origin(light, shadows->P[k], shadows->G[k], L, &distance[count]);
+        dir[count] = L;
+        traced[count++] = k;
+    }
+    const ClsOccluders* o = shadows->occluders;
+    int i = 0;
+    for (; i + 1 < count; i += 2) {
+        const uint hits = cls_trace_any_pair(o->nodes, o->tris, o->mask, texels, origin[i], dir[i], distance[i],
+                                             origin[i + 1], dir[i + 1], distance[i + 1]);
+        visible[traced[i]] = (hits & 1u) ? 0 : -1;
+        visible[traced[i + 1]] = (hits & 2u) ? 0 : -1;
+    }
+    if (i < count) {
+        const int occluded = cls_trace_any(o->nodes, o->tris, o->mask, texels, origin[i], dir[i], distance[i]);
+        visible[traced[i]] = occluded ? 0 : -1;
     }
     return cls_vloadl(0, visible);
 }
