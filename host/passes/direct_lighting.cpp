@@ -133,7 +133,7 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
     cl::Program program = build_direct_lighting(compute, scene, settings);
     with_cl_errors([&] {
         if (settings.shading == Shading::Fragment) {
-            // Groups of pixels in vector lanes (their shadow rays one lane at a time), the rest
+            // Groups of pixels in vector lanes (their shadow rays two lanes at a time), the rest
             // one by one.
             const size_t lanes = fragment_lanes(compute, settings);
             const size_t vector_groups = g.count / lanes;
