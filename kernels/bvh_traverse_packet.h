@@ -211,7 +211,7 @@ inline uint cls_trace_wide8(global const ClsWideNode* nodes, global const ClsTri
         float pt[2], pb1[2], pb2[2];
         uint pslot[2];
         const uint pair = cls_traverse_wide_pair(nodes, blocks, mask, texels, &ray[k], &ray[j], tmax[k], tmax[j],
-                                                 any_hit, pt, pslot, pb1, pb2);
+                                                 any_hit, any_hit, pt, pslot, pb1, pb2);
         if (pair & 1u) t[k] = pt[0], triangle_index[k] = pslot[0], b1[k] = pb1[0], b2[k] = pb2[0], hits |= 1u << k;
         if (pair & 2u) t[j] = pt[1], triangle_index[j] = pslot[1], b1[j] = pb1[1], b2[j] = pb2[1], hits |= 1u << j;
     }

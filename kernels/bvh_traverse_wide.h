@@ -255,18 +255,19 @@ inline int cls_traverse_wide(global const ClsWideNode* nodes, global const ClsTr
     return cls_wide_result(&q, t, triangle_index, b1, b2);
 }
 
-/* Two rays' cls_traverse_wide, their steps interleaved: each ray's queries are the same
- * operations in the same order as alone, so each gets the same answer to the bit, while the
- * out-of-order core overlaps one ray's node loads and dependent arithmetic with the other's
- * (docs/BVH.md, "Two rays at a time"). Returns the rays hit as bits (ray a bit 0, b bit 1). */
+/* Two rays' cls_traverse_wide (each a closest- or any-hit query, any_a and any_b), their steps
+ * interleaved: each ray's query is the same operations in the same order as alone, so each gets
+ * the same answer to the bit, while the out-of-order core overlaps one ray's node loads and
+ * dependent arithmetic with the other's (docs/BVH.md, "Two rays at a time"). Returns the rays
+ * hit as bits (ray a bit 0, b bit 1); t[0], triangle_index[0], ... are ray a's. */
 inline uint cls_traverse_wide_pair(global const ClsWideNode* nodes, global const ClsTriangleBlock* blocks,
                                    const ClsAlphaMask* mask, CLS_TEXELS texels, const ClsRay* ray_a,
-                                   const ClsRay* ray_b, float tmax_a, float tmax_b, int any, float* t,
+                                   const ClsRay* ray_b, float tmax_a, float tmax_b, int any_a, int any_b, float* t,
                                    uint* triangle_index, float* b1, float* b2)
 {
     ClsWideQuery a, b;
-    cls_wide_begin(&a, ray_a, tmax_a, any);
-    cls_wide_begin(&b, ray_b, tmax_b, any);
+    cls_wide_begin(&a, ray_a, tmax_a, any_a);
+    cls_wide_begin(&b, ray_b, tmax_b, any_b);
     int more_a = 1, more_b = 1;
     while (more_a & more_b) {
         more_a = cls_wide_step(&a, nodes, blocks, mask, texels);

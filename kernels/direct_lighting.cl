@@ -105,7 +105,7 @@ inline uint cls_trace_any_pair(global const CLS_BVH_NODE* nodes, global const CL
     float t[2], b1[2], b2[2];
     uint i[2];
     if (ok_a && ok_b)
-        return cls_traverse_wide_pair(nodes, tris, mask, texels, &a, &b, tmax_a, tmax_b, 1, t, i, b1, b2);
+        return cls_traverse_wide_pair(nodes, tris, mask, texels, &a, &b, tmax_a, tmax_b, 1, 1, t, i, b1, b2);
     uint hits = 0u;
     if (ok_a) hits |= (uint)cls_traverse_wide(nodes, tris, mask, texels, &a, tmax_a, 1, t, i, b1, b2);
     if (ok_b) hits |= (uint)cls_traverse_wide(nodes, tris, mask, texels, &b, tmax_b, 1, t, i, b1, b2) << 1;

@@ -9,6 +9,33 @@
  * kernels/path_wavefront.cl splits the same bounce loop into kernels over queues. */
 #include "path_common.h"
 
+/* A shadow ray (any hit, up to tmax_s) and a path's next ray (closest hit), traced together: on
+ * the 8-wide BVH with their traversals' steps interleaved (cls_traverse_wide_pair: each ray's own
+ * traversal, so each answer is the one it gets alone), on the binary one after each other.
+ * *occluded says whether the shadow ray met a surface; returns whether the next ray did, with
+ * cls_trace_closest's t, triangle index and barycentrics. */
+inline int cls_trace_shadow_and_next(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
+                                     const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin, float3 dir_s,
+                                     float tmax_s, float3 dir, int* occluded, float* t, uint* hit, float* b1,
+                                     float* b2)
+{
+#if CLS_BVH_WIDE
+    ClsRay s, r;
+    if (cls_make_ray(origin, dir_s, tmax_s, &s) && cls_make_ray(origin, dir, INFINITY, &r)) {
+        float pt[2], pb1[2], pb2[2];
+        uint ph[2];
+        const uint hits =
+            cls_traverse_wide_pair(nodes, tris, mask, texels, &s, &r, tmax_s, INFINITY, 1, 0, pt, ph, pb1, pb2);
+        *occluded = (hits & 1u) != 0u;
+        if (!(hits & 2u)) return 0;
+        *t = pt[1], *hit = ph[1], *b1 = pb1[1], *b2 = pb2[1];
+        return 1;
+    }
+#endif
+    *occluded = cls_trace_any(nodes, tris, mask, texels, origin, dir_s, tmax_s);
+    return cls_trace_closest(nodes, tris, mask, texels, origin, dir, INFINITY, t, hit, b1, b2);
+}
+
 inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, float3 V,
                        global const ClsMaterial* materials, global const ClsLight* lights,
                        global const ClsEmitter* emitters, global const uint* triangle_emitter,
@@ -33,21 +60,36 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
             if (cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &scale, &value) &&
                 !cls_trace_any(nodes, tris, mask, texels, origin, dir, tmax))
                 L = cls_saturate(L + scale * value);
+        /* The emitter sample's shadow ray is traced with the path's next ray (below), its light
+         * added before anything that ray brings, as if traced here. */
 #if CLS_HAS_EMISSION
-        if (p->emitter_count > 0 &&
-            cls_emitter_estimate(p, pix, s, bounce, emitters, materials, textures, texels, &x, V, m, p_spec, origin,
-                                 beta, &dir, &tmax, &scale, &value) &&
-            !cls_trace_any(nodes, tris, mask, texels, origin, dir, tmax))
-            L = cls_saturate(L + scale * value);
+        const int emitter_ray =
+            p->emitter_count > 0 && cls_emitter_estimate(p, pix, s, bounce, emitters, materials, textures, texels, &x,
+                                                         V, m, p_spec, origin, beta, &dir, &tmax, &scale, &value);
+#else
+        const int emitter_ray = 0;
 #endif
 
         /* Continue the path by sampling the BSDF. */
         float3 wi;
         float pdf_b;
-        if (!cls_continue_path(&x, V, m, p_spec, rb, &beta, &wi, &pdf_b)) break;
+        if (!cls_continue_path(&x, V, m, p_spec, rb, &beta, &wi, &pdf_b)) {
+            if (emitter_ray && !cls_trace_any(nodes, tris, mask, texels, origin, dir, tmax))
+                L = cls_saturate(L + scale * value);
+            break;
+        }
         float t, b1, b2;
         uint hit;
-        if (!cls_trace_closest(nodes, tris, mask, texels, origin, wi, INFINITY, &t, &hit, &b1, &b2)) {
+        int found;
+        if (emitter_ray) {
+            int occluded;
+            found = cls_trace_shadow_and_next(nodes, tris, mask, texels, origin, dir, tmax, wi, &occluded, &t, &hit,
+                                              &b1, &b2);
+            if (!occluded) L = cls_saturate(L + scale * value);
+        } else {
+            found = cls_trace_closest(nodes, tris, mask, texels, origin, wi, INFINITY, &t, &hit, &b1, &b2);
+        }
+        if (!found) {
             L = cls_saturate(L + beta * (float3)(p->env_r, p->env_g, p->env_b));
             break;
         }

@@ -205,6 +205,21 @@ void finish_copy_timing(LightingBenchResult& r) {
     r.copy.median_ms = median(r.copy.samples_ms);
 }
 
+// Samples the trials round robin, repeat by repeat, so that each sees the same drift in the
+// machine's load, and returns each one's last frame.
+std::vector<Image> sample_round_robin(const Frame& f, std::vector<Trial>& trials) {
+    for (unsigned k = 0; k < f.repeats; ++k)
+        for (auto& trial : trials) sample(f, trial);
+    std::vector<Image> images;
+    for (auto& trial : trials) images.push_back(conclude(f, trial));
+    return images;
+}
+
+bool same_bits(const Image& a, const Image& b) {
+    return a.rgba.size() == b.rgba.size() &&
+           std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
+}
+
 // What light culling saves under many ranged lamps: Blinn-Phong fragment shading culled and
 // not, round robin; both against the reference, and against each other bit for bit.
 void measure_culling(const Frame& f, std::ostream& progress, LightingBenchResult& r) {
@@ -216,15 +231,10 @@ void measure_culling(const Frame& f, std::ostream& progress, LightingBenchResult
         s.cull_lights = cull;
         trials.push_back(prepare(f, s, lamps));
     }
-    for (unsigned k = 0; k < f.repeats; ++k)
-        for (auto& trial : trials) sample(f, trial);
-    std::vector<Image> images;
-    for (auto& trial : trials) images.push_back(conclude(f, trial));
+    const std::vector<Image> images = sample_round_robin(f, trials);
     progress << "bench: culling: " << lamps << " lamps, reference ..." << std::endl;
     const Image reference = reference_direct_lighting(f.scene, f.scene.camera, f.gbuffer, trials[0].settings).image;
-    const size_t bytes = images[0].rgba.size() * sizeof(float);
-    const bool same = images[0].rgba.size() == images[1].rgba.size() &&
-                      std::memcmp(images[0].rgba.data(), images[1].rgba.data(), bytes) == 0;
+    const bool same = same_bits(images[0], images[1]);
     for (size_t i = 0; i < trials.size(); ++i) {
         trials[i].result.error = frame_error(images[i], reference, f.gbuffer.pixel);
         trials[i].result.same_as_unculled = same;
@@ -244,13 +254,8 @@ void measure_lanes(const Frame& f, std::ostream& progress, LightingBenchResult& 
         s.fragment_lanes = lanes;
         trials.push_back(prepare(f, s, lights));
     }
-    for (unsigned k = 0; k < f.repeats; ++k)
-        for (auto& trial : trials) sample(f, trial);
-    std::vector<Image> images;
-    for (auto& trial : trials) images.push_back(conclude(f, trial));
-    const bool same =
-        images[0].rgba.size() == images[1].rgba.size() &&
-        std::memcmp(images[0].rgba.data(), images[1].rgba.data(), images[0].rgba.size() * sizeof(float)) == 0;
+    const std::vector<Image> images = sample_round_robin(f, trials);
+    const bool same = same_bits(images[0], images[1]);
     for (auto& trial : trials) {
         trial.result.same_as_unculled = same;
         r.lanes.push_back(trial.result);
