@@ -725,7 +725,7 @@ TEST(Cli, NoOpenClDeviceIsAClearError) {
     }
 }
 
-TEST(Cli, BenchLightingCullingRowsGiveTheUnculledImageBitForBit) {
+TEST(Cli, BenchLightingCullingAndLanesRowsGiveTheSameImageBitForBit) {
     test::TempDir dir;
     const auto json_path = dir / "culling.json";
     auto r = run_clshade("bench lighting --culling-only --width 96 --height 54 --repeats 1 --json " + quoted(json_path));
@@ -736,6 +736,15 @@ TEST(Cli, BenchLightingCullingRowsGiveTheUnculledImageBitForBit) {
     for (const auto& row : j.at("culling")) {
         EXPECT_TRUE(row.at("same_as_unculled").get<bool>()) << row.dump();
         EXPECT_GT(row.at("kernel").at("median_ms").get<double>(), 0.0);
+    }
+    // The lanes table under the 256 lamps: the fragment kernel in 8 and in 16 lanes, the same image.
+    EXPECT_NE(r.output.find("lanes (blinn-phong"), std::string::npos) << r.output;
+    ASSERT_EQ(j.at("lanes").size(), 2u);
+    EXPECT_EQ(j.at("lanes")[0].at("lanes").get<unsigned>(), 8u);
+    EXPECT_EQ(j.at("lanes")[1].at("lanes").get<unsigned>(), 16u);
+    for (const auto& row : j.at("lanes")) {
+        EXPECT_TRUE(row.at("same_as_other_width").get<bool>()) << row.dump();
+        EXPECT_EQ(row.at("lights").get<unsigned>(), 256u);
     }
 }
 

@@ -68,14 +68,14 @@ void write_lighting_json(const std::filesystem::path& path, const LightingBenchR
     for (const auto& c : r.culling) {
         json k = case_json(c, r);
         k["culled"] = c.culled;
-        k["same_as_unculled"] = c.same_as_unculled.value_or(false);
+        k["same_as_unculled"] = c.same_as_partner.value_or(false);
         j["culling"].push_back(k);
     }
 
     j["lanes"] = json::array();
     for (const auto& c : r.lanes) {
         json k = case_json(c, r);
-        k["same_as_other_width"] = c.same_as_unculled.value_or(false);
+        k["same_as_other_width"] = c.same_as_partner.value_or(false);
         j["lanes"].push_back(k);
     }
 

@@ -88,8 +88,10 @@ void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
             if (c.culled) culled_ms = &c.kernel.median_ms;
             out << format("%-8u %-8s %10.2f %10.1f %8.2f %10.2f ", c.lights, c.culled ? "on" : "off",
                           c.kernel.median_ms, mpixels_per_s(r.covered, c.kernel.median_ms),
-                          c.kernel.median_ms / c.copy.median_ms, culled_ms ? c.kernel.median_ms / *culled_ms : NAN)
-                << error_text(c.error) << (c.same_as_unculled.value_or(false) ? " bit for bit" : " DIFFERENT") << '\n';
+                          c.kernel.median_ms / c.copy.median_ms,
+                          culled_ms ? c.kernel.median_ms / *culled_ms : NAN)
+                << error_text(c.error) << (c.same_as_partner.value_or(false) ? " bit for bit" : " DIFFERENT")
+                << '\n';
         }
         out << '\n';
     }
@@ -103,7 +105,7 @@ void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
             out << format("%-8u %-6u %10.2f %10.1f %8.2f %10.2f %s\n", c.lights, c.lanes, c.kernel.median_ms,
                           mpixels_per_s(r.covered, c.kernel.median_ms), c.kernel.median_ms / c.copy.median_ms,
                           eight_ms ? c.kernel.median_ms / *eight_ms : NAN,
-                          c.same_as_unculled.value_or(false) ? "bit for bit" : "DIFFERENT");
+                          c.same_as_partner.value_or(false) ? "bit for bit" : "DIFFERENT");
         }
         out << "(256 lights: the culling table's ranged lamps, culled)\n\n";
     }

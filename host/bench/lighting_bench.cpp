@@ -237,7 +237,7 @@ void measure_culling(const Frame& f, std::ostream& progress, LightingBenchResult
     const bool same = same_bits(images[0], images[1]);
     for (size_t i = 0; i < trials.size(); ++i) {
         trials[i].result.error = frame_error(images[i], reference, f.gbuffer.pixel);
-        trials[i].result.same_as_unculled = same;
+        trials[i].result.same_as_partner = same;
         r.culling.push_back(trials[i].result);
     }
 }
@@ -257,7 +257,7 @@ void measure_lanes(const Frame& f, std::ostream& progress, LightingBenchResult& 
     const std::vector<Image> images = sample_round_robin(f, trials);
     const bool same = same_bits(images[0], images[1]);
     for (auto& trial : trials) {
-        trial.result.same_as_unculled = same;
+        trial.result.same_as_partner = same;
         r.lanes.push_back(trial.result);
     }
 }

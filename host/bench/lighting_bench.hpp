@@ -41,7 +41,7 @@ struct LightingCase {
     std::optional<FrameError> error; // kernel against that reference
     // Culling and lanes rows: whether this row's image equals its partner row's (culled / not;
     // 8 / 16 lanes) to the bit.
-    std::optional<bool> same_as_unculled;
+    std::optional<bool> same_as_partner;
     unsigned lanes = 0;  // the fragment kernel's (fragment_lanes()); 0 for vertex shading
 };
 

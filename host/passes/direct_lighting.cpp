@@ -141,16 +141,16 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                 const LightMasks masks = culls_lights(scene, settings)
                                              ? enqueue_light_culling(compute, program, scene, g)
                                              : LightMasks{compute.allocate(sizeof(cl_uint)), 0};
-                cl::Kernel k8(program, "shade_fragment_lanes");
-                k8.setArg(0, shade_params(scene, g, g.count));
+                cl::Kernel lanes_kernel(program, "shade_fragment_lanes");
+                lanes_kernel.setArg(0, shade_params(scene, g, g.count));
                 const int next =
-                    set_buffer_args(k8, 1,
+                    set_buffer_args(lanes_kernel, 1,
                                     {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz,
                                      &g.material, &scene.materials, &scene.lights, &scene.bvh_nodes,
                                      &scene.bvh_triangles, &scene.triangle_material, &masks.masks});
-                k8.setArg(next, cl_uint(masks.words));
-                k8.setArg(set_texture_args(k8, next + 1, g, scene), image);
-                compute.launch_1d(k8, vector_groups);
+                lanes_kernel.setArg(next, cl_uint(masks.words));
+                lanes_kernel.setArg(set_texture_args(lanes_kernel, next + 1, g, scene), image);
+                compute.launch_1d(lanes_kernel, vector_groups);
             }
             cl::Kernel k(program, "shade_fragments");
             k.setArg(0, shade_params(scene, g, g.count));
