@@ -199,16 +199,14 @@ inline int cls_light_estimate(global const ClsLight* light, const ClsVertex* x, 
 }
 
 #if CLS_HAS_EMISSION
-/* One emitter sample at x (random numbers: CLS_BLOCK_LIGHT of this bounce), weighted against
+/* One emitter sample at x (random numbers rl: CLS_BLOCK_LIGHT of this bounce), weighted against
  * BSDF sampling by the power heuristic: its shadow ray (*tmax 1: the ray ends at the target)
  * and what it adds if unblocked, as cls_light_estimate (scale f L_e, value w / pdf). */
-inline int cls_emitter_estimate(const ClsTraceParams* p, uint pix, uint s, uint bounce,
-                                global const ClsEmitter* emitters, global const ClsMaterial* materials,
-                                const ClsTextures* textures, CLS_TEXELS texels, const ClsVertex* x, float3 V,
-                                const ClsMaterial* m, float p_spec, float3 origin, float3 beta, float3* dir, float* tmax, float3* scale,
-                                float3* value)
+inline int cls_emitter_estimate(const ClsTraceParams* p, float4 rl, global const ClsEmitter* emitters,
+                                global const ClsMaterial* materials, const ClsTextures* textures, CLS_TEXELS texels,
+                                const ClsVertex* x, float3 V, const ClsMaterial* m, float p_spec, float3 origin,
+                                float3 beta, float3* dir, float* tmax, float3* scale, float3* value)
 {
-    const float4 rl = cls_sample4(p->seed, pix, s, bounce, CLS_BLOCK_LIGHT);
     global const ClsEmitter* e = &emitters[cls_pick_emitter(emitters, p->emitter_count, rl.x)];
     const float3 e1 = (float3)(e->e1_x, e->e1_y, e->e1_z), e2 = (float3)(e->e2_x, e->e2_y, e->e2_z);
     const float2 b = cls_sample_triangle(rl.y, rl.z);
@@ -324,10 +322,11 @@ inline void cls_add_sample(float4* total, float4* total_c, float4* squares, floa
 /* Sample s of a pixel through the filter: a camera ray at the sampled sub-pixel position
  * (offsets drawn from the filter's inverse CDF, filter importance sampling), started on the
  * near plane as the rasterizer clips there. 0: no ray (a degenerate direction). */
-inline int cls_camera_ray(const ClsTraceParams* p, uint pixel, uint s, global const float* filter, float3* origin,
-                          float3* dir, float* tmax)
+inline int cls_camera_ray(const ClsTraceParams* p, const ClsSampleKey* key, global const float* filter,
+                          float3* origin, float3* dir, float* tmax)
 {
-    const float4 u = cls_sample4(p->seed, pixel, s, 0u, CLS_BLOCK_CAMERA);
+    const uint pixel = key->pixel;
+    const float4 u = cls_sample4(key, 0u, CLS_BLOCK_CAMERA);
     const float sx = (float)(pixel % p->width) + 0.5f + cls_filter_offset(filter, p->filter_knots, u.x);
     const float sy = (float)(pixel / p->width) + 0.5f + cls_filter_offset(filter, p->filter_knots, u.y);
     const float3 d = (float3)(p->corner_x, p->corner_y, p->corner_z) + sx * (float3)(p->step_x_x, p->step_x_y, p->step_x_z) +

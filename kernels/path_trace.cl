@@ -36,7 +36,7 @@ inline int cls_trace_shadow_and_next(global const CLS_BVH_NODE* nodes, global co
     return cls_trace_closest(nodes, tris, mask, texels, origin, dir, INFINITY, t, hit, b1, b2);
 }
 
-inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, float3 V,
+inline float3 cls_path(const ClsTraceParams* p, const ClsSampleKey* key, ClsVertex x, float3 V,
                        global const ClsMaterial* materials, global const ClsLight* lights,
                        global const ClsEmitter* emitters, global const uint* triangle_emitter,
                        global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
@@ -49,7 +49,8 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
     const ClsMaterial* m = &material;
     const uint light_count = p->directional_count + p->point_count + p->spot_count;
     for (uint bounce = 0; bounce < p->max_bounces; ++bounce) {
-        const float4 rb = cls_sample4(p->seed, pix, s, bounce, CLS_BLOCK_BSDF);
+        const float8 rbl = cls_sample_bounce(key, bounce); /* CLS_BLOCK_BSDF, CLS_BLOCK_LIGHT */
+        const float4 rb = rbl.lo;
         const float p_spec = cls_specular_weight(m);
         const float3 origin = cls_offset_ray_origin(x.P, x.Ng);
         float3 dir, scale, value;
@@ -64,7 +65,7 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
          * added before anything that ray brings, as if traced here. */
 #if CLS_HAS_EMISSION
         const int emitter_ray =
-            p->emitter_count > 0 && cls_emitter_estimate(p, pix, s, bounce, emitters, materials, textures, texels, &x,
+            p->emitter_count > 0 && cls_emitter_estimate(p, rbl.hi, emitters, materials, textures, texels, &x,
                                                          V, m, p_spec, origin, beta, &dir, &tmax, &scale, &value);
 #else
         const int emitter_ray = 0;
@@ -111,7 +112,7 @@ inline float3 cls_path(const ClsTraceParams* p, uint pix, uint s, ClsVertex x, f
 /* Sample s of a pixel through the filter: its camera ray and the first vertex it finds.
  * Returns 0 when it leaves the scene; else the vertex, the direction to the eye and the
  * emission seen there. */
-inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global const float* filter,
+inline int cls_camera_vertex(const ClsTraceParams* p, const ClsSampleKey* key, global const float* filter,
                              global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
                              global const float* normals, global const uint* triangles,
                              global const uint* triangle_material, global const ClsMaterial* materials,
@@ -122,7 +123,7 @@ inline int cls_camera_vertex(const ClsTraceParams* p, uint pixel, uint s, global
     float3 origin, dir;
     float tmax, t, b1, b2;
     uint hit;
-    if (!cls_camera_ray(p, pixel, s, filter, &origin, &dir, &tmax)) return 0;
+    if (!cls_camera_ray(p, key, filter, &origin, &dir, &tmax)) return 0;
     if (!cls_trace_closest(nodes, tris, mask, texels, origin, dir, tmax, &t, &hit, &b1, &b2)) return 0;
     cls_camera_hit(dir, hit, b1, b2, tris, normals, triangles, triangle_material, materials, emitters,
                    triangle_emitter, textures, texels, x, V, Le);
@@ -183,18 +184,18 @@ kernel void path_trace(const ClsTraceParams params,
     float4 total = (float4)(0.0f), total_c = (float4)(0.0f);
     float4 squares_total = (float4)(0.0f), squares_c = (float4)(0.0f);
     for (uint k = 0; k < params.sample_count; ++k) {
-        const uint s = params.sample_begin + k;
+        const ClsSampleKey key = cls_sample_key(params.seed, pixel[i], params.sample_begin + k);
 #if CLS_CAMERA_RAYS
         ClsVertex first;
         float3 V, L;
-        if (!cls_camera_vertex(&params, pixel[i], s, filter, nodes, tris, normals, triangles, triangle_material,
+        if (!cls_camera_vertex(&params, &key, filter, nodes, tris, normals, triangles, triangle_material,
                                materials, emitters, triangle_emitter, &textures, texels, mask, &first, &V, &L))
             continue;  /* nothing seen: no radiance, no coverage */
 #else
         /* a G-buffer first hit faces the camera: its emission is seen */
         float3 L = first_emission;
 #endif
-        L = cls_saturate(L + cls_path(&params, pixel[i], s, first, V, materials, lights, emitters,
+        L = cls_saturate(L + cls_path(&params, &key, first, V, materials, lights, emitters,
                                           triangle_emitter, nodes, tris, normals, triangles, triangle_material,
                                           &textures, texels, mask));
         cls_add_sample(&total, &total_c, &squares_total, &squares_c, L);

@@ -128,7 +128,8 @@ kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, 
 #if CLS_CAMERA_RAYS
         float3 origin, dir;
         float tmax;
-        queued = cls_camera_ray(&params, pixel[i], sample, filter, &origin, &dir, &tmax);
+        const ClsSampleKey key = cls_sample_key(params.seed, pixel[i], sample);
+        queued = cls_camera_ray(&params, &key, filter, &origin, &dir, &tmax);
         if (queued) {
             ray_origin[w] = (float4)(origin, tmax);
             ray_dir[w] = (float4)(dir, 0.0f);
@@ -215,7 +216,9 @@ inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample,
     /* At vertex x of bounce `bounce`: next-event estimation's shadow rays, then the next ray. */
     if (!has_material) material = cls_vertex_material(materials, textures, texels, &x);
     const ClsMaterial* m = &material;
-    const float4 rb = cls_sample4(p->seed, pix, sample, bounce, CLS_BLOCK_BSDF);
+    const ClsSampleKey key = cls_sample_key(p->seed, pix, sample);
+    const float8 rbl = cls_sample_bounce(&key, bounce); /* CLS_BLOCK_BSDF, CLS_BLOCK_LIGHT */
+    const float4 rb = rbl.lo;
     const float p_spec = cls_specular_weight(m);
     const float3 origin = cls_offset_ray_origin(x.P, x.Ng);
     const uint light_count = p->directional_count + p->point_count + p->spot_count;
@@ -231,7 +234,7 @@ inline uint cls_wf_shade(const ClsTraceParams* p, uint w, uint pix, uint sample,
         int estimate;
 #if CLS_HAS_EMISSION
         if (k == light_count)
-            estimate = cls_emitter_estimate(p, pix, sample, bounce, emitters, materials, textures, texels, &x, V, m,
+            estimate = cls_emitter_estimate(p, rbl.hi, emitters, materials, textures, texels, &x, V, m,
                                             p_spec, origin, beta, &dir, &tmax, &scale, &value);
         else
 #endif

@@ -42,12 +42,13 @@
 #define CLS_DECISION_LIGHT 5u    /* 2D */
 #define CLS_DECISIONS_PER_BOUNCE 8u
 
-/* The integer steps work on four lanes at once, each lane by the same operations as one word
- * alone, so every lane's word is the scalar chain's to the bit: a block's four numbers are
- * independent chains, and in lanes the sampler's share of a Cornell-box path's time fell from
- * 15 % to 11 % (docs/PERFORMANCE.md, "The sampler in lanes"). Words the four lanes share (the
- * pixel's key, the reversed sample index) are computed in all four. */
-inline uint4 cls_reverse_bits4(uint4 x)
+/* The integer steps work on eight lanes at once, each lane by the same operations as one word
+ * alone, so every lane's word is the scalar chain's to the bit: a bounce's numbers are
+ * independent chains, and in lanes they overlap (docs/PERFORMANCE.md, "The sampler in lanes").
+ * Eight lanes hold both blocks of a bounce, one AVX2 register; the words every number of a
+ * sample shares (the pixel's key, the reversed sample index) are computed once per sample
+ * (ClsSampleKey). */
+inline uint8 cls_reverse_bits8(uint8 x)
 {
     x = (x << 16) | (x >> 16);
     x = ((x & 0x00ff00ffu) << 8) | ((x & 0xff00ff00u) >> 8);
@@ -57,7 +58,7 @@ inline uint4 cls_reverse_bits4(uint4 x)
 }
 
 /* Chris Wellons' "lowbias32" integer hash: the keys of the scrambles. */
-inline uint4 cls_hash4(uint4 x)
+inline uint8 cls_hash8(uint8 x)
 {
     x ^= x >> 16;
     x *= 0x7feb352du;
@@ -70,7 +71,7 @@ inline uint4 cls_hash4(uint4 x)
  * Laine-Karras construction with Nathan Vegdahl's constants (the improved hash of Burley's
  * paper's follow-up). Applied to bit-reversed words it is an Owen (nested uniform)
  * scramble: digit k of a fraction is flipped by a function of the digits above it. */
-inline uint4 cls_laine_karras4(uint4 x, uint4 seed)
+inline uint8 cls_laine_karras8(uint8 x, uint8 seed)
 {
     x ^= x * 0x3d20adeau;
     x += seed;
@@ -88,7 +89,7 @@ inline uint4 cls_laine_karras4(uint4 x, uint4 seed)
  * reverse_bits of the loop's result, exactly (tests/sampler_test.cpp checks the kernel's
  * points against the host's loop). The first dimension is the van der Corput sequence,
  * reverse_bits(i). */
-inline uint4 cls_sobol_second_reversed4(uint4 i)
+inline uint8 cls_sobol_second_reversed8(uint8 i)
 {
     i ^= (i >> 1) & 0x55555555u;
     i ^= (i >> 2) & 0x33333333u;
@@ -98,14 +99,34 @@ inline uint4 cls_sobol_second_reversed4(uint4 i)
     return i;
 }
 
-inline float4 cls_u01_4(uint4 x) { return convert_float4(x >> 8) * 0x1.0p-24f; }
+inline float8 cls_u01_8(uint8 x) { return convert_float8(x >> 8) * 0x1.0p-24f; }
 
 /* Mixed into a decision's key for the value scramble of its first and second dimension. */
 #define CLS_SALT_FIRST 0x9e3779b9u
 #define CLS_SALT_SECOND 0x7f4a7c15u
 
-/* Four values of one pixel's sample in lanes: lane k is the first dimension (second[k] = 0)
- * or the second (-1) of decision decision[k] of `bounce`. Each decision's key is
+/* One sample of one pixel: its counter (the independent sampler's) and the two words all of
+ * its Sobol' numbers start from. */
+typedef struct ClsSampleKey {
+    uint seed, pixel, sample;
+    uint pixel_key;       /* hash(hash(seed) ^ pixel) */
+    uint reversed_sample; /* reverse_bits(sample) */
+} ClsSampleKey;
+
+inline ClsSampleKey cls_sample_key(uint seed, uint pixel, uint sample)
+{
+    ClsSampleKey k;
+    k.seed = seed;
+    k.pixel = pixel;
+    k.sample = sample;
+    /* in lanes like every other word, lane 0 taken: once per sample */
+    k.pixel_key = cls_hash8(cls_hash8((uint8)(seed)) ^ pixel).s0;
+    k.reversed_sample = cls_reverse_bits8((uint8)(sample)).s0;
+    return k;
+}
+
+/* Eight values of one sample in lanes: lane k is the first dimension (second[k] = 0) or the
+ * second (-1) of decision decision[k] of `bounce`. Each decision's key is
  *   key = hash(hash(hash(seed) ^ pixel) ^ (bounce * CLS_DECISIONS_PER_BOUNCE + decision)),
  * its shuffled index the Owen scramble of the sample index with that key,
  *   index = reverse(laine_karras(reverse(sample), key)),
@@ -113,38 +134,45 @@ inline float4 cls_u01_4(uint4 x) { return convert_float4(x >> 8) * 0x1.0p-24f; }
  *   reverse(laine_karras(point, hash(key ^ salt))), point = index or second_reversed(index),
  * (owen(reverse(index)) = reverse(laine_karras(index)): the first dimension's reversals cancel),
  * with salt CLS_SALT_FIRST or CLS_SALT_SECOND for the dimension. */
-inline float4 cls_sobol4(uint seed, uint pixel, uint sample, uint bounce, uint4 decision, int4 second)
+inline float8 cls_sobol8(const ClsSampleKey* k, uint bounce, uint8 decision, int8 second)
 {
-    const uint4 pixel_key = cls_hash4(cls_hash4((uint4)(seed)) ^ pixel);
-    const uint4 key = cls_hash4(pixel_key ^ ((uint4)(bounce * CLS_DECISIONS_PER_BOUNCE) + decision));
-    const uint4 index = cls_reverse_bits4(cls_laine_karras4(cls_reverse_bits4((uint4)(sample)), key));
-    const uint4 point = select(index, cls_sobol_second_reversed4(index), second);
-    const uint4 salt = select((uint4)(CLS_SALT_FIRST), (uint4)(CLS_SALT_SECOND), second);
-    return cls_u01_4(cls_reverse_bits4(cls_laine_karras4(point, cls_hash4(key ^ salt))));
+    const uint8 key = cls_hash8((uint8)(k->pixel_key) ^ ((uint8)(bounce * CLS_DECISIONS_PER_BOUNCE) + decision));
+    const uint8 index = cls_reverse_bits8(cls_laine_karras8((uint8)(k->reversed_sample), key));
+    const uint8 point = select(index, cls_sobol_second_reversed8(index), second);
+    const uint8 salt = select((uint8)(CLS_SALT_FIRST), (uint8)(CLS_SALT_SECOND), second);
+    return cls_u01_8(cls_reverse_bits8(cls_laine_karras8(point, cls_hash8(key ^ salt))));
 }
 
-/* The four numbers of one block (see above), from the sampler chosen at build time. */
-inline float4 cls_sample4(uint seed, uint pixel, uint sample, uint bounce, uint block)
+/* Both blocks of a bounce (see above) from the sampler chosen at build time: CLS_BLOCK_BSDF's
+ * four numbers in .lo, CLS_BLOCK_LIGHT's in .hi (its unused fourth 0 for the Sobol' sampler). */
+inline float8 cls_sample_bounce(const ClsSampleKey* k, uint bounce)
 {
 #if CLS_SAMPLER == CLS_SAMPLER_SOBOL
-    if (block == CLS_BLOCK_BSDF) {
-        /* lanes: lobe choice, direction u, Russian roulette, direction v */
-        const float4 v = cls_sobol4(seed, pixel, sample, bounce,
-                                    (uint4)(CLS_DECISION_LOBE, CLS_DECISION_BSDF, CLS_DECISION_ROULETTE, CLS_DECISION_BSDF),
-                                    (int4)(0, 0, 0, -1));
-        return v.xywz;
-    }
-    if (block == CLS_BLOCK_LIGHT) {
-        /* lanes: emitter choice, point u, point v, (unused: the emitter choice again) */
-        const float4 v = cls_sobol4(seed, pixel, sample, bounce,
-                                    (uint4)(CLS_DECISION_EMITTER, CLS_DECISION_LIGHT, CLS_DECISION_LIGHT, CLS_DECISION_EMITTER),
-                                    (int4)(0, 0, -1, 0));
-        return (float4)(v.xyz, 0.0f);
-    }
-    const float4 v = cls_sobol4(seed, pixel, sample, bounce, (uint4)(CLS_DECISION_CAMERA), (int4)(0, -1, 0, 0));
-    return (float4)(v.xy, 0.0f, 0.0f);
+    /* lanes: the two blocks in order (the light block's unused fourth: the emitter choice
+     * again, set to 0) */
+    float8 v = cls_sobol8(k, bounce,
+                          (uint8)(CLS_DECISION_LOBE, CLS_DECISION_BSDF, CLS_DECISION_BSDF, CLS_DECISION_ROULETTE,
+                                  CLS_DECISION_EMITTER, CLS_DECISION_LIGHT, CLS_DECISION_LIGHT, CLS_DECISION_EMITTER),
+                          (int8)(0, 0, -1, 0, 0, 0, -1, 0));
+    v.s7 = 0.0f;
+    return v;
 #else
-    return cls_random4(seed, pixel, sample, bounce, block);
+    return (float8)(cls_random4(k->seed, k->pixel, k->sample, bounce, CLS_BLOCK_BSDF),
+                    cls_random4(k->seed, k->pixel, k->sample, bounce, CLS_BLOCK_LIGHT));
+#endif
+}
+
+/* The four numbers of any one block (see above). */
+inline float4 cls_sample4(const ClsSampleKey* k, uint bounce, uint block)
+{
+    if (block == CLS_BLOCK_BSDF) return cls_sample_bounce(k, bounce).lo;
+    if (block == CLS_BLOCK_LIGHT) return cls_sample_bounce(k, bounce).hi;
+#if CLS_SAMPLER == CLS_SAMPLER_SOBOL
+    /* lanes: pixel position x, y (the other six the same two again) */
+    const float8 v = cls_sobol8(k, bounce, (uint8)(CLS_DECISION_CAMERA), (int8)(0, -1, 0, -1, 0, -1, 0, -1));
+    return (float4)(v.s01, 0.0f, 0.0f);
+#else
+    return cls_random4(k->seed, k->pixel, k->sample, bounce, block);
 #endif
 }
 

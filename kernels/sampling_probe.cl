@@ -90,5 +90,17 @@ kernel void probe_sample4(uint count, global const uint* keys, global float* out
     const uint i = get_global_id(0);
     if (i >= count) return;
     global const uint* k = keys + 5 * i;
-    vstore4(cls_sample4(k[0], k[1], k[2], k[3], k[4]), i, out);
+    const ClsSampleKey key = cls_sample_key(k[0], k[1], k[2]);
+    vstore4(cls_sample4(&key, k[3], k[4]), i, out);
+}
+
+/* cls_sample_bounce, the path kernels' two blocks of a bounce at once, for the same keys (the
+ * block word unused). */
+kernel void probe_sample_bounce(uint count, global const uint* keys, global float* out)
+{
+    const uint i = get_global_id(0);
+    if (i >= count) return;
+    global const uint* k = keys + 5 * i;
+    const ClsSampleKey key = cls_sample_key(k[0], k[1], k[2]);
+    vstore8(cls_sample_bounce(&key, k[3]), i, out);
 }

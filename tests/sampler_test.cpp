@@ -2,14 +2,16 @@
 // kernel and the host draw identical numbers on every device, for both samplers; the
 // Sobol' points are stratified as a (0,2)-sequence should be, in every aligned power-of-two
 // block of every pixel's shuffled stream; and decisions and pixels are decorrelated.
-#include <cmath>
-#include <random>
-#include <set>
+#include "stochastic/sampler.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+#include <set>
+#include <tuple>
+
 #include "cl/shared_layout.hpp"
-#include "stochastic/sampler.hpp"
 #include "support/devices.hpp"
 
 namespace clshade {
@@ -34,20 +36,37 @@ TEST_P(SamplerOnDevice, KernelAndHostDrawTheSameSamples) {
         SCOPED_TRACE(to_string(kind));
         BuildConfig config;
         config.defines.emplace_back("CLS_SAMPLER", kind == SamplerKind::Sobol ? 1 : 0);
-        std::vector<float> device(n * 4);
-        cl::Buffer bk = compute().upload(keys), bout = compute().allocate(device.size() * sizeof(float));
+        // probe_sample4 gives each key's block; probe_sample_bounce, what the path kernels draw,
+        // both blocks of the key's bounce at once.
+        std::vector<float> one_block(n * 4), both_blocks(n * 8);
+        cl::Buffer bk = compute().upload(keys);
+        cl::Buffer b4 = compute().allocate(one_block.size() * sizeof(float));
+        cl::Buffer b8 = compute().allocate(both_blocks.size() * sizeof(float));
         with_cl_errors([&] {
-            cl::Kernel k(compute().program("kernels/sampling_probe.cl", config), "probe_sample4");
-            k.setArg(0, cl_uint(n));
-            k.setArg(1, bk);
-            k.setArg(2, bout);
-            compute().launch_1d(k, n);
-            compute().queue().enqueueReadBuffer(bout, CL_TRUE, 0, device.size() * sizeof(float), device.data());
+            const cl::Program program = compute().program("kernels/sampling_probe.cl", config);
+            for (auto [name, out, values] : {std::tuple{"probe_sample4", &b4, &one_block},
+                                             std::tuple{"probe_sample_bounce", &b8, &both_blocks}}) {
+                cl::Kernel k(program, name);
+                k.setArg(0, cl_uint(n));
+                k.setArg(1, bk);
+                k.setArg(2, *out);
+                compute().launch_1d(k, n);
+                compute().queue().enqueueReadBuffer(*out, CL_TRUE, 0, values->size() * sizeof(float),
+                                                    values->data());
+            }
         });
         for (size_t i = 0; i < n; ++i) {
             const cl_uint* k = &keys[5 * i];
             auto host = sample4(kind, k[0], k[1], k[2], k[3], k[4]);
-            for (int c = 0; c < 4; ++c) ASSERT_EQ(double(device[4 * i + c]), host[c]) << "item " << i << " number " << c;
+            for (int c = 0; c < 4; ++c)
+                ASSERT_EQ(double(one_block[4 * i + c]), host[c]) << "item " << i << " number " << c;
+            auto bsdf = sample4(kind, k[0], k[1], k[2], k[3], block_bsdf);
+            auto light = sample4(kind, k[0], k[1], k[2], k[3], block_light);
+            for (int c = 0; c < 4; ++c) {
+                ASSERT_EQ(double(both_blocks[8 * i + c]), bsdf[c]) << "item " << i << " BSDF number " << c;
+                ASSERT_EQ(double(both_blocks[8 * i + 4 + c]), light[c])
+                    << "item " << i << " light number " << c;
+            }
         }
     }
 }
