@@ -248,6 +248,27 @@ CLS_FORCE_INLINE ClsVecL clsl_reflect_light(ClsVecL N, ClsVecL V, ClsVecL L, Cls
     return clsl_select(clsl_splat((float3)(0.0f)), result, lit);
 }
 
+/* colour plus a light's contribution c in the lanes it reaches, saturated as lighting.h adds. */
+CLS_FORCE_INLINE void clsl_accumulate(ClsVecL* colour, ClsVecL c, cls_intl reaches)
+{
+    *colour = clsl_select(*colour, clsl_clamp_finite(clsl_add(*colour, c)), reaches);
+}
+
+/* The lanes `light` reaches (with CLS_SHADOWS, unoccluded), with its direction and irradiance. */
+CLS_FORCE_INLINE cls_intl clsl_light_reaches(global const ClsLight* light, ClsVecL P, cls_intl has_normal,
+                                             const struct ClsLaneShadows* shadows, CLS_TEXELS texels, ClsVecL* L,
+                                             ClsVecL* E)
+{
+    cls_intl reaches = clsl_light_at(light, P, L, E) & has_normal;
+#if CLS_SHADOWS
+    if (any(reaches)) reaches = clsl_unoccluded(shadows, texels, light, reaches);
+#else
+    (void)shadows;
+    (void)texels;
+#endif
+    return reaches;
+}
+
 /* Adds light `light` to the lanes it reaches (with CLS_SHADOWS, unoccluded); a light that
  * reaches no lane costs no shadow ray and no lobe. */
 CLS_FORCE_INLINE void clsl_add_light(global const ClsLight* light, ClsVecL P, ClsVecL N, ClsVecL V,
@@ -255,17 +276,33 @@ CLS_FORCE_INLINE void clsl_add_light(global const ClsLight* light, ClsVecL P, Cl
                                      const struct ClsLaneShadows* shadows, CLS_TEXELS texels, ClsVecL* colour)
 {
     ClsVecL L, E;
-    cls_intl reaches = clsl_light_at(light, P, &L, &E) & has_normal;
-    if (!any(reaches)) return;
-#if CLS_SHADOWS
-    reaches = clsl_unoccluded(shadows, texels, light, reaches);
-    if (!any(reaches)) return;
-#else
-    (void)shadows;
-    (void)texels;
-#endif
-    const ClsVecL c = clsl_reflect_light(N, V, L, E, reaches, has_view, m);
-    *colour = clsl_select(*colour, clsl_clamp_finite(clsl_add(*colour, c)), reaches);
+    const cls_intl reaches = clsl_light_reaches(light, P, has_normal, shadows, texels, &L, &E);
+    if (any(reaches)) clsl_accumulate(colour, clsl_reflect_light(N, V, L, E, reaches, has_view, m), reaches);
+}
+
+/* Lights a and b added in that order, as clsl_add_light adds them one after the other, to the
+ * same bits; where both reach some lane, their contributions are computed side by side first:
+ * two independent chains of square roots, divisions, log1p and exp that the core overlaps, as
+ * it overlaps the halves of 16 lanes (docs/PERFORMANCE.md, "Two lights at a time"). */
+CLS_FORCE_INLINE void clsl_add_two_lights(global const ClsLight* a, global const ClsLight* b, ClsVecL P, ClsVecL N,
+                                          ClsVecL V, cls_intl has_normal, cls_intl has_view, const ClsMaterialL* m,
+                                          const struct ClsLaneShadows* shadows, CLS_TEXELS texels,
+                                          ClsVecL* colour)
+{
+    ClsVecL La, Ea, Lb, Eb;
+    const cls_intl ra = clsl_light_reaches(a, P, has_normal, shadows, texels, &La, &Ea);
+    const cls_intl rb = clsl_light_reaches(b, P, has_normal, shadows, texels, &Lb, &Eb);
+    const int any_a = any(ra), any_b = any(rb);
+    if (any_a && any_b) {
+        const ClsVecL ca = clsl_reflect_light(N, V, La, Ea, ra, has_view, m);
+        const ClsVecL cb = clsl_reflect_light(N, V, Lb, Eb, rb, has_view, m);
+        clsl_accumulate(colour, ca, ra);
+        clsl_accumulate(colour, cb, rb);
+    } else if (any_a) {
+        clsl_accumulate(colour, clsl_reflect_light(N, V, La, Ea, ra, has_view, m), ra);
+    } else if (any_b) {
+        clsl_accumulate(colour, clsl_reflect_light(N, V, Lb, Eb, rb, has_view, m), rb);
+    }
 }
 
 /* cls_shade_point for the lanes; with CLS_SHADOWS, `shadows` traces the lanes' shadow rays. With
@@ -311,17 +348,28 @@ CLS_FORCE_INLINE ClsVecL clsl_shade(ClsVecL P, ClsVecL N_in, ClsVecL G_in, float
     cls_vstorel(P.z, 0, z);
     ClsBox box = cls_empty_box();
     for (int k = 0; k < CLS_LANES; ++k) box = cls_box_add(box, (float3)(x[k], y[k], z[k]));
+    /* The lights that may reach the box, lowest index first, two at a time: the first of a
+     * pair waits in `held`. */
+    global const ClsLight* held = 0;
     for (uint w = 0; 32u * w < count; ++w) {
         /* the lights of this word in the tile's mask, lowest index first */
         for (uint bits = tile_mask[w]; bits != 0u; bits &= bits - 1u) {
             const uint i = 32u * w + (31u - clz(bits & (0u - bits)));
-            if (cls_light_may_reach_box(&lights[i], box))
-                clsl_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
+            if (!cls_light_may_reach_box(&lights[i], box)) continue;
+            if (!held) {
+                held = &lights[i];
+                continue;
+            }
+            clsl_add_two_lights(held, &lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
+            held = 0;
         }
     }
+    if (held) clsl_add_light(held, P, N, V, has_normal, has_view, m, shadows, texels, &colour);
 #else
-    for (uint i = 0; i < count; ++i)
-        clsl_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
+    uint i = 0;
+    for (; i + 1 < count; i += 2)
+        clsl_add_two_lights(&lights[i], &lights[i + 1], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
+    if (i < count) clsl_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
 #endif
     return colour;
 }

@@ -27,9 +27,13 @@ struct LightSetup {
 };
 
 const LightSetup light_setups[] = {
-    {"no lights (ambient only)", 0, test::AllKinds}, {"one directional", 1, test::Directional},
-    {"one point", 1, test::Point},       {"one spot", 1, test::Spot},
-    {"two directional", 2, test::Directional}, {"four mixed", 4, test::AllKinds},
+    {"no lights (ambient only)", 0, test::AllKinds},
+    {"one directional", 1, test::Directional},
+    {"one point", 1, test::Point},
+    {"one spot", 1, test::Spot},
+    {"two directional", 2, test::Directional},
+    {"three mixed (a pair and one)", 3, test::AllKinds},
+    {"four mixed", 4, test::AllKinds},
     {"32 mixed", 32, test::AllKinds},
 };
 
