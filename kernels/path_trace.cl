@@ -9,31 +9,32 @@
  * kernels/path_wavefront.cl splits the same bounce loop into kernels over queues. */
 #include "path_common.h"
 
-/* A shadow ray (any hit, up to tmax_s) and a path's next ray (closest hit), traced together: on
- * the 8-wide BVH with their traversals' steps interleaved (cls_traverse_wide_pair: each ray's own
- * traversal, so each answer is the one it gets alone), on the binary one after each other.
- * *occluded says whether the shadow ray met a surface; returns whether the next ray did, with
- * cls_trace_closest's t, triangle index and barycentrics. */
-inline int cls_trace_shadow_and_next(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
-                                     const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin, float3 dir_s,
-                                     float tmax_s, float3 dir, int* occluded, float* t, uint* hit, float* b1,
-                                     float* b2)
+/* Two rays from `origin` traced together: ray a a shadow ray (any hit, up to tmax_a), ray b another
+ * (any_b) or the path's next ray (closest hit, up to tmax_b). On the 8-wide BVH their traversals'
+ * steps are interleaved (cls_traverse_wide_pair: each ray's own traversal, so each answer is the
+ * one it gets alone), on the binary one they are traced one after the other. Returns the rays that
+ * met a surface as bits (a bit 0, b bit 1); for a closest-hit ray b that did, its t, triangle
+ * index and barycentrics, as cls_trace_closest gives them. */
+inline uint cls_trace_two(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
+                          const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin, float3 dir_a, float tmax_a,
+                          float3 dir_b, float tmax_b, int any_b, float* t, uint* hit, float* b1, float* b2)
 {
 #if CLS_BVH_WIDE
-    ClsRay s, r;
-    if (cls_make_ray(origin, dir_s, tmax_s, &s) && cls_make_ray(origin, dir, INFINITY, &r)) {
+    ClsRay a, b;
+    if (cls_make_ray(origin, dir_a, tmax_a, &a) && cls_make_ray(origin, dir_b, tmax_b, &b)) {
         float pt[2], pb1[2], pb2[2];
         uint ph[2];
         const uint hits =
-            cls_traverse_wide_pair(nodes, tris, mask, texels, &s, &r, tmax_s, INFINITY, 1, 0, pt, ph, pb1, pb2);
-        *occluded = (hits & 1u) != 0u;
-        if (!(hits & 2u)) return 0;
-        *t = pt[1], *hit = ph[1], *b1 = pb1[1], *b2 = pb2[1];
-        return 1;
+            cls_traverse_wide_pair(nodes, tris, mask, texels, &a, &b, tmax_a, tmax_b, 1, any_b, pt, ph, pb1, pb2);
+        if (hits & 2u) *t = pt[1], *hit = ph[1], *b1 = pb1[1], *b2 = pb2[1];
+        return hits;
     }
 #endif
-    *occluded = cls_trace_any(nodes, tris, mask, texels, origin, dir_s, tmax_s);
-    return cls_trace_closest(nodes, tris, mask, texels, origin, dir, INFINITY, t, hit, b1, b2);
+    uint hits = cls_trace_any(nodes, tris, mask, texels, origin, dir_a, tmax_a) ? 1u : 0u;
+    if (any_b ? cls_trace_any(nodes, tris, mask, texels, origin, dir_b, tmax_b)
+              : cls_trace_closest(nodes, tris, mask, texels, origin, dir_b, tmax_b, t, hit, b1, b2))
+        hits |= 2u;
+    return hits;
 }
 
 inline float3 cls_path(const ClsTraceParams* p, const ClsSampleKey* key, ClsVertex x, float3 V,
@@ -53,40 +54,66 @@ inline float3 cls_path(const ClsTraceParams* p, const ClsSampleKey* key, ClsVert
         const float4 rb = rbl.lo;
         const float p_spec = cls_specular_weight(m);
         const float3 origin = cls_offset_ray_origin(x.P, x.Ng);
+
+        /* Next-event estimation of every punctual light, then one emitter sample. Rays are traced
+         * two at a time (cls_trace_two): the punctual lights' shadow rays in pairs, and the
+         * bounce's last shadow ray (the emitter sample's; without emitters, an odd punctual
+         * light's) with the path's next ray, below. Each light is added in the order of one at a
+         * time, before anything the next ray brings, so every sample is the same float as when
+         * each ray was traced alone. */
         float3 dir, scale, value;
         float tmax;
-
-        /* Next-event estimation of every punctual light, then one emitter sample. */
-        for (uint k = 0; k < light_count; ++k)
-            if (cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &scale, &value) &&
-                !cls_trace_any(nodes, tris, mask, texels, origin, dir, tmax))
-                L = cls_saturate(L + scale * value);
-        /* The emitter sample's shadow ray is traced with the path's next ray (below), its light
-         * added before anything that ray brings, as if traced here. */
+        uint k = 0;
+        for (; k + 1 < light_count; k += 2) {
+            float3 dir_b, scale_b, value_b;
+            float tmax_b;
+            const int a = cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &scale, &value);
+            const int b = cls_light_estimate(&lights[k + 1], &x, V, m, origin, beta, &dir_b, &tmax_b, &scale_b,
+                                             &value_b);
+            /* bit 0: light k adds nothing (no ray, or its ray met a surface); bit 1: light k + 1 */
+            uint blocked = 3u;
+            if (a && b) {
+                float t_b, b1_b, b2_b;
+                uint hit_b;
+                blocked = cls_trace_two(nodes, tris, mask, texels, origin, dir, tmax, dir_b, tmax_b, 1, &t_b,
+                                        &hit_b, &b1_b, &b2_b);
+            } else if (a) {
+                blocked = 2u | (cls_trace_any(nodes, tris, mask, texels, origin, dir, tmax) ? 1u : 0u);
+            } else if (b) {
+                blocked = 1u | (cls_trace_any(nodes, tris, mask, texels, origin, dir_b, tmax_b) ? 2u : 0u);
+            }
+            if (!(blocked & 1u)) L = cls_saturate(L + scale * value);
+            if (!(blocked & 2u)) L = cls_saturate(L + scale_b * value_b);
+        }
+        int shadow_ray = 0; /* dir, tmax, scale and value hold the ray to trace with the next one */
+        if (k < light_count)
+            shadow_ray = cls_light_estimate(&lights[k], &x, V, m, origin, beta, &dir, &tmax, &scale, &value);
 #if CLS_HAS_EMISSION
-        const int emitter_ray =
-            p->emitter_count > 0 && cls_emitter_estimate(p, rbl.hi, emitters, materials, textures, texels, &x,
-                                                         V, m, p_spec, origin, beta, &dir, &tmax, &scale, &value);
-#else
-        const int emitter_ray = 0;
+        if (p->emitter_count > 0) {
+            /* the odd punctual light alone, the emitter sample's ray with the next ray */
+            if (shadow_ray && !cls_trace_any(nodes, tris, mask, texels, origin, dir, tmax))
+                L = cls_saturate(L + scale * value);
+            shadow_ray = cls_emitter_estimate(p, rbl.hi, emitters, materials, textures, texels, &x, V, m, p_spec,
+                                              origin, beta, &dir, &tmax, &scale, &value);
+        }
 #endif
 
         /* Continue the path by sampling the BSDF. */
         float3 wi;
         float pdf_b;
         if (!cls_continue_path(&x, V, m, p_spec, rb, &beta, &wi, &pdf_b)) {
-            if (emitter_ray && !cls_trace_any(nodes, tris, mask, texels, origin, dir, tmax))
+            if (shadow_ray && !cls_trace_any(nodes, tris, mask, texels, origin, dir, tmax))
                 L = cls_saturate(L + scale * value);
             break;
         }
         float t, b1, b2;
         uint hit;
         int found;
-        if (emitter_ray) {
-            int occluded;
-            found = cls_trace_shadow_and_next(nodes, tris, mask, texels, origin, dir, tmax, wi, &occluded, &t, &hit,
-                                              &b1, &b2);
-            if (!occluded) L = cls_saturate(L + scale * value);
+        if (shadow_ray) {
+            const uint hits = cls_trace_two(nodes, tris, mask, texels, origin, dir, tmax, wi, INFINITY, 0, &t, &hit,
+                                            &b1, &b2);
+            if (!(hits & 1u)) L = cls_saturate(L + scale * value);
+            found = (hits & 2u) != 0u;
         } else {
             found = cls_trace_closest(nodes, tris, mask, texels, origin, wi, INFINITY, &t, &hit, &b1, &b2);
         }

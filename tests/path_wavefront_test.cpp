@@ -49,6 +49,11 @@ std::vector<WavefrontCase> cases() {
     // Waves of 97 paths: the covered pixels in many chunks, the last one short.
     all.push_back({.name = "small_waves", .wave_paths = 97, .half_live = true});
     all.push_back({.name = "small_waves_camera_rays", .camera_rays = true, .wave_paths = 61});
+    // Punctual lights only: the megakernel traces their shadow rays in pairs, an odd one with the
+    // path's next ray; the wavefront schedule traces each alone.
+    all.push_back({.name = "punctual_only_odd", .lights = 3, .emitters = false});
+    all.push_back(
+        {.name = "punctual_only_even_camera_rays", .lights = 4, .emitters = false, .camera_rays = true});
     // No punctual light and no emitter: nothing to shadow, light from the environment only.
     all.push_back({.name = "environment_only",
                    .lights = 0,
