@@ -275,4 +275,34 @@ inline int cls_trace_any(global const CLS_BVH_NODE* nodes, global const CLS_BVH_
     return CLS_TRACE(nodes, tris, mask, texels, origin, dir, tmax, 1, &t, &i, &b1, &b2);
 }
 
+/* Two rays traced together: ray a a shadow ray (any hit, from origin_a along dir_a up to tmax_a),
+ * ray b another (any_b) or a closest-hit query. On the 8-wide BVH their traversals' steps are
+ * interleaved (cls_traverse_wide_pair: each ray's own traversal, so each answer is the one it
+ * gets alone, while the core overlaps the two chains; docs/BVH.md, "Two rays at a time"); on the
+ * binary one they are traced one after the other. Returns the rays that met a surface as bits
+ * (a bit 0, b bit 1); for a closest-hit ray b that did, its t, triangle index and barycentrics,
+ * as cls_trace_closest gives them. */
+inline uint cls_trace_two(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
+                          const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin_a, float3 dir_a, float tmax_a,
+                          float3 origin_b, float3 dir_b, float tmax_b, int any_b, float* t, uint* hit, float* b1,
+                          float* b2)
+{
+#if CLS_BVH_WIDE
+    ClsRay a, b;
+    if (cls_make_ray(origin_a, dir_a, tmax_a, &a) && cls_make_ray(origin_b, dir_b, tmax_b, &b)) {
+        float pt[2], pb1[2], pb2[2];
+        uint ph[2];
+        const uint hits =
+            cls_traverse_wide_pair(nodes, tris, mask, texels, &a, &b, tmax_a, tmax_b, 1, any_b, pt, ph, pb1, pb2);
+        if (hits & 2u) *t = pt[1], *hit = ph[1], *b1 = pb1[1], *b2 = pb2[1];
+        return hits;
+    }
+#endif
+    uint hits = cls_trace_any(nodes, tris, mask, texels, origin_a, dir_a, tmax_a) ? 1u : 0u;
+    if (any_b ? cls_trace_any(nodes, tris, mask, texels, origin_b, dir_b, tmax_b)
+              : cls_trace_closest(nodes, tris, mask, texels, origin_b, dir_b, tmax_b, t, hit, b1, b2))
+        hits |= 2u;
+    return hits;
+}
+
 #endif /* CLSHADE_BVH_TRAVERSE_H */

@@ -91,31 +91,6 @@ typedef struct ClsLaneShadows {
     float3 P[CLS_LANES], G[CLS_LANES];
 } ClsLaneShadows;
 
-/* cls_trace_any for two rays a and b; returns the rays hit as bits (a bit 0, b bit 1). On the
- * 8-wide BVH the two traversals are interleaved step by step (cls_traverse_wide_pair: each
- * ray's own traversal, so each answer is the one it gets alone); on the binary one, one after
- * the other. */
-inline uint cls_trace_any_pair(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
-                               const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin_a, float3 dir_a,
-                               float tmax_a, float3 origin_b, float3 dir_b, float tmax_b)
-{
-#if CLS_BVH_WIDE
-    ClsRay a, b;
-    const int ok_a = cls_make_ray(origin_a, dir_a, tmax_a, &a), ok_b = cls_make_ray(origin_b, dir_b, tmax_b, &b);
-    float t[2], b1[2], b2[2];
-    uint i[2];
-    if (ok_a && ok_b)
-        return cls_traverse_wide_pair(nodes, tris, mask, texels, &a, &b, tmax_a, tmax_b, 1, 1, t, i, b1, b2);
-    uint hits = 0u;
-    if (ok_a) hits |= (uint)cls_traverse_wide(nodes, tris, mask, texels, &a, tmax_a, 1, t, i, b1, b2);
-    if (ok_b) hits |= (uint)cls_traverse_wide(nodes, tris, mask, texels, &b, tmax_b, 1, t, i, b1, b2) << 1;
-    return hits;
-#else
-    return (uint)cls_trace_any(nodes, tris, mask, texels, origin_a, dir_a, tmax_a) |
-           (uint)cls_trace_any(nodes, tris, mask, texels, origin_b, dir_b, tmax_b) << 1;
-#endif
-}
-
 /* The lanes among `lanes` that `light` reaches unoccluded: per lane, the scalar kernel's light
  * direction and shadow ray (and its test of whether the light reaches at all). */
 cls_intl clsl_unoccluded(const ClsLaneShadows* shadows, CLS_TEXELS texels, global const ClsLight* light,
@@ -124,7 +99,7 @@ cls_intl clsl_unoccluded(const ClsLaneShadows* shadows, CLS_TEXELS texels, globa
     int lane[CLS_LANES], visible[CLS_LANES];
     cls_vstorel(lanes, 0, lane);
     /* Each lane the light reaches gets the scalar kernel's shadow ray; the rays are then traced
-     * two at a time (cls_trace_any_pair: interleaved, each its own answer). */
+     * two at a time (cls_trace_two: interleaved, each its own answer). */
     float3 origin[CLS_LANES], dir[CLS_LANES];
     float distance[CLS_LANES];
     int traced[CLS_LANES];
@@ -140,8 +115,10 @@ cls_intl clsl_unoccluded(const ClsLaneShadows* shadows, CLS_TEXELS texels, globa
     const ClsOccluders* o = shadows->occluders;
     int i = 0;
     for (; i + 1 < count; i += 2) {
-        const uint hits = cls_trace_any_pair(o->nodes, o->tris, o->mask, texels, origin[i], dir[i], distance[i],
-                                             origin[i + 1], dir[i + 1], distance[i + 1]);
+        float t, b1, b2;
+        uint hit;
+        const uint hits = cls_trace_two(o->nodes, o->tris, o->mask, texels, origin[i], dir[i], distance[i],
+                                        origin[i + 1], dir[i + 1], distance[i + 1], 1, &t, &hit, &b1, &b2);
         visible[traced[i]] = (hits & 1u) ? 0 : -1;
         visible[traced[i + 1]] = (hits & 2u) ? 0 : -1;
     }

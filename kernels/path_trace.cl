@@ -9,34 +9,6 @@
  * kernels/path_wavefront.cl splits the same bounce loop into kernels over queues. */
 #include "path_common.h"
 
-/* Two rays from `origin` traced together: ray a a shadow ray (any hit, up to tmax_a), ray b another
- * (any_b) or the path's next ray (closest hit, up to tmax_b). On the 8-wide BVH their traversals'
- * steps are interleaved (cls_traverse_wide_pair: each ray's own traversal, so each answer is the
- * one it gets alone), on the binary one they are traced one after the other. Returns the rays that
- * met a surface as bits (a bit 0, b bit 1); for a closest-hit ray b that did, its t, triangle
- * index and barycentrics, as cls_trace_closest gives them. */
-inline uint cls_trace_two(global const CLS_BVH_NODE* nodes, global const CLS_BVH_TRIANGLES* tris,
-                          const ClsAlphaMask* mask, CLS_TEXELS texels, float3 origin, float3 dir_a, float tmax_a,
-                          float3 dir_b, float tmax_b, int any_b, float* t, uint* hit, float* b1, float* b2)
-{
-#if CLS_BVH_WIDE
-    ClsRay a, b;
-    if (cls_make_ray(origin, dir_a, tmax_a, &a) && cls_make_ray(origin, dir_b, tmax_b, &b)) {
-        float pt[2], pb1[2], pb2[2];
-        uint ph[2];
-        const uint hits =
-            cls_traverse_wide_pair(nodes, tris, mask, texels, &a, &b, tmax_a, tmax_b, 1, any_b, pt, ph, pb1, pb2);
-        if (hits & 2u) *t = pt[1], *hit = ph[1], *b1 = pb1[1], *b2 = pb2[1];
-        return hits;
-    }
-#endif
-    uint hits = cls_trace_any(nodes, tris, mask, texels, origin, dir_a, tmax_a) ? 1u : 0u;
-    if (any_b ? cls_trace_any(nodes, tris, mask, texels, origin, dir_b, tmax_b)
-              : cls_trace_closest(nodes, tris, mask, texels, origin, dir_b, tmax_b, t, hit, b1, b2))
-        hits |= 2u;
-    return hits;
-}
-
 inline float3 cls_path(const ClsTraceParams* p, const ClsSampleKey* key, ClsVertex x, float3 V,
                        global const ClsMaterial* materials, global const ClsLight* lights,
                        global const ClsEmitter* emitters, global const uint* triangle_emitter,
@@ -75,8 +47,8 @@ inline float3 cls_path(const ClsTraceParams* p, const ClsSampleKey* key, ClsVert
             if (a && b) {
                 float t_b, b1_b, b2_b;
                 uint hit_b;
-                blocked = cls_trace_two(nodes, tris, mask, texels, origin, dir, tmax, dir_b, tmax_b, 1, &t_b,
-                                        &hit_b, &b1_b, &b2_b);
+                blocked = cls_trace_two(nodes, tris, mask, texels, origin, dir, tmax, origin, dir_b, tmax_b, 1,
+                                        &t_b, &hit_b, &b1_b, &b2_b);
             } else if (a) {
                 blocked = 2u | (cls_trace_any(nodes, tris, mask, texels, origin, dir, tmax) ? 1u : 0u);
             } else if (b) {
@@ -110,8 +82,8 @@ inline float3 cls_path(const ClsTraceParams* p, const ClsSampleKey* key, ClsVert
         uint hit;
         int found;
         if (shadow_ray) {
-            const uint hits = cls_trace_two(nodes, tris, mask, texels, origin, dir, tmax, wi, INFINITY, 0, &t, &hit,
-                                            &b1, &b2);
+            const uint hits = cls_trace_two(nodes, tris, mask, texels, origin, dir, tmax, origin, wi, INFINITY, 0,
+                                            &t, &hit, &b1, &b2);
             if (!(hits & 1u)) L = cls_saturate(L + scale * value);
             found = (hits & 2u) != 0u;
         } else {
