@@ -16,6 +16,11 @@
 #ifndef CLS_LANES
 #define CLS_LANES 8
 #endif
+/* 1: lights two at a time (clsl_add_two_lights); 0: one at a time, the same bits (the host's
+ * LightingSettings::pair_lights, for the test that says so). */
+#ifndef CLS_LIGHT_PAIRS
+#define CLS_LIGHT_PAIRS 1
+#endif
 /* The lane types and the functions named by their width. */
 #if CLS_LANES == 8
 #define cls_floatl float8
@@ -356,6 +361,10 @@ CLS_FORCE_INLINE ClsVecL clsl_shade(ClsVecL P, ClsVecL N_in, ClsVecL G_in, float
         for (uint bits = tile_mask[w]; bits != 0u; bits &= bits - 1u) {
             const uint i = 32u * w + (31u - clz(bits & (0u - bits)));
             if (!cls_light_may_reach_box(&lights[i], box)) continue;
+            if (!CLS_LIGHT_PAIRS) {
+                clsl_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
+                continue;
+            }
             if (!held) {
                 held = &lights[i];
                 continue;
@@ -367,9 +376,9 @@ CLS_FORCE_INLINE ClsVecL clsl_shade(ClsVecL P, ClsVecL N_in, ClsVecL G_in, float
     if (held) clsl_add_light(held, P, N, V, has_normal, has_view, m, shadows, texels, &colour);
 #else
     uint i = 0;
-    for (; i + 1 < count; i += 2)
+    for (; CLS_LIGHT_PAIRS && i + 1 < count; i += 2)
         clsl_add_two_lights(&lights[i], &lights[i + 1], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
-    if (i < count) clsl_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
+    for (; i < count; ++i) clsl_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
 #endif
     return colour;
 }

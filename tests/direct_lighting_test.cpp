@@ -227,6 +227,47 @@ TEST_P(FragmentLanes, EightAndSixteenGiveTheSameFrame) {
     }
 }
 
+TEST_P(FragmentLanes, LightsInPairsAndOneAtATimeGiveTheSameFrame) {
+    // The lanes add lights two at a time (their contributions side by side, then added in
+    // order): the frame must be the one that adding them one at a time gives, to the bit. Seven
+    // lights over an ambient term, so that the order of the additions shows (a + b = b + a
+    // exactly, but (c + a) + b is not (c + b) + a), and an odd light left for the end; both
+    // pairings (the culled loop's held light and the plain loop's) and shadowed lights.
+    struct Case {
+        LightingModel model;
+        bool cull, shadows, textured;
+        unsigned lanes;
+    };
+    const Case cases[] = {{LightingModel::BlinnPhong, true, false, false, 0},
+                          {LightingModel::Phong, false, true, false, 8},
+                          {LightingModel::BlinnPhong, true, true, true, 0}};
+    for (const Case& k : cases) {
+        SCOPED_TRACE(to_string(k.model) + (k.cull ? ", culled" : ", not culled") +
+                     (k.shadows ? ", shadows" : "") + (k.textured ? ", textured" : "") + ", lanes " +
+                     std::to_string(k.lanes));
+        Scene scene = test::lighting_test_scene();
+        if (k.textured) test::add_random_textures(scene, 31);
+        std::mt19937 rng(1357);
+        scene.lights = test::random_lights(rng, 7, test::AllKinds);  // a third of the lamps ranged
+        scene.ambient = {0.05f, 0.04f, 0.03f};
+        const GBuffer g = rasterize(scene, scene.camera, 131, 77);
+        const Bvh bvh = build_bvh(scene);
+        const DeviceScene device_scene = upload_scene(compute(), scene, scene.camera, &bvh);
+        const DeviceGBuffer device_g = upload_gbuffer(compute(), g);
+        LightingSettings settings;
+        settings.model = k.model;
+        settings.cull_lights = k.cull;
+        settings.shadows = k.shadows;
+        settings.fragment_lanes = k.lanes;
+        settings.background[0] = -1.0f, settings.background[3] = 0.5f;  // unwritten pixels show
+        ASSERT_EQ(culls_lights(device_scene, settings), k.cull);
+        const Image pairs = render_direct_lighting(compute(), device_scene, device_g, settings);
+        settings.pair_lights = false;
+        const Image one_at_a_time = render_direct_lighting(compute(), device_scene, device_g, settings);
+        EXPECT_TRUE(same_bits(pairs, one_at_a_time));
+    }
+}
+
 TEST_P(FragmentLanes, OtherWidthsAreRefused) {
     Scene scene = test::lighting_test_scene();
     const GBuffer g = rasterize(scene, scene.camera, 17, 9);

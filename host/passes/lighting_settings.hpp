@@ -47,6 +47,10 @@ struct LightingSettings {
     // 16, or 0 for the device's choice (fragment_lanes() in passes/direct_lighting.hpp). The
     // same image at either width, bit for bit.
     unsigned fragment_lanes = 0;
+    // The fragment lanes add lights two at a time (their contributions side by side, then added
+    // in order; docs/LIGHTING.md). Off adds them one at a time: the same frame to the bit, which
+    // tests/direct_lighting_test.cpp checks.
+    bool pair_lights = true;
     float background[4] = {0, 0, 0, 0};  // uncovered pixels
     // What callers of upload_scene ask it for (the scene on the device holds the choice).
     TexelStorage texels = TexelStorage::Auto;
