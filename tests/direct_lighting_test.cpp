@@ -244,7 +244,7 @@ TEST_P(FragmentLanes, LightsInPairsAndOneAtATimeGiveTheSameFrame) {
     for (const Case& k : cases) {
         SCOPED_TRACE(to_string(k.model) + (k.cull ? ", culled" : ", not culled") +
                      (k.shadows ? ", shadows" : "") + (k.textured ? ", textured" : "") + ", lanes " +
-                     std::to_string(k.lanes));
+                     (k.lanes ? std::to_string(k.lanes) : "of the device"));
         Scene scene = test::lighting_test_scene();
         if (k.textured) test::add_random_textures(scene, 31);
         std::mt19937 rng(1357);
