@@ -265,6 +265,17 @@ TEST_P(FragmentLanes, LightsInPairsAndOneAtATimeGiveTheSameFrame) {
         settings.pair_lights = false;
         const Image one_at_a_time = render_direct_lighting(compute(), device_scene, device_g, settings);
         EXPECT_TRUE(same_bits(pairs, one_at_a_time));
+        // Not two equally wrong frames: every covered pixel shaded (alpha 1 over the
+        // background's 0.5), and without shadows the frame the reference gives, within its bound
+        // (WithShadowsMatchesReference holds shadowed frames to theirs).
+        size_t shaded = 0;
+        for (size_t p = 3; p < pairs.rgba.size(); p += 4) shaded += pairs.rgba[p] == 1.0f;
+        EXPECT_EQ(shaded, g.covered());
+        if (k.shadows) continue;
+        const ReferenceFrame reference = reference_direct_lighting(scene, scene.camera, g, settings);
+        const test::LightingComparison c = test::compare_lighting(pairs, reference);
+        EXPECT_EQ(c.non_finite, 0u) << c.describe();
+        EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
     }
 }
 
