@@ -6,6 +6,7 @@
  *                     (shade_vertices' split_light), with the material per pixel */
 #include "bvh_traverse.h"
 #include "lighting.h"
+#include "lane_store.h"
 #include "lighting_lanes.h"
 #include "ray_offset.h"
 #include "texture.h"
@@ -340,11 +341,7 @@ kernel void shade_fragment_lanes(const ClsShadeParams params,
 #endif
     const ClsVecL c = clsl_shade(P, N, G, (float3)(params.eye_x, params.eye_y, params.eye_z), &lane_materials, lights, &params,
                                  tile_mask, lane_shadows, texels);
-    float r[CLS_LANES], g[CLS_LANES], b[CLS_LANES];
-    cls_vstorel(c.x, 0, r);
-    cls_vstorel(c.y, 0, g);
-    cls_vstorel(c.z, 0, b);
-    for (int k = 0; k < CLS_LANES; ++k) image[pixel[CLS_LANES * i + k]] = (float4)(r[k], g[k], b[k], 1.0f);
+    clsl_store_colours(c.x, c.y, c.z, pixel + CLS_LANES * i, image);
 }
 
 /* Per vertex v and side (the front; with CLS_HAS_DOUBLE_SIDED also the back, the normal

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 
@@ -276,6 +277,57 @@ TEST_P(FragmentLanes, LightsInPairsAndOneAtATimeGiveTheSameFrame) {
         const test::LightingComparison c = test::compare_lighting(pairs, reference);
         EXPECT_EQ(c.non_finite, 0u) << c.describe();
         EXPECT_EQ(c.over_tolerance, 0u) << c.describe();
+    }
+}
+
+// The G-buffer's slots in another order: slot i's colour still lands on pixel[i]. The lanes
+// store a group's colours as whole vectors where its pixels run on by one (most groups of a
+// frame) and pixel by pixel elsewhere (kernels/lane_store.h); shuffled slots send every group
+// the second way, so the two frames compare the two ways of storing, to the bit, at both widths.
+// The last covered % 16 slots stay where they are: the scalar kernel shades the remainder past
+// the last group, and its arithmetic may round a pixel an ulp away from the lanes' (each is held
+// to the reference's bound on its own).
+GBuffer with_groups_shuffled(const GBuffer& g, unsigned seed) {
+    std::vector<size_t> order(g.covered());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::mt19937 rng(seed);
+    std::shuffle(order.begin(), order.end() - std::ptrdiff_t(g.covered() % 16), rng);
+    GBuffer s = g;
+    auto permute = [&](auto& to, const auto& from) {
+        for (size_t i = 0; i < order.size(); ++i) to[i] = from[order[i]];
+    };
+    permute(s.pixel, g.pixel);
+    permute(s.px, g.px), permute(s.py, g.py), permute(s.pz, g.pz);
+    permute(s.nx, g.nx), permute(s.ny, g.ny), permute(s.nz, g.nz);
+    permute(s.gx, g.gx), permute(s.gy, g.gy), permute(s.gz, g.gz);
+    permute(s.material, g.material), permute(s.triangle, g.triangle);
+    permute(s.b1, g.b1), permute(s.b2, g.b2), permute(s.depth, g.depth);
+    return s;
+}
+
+TEST_P(FragmentLanes, SlotsInAnyOrderGiveTheSameFrame) {
+    Scene scene = test::lighting_test_scene();
+    test::add_random_textures(scene, 37);  // lanes filled one by one as well as splatted
+    std::mt19937 rng(8642);
+    scene.lights = test::random_lights(rng, 5, test::AllKinds);  // ranged ones culled per tile
+    const GBuffer g = rasterize(scene, scene.camera, 157, 89);
+    ASSERT_NE(g.covered() % 16, 0u);
+    const GBuffer shuffled = with_groups_shuffled(g, 4321);
+    ASSERT_NE(g.pixel, shuffled.pixel);
+    const DeviceScene device_scene = upload_scene(compute(), scene, scene.camera);
+    const DeviceGBuffer device_g = upload_gbuffer(compute(), g);
+    const DeviceGBuffer device_shuffled = upload_gbuffer(compute(), shuffled);
+    for (unsigned lanes : {8u, 16u}) {
+        SCOPED_TRACE(std::to_string(lanes) + " lanes");
+        LightingSettings settings;
+        settings.fragment_lanes = lanes;
+        settings.background[0] = -1.0f, settings.background[3] = 0.5f;  // unwritten pixels show
+        const Image in_order = render_direct_lighting(compute(), device_scene, device_g, settings);
+        const Image out_of_order = render_direct_lighting(compute(), device_scene, device_shuffled, settings);
+        EXPECT_TRUE(same_bits(in_order, out_of_order));
+        size_t shaded = 0;
+        for (size_t p = 3; p < in_order.rgba.size(); p += 4) shaded += in_order.rgba[p] == 1.0f;
+        EXPECT_EQ(shaded, g.covered());
     }
 }
 
