@@ -304,7 +304,7 @@ kernel void shade_fragment_lanes(const ClsShadeParams params,
     const ClsVecL N = clsl(cls_vloadl(0, lane_nx), cls_vloadl(0, lane_ny), cls_vloadl(0, lane_nz));
 #else
     const cls_uintl ids = cls_vloadl(i, material);
-    const ClsMaterialL lane_materials = all(ids == (cls_uintl)(ids.s0)) ? clsl_uniform_material(m[0]) : clsl_materials(m);
+    const ClsMaterialL lane_materials = clsl_all(ids == (cls_uintl)(ids.s0)) ? clsl_uniform_material(m[0]) : clsl_materials(m);
     const ClsVecL N = clsl(cls_vloadl(i, nx), cls_vloadl(i, ny), cls_vloadl(i, nz));
 #endif
     const ClsVecL P = clsl(cls_vloadl(i, px), cls_vloadl(i, py), cls_vloadl(i, pz));

@@ -55,7 +55,7 @@ CLS_FORCE_INLINE void clsl_store_colours(cls_floatl r, cls_floatl g, cls_floatl 
     const cls_floatl row0 = CLS_ZIP2_LO(rg_lo, b1_lo), row1 = CLS_ZIP2_HI(rg_lo, b1_lo);
     const cls_floatl row2 = CLS_ZIP2_LO(rg_hi, b1_hi), row3 = CLS_ZIP2_HI(rg_hi, b1_hi);
     const cls_uintl p = cls_vloadl(0, pixel);
-    if (all(p == p.s0 + CLS_LANE_INDEX)) {
+    if (clsl_all(p == p.s0 + CLS_LANE_INDEX)) {
         global float* out = (global float*)(image + p.s0);
         cls_vstore_row(row0, 0, out);
         cls_vstore_row(row1, 1, out);

@@ -58,6 +58,34 @@
 
 #include "force_inline.h"
 #include "light_culling.h"
+
+/* any() and all() of a lane mask (-1 or 0 per lane) as a halving OR or AND and one sign test.
+ * PoCL's builtins test the lanes pair by pair with a branch each (eight for 16 lanes, in the
+ * kernel it builds for this CPU); these are a few vector operations and no branch, with the same
+ * answer for every mask. */
+CLS_FORCE_INLINE int clsl_any(cls_intl lanes)
+{
+#if CLS_LANES == 16
+    const int8 l8 = lanes.lo | lanes.hi;
+#else
+    const int8 l8 = lanes;
+#endif
+    const int4 l4 = l8.lo | l8.hi;
+    const int2 l2 = l4.lo | l4.hi;
+    return (l2.x | l2.y) < 0;
+}
+
+CLS_FORCE_INLINE int clsl_all(cls_intl lanes)
+{
+#if CLS_LANES == 16
+    const int8 l8 = lanes.lo & lanes.hi;
+#else
+    const int8 l8 = lanes;
+#endif
+    const int4 l4 = l8.lo & l8.hi;
+    const int2 l2 = l4.lo & l4.hi;
+    return (l2.x & l2.y) < 0;
+}
 #include "lighting.h"
 #include "texel_source.h"
 
@@ -266,7 +294,7 @@ CLS_FORCE_INLINE cls_intl clsl_light_reaches(global const ClsLight* light, ClsVe
 {
     cls_intl reaches = clsl_light_at(light, P, L, E) & has_normal;
 #if CLS_SHADOWS
-    if (any(reaches)) reaches = clsl_unoccluded(shadows, texels, light, reaches);
+    if (clsl_any(reaches)) reaches = clsl_unoccluded(shadows, texels, light, reaches);
 #else
     (void)shadows;
     (void)texels;
@@ -282,7 +310,7 @@ CLS_FORCE_INLINE void clsl_add_light(global const ClsLight* light, ClsVecL P, Cl
 {
     ClsVecL L, E;
     const cls_intl reaches = clsl_light_reaches(light, P, has_normal, shadows, texels, &L, &E);
-    if (any(reaches)) clsl_accumulate(colour, clsl_reflect_light(N, V, L, E, reaches, has_view, m), reaches);
+    if (clsl_any(reaches)) clsl_accumulate(colour, clsl_reflect_light(N, V, L, E, reaches, has_view, m), reaches);
 }
 
 /* Lights a and b added in that order, as clsl_add_light adds them one after the other, to the
@@ -297,7 +325,7 @@ CLS_FORCE_INLINE void clsl_add_two_lights(global const ClsLight* a, global const
     ClsVecL La, Ea, Lb, Eb;
     const cls_intl ra = clsl_light_reaches(a, P, has_normal, shadows, texels, &La, &Ea);
     const cls_intl rb = clsl_light_reaches(b, P, has_normal, shadows, texels, &Lb, &Eb);
-    const int any_a = any(ra), any_b = any(rb);
+    const int any_a = clsl_any(ra), any_b = clsl_any(rb);
     if (any_a && any_b) {
         const ClsVecL ca = clsl_reflect_light(N, V, La, Ea, ra, has_view, m);
         const ClsVecL cb = clsl_reflect_light(N, V, Lb, Eb, rb, has_view, m);
@@ -331,7 +359,7 @@ CLS_FORCE_INLINE ClsVecL clsl_shade(ClsVecL P, ClsVecL N_in, ClsVecL G_in, float
     cls_floatl length;
     const cls_intl has_n = clsl_normalize(N_in, &N, &length);
     cls_intl has_normal = has_n; /* else: ambient and emission only */
-    if (!all(has_n)) {
+    if (!clsl_all(has_n)) {
         /* The geometric normal stands in where the shading normal is unusable; normalised only
          * then, since the lanes' shading normals nearly always are. */
         ClsVecL G;
