@@ -5,8 +5,8 @@
  *   interpolate_vertex_light  the same for textured scenes, from the vertices' light
  *                     (shade_vertices' split_light), with the material per pixel */
 #include "bvh_traverse.h"
-#include "lighting.h"
 #include "lane_store.h"
+#include "lighting.h"
 #include "lighting_lanes.h"
 #include "ray_offset.h"
 #include "texture.h"

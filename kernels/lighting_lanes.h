@@ -58,6 +58,8 @@
 
 #include "force_inline.h"
 #include "light_culling.h"
+#include "lighting.h"
+#include "texel_source.h"
 
 /* any() and all() of a lane mask (-1 or 0 per lane) as a halving OR or AND and one sign test.
  * PoCL's builtins test the lanes pair by pair with a branch each (eight for 16 lanes, in the
@@ -86,8 +88,6 @@ CLS_FORCE_INLINE int clsl_all(cls_intl lanes)
     const int2 l2 = l4.lo & l4.hi;
     return (l2.x & l2.y) < 0;
 }
-#include "lighting.h"
-#include "texel_source.h"
 
 /* Shadows (CLS_SHADOWS): the kernel that includes this file defines ClsLaneShadows (what the
  * lanes' shadow rays need) and clsl_unoccluded, the lanes among `lanes` that `light` reaches

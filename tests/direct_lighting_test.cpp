@@ -307,7 +307,7 @@ GBuffer with_groups_shuffled(const GBuffer& g, unsigned seed) {
 
 TEST_P(FragmentLanes, SlotsInAnyOrderGiveTheSameFrame) {
     Scene scene = test::lighting_test_scene();
-    test::add_random_textures(scene, 37);  // lanes filled one by one as well as splatted
+    test::add_random_textures(scene, 37);  // so texture footprints, too, must not depend on a slot's place
     std::mt19937 rng(8642);
     scene.lights = test::random_lights(rng, 5, test::AllKinds);  // ranged ones culled per tile
     const GBuffer g = rasterize(scene, scene.camera, 157, 89);
