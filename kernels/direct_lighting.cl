@@ -132,6 +132,11 @@ cls_intl clsl_unoccluded(const ClsLaneShadows* shadows, CLS_TEXELS texels, globa
 #endif
 
 
+/* Whether a surface with normal N faces a light in direction L, as cls_reflect_light tests it:
+ * a light it faces away from (or NaN) adds nothing to a colour (never -0 or NaN), so it needs no
+ * shadow ray, and leaving it out changes no bit. */
+inline int cls_faces(float3 N, float3 L) { return dot(N, L) > 0.0f; }
+
 /* Adds the light of every light reaching P (shading normal N_in, fallback G_in), seen from
  * `eye`, as material m reflects it, to *colour, light by light (each sum clamped to FLT_MAX);
  * with m2 given, also as m2 reflects it to *colour2, over the same shadow rays. Adds nothing
@@ -152,7 +157,8 @@ inline void cls_add_reflected(float3 P, float3 N_in, float3 G_in, float3 eye, co
 #if CLS_HAS_DIRECTIONAL
     for (uint i = 0; i < params->directional_count; ++i) {
         float3 L, E;
-        if (cls_light_at(&lights[i], P, &L, &E) && cls_unoccluded(occluders, texels, &lights[i], P, G, L)) {
+        if (cls_light_at(&lights[i], P, &L, &E) && cls_faces(N, L) &&
+            cls_unoccluded(occluders, texels, &lights[i], P, G, L)) {
             *colour = cls_clamp_finite(*colour + cls_reflect_light(N, V, L, E, has_view, m));
             if (m2) *colour2 = cls_clamp_finite(*colour2 + cls_reflect_light(N, V, L, E, has_view, m2));
         }
@@ -163,7 +169,8 @@ inline void cls_add_reflected(float3 P, float3 N_in, float3 G_in, float3 eye, co
     const uint end = first + params->point_count + params->spot_count;
     for (uint i = first; i < end; ++i) {
         float3 L, E;
-        if (cls_light_at(&lights[i], P, &L, &E) && cls_unoccluded(occluders, texels, &lights[i], P, G, L)) {
+        if (cls_light_at(&lights[i], P, &L, &E) && cls_faces(N, L) &&
+            cls_unoccluded(occluders, texels, &lights[i], P, G, L)) {
             *colour = cls_clamp_finite(*colour + cls_reflect_light(N, V, L, E, has_view, m));
             if (m2) *colour2 = cls_clamp_finite(*colour2 + cls_reflect_light(N, V, L, E, has_view, m2));
         }

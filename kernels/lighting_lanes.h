@@ -287,12 +287,17 @@ CLS_FORCE_INLINE void clsl_accumulate(ClsVecL* colour, ClsVecL c, cls_intl reach
     *colour = clsl_select(*colour, clsl_clamp_finite(clsl_add(*colour, c)), reaches);
 }
 
-/* The lanes `light` reaches (with CLS_SHADOWS, unoccluded), with its direction and irradiance. */
-CLS_FORCE_INLINE cls_intl clsl_light_reaches(global const ClsLight* light, ClsVecL P, cls_intl has_normal,
-                                             const struct ClsLaneShadows* shadows, CLS_TEXELS texels, ClsVecL* L,
-                                             ClsVecL* E)
+/* The lanes `light` reaches and lights (with CLS_SHADOWS, unoccluded), with its direction and
+ * irradiance. A lane whose surface faces away from the light (N.L <= 0, or NaN) is left out
+ * before its shadow ray: clsl_reflect_light gives it 0, which adds nothing to a colour (never
+ * -0 or NaN), so a group facing away from a light costs neither shadow rays nor a lobe, and the
+ * frame is the same to the bit. */
+CLS_FORCE_INLINE cls_intl clsl_light_reaches(global const ClsLight* light, ClsVecL P, ClsVecL N,
+                                             cls_intl has_normal, const struct ClsLaneShadows* shadows,
+                                             CLS_TEXELS texels, ClsVecL* L, ClsVecL* E)
 {
     cls_intl reaches = clsl_light_at(light, P, L, E) & has_normal;
+    reaches &= clsl_dot(N, *L) > 0.0f;
 #if CLS_SHADOWS
     if (clsl_any(reaches)) reaches = clsl_unoccluded(shadows, texels, light, reaches);
 #else
@@ -309,7 +314,7 @@ CLS_FORCE_INLINE void clsl_add_light(global const ClsLight* light, ClsVecL P, Cl
                                      const struct ClsLaneShadows* shadows, CLS_TEXELS texels, ClsVecL* colour)
 {
     ClsVecL L, E;
-    const cls_intl reaches = clsl_light_reaches(light, P, has_normal, shadows, texels, &L, &E);
+    const cls_intl reaches = clsl_light_reaches(light, P, N, has_normal, shadows, texels, &L, &E);
     if (clsl_any(reaches)) clsl_accumulate(colour, clsl_reflect_light(N, V, L, E, reaches, has_view, m), reaches);
 }
 
@@ -323,8 +328,8 @@ CLS_FORCE_INLINE void clsl_add_two_lights(global const ClsLight* a, global const
                                           ClsVecL* colour)
 {
     ClsVecL La, Ea, Lb, Eb;
-    const cls_intl ra = clsl_light_reaches(a, P, has_normal, shadows, texels, &La, &Ea);
-    const cls_intl rb = clsl_light_reaches(b, P, has_normal, shadows, texels, &Lb, &Eb);
+    const cls_intl ra = clsl_light_reaches(a, P, N, has_normal, shadows, texels, &La, &Ea);
+    const cls_intl rb = clsl_light_reaches(b, P, N, has_normal, shadows, texels, &Lb, &Eb);
     const int any_a = clsl_any(ra), any_b = clsl_any(rb);
     if (any_a && any_b) {
         const ClsVecL ca = clsl_reflect_light(N, V, La, Ea, ra, has_view, m);

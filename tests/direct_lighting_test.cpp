@@ -40,6 +40,11 @@ const LightSetup light_setups[] = {
 
 class DirectLighting : public testing::TestWithParam<Param> {};
 
+// Shadow rays from the same float origin, traced in float by the kernel and in double by the
+// reference, can disagree where they graze an occluder's silhouette: each such pixel is off by a
+// whole light. Shadowed frames allow them up to this fraction of the values.
+constexpr double shadow_edge_fraction = 0.005;
+
 TEST_P(DirectLighting, WholeFrameMatchesReference) {
     const auto& [device, model, normalization, shading] = GetParam();
     ComputeContext compute(all_devices().at(device.index));
@@ -91,11 +96,8 @@ TEST_P(DirectLighting, WithShadowsMatchesReference) {
     settings.shadows = false;
     ReferenceFrame unshadowed = reference_direct_lighting(scene, scene.camera, g, settings);
     size_t darker = 0;
-    for (size_t i = 0; i < reference.image.rgba.size(); ++i) darker += reference.image.rgba[i] < unshadowed.image.rgba[i];
-    // Shadow rays from the same float origin, traced in float by the kernel and in double by
-    // the reference, can disagree where they graze an occluder's silhouette: each such pixel
-    // is off by a whole light. Allow them up to this fraction of the values.
-    constexpr double shadow_edge_fraction = 0.005;
+    for (size_t i = 0; i < reference.image.rgba.size(); ++i)
+        darker += reference.image.rgba[i] < unshadowed.image.rgba[i];
     std::printf("    %s; %zu values darkened by shadows\n", c.describe().c_str(), darker);
     EXPECT_EQ(c.non_finite, 0u);
     EXPECT_LE(double(c.over_tolerance), shadow_edge_fraction * double(c.values)) << c.describe();
@@ -346,6 +348,83 @@ TEST_P(FragmentLanes, OtherWidthsAreRefused) {
     const unsigned chosen = fragment_lanes(compute(), settings);
     EXPECT_TRUE(chosen == 8 || chosen == 16) << chosen;
 }
+
+// A light that a surface faces away from (N.L <= 0) gives it nothing, so the kernels leave it
+// out before its shadow ray and its lobe (a group of lanes that all face away costs neither): the
+// frame must be the one without that light, to the bit. A ground and a panel above it, both
+// facing up, with lights above them and lights below (or grazing, N.L = 0), interleaved so that
+// pairs of lights mix the two, one of each kind ranged and culled.
+class LightsFacedAway : public test::OnEachDevice {};
+
+TEST_P(LightsFacedAway, ChangeNoBitOfTheFrame) {
+    Scene scene;
+    scene.materials = {phong_material({0.7f, 0.6f, 0.5f}, {0.5f, 0.5f, 0.5f}, 30.0f),
+                       phong_material({0.2f, 0.5f, 0.8f}, {0.9f, 0.9f, 0.9f}, 300.0f)};
+    scene.materials[1].emission = {0.01f, 0.02f, 0.03f};
+    append_grid(scene, {-6, 0, 6}, {12, 0, 0}, {0, 0, -12}, 6, 0);
+    append_grid(scene, {-1, 1, 1}, {2, 0, 0}, {0, 0, -2}, 2, 1);  // casts a shadow on the ground
+    scene.ambient = {0.02f, 0.03f, 0.04f};
+    finish_scene(scene, {0.5f, 6.0f, 7.0f}, {0.0f, 0.0f, 0.0f});
+    auto light = [](LightType type, glm::vec3 position, glm::vec3 direction, float range) {
+        Light l;
+        l.type = type, l.position = position, l.direction = glm::normalize(direction), l.range = range;
+        l.intensity = type == LightType::Directional ? 1.5f : 6.0f;
+        return l;
+    };
+    using T = LightType;
+    const std::vector<Light> above = {
+        light(T::Point, {1, 3, 1}, {0, -1, 0}, 0), light(T::Spot, {-2, 4, 0}, {0.2f, -1, 0.1f}, 0),
+        light(T::Directional, {}, {0.3f, -1, 0.2f}, 0), light(T::Point, {2, 2, -2}, {0, -1, 0}, 4)};
+    const std::vector<Light> away = {light(T::Directional, {}, {0, 1, 0}, 0),  // up from below
+                                     light(T::Point, {0, -2, 0}, {0, -1, 0}, 0),
+                                     light(T::Directional, {}, {1, 0, 0}, 0),  // grazing: N.L = 0
+                                     light(T::Spot, {1, -3, 1}, {0, 1, 0}, 0),
+                                     light(T::Point, {0, -0.5f, 0}, {0, -1, 0}, 3)};
+    const std::vector<Light> mixed = {above[0], away[0], away[1],  above[1], away[2],
+                                      above[2], away[3], above[3], away[4]};
+    const GBuffer g = rasterize(scene, scene.camera, 149, 83);
+    ASSERT_GT(g.covered(), 149u * 83u / 2);
+    ASSERT_NE(g.covered() % 16, 0u);  // the scalar kernel shades a remainder
+    const DeviceGBuffer device_g = upload_gbuffer(compute(), g);
+    const Bvh bvh = build_bvh(scene);
+    auto render = [&](const std::vector<Light>& lights, const LightingSettings& settings) {
+        Scene lit = scene;
+        lit.lights = lights;
+        return render_direct_lighting(compute(), upload_scene(compute(), lit, lit.camera, &bvh), device_g,
+                                      settings);
+    };
+    for (Shading shading : {Shading::Fragment, Shading::Vertex})
+        for (bool shadows : {false, true}) {
+            SCOPED_TRACE(to_string(shading) + (shadows ? ", shadows" : ""));
+            LightingSettings settings;
+            settings.shading = shading;
+            settings.shadows = shadows;
+            settings.background[0] = -1.0f, settings.background[3] = 0.5f;  // unwritten pixels show
+            const Image all = render(mixed, settings);
+            EXPECT_TRUE(same_bits(all, render(above, settings)));
+            // Not vacuous: the lights above light the frame, and the ones below alone leave
+            // it as unlit as no light at all.
+            const Image unlit = render({}, settings);
+            EXPECT_TRUE(same_bits(render(away, settings), unlit));
+            size_t shaded = 0, brighter = 0;
+            for (size_t p = 0; p < all.rgba.size(); p += 4) {
+                shaded += all.rgba[p + 3] == 1.0f;
+                brighter += all.rgba[p] > unlit.rgba[p];
+            }
+            EXPECT_EQ(shaded, g.covered());
+            EXPECT_GT(brighter, g.covered() / 2);
+            Scene lit = scene;
+            lit.lights = mixed;
+            const ReferenceFrame reference = reference_direct_lighting(lit, lit.camera, g, settings, 0, &bvh);
+            const test::LightingComparison c = test::compare_lighting(all, reference);
+            EXPECT_EQ(c.non_finite, 0u) << c.describe();
+            EXPECT_LE(double(c.over_tolerance), (shadows ? shadow_edge_fraction : 0.0) * double(c.values))
+                << c.describe();
+        }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllDevices, LightsFacedAway, testing::ValuesIn(test::test_devices()),
+                         test::device_test_name);
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, FragmentLanes, testing::ValuesIn(test::test_devices()),
                          test::device_test_name);
