@@ -1,7 +1,7 @@
 /* The bandwidth floor of the direct-lighting pass (clshade bench lighting): reads exactly
- * the G-buffer bytes shade_fragments reads (pixel, position, shading and geometric normal,
+ * the G-buffer bytes the fragment kernel reads (pixel, position, shading and geometric normal,
  * material: 44 B per covered pixel) and writes one float4 per covered pixel where
- * shade_fragments writes it (16 B), with next to no arithmetic. Every input feeds the
+ * the fragment kernel writes it (16 B), with next to no arithmetic. Every input feeds the
  * output, so the compiler cannot drop a load. */
 kernel void copy_gbuffer(const uint count,
                          global const uint* restrict pixel,

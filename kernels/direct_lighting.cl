@@ -1,5 +1,6 @@
 /* Direct lighting passes over the G-buffer (lighting.h does the shading):
- *   shade_fragments   per covered pixel, with the interpolated normal (fragment shading)
+ *   shade_fragment_lanes  per group of covered pixels in vector lanes, with the interpolated
+ *                     normal (fragment shading; lighting_lanes.h), cull_lights its light masks
  *   shade_vertices    per vertex, front and (for double-sided scenes) back side
  *   interpolate_vertex_colours  per covered pixel, from the vertex colours (Gouraud)
  *   interpolate_vertex_light  the same for textured scenes, from the vertices' light
@@ -85,21 +86,21 @@ inline int cls_unoccluded(const ClsOccluders* occluders, CLS_TEXELS texels, glob
 #if CLS_SHADOWS
 /* What the shadow rays of a group of lanes (shade_fragment_lanes) start from: each lane's point,
  * and its geometric normal (or shading normal, where the geometric one is unusable) normalised
- * as cls_add_reflected normalises it, so that each lane's shadow ray is the scalar kernel's
- * to the bit and sees the same occluders. */
+ * as cls_add_reflected normalises it, so that each lane's shadow ray is the one cls_add_reflected
+ * would trace for its point, to the bit, and sees the same occluders. */
 typedef struct ClsLaneShadows {
     const ClsOccluders* occluders;
     float3 P[CLS_LANES], G[CLS_LANES];
 } ClsLaneShadows;
 
-/* The lanes among `lanes` that `light` reaches unoccluded: per lane, the scalar kernel's light
+/* The lanes among `lanes` that `light` reaches unoccluded: per lane, cls_add_reflected's light
  * direction and shadow ray (and its test of whether the light reaches at all). */
 cls_intl clsl_unoccluded(const ClsLaneShadows* shadows, CLS_TEXELS texels, global const ClsLight* light,
                          cls_intl lanes)
 {
     int lane[CLS_LANES], visible[CLS_LANES];
     cls_vstorel(lanes, 0, lane);
-    /* Each lane the light reaches gets the scalar kernel's shadow ray; the rays are then traced
+    /* Each lane the light reaches gets cls_add_reflected's shadow ray; the rays are then traced
      * two at a time (cls_trace_two: interleaved, each its own answer). */
     float3 origin[CLS_LANES], dir[CLS_LANES];
     float distance[CLS_LANES];
@@ -203,40 +204,6 @@ inline float3 cls_shade_point(float3 P, float3 N_in, float3 G_in, float3 eye,
     return colour;
 }
 
-kernel void shade_fragments(const ClsShadeParams params,
-                            global const uint* restrict pixel,
-                            global const float* restrict px, global const float* restrict py,
-                            global const float* restrict pz,
-                            global const float* restrict nx, global const float* restrict ny,
-                            global const float* restrict nz,
-                            global const float* restrict gx, global const float* restrict gy,
-                            global const float* restrict gz,
-                            global const uint* restrict material,
-                            global const ClsMaterial* restrict materials,
-                            global const ClsLight* restrict lights,
-                            global const CLS_BVH_NODE* restrict nodes,
-                            global const CLS_BVH_TRIANGLES* restrict tris,
-                            /* each scene triangle's material, for the alpha test of shadow rays */
-                            global const uint* restrict triangle_material,
-                            CLS_TEXTURE_ARGS,
-                            global float4* restrict image)
-{
-    const uint i = get_global_id(0);
-    if (i >= params.count) return;
-    const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
-    CLS_DECLARE_OCCLUDERS(textures);
-    const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
-    ClsMaterial m = materials[material[i]];
-    float3 N = (float3)(nx[i], ny[i], nz[i]);
-#if CLS_HAS_TEXTURES
-    const ClsFootprintSource fp = cls_fragment_footprint(&params, (float3)(px[i], py[i], pz[i]), (float3)(gx[i], gy[i], gz[i]));
-    cls_texture_material(&textures, texels, &m, triangle[i], b1[i], b2[i], &fp, &N);
-#endif
-    const float3 colour = cls_shade_point((float3)(px[i], py[i], pz[i]), N, (float3)(gx[i], gy[i], gz[i]), eye, &m,
-                                          lights, &params, &occluders, texels);
-    image[pixel[i]] = (float4)(colour, 1.0f);
-}
-
 /* Light culling (light_culling.h): for tile t, covered pixels CLS_CULL_TILE t onwards (up to
  * `count`), the mask of the lights that may reach the bounding box of their positions (range
  * and spot cone), in mask_words words of 32 bits. shade_fragment_lanes then tests only those
@@ -265,8 +232,10 @@ kernel void cull_lights(const ClsShadeParams params,
 }
 
 /* Fragment shading of covered pixels L i .. L i + L - 1 in L = CLS_LANES lanes (lighting_lanes.h),
- * for L i + L - 1 < params.count; the host shades the remainder with shade_fragments. With
- * CLS_SHADOWS each lane's shadow rays are the scalar kernel's (ClsLaneShadows). */
+ * each lane as cls_shade_point shades its pixel (with CLS_SHADOWS, the same shadow rays:
+ * ClsLaneShadows). In the last group, lanes at params.count and past it read the G-buffer's
+ * padding, copies of the last covered pixel (DeviceGBuffer, CLS_MAX_LANES), and store that
+ * pixel's colour again: the same bits, since every lane computes from its own inputs alone. */
 kernel void shade_fragment_lanes(const ClsShadeParams params,
                                  global const uint* restrict pixel,
                                  global const float* restrict px, global const float* restrict py,
@@ -289,12 +258,12 @@ kernel void shade_fragment_lanes(const ClsShadeParams params,
                                  global float4* restrict image)
 {
     const uint i = get_global_id(0);
-    if (CLS_LANES * i + (CLS_LANES - 1) >= params.count) return;
+    if (CLS_LANES * i >= params.count) return;
     global const uint* tile_mask = light_masks + (CLS_LANES * i / CLS_CULL_TILE) * mask_words;
     global const ClsMaterial* m[CLS_LANES];
     for (int k = 0; k < CLS_LANES; ++k) m[k] = &materials[material[CLS_LANES * i + k]];
 #if CLS_HAS_TEXTURES
-    /* Each lane's material (and normal) textured as the scalar kernel textures it, then gathered. */
+    /* Each lane's material (and normal) textured as cls_texture_material textures a point, then gathered. */
     const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
     ClsMaterial lane[CLS_LANES];
     float lane_nx[CLS_LANES], lane_ny[CLS_LANES], lane_nz[CLS_LANES];

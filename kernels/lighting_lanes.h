@@ -1,8 +1,9 @@
 /* lighting.h's fragment shading for CLS_LANES (8 or 16) consecutive covered pixels at once, in
- * vector lanes over the G-buffer's structure of arrays: PoCL does not vectorise the scalar kernel
- * across work-items (its light loop and guards defeat the implicit vectoriser), while explicit
- * vector types reach the CPU's SIMD width. Every guard of lighting.h is here as a lane mask and
- * select() instead of a branch; tests compare both paths, at both widths, with the reference.
+ * vector lanes over the G-buffer's structure of arrays: PoCL does not vectorise a kernel of one
+ * pixel per work-item across work-items (its light loop and guards defeat the implicit
+ * vectoriser), while explicit vector types reach the CPU's SIMD width. Every guard of lighting.h
+ * is here as a lane mask and select() instead of a branch; tests compare the two widths with each
+ * other and with the reference.
  *
  * Why 16 lanes on a CPU whose vectors hold 8 floats (docs/PERFORMANCE.md, "Sixteen lanes"): a
  * group's work is one long chain of dependent square roots, divisions, log1p and exp, longer than
@@ -91,7 +92,7 @@ CLS_FORCE_INLINE int clsl_all(cls_intl lanes)
 
 /* Shadows (CLS_SHADOWS): the kernel that includes this file defines ClsLaneShadows (what the
  * lanes' shadow rays need) and clsl_unoccluded, the lanes among `lanes` that `light` reaches
- * unoccluded (direct_lighting.cl: each lane's shadow ray traced as the scalar kernel traces
+ * unoccluded (direct_lighting.cl: each lane's shadow ray traced as cls_add_reflected traces
  * it). Without shadows neither is used. */
 struct ClsLaneShadows;
 #if CLS_SHADOWS

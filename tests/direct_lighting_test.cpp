@@ -205,7 +205,7 @@ TEST_P(FragmentLanes, EightAndSixteenGiveTheSameFrame) {
         if (k.textured) test::add_random_textures(scene, 29);
         std::mt19937 rng(2468);
         scene.lights = test::random_lights(rng, 12, test::AllKinds);  // a third of the lamps ranged
-        // 173 x 97: remainders past the last group of 8 and of 16 for the scalar kernel.
+        // 173 x 97: a last group short of 8 and of 16 lanes (it reads the G-buffer's padding).
         const GBuffer g = rasterize(scene, scene.camera, 173, 97);
         ASSERT_NE(g.covered() % 16, 0u);
         ASSERT_NE(g.covered() % 8, 0u);
@@ -286,14 +286,13 @@ TEST_P(FragmentLanes, LightsInPairsAndOneAtATimeGiveTheSameFrame) {
 // store a group's colours as whole vectors where its pixels run on by one (most groups of a
 // frame) and pixel by pixel elsewhere (kernels/lane_store.h); shuffled slots send every group
 // the second way, so the two frames compare the two ways of storing, to the bit, at both widths.
-// The last covered % 16 slots stay where they are: the scalar kernel shades the remainder past
-// the last group, and its arithmetic may round a pixel an ulp away from the lanes' (each is held
-// to the reference's bound on its own).
-GBuffer with_groups_shuffled(const GBuffer& g, unsigned seed) {
+// Every slot moves, the last group's too: a short last group shades whatever pixel ends the
+// G-buffer, and its padding repeats that one.
+GBuffer with_slots_shuffled(const GBuffer& g, unsigned seed) {
     std::vector<size_t> order(g.covered());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::mt19937 rng(seed);
-    std::shuffle(order.begin(), order.end() - std::ptrdiff_t(g.covered() % 16), rng);
+    std::shuffle(order.begin(), order.end(), rng);
     GBuffer s = g;
     auto permute = [&](auto& to, const auto& from) {
         for (size_t i = 0; i < order.size(); ++i) to[i] = from[order[i]];
@@ -314,7 +313,7 @@ TEST_P(FragmentLanes, SlotsInAnyOrderGiveTheSameFrame) {
     scene.lights = test::random_lights(rng, 5, test::AllKinds);  // ranged ones culled per tile
     const GBuffer g = rasterize(scene, scene.camera, 157, 89);
     ASSERT_NE(g.covered() % 16, 0u);
-    const GBuffer shuffled = with_groups_shuffled(g, 4321);
+    const GBuffer shuffled = with_slots_shuffled(g, 4321);
     ASSERT_NE(g.pixel, shuffled.pixel);
     const DeviceScene device_scene = upload_scene(compute(), scene, scene.camera);
     const DeviceGBuffer device_g = upload_gbuffer(compute(), g);
@@ -330,6 +329,61 @@ TEST_P(FragmentLanes, SlotsInAnyOrderGiveTheSameFrame) {
         size_t shaded = 0;
         for (size_t p = 3; p < in_order.rgba.size(); p += 4) shaded += in_order.rgba[p] == 1.0f;
         EXPECT_EQ(shaded, g.covered());
+    }
+}
+
+// The first `count` samples of g alone.
+GBuffer first_samples(const GBuffer& g, size_t count) {
+    GBuffer s = g;
+    for (auto* channel : {&s.pixel, &s.material, &s.triangle}) channel->resize(count);
+    for (auto* channel :
+         {&s.px, &s.py, &s.pz, &s.nx, &s.ny, &s.nz, &s.gx, &s.gy, &s.gz, &s.b1, &s.b2, &s.depth})
+        channel->resize(count);
+    return s;
+}
+
+TEST_P(FragmentLanes, APixelsColourDoesNotDependOnHowManyFollowIt) {
+    // Whatever the number of covered pixels, the last group of lanes reads the G-buffer's padding
+    // (copies of the last pixel) and stores that pixel again: each pixel gets the colour it gets
+    // in the whole frame, to the bit, and no pixel past the last is written. Counts around one
+    // and two groups of 8 and 16, shadowed and textured.
+    Scene scene = test::lighting_test_scene();
+    test::add_random_textures(scene, 41);
+    std::mt19937 rng(9753);
+    scene.lights = test::random_lights(rng, 5, test::AllKinds);
+    const GBuffer g = rasterize(scene, scene.camera, 97, 61);
+    const Bvh bvh = build_bvh(scene);
+    const DeviceScene device_scene = upload_scene(compute(), scene, scene.camera, &bvh);
+    // From the middle of the frame on, where the first samples are lit surfaces.
+    GBuffer middle = g;
+    const size_t skip = g.covered() / 2;
+    for (auto* channel : {&middle.pixel, &middle.material, &middle.triangle})
+        channel->erase(channel->begin(), channel->begin() + std::ptrdiff_t(skip));
+    for (auto* channel : {&middle.px, &middle.py, &middle.pz, &middle.nx, &middle.ny, &middle.nz, &middle.gx,
+                          &middle.gy, &middle.gz, &middle.b1, &middle.b2, &middle.depth})
+        channel->erase(channel->begin(), channel->begin() + std::ptrdiff_t(skip));
+    for (bool shadows : {false, true}) {
+        LightingSettings settings;
+        settings.shadows = shadows;
+        settings.background[0] = -1.0f, settings.background[3] = 0.5f;  // unwritten pixels show
+        const Image whole =
+            render_direct_lighting(compute(), device_scene, upload_gbuffer(compute(), middle), settings);
+        for (size_t count : {1u, 2u, 7u, 8u, 9u, 15u, 16u, 17u, 31u, 33u}) {
+            SCOPED_TRACE(std::to_string(count) + " pixels" + (shadows ? ", shadows" : ""));
+            const GBuffer few = first_samples(middle, count);
+            const Image image =
+                render_direct_lighting(compute(), device_scene, upload_gbuffer(compute(), few), settings);
+            std::vector<bool> covered(size_t(g.width) * g.height, false);
+            for (size_t i = 0; i < count; ++i) covered[few.pixel[i]] = true;
+            size_t wrong = 0;
+            for (size_t p = 0; p < covered.size(); ++p)
+                for (int c = 0; c < 4; ++c) {
+                    const float expected =
+                        covered[p] ? whole.rgba[4 * p + size_t(c)] : settings.background[c];
+                    wrong += std::memcmp(&image.rgba[4 * p + size_t(c)], &expected, sizeof(float)) != 0;
+                }
+            EXPECT_EQ(wrong, 0u);
+        }
     }
 }
 
@@ -384,7 +438,7 @@ TEST_P(LightsFacedAway, ChangeNoBitOfTheFrame) {
                                       above[2], away[3], above[3], away[4]};
     const GBuffer g = rasterize(scene, scene.camera, 149, 83);
     ASSERT_GT(g.covered(), 149u * 83u / 2);
-    ASSERT_NE(g.covered() % 16, 0u);  // the scalar kernel shades a remainder
+    ASSERT_NE(g.covered() % 16, 0u);  // a short last group of lanes
     const DeviceGBuffer device_g = upload_gbuffer(compute(), g);
     const Bvh bvh = build_bvh(scene);
     auto render = [&](const std::vector<Light>& lights, const LightingSettings& settings) {

@@ -107,6 +107,10 @@ cl::Buffer ComputeContext::upload_bytes(const void* data, size_t bytes, cl_mem_f
     });
 }
 
+void ComputeContext::write_bytes(const cl::Buffer& buffer, size_t offset, const void* data, size_t bytes) {
+    with_cl_errors([&] { queue_.enqueueWriteBuffer(buffer, CL_TRUE, offset, bytes, data); });
+}
+
 void ComputeContext::launch_1d(cl::Kernel& kernel, size_t count) { launch_1d(kernel, count, 0); }
 
 void ComputeContext::launch_1d(cl::Kernel& kernel, size_t count, size_t first) {

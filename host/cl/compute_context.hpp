@@ -46,6 +46,18 @@ public:
     cl::Buffer upload(const std::vector<T>& data) {
         return upload_bytes(data.data(), data.size() * sizeof(T), CL_MEM_READ_ONLY);
     }
+    // upload(data) with its last element repeated up to a multiple of `multiple` elements, for
+    // kernels that read whole groups of `multiple` past the end (an empty `data` stays empty).
+    template <class T>
+    cl::Buffer upload_padded(const std::vector<T>& data, size_t multiple) {
+        const size_t padded = (data.size() + multiple - 1) / multiple * multiple;
+        if (padded == data.size()) return upload(data);
+        std::vector<T> tail(padded - data.size(), data.back());
+        cl::Buffer buffer = upload_bytes(nullptr, padded * sizeof(T), CL_MEM_READ_ONLY);
+        write_bytes(buffer, 0, data.data(), data.size() * sizeof(T));
+        write_bytes(buffer, data.size() * sizeof(T), tail.data(), tail.size() * sizeof(T));
+        return buffer;
+    }
     cl::Buffer allocate(size_t bytes, cl_mem_flags flags = CL_MEM_READ_WRITE) {
         return upload_bytes(nullptr, bytes, flags);
     }
@@ -61,6 +73,8 @@ private:
     cl::Program program_from_binary_cache(const std::string& key, const std::string& options);
     void store_in_binary_cache(const std::string& key, const cl::Program& program);
     cl::Buffer upload_bytes(const void* data, size_t bytes, cl_mem_flags flags);
+    // A blocking write of `bytes` from `data` into `buffer` at `offset`.
+    void write_bytes(const cl::Buffer& buffer, size_t offset, const void* data, size_t bytes);
 
     cl::Device device_;
     DeviceInfo info_;

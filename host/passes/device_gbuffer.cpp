@@ -1,5 +1,6 @@
 #include "passes/device_gbuffer.hpp"
 
+#include "cl/shared_layout.hpp"
 #include "image/image.hpp"
 
 namespace clshade {
@@ -10,21 +11,21 @@ DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& g) {
     d.height = g.height;
     d.count = static_cast<uint32_t>(g.covered());
     d.rays = g.rays;
-    d.pixel = compute.upload(g.pixel);
-    d.px = compute.upload(g.px);
-    d.py = compute.upload(g.py);
-    d.pz = compute.upload(g.pz);
-    d.nx = compute.upload(g.nx);
-    d.ny = compute.upload(g.ny);
-    d.nz = compute.upload(g.nz);
-    d.gx = compute.upload(g.gx);
-    d.gy = compute.upload(g.gy);
-    d.gz = compute.upload(g.gz);
-    d.material = compute.upload(g.material);
-    d.triangle = compute.upload(g.triangle);
-    d.b1 = compute.upload(g.b1);
-    d.b2 = compute.upload(g.b2);
-    d.depth = compute.upload(g.depth);
+    d.pixel = compute.upload_padded(g.pixel, CLS_MAX_LANES);
+    d.px = compute.upload_padded(g.px, CLS_MAX_LANES);
+    d.py = compute.upload_padded(g.py, CLS_MAX_LANES);
+    d.pz = compute.upload_padded(g.pz, CLS_MAX_LANES);
+    d.nx = compute.upload_padded(g.nx, CLS_MAX_LANES);
+    d.ny = compute.upload_padded(g.ny, CLS_MAX_LANES);
+    d.nz = compute.upload_padded(g.nz, CLS_MAX_LANES);
+    d.gx = compute.upload_padded(g.gx, CLS_MAX_LANES);
+    d.gy = compute.upload_padded(g.gy, CLS_MAX_LANES);
+    d.gz = compute.upload_padded(g.gz, CLS_MAX_LANES);
+    d.material = compute.upload_padded(g.material, CLS_MAX_LANES);
+    d.triangle = compute.upload_padded(g.triangle, CLS_MAX_LANES);
+    d.b1 = compute.upload_padded(g.b1, CLS_MAX_LANES);
+    d.b2 = compute.upload_padded(g.b2, CLS_MAX_LANES);
+    d.depth = compute.upload_padded(g.depth, CLS_MAX_LANES);
     return d;
 }
 

@@ -133,10 +133,11 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
     cl::Program program = build_direct_lighting(compute, scene, settings);
     with_cl_errors([&] {
         if (settings.shading == Shading::Fragment) {
-            // Groups of pixels in vector lanes (their shadow rays two lanes at a time), the rest
-            // one by one.
+            // Groups of pixels in vector lanes (their shadow rays two lanes at a time); the last
+            // group reads into the G-buffer's padding (DeviceGBuffer) and shades its last pixel
+            // again where it has fewer.
             const size_t lanes = fragment_lanes(compute, settings);
-            const size_t vector_groups = g.count / lanes;
+            const size_t vector_groups = (g.count + lanes - 1) / lanes;
             if (vector_groups > 0) {
                 const LightMasks masks = culls_lights(scene, settings)
                                              ? enqueue_light_culling(compute, program, scene, g)
@@ -152,15 +153,6 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                 lanes_kernel.setArg(set_texture_args(lanes_kernel, next + 1, g, scene), image);
                 compute.launch_1d(lanes_kernel, vector_groups);
             }
-            cl::Kernel k(program, "shade_fragments");
-            k.setArg(0, shade_params(scene, g, g.count));
-            const int next =
-                set_buffer_args(k, 1,
-                                {&g.pixel, &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz,
-                                 &g.material, &scene.materials, &scene.lights, &scene.bvh_nodes,
-                                 &scene.bvh_triangles, &scene.triangle_material});
-            k.setArg(set_texture_args(k, next, g, scene), image);
-            compute.launch_1d(k, g.count - lanes * vector_groups, lanes * vector_groups);
             return;
         }
         // Both sides of every vertex wherever the program has back sides (an unspecialised one
@@ -206,13 +198,13 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
 
 void warm_up_direct_lighting(ComputeContext& compute, const DeviceScene& scene, const DeviceGBuffer& gbuffer,
                              const LightingSettings& settings) {
-    // The first covered pixels of a group in lanes and one for the scalar kernel, written into
-    // an image of their own: no frame-sized image to allocate and fill.
+    // The first covered pixels, one group of lanes, written into an image of their own: no
+    // frame-sized image to allocate and fill.
     DeviceGBuffer few = gbuffer;
-    few.count = std::min(few.count, fragment_lanes(compute, settings) + 1);
+    few.count = std::min(few.count, fragment_lanes(compute, settings));
     std::vector<cl_uint> slots(few.count);
     for (cl_uint i = 0; i < few.count; ++i) slots[i] = i;
-    few.pixel = compute.upload(slots);
+    few.pixel = compute.upload_padded(slots, CLS_MAX_LANES);
     few.width = few.count;
     few.height = 1;
     enqueue_direct_lighting(compute, scene, few, settings);
