@@ -332,13 +332,17 @@ TEST_P(FragmentLanes, SlotsInAnyOrderGiveTheSameFrame) {
     }
 }
 
-// The first `count` samples of g alone.
-GBuffer first_samples(const GBuffer& g, size_t count) {
+// Samples first .. first + count - 1 of g alone.
+GBuffer sample_range(const GBuffer& g, size_t first, size_t count) {
     GBuffer s = g;
-    for (auto* channel : {&s.pixel, &s.material, &s.triangle}) channel->resize(count);
-    for (auto* channel :
-         {&s.px, &s.py, &s.pz, &s.nx, &s.ny, &s.nz, &s.gx, &s.gy, &s.gz, &s.b1, &s.b2, &s.depth})
-        channel->resize(count);
+    auto keep = [&](auto& channel) {
+        channel.erase(channel.begin(), channel.begin() + std::ptrdiff_t(first));
+        channel.resize(count);
+    };
+    keep(s.pixel), keep(s.material), keep(s.triangle);
+    keep(s.px), keep(s.py), keep(s.pz), keep(s.nx), keep(s.ny), keep(s.nz), keep(s.gx), keep(s.gy),
+        keep(s.gz);
+    keep(s.b1), keep(s.b2), keep(s.depth);
     return s;
 }
 
@@ -355,13 +359,7 @@ TEST_P(FragmentLanes, APixelsColourDoesNotDependOnHowManyFollowIt) {
     const Bvh bvh = build_bvh(scene);
     const DeviceScene device_scene = upload_scene(compute(), scene, scene.camera, &bvh);
     // From the middle of the frame on, where the first samples are lit surfaces.
-    GBuffer middle = g;
-    const size_t skip = g.covered() / 2;
-    for (auto* channel : {&middle.pixel, &middle.material, &middle.triangle})
-        channel->erase(channel->begin(), channel->begin() + std::ptrdiff_t(skip));
-    for (auto* channel : {&middle.px, &middle.py, &middle.pz, &middle.nx, &middle.ny, &middle.nz, &middle.gx,
-                          &middle.gy, &middle.gz, &middle.b1, &middle.b2, &middle.depth})
-        channel->erase(channel->begin(), channel->begin() + std::ptrdiff_t(skip));
+    const GBuffer middle = sample_range(g, g.covered() / 2, g.covered() - g.covered() / 2);
     for (bool shadows : {false, true}) {
         LightingSettings settings;
         settings.shadows = shadows;
@@ -370,7 +368,7 @@ TEST_P(FragmentLanes, APixelsColourDoesNotDependOnHowManyFollowIt) {
             render_direct_lighting(compute(), device_scene, upload_gbuffer(compute(), middle), settings);
         for (size_t count : {1u, 2u, 7u, 8u, 9u, 15u, 16u, 17u, 31u, 33u}) {
             SCOPED_TRACE(std::to_string(count) + " pixels" + (shadows ? ", shadows" : ""));
-            const GBuffer few = first_samples(middle, count);
+            const GBuffer few = sample_range(middle, 0, count);
             const Image image =
                 render_direct_lighting(compute(), device_scene, upload_gbuffer(compute(), few), settings);
             std::vector<bool> covered(size_t(g.width) * g.height, false);
