@@ -48,14 +48,16 @@ typedef struct ClsViewParams {
 #define CLS_POW_POLYNOMIAL 4 /* exp(n log1p(-d)) by kernels/lobe_polynomial.h */
 
 /* The widest group of consecutive covered pixels the fragment kernel shades in vector lanes
- * (CLS_LANES, 8 or 16). The G-buffer's channels are uploaded padded to a multiple of it, the last
- * covered pixel repeated, so that the last group reads whole vectors too: its lanes past the end
- * shade that pixel again, from the same inputs to the same bits, and store it again. */
+ * (CLS_LANES, 8 or 16); a work-item shades two groups. The G-buffer's channels are uploaded
+ * padded to a multiple of two such groups, CLS_GBUFFER_PADDING, the last covered pixel repeated,
+ * so that the last work-item reads whole vectors too: its lanes past the end shade that pixel
+ * again, from the same inputs to the same bits, and store it again. */
 #define CLS_MAX_LANES 16u
+#define CLS_GBUFFER_PADDING (2u * CLS_MAX_LANES)
 
 /* Light culling (kernels/light_culling.h): the direct pass's cull_lights kernel keeps one mask
- * per tile of this many consecutive covered pixels (a multiple of CLS_MAX_LANES, so a group of
- * lanes never straddles two tiles), one bit per light, in words of 32 bits. */
+ * per tile of this many consecutive covered pixels (a multiple of CLS_GBUFFER_PADDING, so a
+ * work-item's groups of lanes never straddle two tiles), one bit per light, in words of 32 bits. */
 #define CLS_CULL_TILE 256u
 
 /* Point and spot lights closer than this count as this far (docs/LIGHTING.md, guards). */

@@ -231,11 +231,78 @@ kernel void cull_lights(const ClsShadeParams params,
     }
 }
 
-/* Fragment shading of covered pixels L i .. L i + L - 1 in L = CLS_LANES lanes (lighting_lanes.h),
- * each lane as cls_shade_point shades its pixel (with CLS_SHADOWS, the same shadow rays:
- * ClsLaneShadows). In the last group, lanes at params.count and past it read the G-buffer's
- * padding, copies of the last covered pixel (DeviceGBuffer, CLS_MAX_LANES), and store that
- * pixel's colour again: the same bits, since every lane computes from its own inputs alone. */
+/* The G-buffer channels (and materials) the fragment lanes read. */
+typedef struct ClsFragmentInputs {
+    global const float *px, *py, *pz, *nx, *ny, *nz, *gx, *gy, *gz;
+    global const uint* material;
+    global const ClsMaterial* materials;
+    global const uint* triangle; /* with b1 and b2, for textured materials */
+    global const float *b1, *b2;
+} ClsFragmentInputs;
+
+/* Group g of covered pixels (L g .. L g + L - 1 in L = CLS_LANES lanes) begun for
+ * clsl_shade_groups, each lane as cls_shade_point begins its pixel: its material (textured as
+ * cls_texture_material textures a point, its normal too) gathered into *m, and with CLS_SHADOWS
+ * its shadow rays' origins in *shadows (ClsLaneShadows). */
+CLS_FORCE_INLINE ClsGroupL cls_begin_fragment_group(uint g, const ClsFragmentInputs* in, const ClsShadeParams* params,
+                                                    const ClsTextures* textures, CLS_TEXELS texels,
+                                                    const ClsOccluders* occluders, ClsMaterialL* m,
+                                                    struct ClsLaneShadows* shadows)
+{
+    global const ClsMaterial* lane_material[CLS_LANES];
+    for (int k = 0; k < CLS_LANES; ++k) lane_material[k] = &in->materials[in->material[CLS_LANES * g + k]];
+#if CLS_HAS_TEXTURES
+    ClsMaterial lane[CLS_LANES];
+    float lane_nx[CLS_LANES], lane_ny[CLS_LANES], lane_nz[CLS_LANES];
+    for (int k = 0; k < CLS_LANES; ++k) {
+        const uint j = CLS_LANES * g + k;
+        lane[k] = *lane_material[k];
+        const ClsFootprintSource fp = cls_fragment_footprint(params, (float3)(in->px[j], in->py[j], in->pz[j]),
+                                                             (float3)(in->gx[j], in->gy[j], in->gz[j]));
+        float3 n = (float3)(in->nx[j], in->ny[j], in->nz[j]);
+        cls_texture_material(textures, texels, &lane[k], in->triangle[j], in->b1[j], in->b2[j], &fp, &n);
+        lane_nx[k] = n.x, lane_ny[k] = n.y, lane_nz[k] = n.z;
+    }
+    *m = clsl_private_materials(lane);
+    const ClsVecL N = clsl(cls_vloadl(0, lane_nx), cls_vloadl(0, lane_ny), cls_vloadl(0, lane_nz));
+#else
+    (void)textures;
+    (void)texels;
+    const cls_uintl ids = cls_vloadl(g, in->material);
+    *m = clsl_all(ids == (cls_uintl)(ids.s0)) ? clsl_uniform_material(lane_material[0]) : clsl_materials(lane_material);
+    const ClsVecL N = clsl(cls_vloadl(g, in->nx), cls_vloadl(g, in->ny), cls_vloadl(g, in->nz));
+#endif
+    const ClsVecL P = clsl(cls_vloadl(g, in->px), cls_vloadl(g, in->py), cls_vloadl(g, in->pz));
+    const ClsVecL G = clsl(cls_vloadl(g, in->gx), cls_vloadl(g, in->gy), cls_vloadl(g, in->gz));
+#if CLS_SHADOWS
+    shadows->occluders = occluders;
+    float n_x[CLS_LANES], n_y[CLS_LANES], n_z[CLS_LANES];
+    cls_vstorel(N.x, 0, n_x);
+    cls_vstorel(N.y, 0, n_y);
+    cls_vstorel(N.z, 0, n_z);
+    for (int k = 0; k < CLS_LANES; ++k) {
+        const uint j = CLS_LANES * g + k;
+        float length;
+        shadows->P[k] = (float3)(in->px[j], in->py[j], in->pz[j]);
+        /* cls_add_reflected's G: the geometric normal, else the shading one (a lane with
+         * neither never reaches a light, so what stays here is never read). */
+        if (!cls_normalize((float3)(in->gx[j], in->gy[j], in->gz[j]), &shadows->G[k], &length) &&
+            !cls_normalize((float3)(n_x[k], n_y[k], n_z[k]), &shadows->G[k], &length))
+            shadows->G[k] = (float3)(0.0f);
+    }
+#else
+    (void)occluders;
+    shadows = 0;
+#endif
+    return clsl_begin_group(P, N, G, (float3)(params->eye_x, params->eye_y, params->eye_z), m, params, shadows);
+}
+
+/* Fragment shading in vector lanes (lighting_lanes.h): work-item i shades groups 2 i and 2 i + 1
+ * of CLS_LANES covered pixels side by side (with CLS_GROUP_PAIRS 0, group i alone), each lane as
+ * cls_shade_point shades its pixel (with CLS_SHADOWS, the same shadow rays: ClsLaneShadows). In
+ * the last groups, lanes at params.count and past it read the G-buffer's padding, copies of the
+ * last covered pixel (DeviceGBuffer, CLS_GBUFFER_PADDING), and store that pixel's colour again:
+ * the same bits, since every lane computes from its own inputs alone. */
 kernel void shade_fragment_lanes(const ClsShadeParams params,
                                  global const uint* restrict pixel,
                                  global const float* restrict px, global const float* restrict py,
@@ -257,67 +324,37 @@ kernel void shade_fragment_lanes(const ClsShadeParams params,
                                  CLS_TEXTURE_ARGS,
                                  global float4* restrict image)
 {
-    const uint i = get_global_id(0);
-    if (CLS_LANES * i >= params.count) return;
-    global const uint* tile_mask = light_masks + (CLS_LANES * i / CLS_CULL_TILE) * mask_words;
-    global const ClsMaterial* m[CLS_LANES];
-    for (int k = 0; k < CLS_LANES; ++k) m[k] = &materials[material[CLS_LANES * i + k]];
-#if CLS_HAS_TEXTURES
-    /* Each lane's material (and normal) textured as cls_texture_material textures a point, then gathered. */
+    const uint first = (1u + CLS_GROUP_PAIRS) * get_global_id(0);
+    if (CLS_LANES * first >= params.count) return;
+    /* Both groups lie in this tile: CLS_CULL_TILE is a multiple of CLS_GBUFFER_PADDING. */
+    global const uint* tile_mask = light_masks + (CLS_LANES * first / CLS_CULL_TILE) * mask_words;
+    const ClsFragmentInputs in = {px, py, pz, nx, ny, nz, gx, gy, gz, material, materials, triangle, b1, b2};
     const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
-    ClsMaterial lane[CLS_LANES];
-    float lane_nx[CLS_LANES], lane_ny[CLS_LANES], lane_nz[CLS_LANES];
-    for (int k = 0; k < CLS_LANES; ++k) {
-        const uint j = CLS_LANES * i + k;
-        lane[k] = *m[k];
-        const ClsFootprintSource fp =
-            cls_fragment_footprint(&params, (float3)(px[j], py[j], pz[j]), (float3)(gx[j], gy[j], gz[j]));
-        float3 n = (float3)(nx[j], ny[j], nz[j]);
-        cls_texture_material(&textures, texels, &lane[k], triangle[j], b1[j], b2[j], &fp, &n);
-        lane_nx[k] = n.x, lane_ny[k] = n.y, lane_nz[k] = n.z;
-    }
-    const ClsMaterialL lane_materials = clsl_private_materials(lane);
-    const ClsVecL N = clsl(cls_vloadl(0, lane_nx), cls_vloadl(0, lane_ny), cls_vloadl(0, lane_nz));
-#else
-    const cls_uintl ids = cls_vloadl(i, material);
-    const ClsMaterialL lane_materials = clsl_all(ids == (cls_uintl)(ids.s0)) ? clsl_uniform_material(m[0]) : clsl_materials(m);
-    const ClsVecL N = clsl(cls_vloadl(i, nx), cls_vloadl(i, ny), cls_vloadl(i, nz));
-#endif
-    const ClsVecL P = clsl(cls_vloadl(i, px), cls_vloadl(i, py), cls_vloadl(i, pz));
-    const ClsVecL G = clsl(cls_vloadl(i, gx), cls_vloadl(i, gy), cls_vloadl(i, gz));
 #if CLS_SHADOWS
-#if CLS_HAS_ALPHA_MASK
-    const ClsTextures shadow_textures = {triangles, positions, texcoords, texture_list, tangents};
-#endif
-    CLS_DECLARE_OCCLUDERS(shadow_textures);
-    ClsLaneShadows shadows;
-    shadows.occluders = &occluders;
-    {
-        float n_x[CLS_LANES], n_y[CLS_LANES], n_z[CLS_LANES];
-        cls_vstorel(N.x, 0, n_x);
-        cls_vstorel(N.y, 0, n_y);
-        cls_vstorel(N.z, 0, n_z);
-        for (int k = 0; k < CLS_LANES; ++k) {
-            const uint j = CLS_LANES * i + k;
-            float length;
-            shadows.P[k] = (float3)(px[j], py[j], pz[j]);
-            /* cls_add_reflected's G: the geometric normal, else the shading one (a lane with
-             * neither never reaches a light, so what stays here is never read). */
-            if (!cls_normalize((float3)(gx[j], gy[j], gz[j]), &shadows.G[k], &length) &&
-                !cls_normalize((float3)(n_x[k], n_y[k], n_z[k]), &shadows.G[k], &length))
-                shadows.G[k] = (float3)(0.0f);
-        }
-    }
-    const ClsLaneShadows* lane_shadows = &shadows;
+    CLS_DECLARE_OCCLUDERS(textures);
+    const ClsOccluders* lane_occluders = &occluders;
+    ClsLaneShadows shadows[2];
+    struct ClsLaneShadows *shadows_a = &shadows[0], *shadows_b = &shadows[1];
 #else
     (void)nodes;
     (void)tris;
     (void)triangle_material;
-    const struct ClsLaneShadows* lane_shadows = 0;
+    const ClsOccluders* lane_occluders = 0;
+    struct ClsLaneShadows *shadows_a = 0, *shadows_b = 0;
 #endif
-    const ClsVecL c = clsl_shade(P, N, G, (float3)(params.eye_x, params.eye_y, params.eye_z), &lane_materials, lights, &params,
-                                 tile_mask, lane_shadows, texels);
-    clsl_store_colours(c.x, c.y, c.z, pixel + CLS_LANES * i, image);
+    ClsMaterialL m_a;
+    ClsGroupL a = cls_begin_fragment_group(first, &in, &params, &textures, texels, lane_occluders, &m_a, shadows_a);
+#if CLS_GROUP_PAIRS
+    ClsMaterialL m_b;
+    ClsGroupL b =
+        cls_begin_fragment_group(first + 1u, &in, &params, &textures, texels, lane_occluders, &m_b, shadows_b);
+    clsl_shade_groups(&a, &b, lights, &params, tile_mask, texels);
+    clsl_store_colours(b.colour.x, b.colour.y, b.colour.z, pixel + CLS_LANES * (first + 1u), image);
+#else
+    (void)shadows_b;
+    clsl_shade_groups(&a, 0, lights, &params, tile_mask, texels);
+#endif
+    clsl_store_colours(a.colour.x, a.colour.y, a.colour.z, pixel + CLS_LANES * first, image);
 }
 
 /* Per vertex v and side (the front; with CLS_HAS_DOUBLE_SIDED also the back, the normal

@@ -17,10 +17,10 @@
 #ifndef CLS_LANES
 #define CLS_LANES 8
 #endif
-/* 1: lights two at a time (clsl_add_two_lights); 0: one at a time, the same bits (the host's
- * LightingSettings::pair_lights, for the test that says so). */
-#ifndef CLS_LIGHT_PAIRS
-#define CLS_LIGHT_PAIRS 1
+/* 1: a work-item shades two groups of lanes side by side (clsl_shade_groups); 0: one group, the
+ * same bits (the host's LightingSettings::pair_groups, for the test that says so). */
+#ifndef CLS_GROUP_PAIRS
+#define CLS_GROUP_PAIRS 1
 #endif
 /* The lane types and the functions named by their width. */
 #if CLS_LANES == 8
@@ -308,113 +308,124 @@ CLS_FORCE_INLINE cls_intl clsl_light_reaches(global const ClsLight* light, ClsVe
     return reaches;
 }
 
-/* Adds light `light` to the lanes it reaches (with CLS_SHADOWS, unoccluded); a light that
- * reaches no lane costs no shadow ray and no lobe. */
-CLS_FORCE_INLINE void clsl_add_light(global const ClsLight* light, ClsVecL P, ClsVecL N, ClsVecL V,
-                                     cls_intl has_normal, cls_intl has_view, const ClsMaterialL* m,
-                                     const struct ClsLaneShadows* shadows, CLS_TEXELS texels, ClsVecL* colour)
-{
-    ClsVecL L, E;
-    const cls_intl reaches = clsl_light_reaches(light, P, N, has_normal, shadows, texels, &L, &E);
-    if (clsl_any(reaches)) clsl_accumulate(colour, clsl_reflect_light(N, V, L, E, reaches, has_view, m), reaches);
-}
+/* A group of lanes as cls_shade_point shades each of its points: where they are, their unit
+ * normals and view directions, their materials and shadow rays, and the colour so far. */
+typedef struct ClsGroupL {
+    ClsVecL P, N, V, colour;
+    cls_intl has_normal, has_view;
+    const ClsMaterialL* m;
+    const struct ClsLaneShadows* shadows;
+} ClsGroupL;
 
-/* Lights a and b added in that order, as clsl_add_light adds them one after the other, to the
- * same bits; where both reach some lane, their contributions are computed side by side first:
- * two independent chains of square roots, divisions, log1p and exp that the core overlaps, as
- * it overlaps the halves of 16 lanes (docs/PERFORMANCE.md, "Two lights at a time"). */
-CLS_FORCE_INLINE void clsl_add_two_lights(global const ClsLight* a, global const ClsLight* b, ClsVecL P, ClsVecL N,
-                                          ClsVecL V, cls_intl has_normal, cls_intl has_view, const ClsMaterialL* m,
-                                          const struct ClsLaneShadows* shadows, CLS_TEXELS texels,
-                                          ClsVecL* colour)
+/* cls_shade_point before its lights, per lane: emission and ambient light, the unit shading
+ * normal (the geometric one where the shading one cannot be normalised; with neither, ambient
+ * and emission only) and the direction to the viewer. */
+CLS_FORCE_INLINE ClsGroupL clsl_begin_group(ClsVecL P, ClsVecL N_in, ClsVecL G_in, float3 eye, const ClsMaterialL* m,
+                                            const ClsShadeParams* params, const struct ClsLaneShadows* shadows)
 {
-    ClsVecL La, Ea, Lb, Eb;
-    const cls_intl ra = clsl_light_reaches(a, P, N, has_normal, shadows, texels, &La, &Ea);
-    const cls_intl rb = clsl_light_reaches(b, P, N, has_normal, shadows, texels, &Lb, &Eb);
-    const int any_a = clsl_any(ra), any_b = clsl_any(rb);
-    if (any_a && any_b) {
-        const ClsVecL ca = clsl_reflect_light(N, V, La, Ea, ra, has_view, m);
-        const ClsVecL cb = clsl_reflect_light(N, V, Lb, Eb, rb, has_view, m);
-        clsl_accumulate(colour, ca, ra);
-        clsl_accumulate(colour, cb, rb);
-    } else if (any_a) {
-        clsl_accumulate(colour, clsl_reflect_light(N, V, La, Ea, ra, has_view, m), ra);
-    } else if (any_b) {
-        clsl_accumulate(colour, clsl_reflect_light(N, V, Lb, Eb, rb, has_view, m), rb);
-    }
-}
-
-/* cls_shade_point for the lanes; with CLS_SHADOWS, `shadows` traces the lanes' shadow rays. With
- * CLS_CULL_LIGHTS, `tile_mask` is the mask cull_lights made for the lanes' tile: only the
- * lights in it whose range reaches the lanes' own bounding box are evaluated, in the same
- * order, which changes no bit of the result (light_culling.h). */
-CLS_FORCE_INLINE ClsVecL clsl_shade(ClsVecL P, ClsVecL N_in, ClsVecL G_in, float3 eye, const ClsMaterialL* m,
-                                    global const ClsLight* lights, const ClsShadeParams* params,
-                                    global const uint* tile_mask, const struct ClsLaneShadows* shadows,
-                                    CLS_TEXELS texels)
-{
-    ClsVecL colour = clsl_splat((float3)(0.0f));
+    ClsGroupL g;
+    g.P = P;
+    g.m = m;
+    g.shadows = shadows;
+    g.colour = clsl_splat((float3)(0.0f));
 #if CLS_HAS_EMISSION
-    colour = clsl_add(colour, m->e);
+    g.colour = clsl_add(g.colour, m->e);
 #endif
 #if CLS_HAS_AMBIENT
-    colour = clsl_clamp_finite(clsl_add(colour, clsl(m->ka.x * params->ambient_r, m->ka.y * params->ambient_g,
-                                                     m->ka.z * params->ambient_b)));
+    g.colour = clsl_clamp_finite(clsl_add(g.colour, clsl(m->ka.x * params->ambient_r, m->ka.y * params->ambient_g,
+                                                         m->ka.z * params->ambient_b)));
 #endif
-    ClsVecL N, V;
     cls_floatl length;
-    const cls_intl has_n = clsl_normalize(N_in, &N, &length);
-    cls_intl has_normal = has_n; /* else: ambient and emission only */
+    const cls_intl has_n = clsl_normalize(N_in, &g.N, &length);
+    g.has_normal = has_n;
     if (!clsl_all(has_n)) {
         /* The geometric normal stands in where the shading normal is unusable; normalised only
          * then, since the lanes' shading normals nearly always are. */
         ClsVecL G;
         const cls_intl has_g = clsl_normalize(G_in, &G, &length);
-        N = clsl_select(G, N, has_n);
-        has_normal |= has_g;
+        g.N = clsl_select(G, g.N, has_n);
+        g.has_normal |= has_g;
     }
 #if CLS_ORTHOGRAPHIC
-    V = clsl_splat((float3)(params->to_viewer_x, params->to_viewer_y, params->to_viewer_z));
-    const cls_intl has_view = (cls_intl)(-1);
+    (void)eye;
+    g.V = clsl_splat((float3)(params->to_viewer_x, params->to_viewer_y, params->to_viewer_z));
+    g.has_view = (cls_intl)(-1);
 #else
-    const cls_intl has_view = clsl_normalize(clsl_sub(clsl_splat(eye), P), &V, &length);
+    g.has_view = clsl_normalize(clsl_sub(clsl_splat(eye), P), &g.V, &length);
 #endif
-    const uint count = params->directional_count + params->point_count + params->spot_count;
+    return g;
+}
+
+/* Adds `light` to the lanes of group a it reaches (with CLS_SHADOWS, unoccluded) and to those of
+ * group b, either of which may be absent (0). Where it reaches lanes of both, their contributions
+ * are computed side by side, two independent chains of square roots, divisions, log1p and exp
+ * that the core overlaps (docs/PERFORMANCE.md, "Two groups of lanes per work-item"); each group
+ * gets the bits it gets alone. A group the light reaches in no lane costs no lobe. */
+CLS_FORCE_INLINE void clsl_add_light(global const ClsLight* light, ClsGroupL* a, ClsGroupL* b, CLS_TEXELS texels)
+{
+    ClsVecL La, Ea, Lb, Eb;
+    const cls_intl ra =
+        a ? clsl_light_reaches(light, a->P, a->N, a->has_normal, a->shadows, texels, &La, &Ea) : (cls_intl)(0);
+    const cls_intl rb =
+        b ? clsl_light_reaches(light, b->P, b->N, b->has_normal, b->shadows, texels, &Lb, &Eb) : (cls_intl)(0);
+    const int any_a = a && clsl_any(ra), any_b = b && clsl_any(rb);
+    if (any_a && any_b) {
+        const ClsVecL ca = clsl_reflect_light(a->N, a->V, La, Ea, ra, a->has_view, a->m);
+        const ClsVecL cb = clsl_reflect_light(b->N, b->V, Lb, Eb, rb, b->has_view, b->m);
+        clsl_accumulate(&a->colour, ca, ra);
+        clsl_accumulate(&b->colour, cb, rb);
+    } else if (any_a) {
+        clsl_accumulate(&a->colour, clsl_reflect_light(a->N, a->V, La, Ea, ra, a->has_view, a->m), ra);
+    } else if (any_b) {
+        clsl_accumulate(&b->colour, clsl_reflect_light(b->N, b->V, Lb, Eb, rb, b->has_view, b->m), rb);
+    }
+}
+
 #if CLS_CULL_LIGHTS
+/* The bounding box of a group's points. */
+CLS_FORCE_INLINE ClsBox clsl_box(ClsVecL P)
+{
     float x[CLS_LANES], y[CLS_LANES], z[CLS_LANES];
     cls_vstorel(P.x, 0, x);
     cls_vstorel(P.y, 0, y);
     cls_vstorel(P.z, 0, z);
     ClsBox box = cls_empty_box();
     for (int k = 0; k < CLS_LANES; ++k) box = cls_box_add(box, (float3)(x[k], y[k], z[k]));
-    /* The lights that may reach the box, lowest index first, two at a time: the first of a
-     * pair waits in `held`. */
-    global const ClsLight* held = 0;
+    return box;
+}
+#endif
+
+/* The lights of cls_shade_point added to group a and, unless it is absent (0), group b, light by
+ * light in order. With CLS_CULL_LIGHTS, `tile_mask` is the mask cull_lights made for the groups'
+ * tile (both lie in one: CLS_CULL_TILE is a multiple of two groups): only the lights in it whose
+ * range reaches a group's own bounding box are evaluated for that group, in the same order,
+ * which changes no bit of its result (light_culling.h). */
+CLS_FORCE_INLINE void clsl_shade_groups(ClsGroupL* a, ClsGroupL* b, global const ClsLight* lights,
+                                        const ClsShadeParams* params, global const uint* tile_mask, CLS_TEXELS texels)
+{
+    const uint count = params->directional_count + params->point_count + params->spot_count;
+#if CLS_CULL_LIGHTS
+    const ClsBox box_a = clsl_box(a->P);
+    const ClsBox box_b = b ? clsl_box(b->P) : box_a;
     for (uint w = 0; 32u * w < count; ++w) {
         /* the lights of this word in the tile's mask, lowest index first */
         for (uint bits = tile_mask[w]; bits != 0u; bits &= bits - 1u) {
             const uint i = 32u * w + (31u - clz(bits & (0u - bits)));
-            if (!cls_light_may_reach_box(&lights[i], box)) continue;
-            if (!CLS_LIGHT_PAIRS) {
-                clsl_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
-                continue;
-            }
-            if (!held) {
-                held = &lights[i];
-                continue;
-            }
-            clsl_add_two_lights(held, &lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
-            held = 0;
+            const int in_a = cls_light_may_reach_box(&lights[i], box_a);
+            const int in_b = b && cls_light_may_reach_box(&lights[i], box_b);
+            /* (three calls, so that each inlined copy knows which groups it has) */
+            if (in_a && in_b)
+                clsl_add_light(&lights[i], a, b, texels);
+            else if (in_a)
+                clsl_add_light(&lights[i], a, 0, texels);
+            else if (in_b)
+                clsl_add_light(&lights[i], b, 0, texels);
         }
     }
-    if (held) clsl_add_light(held, P, N, V, has_normal, has_view, m, shadows, texels, &colour);
 #else
-    uint i = 0;
-    for (; CLS_LIGHT_PAIRS && i + 1 < count; i += 2)
-        clsl_add_two_lights(&lights[i], &lights[i + 1], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
-    for (; i < count; ++i) clsl_add_light(&lights[i], P, N, V, has_normal, has_view, m, shadows, texels, &colour);
+    (void)tile_mask;
+    for (uint i = 0; i < count; ++i) clsl_add_light(&lights[i], a, b, texels);
 #endif
-    return colour;
 }
 
 #endif /* CLSHADE_LIGHTING_LANES_H */

@@ -230,12 +230,12 @@ TEST_P(FragmentLanes, EightAndSixteenGiveTheSameFrame) {
     }
 }
 
-TEST_P(FragmentLanes, LightsInPairsAndOneAtATimeGiveTheSameFrame) {
-    // The lanes add lights two at a time (their contributions side by side, then added in
-    // order): the frame must be the one that adding them one at a time gives, to the bit. Seven
-    // lights over an ambient term, so that the order of the additions shows (a + b = b + a
-    // exactly, but (c + a) + b is not (c + b) + a), and an odd light left for the end; both
-    // pairings (the culled loop's held light and the plain loop's) and shadowed lights.
+TEST_P(FragmentLanes, GroupsInPairsAndOneAtATimeGiveTheSameFrame) {
+    // A work-item shades two groups of lanes side by side (each light's contributions to both
+    // computed together): the frame must be the one that shading one group a work-item gives, to
+    // the bit. Seven lights over an ambient term, so that a wrong order of the additions would
+    // show ((c + a) + b is not (c + b) + a); culled lights that reach one group of a pair and not
+    // the other, shadowed lights, textures, and both widths.
     struct Case {
         LightingModel model;
         bool cull, shadows, textured;
@@ -265,7 +265,7 @@ TEST_P(FragmentLanes, LightsInPairsAndOneAtATimeGiveTheSameFrame) {
         settings.background[0] = -1.0f, settings.background[3] = 0.5f;  // unwritten pixels show
         ASSERT_EQ(culls_lights(device_scene, settings), k.cull);
         const Image pairs = render_direct_lighting(compute(), device_scene, device_g, settings);
-        settings.pair_lights = false;
+        settings.pair_groups = false;
         const Image one_at_a_time = render_direct_lighting(compute(), device_scene, device_g, settings);
         EXPECT_TRUE(same_bits(pairs, one_at_a_time));
         // Not two equally wrong frames: every covered pixel shaded (alpha 1 over the
@@ -347,10 +347,11 @@ GBuffer sample_range(const GBuffer& g, size_t first, size_t count) {
 }
 
 TEST_P(FragmentLanes, APixelsColourDoesNotDependOnHowManyFollowIt) {
-    // Whatever the number of covered pixels, the last group of lanes reads the G-buffer's padding
-    // (copies of the last pixel) and stores that pixel again: each pixel gets the colour it gets
-    // in the whole frame, to the bit, and no pixel past the last is written. Counts around one
-    // and two groups of 8 and 16, shadowed and textured.
+    // Whatever the number of covered pixels, the last work-item's groups of lanes read the
+    // G-buffer's padding (copies of the last pixel) and store that pixel again: each pixel gets
+    // the colour it gets in the whole frame, to the bit, and no pixel past the last is written.
+    // Counts around one, two and three groups of 16 (a work-item shades two), shadowed and
+    // textured.
     Scene scene = test::lighting_test_scene();
     test::add_random_textures(scene, 41);
     std::mt19937 rng(9753);
@@ -366,7 +367,7 @@ TEST_P(FragmentLanes, APixelsColourDoesNotDependOnHowManyFollowIt) {
         settings.background[0] = -1.0f, settings.background[3] = 0.5f;  // unwritten pixels show
         const Image whole =
             render_direct_lighting(compute(), device_scene, upload_gbuffer(compute(), middle), settings);
-        for (size_t count : {1u, 2u, 7u, 8u, 9u, 15u, 16u, 17u, 31u, 33u}) {
+        for (size_t count : {1u, 2u, 7u, 8u, 9u, 15u, 16u, 17u, 31u, 32u, 33u, 47u, 49u}) {
             SCOPED_TRACE(std::to_string(count) + " pixels" + (shadows ? ", shadows" : ""));
             const GBuffer few = sample_range(middle, 0, count);
             const Image image =

@@ -11,21 +11,21 @@ DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& g) {
     d.height = g.height;
     d.count = static_cast<uint32_t>(g.covered());
     d.rays = g.rays;
-    d.pixel = compute.upload_padded(g.pixel, CLS_MAX_LANES);
-    d.px = compute.upload_padded(g.px, CLS_MAX_LANES);
-    d.py = compute.upload_padded(g.py, CLS_MAX_LANES);
-    d.pz = compute.upload_padded(g.pz, CLS_MAX_LANES);
-    d.nx = compute.upload_padded(g.nx, CLS_MAX_LANES);
-    d.ny = compute.upload_padded(g.ny, CLS_MAX_LANES);
-    d.nz = compute.upload_padded(g.nz, CLS_MAX_LANES);
-    d.gx = compute.upload_padded(g.gx, CLS_MAX_LANES);
-    d.gy = compute.upload_padded(g.gy, CLS_MAX_LANES);
-    d.gz = compute.upload_padded(g.gz, CLS_MAX_LANES);
-    d.material = compute.upload_padded(g.material, CLS_MAX_LANES);
-    d.triangle = compute.upload_padded(g.triangle, CLS_MAX_LANES);
-    d.b1 = compute.upload_padded(g.b1, CLS_MAX_LANES);
-    d.b2 = compute.upload_padded(g.b2, CLS_MAX_LANES);
-    d.depth = compute.upload_padded(g.depth, CLS_MAX_LANES);
+    d.pixel = compute.upload_padded(g.pixel, CLS_GBUFFER_PADDING);
+    d.px = compute.upload_padded(g.px, CLS_GBUFFER_PADDING);
+    d.py = compute.upload_padded(g.py, CLS_GBUFFER_PADDING);
+    d.pz = compute.upload_padded(g.pz, CLS_GBUFFER_PADDING);
+    d.nx = compute.upload_padded(g.nx, CLS_GBUFFER_PADDING);
+    d.ny = compute.upload_padded(g.ny, CLS_GBUFFER_PADDING);
+    d.nz = compute.upload_padded(g.nz, CLS_GBUFFER_PADDING);
+    d.gx = compute.upload_padded(g.gx, CLS_GBUFFER_PADDING);
+    d.gy = compute.upload_padded(g.gy, CLS_GBUFFER_PADDING);
+    d.gz = compute.upload_padded(g.gz, CLS_GBUFFER_PADDING);
+    d.material = compute.upload_padded(g.material, CLS_GBUFFER_PADDING);
+    d.triangle = compute.upload_padded(g.triangle, CLS_GBUFFER_PADDING);
+    d.b1 = compute.upload_padded(g.b1, CLS_GBUFFER_PADDING);
+    d.b2 = compute.upload_padded(g.b2, CLS_GBUFFER_PADDING);
+    d.depth = compute.upload_padded(g.depth, CLS_GBUFFER_PADDING);
     return d;
 }
 

@@ -10,8 +10,8 @@ struct DeviceGBuffer {
     uint32_t width = 0, height = 0;
     uint32_t count = 0;  // covered pixels
     PixelRays rays;      // GBuffer::rays, for texture footprints
-    // Each holds `count` samples and then copies of the last up to a multiple of CLS_MAX_LANES
-    // (clshade_shared.h), which the fragment lanes' last group reads.
+    // Each holds `count` samples and then copies of the last up to a multiple of
+    // CLS_GBUFFER_PADDING (clshade_shared.h), which the fragment lanes' last groups read.
     cl::Buffer pixel, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1, b2, depth;
 };
 

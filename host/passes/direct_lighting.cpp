@@ -133,11 +133,12 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
     cl::Program program = build_direct_lighting(compute, scene, settings);
     with_cl_errors([&] {
         if (settings.shading == Shading::Fragment) {
-            // Groups of pixels in vector lanes (their shadow rays two lanes at a time); the last
-            // group reads into the G-buffer's padding (DeviceGBuffer) and shades its last pixel
-            // again where it has fewer.
+            // Groups of pixels in vector lanes, two groups a work-item (their shadow rays two
+            // lanes at a time); the last groups read into the G-buffer's padding (DeviceGBuffer)
+            // and shade its last pixel again where they have fewer.
             const size_t lanes = fragment_lanes(compute, settings);
             const size_t vector_groups = (g.count + lanes - 1) / lanes;
+            const size_t groups_per_item = settings.pair_groups ? 2 : 1;
             if (vector_groups > 0) {
                 const LightMasks masks = culls_lights(scene, settings)
                                              ? enqueue_light_culling(compute, program, scene, g)
@@ -151,7 +152,7 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                                      &scene.bvh_triangles, &scene.triangle_material, &masks.masks});
                 lanes_kernel.setArg(next, cl_uint(masks.words));
                 lanes_kernel.setArg(set_texture_args(lanes_kernel, next + 1, g, scene), image);
-                compute.launch_1d(lanes_kernel, vector_groups);
+                compute.launch_1d(lanes_kernel, (vector_groups + groups_per_item - 1) / groups_per_item);
             }
             return;
         }
@@ -204,7 +205,7 @@ void warm_up_direct_lighting(ComputeContext& compute, const DeviceScene& scene, 
     few.count = std::min(few.count, fragment_lanes(compute, settings));
     std::vector<cl_uint> slots(few.count);
     for (cl_uint i = 0; i < few.count; ++i) slots[i] = i;
-    few.pixel = compute.upload_padded(slots, CLS_MAX_LANES);
+    few.pixel = compute.upload_padded(slots, CLS_GBUFFER_PADDING);
     few.width = few.count;
     few.height = 1;
     enqueue_direct_lighting(compute, scene, few, settings);

@@ -81,7 +81,7 @@ BuildConfig lighting_build_config(const FeatureSet& f, const LightingSettings& s
         {"CLS_BVH_WIDE", 1},  // shadow rays walk the 8-wide BVH (upload_scene uploads it)
         {"CLS_FALLOFF_NONE", s.falloff == Falloff::None},
         {"CLS_CULL_LIGHTS", s.cull_lights && (all || f.ranged_lights > 0)},
-        {"CLS_LIGHT_PAIRS", s.pair_lights},
+        {"CLS_GROUP_PAIRS", s.pair_groups},
     };
     return config;
 }

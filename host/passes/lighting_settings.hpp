@@ -43,14 +43,14 @@ struct LightingSettings {
     // shading; the same image to the bit). Off evaluates every light everywhere, to measure the
     // gain.
     bool cull_lights = true;
-    // Covered pixels one work-item of the fragment kernel shades together in vector lanes: 8 or
-    // 16, or 0 for the device's choice (fragment_lanes() in passes/direct_lighting.hpp). The
-    // same image at either width, bit for bit.
+    // Covered pixels the fragment kernel shades together in vector lanes, a group: 8 or 16, or
+    // 0 for the device's choice (fragment_lanes() in passes/direct_lighting.hpp). The same image
+    // at either width, bit for bit.
     unsigned fragment_lanes = 0;
-    // The fragment lanes add lights two at a time (their contributions side by side, then added
-    // in order; docs/LIGHTING.md). Off adds them one at a time: the same frame to the bit, which
-    // tests/direct_lighting_test.cpp checks.
-    bool pair_lights = true;
+    // A work-item shades two groups side by side (each light's contributions to both computed
+    // together; docs/LIGHTING.md). Off shades one group a work-item: the same frame to the bit,
+    // which tests/direct_lighting_test.cpp checks.
+    bool pair_groups = true;
     float background[4] = {0, 0, 0, 0};  // uncovered pixels
     // What callers of upload_scene ask it for (the scene on the device holds the choice).
     TexelStorage texels = TexelStorage::Auto;
