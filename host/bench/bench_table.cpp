@@ -96,7 +96,8 @@ void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
         out << '\n';
     }
     if (!r.lanes.empty()) {
-        out << "lanes (blinn-phong, fragment; the fragment kernel's pixels per work-item, round robin):\n"
+        out << "lanes (blinn-phong, fragment; the fragment kernel's pixels per group of lanes, two groups a "
+               "work-item, round robin):\n"
             << format("%-8s %-6s %10s %10s %8s %10s %s\n", "lights", "lanes", "kernel ms", "Mpixel/s",
                       "k/copy", "vs 8", "same image");
         const double* eight_ms = nullptr;
