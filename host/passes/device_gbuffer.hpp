@@ -11,7 +11,9 @@ struct DeviceGBuffer {
     uint32_t count = 0;  // covered pixels
     PixelRays rays;      // GBuffer::rays, for texture footprints
     // Each holds `count` samples and then copies of the last up to a multiple of
-    // CLS_GBUFFER_PADDING (clshade_shared.h), which the fragment lanes' last groups read.
+    // CLS_GBUFFER_PADDING (clshade_shared.h), which the fragment lanes' last groups read. (A copy
+    // with a smaller `count` over the same channels, as a warm-up makes, keeps it such a multiple
+    // or the whole: else the last groups would shade the samples after it.)
     cl::Buffer pixel, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1, b2, depth;
 };
 

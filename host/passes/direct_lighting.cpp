@@ -199,10 +199,11 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
 
 void warm_up_direct_lighting(ComputeContext& compute, const DeviceScene& scene, const DeviceGBuffer& gbuffer,
                              const LightingSettings& settings) {
-    // The first covered pixels, one group of lanes, written into an image of their own: no
-    // frame-sized image to allocate and fill.
+    // The first covered pixels, one work-item's two groups of lanes, written into an image of
+    // their own: no frame-sized image to allocate and fill. (Fewer would let the second group
+    // shade the samples after them into the slots' padding.)
     DeviceGBuffer few = gbuffer;
-    few.count = std::min(few.count, fragment_lanes(compute, settings));
+    few.count = std::min(few.count, 2 * fragment_lanes(compute, settings));
     std::vector<cl_uint> slots(few.count);
     for (cl_uint i = 0; i < few.count; ++i) slots[i] = i;
     few.pixel = compute.upload_padded(slots, CLS_GBUFFER_PADDING);
