@@ -356,19 +356,18 @@ CLS_FORCE_INLINE ClsGroupL clsl_begin_group(ClsVecL P, ClsVecL N_in, ClsVecL G_i
     return g;
 }
 
-/* Adds `light` to the lanes of group a it reaches (with CLS_SHADOWS, unoccluded) and to those of
- * group b, either of which may be absent (0). Where it reaches lanes of both, their contributions
+/* Adds `light` to the lanes of group a it reaches (with CLS_SHADOWS, unoccluded) and, unless it
+ * is absent (0), to those of group b. Where it reaches lanes of both, their contributions
  * are computed side by side, two independent chains of square roots, divisions, log1p and exp
  * that the core overlaps (docs/PERFORMANCE.md, "Two groups of lanes per work-item"); each group
  * gets the bits it gets alone. A group the light reaches in no lane costs no lobe. */
 CLS_FORCE_INLINE void clsl_add_light(global const ClsLight* light, ClsGroupL* a, ClsGroupL* b, CLS_TEXELS texels)
 {
     ClsVecL La, Ea, Lb, Eb;
-    const cls_intl ra =
-        a ? clsl_light_reaches(light, a->P, a->N, a->has_normal, a->shadows, texels, &La, &Ea) : (cls_intl)(0);
+    const cls_intl ra = clsl_light_reaches(light, a->P, a->N, a->has_normal, a->shadows, texels, &La, &Ea);
     const cls_intl rb =
         b ? clsl_light_reaches(light, b->P, b->N, b->has_normal, b->shadows, texels, &Lb, &Eb) : (cls_intl)(0);
-    const int any_a = a && clsl_any(ra), any_b = b && clsl_any(rb);
+    const int any_a = clsl_any(ra), any_b = b && clsl_any(rb);
     if (any_a && any_b) {
         const ClsVecL ca = clsl_reflect_light(a->N, a->V, La, Ea, ra, a->has_view, a->m);
         const ClsVecL cb = clsl_reflect_light(b->N, b->V, Lb, Eb, rb, b->has_view, b->m);
@@ -413,7 +412,8 @@ CLS_FORCE_INLINE void clsl_shade_groups(ClsGroupL* a, ClsGroupL* b, global const
             const uint i = 32u * w + (31u - clz(bits & (0u - bits)));
             const int in_a = cls_light_may_reach_box(&lights[i], box_a);
             const int in_b = b && cls_light_may_reach_box(&lights[i], box_b);
-            /* (three calls, so that each inlined copy knows which groups it has) */
+            /* (three calls, so that each inlined copy knows which groups it has; 1.18x the time
+             * with one call given the groups chosen at run time) */
             if (in_a && in_b)
                 clsl_add_light(&lights[i], a, b, texels);
             else if (in_a)
