@@ -81,6 +81,36 @@ inline float cls_deviation(float3 a, float3 b)
     return 0.5f * dot(t, t);
 }
 
+/* Below this |L + V|^2, cls_half_deviation scales L + V up first: |L + V| < 2^-30, where the
+ * squares of its components (and of the cross product's) would lose bits to underflow. */
+#define CLS_HALF_VECTOR_TINY 0x1p-60f
+
+/* 1 - N.H for the unit half vector H of the unit directions L and V at a unit normal N, where
+ * N.L > 0 and N.V > 0 (a lobe is evaluated only there), without normalising h = L + V: for a
+ * unit N, |h|^2 - (N.h)^2 = |N x h|^2, so
+ *     1 - N.h / |h| = |N x h|^2 / (|h| (|h| + N.h)),
+ * and every sum in it is of like-signed terms (N.h = N.L + N.V > 0): no cancellation. d comes
+ * to a few ulp of itself plus the rounding of h's direction, as cls_deviation(N, H) gives it
+ * from a normalised H, for one square root and one division where normalising h costs a square
+ * root and three divisions (docs/LIGHTING.md, "The half vector's deviation"; bounds in
+ * tests/half_deviation_test.cpp). N.h is taken from h itself, not as N.L + N.V: their
+ * roundings are absolute, as large as a short h's whole length. The quotient does not change
+ * when h is scaled, so a short h is first scaled by the power of two below its largest
+ * component, which is exact. */
+inline float cls_half_deviation(float3 N, float3 L, float3 V)
+{
+    float3 h = L + V;
+    float hh = dot(h, h);
+    if (hh < CLS_HALF_VECTOR_TINY) {
+        const float m = fmax(fmax(fabs(h.x), fabs(h.y)), fabs(h.z));
+        h *= as_float((254 - clamp(as_int(m) >> 23, 2, 252)) << 23);
+        hh = dot(h, h);
+    }
+    const float hl = sqrt(hh);
+    const float3 x = cross(N, h);
+    return dot(x, x) / (hl * (hl + dot(N, h)));
+}
+
 inline float3 cls_clamp_finite(float3 v) { return fmin(v, (float3)(FLT_MAX)); }
 
 /* Irradiance scale (colour x intensity x attenuation) and unit direction L from the point
@@ -143,10 +173,7 @@ inline float3 cls_reflect_light(float3 N, float3 V, float3 L, float3 E, int has_
         const float norm = (m->ns + 2.0f) / (2.0f * CLS_PI) * cos_theta;
 #endif
 #else
-        float3 H;
-        float h_length;
-        /* L + V = 0 (light straight behind the viewer's mirror image): no half vector, no lobe. */
-        const float d = cls_normalize(L + V, &H, &h_length) ? cls_deviation(N, H) : 1.0f;
+        const float d = cls_half_deviation(N, L, V);
 #if CLS_PHYSICAL
         const float norm = (m->ns + 8.0f) / (8.0f * CLS_PI) * cos_theta;
 #endif

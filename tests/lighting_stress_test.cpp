@@ -201,6 +201,50 @@ TEST_P(LightingStress, ZeroExponentIsAConstantLobe) {
     }
 }
 
+TEST_P(LightingStress, AHalfVectorTooShortToSquareStillGivesItsHighlight) {
+    // The light almost straight behind the viewer's mirror image, both grazing the surface:
+    // V = (0, 0, 1), L = (1e-25, 0, -1) and N = (0.8, 0.6, 1e-35), so N.L and N.V are positive
+    // and L + V = (1e-25, 0, 0) exactly, whose square underflows float. H = (1, 0, 0), so the
+    // Blinn-Phong lobe is (N.H)^10 = 0.8^10; Phong's R = 2 (N.L) N - L is V to within 1e-25,
+    // a lobe of 1. The kernel must scale L + V before squaring it (cls_half_deviation): from
+    // the unscaled one it would get 0 / 0, which the lobe's clamp would turn into 1.
+    Scene scene;
+    Material m;
+    m.kd = m.ka = glm::vec3(0);
+    m.ks = glm::vec3(0.25f);
+    m.ns = 10;
+    scene.materials = {m};
+    Light l;
+    l.type = LightType::Directional;
+    l.direction = glm::vec3(-1e-25f, 0, 1);  // L = -direction
+    l.intensity = 2;
+    scene.lights = {l};
+    scene.camera.position = eye;  // V = (0, 0, 1) at the origin
+    const glm::vec3 N(0.8f, 0.6f, 1e-35f);
+    GBuffer g = gbuffer_of({{glm::vec3(0), N, N}}, 1);
+    // L, V and L + V are exact in float here, so only the kernel's own roundings separate it
+    // from the reference: docs/LIGHTING.md's relative term (~40 roundings of 2^-24, 4x margin).
+    // (The bound of compare_lighting also allows for L and V's direction errors, amplified by
+    // 2 / |L + V|, which would be 2e25 here and pass anything finite.)
+    constexpr double kRoundings = 1e-5;
+    for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
+        const double lobe =
+            model == LightingModel::Phong ? 1.0 : std::pow(double(N.x) / glm::length(glm::dvec3(N)), 10.0);
+        for (unsigned lanes : {8u, 16u}) {
+            SCOPED_TRACE(to_string(model) + ", " + std::to_string(lanes) + " lanes");
+            LightingSettings settings;
+            settings.model = model;
+            settings.fragment_lanes = lanes;
+            Image kernel = render_direct_lighting(compute(), upload_scene(compute(), scene, scene.camera),
+                                                  upload_gbuffer(compute(), g), settings);
+            ReferenceFrame reference = reference_direct_lighting(scene, scene.camera, g, settings);
+            const double want = 0.25 * 2 * lobe;
+            EXPECT_NEAR(reference.image.at(0, 0)[0], want, kRoundings * want);
+            EXPECT_NEAR(kernel.at(0, 0)[0], want, kRoundings * want);
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllDevices, LightingStress, testing::ValuesIn(test::test_devices()),
                          test::device_test_name);
 
