@@ -39,7 +39,7 @@ def throughput_panel(ax, data):
     light_counts = sorted({c["lights"] for c in cases})
     groups = [(m, n) for n in light_counts for m in MODELS]
     series = [
-        ("copy with image fill (floor)", "#999999", lambda c: c["copy"]["mpixels_per_s"]),
+        ("copy as the pass (floor)", "#999999", lambda c: c["copy"]["mpixels_per_s"]),
         ("fragment", "#1f77b4", lambda c: c["kernel"]["mpixels_per_s"]),
         ("vertex", "#ff7f0e", None),
         ("reference (fp64, fragment)", "#2ca02c", lambda c: c["reference"]["mpixels_per_s"]),

@@ -55,12 +55,15 @@ void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
         << (r.reference_repeats == 1 ? " run" : " runs") << ", double precision, all cores\n\n";
 
     const double moved = double(r.covered * (copy_bytes_read + copy_bytes_written));
+    // The pass fills the image with the background first unless every pixel is covered.
+    const bool filled = r.covered < pixels;
     out << format("copy baseline (%zu B in + %zu B out per covered pixel), median:\n", copy_bytes_read,
                   copy_bytes_written)
-        << format("  with image fill, as the pass  %8.2f ms  %8.1f Mpixel/s  %6.1f GB/s (all %zu samples)\n",
-                  r.copy.median_ms,
+        << format("  %-30s%8.2f ms  %8.1f Mpixel/s  %6.1f GB/s (all %zu samples)\n",
+                  filled ? "as the pass: new image, fill" : "as the pass: new image", r.copy.median_ms,
                   mpixels_per_s(r.covered, r.copy.median_ms),
-                  (moved + double(pixels * 16)) / (r.copy.median_ms * 1e6), r.copy.samples_ms.size())
+                  (moved + (filled ? double(pixels * 16) : 0.0)) / (r.copy.median_ms * 1e6),
+                  r.copy.samples_ms.size())
         << format("  kernel only                   %8.2f ms  %8.1f Mpixel/s  %6.1f GB/s\n\n",
                   r.copy_kernel_only.median_ms, mpixels_per_s(r.covered, r.copy_kernel_only.median_ms),
                   moved / (r.copy_kernel_only.median_ms * 1e6));

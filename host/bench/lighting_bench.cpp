@@ -47,11 +47,13 @@ std::string describe(const LightingSettings& s, unsigned lights) {
     return text;
 }
 
-// The copy as the pass runs: a fresh image, filled with the background, then the kernel.
-double time_copy_with_fill(ComputeContext& compute, const DeviceGBuffer& g) {
+// The copy as the pass runs (enqueue_direct_lighting): a fresh image, filled with the
+// background only where some pixel is not covered (the pass skips the fill of a fully covered
+// frame, as the benchmark scene's is), then the kernel.
+double time_copy_as_the_pass(ComputeContext& compute, const DeviceGBuffer& g) {
     const float background[4] = {0, 0, 0, 0};
     return time_once([&] {
-        cl::Buffer image = allocate_image(compute, g.width, g.height, background);
+        cl::Buffer image = allocate_pass_image(compute, g, background);
         enqueue_copy_gbuffer(compute, g, image);
         finish(compute);
     });
@@ -106,7 +108,7 @@ Trial prepare(const Frame& f, const LightingSettings& settings, unsigned lights)
 // One repeat: the copy baseline, then the pass, back to back, so that both see the same
 // load on a shared machine and their ratio means something even when absolute times drift.
 void sample(const Frame& f, Trial& t) {
-    t.result.copy.samples_ms.push_back(time_copy_with_fill(f.compute, f.device_gbuffer));
+    t.result.copy.samples_ms.push_back(time_copy_as_the_pass(f.compute, f.device_gbuffer));
     t.result.kernel.samples_ms.push_back(time_once([&] {
         t.image = enqueue_direct_lighting(f.compute, f.device_scene, f.device_gbuffer, t.settings);
         finish(f.compute);

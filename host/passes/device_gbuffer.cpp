@@ -41,6 +41,11 @@ cl::Buffer allocate_image(ComputeContext& compute, uint32_t width, uint32_t heig
     return image;
 }
 
+cl::Buffer allocate_pass_image(ComputeContext& compute, const DeviceGBuffer& g, const float background[4]) {
+    return allocate_image(compute, g.width, g.height, background,
+                          size_t(g.count) == size_t(g.width) * g.height);
+}
+
 Image read_back_image(ComputeContext& compute, const cl::Buffer& buffer, uint32_t width,
                       uint32_t height) {
     Image image(width, height);

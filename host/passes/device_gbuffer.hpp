@@ -25,6 +25,12 @@ DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& gbuffer);
 cl::Buffer allocate_image(ComputeContext& compute, uint32_t width, uint32_t height,
                           const float background[4], bool every_pixel_covered = false);
 
+// The image a pass over the covered pixels of `g` writes: allocate_image's, not filled where
+// every pixel is covered (the pass writes them all). The direct pass and the benchmark's copy
+// baseline (host/bench/lighting_bench.cpp) both draw theirs here, so the floor does what the
+// pass does.
+cl::Buffer allocate_pass_image(ComputeContext& compute, const DeviceGBuffer& g, const float background[4]);
+
 // Reads a float4 image buffer back into an Image (blocking).
 struct Image;
 Image read_back_image(ComputeContext& compute, const cl::Buffer& buffer, uint32_t width,

@@ -128,8 +128,7 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                                    const DeviceGBuffer& g, const LightingSettings& settings) {
     if (settings.shadows && !scene.has_bvh)
         throw RuntimeError("shadows need the scene uploaded with its BVH (upload_scene(..., &bvh))");
-    cl::Buffer image = allocate_image(compute, g.width, g.height, settings.background,
-                                      size_t(g.count) == size_t(g.width) * g.height);
+    cl::Buffer image = allocate_pass_image(compute, g, settings.background);
     cl::Program program = build_direct_lighting(compute, scene, settings);
     with_cl_errors([&] {
         if (settings.shading == Shading::Fragment) {
