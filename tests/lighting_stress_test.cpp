@@ -175,22 +175,30 @@ TEST_P(LightingStress, FullyCoveredFrameIsWrittenEverywhere) {
     EXPECT_EQ(c.non_finite, 0u) << c.describe();
 }
 
-TEST_P(LightingStress, ZeroExponentIsAConstantLobe) {
-    // 0^0 is defined as 1: with n_s = 0 the classic specular term is k_s I_l wherever the
-    // light and viewer are in front, even where V.R = 0 exactly.
+// A purely specular material (k_s = 0.25, exponent ns) under one directional light of
+// intensity 2 shining along `direction`, seen from `eye_at`: a highlight of k_s I_l = 0.5 where
+// the lobe is 1.
+Scene specular_under_one_light(float ns, glm::vec3 direction, glm::vec3 eye_at) {
     Scene scene;
     Material m;
     m.kd = m.ka = glm::vec3(0);
     m.ks = glm::vec3(0.25f);
-    m.ns = 0;
+    m.ns = ns;
     scene.materials = {m};
     Light l;
     l.type = LightType::Directional;
-    l.direction = glm::vec3(0, 0, -1);  // L = +z = N
+    l.direction = direction;
     l.intensity = 2;
     scene.lights = {l};
-    // V perpendicular to R = N: V.R = 0, so x^n = 0^0.
-    scene.camera.position = glm::vec3(5, 0, 1e-3f);
+    scene.camera.position = eye_at;
+    return scene;
+}
+
+TEST_P(LightingStress, ZeroExponentIsAConstantLobe) {
+    // 0^0 is defined as 1: with n_s = 0 the classic specular term is k_s I_l wherever the
+    // light and viewer are in front, even where V.R = 0 exactly. L = +z = N, and V
+    // perpendicular to R = N: V.R = 0, so x^n = 0^0.
+    const Scene scene = specular_under_one_light(0, glm::vec3(0, 0, -1), glm::vec3(5, 0, 1e-3f));
     GBuffer g = gbuffer_of({{glm::vec3(0), glm::vec3(0, 0, 1), glm::vec3(0, 0, 1)}}, 1);
     for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong}) {
         LightingSettings settings;
@@ -208,18 +216,8 @@ TEST_P(LightingStress, AHalfVectorTooShortToSquareStillGivesItsHighlight) {
     // Blinn-Phong lobe is (N.H)^10 = 0.8^10; Phong's R = 2 (N.L) N - L is V to within 1e-25,
     // a lobe of 1. The kernel must scale L + V before squaring it (cls_half_deviation): from
     // the unscaled one it would get 0 / 0, which the lobe's clamp would turn into 1.
-    Scene scene;
-    Material m;
-    m.kd = m.ka = glm::vec3(0);
-    m.ks = glm::vec3(0.25f);
-    m.ns = 10;
-    scene.materials = {m};
-    Light l;
-    l.type = LightType::Directional;
-    l.direction = glm::vec3(-1e-25f, 0, 1);  // L = -direction
-    l.intensity = 2;
-    scene.lights = {l};
-    scene.camera.position = eye;  // V = (0, 0, 1) at the origin
+    // L = -direction; V = (0, 0, 1) at the origin
+    const Scene scene = specular_under_one_light(10, glm::vec3(-1e-25f, 0, 1), eye);
     const glm::vec3 N(0.8f, 0.6f, 1e-35f);
     GBuffer g = gbuffer_of({{glm::vec3(0), N, N}}, 1);
     // L, V and L + V are exact in float here, so only the kernel's own roundings separate it
