@@ -121,6 +121,9 @@ inline ClsVecL clsl_clamp_finite(ClsVecL v)
                 fmin(v.z, (cls_floatl)(FLT_MAX)));
 }
 
+/* The magnitude of v's largest component. */
+inline cls_floatl clsl_max_abs(ClsVecL v) { return fmax(fmax(fabs(v.x), fabs(v.y)), fabs(v.z)); }
+
 /* v times 2^-k, k the exponent of m (the magnitude of v's largest component) clamped to
  * [-125, 125]: exact. *e is 2^k's biased exponent field (as_float(*e << 23) is 2^k). */
 CLS_FORCE_INLINE ClsVecL clsl_scale_by_exponent(ClsVecL v, cls_floatl m, cls_intl* e)
@@ -137,7 +140,7 @@ CLS_FORCE_INLINE ClsVecL clsl_scale_by_exponent(ClsVecL v, cls_floatl m, cls_int
  * normalise. */
 CLS_FORCE_INLINE cls_intl clsl_normalize(ClsVecL v, ClsVecL* unit, cls_floatl* length)
 {
-    const cls_floatl m = fmax(fmax(fabs(v.x), fabs(v.y)), fabs(v.z));
+    const cls_floatl m = clsl_max_abs(v);
     const cls_intl ok = (m > 0.0f) & isfinite(m);
     cls_intl e;
     const ClsVecL s = clsl_scale_by_exponent(v, m, &e);
@@ -167,7 +170,7 @@ CLS_FORCE_INLINE cls_floatl clsl_half_deviation(ClsVecL N, ClsVecL L, ClsVecL V)
     const cls_intl tiny = hh < CLS_HALF_VECTOR_TINY;
     if (clsl_any(tiny)) {
         cls_intl e;
-        const ClsVecL s = clsl_scale_by_exponent(h, fmax(fmax(fabs(h.x), fabs(h.y)), fabs(h.z)), &e);
+        const ClsVecL s = clsl_scale_by_exponent(h, clsl_max_abs(h), &e);
         h = clsl_select(h, s, tiny);
         hh = select(hh, clsl_dot(s, s), tiny);
     }

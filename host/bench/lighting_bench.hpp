@@ -50,8 +50,7 @@ struct LightingBenchResult {
     uint32_t width = 0, height = 0;
     size_t covered = 0, triangles = 0;
     unsigned repeats = 0, reference_repeats = 0;
-    Timing copy;  // a fresh image (filled where the pass fills it) + copy kernel, as the pass does it (every
-                  // case's samples)
+    Timing copy;              // the copy as the pass runs: new image, fill if the pass fills (all samples)
     Timing copy_kernel_only;  // the copy kernel into an image allocated beforehand
     std::vector<LightingCase> cases;        // every model x light count x shading, default power
     std::vector<LightingCase> power_forms;  // blinn-phong, 4 lights, fragment: each form, then fast math
