@@ -25,8 +25,10 @@ constexpr double u = 0x1.0p-24;  // float's unit roundoff
 //   2 sqrt(2) u sqrt(2 d). 1 + 2 sqrt(2) = 3.83, doubled for margin: 8.
 // - kRelative: the roundings that are relative to d itself: the cross product's own (2 u), the
 //   squared lengths (3 u each), the square root, N.h (3 u of |h|, which the denominator
-//   exceeds), the sum, product and quotient (1 u each), and N off unit length by up to 4 u,
-//   which the formula turns into at most 4 u d: 20 u, doubled: 40.
+//   exceeds), the sum, product and quotient (1 u each): 15 u; and N off unit length by up to
+//   4 u (each component rounded to float, the test's nudge of 2 u, and that product rounded),
+//   which scales |N x h|^2 by up to (1 + 4 u)^2 and N.h by 1 + 4 u, so d by at most 8 u: 23 u in
+//   all. 40 leaves a margin of 1.7 (the largest error measured is under a fifth of the bound).
 // - kFloor: at d* = 0 the cross product's rounding alone leaves up to u^2; 4 for margin.
 constexpr double kDirection = 8.0, kRelative = 40.0, kFloor = 4.0;
 
