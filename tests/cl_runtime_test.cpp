@@ -173,6 +173,10 @@ TEST_P(ClRuntime, ProgramsAreCachedPerOptions) {
     cl::Program c = compute().program("kernels/gbuffer_view.cl", dazed);
     EXPECT_EQ(a(), b());
     EXPECT_NE(a(), c());
+    // Found by name or by its assembled text, it is one program.
+    cl::Program d =
+        compute().program_from_text("gbuffer view", assemble_kernel_source("kernels/gbuffer_view.cl"));
+    EXPECT_EQ(a(), d());
 }
 
 TEST_P(ClRuntime, OversizedBufferIsAnInputError) {

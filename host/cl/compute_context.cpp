@@ -57,7 +57,14 @@ void ComputeContext::store_in_binary_cache(const std::string& key, const cl::Pro
 }
 
 cl::Program ComputeContext::program(std::string_view name, const BuildConfig& config) {
-    return program_from_text(std::string(name), assemble_kernel_source(name), config);
+    // An embedded file's text is fixed for the life of the process, so its name and the options
+    // say which program it is: found by them, a program already built costs neither assembling
+    // its source again nor comparing it as a key (together about 0.5 ms, paid on every pass).
+    std::string key = std::string(name) + '\n' + build_options(config);
+    if (auto found = embedded_programs_.find(key); found != embedded_programs_.end()) return found->second;
+    cl::Program program = program_from_text(std::string(name), assemble_kernel_source(name), config);
+    embedded_programs_.emplace(std::move(key), program);
+    return program;
 }
 
 cl::Program ComputeContext::program_from_text(const std::string& name, const std::string& text,

@@ -81,6 +81,7 @@ private:
     cl::Context context_;
     cl::CommandQueue queue_;
     std::map<std::string, cl::Program> programs_;  // key: options + '\n' + source
+    std::map<std::string, cl::Program> embedded_programs_;  // key: file name + '\n' + options
     ProgramBinaryCache cache_;
     BuildCounts build_counts_;
     std::string cache_identity_;  // device, driver and platform: the binary cache key's prefix
