@@ -1,12 +1,12 @@
 // Tests of host/image: EXR and PNG files, sRGB encoding, atomic writes, error metrics and
 // the error heatmap.
 #include "image/image.hpp"
-#include "image/temp_file.hpp"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -19,6 +19,8 @@
 
 #include "common/error.hpp"
 #include "image/srgb.hpp"
+#include "image/srgb_byte.hpp"
+#include "image/temp_file.hpp"
 #include "support/temp_dir.hpp"
 
 namespace clshade {
@@ -66,6 +68,38 @@ std::vector<uint8_t> png_bytes(const std::filesystem::path& path, int& channels)
     std::vector<uint8_t> bytes(size_t(in->spec().width) * in->spec().height * size_t(channels));
     EXPECT_TRUE(in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, bytes.data()));
     return bytes;
+}
+
+// srgb_byte is srgb_byte_direct through a table of its steps: checked on every float within
+// kAround of each step (where a table could go wrong: a step in the wrong place, two in one
+// bucket), the steps found here by a scan of every kStride-th float from below the first code's
+// step to 1, and on every float that scan visits.
+TEST(SrgbByte, TheTableGivesTheDirectByteForEveryFloatNearEachStep) {
+    constexpr uint32_t kStride = 61;    // floats between scanned ones: far less than any step's width
+    constexpr uint32_t kAround = 4096;  // floats checked on either side of each step
+    const auto as_float = [](uint32_t u) { return std::bit_cast<float>(u); };
+    const uint32_t first = std::bit_cast<uint32_t>(0x1.0p-16f), last = std::bit_cast<uint32_t>(1.0f);
+    unsigned steps = 0;
+    uint8_t previous = srgb_byte_direct(as_float(first));
+    ASSERT_EQ(previous, 0);
+    for (uint32_t u = first; u <= last; u += kStride) {
+        const uint8_t want = srgb_byte_direct(as_float(u));
+        ASSERT_EQ(srgb_byte(as_float(u)), want) << as_float(u);
+        if (want == previous) continue;
+        ASSERT_EQ(want, previous + 1) << "a code skipped at " << as_float(u);
+        ++steps;
+        for (uint32_t w = u - kStride - kAround; w <= u + kAround; ++w)
+            ASSERT_EQ(srgb_byte(as_float(w)), srgb_byte_direct(as_float(w))) << as_float(w);
+        previous = want;
+    }
+    EXPECT_EQ(steps, 255u);
+    for (float v :
+         {0.0f, -0.0f, -1.0f, 1e-30f, 0x1.0p-17f, 1.0f, 1.5f, std::numeric_limits<float>::infinity(),
+          -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN()})
+        EXPECT_EQ(srgb_byte(v), srgb_byte_direct(v)) << v;
+    EXPECT_EQ(srgb_byte(std::numeric_limits<float>::quiet_NaN()), 0);
+    EXPECT_EQ(srgb_byte(2.0f), 255);
+    EXPECT_EQ(srgb_byte(0.5f), 188);
 }
 
 TEST(Srgb, KnownValues) {

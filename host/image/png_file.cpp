@@ -15,6 +15,7 @@
 #include "common/error.hpp"
 #include "image/image_codecs.hpp"
 #include "image/srgb.hpp"
+#include "image/srgb_byte.hpp"
 
 namespace clshade {
 namespace {
@@ -89,11 +90,7 @@ void write_png_file(const std::filesystem::path& destination, const std::filesys
             }
             rgba[3] = out_a;
         }
-        for (int c = 0; c < 3; ++c) {
-            float v = rgba[c] * scale;
-            v = v > 0.0f ? std::min(v, 1.0f) : 0.0f;  // NaN too goes to 0
-            bytes[p * 4 + size_t(c)] = to_byte(srgb_encode(v));
-        }
+        for (int c = 0; c < 3; ++c) bytes[p * 4 + size_t(c)] = srgb_byte(rgba[c] * scale);  // NaN goes to 0
         bytes[p * 4 + 3] = to_byte(rgba[3]);  // alpha is linear coverage
     }
     // Text chunks: keywords of 1-79 characters (PNG's rule; longer ones are cut).
