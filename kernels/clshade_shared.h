@@ -59,6 +59,9 @@ typedef struct ClsViewParams {
  * per tile of this many consecutive covered pixels (a multiple of CLS_GBUFFER_PADDING, so a
  * work-item's groups of lanes never straddle two tiles), one bit per light, in words of 32 bits. */
 #define CLS_CULL_TILE 256u
+/* The fields of cull_lights' per-light bounds (kernels/light_culling.h, CLS_BOUND_*), each an
+ * array of the light count rounded up to a multiple of CLS_MAX_LANES. */
+#define CLS_LIGHT_BOUND_FIELDS 10u
 
 /* Point and spot lights closer than this count as this far (docs/LIGHTING.md, guards). */
 #define CLS_MIN_LIGHT_DISTANCE 1e-10f

@@ -204,14 +204,24 @@ inline float3 cls_shade_point(float3 P, float3 N_in, float3 G_in, float3 eye,
     return colour;
 }
 
-/* Light culling (light_culling.h): for tile t, covered pixels CLS_CULL_TILE t onwards (up to
- * `count`), the mask of the lights that may reach the bounding box of their positions (range
- * and spot cone), in mask_words words of 32 bits. shade_fragment_lanes then tests only those
- * lights' ranges against each group of lanes (CLS_CULL_TILE is a multiple of CLS_LANES). */
+/* Light culling (light_culling.h): the bounds cull_lights tests the lights by, one work-item per
+ * light of `padded` (the light count rounded up to a multiple of CLS_MAX_LANES). */
+kernel void light_bounds(const uint count, const uint padded, global const ClsLight* restrict lights,
+                         global float* restrict bounds)
+{
+    const uint k = get_global_id(0);
+    if (k < padded) cls_write_light_bounds(lights, count, padded, k, bounds);
+}
+
+/* For tile t, covered pixels CLS_CULL_TILE t onwards (up to `count`), the mask of the lights
+ * that may reach the bounding box of their positions (range and spot cone), in mask_words words
+ * of 32 bits, CLS_LANES lights at a time. shade_fragment_lanes then tests only those lights'
+ * ranges against each group of lanes (CLS_CULL_TILE is a multiple of CLS_LANES). */
 kernel void cull_lights(const ClsShadeParams params,
                         global const float* restrict px, global const float* restrict py,
                         global const float* restrict pz,
-                        global const ClsLight* restrict lights,
+                        global const float* restrict bounds,
+                        const uint padded,
                         const uint mask_words,
                         global uint* restrict light_masks)
 {
@@ -219,15 +229,32 @@ kernel void cull_lights(const ClsShadeParams params,
     const uint first = tile * CLS_CULL_TILE;
     if (first >= params.count) return;
     const uint end = min(params.count - first, CLS_CULL_TILE) + first;
-    ClsBox box = cls_empty_box();
-    for (uint i = first; i < end; ++i) box = cls_box_add(box, (float3)(px[i], py[i], pz[i]));
+    /* The tile's box, CLS_LANES points at a time: past `end` they are the G-buffer's padding
+     * (copies of its last point) or, for a shorter count, the points after it, which can only
+     * widen the box (DeviceGBuffer). */
+    cls_floatl lo_x = INFINITY, lo_y = INFINITY, lo_z = INFINITY;
+    cls_floatl hi_x = -INFINITY, hi_y = -INFINITY, hi_z = -INFINITY;
+    for (uint i = first; i < end; i += CLS_LANES) {
+        const cls_floatl x = cls_vloadl(0, px + i), y = cls_vloadl(0, py + i), z = cls_vloadl(0, pz + i);
+        lo_x = fmin(lo_x, x), lo_y = fmin(lo_y, y), lo_z = fmin(lo_z, z);
+        hi_x = fmax(hi_x, x), hi_y = fmax(hi_y, y), hi_z = fmax(hi_z, z);
+    }
+    const ClsBox box = {(float3)(clsl_min_lane(lo_x), clsl_min_lane(lo_y), clsl_min_lane(lo_z)),
+                        (float3)(clsl_max_lane(hi_x), clsl_max_lane(hi_y), clsl_max_lane(hi_z))};
     const uint count = params.directional_count + params.point_count + params.spot_count;
+    global uint* mask = light_masks + tile * mask_words;
+    if (!(box.lo.x <= box.hi.x && box.lo.y <= box.hi.y && box.lo.z <= box.hi.z)) {
+        /* no point with a position: every light counts as reaching */
+        for (uint w = 0; w < mask_words; ++w) mask[w] = count - 32u * w >= 32u ? 0xffffffffu : (1u << (count - 32u * w)) - 1u;
+        return;
+    }
+    const float3 centre = 0.5f * (box.lo + box.hi);
+    const float radius = 0.5f * length(box.hi - box.lo) * 1.0001f;
     for (uint w = 0; w < mask_words; ++w) {
         uint bits = 0u;
-        for (uint b = 0; b < 32u && 32u * w + b < count; ++b)
-            if (cls_light_may_reach_box(&lights[32u * w + b], box) && cls_spot_may_reach_box(&lights[32u * w + b], box))
-                bits |= 1u << b;
-        light_masks[tile * mask_words + w] = bits;
+        for (uint j = 0; j < 32u && 32u * w + j < padded; j += CLS_LANES)
+            bits |= clsl_lights_reaching_box(bounds, padded, 32u * w + j, box, centre, radius) << j;
+        mask[w] = bits;
     }
 }
 

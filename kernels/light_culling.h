@@ -40,35 +40,57 @@ inline int cls_light_may_reach_box(global const ClsLight* light, ClsBox box)
     return !(distance2 > light->range * light->range * CLS_CULL_MARGIN);
 }
 
-/* Spot cones: a spot light adds exactly 0 wherever cos(angle to its axis) * scale + offset <= 0
- * (cls_light_at's clamp), i.e. outside its outer cone, whose cosine is -offset / scale. The
- * culling cone is that one widened by CLS_CONE_MARGIN radians: a point outside it is at least
- * 1e-2 rad off the outer cone, so its cosine is below the outer one's by at least
+/* What cull_lights tests each light by, computed once per light (cls_write_light_bounds) and
+ * read in lanes (clsl_lights_reaching_box, lighting_lanes.h): field f of light k is element
+ * f * padded + k of the bounds buffer, padded a multiple of CLS_MAX_LANES (lights past the
+ * last are padding, which nothing reaches). CLS_LIGHT_BOUND_FIELDS (clshade_shared.h) counts
+ * the fields. */
+#define CLS_BOUND_X 0u       /* the light's position */
+#define CLS_BOUND_Y 1u
+#define CLS_BOUND_Z 2u
+#define CLS_BOUND_REACH2 3u  /* range^2 x CLS_CULL_MARGIN; +inf: no range (directional, 0, NaN); -1: padding */
+#define CLS_BOUND_AXIS_X 4u  /* a spot's axis, where its cone is tested */
+#define CLS_BOUND_AXIS_Y 5u
+#define CLS_BOUND_AXIS_Z 6u
+#define CLS_BOUND_COS 7u     /* cosine and sine of the widened cone's half angle */
+#define CLS_BOUND_SIN 8u
+#define CLS_BOUND_CONE 9u    /* 1: the cone is tested; 0: a point light, or a cone of 90 degrees or more with the margin, or NaN */
+
+/* Spot cones: the culling cone is a spot's outer cone (where cos(angle) * scale + offset <= 0,
+ * cls_light_at's clamp to 0, i.e. cos(angle) <= -offset / scale) widened by CLS_CONE_MARGIN
+ * radians; clsl_lights_reaching_box drops a box whose bounding sphere lies wholly outside it
+ * (Wronski 2016, "Cull that cone"). Why the margin is safe: a point outside the widened cone is
+ * at least 1e-2 rad off the outer cone, so its cosine is below the outer one's by at least
  * ~m^2/2 = 5e-5 (narrow cones) to ~m (wide ones), far more than the kernel's ~1e-6 error in
  * computing that cosine, times at most scale = 1e3. */
 #define CLS_CONE_MARGIN 0.01f
 
-/* 0 only if the box's bounding sphere lies wholly outside the widened cone of spot `light`
- * (the sphere-cone test of Wronski 2016, "Cull that cone": the distance from the sphere's
- * centre to the cone's surface exceeds its radius, or the sphere lies behind the apex), the
- * radius and that distance padded for their own rounding. Cones of 90 degrees or more (with
- * the margin) and anything NaN count as reaching. */
-inline int cls_spot_may_reach_box(global const ClsLight* light, ClsBox box)
+/* Writes light k's bounds (k < padded; k >= count: padding). */
+inline void cls_write_light_bounds(global const ClsLight* lights, uint count, uint padded, uint k,
+                                   global float* bounds)
 {
-    if (light->type != CLS_LIGHT_SPOT) return 1;
-    const float cos_outer = -light->spot_offset / light->spot_scale;
-    if (!(cos_outer >= -1.0f && cos_outer <= 1.0f)) return 1;
-    const float angle = acos(cos_outer) + CLS_CONE_MARGIN;
-    if (!(angle < 1.5707963f)) return 1;
-    const float3 centre = 0.5f * (box.lo + box.hi);
-    const float radius = 0.5f * length(box.hi - box.lo) * 1.0001f;
-    const float3 v = centre - (float3)(light->px, light->py, light->pz);
-    const float3 axis = (float3)(light->dx, light->dy, light->dz);
-    const float length2 = dot(v, v), along = dot(v, axis);
-    const float pad = 1e-4f * sqrt(length2);
-    const float to_surface = cos(angle) * sqrt(fmax(length2 - along * along, 0.0f)) - along * sin(angle);
-    const int outside = to_surface > radius + pad || along < -(radius + pad);
-    return !outside;
+    float f[CLS_LIGHT_BOUND_FIELDS];
+    for (uint i = 0; i < CLS_LIGHT_BOUND_FIELDS; ++i) f[i] = 0.0f;
+    f[CLS_BOUND_REACH2] = -1.0f;
+    if (k < count) {
+        global const ClsLight* light = &lights[k];
+        f[CLS_BOUND_X] = light->px;
+        f[CLS_BOUND_Y] = light->py;
+        f[CLS_BOUND_Z] = light->pz;
+        const int ranged = light->type != CLS_LIGHT_DIRECTIONAL && light->range > 0.0f;
+        f[CLS_BOUND_REACH2] = ranged ? light->range * light->range * CLS_CULL_MARGIN : INFINITY;
+        const float cos_outer = -light->spot_offset / light->spot_scale;
+        const float angle = acos(cos_outer) + CLS_CONE_MARGIN;
+        if (light->type == CLS_LIGHT_SPOT && cos_outer >= -1.0f && cos_outer <= 1.0f && angle < 1.5707963f) {
+            f[CLS_BOUND_AXIS_X] = light->dx;
+            f[CLS_BOUND_AXIS_Y] = light->dy;
+            f[CLS_BOUND_AXIS_Z] = light->dz;
+            f[CLS_BOUND_COS] = cos(angle);
+            f[CLS_BOUND_SIN] = sin(angle);
+            f[CLS_BOUND_CONE] = 1.0f;
+        }
+    }
+    for (uint i = 0; i < CLS_LIGHT_BOUND_FIELDS; ++i) bounds[i * padded + k] = f[i];
 }
 
 /* Bit k % 32 of word k / 32 of a tile's mask: light k may reach some pixel of the tile. */

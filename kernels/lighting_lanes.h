@@ -411,6 +411,65 @@ CLS_FORCE_INLINE void clsl_add_light(global const ClsLight* light, ClsGroupL* a,
     }
 }
 
+/* The least and the greatest of the lanes by halves (fmin and fmax: a NaN lane is passed over). */
+#if CLS_LANES == 16
+#define CLS_HALVES_TO_8(op, v) op((v).lo, (v).hi)
+#else
+#define CLS_HALVES_TO_8(op, v) (v)
+#endif
+#define CLS_DEFINE_LANE_REDUCTION(name, op)              \
+    CLS_FORCE_INLINE float name(cls_floatl v)            \
+    {                                                    \
+        const float8 v8 = CLS_HALVES_TO_8(op, v);        \
+        const float4 v4 = op(v8.lo, v8.hi);              \
+        const float2 v2 = op(v4.lo, v4.hi);              \
+        return op(v2.x, v2.y);                           \
+    }
+CLS_DEFINE_LANE_REDUCTION(clsl_min_lane, fmin)
+CLS_DEFINE_LANE_REDUCTION(clsl_max_lane, fmax)
+
+/* The lanes of a mask (-1 where true) as bits, lane k as bit k. */
+CLS_FORCE_INLINE uint clsl_lane_bits(cls_intl lanes)
+{
+#if CLS_LANES == 16
+    const cls_intl bits = lanes & (int16)(1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768);
+    const int8 b8 = bits.lo | bits.hi;
+#else
+    const int8 b8 = lanes & (int8)(1, 2, 4, 8, 16, 32, 64, 128);
+#endif
+    const int4 b4 = b8.lo | b8.hi;
+    const int2 b2 = b4.lo | b4.hi;
+    return (uint)(b2.x | b2.y);
+}
+
+/* Of lights first .. first + CLS_LANES - 1, as bits (light first + j as bit j), those that
+ * may reach `box` (a box with lo <= hi on every axis), from their bounds (light_culling.h):
+ * out of range where the box's squared distance exceeds CLS_BOUND_REACH2 (as
+ * cls_light_may_reach_box tests one light), outside a spot's widened cone where the box's
+ * bounding sphere (centre, radius) lies wholly outside it or behind its apex, the sphere's
+ * distance padded for its own rounding. NaN anywhere counts as reaching. */
+CLS_FORCE_INLINE uint clsl_lights_reaching_box(global const float* bounds, uint padded, uint first, ClsBox box,
+                                               float3 centre, float radius)
+{
+#define CLS_BOUND_LANES(f) cls_vloadl(0, bounds + (f) * padded + first)
+    const cls_floatl x = CLS_BOUND_LANES(CLS_BOUND_X), y = CLS_BOUND_LANES(CLS_BOUND_Y), z = CLS_BOUND_LANES(CLS_BOUND_Z);
+    const cls_floatl ox = fmax(fmax(box.lo.x - x, x - box.hi.x), 0.0f);
+    const cls_floatl oy = fmax(fmax(box.lo.y - y, y - box.hi.y), 0.0f);
+    const cls_floatl oz = fmax(fmax(box.lo.z - z, z - box.hi.z), 0.0f);
+    const cls_intl out_of_range = isgreater(ox * ox + oy * oy + oz * oz, CLS_BOUND_LANES(CLS_BOUND_REACH2));
+    const cls_floatl vx = centre.x - x, vy = centre.y - y, vz = centre.z - z;
+    const cls_floatl length2 = vx * vx + vy * vy + vz * vz;
+    const cls_floatl along = vx * CLS_BOUND_LANES(CLS_BOUND_AXIS_X) + vy * CLS_BOUND_LANES(CLS_BOUND_AXIS_Y) +
+                             vz * CLS_BOUND_LANES(CLS_BOUND_AXIS_Z);
+    const cls_floatl reach = radius + 1e-4f * sqrt(length2);
+    const cls_floatl to_surface = CLS_BOUND_LANES(CLS_BOUND_COS) * sqrt(fmax(length2 - along * along, 0.0f)) -
+                                  along * CLS_BOUND_LANES(CLS_BOUND_SIN);
+    const cls_intl outside_cone = (CLS_BOUND_LANES(CLS_BOUND_CONE) != 0.0f) &
+                                  (isgreater(to_surface, reach) | isless(along, -reach));
+#undef CLS_BOUND_LANES
+    return clsl_lane_bits(~(out_of_range | outside_cone));
+}
+
 #if CLS_CULL_LIGHTS
 /* The bounding box of a group's points. */
 CLS_FORCE_INLINE ClsBox clsl_box(ClsVecL P)

@@ -113,12 +113,22 @@ LightMasks enqueue_light_culling(ComputeContext& compute, const cl::Program& pro
     out.tiles = (g.count + CLS_CULL_TILE - 1) / CLS_CULL_TILE;
     out.masks = compute.allocate(std::max<size_t>(size_t(out.tiles) * out.words, 1) * sizeof(cl_uint));
     if (out.tiles == 0 || out.words == 0) return out;
+    // Each light's bounds once (light_bounds), then every tile tests them in lanes (cull_lights).
+    const uint32_t count = scene.features.light_count();
+    const uint32_t padded = (count + CLS_MAX_LANES - 1) / CLS_MAX_LANES * CLS_MAX_LANES;
+    cl::Buffer bounds = compute.allocate(size_t(CLS_LIGHT_BOUND_FIELDS) * padded * sizeof(cl_float));
     with_cl_errors([&] {
+        cl::Kernel write_bounds(program, "light_bounds");
+        write_bounds.setArg(0, cl_uint(count));
+        write_bounds.setArg(1, cl_uint(padded));
+        set_buffer_args(write_bounds, 2, {&scene.lights, &bounds});
+        compute.launch_1d(write_bounds, padded);
         cl::Kernel cull(program, "cull_lights");
         cull.setArg(0, shade_params(scene, g, g.count));
-        const int next = set_buffer_args(cull, 1, {&g.px, &g.py, &g.pz, &scene.lights});
-        cull.setArg(next, cl_uint(out.words));
-        cull.setArg(next + 1, out.masks);
+        const int next = set_buffer_args(cull, 1, {&g.px, &g.py, &g.pz, &bounds});
+        cull.setArg(next, cl_uint(padded));
+        cull.setArg(next + 1, cl_uint(out.words));
+        cull.setArg(next + 2, out.masks);
         compute.launch_1d(cull, out.tiles);
     });
     return out;
