@@ -16,6 +16,7 @@ find_package(OpenCLHeadersCpp REQUIRED)    # opencl-clhpp-headers: CL/opencl.hpp
 find_package(glm REQUIRED)                 # libglm-dev
 find_package(OpenEXR REQUIRED)             # libopenexr-dev: EXR files
 find_package(PNG REQUIRED)                 # libpng-dev: PNG files and textures
+find_package(ZLIB REQUIRED)                # zlib1g-dev (libpng-dev's dependency): PNG image data on threads
 find_package(JPEG REQUIRED)                # libjpeg-dev (libjpeg-turbo): JPEG textures
 # OpenImageIO only for the tests, as an independent reader of what clshade writes: linked
 # into clshade, Debian's OpenImageIO and its ~260 libraries cost 0.2 s per run before main().
@@ -100,7 +101,7 @@ target_compile_options(clshade_core PRIVATE ${CLSHADE_WARNINGS})
 target_compile_definitions(clshade_core PRIVATE CLSHADE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            CLSHADE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(clshade_core PUBLIC
-  OpenCL::OpenCL OpenCL::HeadersCpp glm::glm OpenEXR::OpenEXR PNG::PNG JPEG::JPEG TinyGLTF::TinyGLTF
+  OpenCL::OpenCL OpenCL::HeadersCpp glm::glm OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB JPEG::JPEG TinyGLTF::TinyGLTF
   CLI11::CLI11 Threads::Threads)
 
 if(CLSHADE_MPI AND MPI_CXX_FOUND)

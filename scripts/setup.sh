@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake pkg-config git
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
-  libglm-dev libopenexr-dev libpng-dev libjpeg-dev libopenimageio-dev openimageio-tools libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libglm-dev libopenexr-dev libpng-dev zlib1g-dev libjpeg-dev libopenimageio-dev openimageio-tools libtinygltf-dev nlohmann-json3-dev libstb-dev
   libgtest-dev libgmock-dev libcli11-dev librandom123-dev
   libbenchmark-dev python3 python3-matplotlib
   libembree-dev

@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 #include "image/image_codecs.hpp"
+#include "image/png_image_data.hpp"
 #include "image/srgb.hpp"
 #include "image/srgb_byte.hpp"
 
@@ -26,8 +28,26 @@ uint8_t to_byte(float encoded) {
     return uint8_t(std::lround(encoded * 255.0f));
 }
 
+// One pixel's 8-bit RGBA: composited over options.png_background if set, colour exposed by
+// `scale` and sRGB-encoded, alpha as linear coverage.
+void convert_pixel(const float* in, float scale, const WriteOptions& options, uint8_t* out) {
+    float rgba[4];
+    std::copy_n(in, 4, rgba);
+    if (options.png_background) {
+        const auto& bg = *options.png_background;
+        const float a = std::clamp(rgba[3], 0.0f, 1.0f), out_a = a + (1.0f - a) * bg[3];
+        for (int c = 0; c < 3; ++c) {
+            const float premultiplied = rgba[c] + (1.0f - a) * bg[3] * bg[size_t(c)];
+            rgba[c] = out_a > 0.0f ? premultiplied / out_a : 0.0f;  // PNG stores straight colour
+        }
+        rgba[3] = out_a;
+    }
+    for (int c = 0; c < 3; ++c) out[c] = srgb_byte(rgba[c] * scale);  // NaN goes to 0
+    out[3] = to_byte(rgba[3]);                                        // alpha is linear coverage
+}
+
 // libpng reports errors by longjmp: the message is kept here, then the jump lands in
-// write_rows, where no object with a destructor is alive.
+// write_file, where no object with a destructor is alive.
 struct PngError {
     char message[256] = "unknown libpng error";
 };
@@ -40,9 +60,16 @@ struct PngError {
 
 void on_png_warning(png_structp, png_const_charp) {}
 
-// Writes 8-bit RGBA rows; returns false with `error` set on failure.
-bool write_rows(const char* file, uint32_t width, uint32_t height, const uint8_t* rgba, png_text* texts,
-                int text_count, PngError& error) {
+// Image data larger than this goes into several IDAT chunks (any size up to 2^31 - 1 is valid;
+// this keeps a reader's chunk buffer modest).
+constexpr size_t kIdatChunkBytes = size_t(1) << 20;
+
+// Writes a PNG of 8-bit RGBA rows whose image data (png_image_data) is `image_data`; returns
+// false with `error` set on failure. libpng writes the header and text chunks and frames every
+// chunk; the IDAT and IEND chunks go through png_write_chunk, since libpng compresses rows on
+// one thread only.
+bool write_file(const char* file, uint32_t width, uint32_t height, const std::vector<uint8_t>& image_data,
+                png_text* texts, int text_count, PngError& error) {
     std::FILE* out = std::fopen(file, "wb");
     if (!out) {
         std::snprintf(error.message, sizeof error.message, "%s", std::strerror(errno));
@@ -61,8 +88,10 @@ bool write_rows(const char* file, uint32_t width, uint32_t height, const uint8_t
     png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
     if (text_count > 0) png_set_text(png, info, texts, text_count);
     png_write_info(png, info);
-    for (uint32_t y = 0; y < height; ++y) png_write_row(png, rgba + size_t(y) * width * 4);
-    png_write_end(png, info);
+    for (size_t at = 0; at < image_data.size(); at += kIdatChunkBytes)
+        png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), image_data.data() + at,
+                        std::min(kIdatChunkBytes, image_data.size() - at));
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
     png_destroy_write_struct(&png, &info);
     if (std::fclose(out) != 0) {
         std::snprintf(error.message, sizeof error.message, "%s", std::strerror(errno));
@@ -78,21 +107,14 @@ void write_png_file(const std::filesystem::path& destination, const std::filesys
     const size_t pixels = size_t(image.width) * image.height;
     const float scale = std::exp2(options.exposure);
     std::vector<uint8_t> bytes(pixels * 4);
-    for (size_t p = 0; p < pixels; ++p) {
-        float rgba[4];
-        std::copy_n(&image.rgba[p * 4], 4, rgba);
-        if (options.png_background) {
-            const auto& bg = *options.png_background;
-            const float a = std::clamp(rgba[3], 0.0f, 1.0f), out_a = a + (1.0f - a) * bg[3];
-            for (int c = 0; c < 3; ++c) {
-                const float premultiplied = rgba[c] + (1.0f - a) * bg[3] * bg[size_t(c)];
-                rgba[c] = out_a > 0.0f ? premultiplied / out_a : 0.0f;  // PNG stores straight colour
-            }
-            rgba[3] = out_a;
-        }
-        for (int c = 0; c < 3; ++c) bytes[p * 4 + size_t(c)] = srgb_byte(rgba[c] * scale);  // NaN goes to 0
-        bytes[p * 4 + 3] = to_byte(rgba[3]);  // alpha is linear coverage
-    }
+    // Pixels converted in blocks on every hardware thread: each is converted alone, so the
+    // bytes are the same on any number of threads.
+    constexpr size_t kBlockPixels = size_t(1) << 16;
+    parallel_for((pixels + kBlockPixels - 1) / kBlockPixels, thread_count(0), [&](size_t block) {
+        const size_t end = std::min(pixels, (block + 1) * kBlockPixels);
+        for (size_t p = block * kBlockPixels; p < end; ++p)
+            convert_pixel(&image.rgba[p * 4], scale, options, &bytes[p * 4]);
+    });
     // Text chunks: keywords of 1-79 characters (PNG's rule; longer ones are cut).
     std::vector<std::string> keys, values;
     for (const auto& [name, value] : options.metadata) {
@@ -106,8 +128,14 @@ void write_png_file(const std::filesystem::path& destination, const std::filesys
         texts[i].text = values[i].data();
         texts[i].text_length = values[i].size();
     }
+    // (An image without pixels has no image data; libpng refuses its header.)
+    const std::vector<uint8_t> image_data =
+        pixels == 0
+            ? std::vector<uint8_t>()
+            : png_image_data(bytes.data(), image.width, image.height, png_image_data_parts(image.height));
     PngError error;
-    if (!write_rows(file.c_str(), image.width, image.height, bytes.data(), texts.data(), int(texts.size()), error))
+    if (!write_file(file.c_str(), image.width, image.height, image_data, texts.data(), int(texts.size()),
+                    error))
         throw RuntimeError("cannot write " + destination.string() + ": " + error.message);
 }
 

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <limits>
 
+#include "common/parallel.hpp"
 #include "raster/clip.hpp"
 #include "raster/gbuffer.hpp"
-#include "raster/parallel.hpp"
 #include "raster/raster_types.hpp"
 #include "raster/resolve.hpp"
 #include "raster/setup.hpp"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "raster/parallel.hpp"
+#include "common/parallel.hpp"
 
 namespace clshade::raster {
 namespace {

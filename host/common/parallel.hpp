@@ -1,4 +1,4 @@
-// A minimal fork-join loop for the rasterizer's passes: work items are claimed from an
+// A minimal fork-join loop (the rasterizer's passes, PNG compression): work items are claimed from an
 // atomic counter, so which thread runs an item never affects what the item computes.
 #pragma once
 
@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-namespace clshade::raster {
+namespace clshade {
 
 // 0 means "as many as the hardware has".
 inline unsigned thread_count(unsigned requested) {
@@ -56,4 +56,4 @@ void parallel_for(size_t count, unsigned threads, Body&& body) {
     if (error) std::rethrow_exception(error);
 }
 
-}  // namespace clshade::raster
+}  // namespace clshade
