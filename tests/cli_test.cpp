@@ -56,6 +56,21 @@ TEST(Cli, DefaultRenderWritesPngAndExrOfTheRightSize) {
     EXPECT_EQ(files, 2u);
 }
 
+// --threads sets the host threads of the rasterizer and the PNG writer: one thread and three
+// (the PNG's image data in three parts, 210 rows) give the same pixels.
+TEST(Cli, ThreadCountDoesNotChangeThePng) {
+    test::TempDir dir;
+    for (const char* threads : {"1", "3"}) {
+        auto r = run_clshade(std::string("render --width 96 --height 210 --threads ") + threads + " -o " +
+                             quoted(dir / (std::string(threads) + ".png")));
+        ASSERT_EQ(r.status, 0) << r.output;
+    }
+    const Image one = read_image(dir / "1.png"), three = read_image(dir / "3.png");
+    ASSERT_EQ(one.width, 96u);
+    ASSERT_EQ(one.height, 210u);
+    EXPECT_EQ(one.rgba, three.rgba);
+}
+
 TEST(Cli, ReferenceOptionReportsTheError) {
     test::TempDir dir;
     auto r = run_clshade("render --width 64 --height 36 --reference --model phong -o " + quoted(dir / "a.exr"));

@@ -190,10 +190,13 @@ TEST_P(PngImageData, OnePartIsTheStreamLibpngWrites) {
 }
 
 TEST(PngImageDataParts, OnePartForShortImagesAndNoMoreThanTheThreads) {
-    EXPECT_EQ(png_image_data_parts(1), 1u);
-    EXPECT_EQ(png_image_data_parts(63), 1u);
-    EXPECT_GE(png_image_data_parts(100000), 1u);
-    EXPECT_LE(png_image_data_parts(100000), std::max(1u, std::thread::hardware_concurrency()));
+    EXPECT_EQ(png_image_data_parts(1, 0), 1u);
+    EXPECT_EQ(png_image_data_parts(63, 8), 1u);
+    EXPECT_EQ(png_image_data_parts(64 * 3 + 10, 8), 3u);  // no part under 64 rows
+    EXPECT_EQ(png_image_data_parts(100000, 5), 5u);
+    EXPECT_EQ(png_image_data_parts(100000, 1), 1u);
+    EXPECT_GE(png_image_data_parts(100000, 0), 1u);
+    EXPECT_LE(png_image_data_parts(100000, 0), std::max(1u, std::thread::hardware_concurrency()));
 }
 
 TEST(PngImageDataFile, ATallImageReadsBackAsItsSrgbBytes) {

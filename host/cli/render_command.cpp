@@ -405,6 +405,7 @@ void run_render(const RenderOptions& options) {
     }
 
     write_options.exposure = options.exposure;
+    write_options.threads = options.threads;
     write_options.extra_channels = extra_channels(gbuffer, options.aovs, variance, samples);
     if (!options.background.empty()) {
         std::array<float, 4> background{options.background[0], options.background[1], options.background[2], 1.0f};
@@ -573,7 +574,10 @@ Command add_render_command(CLI::App& app) {
         ->delimiter(',')
         ->expected(3, 4)
         ->check(finite_in(0.0, 1e6));
-    render->add_option("--threads", options->threads, "Rasterizer threads (0: all cores)")->check(CLI::Range(0u, 1024u));
+    render
+        ->add_option("--threads", options->threads,
+                     "Host threads of the rasterizer and the PNG writer (0: all cores)")
+        ->check(CLI::Range(0u, 1024u));
     return {render, [options] {
         if (options->ambient.size() == 2) throw InputError("--ambient takes one value or three (R,G,B)");
         if (options->environment.size() == 2) throw InputError("--environment takes one value or three (R,G,B)");

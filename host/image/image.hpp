@@ -39,6 +39,9 @@ struct WriteOptions {
     // store straight alpha, as PNG means it; e.g. {0, 0, 0, 1} for an opaque PNG. Absent:
     // colour and alpha are stored as they are.
     std::optional<std::array<float, 4>> png_background;
+    // PNG only: threads that convert the pixels and compress them (0: one per hardware thread).
+    // The file is the same for any count that gives the image the same parts (png_image_data).
+    unsigned threads = 0;
 };
 
 // Composites premultiplied `image` over the straight RGBA `background`:

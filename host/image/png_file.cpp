@@ -110,11 +110,12 @@ void write_png_file(const std::filesystem::path& destination, const std::filesys
     // Pixels converted in blocks on every hardware thread: each is converted alone, so the
     // bytes are the same on any number of threads.
     constexpr size_t kBlockPixels = size_t(1) << 16;
-    parallel_for((pixels + kBlockPixels - 1) / kBlockPixels, thread_count(0), [&](size_t block) {
-        const size_t end = std::min(pixels, (block + 1) * kBlockPixels);
-        for (size_t p = block * kBlockPixels; p < end; ++p)
-            convert_pixel(&image.rgba[p * 4], scale, options, &bytes[p * 4]);
-    });
+    parallel_for((pixels + kBlockPixels - 1) / kBlockPixels, thread_count(options.threads),
+                 [&](size_t block) {
+                     const size_t end = std::min(pixels, (block + 1) * kBlockPixels);
+                     for (size_t p = block * kBlockPixels; p < end; ++p)
+                         convert_pixel(&image.rgba[p * 4], scale, options, &bytes[p * 4]);
+                 });
     // Text chunks: keywords of 1-79 characters (PNG's rule; longer ones are cut).
     std::vector<std::string> keys, values;
     for (const auto& [name, value] : options.metadata) {
@@ -130,9 +131,9 @@ void write_png_file(const std::filesystem::path& destination, const std::filesys
     }
     // (An image without pixels has no image data; libpng refuses its header.)
     const std::vector<uint8_t> image_data =
-        pixels == 0
-            ? std::vector<uint8_t>()
-            : png_image_data(bytes.data(), image.width, image.height, png_image_data_parts(image.height));
+        pixels == 0 ? std::vector<uint8_t>()
+                    : png_image_data(bytes.data(), image.width, image.height,
+                                     png_image_data_parts(image.height, options.threads));
     PngError error;
     if (!write_file(file.c_str(), image.width, image.height, image_data, texts.data(), int(texts.size()),
                     error))

@@ -137,8 +137,8 @@ Part compress_rows(const uint8_t* rgba, uint32_t width, uint32_t height, uint32_
 
 }  // namespace
 
-unsigned png_image_data_parts(uint32_t height) {
-    return unsigned(std::clamp<uint32_t>(height / kMinRowsPerPart, 1u, thread_count(0)));
+unsigned png_image_data_parts(uint32_t height, unsigned threads) {
+    return unsigned(std::clamp<uint32_t>(height / kMinRowsPerPart, 1u, thread_count(threads)));
 }
 
 std::vector<uint8_t> png_image_data(const uint8_t* rgba, uint32_t width, uint32_t height, unsigned parts) {

@@ -18,8 +18,9 @@ namespace clshade {
 // stream is libpng's for the same rows, but for the header's window size.
 std::vector<uint8_t> png_image_data(const uint8_t* rgba, uint32_t width, uint32_t height, unsigned parts);
 
-// The parts png_image_data is given for an image of `height` rows: one per hardware thread,
-// but no part shorter than kMinRowsPerPart rows (a thread costs more than a few rows save).
-unsigned png_image_data_parts(uint32_t height);
+// The parts png_image_data is given for an image of `height` rows on `threads` threads (0: one
+// per hardware thread): one a thread, but no part shorter than 64 rows (a thread costs more than
+// a few rows save).
+unsigned png_image_data_parts(uint32_t height, unsigned threads);
 
 }  // namespace clshade
