@@ -102,6 +102,29 @@ TEST(SrgbByte, TheTableGivesTheDirectByteForEveryFloatNearEachStep) {
     EXPECT_EQ(srgb_byte(0.5f), 188);
 }
 
+// srgb_bytes is srgb_byte of each scaled value, at the strides given, touching nothing else.
+TEST(SrgbByte, TheBatchGivesEachScaledValuesByte) {
+    std::vector<float> inputs = {0.0f,
+                                 -0.0f,
+                                 -2.0f,
+                                 1.0f,
+                                 7.0f,
+                                 std::numeric_limits<float>::infinity(),
+                                 std::numeric_limits<float>::quiet_NaN()};
+    for (int i = 0; i < 3000; ++i) inputs.push_back(std::ldexp(float(i % 97) / 97.0f, -(i % 23)) * 1.3f);
+    constexpr size_t kStride = 3, kOutStride = 2;
+    std::vector<float> strided(inputs.size() * kStride, 0.5f);  // filler between the inputs
+    for (size_t i = 0; i < inputs.size(); ++i) strided[i * kStride] = inputs[i];
+    for (const float scale : {1.0f, 0.25f, 4.0f}) {
+        std::vector<uint8_t> out(inputs.size() * kOutStride, 0xab);
+        srgb_bytes(strided.data(), kStride, inputs.size(), scale, out.data(), kOutStride);
+        for (size_t i = 0; i < inputs.size(); ++i) {
+            ASSERT_EQ(out[i * kOutStride], srgb_byte(inputs[i] * scale)) << inputs[i] << " " << scale;
+            ASSERT_EQ(out[i * kOutStride + 1], 0xab);  // between the outputs: untouched
+        }
+    }
+}
+
 TEST(Srgb, KnownValues) {
     EXPECT_FLOAT_EQ(srgb_encode(0.0f), 0.0f);
     EXPECT_FLOAT_EQ(srgb_encode(1.0f), 1.0f);

@@ -25,25 +25,38 @@ namespace {
 uint8_t to_byte(float encoded) {
     if (!(encoded > 0.0f)) return 0;  // also NaN: nothing sensible to show, so black
     if (encoded >= 1.0f) return 255;
-    return uint8_t(std::lround(encoded * 255.0f));
+    // lround of the float product, without the call: x + 0.5 is exact in double and x > 0, so
+    // the truncation is floor(x + 0.5), which is lround(x) (half away from zero).
+    const float x = encoded * 255.0f;
+    return uint8_t(double(x) + 0.5);
 }
 
-// One pixel's 8-bit RGBA: composited over options.png_background if set, colour exposed by
-// `scale` and sRGB-encoded, alpha as linear coverage.
-void convert_pixel(const float* in, float scale, const WriteOptions& options, uint8_t* out) {
-    float rgba[4];
-    std::copy_n(in, 4, rgba);
+// Pixels [first, end) of `image` as 8-bit RGBA into `bytes` (4 a pixel, from pixel 0):
+// composited over options.png_background if set, colour exposed by `scale` and sRGB-encoded,
+// alpha as linear coverage.
+void convert_pixels(const Image& image, size_t first, size_t end, float scale, const WriteOptions& options,
+                    uint8_t* bytes) {
+    const size_t count = end - first;
+    const float* in = &image.rgba[first * 4];
+    std::vector<float> composited;
     if (options.png_background) {
         const auto& bg = *options.png_background;
-        const float a = std::clamp(rgba[3], 0.0f, 1.0f), out_a = a + (1.0f - a) * bg[3];
-        for (int c = 0; c < 3; ++c) {
-            const float premultiplied = rgba[c] + (1.0f - a) * bg[3] * bg[size_t(c)];
-            rgba[c] = out_a > 0.0f ? premultiplied / out_a : 0.0f;  // PNG stores straight colour
+        composited.resize(count * 4);
+        for (size_t p = 0; p < count; ++p) {
+            const float* rgba = in + p * 4;
+            float* out = &composited[p * 4];
+            const float a = std::clamp(rgba[3], 0.0f, 1.0f), out_a = a + (1.0f - a) * bg[3];
+            for (int c = 0; c < 3; ++c) {
+                const float premultiplied = rgba[c] + (1.0f - a) * bg[3] * bg[size_t(c)];
+                out[c] = out_a > 0.0f ? premultiplied / out_a : 0.0f;  // PNG stores straight colour
+            }
+            out[3] = out_a;
         }
-        rgba[3] = out_a;
+        in = composited.data();
     }
-    for (int c = 0; c < 3; ++c) out[c] = srgb_byte(rgba[c] * scale);  // NaN goes to 0
-    out[3] = to_byte(rgba[3]);                                        // alpha is linear coverage
+    uint8_t* out = bytes + first * 4;
+    for (int c = 0; c < 3; ++c) srgb_bytes(in + c, 4, count, scale, out + c, 4);  // NaN goes to 0
+    for (size_t p = 0; p < count; ++p) out[p * 4 + 3] = to_byte(in[p * 4 + 3]);   // alpha is linear coverage
 }
 
 // libpng reports errors by longjmp: the message is kept here, then the jump lands in
@@ -112,9 +125,8 @@ void write_png_file(const std::filesystem::path& destination, const std::filesys
     constexpr size_t kBlockPixels = size_t(1) << 16;
     parallel_for((pixels + kBlockPixels - 1) / kBlockPixels, thread_count(options.threads),
                  [&](size_t block) {
-                     const size_t end = std::min(pixels, (block + 1) * kBlockPixels);
-                     for (size_t p = block * kBlockPixels; p < end; ++p)
-                         convert_pixel(&image.rgba[p * 4], scale, options, &bytes[p * 4]);
+                     convert_pixels(image, block * kBlockPixels, std::min(pixels, (block + 1) * kBlockPixels),
+                                    scale, options, bytes.data());
                  });
     // Text chunks: keywords of 1-79 characters (PNG's rule; longer ones are cut).
     std::vector<std::string> keys, values;

@@ -74,13 +74,26 @@ uint8_t srgb_byte_direct(float linear) {
     return uint8_t(std::lround(encoded * 255.0f));
 }
 
-uint8_t srgb_byte(float linear) {
+namespace {
+
+uint8_t srgb_byte_from(const Table& t, float linear) {
     if (!(linear >= kFirst)) return srgb_byte_direct(linear);  // 0 there; also NaN
     if (linear >= 1.0f) return 255;
-    const Table& t = table();
     const uint32_t b = bucket_of(linear);
     if (t.direct[b]) return srgb_byte_direct(linear);
     return uint8_t(t.low[b] + (linear >= t.step[b]));
+}
+
+}  // namespace
+
+uint8_t srgb_byte(float linear) {
+    return srgb_byte_from(table(), linear);
+}
+
+void srgb_bytes(const float* linear, size_t stride, size_t count, float scale, uint8_t* out,
+                size_t out_stride) {
+    const Table& t = table();
+    for (size_t i = 0; i < count; ++i) out[i * out_stride] = srgb_byte_from(t, linear[i * stride] * scale);
 }
 
 }  // namespace clshade

@@ -3,6 +3,7 @@
 // instead of a pow() per channel, which cost about 30 ms of a 1280x720 PNG write.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace clshade {
@@ -16,5 +17,11 @@ uint8_t srgb_byte_direct(float linear);
 // more than one (none does) would be computed directly. tests/image_test.cpp checks the
 // two functions agree on every float near each threshold and on a sample of all the rest.
 uint8_t srgb_byte(float linear);
+
+// srgb_byte(linear[i * stride] * scale) into out[i * out_stride] for i < count: the same bytes,
+// with the table looked up once (a pixel loop calling srgb_byte spent half its time on the
+// calls).
+void srgb_bytes(const float* linear, size_t stride, size_t count, float scale, uint8_t* out,
+                size_t out_stride);
 
 }  // namespace clshade
