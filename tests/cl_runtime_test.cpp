@@ -1,11 +1,17 @@
 // The OpenCL runtime: device enumeration and choice, build options, program assembly
 // with #line markers, and build errors that name the file and line.
-#include <cstdlib>
-
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
 
 #include "cl/build_options.hpp"
 #include "cl/cl_error.hpp"
+#include "cl/compute_context.hpp"
 #include "cl/device.hpp"
 #include "cl/kernel_sources.hpp"
 #include "common/error.hpp"
@@ -181,6 +187,54 @@ TEST_P(ClRuntime, ProgramsAreCachedPerOptions) {
 
 TEST_P(ClRuntime, OversizedBufferIsAnInputError) {
     EXPECT_THROW(compute().allocate(compute().info().max_allocation + 1), InputError);
+}
+
+// upload_padded_all: each buffer holds its array and then copies of the array's last element up
+// to a multiple of the padding, for element sizes 4 and 12 bytes, an empty array (a buffer
+// nobody reads), one already a multiple, on one thread and on several.
+TEST_P(ClRuntime, PaddedUploadsHoldTheArraysAndCopiesOfTheirLastElement) {
+    constexpr size_t kMultiple = 32;
+    struct Twelve {
+        float a, b, c;
+    };
+    std::vector<uint32_t> words(1000);
+    for (size_t i = 0; i < words.size(); ++i) words[i] = uint32_t(i * 2654435761u);
+    std::vector<Twelve> triples(70);
+    for (size_t i = 0; i < triples.size(); ++i)
+        triples[i] = {float(i), -float(i) * 0.5f, 1.0f / float(i + 1)};
+    const std::vector<uint32_t> empty, exact(64, 7u);
+    using Array = ComputeContext::HostArray;
+    for (const unsigned threads : {1u, 3u}) {
+        SCOPED_TRACE(std::to_string(threads) + " threads");
+        const std::vector<cl::Buffer> buffers = compute().upload_padded_all(
+            {Array{words.data(), words.size(), 4}, Array{triples.data(), triples.size(), sizeof(Twelve)},
+             Array{empty.data(), 0, 4}, Array{exact.data(), exact.size(), 4}},
+            kMultiple, threads);
+        ASSERT_EQ(buffers.size(), 4u);
+        const auto read = [&](const cl::Buffer& b, size_t bytes) {
+            std::vector<uint8_t> out(bytes);
+            compute().queue().enqueueReadBuffer(b, CL_TRUE, 0, bytes, out.data());
+            return out;
+        };
+        std::vector<uint8_t> got = read(buffers[0], 1024 * 4);
+        for (size_t i = 0; i < 1024; ++i) {
+            uint32_t w;
+            std::memcpy(&w, &got[i * 4], 4);
+            ASSERT_EQ(w, words[std::min<size_t>(i, words.size() - 1)]) << i;
+        }
+        got = read(buffers[1], 96 * sizeof(Twelve));
+        for (size_t i = 0; i < 96; ++i) {
+            Twelve t;
+            std::memcpy(&t, &got[i * sizeof(Twelve)], sizeof t);
+            const Twelve& want = triples[std::min<size_t>(i, triples.size() - 1)];
+            ASSERT_TRUE(t.a == want.a && t.b == want.b && t.c == want.c) << i;
+        }
+        EXPECT_EQ(buffers[2].getInfo<CL_MEM_SIZE>(), 4u);  // OpenCL has no empty buffers
+        EXPECT_EQ(buffers[3].getInfo<CL_MEM_SIZE>(), 64u * 4);
+        got = read(buffers[3], 64 * 4);
+        EXPECT_TRUE(std::all_of(got.begin(), got.end(),
+                                [k = 0](uint8_t v) mutable { return v == (k++ % 4 ? 0 : 7); }));
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllDevices, ClRuntime, testing::ValuesIn(test::test_devices()),

@@ -1,9 +1,13 @@
 #include "cl/compute_context.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <utility>
 
 #include "cl/kernel_sources.hpp"
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 
 namespace clshade {
 
@@ -112,6 +116,52 @@ cl::Buffer ComputeContext::upload_bytes(const void* data, size_t bytes, cl_mem_f
             return cl::Buffer(context_, flags | CL_MEM_COPY_HOST_PTR, size, const_cast<void*>(data));
         return cl::Buffer(context_, flags, size);
     });
+}
+
+std::vector<cl::Buffer> ComputeContext::upload_padded_all(const std::vector<HostArray>& arrays,
+                                                          size_t multiple, unsigned threads) {
+    std::vector<cl::Buffer> buffers;
+    std::vector<size_t> padded;
+    for (const HostArray& a : arrays) {
+        padded.push_back((a.count + multiple - 1) / multiple * multiple);
+        buffers.push_back(upload_bytes(nullptr, padded.back() * a.element_size, CL_MEM_READ_ONLY));
+    }
+    // The mapped pointers; unmapped at the end, or by the guard when a map or a copy throws
+    // (where a second error cannot be reported over the first).
+    struct Maps {
+        cl::CommandQueue& queue;
+        std::vector<cl::Buffer>& buffers;
+        std::vector<void*> pointers;
+        void unmap() {
+            for (size_t i = 0; i < pointers.size(); ++i)
+                if (pointers[i]) queue.enqueueUnmapMemObject(buffers[i], std::exchange(pointers[i], nullptr));
+            queue.finish();
+        }
+        ~Maps() {
+            try {
+                unmap();
+            } catch (...) {
+            }
+        }
+    } maps{queue_, buffers, std::vector<void*>(arrays.size(), nullptr)};
+    with_cl_errors([&] {
+        for (size_t i = 0; i < arrays.size(); ++i)
+            if (arrays[i].count > 0)
+                maps.pointers[i] =
+                    queue_.enqueueMapBuffer(buffers[i], CL_TRUE, CL_MAP_WRITE_INVALIDATE_REGION, 0,
+                                            padded[i] * arrays[i].element_size);
+    });
+    parallel_for(arrays.size(), thread_count(threads), [&](size_t i) {
+        const HostArray& a = arrays[i];
+        if (a.count == 0) return;
+        auto* out = static_cast<uint8_t*>(maps.pointers[i]);
+        std::memcpy(out, a.data, a.count * a.element_size);
+        const auto* last = static_cast<const uint8_t*>(a.data) + (a.count - 1) * a.element_size;
+        for (size_t k = a.count; k < padded[i]; ++k)
+            std::memcpy(out + k * a.element_size, last, a.element_size);
+    });
+    with_cl_errors([&] { maps.unmap(); });
+    return buffers;
 }
 
 void ComputeContext::write_bytes(const cl::Buffer& buffer, size_t offset, const void* data, size_t bytes) {

@@ -58,6 +58,18 @@ public:
         write_bytes(buffer, data.size() * sizeof(T), tail.data(), tail.size() * sizeof(T));
         return buffer;
     }
+    // A host array for upload_padded_all: `count` elements of `element_size` bytes at `data`.
+    struct HostArray {
+        const void* data;
+        size_t count, element_size;
+    };
+    // upload_padded of each array, the copies into the new buffers made by up to `threads` host
+    // threads (0: one per hardware thread) through the buffers mapped for writing: on a CPU
+    // device that is the device's memory itself, so one copy instead of the driver's, and the
+    // new buffers' pages are touched by several threads at once (docs/PERFORMANCE.md, "The
+    // G-buffer upload"). The arrays must stay unchanged until it returns.
+    std::vector<cl::Buffer> upload_padded_all(const std::vector<HostArray>& arrays, size_t multiple,
+                                              unsigned threads = 0);
     cl::Buffer allocate(size_t bytes, cl_mem_flags flags = CL_MEM_READ_WRITE) {
         return upload_bytes(nullptr, bytes, flags);
     }

@@ -355,7 +355,7 @@ void run_render(const RenderOptions& options) {
         DeviceGBuffer device_gbuffer;
         if (compute)
             device_gbuffer = timer.time("upload", [&] {
-                auto uploaded = upload_gbuffer(*compute, gbuffer);
+                auto uploaded = upload_gbuffer(*compute, gbuffer, options.threads);
                 compute->queue().finish();
                 return uploaded;
             });
@@ -576,7 +576,7 @@ Command add_render_command(CLI::App& app) {
         ->check(finite_in(0.0, 1e6));
     render
         ->add_option("--threads", options->threads,
-                     "Host threads of the rasterizer and the PNG writer (0: all cores)")
+                     "Host threads of the rasterizer, the G-buffer upload and the PNG writer (0: all cores)")
         ->check(CLI::Range(0u, 1024u));
     return {render, [options] {
         if (options->ambient.size() == 2) throw InputError("--ambient takes one value or three (R,G,B)");

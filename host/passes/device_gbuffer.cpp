@@ -5,27 +5,23 @@
 
 namespace clshade {
 
-DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& g) {
+DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& g, unsigned threads) {
     DeviceGBuffer d;
     d.width = g.width;
     d.height = g.height;
     d.count = static_cast<uint32_t>(g.covered());
     d.rays = g.rays;
-    d.pixel = compute.upload_padded(g.pixel, CLS_GBUFFER_PADDING);
-    d.px = compute.upload_padded(g.px, CLS_GBUFFER_PADDING);
-    d.py = compute.upload_padded(g.py, CLS_GBUFFER_PADDING);
-    d.pz = compute.upload_padded(g.pz, CLS_GBUFFER_PADDING);
-    d.nx = compute.upload_padded(g.nx, CLS_GBUFFER_PADDING);
-    d.ny = compute.upload_padded(g.ny, CLS_GBUFFER_PADDING);
-    d.nz = compute.upload_padded(g.nz, CLS_GBUFFER_PADDING);
-    d.gx = compute.upload_padded(g.gx, CLS_GBUFFER_PADDING);
-    d.gy = compute.upload_padded(g.gy, CLS_GBUFFER_PADDING);
-    d.gz = compute.upload_padded(g.gz, CLS_GBUFFER_PADDING);
-    d.material = compute.upload_padded(g.material, CLS_GBUFFER_PADDING);
-    d.triangle = compute.upload_padded(g.triangle, CLS_GBUFFER_PADDING);
-    d.b1 = compute.upload_padded(g.b1, CLS_GBUFFER_PADDING);
-    d.b2 = compute.upload_padded(g.b2, CLS_GBUFFER_PADDING);
-    d.depth = compute.upload_padded(g.depth, CLS_GBUFFER_PADDING);
+    cl::Buffer* const device[] = {&d.pixel, &d.px, &d.py,       &d.pz,       &d.nx, &d.ny, &d.nz,   &d.gx,
+                                  &d.gy,    &d.gz, &d.material, &d.triangle, &d.b1, &d.b2, &d.depth};
+    const auto array = [](const auto& channel) {
+        return ComputeContext::HostArray{channel.data(), channel.size(), sizeof(channel[0])};
+    };
+    const std::vector<ComputeContext::HostArray> host = {
+        array(g.pixel),    array(g.px),       array(g.py), array(g.pz), array(g.nx),
+        array(g.ny),       array(g.nz),       array(g.gx), array(g.gy), array(g.gz),
+        array(g.material), array(g.triangle), array(g.b1), array(g.b2), array(g.depth)};
+    std::vector<cl::Buffer> buffers = compute.upload_padded_all(host, CLS_GBUFFER_PADDING, threads);
+    for (size_t i = 0; i < buffers.size(); ++i) *device[i] = std::move(buffers[i]);
     return d;
 }
 

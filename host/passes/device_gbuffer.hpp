@@ -17,8 +17,9 @@ struct DeviceGBuffer {
     cl::Buffer pixel, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1, b2, depth;
 };
 
-// The G-buffer's channels, each padded as DeviceGBuffer says.
-DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& gbuffer);
+// The G-buffer's channels, each padded as DeviceGBuffer says, copied by up to `threads` host
+// threads (0: one per hardware thread; ComputeContext::upload_padded_all).
+DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& gbuffer, unsigned threads = 0);
 
 // A width x height float4 image buffer filled with `background` (so that pixels no pass
 // writes have a known, non-zero value).
