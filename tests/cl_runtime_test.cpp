@@ -237,6 +237,23 @@ TEST_P(ClRuntime, PaddedUploadsHoldTheArraysAndCopiesOfTheirLastElement) {
     }
 }
 
+// download: the buffer's first bytes, every block of the parallel copy (3.5 blocks of 1 MiB, so
+// the last is short), on one thread and on several; nothing for 0 bytes.
+TEST_P(ClRuntime, DownloadCopiesTheBuffersBytes) {
+    std::vector<uint32_t> words((size_t(7) << 20) / 8);
+    for (size_t i = 0; i < words.size(); ++i) words[i] = uint32_t(i * 2246822519u + 7u);
+    const cl::Buffer buffer = compute().upload(words);
+    for (const unsigned threads : {1u, 3u}) {
+        SCOPED_TRACE(std::to_string(threads) + " threads");
+        std::vector<uint32_t> out(words.size() + 1, 0xdeadbeefu);
+        compute().download(buffer, out.data(), (words.size() - 3) * 4, threads);
+        EXPECT_TRUE(std::equal(words.begin(), words.end() - 3, out.begin()));
+        EXPECT_EQ(out[words.size() - 3], 0xdeadbeefu);  // past the bytes asked for: untouched
+        EXPECT_EQ(out[words.size()], 0xdeadbeefu);
+        compute().download(buffer, out.data(), 0, threads);
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllDevices, ClRuntime, testing::ValuesIn(test::test_devices()),
                          test::device_test_name);
 

@@ -164,6 +164,31 @@ std::vector<cl::Buffer> ComputeContext::upload_padded_all(const std::vector<Host
     return buffers;
 }
 
+void ComputeContext::download(const cl::Buffer& buffer, void* out, size_t bytes, unsigned threads) {
+    if (bytes == 0) return;
+    const void* mapped =
+        with_cl_errors([&] { return queue_.enqueueMapBuffer(buffer, CL_TRUE, CL_MAP_READ, 0, bytes); });
+    const auto unmap = [&] {
+        queue_.enqueueUnmapMemObject(buffer, const_cast<void*>(mapped));
+        queue_.finish();
+    };
+    constexpr size_t kBlockBytes = size_t(1) << 20;
+    try {
+        parallel_for((bytes + kBlockBytes - 1) / kBlockBytes, thread_count(threads), [&](size_t block) {
+            const size_t at = block * kBlockBytes;
+            std::memcpy(static_cast<uint8_t*>(out) + at, static_cast<const uint8_t*>(mapped) + at,
+                        std::min(kBlockBytes, bytes - at));
+        });
+    } catch (...) {
+        try {
+            unmap();
+        } catch (...) {  // the first error is the one to report
+        }
+        throw;
+    }
+    with_cl_errors(unmap);
+}
+
 void ComputeContext::write_bytes(const cl::Buffer& buffer, size_t offset, const void* data, size_t bytes) {
     with_cl_errors([&] { queue_.enqueueWriteBuffer(buffer, CL_TRUE, offset, bytes, data); });
 }

@@ -70,6 +70,10 @@ public:
     // G-buffer upload"). The arrays must stay unchanged until it returns.
     std::vector<cl::Buffer> upload_padded_all(const std::vector<HostArray>& arrays, size_t multiple,
                                               unsigned threads = 0);
+    // Copies the first `bytes` of `buffer` to `out` (blocking) through the buffer mapped for
+    // reading, in blocks on up to `threads` host threads (0: one per hardware thread): on a CPU
+    // device one copy, on every core, and fresh pages of `out` faulted in by all of them.
+    void download(const cl::Buffer& buffer, void* out, size_t bytes, unsigned threads = 0);
     cl::Buffer allocate(size_t bytes, cl_mem_flags flags = CL_MEM_READ_WRITE) {
         return upload_bytes(nullptr, bytes, flags);
     }

@@ -44,11 +44,8 @@ cl::Buffer allocate_pass_image(ComputeContext& compute, const DeviceGBuffer& g, 
 
 Image read_back_image(ComputeContext& compute, const cl::Buffer& buffer, uint32_t width,
                       uint32_t height) {
-    Image image(width, height);
-    with_cl_errors([&] {
-        compute.queue().enqueueReadBuffer(buffer, CL_TRUE, 0, image.rgba.size() * sizeof(float),
-                                          image.rgba.data());
-    });
+    Image image(width, height, Image::Uninitialised{});  // every value is copied from the buffer
+    compute.download(buffer, image.rgba.data(), image.rgba.size() * sizeof(float));
     return image;
 }
 
