@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <utility>
 
 #include "cl/kernel_sources.hpp"
@@ -118,79 +119,77 @@ cl::Buffer ComputeContext::upload_bytes(const void* data, size_t bytes, cl_mem_f
     });
 }
 
+namespace {
+
+// `buffer` mapped into host memory (blocking) until unmapped, or until destroyed: then any error
+// is dropped, since it only happens while another error is on its way out.
+class Mapping {
+public:
+    Mapping(cl::CommandQueue& queue, const cl::Buffer& buffer, cl_map_flags flags, size_t bytes)
+        : queue_(queue),
+          buffer_(buffer),
+          pointer_(with_cl_errors([&] { return queue.enqueueMapBuffer(buffer, CL_TRUE, flags, 0, bytes); })) {
+    }
+    Mapping(const Mapping&) = delete;
+    Mapping& operator=(const Mapping&) = delete;
+    ~Mapping() {
+        try {
+            unmap();
+        } catch (...) {
+        }
+    }
+    uint8_t* bytes() const { return static_cast<uint8_t*>(pointer_); }
+    void unmap() {
+        if (pointer_)
+            with_cl_errors([&] { queue_.enqueueUnmapMemObject(buffer_, std::exchange(pointer_, nullptr)); });
+    }
+
+private:
+    cl::CommandQueue& queue_;
+    cl::Buffer buffer_;
+    void* pointer_;
+};
+
+}  // namespace
+
 std::vector<cl::Buffer> ComputeContext::upload_padded_all(const std::vector<HostArray>& arrays,
                                                           size_t multiple, unsigned threads) {
     std::vector<cl::Buffer> buffers;
     std::vector<size_t> padded;
+    std::vector<std::unique_ptr<Mapping>> maps;
     for (const HostArray& a : arrays) {
         padded.push_back((a.count + multiple - 1) / multiple * multiple);
         buffers.push_back(upload_bytes(nullptr, padded.back() * a.element_size, CL_MEM_READ_ONLY));
+        maps.push_back(a.count == 0
+                           ? nullptr
+                           : std::make_unique<Mapping>(queue_, buffers.back(), CL_MAP_WRITE_INVALIDATE_REGION,
+                                                       padded.back() * a.element_size));
     }
-    // The mapped pointers; unmapped at the end, or by the guard when a map or a copy throws
-    // (where a second error cannot be reported over the first).
-    struct Maps {
-        cl::CommandQueue& queue;
-        std::vector<cl::Buffer>& buffers;
-        std::vector<void*> pointers;
-        void unmap() {
-            for (size_t i = 0; i < pointers.size(); ++i)
-                if (pointers[i]) queue.enqueueUnmapMemObject(buffers[i], std::exchange(pointers[i], nullptr));
-            queue.finish();
-        }
-        ~Maps() {
-            try {
-                unmap();
-            } catch (...) {
-            }
-        }
-    } maps{queue_, buffers, std::vector<void*>(arrays.size(), nullptr)};
-    with_cl_errors([&] {
-        for (size_t i = 0; i < arrays.size(); ++i)
-            if (arrays[i].count > 0)
-                maps.pointers[i] =
-                    queue_.enqueueMapBuffer(buffers[i], CL_TRUE, CL_MAP_WRITE_INVALIDATE_REGION, 0,
-                                            padded[i] * arrays[i].element_size);
-    });
     parallel_for(arrays.size(), thread_count(threads), [&](size_t i) {
         const HostArray& a = arrays[i];
         if (a.count == 0) return;
-        auto* out = static_cast<uint8_t*>(maps.pointers[i]);
+        uint8_t* out = maps[i]->bytes();
         std::memcpy(out, a.data, a.count * a.element_size);
         const auto* last = static_cast<const uint8_t*>(a.data) + (a.count - 1) * a.element_size;
         for (size_t k = a.count; k < padded[i]; ++k)
             std::memcpy(out + k * a.element_size, last, a.element_size);
     });
-    with_cl_errors([&] { maps.unmap(); });
+    for (auto& map : maps)
+        if (map) map->unmap();
+    with_cl_errors([&] { queue_.finish(); });
     return buffers;
 }
 
 void ComputeContext::download(const cl::Buffer& buffer, void* out, size_t bytes, unsigned threads) {
     if (bytes == 0) return;
-    const void* mapped =
-        with_cl_errors([&] { return queue_.enqueueMapBuffer(buffer, CL_TRUE, CL_MAP_READ, 0, bytes); });
-    const auto unmap = [&] {
-        queue_.enqueueUnmapMemObject(buffer, const_cast<void*>(mapped));
-        queue_.finish();
-    };
+    Mapping map(queue_, buffer, CL_MAP_READ, bytes);
     constexpr size_t kBlockBytes = size_t(1) << 20;
-    try {
-        parallel_for((bytes + kBlockBytes - 1) / kBlockBytes, thread_count(threads), [&](size_t block) {
-            const size_t at = block * kBlockBytes;
-            std::memcpy(static_cast<uint8_t*>(out) + at, static_cast<const uint8_t*>(mapped) + at,
-                        std::min(kBlockBytes, bytes - at));
-        });
-    } catch (...) {
-        try {
-            unmap();
-        } catch (...) {  // the first error is the one to report
-        }
-        throw;
-    }
-    with_cl_errors(unmap);
-}
-
-void ComputeContext::write_bytes(const cl::Buffer& buffer, size_t offset, const void* data, size_t bytes) {
-    with_cl_errors([&] { queue_.enqueueWriteBuffer(buffer, CL_TRUE, offset, bytes, data); });
+    parallel_for((bytes + kBlockBytes - 1) / kBlockBytes, thread_count(threads), [&](size_t block) {
+        const size_t at = block * kBlockBytes;
+        std::memcpy(static_cast<uint8_t*>(out) + at, map.bytes() + at, std::min(kBlockBytes, bytes - at));
+    });
+    map.unmap();
+    with_cl_errors([&] { queue_.finish(); });
 }
 
 void ComputeContext::launch_1d(cl::Kernel& kernel, size_t count) { launch_1d(kernel, count, 0); }

@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "cl/build_options.hpp"
@@ -50,13 +51,8 @@ public:
     // kernels that read whole groups of `multiple` past the end (an empty `data` stays empty).
     template <class T>
     cl::Buffer upload_padded(const std::vector<T>& data, size_t multiple) {
-        const size_t padded = (data.size() + multiple - 1) / multiple * multiple;
-        if (padded == data.size()) return upload(data);
-        std::vector<T> tail(padded - data.size(), data.back());
-        cl::Buffer buffer = upload_bytes(nullptr, padded * sizeof(T), CL_MEM_READ_ONLY);
-        write_bytes(buffer, 0, data.data(), data.size() * sizeof(T));
-        write_bytes(buffer, data.size() * sizeof(T), tail.data(), tail.size() * sizeof(T));
-        return buffer;
+        return std::move(
+            upload_padded_all({HostArray{data.data(), data.size(), sizeof(T)}}, multiple, 1).front());
     }
     // A host array for upload_padded_all: `count` elements of `element_size` bytes at `data`.
     struct HostArray {
@@ -89,8 +85,6 @@ private:
     cl::Program program_from_binary_cache(const std::string& key, const std::string& options);
     void store_in_binary_cache(const std::string& key, const cl::Program& program);
     cl::Buffer upload_bytes(const void* data, size_t bytes, cl_mem_flags flags);
-    // A blocking write of `bytes` from `data` into `buffer` at `offset`.
-    void write_bytes(const cl::Buffer& buffer, size_t offset, const void* data, size_t bytes);
 
     cl::Device device_;
     DeviceInfo info_;
