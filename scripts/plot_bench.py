@@ -56,8 +56,8 @@ def throughput_panel(ax, data):
                 heights.append(value(c) if c and (label != "reference (fp64, fragment)" or "reference" in c) else 0)
         xs = [g + (k - 1.5) * width for g in range(len(groups))]
         ax.bar(xs, heights, width, label=label, color=colour)
-    only = data["copy_kernel_only"]["mpixels_per_s"]
-    ax.axhline(only, color="#555555", linestyle="--", linewidth=1, label="copy kernel, no image fill")
+    fresh = data["copy_new_image"]["mpixels_per_s"]
+    ax.axhline(fresh, color="#555555", linestyle="--", linewidth=1, label="copy into a new image each time")
     ax.set_xticks(range(len(groups)))
     ax.set_xticklabels([f"{m}\n{n} light{'s' if n != 1 else ''}" for m, n in groups], fontsize=7)
     ax.set_yscale("log")

@@ -52,7 +52,7 @@ void write_lighting_json(const std::filesystem::path& path, const LightingBenchR
               {"relative_error_floor", relative_floor},
               {"copy_bytes_per_pixel", {{"read", copy_bytes_read}, {"written", copy_bytes_written}}},
               {"copy", timing_json(r.copy, r.covered)},
-              {"copy_kernel_only", timing_json(r.copy_kernel_only, r.covered)}};
+              {"copy_new_image", timing_json(r.copy_new_image, r.covered)}};
     j["cases"] = json::array();
     for (const auto& c : r.cases) j["cases"].push_back(case_json(c, r));
     j["power_forms"] = json::array();

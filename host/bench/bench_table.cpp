@@ -39,7 +39,7 @@ void print_cases(std::ostream& out, const LightingBenchResult& r) {
                       ref_ms / c.kernel.median_ms)
             << error_text(c.error) << '\n';
     }
-    out << "copy ms: the copy with fill, run just before each kernel repeat; k/copy: kernel / that copy;\n"
+    out << "copy ms: the copy as the pass, run just before each kernel repeat; k/copy: kernel / that copy;\n"
         << "ref/k: reference / kernel time; max rel: largest relative error where the reference is\n"
         << ">= 1e-3 x the frame's largest value; RMSE over the colour channels of covered pixels\n\n";
 }
@@ -60,13 +60,14 @@ void print_lighting_table(std::ostream& out, const LightingBenchResult& r) {
     out << format("copy baseline (%zu B in + %zu B out per covered pixel), median:\n", copy_bytes_read,
                   copy_bytes_written)
         << format("  %-30s%8.2f ms  %8.1f Mpixel/s  %6.1f GB/s (all %zu samples)\n",
-                  filled ? "as the pass: new image, fill" : "as the pass: new image", r.copy.median_ms,
+                  filled ? "as the pass: kept image, fill" : "as the pass: kept image", r.copy.median_ms,
                   mpixels_per_s(r.covered, r.copy.median_ms),
                   (moved + (filled ? double(pixels * 16) : 0.0)) / (r.copy.median_ms * 1e6),
                   r.copy.samples_ms.size())
-        << format("  kernel only                   %8.2f ms  %8.1f Mpixel/s  %6.1f GB/s\n\n",
-                  r.copy_kernel_only.median_ms, mpixels_per_s(r.covered, r.copy_kernel_only.median_ms),
-                  moved / (r.copy_kernel_only.median_ms * 1e6));
+        << format("  %-30s%8.2f ms  %8.1f Mpixel/s  %6.1f GB/s\n\n",
+                  filled ? "a new image each time, fill" : "a new image each time",
+                  r.copy_new_image.median_ms, mpixels_per_s(r.covered, r.copy_new_image.median_ms),
+                  (moved + (filled ? double(pixels * 16) : 0.0)) / (r.copy_new_image.median_ms * 1e6));
 
     if (!r.cases.empty()) print_cases(out, r);
     if (!r.skips.empty()) {

@@ -33,6 +33,7 @@ struct Frame {
     const DeviceGBuffer& device_gbuffer;
     const DeviceScene& device_scene;
     unsigned repeats;
+    const cl::Buffer& copy_image;  // the copy baseline's kept image
 };
 
 void finish(ComputeContext& compute) {
@@ -47,26 +48,33 @@ std::string describe(const LightingSettings& s, unsigned lights) {
     return text;
 }
 
-// The copy as the pass runs (enqueue_direct_lighting): a fresh image, filled with the
-// background only where some pixel is not covered (the pass skips the fill of a fully covered
-// frame, as the benchmark scene's is), then the kernel.
-double time_copy_as_the_pass(ComputeContext& compute, const DeviceGBuffer& g) {
-    const float background[4] = {0, 0, 0, 0};
+constexpr float bench_background[4] = {0, 0, 0, 0};
+
+// An image of the frame's size with every page already written, as a kept image is after its
+// first pass.
+cl::Buffer allocate_kept_image(ComputeContext& compute, const DeviceGBuffer& g) {
+    return allocate_image(compute, g.width, g.height, bench_background);
+}
+
+// The copy as the timed passes run (enqueue_direct_lighting_into): into a kept image, filled
+// with the background only where some pixel is not covered (the pass skips the fill of a fully
+// covered frame, as the benchmark scene's is), then the kernel.
+double time_copy_as_the_pass(ComputeContext& compute, const DeviceGBuffer& g, const cl::Buffer& image) {
     return time_once([&] {
-        cl::Buffer image = allocate_pass_image(compute, g, background);
+        reuse_pass_image(compute, image, g, bench_background);
         enqueue_copy_gbuffer(compute, g, image);
         finish(compute);
     });
 }
 
-// The copy kernel alone, into an image allocated and filled beforehand: with the copy
-// above, it tells how much of the floor is the image's allocation and fill.
-void measure_copy(ComputeContext& compute, const DeviceGBuffer& g, unsigned repeats, LightingBenchResult& r) {
-    const float background[4] = {0, 0, 0, 0};
-    cl::Buffer image = allocate_image(compute, g.width, g.height, background);
-    enqueue_copy_gbuffer(compute, g, image);  // builds the program and compiles the work-group
+// The copy into a new image each time, as a single render's pass (enqueue_direct_lighting)
+// writes one: with the floor, it tells what the new image's pages cost.
+void measure_copy_new_image(ComputeContext& compute, const DeviceGBuffer& g, const cl::Buffer& kept,
+                            unsigned repeats, LightingBenchResult& r) {
+    enqueue_copy_gbuffer(compute, g, kept);  // builds the program and compiles the work-group
     finish(compute);
-    r.copy_kernel_only = time_repeats(repeats, [&] {
+    r.copy_new_image = time_repeats(repeats, [&] {
+        cl::Buffer image = allocate_pass_image(compute, g, bench_background);
         enqueue_copy_gbuffer(compute, g, image);
         finish(compute);
     });
@@ -85,7 +93,8 @@ struct Trial {
 };
 
 // Prepares a case as a caller runs the pass: the program is built and one (small) launch
-// done first, so neither the build nor PoCL's work-group compile is timed.
+// done first, so neither the build nor PoCL's work-group compile is timed; the case's kept
+// image is allocated and written.
 Trial prepare(const Frame& f, const LightingSettings& settings, unsigned lights) {
     Trial t;
     t.settings = settings;
@@ -100,17 +109,20 @@ Trial prepare(const Frame& f, const LightingSettings& settings, unsigned lights)
     build_direct_lighting(f.compute, f.device_scene, settings);
     DeviceGBuffer warm_up = f.device_gbuffer;
     warm_up.count = std::min(warm_up.count, warm_up_items);
-    t.image = enqueue_direct_lighting(f.compute, f.device_scene, warm_up, settings);
+    t.image = allocate_kept_image(f.compute, f.device_gbuffer);
+    enqueue_direct_lighting_into(f.compute, f.device_scene, warm_up, settings, t.image);
     finish(f.compute);
     return t;
 }
 
 // One repeat: the copy baseline, then the pass, back to back, so that both see the same
 // load on a shared machine and their ratio means something even when absolute times drift.
+// Both write kept images: with a new one each time, glibc hands some passes recycled pages
+// and others fresh ones, 6-7 ms dearer at 1080p, at random (docs/PERFORMANCE.md, "Kept images").
 void sample(const Frame& f, Trial& t) {
-    t.result.copy.samples_ms.push_back(time_copy_as_the_pass(f.compute, f.device_gbuffer));
+    t.result.copy.samples_ms.push_back(time_copy_as_the_pass(f.compute, f.device_gbuffer, f.copy_image));
     t.result.kernel.samples_ms.push_back(time_once([&] {
-        t.image = enqueue_direct_lighting(f.compute, f.device_scene, f.device_gbuffer, t.settings);
+        enqueue_direct_lighting_into(f.compute, f.device_scene, f.device_gbuffer, t.settings, t.image);
         finish(f.compute);
     }));
 }
@@ -298,15 +310,18 @@ LightingBenchResult run_lighting_bench(const LightingBenchOptions& o, std::ostre
     finish(compute);
 
     progress << "bench: copy kernel (bandwidth floor) ..." << std::endl;
-    measure_copy(compute, device_gbuffer, o.repeats, r);
+    const cl::Buffer copy_image = allocate_kept_image(compute, device_gbuffer);
+    measure_copy_new_image(compute, device_gbuffer, copy_image, o.repeats, r);
 
     for (unsigned lamps : lamp_counts) {
         Scene lit = scene;
         lit.lights = bench_lamps(lamps, scene.bounds_min, scene.bounds_max);
         const DeviceScene device_scene = upload_scene(compute, lit, lit.camera);
-        measure_culling({compute, lit, gbuffer, device_gbuffer, device_scene, o.repeats}, progress, r);
+        measure_culling({compute, lit, gbuffer, device_gbuffer, device_scene, o.repeats, copy_image},
+                        progress, r);
         if (lamps == lamp_counts[std::size(lamp_counts) - 1])
-            measure_lanes({compute, lit, gbuffer, device_gbuffer, device_scene, o.repeats}, progress, r);
+            measure_lanes({compute, lit, gbuffer, device_gbuffer, device_scene, o.repeats, copy_image},
+                          progress, r);
     }
     if (o.culling_only) {
         finish_copy_timing(r);
@@ -315,7 +330,7 @@ LightingBenchResult run_lighting_bench(const LightingBenchOptions& o, std::ostre
     for (unsigned lights : light_counts) {
         scene.lights = bench_lights(lights, bench.focus_min, bench.focus_max);
         const DeviceScene device_scene = upload_scene(compute, scene, scene.camera);
-        const Frame frame{compute, scene, gbuffer, device_gbuffer, device_scene, o.repeats};
+        const Frame frame{compute, scene, gbuffer, device_gbuffer, device_scene, o.repeats, copy_image};
         measure_light_count(frame, lights, o.reference_repeats, progress, r);
         if (lights == 1 || lights == 16) measure_lanes(frame, progress, r);
     }
@@ -326,7 +341,8 @@ LightingBenchResult run_lighting_bench(const LightingBenchOptions& o, std::ostre
         matte.lights = bench_lights(4, bench.focus_min, bench.focus_max);
         for (auto& light : matte.lights) light.type = LightType::Point;
         const DeviceScene device_scene = upload_scene(compute, matte, matte.camera);
-        measure_skips({compute, matte, gbuffer, device_gbuffer, device_scene, o.repeats}, progress, r);
+        measure_skips({compute, matte, gbuffer, device_gbuffer, device_scene, o.repeats, copy_image},
+                      progress, r);
     }
     finish_copy_timing(r);
     return r;

@@ -35,8 +35,8 @@ struct LightingCase {
     bool specialized = true;         // built for the scene's FeatureSet (else every feature in)
     bool culled = true;              // light culling on (LightingSettings::cull_lights)
     unsigned lights = 0;
-    Timing kernel;                   // enqueue_direct_lighting + finish
-    Timing copy;                     // the copy with fill, each sample just before a kernel one
+    Timing kernel;                   // enqueue_direct_lighting_into a kept image + finish
+    Timing copy;                     // the copy as the pass, each sample just before a kernel one
     std::optional<Timing> reference; // reference_direct_lighting on all cores
     std::optional<FrameError> error; // kernel against that reference
     // Culling and lanes rows: whether this row's image equals its partner row's (culled / not;
@@ -50,8 +50,8 @@ struct LightingBenchResult {
     uint32_t width = 0, height = 0;
     size_t covered = 0, triangles = 0;
     unsigned repeats = 0, reference_repeats = 0;
-    Timing copy;              // the copy as the pass runs: new image, fill if the pass fills (all samples)
-    Timing copy_kernel_only;  // the copy kernel into an image allocated beforehand
+    Timing copy;            // the copy as the pass runs: kept image, fill if the pass fills (all samples)
+    Timing copy_new_image;  // the copy into a new image each time, as a single render's pass
     std::vector<LightingCase> cases;        // every model x light count x shading, default power
     std::vector<LightingCase> power_forms;  // blinn-phong, 4 lights, fragment: each form, then fast math
     // blinn-phong, fragment, on the scene made matte (k_s = 0) under 4 point lights and no

@@ -11,10 +11,6 @@
 
 namespace clshade {
 
-namespace {
-
-}  // namespace
-
 void validate_antialiasing(uint32_t samples, const PixelFilter& filter) {
     if (samples < 1 || samples > max_antialiasing_samples)
         throw InputError("--aa must be 1 to " + std::to_string(max_antialiasing_samples) +
@@ -48,21 +44,33 @@ Image render_direct_antialiased(ComputeContext& compute, const Scene& scene, con
     // Every sample's enqueue finds this program in the context's cache.
     build_direct_lighting(compute, device_scene, settings);
 
-    auto shade = [&](glm::vec2 offset) {
+    auto rasterize_sample = [&](glm::vec2 offset) {
         RasterOptions options;
         options.threads = raster_threads;
         options.subpixel_offset = offset;
         options.footprint_scale = antialiasing_footprint_scale(uint32_t(offsets.size()));
-        const GBuffer g = rasterize(scene, camera, width, height, options);
-        return render_direct_lighting(compute, device_scene, upload_gbuffer(compute, g), settings);
+        return upload_gbuffer(compute, rasterize(scene, camera, width, height, options));
     };
-    if (samples == 1) return shade(offsets[0]);  // nothing to average: the plain pass itself
+    if (samples == 1)  // nothing to average: the plain pass itself
+        return render_direct_lighting(compute, device_scene, rasterize_sample(offsets[0]), settings);
+
+    // Every sample's pass writes one kept image (not a new one each, whose pages would be
+    // mapped and zeroed again).
+    cl::Buffer image;
+    auto shade = [&](glm::vec2 offset) {
+        const DeviceGBuffer g = rasterize_sample(offset);
+        if (image.get() == nullptr)
+            image = enqueue_direct_lighting(compute, device_scene, g, settings);
+        else
+            enqueue_direct_lighting_into(compute, device_scene, g, settings, image);
+        return read_back_image(compute, image, width, height);
+    };
 
     // Sums in double, so that the mean's only noticeable rounding is the final one to float.
     std::vector<double> sum(size_t(width) * height * 4, 0.0);
     for (const glm::vec2& offset : offsets) {
-        const Image image = shade(offset);
-        for (size_t i = 0; i < sum.size(); ++i) sum[i] += double(image.rgba[i]);
+        const Image sample = shade(offset);
+        for (size_t i = 0; i < sum.size(); ++i) sum[i] += double(sample.rgba[i]);
     }
     Image mean(width, height);
     for (size_t i = 0; i < sum.size(); ++i) mean.rgba[i] = float(sum[i] / double(samples));

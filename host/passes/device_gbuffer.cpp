@@ -1,6 +1,10 @@
 #include "passes/device_gbuffer.hpp"
 
+#include <string>
+
+#include "cl/cl_error.hpp"
 #include "cl/shared_layout.hpp"
+#include "common/error.hpp"
 #include "image/image.hpp"
 
 namespace clshade {
@@ -25,21 +29,41 @@ DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& g, unsigned
     return d;
 }
 
-cl::Buffer allocate_image(ComputeContext& compute, uint32_t width, uint32_t height,
-                          const float background[4], bool every_pixel_covered) {
-    const size_t pixels = size_t(width) * height;
-    cl::Buffer image = compute.allocate(pixels * sizeof(cl_float4), CL_MEM_READ_WRITE);
-    if (every_pixel_covered) return image;
+namespace {
+
+void fill_image(ComputeContext& compute, const cl::Buffer& image, size_t pixels, const float background[4]) {
     with_cl_errors([&] {
         cl_float4 fill = {{background[0], background[1], background[2], background[3]}};
         compute.queue().enqueueFillBuffer(image, fill, 0, pixels * sizeof(cl_float4));
     });
+}
+
+bool every_pixel_covered(const DeviceGBuffer& g) {
+    return size_t(g.count) == size_t(g.width) * g.height;
+}
+
+}  // namespace
+
+cl::Buffer allocate_image(ComputeContext& compute, uint32_t width, uint32_t height, const float background[4],
+                          bool every_pixel_covered) {
+    const size_t pixels = size_t(width) * height;
+    cl::Buffer image = compute.allocate(pixels * sizeof(cl_float4), CL_MEM_READ_WRITE);
+    if (!every_pixel_covered) fill_image(compute, image, pixels, background);
     return image;
 }
 
 cl::Buffer allocate_pass_image(ComputeContext& compute, const DeviceGBuffer& g, const float background[4]) {
-    return allocate_image(compute, g.width, g.height, background,
-                          size_t(g.count) == size_t(g.width) * g.height);
+    return allocate_image(compute, g.width, g.height, background, every_pixel_covered(g));
+}
+
+void reuse_pass_image(ComputeContext& compute, const cl::Buffer& image, const DeviceGBuffer& g,
+                      const float background[4]) {
+    const size_t pixels = size_t(g.width) * g.height;
+    const size_t bytes = with_cl_errors([&] { return image.getInfo<CL_MEM_SIZE>(); });
+    if (bytes < pixels * sizeof(cl_float4))
+        throw RuntimeError("an image of " + std::to_string(bytes) + " bytes cannot hold a " +
+                           std::to_string(g.width) + "x" + std::to_string(g.height) + " frame");
+    if (!every_pixel_covered(g)) fill_image(compute, image, pixels, background);
 }
 
 Image read_back_image(ComputeContext& compute, const cl::Buffer& buffer, uint32_t width,

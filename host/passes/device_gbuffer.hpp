@@ -32,6 +32,15 @@ cl::Buffer allocate_image(ComputeContext& compute, uint32_t width, uint32_t heig
 // pass does.
 cl::Buffer allocate_pass_image(ComputeContext& compute, const DeviceGBuffer& g, const float background[4]);
 
+// Makes `image`, a buffer of at least g.width x g.height float4s that an earlier pass may have
+// written, ready for a pass over `g` as allocate_pass_image's is: filled with `background`
+// unless every pixel is covered. Passes repeated over one frame's size write into a kept image
+// this way rather than a new one, whose pages the system would map and zero again (about 8,000
+// page faults for a 1080p frame, docs/PERFORMANCE.md, "Kept images"). Throws RuntimeError
+// where the buffer is too small.
+void reuse_pass_image(ComputeContext& compute, const cl::Buffer& image, const DeviceGBuffer& g,
+                      const float background[4]);
+
 // Reads a float4 image buffer back into an Image (blocking).
 struct Image;
 Image read_back_image(ComputeContext& compute, const cl::Buffer& buffer, uint32_t width,

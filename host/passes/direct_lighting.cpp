@@ -134,11 +134,16 @@ LightMasks enqueue_light_culling(ComputeContext& compute, const cl::Program& pro
     return out;
 }
 
-cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
-                                   const DeviceGBuffer& g, const LightingSettings& settings) {
+namespace {
+
+void check_shadow_occluders(const DeviceScene& scene, const LightingSettings& settings) {
     if (settings.shadows && !scene.has_bvh)
         throw RuntimeError("shadows need the scene uploaded with its BVH (upload_scene(..., &bvh))");
-    cl::Buffer image = allocate_pass_image(compute, g, settings.background);
+}
+
+// The pass's kernels, writing `image` (allocate_pass_image's or reuse_pass_image's).
+void enqueue_pass(ComputeContext& compute, const DeviceScene& scene, const DeviceGBuffer& g,
+                  const LightingSettings& settings, const cl::Buffer& image) {
     cl::Program program = build_direct_lighting(compute, scene, settings);
     with_cl_errors([&] {
         if (settings.shading == Shading::Fragment) {
@@ -203,7 +208,23 @@ cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& s
                          &scene.positions, &vertex_values, &image});
         compute.launch_1d(interpolate, g.count);
     });
+}
+
+}  // namespace
+
+cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& scene, const DeviceGBuffer& g,
+                                   const LightingSettings& settings) {
+    check_shadow_occluders(scene, settings);
+    cl::Buffer image = allocate_pass_image(compute, g, settings.background);
+    enqueue_pass(compute, scene, g, settings, image);
     return image;
+}
+
+void enqueue_direct_lighting_into(ComputeContext& compute, const DeviceScene& scene, const DeviceGBuffer& g,
+                                  const LightingSettings& settings, const cl::Buffer& image) {
+    check_shadow_occluders(scene, settings);
+    reuse_pass_image(compute, image, g, settings.background);
+    enqueue_pass(compute, scene, g, settings, image);
 }
 
 void warm_up_direct_lighting(ComputeContext& compute, const DeviceScene& scene, const DeviceGBuffer& gbuffer,

@@ -78,6 +78,13 @@ void warm_up_direct_lighting(ComputeContext& compute, const DeviceScene& scene, 
 cl::Buffer enqueue_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
                                    const DeviceGBuffer& gbuffer, const LightingSettings& settings);
 
+// Enqueues the pass into `image`, a buffer of at least width x height float4s kept from an
+// earlier pass (reuse_pass_image): for passes repeated at one frame size, which then skip the
+// new image's page faults. The same pixels as enqueue_direct_lighting's image.
+void enqueue_direct_lighting_into(ComputeContext& compute, const DeviceScene& scene,
+                                  const DeviceGBuffer& gbuffer, const LightingSettings& settings,
+                                  const cl::Buffer& image);
+
 Image render_direct_lighting(ComputeContext& compute, const DeviceScene& scene,
                              const DeviceGBuffer& gbuffer, const LightingSettings& settings);
 
