@@ -250,7 +250,9 @@ TEST_P(ClRuntime, DownloadCopiesTheBuffersBytes) {
         EXPECT_TRUE(std::equal(words.begin(), words.end() - 3, out.begin()));
         EXPECT_EQ(out[words.size() - 3], 0xdeadbeefu);  // past the bytes asked for: untouched
         EXPECT_EQ(out[words.size()], 0xdeadbeefu);
+        std::fill(out.begin(), out.end(), 0xdeadbeefu);
         compute().download(buffer, out.data(), 0, threads);
+        EXPECT_TRUE(std::all_of(out.begin(), out.end(), [](uint32_t v) { return v == 0xdeadbeefu; }));
     }
 }
 

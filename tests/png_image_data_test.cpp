@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/error.hpp"
 #include "image/image.hpp"
 #include "image/srgb_byte.hpp"
 #include "support/temp_dir.hpp"
@@ -197,6 +198,18 @@ TEST(PngImageDataParts, OnePartForShortImagesAndNoMoreThanTheThreads) {
     EXPECT_EQ(png_image_data_parts(100000, 1), 1u);
     EXPECT_GE(png_image_data_parts(100000, 0), 1u);
     EXPECT_LE(png_image_data_parts(100000, 0), std::max(1u, std::thread::hardware_concurrency()));
+}
+
+TEST(PngImageDataSize, AnImageOverTheLimitIsRefusedBeforeItsBytesAreRead) {
+    // No pixels behind the pointer: the size alone must be refused (a part of an image this large
+    // would pass zlib's 32-bit counts), as must an empty image.
+    try {
+        png_image_data(nullptr, 1u << 15, 1u << 14, 2);
+        FAIL() << "a 32768x16384 image was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("32768x16384"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(png_image_data(nullptr, 0, 5, 1), InputError);
 }
 
 TEST(PngImageDataFile, ATallImageReadsBackAsItsSrgbBytes) {

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "common/image_limits.hpp"
 #include "image/image.hpp"
 
 namespace clshade {
@@ -18,9 +19,5 @@ void write_png_file(const std::filesystem::path& destination, const std::filesys
 // Read as linear float RGBA; InputError naming the file on failure or an absurd size.
 Image read_exr_file(const std::filesystem::path& path);
 Image read_png_file(const std::filesystem::path& path);
-
-// Images larger than this are refused (the rasterizer's bound too): no allocation for an
-// absurd header.
-constexpr uint64_t kMaxImagePixels = uint64_t(1) << 28;
 
 }  // namespace clshade

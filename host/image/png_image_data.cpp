@@ -6,9 +6,9 @@
 #include <array>
 #include <cstdlib>
 #include <string>
-#include <thread>
 
 #include "common/error.hpp"
+#include "common/image_limits.hpp"
 #include "common/parallel.hpp"
 
 namespace clshade {
@@ -29,9 +29,18 @@ unsigned candidate_filters(uint32_t width, uint32_t height) {
     return types;
 }
 
-uint8_t paeth(int a, int b, int c) {
-    const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+// PNG's Paeth predictor: of a (left), b (above) and c (above left), the nearest to a + b - c,
+// ties to a, then b. Its distances |b - c|, |a - c| and |a + b - 2c| fit 16 bits, so the row's
+// loop runs eight bytes a vector where int arithmetic would give four.
+inline uint8_t paeth(int16_t a, int16_t b, int16_t c) {
+    const int16_t pa = int16_t(std::abs(b - c)), pb = int16_t(std::abs(a - c)),
+                  pc = int16_t(std::abs(a + b - 2 * c));
     return uint8_t(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
+}
+
+// The magnitude of a filtered byte read as signed, as libpng's heuristic sums it.
+inline uint32_t magnitude(uint8_t v) {
+    return v < 128 ? v : 256u - v;
 }
 
 // The filtered bytes of one row for each of PNG's five filter types (without the type byte),
@@ -47,22 +56,28 @@ struct FilteredRow {
     // least sum of magnitudes (ties: the lower type), as libpng chooses.
     int filter(const uint8_t* row, const uint8_t* above, unsigned allowed) {
         const size_t n = by_type[0].size();
-        for (size_t i = 0; i < n; ++i) {
-            const int x = row[i], b = above[i];
-            const int a = i >= kBytesPerPixel ? row[i - kBytesPerPixel] : 0;
-            const int c = i >= kBytesPerPixel ? above[i - kBytesPerPixel] : 0;
-            by_type[0][i] = uint8_t(x);
-            by_type[1][i] = uint8_t(x - a);
-            by_type[2][i] = uint8_t(x - b);
-            by_type[3][i] = uint8_t(x - ((a + b) >> 1));
-            by_type[4][i] = uint8_t(x - paeth(a, b, c));
-        }
+        uint8_t *__restrict none = by_type[0].data(), *__restrict sub = by_type[1].data(),
+                            *__restrict up = by_type[2].data(), *__restrict average = by_type[3].data(),
+                            *__restrict paeth_row = by_type[4].data();
+        // One filtered byte at i from its neighbours: a left, b above, c above left.
+        auto put = [&](size_t i, int x, int a, int b, int c) {
+            none[i] = uint8_t(x);
+            sub[i] = uint8_t(x - a);
+            up[i] = uint8_t(x - b);
+            average[i] = uint8_t(x - ((a + b) >> 1));
+            paeth_row[i] = uint8_t(x - paeth(int16_t(a), int16_t(b), int16_t(c)));
+        };
+        // The first pixel apart (no left neighbour), so that the rest is one loop without tests.
+        const size_t first_pixel = std::min(n, kBytesPerPixel);
+        for (size_t i = 0; i < first_pixel; ++i) put(i, row[i], 0, above[i], 0);
+        for (size_t i = first_pixel; i < n; ++i)
+            put(i, row[i], row[i - kBytesPerPixel], above[i], above[i - kBytesPerPixel]);
         int best = 0;
         uint64_t best_sum = UINT64_MAX;
         for (int t = 0; t < 5; ++t) {
             if (!(allowed >> t & 1u)) continue;
             uint64_t sum = 0;
-            for (const uint8_t v : by_type[size_t(t)]) sum += v < 128 ? v : 256u - v;
+            for (const uint8_t v : by_type[size_t(t)]) sum += magnitude(v);
             if (sum < best_sum) best = t, best_sum = sum;
         }
         return best;
@@ -143,10 +158,12 @@ unsigned png_image_data_parts(uint32_t height, unsigned threads) {
 
 std::vector<uint8_t> png_image_data(const uint8_t* rgba, uint32_t width, uint32_t height, unsigned parts) {
     if (width == 0 || height == 0) throw InputError("a PNG needs at least one pixel");
-    const uint64_t row_bytes = uint64_t(width) * kBytesPerPixel + 1;
-    // deflate takes its input in uInt pieces; a row longer than that cannot be one piece.
-    if (row_bytes > 0xffffffffu)
-        throw InputError("image too wide for PNG: " + std::to_string(width) + " pixels");
+    if (uint64_t(width) * height > kMaxImagePixels)
+        throw InputError("image too large for PNG: " + std::to_string(width) + "x" + std::to_string(height) +
+                         " (at most " + std::to_string(kMaxImagePixels) + " pixels)");
+    // deflate takes its input and output in uInt pieces: a part (at most the whole image's
+    // filtered bytes) and its deflate bound fit one.
+    static_assert(kMaxImagePixels * (kBytesPerPixel + 1) < (uint64_t(1) << 31));
     const uint32_t count = std::clamp<uint32_t>(parts, 1u, height);
     std::vector<Part> done(count);
     parallel_for(count, count, [&](size_t k) {

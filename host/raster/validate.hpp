@@ -4,14 +4,13 @@
 
 #include <cstdint>
 
+#include "common/image_limits.hpp"
 #include "scene/scene.hpp"
 
 namespace clshade::raster {
 
-// Largest accepted image: 65536 pixels on a side and 2^28 pixels in all (the G-buffer of
-// such an image already takes about 14 GiB).
+// Largest accepted image: 65536 pixels on a side and kMaxImagePixels in all.
 constexpr uint32_t kMaxImageSide = 65536;
-constexpr uint64_t kMaxImagePixels = uint64_t(1) << 28;
 // Largest |RasterOptions::subpixel_offset| component, in pixels: half the widest pixel
 // filter (16 px, host/stochastic/pixel_filter.cpp). Anything further is a different view,
 // not a sample of this pixel. (The guard band would allow far more.)
