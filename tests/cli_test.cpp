@@ -36,7 +36,8 @@ TEST(Cli, DefaultRenderWritesPngAndExrOfTheRightSize) {
     auto png = dir / "default.png", exr = dir / "default.exr";
     auto r = run_clshade("render --width 160 --height 90 --aov normal,depth -o " + quoted(png) + " -o " + quoted(exr));
     ASSERT_EQ(r.status, 0) << r.output;
-    for (const char* stage : {"load", "raster", "upload", "build", "first launch", "kernel", "readback", "write"})
+    for (const char* stage :
+         {"load", "device", "raster", "upload", "build", "first launch", "kernel", "readback", "write"})
         EXPECT_NE(r.output.find(std::string(stage) + " "), std::string::npos) << "stage " << stage << ":\n" << r.output;
     for (const auto& file : {png, exr}) {
         Image image = read_image(file);

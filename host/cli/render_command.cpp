@@ -334,20 +334,26 @@ void run_render(const RenderOptions& options) {
                    "colour every pixel, but roughness textures do not shape the highlight and normal "
                    "textures do not tilt the normal (--shading fragment applies both)\n";
 
-        const std::vector<cl::Device> devices =
-            several_devices ? choose_devices(options.device) : std::vector<cl::Device>{choose_device(options.device)};
-        const uint64_t needed =
-            uint64_t(options.width) * options.height * (device_bytes_per_pixel + (path ? path_bytes_per_pixel : 0));
-        for (const cl::Device& device : devices) {
-            const DeviceInfo info = describe(device);
-            if (needed > info.global_memory)
-                throw InputError(std::to_string(options.width) + "x" + std::to_string(options.height) + " needs " +
-                                 std::to_string(needed >> 20) + " MiB of device memory but " + info.name + " has " +
-                                 std::to_string(info.global_memory >> 20) + " MiB");
-        }
-        for (const cl::Device& device : devices)
-            device_names += (device_names.empty() ? "" : " + ") + describe(device).name;
-        if (!several_devices) compute.emplace(devices.front());  // (several: each gets its own, on its thread)
+        // A stage of its own: finding the devices loads the OpenCL driver (PoCL: about 27 ms of a
+        // warm default render here, most of it loading its LLVM libraries).
+        std::vector<cl::Device> devices;
+        timer.time("device", [&] {
+            devices = several_devices ? choose_devices(options.device)
+                                      : std::vector<cl::Device>{choose_device(options.device)};
+            const uint64_t needed = uint64_t(options.width) * options.height *
+                                    (device_bytes_per_pixel + (path ? path_bytes_per_pixel : 0));
+            for (const cl::Device& device : devices) {
+                const DeviceInfo info = describe(device);
+                if (needed > info.global_memory)
+                    throw InputError(std::to_string(options.width) + "x" + std::to_string(options.height) +
+                                     " needs " + std::to_string(needed >> 20) + " MiB of device memory but " +
+                                     info.name + " has " + std::to_string(info.global_memory >> 20) + " MiB");
+            }
+            for (const cl::Device& device : devices)
+                device_names += (device_names.empty() ? "" : " + ") + describe(device).name;
+            if (!several_devices)
+                compute.emplace(devices.front());  // (several: each gets its own, on its thread)
+        });
 
         gbuffer = timer.time("raster", [&] {
             return rasterize(scene, scene.camera, options.width, options.height, {options.threads});
