@@ -179,11 +179,6 @@ TEST_P(DirectLightingNoFalloff, MatchesReferenceAndIgnoresDistance) {
 // reference (every other test here checks the device's own width against it).
 class FragmentLanes : public test::OnEachDevice {};
 
-bool same_bits(const Image& a, const Image& b) {
-    return a.rgba.size() == b.rgba.size() &&
-           std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
-}
-
 TEST_P(FragmentLanes, EightAndSixteenGiveTheSameFrame) {
     // What differs between the widths is how lanes are filled (one material splatted or each
     // lane's gathered, textured materials copied lane by lane), culled and shadowed, so each of

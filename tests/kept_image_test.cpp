@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <string>
 
@@ -19,11 +18,6 @@ namespace clshade {
 namespace {
 
 class KeptImage : public test::OnEachDevice {};
-
-bool same_bits(const Image& a, const Image& b) {
-    return a.rgba.size() == b.rgba.size() &&
-           std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
-}
 
 // A kept image holding what no pass writes: a NaN in red, values no lit pixel has elsewhere.
 cl::Buffer image_of_an_earlier_frame(ComputeContext& compute, uint32_t width, uint32_t height) {

@@ -1,7 +1,6 @@
 #include "bench/lighting_bench.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
 
 #include "bench/bench_scene.hpp"
@@ -227,11 +226,6 @@ std::vector<Image> sample_round_robin(const Frame& f, std::vector<Trial>& trials
     std::vector<Image> images;
     for (auto& trial : trials) images.push_back(conclude(f, trial));
     return images;
-}
-
-bool same_bits(const Image& a, const Image& b) {
-    return a.rgba.size() == b.rgba.size() &&
-           std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
 }
 
 // What light culling saves under many ranged lamps: Blinn-Phong fragment shading culled and

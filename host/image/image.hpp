@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -50,6 +51,13 @@ struct Image {
     float* at(uint32_t x, uint32_t y) { return &rgba[(size_t(y) * width + x) * 4]; }
     const float* at(uint32_t x, uint32_t y) const { return &rgba[(size_t(y) * width + x) * 4]; }
 };
+
+// Whether a and b have the same size and every value the same bits (NaNs and the signs of
+// zeros included): what a test or benchmark means by "the same frame".
+inline bool same_bits(const Image& a, const Image& b) {
+    return a.width == b.width && a.height == b.height && a.rgba.size() == b.rgba.size() &&
+           std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
+}
 
 // An extra named channel of an EXR file (an AOV such as "N.X" or "Z"), one float per pixel.
 struct NamedChannel {
