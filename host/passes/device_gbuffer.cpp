@@ -38,7 +38,7 @@ void fill_image(ComputeContext& compute, const cl::Buffer& image, size_t pixels,
     });
 }
 
-bool every_pixel_covered(const DeviceGBuffer& g) {
+bool covers_every_pixel(const DeviceGBuffer& g) {
     return size_t(g.count) == size_t(g.width) * g.height;
 }
 
@@ -53,7 +53,7 @@ cl::Buffer allocate_image(ComputeContext& compute, uint32_t width, uint32_t heig
 }
 
 cl::Buffer allocate_pass_image(ComputeContext& compute, const DeviceGBuffer& g, const float background[4]) {
-    return allocate_image(compute, g.width, g.height, background, every_pixel_covered(g));
+    return allocate_image(compute, g.width, g.height, background, covers_every_pixel(g));
 }
 
 void reuse_pass_image(ComputeContext& compute, const cl::Buffer& image, const DeviceGBuffer& g,
@@ -63,7 +63,7 @@ void reuse_pass_image(ComputeContext& compute, const cl::Buffer& image, const De
     if (bytes < pixels * sizeof(cl_float4))
         throw RuntimeError("an image of " + std::to_string(bytes) + " bytes cannot hold a " +
                            std::to_string(g.width) + "x" + std::to_string(g.height) + " frame");
-    if (!every_pixel_covered(g)) fill_image(compute, image, pixels, background);
+    if (!covers_every_pixel(g)) fill_image(compute, image, pixels, background);
 }
 
 Image read_back_image(ComputeContext& compute, const cl::Buffer& buffer, uint32_t width,
