@@ -1,13 +1,15 @@
 // Adaptive sampling and the error estimate (host/stochastic/adaptive_sampling.hpp): the
-// stopping rule on made-up statistics; on every device, the estimated image error against
-// the true error, a small bright feature that must not stop early, and the converged images
-// of every sampling mode against independent uniform sampling (no bias).
+// stopping rule on made-up statistics; on every device, the statistics it reads after each
+// batch, the estimated image error against the true error, a small bright feature that must
+// not stop early, and the converged images of every sampling mode against independent uniform
+// sampling (no bias).
+#include <gtest/gtest.h>
+
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "bench/convergence_scenes.hpp"
 #include "passes/path_tracing.hpp"
@@ -138,6 +140,34 @@ protected:
         return mean;
     }
 };
+
+// statistics() reads the sums back once per batch of samples (mean, sample_variance and partial
+// frames share the read), and again after every add_samples: never a stale copy.
+TEST_P(Adaptive, StatisticsFollowEveryBatchOfSamples) {
+    const Scene scene = convergence_scene("cornell");
+    GBuffer g = rasterize(scene, scene.camera, 12, 12);
+    DeviceGBuffer dg = upload_gbuffer(compute(), g);
+    TraceScene trace = prepare_trace_scene(scene);
+    PathTracer tracer(compute(), scene, trace, scene.camera, dg, settings(SamplerKind::Sobol, 77));
+    tracer.add_samples(4);
+    const PixelStatistics first = tracer.statistics();
+    const PixelStatistics& again = tracer.statistics();
+    ASSERT_EQ(again.sum.size(), first.sum.size());
+    EXPECT_EQ(std::memcmp(again.sum.data(), first.sum.data(), first.sum.size() * sizeof(first.sum[0])), 0);
+    tracer.add_samples(4);
+    const PixelStatistics& second = tracer.statistics();
+    size_t grown = 0;
+    for (size_t i = 0; i < second.size(); ++i) {
+        EXPECT_EQ(second.samples[i], 8u);
+        grown += second.sum[i][3] > first.sum[i][3];  // coverage: every sample adds to it
+    }
+    EXPECT_EQ(grown, second.size());
+    const float background[4] = {-1.0f, -1.0f, -1.0f, -1.0f};
+    const Image mean = tracer.mean(background);
+    for (size_t i = 0; i < second.size(); ++i)
+        for (int c = 0; c < 4; ++c)
+            EXPECT_EQ(mean.rgba[size_t(second.pixel[i]) * 4 + size_t(c)], float(second.mean(i, c))) << i;
+}
 
 // The estimate of the image's relative RMSE against the truth's, for the error after 64
 // samples on the Cornell box. The truth is two Sobol' renders of 2048 samples with seeds of

@@ -231,6 +231,7 @@ void PathTracer::add_samples(uint32_t samples) {
     }
     // Every live pixel has had the same samples so far: those stopped earlier stay behind.
     for (uint32_t slot : live_slots_) statistics_.samples[slot] += samples;
+    sums_current_ = false;
     samples_done_ += samples;
     next_sample_ += samples;
 }
@@ -245,28 +246,28 @@ void PathTracer::finish() {
 }
 
 const PixelStatistics& PathTracer::statistics() {
+    if (sums_current_) return statistics_;
     const size_t slots = statistics_.size();
     statistics_.sum.resize(slots);
     statistics_.squares.resize(slots);
     statistics_.sum_compensation.resize(slots);
     statistics_.squares_compensation.resize(slots);
     const size_t bytes = slots * sizeof(cl_float4);
-    if (slots)
-        with_cl_errors([&] {
-            compute_.queue().enqueueReadBuffer(buffers_.sum, CL_FALSE, 0, bytes, statistics_.sum.data());
-            compute_.queue().enqueueReadBuffer(buffers_.sum_compensation, CL_FALSE, 0, bytes,
-                                               statistics_.sum_compensation.data());
-            compute_.queue().enqueueReadBuffer(buffers_.squares_compensation, CL_FALSE, 0, bytes,
-                                               statistics_.squares_compensation.data());
-            compute_.queue().enqueueReadBuffer(buffers_.squares, CL_TRUE, 0, bytes,
-                                               statistics_.squares.data());
-        });
+    // Through the mapped buffers on the host threads (ComputeContext::download), after the
+    // passes enqueued before (the queue is in order).
+    if (slots) {
+        compute_.download(buffers_.sum, statistics_.sum.data(), bytes);
+        compute_.download(buffers_.sum_compensation, statistics_.sum_compensation.data(), bytes);
+        compute_.download(buffers_.squares, statistics_.squares.data(), bytes);
+        compute_.download(buffers_.squares_compensation, statistics_.squares_compensation.data(), bytes);
+    }
+    sums_current_ = true;
     return statistics_;
 }
 
 Image PathTracer::mean(const float background[4]) {
     const PixelStatistics& s = statistics();
-    Image image(s.width, s.height);
+    Image image(s.width, s.height, Image::Uninitialised{});  // every value written below
     for (size_t p = 0; p < image.rgba.size(); ++p) image.rgba[p] = background[p % 4];
     for (size_t i = 0; i < s.size(); ++i) {
         if (s.samples[i] == 0) continue;

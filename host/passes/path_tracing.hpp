@@ -52,7 +52,8 @@ public:
     // Whether the kernels read the texels from an image (PathTraceSettings::texels).
     bool texels_in_image() const { return buffers_.texels.in_image; }
 
-    // The device's running sums with each pixel's sample count (reads them back).
+    // The device's running sums with each pixel's sample count (reads them back, once after
+    // each add_samples: mean, sample_variance and partial frames share one read).
     const PixelStatistics& statistics();
 
     // Per-pixel mean radiance (alpha: the filtered coverage, 1 for G-buffer first hits;
@@ -73,6 +74,7 @@ private:
     cl::Kernel kernel_;                          // the megakernel (PathKernel::Megakernel)
     std::unique_ptr<WavefrontPaths> wavefront_;  // the wavefront schedule (PathKernel::Wavefront)
     PixelStatistics statistics_;       // pixel list and counts always current; sums when read
+    bool sums_current_ = false;        // statistics_' sums were read after the last add_samples
     std::vector<uint32_t> live_slots_;  // host copy of the work list
     size_t live_count_ = 0;
     uint32_t samples_done_ = 0;
