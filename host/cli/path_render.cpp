@@ -139,11 +139,8 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     const float background[4] = {0, 0, 0, 0};
     return timer.time("readback", [&] {
         // Only the AOVs asked for: each is a frame-sized image of its own.
-        const auto asks_for = [&](const char* aov) {
-            return std::find(options.aovs.begin(), options.aovs.end(), aov) != options.aovs.end();
-        };
-        if (asks_for("variance")) variance = tracer.sample_variance();
-        if (asks_for("samples")) samples = tracer.sample_counts();
+        if (options.asks_for_aov("variance")) variance = tracer.sample_variance();
+        if (options.asks_for_aov("samples")) samples = tracer.sample_counts();
         if (partial) {
             // An interrupted part holds the samples it reached: its range says so.
             const SampleRange done{range.first, range.first + result.samples};

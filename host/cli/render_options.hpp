@@ -2,6 +2,7 @@
 // declares and checks them) and the conversions its passes share.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <glm/glm.hpp>
@@ -35,6 +36,10 @@ struct RenderOptions {
     std::string falloff = "inverse-square";
     std::vector<float> background;  // R,G,B[,A]: composite every output over it
     std::vector<std::string> aovs;
+    // Whether --aov asks for this channel ("normal", "variance", ...).
+    bool asks_for_aov(const std::string& aov) const {
+        return std::find(aovs.begin(), aovs.end(), aov) != aovs.end();
+    }
     float exposure = 0;
     std::vector<float> ambient;
     unsigned threads = 0;

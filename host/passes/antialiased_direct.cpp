@@ -55,15 +55,13 @@ Image render_direct_antialiased(ComputeContext& compute, const Scene& scene, con
         return render_direct_lighting(compute, device_scene, rasterize_sample(offsets[0]), settings);
 
     // Every sample's pass writes one kept image (not a new one each, whose pages would be
-    // mapped and zeroed again).
-    cl::Buffer image;
+    // mapped and zeroed again); each pass fills what its G-buffer does not cover.
+    const cl::Buffer image =
+        allocate_image(compute, width, height, settings.background, /*every_pixel_covered=*/true);
     auto shade = [&](glm::vec2 offset) {
         const DeviceGBuffer g = rasterize_sample(offset);
-        if (image.get() == nullptr)
-            image = enqueue_direct_lighting(compute, device_scene, g, settings);
-        else
-            enqueue_direct_lighting_into(compute, device_scene, g, settings, image);
-        return read_back_image(compute, image, width, height);
+        enqueue_direct_lighting_into(compute, device_scene, g, settings, image);
+        return read_back_image(compute, image, width, height);  // blocking: g outlives the pass
     };
 
     // Sums in double, so that the mean's only noticeable rounding is the final one to float.
