@@ -187,14 +187,17 @@ Image render_path_traced_on_devices(const RenderOptions& options, const Scene& s
         std::cout << "time limit reached: writing the samples the devices finished: "
                   << to_string(result.frame.ranges) << "\n";
     }
-    merged_aovs(result.frame, variance, samples);
+    merged_aovs(result.frame, options, variance, samples);
     if (partial) *partial = result.frame;
     const float background[4] = {0, 0, 0, 0};
     return result.frame.mean(background);
 }
 
 // Variance of one sample and sample counts from a merged frame's sums (as PathTracer does).
-void merged_aovs(const PartialFrame& frame, Image& variance, Image& samples) {
+void merged_aovs(const PartialFrame& frame, const RenderOptions& options, Image& variance, Image& samples) {
+    const bool want_variance = options.asks_for_aov("variance"),
+               want_samples = options.asks_for_aov("samples");
+    if (!want_variance && !want_samples) return;  // each is a frame-sized image of its own
     variance = Image(frame.width, frame.height);
     samples = Image(frame.width, frame.height);
     for (size_t p = 0; p < frame.samples.size(); ++p) {

@@ -49,7 +49,8 @@ Image render_path_traced_on_devices(const RenderOptions& options, const Scene& s
                                     std::vector<std::pair<std::string, std::string>>& metadata,
                                     SampleRange range, PartialFrame* partial);
 
-// Variance of one sample and sample counts from a merged frame's sums (as PathTracer does).
-void merged_aovs(const PartialFrame& frame, Image& variance, Image& samples);
+// Variance of one sample and sample counts from a merged frame's sums (as PathTracer does),
+// each only where `options` asks for it as an AOV.
+void merged_aovs(const PartialFrame& frame, const RenderOptions& options, Image& variance, Image& samples);
 
 }  // namespace clshade

@@ -400,7 +400,7 @@ void run_render(const RenderOptions& options) {
         if (!leader) return;
         const float transparent[4] = {0, 0, 0, 0};
         image = partial.mean(transparent);
-        merged_aovs(partial, variance, samples);
+        merged_aovs(partial, options, variance, samples);
         uint64_t reached = 0;
         for (const SampleRange& r : partial.ranges) reached += r.end - r.first;
         for (auto& [name, value] : write_options.metadata)
