@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -253,6 +254,30 @@ TEST_P(ClRuntime, DownloadCopiesTheBuffersBytes) {
         std::fill(out.begin(), out.end(), 0xdeadbeefu);
         compute().download(buffer, out.data(), 0, threads);
         EXPECT_TRUE(std::all_of(out.begin(), out.end(), [](uint32_t v) { return v == 0xdeadbeefu; }));
+    }
+}
+
+// fill: the first `count` float4s take the value, in every block of the parallel fill (2.5 blocks
+// of 1 MiB, so the last is short) and on one thread and on several; the buffer past them and a
+// fill of 0 values leave what was there.
+TEST_P(ClRuntime, FillWritesTheFirstCountValues) {
+    const size_t capacity = (size_t(5) << 20) / 2 / sizeof(cl_float4) + 3;
+    std::vector<float> before(capacity * 4);
+    for (size_t i = 0; i < before.size(); ++i) before[i] = float(i % 1013) - 17.25f;
+    const cl_float4 value = {{1.5f, -0.0f, std::numeric_limits<float>::quiet_NaN(), 3.0e-39f}};
+    for (const unsigned threads : {1u, 3u}) {
+        SCOPED_TRACE(std::to_string(threads) + " threads");
+        const cl::Buffer buffer = compute().upload(before);
+        const size_t count = capacity - 3;
+        compute().fill(buffer, value, count, threads);
+        compute().fill(buffer, cl_float4{{9, 9, 9, 9}}, 0, threads);
+        std::vector<float> after(before.size());
+        compute().download(buffer, after.data(), after.size() * sizeof(float));
+        size_t wrong = 0;
+        for (size_t i = 0; i < count; ++i)
+            wrong += std::memcmp(&after[i * 4], &value, sizeof(value)) != 0;  // NaN and -0 by their bits
+        EXPECT_EQ(wrong, 0u);
+        EXPECT_TRUE(std::equal(before.begin() + count * 4, before.end(), after.begin() + count * 4));
     }
 }
 

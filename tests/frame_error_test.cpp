@@ -46,7 +46,7 @@ TEST(FrameError, APixelAtTheFloorCountsAsRelative) {
     f.set(0, 1.0, 0.0);
     const double at_floor = double(float(relative_floor));  // the floor is relative_floor x 1.0
     f.set(1, at_floor, at_floor);                           // relative error 1, at the floor: counted
-    const FrameError e = frame_error(f.kernel, f.reference, {0, 1});
+    const FrameError e = frame_error(f.kernel, f.reference, std::vector<uint32_t>{0, 1});
     const double err = double(float(2 * at_floor)) - double(float(at_floor));
     EXPECT_DOUBLE_EQ(e.max_relative, err / double(float(at_floor)));
 }
@@ -56,7 +56,7 @@ TEST(FrameError, NonFiniteKernelValuesAreInfiniteErrors) {
     f.set(0, 1.0, 0.0);
     f.set(1, 0.5, 0.0);
     f.kernel.at(1, 0)[2] = std::numeric_limits<float>::quiet_NaN();
-    const FrameError e = frame_error(f.kernel, f.reference, {0, 1});
+    const FrameError e = frame_error(f.kernel, f.reference, std::vector<uint32_t>{0, 1});
     EXPECT_TRUE(std::isinf(e.max_relative));
     EXPECT_TRUE(std::isinf(e.rmse));
     EXPECT_TRUE(std::isinf(e.max_absolute));

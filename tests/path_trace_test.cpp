@@ -97,7 +97,7 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
     ReferencePathFrame reference = reference_path_trace(scene, trace, scene.camera, g, settings, 0, 4);
 
     // The pixels sampled: the covered ones, or with a filter every pixel of the frame.
-    std::vector<uint32_t> pixels = g.pixel;
+    std::vector<uint32_t> pixels(g.pixel.begin(), g.pixel.end());
     if (settings.filter) {
         pixels.resize(size_t(g.width) * g.height);
         std::iota(pixels.begin(), pixels.end(), 0u);

@@ -433,7 +433,7 @@ TEST(Raster, TopLeftFillRule) {
     for (uint32_t y = 10; y < 20; ++y)
         for (uint32_t x = 10; x < 30 - y; ++x) expected_pixels.push_back(y * w + x);
     ASSERT_EQ(expected_pixels.size(), 55u);
-    EXPECT_EQ(g.pixel, expected_pixels);
+    EXPECT_EQ(std::vector<uint32_t>(g.pixel.begin(), g.pixel.end()), expected_pixels);
 }
 
 TEST(Raster, EdgesThroughPixelCentresCoverEachCentreOnce) {

@@ -6,7 +6,7 @@
 
 namespace clshade {
 
-FrameError frame_error(const Image& kernel, const Image& reference, const std::vector<uint32_t>& pixels) {
+FrameError frame_error(const Image& kernel, const Image& reference, std::span<const uint32_t> pixels) {
     double frame_max = 0;
     for (uint32_t p : pixels)
         for (int c = 0; c < 3; ++c) frame_max = std::max(frame_max, double(reference.rgba[size_t(p) * 4 + c]));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "image/image.hpp"
@@ -25,6 +26,6 @@ inline constexpr double relative_floor = 1e-3;
 
 // `pixels`: the covered pixels (GBuffer::pixel). A non-finite kernel value counts as an
 // infinite error.
-FrameError frame_error(const Image& kernel, const Image& reference, const std::vector<uint32_t>& pixels);
+FrameError frame_error(const Image& kernel, const Image& reference, std::span<const uint32_t> pixels);
 
 }  // namespace clshade

@@ -192,6 +192,28 @@ void ComputeContext::download(const cl::Buffer& buffer, void* out, size_t bytes,
     with_cl_errors([&] { queue_.finish(); });
 }
 
+void ComputeContext::fill(const cl::Buffer& buffer, const cl_float4& value, size_t count, unsigned threads) {
+    if (count == 0) return;
+    const size_t bytes = count * sizeof(cl_float4);
+    if (info_.type != "CPU") {
+        with_cl_errors([&] {
+            queue_.enqueueFillBuffer(buffer, value, 0, bytes);
+            queue_.finish();
+        });
+        return;
+    }
+    Mapping map(queue_, buffer, CL_MAP_WRITE_INVALIDATE_REGION, bytes);
+    constexpr size_t kBlockValues = (size_t(1) << 20) / sizeof(cl_float4);
+    uint8_t* const out = map.bytes();  // as aligned as the device says, which may be less than a float4's
+    parallel_for((count + kBlockValues - 1) / kBlockValues, thread_count(threads), [&](size_t block) {
+        const size_t end = std::min(count, (block + 1) * kBlockValues);
+        for (size_t i = block * kBlockValues; i < end; ++i)
+            std::memcpy(out + i * sizeof(value), &value, sizeof(value));
+    });
+    map.unmap();
+    with_cl_errors([&] { queue_.finish(); });
+}
+
 void ComputeContext::launch_1d(cl::Kernel& kernel, size_t count) { launch_1d(kernel, count, 0); }
 
 void ComputeContext::launch_1d(cl::Kernel& kernel, size_t count, size_t first) {

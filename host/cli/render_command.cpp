@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <span>
 
 #include "bench/frame_error.hpp"
 #include "bvh/bvh.hpp"
@@ -102,8 +103,7 @@ std::string describe_pass(const RenderOptions& o) {
 // in the benchmark's figures (bench/frame_error.hpp): the relative error only where the
 // reference is at least relative_floor of the frame's brightest channel, since over a
 // near-black pixel it measures the pixel, not the kernel (textured scenes have many).
-void print_reference_error(const Image& kernel, const Image& reference,
-                           const std::vector<uint32_t>& covered) {
+void print_reference_error(const Image& kernel, const Image& reference, std::span<const uint32_t> covered) {
     const FrameError e = frame_error(kernel, reference, covered);
     std::cout << "error against the double-precision reference: max relative " << e.max_relative
               << " (channels at least " << relative_floor << " of the brightest), RMSE " << e.rmse

@@ -8,38 +8,18 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "common/default_init_allocator.hpp"
 #include "image/temp_file.hpp"
 
 namespace clshade {
 
-// An allocator whose value-initialisation of a float leaves it uninitialised, so that a vector's
-// size can be set without writing it (Image::Uninitialised); every other use is std::allocator's.
-template <class T>
-struct DefaultInitAllocator : std::allocator<T> {
-    template <class U>
-    struct rebind {
-        using other = DefaultInitAllocator<U>;
-    };
-    using std::allocator<T>::allocator;
-    template <class U>
-    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
-        ::new (static_cast<void*>(p)) U;
-    }
-    template <class U, class... Args>
-    void construct(U* p, Args&&... args) {
-        std::allocator_traits<std::allocator<T>>::construct(static_cast<std::allocator<T>&>(*this), p,
-                                                            std::forward<Args>(args)...);
-    }
-};
-
 struct Image {
     uint32_t width = 0, height = 0;
     // 4 floats per pixel, row-major, top row first, linear
-    std::vector<float, DefaultInitAllocator<float>> rgba;
+    UninitialisedVector<float> rgba;
 
     // Not written: for a caller that writes every value itself (read_back_image, whose copy's
     // threads then touch the pages first).

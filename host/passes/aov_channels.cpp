@@ -1,12 +1,14 @@
 #include "passes/aov_channels.hpp"
 
+#include <span>
+
 #include "common/error.hpp"
 
 namespace clshade {
 
 namespace {
 
-NamedChannel scatter(const GBuffer& g, const std::string& name, const std::vector<float>& values) {
+NamedChannel scatter(const GBuffer& g, const std::string& name, std::span<const float> values) {
     NamedChannel channel{name, std::vector<float>(size_t(g.width) * g.height, 0.0f)};
     for (size_t i = 0; i < g.covered(); ++i) channel.values[g.pixel[i]] = values[i];
     return channel;

@@ -32,10 +32,7 @@ DeviceGBuffer upload_gbuffer(ComputeContext& compute, const GBuffer& g, unsigned
 namespace {
 
 void fill_image(ComputeContext& compute, const cl::Buffer& image, size_t pixels, const float background[4]) {
-    with_cl_errors([&] {
-        cl_float4 fill = {{background[0], background[1], background[2], background[3]}};
-        compute.queue().enqueueFillBuffer(image, fill, 0, pixels * sizeof(cl_float4));
-    });
+    compute.fill(image, cl_float4{{background[0], background[1], background[2], background[3]}}, pixels);
 }
 
 bool covers_every_pixel(const DeviceGBuffer& g) {

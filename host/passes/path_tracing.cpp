@@ -125,7 +125,7 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     for (cl::Buffer* b :
          {&buffers_.sum, &buffers_.sum_compensation, &buffers_.squares, &buffers_.squares_compensation}) {
         *b = compute.allocate(bytes);
-        with_cl_errors([&] { compute.queue().enqueueFillBuffer(*b, cl_float4{{0, 0, 0, 0}}, 0, bytes); });
+        compute.fill(*b, cl_float4{{0, 0, 0, 0}}, bytes / sizeof(cl_float4));
     }
     buffers_.live = compute.allocate(std::max<size_t>(slots, 1) * sizeof(uint32_t));
     std::vector<uint32_t> every(slots);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/default_init_allocator.hpp"
 #include "scene/scene.hpp"
 
 namespace clshade {
@@ -30,19 +31,19 @@ struct GBuffer {
     PixelRays rays;
 
     // Sample i belongs to pixel pixel[i] = y * width + x (y = 0 is the top row).
-    std::vector<uint32_t> pixel;
+    UninitialisedVector<uint32_t> pixel;
 
-    std::vector<float> px, py, pz;  // world position
-    std::vector<float> nx, ny, nz;  // interpolated shading normal, unit length
-    std::vector<float> gx, gy, gz;  // geometric (face) normal, unit length
+    UninitialisedVector<float> px, py, pz;  // world position
+    UninitialisedVector<float> nx, ny, nz;  // interpolated shading normal, unit length
+    UninitialisedVector<float> gx, gy, gz;  // geometric (face) normal, unit length
     // Both normals face the camera side of a double-sided triangle seen from behind.
 
-    std::vector<uint32_t> material;  // index into Scene::materials
-    std::vector<uint32_t> triangle;  // index into Scene::triangles
+    UninitialisedVector<uint32_t> material;  // index into Scene::materials
+    UninitialisedVector<uint32_t> triangle;  // index into Scene::triangles
     // Perspective-correct barycentrics of vertices 1 and 2 of the triangle; the weight
     // of vertex 0 is 1 - b1 - b2.
-    std::vector<float> b1, b2;
-    std::vector<float> depth;  // view-space distance along the camera axis (> 0)
+    UninitialisedVector<float> b1, b2;
+    UninitialisedVector<float> depth;  // view-space distance along the camera axis (> 0)
 
     size_t covered() const { return pixel.size(); }
 };

@@ -59,10 +59,9 @@ void resolve(const Scene& scene, const glm::mat4& view, const Frame& frame,
     out.height = height;
     // Growing the columns zero-fills (and page-faults) ~70 bytes per sample: spread it
     // over the threads, one column each.
-    std::vector<std::vector<uint32_t>*> ints{&out.pixel, &out.material, &out.triangle};
-    std::vector<std::vector<float>*> floats{&out.px, &out.py, &out.pz, &out.nx,
-                                            &out.ny, &out.nz, &out.gx, &out.gy,
-                                            &out.gz, &out.b1, &out.b2, &out.depth};
+    std::vector<UninitialisedVector<uint32_t>*> ints{&out.pixel, &out.material, &out.triangle};
+    std::vector<UninitialisedVector<float>*> floats{&out.px, &out.py, &out.pz, &out.nx, &out.ny, &out.nz,
+                                                    &out.gx, &out.gy, &out.gz, &out.b1, &out.b2, &out.depth};
     parallel_for(ints.size() + floats.size(), threads, [&](size_t c) {
         if (c < ints.size())
             ints[c]->resize(covered);

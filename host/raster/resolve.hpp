@@ -5,19 +5,23 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "common/default_init_allocator.hpp"
 #include "raster/gbuffer.hpp"
 #include "raster/raster_types.hpp"
 
 namespace clshade::raster {
 
-// What the tile pass leaves behind, one entry per pixel (row-major, top row first).
+// What the tile pass leaves behind, one entry per pixel (row-major, top row first). Sized
+// without being written (23 MB at 1280x720, once a single-threaded zero fill of 10-12 ms): the
+// tile pass writes every pixel's `triangle`, and the other four where it is covered, which is
+// all that resolve reads.
 struct VisibilityBuffer {
-    std::vector<uint32_t> triangle;  // kNoTriangle where nothing covers the pixel
-    std::vector<float> depth;        // view depth of that triangle at the pixel centre
+    UninitialisedVector<uint32_t> triangle;  // kNoTriangle where nothing covers the pixel
+    UninitialisedVector<float> depth;        // view depth of that triangle at the pixel centre
     // Perspective-correct barycentrics of the original triangle's vertices 1 and 2, in
     // double so that positions on huge triangles stay accurate.
-    std::vector<double> b1, b2;
-    std::vector<uint8_t> back;  // 1: a double-sided triangle seen from behind
+    UninitialisedVector<double> b1, b2;
+    UninitialisedVector<uint8_t> back;  // 1: a double-sided triangle seen from behind
 };
 
 // Fills `out` with the covered pixels in ascending pixel order, interpolating the
