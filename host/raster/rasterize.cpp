@@ -6,7 +6,9 @@
 // output is therefore bit-identical for any thread count.
 #include <algorithm>
 #include <limits>
+#include <string>
 
+#include "common/error.hpp"
 #include "common/parallel.hpp"
 #include "raster/clip.hpp"
 #include "raster/gbuffer.hpp"
@@ -31,13 +33,6 @@ constexpr size_t kMaxChunks = 64;
 struct Chunk {
     std::vector<SetupTriangle> triangles;
 };
-
-// The barycentric weight whose plane is e (SetupTriangle::e1 or e2) at the centre of pixel
-// (x, y) of depth key `key`: e / key in perspective, e itself orthographic (w = 1).
-double barycentric(const double (&e)[3], int32_t x, int32_t y, double key, const Frame& frame) {
-    const double w = frame.orthographic ? 1.0 : key;
-    return (e[0] * double(x) + e[1] * double(y) + e[2]) / w;
-}
 
 struct TileGrid {
     uint32_t columns = 0, rows = 0;
@@ -156,24 +151,34 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
         }
     }
     tile_start[tiles] = total;
-    std::vector<const SetupTriangle*> bins(total);
+    // Every screen triangle gets an index, chunk by chunk, which is what the bins and the
+    // visibility buffer hold.
+    VisibilityBuffer visible;
+    std::vector<uint32_t> chunk_first(chunks + 1, 0);
+    for (size_t c = 0; c < chunks; ++c) {
+        const size_t next = size_t(chunk_first[c]) + chunk[c].triangles.size();
+        if (next >= kNoTriangle)
+            throw RuntimeError("the frame has more than " + std::to_string(kNoTriangle - 1) +
+                               " screen triangles; render fewer triangles");
+        chunk_first[c + 1] = uint32_t(next);
+    }
+    visible.triangles.resize(chunk_first[chunks]);
+    std::vector<uint32_t> bins(total);
     parallel_for(chunks, threads, [&](size_t c) {
+        uint32_t index = chunk_first[c];
         for (const SetupTriangle& s : chunk[c].triangles) {
+            visible.triangles[index] = &s;
             uint32_t tx0, tx1, ty0, ty1;
             tile_span(s, tx0, tx1, ty0, ty1);
             for (uint32_t ty = ty0; ty <= ty1; ++ty)
                 for (uint32_t tx = tx0; tx <= tx1; ++tx)
-                    bins[cursor[(size_t(ty) * grid.columns + tx) * chunks + c]++] = &s;
+                    bins[cursor[(size_t(ty) * grid.columns + tx) * chunks + c]++] = index;
+            ++index;
         }
     });
 
     // 4. Scan each tile with its own depth buffer; tiles never share a pixel.
-    VisibilityBuffer visible;
-    visible.triangle.resize(size_t(width) * height);
-    visible.depth.resize(size_t(width) * height);
-    visible.b1.resize(size_t(width) * height);
-    visible.b2.resize(size_t(width) * height);
-    visible.back.resize(size_t(width) * height);
+    visible.winner.resize(size_t(width) * height);
     parallel_for(tiles, threads, [&](size_t tile) {
         PixelRect rect;
         rect.x0 = int32_t((tile % grid.columns) * kTileSize);
@@ -183,14 +188,15 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
         // The depth test runs on the key (SetupTriangle: 1 / depth or 2 zfar - depth, larger is
         // nearer), which is what interpolates linearly; only the winners pay for the division.
         double inv_depth[kTileSize * kTileSize];
-        const SetupTriangle* winner[kTileSize * kTileSize];
+        uint32_t winner[kTileSize * kTileSize];
         std::fill(std::begin(inv_depth), std::end(inv_depth), 0.0);
-        std::fill(std::begin(winner), std::end(winner), nullptr);
+        std::fill(std::begin(winner), std::end(winner), kNoTriangle);
         for (size_t k = tile_start[tile]; k < tile_start[tile + 1]; ++k) {
-            const SetupTriangle& s = *bins[k];
+            const uint32_t index = bins[k];
+            const SetupTriangle& s = *visible.triangles[index];
             const bool tested = alpha_tested[scene.triangle_material[s.triangle]];
             scan_triangle(s, rect, [&](int32_t x, int32_t y) {
-                double inv = s.s0 + s.sx * double(x) + s.sy * double(y);
+                const double inv = depth_key(s, x, y);
                 size_t local = size_t(y - rect.y0) * kTileSize + size_t(x - rect.x0);
                 // Strict: on a tie the earlier (smaller) id stays. Also rejects inv <= 0
                 // (rounding at a near-plane edge) and NaN. A fragment its material's alpha
@@ -199,28 +205,13 @@ GBuffer rasterize(const Scene& scene, const Camera& camera, uint32_t width, uint
                     (!tested || alpha_keeps(scene, s.triangle, barycentric(s.e1, x, y, inv, frame),
                                             barycentric(s.e2, x, y, inv, frame)))) {
                     inv_depth[local] = inv;
-                    winner[local] = &s;
+                    winner[local] = index;
                 }
             });
         }
-        for (int32_t y = rect.y0; y <= rect.y1; ++y) {
-            for (int32_t x = rect.x0; x <= rect.x1; ++x) {
-                size_t local = size_t(y - rect.y0) * kTileSize + size_t(x - rect.x0);
-                size_t pixel = size_t(y) * width + size_t(x);
-                const SetupTriangle* s = winner[local];
-                if (!s) {
-                    visible.triangle[pixel] = kNoTriangle;
-                    continue;
-                }
-                const double inv = inv_depth[local];
-                visible.triangle[pixel] = s->triangle;
-                // The key is 1 / depth in perspective, 2 zfar - depth orthographic (SetupTriangle).
-                visible.depth[pixel] = float(frame.orthographic ? 2 * frame.zfar - inv : 1.0 / inv);
-                visible.b1[pixel] = barycentric(s->e1, x, y, inv, frame);
-                visible.b2[pixel] = barycentric(s->e2, x, y, inv, frame);
-                visible.back[pixel] = s->back;
-            }
-        }
+        for (int32_t y = rect.y0; y <= rect.y1; ++y)
+            std::copy_n(&winner[size_t(y - rect.y0) * kTileSize], rect.x1 - rect.x0 + 1,
+                        &visible.winner[size_t(y) * width + size_t(rect.x0)]);
     });
 
     // 5. Attributes of the visible pixels.

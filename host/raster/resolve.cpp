@@ -49,7 +49,7 @@ void resolve(const Scene& scene, const glm::mat4& view, const Frame& frame,
         size_t begin = b * kRowsPerBlock * width;
         size_t end = std::min<size_t>((b + 1) * kRowsPerBlock, height) * width;
         size_t n = 0;
-        for (size_t p = begin; p < end; ++p) n += visible.triangle[p] != kNoTriangle;
+        for (size_t p = begin; p < end; ++p) n += visible.winner[p] != kNoTriangle;
         start[b + 1] = n;
     });
     for (size_t b = 0; b < blocks; ++b) start[b + 1] += start[b];
@@ -80,13 +80,21 @@ void resolve(const Scene& scene, const glm::mat4& view, const Frame& frame,
         size_t begin = b * kRowsPerBlock * width;
         size_t end = std::min<size_t>((b + 1) * kRowsPerBlock, height) * width;
         for (size_t p = begin; p < end; ++p) {
-            uint32_t t = visible.triangle[p];
-            if (t == kNoTriangle) continue;
+            const uint32_t winner = visible.winner[p];
+            if (winner == kNoTriangle) continue;
+            const SetupTriangle& s = *visible.triangles[winner];
+            const int32_t x = int32_t(p % width), y = int32_t(p / width);
+            // The key is 1 / depth in perspective, 2 zfar - depth orthographic (SetupTriangle).
+            const double key = depth_key(s, x, y);
+            const uint32_t t = s.triangle;
             TriangleCache& c = cache[t % kCacheSlots];
             if (t != c.id) load(c, t, scene, has_normals);
-            double b1 = visible.b1[p], b2 = visible.b2[p], b0 = 1.0 - b1 - b2;
+            // Perspective-correct barycentrics of the original triangle's vertices 1 and 2, in
+            // double so that positions on huge triangles stay accurate.
+            double b1 = barycentric(s.e1, x, y, key, frame), b2 = barycentric(s.e2, x, y, key, frame);
+            double b0 = 1.0 - b1 - b2;
             glm::dvec3 pos = b0 * c.p[0] + b1 * c.p[1] + b2 * c.p[2];
-            float flip = visible.back[p] ? -1.0f : 1.0f;
+            float flip = s.back ? -1.0f : 1.0f;
 
             glm::vec3 geometric = c.geometric * flip;
             if (!c.geometric_ok) geometric = glm::vec3(glm::normalize(eye - pos));
@@ -105,7 +113,7 @@ void resolve(const Scene& scene, const glm::mat4& view, const Frame& frame,
             out.triangle[i] = t;
             out.b1[i] = float(b1);
             out.b2[i] = float(b2);
-            out.depth[i] = visible.depth[p];
+            out.depth[i] = float(frame.orthographic ? 2 * frame.zfar - key : 1.0 / key);
             ++i;
         }
     });
