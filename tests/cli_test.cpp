@@ -37,7 +37,7 @@ TEST(Cli, DefaultRenderWritesPngAndExrOfTheRightSize) {
     auto r = run_clshade("render --width 160 --height 90 --aov normal,depth -o " + quoted(png) + " -o " + quoted(exr));
     ASSERT_EQ(r.status, 0) << r.output;
     for (const char* stage :
-         {"load", "device", "raster", "upload", "build", "first launch", "kernel", "readback", "write"})
+         {"load + device", "raster", "upload", "build", "first launch", "kernel", "readback", "write"})
         EXPECT_NE(r.output.find(std::string(stage) + " "), std::string::npos) << "stage " << stage << ":\n" << r.output;
     for (const auto& file : {png, exr}) {
         Image image = read_image(file);
@@ -127,6 +127,9 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         {"unsupported output format", "render -o " + in_dir("out.bmp"), "unsupported format"},
         {"missing output folder", "render -o " + in_dir("no/such/folder/out.png"), "does not exist"},
         {"no such device", "render --device no-such-device" + keep, "no OpenCL device matches"},
+        // The device is found beside the scene's load; a scene that fails is what gets reported.
+        {"a malformed scene and no such device",
+         "render " + in_dir("broken.gltf") + " --device no-such-device" + keep, "broken.gltf"},
         {"more than the device holds", "render --width 65536 --height 65536" + keep, "device memory"},
         {"no output", "render", "--output"},
         {"unknown command", "paint", "paint"},
@@ -135,7 +138,8 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         {"filter too wide", "render --method path --filter-width 40" + keep, "--filter-width"},
         {"noise threshold without path tracing", "render --noise-threshold 0.05" + keep, "--method path"},
         {"negative target error", "render --method path --target-error -1" + keep, "--target-error"},
-        {"filter width without a filter", "render --method path --filter none --filter-width 2" + keep, "pixel filter"},
+        {"filter width without a filter", "render --method path --filter none --filter-width 2" + keep,
+         "pixel filter"},
         {"antialiasing for the path tracer", "render --method path --aa 4" + keep, "--aa"},
         {"too many sub-pixel positions", "render --aa 100000" + keep, "--aa"},
         {"sample counts without path tracing", "render --aov samples" + keep, "--method path"},
@@ -158,7 +162,8 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         {"compare a FIFO", "compare " + in_dir("fifo.exr") + " " + in_dir("keep.png"), "not a regular file"},
         {"a FIFO as the scene", "render " + in_dir("fifo.gltf") + keep, "not a regular file"},
         {"a device file as the scene", "render /dev/zero" + keep, "/dev/zero: unsupported file type"},
-        {"compare with a missing file", "compare " + in_dir("nothing.exr") + " " + in_dir("keep.png"), "nothing.exr"},
+        {"compare with a missing file", "compare " + in_dir("nothing.exr") + " " + in_dir("keep.png"),
+         "nothing.exr"},
     };
     for (const auto& c : cases) {
         SCOPED_TRACE(c.name);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <optional>
 #include <span>
@@ -311,8 +312,39 @@ void run_render(const RenderOptions& options) {
             outputs.emplace(std::vector<std::filesystem::path>(options.outputs.begin(), options.outputs.end()));
             report_stale_temporaries(*outputs);
         }
-        scene = timer.time("load", [&] {
-            return load_scene(options.scene.empty() ? default_scene_path() : std::filesystem::path(options.scene));
+        // Finding the devices needs only the options, so it runs beside the scene's load, as one
+        // stage: it loads the OpenCL driver (PoCL: about 30 ms here, most of it its LLVM
+        // libraries), as long as loading a scene of some hundred thousand triangles. The device
+        // memory check is in it, so a frame too large for the device still fails before the
+        // rasterizer allocates its G-buffer.
+        std::vector<cl::Device> devices;
+        const auto find_devices = [&] {
+            devices = several_devices ? choose_devices(options.device)
+                                      : std::vector<cl::Device>{choose_device(options.device)};
+            const uint64_t needed = uint64_t(options.width) * options.height *
+                                    (device_bytes_per_pixel + (path ? path_bytes_per_pixel : 0));
+            for (const cl::Device& device : devices) {
+                const DeviceInfo info = describe(device);
+                if (needed > info.global_memory)
+                    throw InputError(std::to_string(options.width) + "x" + std::to_string(options.height) +
+                                     " needs " + std::to_string(needed >> 20) + " MiB of device memory but " +
+                                     info.name + " has " + std::to_string(info.global_memory >> 20) + " MiB");
+            }
+            for (const cl::Device& device : devices)
+                device_names += (device_names.empty() ? "" : " + ") + describe(device).name;
+            if (!several_devices)
+                compute.emplace(devices.front());  // (several: each gets its own, on its thread)
+        };
+        timer.time("load + device", [&] {
+            std::future<void> device_stage = std::async(std::launch::async, find_devices);
+            try {
+                scene = load_scene(options.scene.empty() ? default_scene_path()
+                                                         : std::filesystem::path(options.scene));
+            } catch (...) {
+                device_stage.wait();  // a scene that fails to load is reported whatever the devices did
+                throw;
+            }
+            device_stage.get();  // rethrows the device stage's error
         });
         if (leader)
             for (const std::string& warning : scene.warnings)
@@ -333,27 +365,6 @@ void run_render(const RenderOptions& options) {
                 << ": per-vertex shading lights the vertices with each material's factors: its textures "
                    "colour every pixel, but roughness textures do not shape the highlight and normal "
                    "textures do not tilt the normal (--shading fragment applies both)\n";
-
-        // A stage of its own: finding the devices loads the OpenCL driver (PoCL: about 27 ms of a
-        // warm default render here, most of it loading its LLVM libraries).
-        std::vector<cl::Device> devices;
-        timer.time("device", [&] {
-            devices = several_devices ? choose_devices(options.device)
-                                      : std::vector<cl::Device>{choose_device(options.device)};
-            const uint64_t needed = uint64_t(options.width) * options.height *
-                                    (device_bytes_per_pixel + (path ? path_bytes_per_pixel : 0));
-            for (const cl::Device& device : devices) {
-                const DeviceInfo info = describe(device);
-                if (needed > info.global_memory)
-                    throw InputError(std::to_string(options.width) + "x" + std::to_string(options.height) +
-                                     " needs " + std::to_string(needed >> 20) + " MiB of device memory but " +
-                                     info.name + " has " + std::to_string(info.global_memory >> 20) + " MiB");
-            }
-            for (const cl::Device& device : devices)
-                device_names += (device_names.empty() ? "" : " + ") + describe(device).name;
-            if (!several_devices)
-                compute.emplace(devices.front());  // (several: each gets its own, on its thread)
-        });
 
         gbuffer = timer.time("raster", [&] {
             return rasterize(scene, scene.camera, options.width, options.height, {options.threads});
