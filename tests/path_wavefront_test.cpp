@@ -8,6 +8,7 @@
 
 #include <cstring>
 #include <numeric>
+#include <span>
 
 #include "passes/path_tracing.hpp"
 #include "support/devices.hpp"
@@ -70,8 +71,7 @@ using Param = std::tuple<test::TestDevice, WavefrontCase>;
 class Wavefront : public testing::TestWithParam<Param> {};
 
 // Bit-for-bit equality of two arrays of float quadruples (a -0 is not a +0 here).
-size_t differing_values(const std::vector<std::array<float, 4>>& a,
-                        const std::vector<std::array<float, 4>>& b) {
+size_t differing_values(std::span<const std::array<float, 4>> a, std::span<const std::array<float, 4>> b) {
     size_t differing = 0;
     for (size_t i = 0; i < a.size(); ++i)
         for (int c = 0; c < 4; ++c) differing += std::memcmp(&a[i][c], &b[i][c], sizeof(float)) != 0;

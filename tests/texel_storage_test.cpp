@@ -12,6 +12,7 @@
 
 #include <cstring>
 #include <random>
+#include <span>
 
 #include "bvh/bvh.hpp"
 #include "common/error.hpp"
@@ -56,8 +57,7 @@ size_t differing_bits(const float* a, const float* b, size_t count) {
     return differing;
 }
 
-size_t differing_bits(const std::vector<std::array<float, 4>>& a,
-                      const std::vector<std::array<float, 4>>& b) {
+size_t differing_bits(std::span<const std::array<float, 4>> a, std::span<const std::array<float, 4>> b) {
     return a.size() != b.size() ? std::max(a.size(), b.size()) * 4
                                 : differing_bits(a.data()->data(), b.data()->data(), 4 * a.size());
 }

@@ -1,12 +1,15 @@
 #include "passes/path_tracing.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 
 #include "cl/shared_layout.hpp"
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 #include "passes/scene_packing.hpp"
 #include "raster/gbuffer.hpp"
 
@@ -268,12 +271,23 @@ const PixelStatistics& PathTracer::statistics() {
 Image PathTracer::mean(const float background[4]) {
     const PixelStatistics& s = statistics();
     Image image(s.width, s.height, Image::Uninitialised{});  // every value written below
-    for (size_t p = 0; p < image.rgba.size(); ++p) image.rgba[p] = background[p % 4];
-    for (size_t i = 0; i < s.size(); ++i) {
-        if (s.samples[i] == 0) continue;
-        float* out = &image.rgba[size_t(s.pixel[i]) * 4];
-        for (int c = 0; c < 4; ++c) out[c] = float(s.mean(i, c));
-    }
+    // On every hardware thread, in blocks: the background, then each sampled slot's mean over
+    // it (slots have pixels of their own, so no two blocks write the same pixel).
+    constexpr size_t kBlock = 16384;
+    const size_t pixels = size_t(s.width) * s.height;
+    parallel_for((pixels + kBlock - 1) / kBlock, thread_count(0), [&](size_t block) {
+        const size_t end = std::min(pixels, (block + 1) * kBlock);
+        for (size_t p = block * kBlock; p < end; ++p)
+            std::memcpy(&image.rgba[p * 4], background, 4 * sizeof(float));
+    });
+    parallel_for((s.size() + kBlock - 1) / kBlock, thread_count(0), [&](size_t block) {
+        const size_t end = std::min(s.size(), (block + 1) * kBlock);
+        for (size_t i = block * kBlock; i < end; ++i) {
+            if (s.samples[i] == 0) continue;
+            float* out = &image.rgba[size_t(s.pixel[i]) * 4];
+            for (int c = 0; c < 4; ++c) out[c] = float(s.mean(i, c));
+        }
+    });
     return image;
 }
 

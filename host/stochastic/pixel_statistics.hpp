@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/default_init_allocator.hpp"
+
 namespace clshade {
 
 struct PixelStatistics {
@@ -15,10 +17,11 @@ struct PixelStatistics {
     std::vector<uint32_t> pixel;    // image index per slot
     std::vector<uint32_t> samples;  // samples taken per slot
     // Per slot: sum of radiance (RGB) and of coverage (A); sum of squared radiance (RGB) and
-    // of squared luminance (A).
-    std::vector<std::array<float, 4>> sum, squares;
+    // of squared luminance (A). Sized without being written (a frame's four are 59 MB at
+    // 1280x720): whoever sizes them writes every slot, as the path tracer's read-back does.
+    UninitialisedVector<std::array<float, 4>> sum, squares;
     // Their Kahan compensations (the sum is sum - compensation), where read back (else empty).
-    std::vector<std::array<float, 4>> sum_compensation, squares_compensation;
+    UninitialisedVector<std::array<float, 4>> sum_compensation, squares_compensation;
     // The sums hold values times this (the kernel's CLS_SUM_SCALE, so that they cannot
     // overflow); the estimates below divide it out.
     double sum_scale = 1.0;
