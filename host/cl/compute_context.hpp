@@ -73,8 +73,8 @@ public:
     // Writes `value` to each of the first `count` float4s of `buffer`. On a CPU device through the
     // buffer mapped for writing, in blocks on up to `threads` host threads (0: one per hardware
     // thread), since the driver's own fill runs on one thread and faults a new buffer's pages in
-    // there; elsewhere the driver's fill, which stays on the device (docs/PERFORMANCE.md, "Fills
-    // on the host threads"). Blocking.
+    // there; elsewhere the driver's fill, which stays on the device (docs/PERFORMANCE.md, "Buffers
+    // sized without being written"). Blocking.
     void fill(const cl::Buffer& buffer, const cl_float4& value, size_t count, unsigned threads = 0);
     cl::Buffer allocate(size_t bytes, cl_mem_flags flags = CL_MEM_READ_WRITE) {
         return upload_bytes(nullptr, bytes, flags);
