@@ -312,11 +312,13 @@ void run_render(const RenderOptions& options) {
             outputs.emplace(std::vector<std::filesystem::path>(options.outputs.begin(), options.outputs.end()));
             report_stale_temporaries(*outputs);
         }
-        // Finding the devices needs only the options, so it runs beside the scene's load, as one
-        // stage: it loads the OpenCL driver (PoCL: about 30 ms here, most of it its LLVM
-        // libraries), as long as loading a scene of some hundred thousand triangles. The device
-        // memory check is in it, so a frame too large for the device still fails before the
-        // rasterizer allocates its G-buffer.
+        // Finding the devices needs only the options, so the scene loads beside it, as one stage:
+        // it loads the OpenCL driver (PoCL: about 30 ms here, most of it its LLVM libraries), as
+        // long as loading a scene of some hundred thousand triangles. The device memory check is
+        // in it, so a frame too large for the device still fails before the rasterizer allocates
+        // its G-buffer. The driver loads on this thread, as before: LLVM gives the thread that
+        // loads it a signal stack of its own, which AddressSanitizer cannot free when a helper
+        // thread exits.
         std::vector<cl::Device> devices;
         const auto find_devices = [&] {
             devices = several_devices ? choose_devices(options.device)
@@ -336,15 +338,17 @@ void run_render(const RenderOptions& options) {
                 compute.emplace(devices.front());  // (several: each gets its own, on its thread)
         };
         timer.time("load + device", [&] {
-            std::future<void> device_stage = std::async(std::launch::async, find_devices);
+            std::future<Scene> loading = std::async(std::launch::async, [&] {
+                return load_scene(options.scene.empty() ? default_scene_path()
+                                                        : std::filesystem::path(options.scene));
+            });
             try {
-                scene = load_scene(options.scene.empty() ? default_scene_path()
-                                                         : std::filesystem::path(options.scene));
+                find_devices();
             } catch (...) {
-                device_stage.wait();  // a scene that fails to load is reported whatever the devices did
+                scene = loading.get();  // a scene that fails to load is reported whatever the devices did
                 throw;
             }
-            device_stage.get();  // rethrows the device stage's error
+            scene = loading.get();  // rethrows the load's error
         });
         if (leader)
             for (const std::string& warning : scene.warnings)
