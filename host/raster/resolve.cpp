@@ -57,17 +57,12 @@ void resolve(const Scene& scene, const glm::mat4& view, const Frame& frame,
 
     out.width = width;
     out.height = height;
-    // Growing the columns zero-fills (and page-faults) ~70 bytes per sample: spread it
-    // over the threads, one column each.
-    std::vector<UninitialisedVector<uint32_t>*> ints{&out.pixel, &out.material, &out.triangle};
-    std::vector<UninitialisedVector<float>*> floats{&out.px, &out.py, &out.pz, &out.nx, &out.ny, &out.nz,
-                                                    &out.gx, &out.gy, &out.gz, &out.b1, &out.b2, &out.depth};
-    parallel_for(ints.size() + floats.size(), threads, [&](size_t c) {
-        if (c < ints.size())
-            ints[c]->resize(covered);
-        else
-            floats[c - ints.size()]->resize(covered);
-    });
+    // Sized without being written (UninitialisedVector): the blocks below write every element,
+    // so each column's pages are first touched by the threads that fill them.
+    for (auto* column : {&out.pixel, &out.material, &out.triangle}) column->resize(covered);
+    for (auto* column : {&out.px, &out.py, &out.pz, &out.nx, &out.ny, &out.nz, &out.gx, &out.gy, &out.gz,
+                         &out.b1, &out.b2, &out.depth})
+        column->resize(covered);
 
     const bool has_normals = scene.normals.size() == scene.positions.size();
     // Fallback normal for a triangle too thin to have a face normal in double precision:
