@@ -197,13 +197,15 @@ Image render_path_traced_on_devices(const RenderOptions& options, const Scene& s
 void merged_aovs(const PartialFrame& frame, const RenderOptions& options, Image& variance, Image& samples) {
     const bool want_variance = options.asks_for_aov("variance"),
                want_samples = options.asks_for_aov("samples");
-    if (!want_variance && !want_samples) return;  // each is a frame-sized image of its own
-    variance = Image(frame.width, frame.height);
-    samples = Image(frame.width, frame.height);
+    if (!want_variance && !want_samples) return;
+    // Only the images asked for: each is frame-sized.
+    if (want_variance) variance = Image(frame.width, frame.height);
+    if (want_samples) samples = Image(frame.width, frame.height);
     for (size_t p = 0; p < frame.samples.size(); ++p) {
         const double n = frame.samples[p];
-        for (size_t c = 0; c < 4; ++c) samples.rgba[p * 4 + c] = float(n);
-        if (n < 2) continue;
+        if (want_samples)
+            for (size_t c = 0; c < 4; ++c) samples.rgba[p * 4 + c] = float(n);
+        if (!want_variance || n < 2) continue;
         for (size_t c = 0; c < 3; ++c) {
             const double mean = frame.sum[p][c] / n;
             const double v = std::max(0.0, (frame.squares[p][c] / n - mean * mean) * n / (n - 1));

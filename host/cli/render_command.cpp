@@ -331,9 +331,8 @@ void run_render(const RenderOptions& options) {
                     throw InputError(std::to_string(options.width) + "x" + std::to_string(options.height) +
                                      " needs " + std::to_string(needed >> 20) + " MiB of device memory but " +
                                      info.name + " has " + std::to_string(info.global_memory >> 20) + " MiB");
+                device_names += (device_names.empty() ? "" : " + ") + info.name;
             }
-            for (const cl::Device& device : devices)
-                device_names += (device_names.empty() ? "" : " + ") + describe(device).name;
             if (!several_devices)
                 compute.emplace(devices.front());  // (several: each gets its own, on its thread)
         };
