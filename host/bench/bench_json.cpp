@@ -13,8 +13,11 @@ namespace {
 using nlohmann::json;
 
 json timing_json(const Timing& t, size_t covered) {
-    return {{"median_ms", t.median_ms}, {"samples_ms", t.samples_ms},
-            {"mpixels_per_s", mpixels_per_s(covered, t.median_ms)}};
+    json j = {{"median_ms", t.median_ms},
+              {"samples_ms", t.samples_ms},
+              {"mpixels_per_s", mpixels_per_s(covered, t.median_ms)}};
+    if (!t.cpu_ms.empty()) j["samples_cpu_ms"] = t.cpu_ms;
+    return j;
 }
 
 json case_json(const LightingCase& c, const LightingBenchResult& r) {
@@ -42,6 +45,7 @@ void write_lighting_json(const std::filesystem::path& path, const LightingBenchR
     json j = {{"benchmark", "lighting"},
               {"command", command},
               {"device", r.device},
+              {"compute_units", r.compute_units},
               {"scene", r.scene},
               {"triangles", r.triangles},
               {"width", r.width},

@@ -1,6 +1,7 @@
 #include "bench/bench_timing.hpp"
 
 #include <algorithm>
+#include <ctime>
 
 namespace clshade {
 
@@ -9,6 +10,12 @@ double median(std::vector<double> values) {
     std::sort(values.begin(), values.end());
     const size_t mid = values.size() / 2;
     return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+}
+
+double process_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 }  // namespace clshade

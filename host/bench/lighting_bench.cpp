@@ -58,12 +58,10 @@ cl::Buffer allocate_kept_image(ComputeContext& compute, const DeviceGBuffer& g) 
 // The copy as the timed passes run (enqueue_direct_lighting_into): into a kept image, filled
 // with the background only where some pixel is not covered (the pass skips the fill of a fully
 // covered frame, as the benchmark scene's is), then the kernel.
-double time_copy_as_the_pass(ComputeContext& compute, const DeviceGBuffer& g, const cl::Buffer& image) {
-    return time_once([&] {
-        reuse_pass_image(compute, image, g, bench_background);
-        enqueue_copy_gbuffer(compute, g, image);
-        finish(compute);
-    });
+void copy_as_the_pass(ComputeContext& compute, const DeviceGBuffer& g, const cl::Buffer& image) {
+    reuse_pass_image(compute, image, g, bench_background);
+    enqueue_copy_gbuffer(compute, g, image);
+    finish(compute);
 }
 
 // The copy into a new image each time, as a single render's pass (enqueue_direct_lighting)
@@ -119,11 +117,11 @@ Trial prepare(const Frame& f, const LightingSettings& settings, unsigned lights)
 // Both write kept images: with a new one each time, glibc hands some passes recycled pages
 // and others fresh ones, 6-7 ms dearer at 1080p, at random (docs/PERFORMANCE.md, "Kept images").
 void sample(const Frame& f, Trial& t) {
-    t.result.copy.samples_ms.push_back(time_copy_as_the_pass(f.compute, f.device_gbuffer, f.copy_image));
-    t.result.kernel.samples_ms.push_back(time_once([&] {
+    add_sample(t.result.copy, [&] { copy_as_the_pass(f.compute, f.device_gbuffer, f.copy_image); });
+    add_sample(t.result.kernel, [&] {
         enqueue_direct_lighting_into(f.compute, f.device_scene, f.device_gbuffer, t.settings, t.image);
         finish(f.compute);
-    }));
+    });
 }
 
 // Medians, and the last frame read back for the error.
@@ -213,8 +211,10 @@ void measure_skips(const Frame& f, std::ostream& progress, LightingBenchResult& 
 // The copy baseline over every case's samples.
 void finish_copy_timing(LightingBenchResult& r) {
     for (const auto* cases : {&r.cases, &r.power_forms, &r.skips, &r.culling, &r.lanes})
-        for (const auto& c : *cases)
+        for (const auto& c : *cases) {
             r.copy.samples_ms.insert(r.copy.samples_ms.end(), c.copy.samples_ms.begin(), c.copy.samples_ms.end());
+            r.copy.cpu_ms.insert(r.copy.cpu_ms.end(), c.copy.cpu_ms.begin(), c.copy.cpu_ms.end());
+        }
     r.copy.median_ms = median(r.copy.samples_ms);
 }
 
@@ -295,6 +295,7 @@ LightingBenchResult run_lighting_bench(const LightingBenchOptions& o, std::ostre
 
     ComputeContext compute(choose_device(o.device));
     r.device = compute.info().platform + ": " + compute.info().name;
+    r.compute_units = compute.info().compute_units;
     progress << "bench: rasterizing " << r.triangles << " triangles at " << o.width << "x" << o.height << " ..."
              << std::endl;
     const GBuffer gbuffer = rasterize(scene, scene.camera, o.width, o.height);

@@ -50,6 +50,7 @@ struct LightingBenchResult {
     uint32_t width = 0, height = 0;
     size_t covered = 0, triangles = 0;
     unsigned repeats = 0, reference_repeats = 0;
+    unsigned compute_units = 0;  // the device's
     Timing copy;            // the copy as the pass runs: kept image, fill if the pass fills (all samples)
     Timing copy_new_image;  // the copy into a new image each time, as a single render's pass
     std::vector<LightingCase> cases;        // every model x light count x shading, default power

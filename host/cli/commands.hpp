@@ -3,9 +3,10 @@
 // codes.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <functional>
 
-#include <CLI/CLI.hpp>
+#include "cl/worker_pinning.hpp"
 
 namespace clshade {
 
@@ -15,7 +16,7 @@ struct Command {
 };
 
 Command add_render_command(CLI::App& app);
-Command add_devices_command(CLI::App& app);
+Command add_devices_command(CLI::App& app, WorkerPinning pinning);
 Command add_compare_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_merge_command(CLI::App& app);
