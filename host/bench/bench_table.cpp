@@ -29,9 +29,9 @@ std::string power_name(const LightingCase& c) {
 }
 
 // How many CPUs each timed copy and pass of the run kept busy: the process's processor time
-// over the wall time. With PoCL's worker threads unpinned, Linux sometimes runs them all on one
-// CPU for a while, and such launches read about 1 (docs/PERFORMANCE.md, "Worker threads pinned
-// to CPUs").
+// over the wall time. On PoCL's CPU device Linux sometimes runs all the worker threads on one
+// CPU for a while, and such launches read about 1 (docs/PERFORMANCE.md, "CPUs busy per launch,
+// and PoCL's workers pinned").
 void print_busy_cpus(std::ostream& out, const LightingBenchResult& r) {
     std::vector<double> busy;
     auto add = [&busy](const Timing& t) {

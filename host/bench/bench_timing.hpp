@@ -11,7 +11,7 @@ struct Timing {
     std::vector<double> samples_ms;
     // Where measured (add_sample), the processor time the whole process used during each sample,
     // on all its threads: over samples_ms, how many CPUs were busy (docs/PERFORMANCE.md,
-    // "Worker threads pinned to CPUs").
+    // "CPUs busy per launch, and PoCL's workers pinned").
     std::vector<double> cpu_ms;
     double median_ms = 0;
 };

@@ -4,7 +4,6 @@
 #include <new>
 #include <optional>
 
-#include "cl/worker_pinning.hpp"
 #include "cli/commands.hpp"
 #include "cli/distributed.hpp"
 #include "cli/interrupt.hpp"
@@ -20,8 +19,6 @@ constexpr int exit_bad_input = 2;
 }  // namespace
 
 int run_cli(int argc, char** argv) {
-    // First, while this is the only thread and before MPI or OpenCL start (cl/worker_pinning.hpp).
-    const WorkerPinning pinning = pin_pocl_workers();
     // Several ranks under mpirun share a path-traced frame (cli/distributed.hpp).
     std::optional<Distributed> job;
     try {
@@ -33,8 +30,8 @@ int run_cli(int argc, char** argv) {
     set_current_job(&*job);
     CLI::App app{"clshade: OpenCL shading kernels for glTF 2.0 scenes"};
     app.require_subcommand(1);
-    const Command commands[] = {add_render_command(app), add_devices_command(app, pinning),
-                                add_compare_command(app), add_bench_command(app), add_merge_command(app)};
+    const Command commands[] = {add_render_command(app), add_devices_command(app), add_compare_command(app),
+                                add_bench_command(app), add_merge_command(app)};
 
     if (argc > 1 && argv[1][0] != '-') {
         std::string known;

@@ -6,8 +6,6 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
-#include "cl/worker_pinning.hpp"
-
 namespace clshade {
 
 struct Command {
@@ -16,7 +14,7 @@ struct Command {
 };
 
 Command add_render_command(CLI::App& app);
-Command add_devices_command(CLI::App& app, WorkerPinning pinning);
+Command add_devices_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_merge_command(CLI::App& app);

@@ -1,7 +1,6 @@
 #include <iostream>
 
 #include "cl/device.hpp"
-#include "cl/worker_pinning.hpp"
 #include "cli/commands.hpp"
 #include "common/error.hpp"
 
@@ -13,9 +12,9 @@ std::string mib(uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
 
 }  // namespace
 
-Command add_devices_command(CLI::App& app, WorkerPinning pinning) {
+Command add_devices_command(CLI::App& app) {
     CLI::App* command = app.add_subcommand("devices", "List OpenCL devices and what the kernels rely on");
-    return {command, [pinning] {
+    return {command, [] {
                 auto devices = all_devices();
                 if (devices.empty())
                     throw RuntimeError("no OpenCL device found (on Debian: apt-get install pocl-opencl-icd)");
@@ -30,7 +29,6 @@ Command add_devices_command(CLI::App& app, WorkerPinning pinning) {
                               << "   fp64 " << (d.fp64 ? "yes" : "no") << ", fp32 denormals "
                               << (d.denormals ? "yes" : "no") << "\n";
                 }
-                std::cout << describe_worker_pinning(pinning) << "\n";
             }};
 }
 
