@@ -17,6 +17,11 @@ namespace clshade {
 
 namespace {
 
+// "1 sample per pixel", "64 samples per pixel".
+std::string per_pixel(uint64_t samples) {
+    return std::to_string(samples) + (samples == 1 ? " sample per pixel" : " samples per pixel");
+}
+
 std::string signal_name(int signal) {
     switch (signal) {
         case SIGINT:
@@ -122,17 +127,17 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
         std::to_string(result.samples) + " of " + std::to_string(progressive.samples) + " asked for");
     if (result.stopped) {
         const std::string by = signal_name(InterruptGuard::signal_number());
-        std::cout << "interrupted by " << by << ": writing the " << result.samples
-                  << " samples per pixel accumulated so far\n";
+        std::cout << "interrupted by " << by << ": writing the " << per_pixel(result.samples)
+                  << " accumulated so far\n";
         metadata.emplace_back("clshade:interrupted", by + " after " + std::to_string(result.samples) +
                                                          " of " + std::to_string(options.spp) +
                                                          " samples per pixel");
     } else if (result.out_of_time)
-        std::cout << "time limit reached: writing " << result.samples << " samples per pixel\n";
+        std::cout << "time limit reached: writing " << per_pixel(result.samples) << "\n";
     else if (result.reached_target)
-        std::cout << "target error reached after " << result.samples << " samples per pixel\n";
+        std::cout << "target error reached after " << per_pixel(result.samples) << "\n";
     else if (result.converged)
-        std::cout << "every pixel converged after at most " << result.samples << " samples per pixel\n";
+        std::cout << "every pixel converged after at most " << per_pixel(result.samples) << "\n";
     if (result.estimated_error >= 0)
         std::cout << "estimated relative RMSE " << result.estimated_error << ", " << result.live_pixels
                   << " of " << tracer.pixels().size() << " pixels still live\n";
