@@ -149,16 +149,12 @@ Image render_direct_or_view(const RenderOptions& options, const Scene& scene, co
     return timer.time("readback", [&] { return read_back_image(compute, device_image, options.width, options.height); });
 }
 
-bool has(const std::vector<std::string>& list, const std::string& item) {
-    return std::find(list.begin(), list.end(), item) != list.end();
-}
-
 // The EXR channels --aov asks for: G-buffer channels, then the path tracer's variance and
 // sample counts.
-std::vector<NamedChannel> extra_channels(const GBuffer& gbuffer, const std::vector<std::string>& aovs,
+std::vector<NamedChannel> extra_channels(const GBuffer& gbuffer, const RenderOptions& options,
                                          const Image& variance, const Image& samples) {
     std::vector<std::string> gbuffer_aovs;
-    for (const auto& aov : aovs)
+    for (const auto& aov : options.aovs)
         if (aov != "variance" && aov != "samples") gbuffer_aovs.push_back(aov);
     std::vector<NamedChannel> channels = aov_channels(gbuffer, gbuffer_aovs);
     auto add = [&](const char* name, const Image& image, int c) {
@@ -167,11 +163,11 @@ std::vector<NamedChannel> extra_channels(const GBuffer& gbuffer, const std::vect
         channels.push_back(std::move(channel));
     };
     // The variance of one sample; that of the pixel's mean is this over the sample count.
-    if (has(aovs, "variance")) {
+    if (options.asks_for_aov("variance")) {
         const char* names[3] = {"variance.R", "variance.G", "variance.B"};
         for (int c = 0; c < 3; ++c) add(names[c], variance, c);
     }
-    if (has(aovs, "samples")) add("samples", samples, 0);
+    if (options.asks_for_aov("samples")) add("samples", samples, 0);
     return channels;
 }
 
@@ -426,7 +422,7 @@ void run_render(const RenderOptions& options) {
 
     write_options.exposure = options.exposure;
     write_options.threads = options.threads;
-    write_options.extra_channels = extra_channels(gbuffer, options.aovs, variance, samples);
+    write_options.extra_channels = extra_channels(gbuffer, options, variance, samples);
     if (!options.background.empty()) {
         std::array<float, 4> background{options.background[0], options.background[1], options.background[2], 1.0f};
         if (options.background.size() == 4) background[3] = options.background[3];
@@ -609,9 +605,8 @@ Command add_render_command(CLI::App& app) {
                              "uniform light from everywhere is --environment");
         if (options->background.size() == 4 && options->background[3] > 1.0f)
             throw InputError("--background alpha must be in [0, 1]");
-        const auto& aovs = options->aovs;
         const bool path = options->view == "lit" && options->method == "path";
-        if ((has(aovs, "variance") || has(aovs, "samples")) && !path)
+        if ((options->asks_for_aov("variance") || options->asks_for_aov("samples")) && !path)
             throw InputError("--aov variance and --aov samples need --method path");
         const bool adaptive = options->noise_threshold > 0 || options->target_error > 0;
         if (!path && adaptive) throw InputError("--noise-threshold and --target-error need --method path");
