@@ -45,7 +45,22 @@ def lighting_run(clshade):
     culled = [c["kernel"]["median_ms"] for c in data["culling"] if c["lights"] == 256 and c["culled"]]
     if not culled:
         sys.exit("bench lighting reported no culled 256-lamp case")
-    return floor, [case(1) / floor, case(16) / floor, culled[0] / floor]
+    return floor, [case(1) / floor, case(16) / floor, culled[0] / floor], starved_launches(data)
+
+
+def starved_launches(data):
+    """Timed launches (copies and passes) that kept fewer than half of the device's compute units
+    busy, and all of them: on this 2-core machine, the ones Linux ran on one CPU
+    (docs/PERFORMANCE.md, "CPUs busy per launch, and PoCL's workers pinned")."""
+    half = 0.5 * data["compute_units"]
+    starved = total = 0
+    for group in ("cases", "power_forms", "skips", "culling", "lanes"):
+        for c in data.get(group, []):
+            for timing in (c["copy"], c["kernel"]):
+                for wall, cpu in zip(timing["samples_ms"], timing.get("samples_cpu_ms", [])):
+                    total += 1
+                    starved += wall > 0 and cpu / wall < half
+    return starved, total
 
 
 def rays_run(clshade):
@@ -72,12 +87,13 @@ def main():
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--clshade", default="build/clshade")
     args = parser.parse_args()
-    floors, lighting, rays = [], [], []
+    floors, lighting, rays, starved = [], [], [], []
     for run in range(args.runs):
         print(f"run {run + 1} of {args.runs} ...", file=sys.stderr, flush=True)
-        floor, ratios = lighting_run(args.clshade)
+        floor, ratios, launches = lighting_run(args.clshade)
         floors.append(floor)
         lighting.append(ratios)
+        starved.append(launches)
         rays.append(rays_run(args.clshade))
     print("| case | per run | median | goal |")
     print("|---|---|---:|---:|")
@@ -88,6 +104,8 @@ def main():
     for k, (_, _, label, goal) in enumerate(RAYS):
         values = [r[k] for r in rays]
         print(f"| {label} | {', '.join(f'{v:.2f}' for v in values)} | {statistics.median(values):.2f} | >= {goal} |")
+    print("\nbench lighting launches with fewer than half the device's compute units busy, per run: " +
+          ", ".join(f"{n} of {total}" for n, total in starved))
 
 
 if __name__ == "__main__":
