@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <iomanip>
 #include <memory>
 #include <thread>
 
+#include "bench/bench_timing.hpp"
 #include "bench/ray_bench_embree.hpp"
 #include "bench/ray_bench_scenes.hpp"
 #include "bvh/bvh.hpp"
@@ -21,20 +21,10 @@ namespace clshade {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 // Median wall time of `repeats` runs of `body` (which waits for its own work), in ms.
 template <class Body>
 double median_ms(unsigned repeats, Body&& body) {
-    std::vector<double> samples;
-    for (unsigned r = 0; r < std::max(repeats, 1u); ++r) {
-        const auto start = Clock::now();
-        body();
-        samples.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-    }
-    std::sort(samples.begin(), samples.end());
-    const size_t n = samples.size();
-    return n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
+    return time_repeats(repeats, body).median_ms;
 }
 
 // Runs body(begin, end) over [0, count) on `threads` threads, each taking the next chunk of
