@@ -30,8 +30,8 @@ int run_cli(int argc, char** argv) {
     set_current_job(&*job);
     CLI::App app{"clshade: OpenCL shading kernels for glTF 2.0 scenes"};
     app.require_subcommand(1);
-    const Command commands[] = {add_render_command(app), add_devices_command(app), add_compare_command(app),
-                                add_bench_command(app), add_merge_command(app)};
+    const Command commands[] = {add_render_command(app), add_devices_command(app),
+                                add_compare_command(app), add_bench_command(app), add_merge_command(app)};
 
     if (argc > 1 && argv[1][0] != '-') {
         std::string known;

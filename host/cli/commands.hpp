@@ -3,8 +3,9 @@
 // codes.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <functional>
+
+#include <CLI/CLI.hpp>
 
 namespace clshade {
 
