@@ -50,17 +50,10 @@ def lighting_run(clshade):
 
 def starved_launches(data):
     """Timed launches (copies and passes) that kept fewer than half of the device's compute units
-    busy, and all of them: on this 2-core machine, the ones Linux ran on one CPU
-    (docs/PERFORMANCE.md, "CPUs busy per launch, and PoCL's workers pinned")."""
-    half = 0.5 * data["compute_units"]
-    starved = total = 0
-    for group in ("cases", "power_forms", "skips", "culling", "lanes"):
-        for c in data.get(group, []):
-            for timing in (c["copy"], c["kernel"]):
-                for wall, cpu in zip(timing["samples_ms"], timing.get("samples_cpu_ms", [])):
-                    total += 1
-                    starved += wall > 0 and cpu / wall < half
-    return starved, total
+    busy, and all of them, as bench lighting counts them: on this 2-core machine, the ones Linux
+    ran on one CPU (docs/PERFORMANCE.md, "CPUs busy per launch, and PoCL's workers pinned")."""
+    busy = data["busy_cpus"]
+    return busy["below_half_the_compute_units"], busy["launches"]
 
 
 def rays_run(clshade):

@@ -57,6 +57,11 @@ void write_lighting_json(const std::filesystem::path& path, const LightingBenchR
               {"copy_bytes_per_pixel", {{"read", copy_bytes_read}, {"written", copy_bytes_written}}},
               {"copy", timing_json(r.copy, r.covered)},
               {"copy_new_image", timing_json(r.copy_new_image, r.covered)}};
+    const BusyCpus busy = busy_cpus(r);
+    j["busy_cpus"] = {{"launches", busy.launches},
+                      {"below_half_the_compute_units", busy.below_half},
+                      {"median", busy.median},
+                      {"lowest", busy.lowest}};
     j["cases"] = json::array();
     for (const auto& c : r.cases) j["cases"].push_back(case_json(c, r));
     j["power_forms"] = json::array();

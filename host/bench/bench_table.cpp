@@ -1,8 +1,6 @@
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <vector>
 
 #include "bench/bench_report.hpp"
 #include "bench/copy_pass.hpp"
@@ -28,29 +26,14 @@ std::string power_name(const LightingCase& c) {
     return c.accuracy == AccuracyMode::FastMath ? to_string(c.power) + " +fast-math" : to_string(c.power);
 }
 
-// How many CPUs each timed copy and pass of the run kept busy: the process's processor time
-// over the wall time. On PoCL's CPU device Linux sometimes runs all the worker threads on one
-// CPU for a while, and such launches read about 1 (docs/PERFORMANCE.md, "CPUs busy per launch,
-// and PoCL's workers pinned").
+// busy_cpus() as one line.
 void print_busy_cpus(std::ostream& out, const LightingBenchResult& r) {
-    std::vector<double> busy;
-    auto add = [&busy](const Timing& t) {
-        for (size_t i = 0; i < std::min(t.cpu_ms.size(), t.samples_ms.size()); ++i)
-            if (t.samples_ms[i] > 0) busy.push_back(t.cpu_ms[i] / t.samples_ms[i]);
-    };
-    for (const auto* cases : {&r.cases, &r.power_forms, &r.skips, &r.culling, &r.lanes})
-        for (const auto& c : *cases) {
-            add(c.copy);
-            add(c.kernel);
-        }
-    if (busy.empty()) return;
-    const double half = 0.5 * r.compute_units;
-    const auto below_half = std::count_if(busy.begin(), busy.end(), [half](double b) { return b < half; });
+    const BusyCpus b = busy_cpus(r);
+    if (b.launches == 0) return;
     out << format(
         "CPUs busy per timed copy or pass (processor time / wall time, %zu launches): median %.2f, "
         "lowest %.2f;\n  %zu kept fewer than half of the device's %u compute units busy\n\n",
-        busy.size(), median(busy), *std::min_element(busy.begin(), busy.end()), size_t(below_half),
-        r.compute_units);
+        b.launches, b.median, b.lowest, b.below_half, r.compute_units);
 }
 
 // The models x light counts x shadings table.

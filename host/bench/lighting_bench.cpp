@@ -274,6 +274,27 @@ void measure_lanes(const Frame& f, std::ostream& progress, LightingBenchResult& 
 
 double mpixels_per_s(size_t covered, double ms) { return ms > 0 ? double(covered) / (ms * 1e3) : 0; }
 
+BusyCpus busy_cpus(const LightingBenchResult& r) {
+    std::vector<double> busy;
+    auto add = [&busy](const Timing& t) {
+        for (size_t i = 0; i < std::min(t.cpu_ms.size(), t.samples_ms.size()); ++i)
+            if (t.samples_ms[i] > 0) busy.push_back(t.cpu_ms[i] / t.samples_ms[i]);
+    };
+    for (const auto* cases : {&r.cases, &r.power_forms, &r.skips, &r.culling, &r.lanes})
+        for (const auto& c : *cases) {
+            add(c.copy);
+            add(c.kernel);
+        }
+    BusyCpus b;
+    b.launches = busy.size();
+    if (busy.empty()) return b;
+    const double half = 0.5 * r.compute_units;
+    b.below_half = size_t(std::count_if(busy.begin(), busy.end(), [half](double x) { return x < half; }));
+    b.lowest = *std::min_element(busy.begin(), busy.end());
+    b.median = median(std::move(busy));
+    return b;
+}
+
 LightingBenchResult run_lighting_bench(const LightingBenchOptions& o, std::ostream& progress) {
     if (o.repeats == 0 || o.reference_repeats == 0) throw InputError("bench: repeats must be at least 1");
     LightingBenchResult r;

@@ -75,4 +75,15 @@ LightingBenchResult run_lighting_bench(const LightingBenchOptions& options, std:
 // Megapixels per second over the covered pixels.
 double mpixels_per_s(size_t covered, double ms);
 
+// How many CPUs the run's timed copies and passes kept busy: each launch's processor time over
+// its wall time (Timing::cpu_ms). On PoCL's CPU device Linux sometimes runs all the worker
+// threads on one CPU for a while, and such launches read about 1 (docs/PERFORMANCE.md, "CPUs
+// busy per launch, and PoCL's workers pinned").
+struct BusyCpus {
+    size_t launches = 0;    // with a processor time measured
+    size_t below_half = 0;  // busy fewer than half of the device's compute units
+    double median = 0, lowest = 0;
+};
+BusyCpus busy_cpus(const LightingBenchResult& r);
+
 }  // namespace clshade
