@@ -1,6 +1,7 @@
 #include "bench/lighting_bench.hpp"
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 
 #include "bench/bench_scene.hpp"
@@ -208,9 +209,14 @@ void measure_skips(const Frame& f, std::ostream& progress, LightingBenchResult& 
     }
 }
 
+// Every group of cases a run measures, so that what runs over all of them misses none.
+std::array<const std::vector<LightingCase>*, 5> case_groups(const LightingBenchResult& r) {
+    return {&r.cases, &r.power_forms, &r.skips, &r.culling, &r.lanes};
+}
+
 // The copy baseline over every case's samples.
 void finish_copy_timing(LightingBenchResult& r) {
-    for (const auto* cases : {&r.cases, &r.power_forms, &r.skips, &r.culling, &r.lanes})
+    for (const auto* cases : case_groups(r))
         for (const auto& c : *cases) {
             r.copy.samples_ms.insert(r.copy.samples_ms.end(), c.copy.samples_ms.begin(), c.copy.samples_ms.end());
             r.copy.cpu_ms.insert(r.copy.cpu_ms.end(), c.copy.cpu_ms.begin(), c.copy.cpu_ms.end());
@@ -280,7 +286,7 @@ BusyCpus busy_cpus(const LightingBenchResult& r) {
         for (size_t i = 0; i < std::min(t.cpu_ms.size(), t.samples_ms.size()); ++i)
             if (t.samples_ms[i] > 0) busy.push_back(t.cpu_ms[i] / t.samples_ms[i]);
     };
-    for (const auto* cases : {&r.cases, &r.power_forms, &r.skips, &r.culling, &r.lanes})
+    for (const auto* cases : case_groups(r))
         for (const auto& c : *cases) {
             add(c.copy);
             add(c.kernel);
