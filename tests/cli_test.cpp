@@ -684,6 +684,26 @@ TEST(Cli, PathTracerNeverIgnoresAmbientLightSilently) {
     EXPECT_EQ(r.output.find("has no lights"), std::string::npos) << r.output;  // its lights light it
 }
 
+// A time limit shorter than one sample still writes an image of one sample, not a black one
+// of none, and says so; its metadata counts it.
+TEST(Cli, AShortTimeLimitWritesTheFirstSample) {
+    test::TempDir dir;
+    const std::string cornell = quoted(std::filesystem::path(CLSHADE_SOURCE_DIR) / "scenes/cornell.gltf");
+    auto r = run_clshade("render " + cornell +
+                         " --method path --width 24 --height 24 --spp 4096 --time-limit 0.000001 -o " +
+                         quoted(dir / "brief.exr"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("time limit reached: writing 1 sample per pixel"), std::string::npos) << r.output;
+    const Image image = read_image(dir / "brief.exr");
+    size_t lit = 0;
+    for (size_t i = 0; i < image.rgba.size(); i += 4)
+        lit += image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2] > 0;
+    EXPECT_GT(lit, image.rgba.size() / 8);  // a quarter of the pixels or more: the box is lit
+    auto in = OIIO::ImageInput::open((dir / "brief.exr").string());
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().get_string_attribute("clshade:samples_per_pixel"), "1 of 4096 asked for");
+}
+
 // --camera N looks through another of the file's cameras; a number it does not have is an
 // error that lists them.
 TEST(Cli, CameraChoosesAmongTheFilesCameras) {
@@ -788,6 +808,12 @@ TEST(Cli, DeviceAllSpreadsThePathTracersSamplesAndRefusesWhatItCannotShare) {  /
     ASSERT_EQ(limited.status, 0) << limited.output;
     EXPECT_NE(limited.output.find("time limit reached: writing the samples the devices finished: 0:"), std::string::npos)
         << limited.output;
+    // A limit shorter than a sample still writes a frame: its first chunk.
+    auto brief = run_clshade(huge + "--device all --time-limit 0.000001 -o " + quoted(dir / "brief.exr"));
+    ASSERT_EQ(brief.status, 0) << brief.output;
+    EXPECT_NE(brief.output.find("time limit reached: writing the samples the devices finished: 0:"),
+              std::string::npos)
+        << brief.output;
     // A list naming one device twice works too; an empty item, the direct pass and the
     // adaptive modes are refused with exit status 2 and nothing written.
     EXPECT_EQ(run_clshade(common + "--device 0,0 -o " + quoted(dir / "twice.exr")).status, 0);

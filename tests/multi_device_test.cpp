@@ -148,6 +148,31 @@ TEST(MultiDevice, AStopBeforeTheStartRendersNothingAndSaysSo) {
     for (const DeviceShare& share : m.shares) EXPECT_EQ(share.samples, 0u);
 }
 
+// A limit shorter than any chunk still gives a frame: while the frame has no sample, a device
+// takes its first chunk (1 sample) whatever the clock says; after one is done, none starts.
+TEST(MultiDevice, AShortTimeLimitStillRendersTheFirstChunk) {
+    const Frame f = cornell();
+    const std::vector<cl::Device> devices = all_devices();
+    MultiDeviceOptions options;
+    options.range = {0, 1u << 20};
+    options.time_limit = 1e-9;
+    const std::atomic<bool> no_stop{false};
+    const MultiDeviceFrame m =
+        render_on_devices(devices, f.scene, f.trace, f.gbuffer, f.settings, options, no_stop);
+    EXPECT_TRUE(m.out_of_time);
+    EXPECT_FALSE(m.stopped);
+    uint32_t total = 0;
+    for (const DeviceShare& share : m.shares) {
+        EXPECT_LE(share.chunks.size(), 1u) << share.device;
+        total += share.samples;
+    }
+    EXPECT_GE(total, 1u);
+    EXPECT_LE(total, devices.size());  // at most each device's first chunk of 1
+    ASSERT_EQ(m.frame.ranges.size(), 1u);
+    EXPECT_EQ(m.frame.ranges[0].first, 0u);
+    EXPECT_EQ(m.frame.ranges[0].end, total);
+}
+
 TEST(MultiDevice, NoDeviceOrNoSamplesIsAnInputError) {
     const Frame f = cornell();
     MultiDeviceOptions options;

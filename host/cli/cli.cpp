@@ -60,6 +60,9 @@ int run_cli(int argc, char** argv) {
         // Stopped early by a signal, outputs written with what was done: say so in the status.
         if (const int signal = InterruptGuard::signal_number()) return 128 + signal;
         return 0;
+    } catch (const StoppedBeforeAnySample& e) {
+        std::cerr << "clshade: " << e.what() << '\n';
+        return 128 + InterruptGuard::signal_number();
     } catch (const InputError& e) {
         std::cerr << "clshade: error: " << e.what() << '\n';
         return exit_bad_input;

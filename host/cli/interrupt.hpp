@@ -11,6 +11,7 @@
 #pragma once
 
 #include <atomic>
+#include <stdexcept>
 
 namespace clshade {
 
@@ -26,6 +27,14 @@ public:
 
     static const std::atomic<bool>& requested();
     static int signal_number();  // the signal that asked for the stop, 0 if none
+};
+
+// A stop that came before any sample was accumulated (during the devices' builds, or before
+// the first pass): an image of no samples would be black, so nothing is written, the outputs'
+// earlier contents stay, and the status is still 128 + the signal (cli.cpp).
+class StoppedBeforeAnySample : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
 };
 
 }  // namespace clshade

@@ -35,6 +35,12 @@ std::string signal_name(int signal) {
     }
 }
 
+// A stop before the first sample: nothing to write (cli/interrupt.hpp).
+[[noreturn]] void nothing_to_write() {
+    throw StoppedBeforeAnySample("interrupted by " + signal_name(InterruptGuard::signal_number()) +
+                                 " before the first sample: nothing written, the outputs are as they were");
+}
+
 }  // namespace
 
 // The pixel filter of --filter and --filter-width (box for --filter none: --aa needs one).
@@ -125,6 +131,8 @@ Image render_path_traced(const RenderOptions& options, const Scene& scene, Compu
     metadata.emplace_back(
         "clshade:samples_per_pixel",
         std::to_string(result.samples) + " of " + std::to_string(progressive.samples) + " asked for");
+    // Under mpirun rank 0 merges every rank's samples: one rank's none is not the job's.
+    if (result.stopped && result.samples == 0 && !job_progress) nothing_to_write();
     if (result.stopped) {
         const std::string by = signal_name(InterruptGuard::signal_number());
         std::cout << "interrupted by " << by << ": writing the " << per_pixel(result.samples)
@@ -176,9 +184,12 @@ Image render_path_traced_on_devices(const RenderOptions& options, const Scene& s
     uint32_t reached = 0;
     for (const DeviceShare& share : result.shares) {
         reached += share.samples;
-        std::cout << "device " << share.device << ": " << share.samples << " samples per pixel in "
-                  << share.seconds << " s (" << share.chunks.size() << " chunks)\n";
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.2f s", share.seconds);
+        std::cout << "device " << share.device << ": " << per_pixel(share.samples) << " in " << seconds
+                  << " (" << share.chunks.size() << (share.chunks.size() == 1 ? " chunk)\n" : " chunks)\n");
     }
+    if (result.stopped && reached == 0) nothing_to_write();
     metadata.emplace_back("clshade:samples_per_pixel",
                           std::to_string(reached) + " of " + std::to_string(range.end - range.first) +
                               " asked for, on " + std::to_string(devices.size()) + " devices");

@@ -494,7 +494,11 @@ Command add_render_command(CLI::App& app) {
                        "Path tracing: path segments (0 emission only, 1 direct light only)")
         ->check(CLI::Range(0u, 1024u))
         ->capture_default_str();
-    render->add_option("--time-limit", options->time_limit, "Path tracing: stop after this many seconds (0: none)")
+    render
+        ->add_option("--time-limit", options->time_limit,
+                     "Path tracing: seconds of sampling; no pass starts that would end past them, but the "
+                     "first sample is "
+                     "always taken (0: none)")
         ->check(finite_non_negative());
     render->add_option("--environment", options->environment,
                        "Path tracing: uniform environment radiance, one value or R,G,B")

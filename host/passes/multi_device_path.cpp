@@ -83,14 +83,13 @@ MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const
     std::atomic<uint64_t> done{0};
     std::atomic<size_t> running{devices.size()};
     std::atomic<bool> out_of_time{false};
-    const auto began = std::chrono::steady_clock::now();
-    auto time_is_up = [&] {
-        if (options.time_limit <= 0) return false;
-        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() <
-            options.time_limit)
-            return false;
-        out_of_time = true;
-        return true;
+    // The time limit counts from the first device ready to sample, as one device's does
+    // (render_progressive): contexts, uploads and builds are not sampling.
+    std::once_flag clock_started;
+    std::chrono::steady_clock::time_point began;
+    auto seconds_left = [&] {
+        return options.time_limit -
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     };
 
     auto work = [&](size_t d) {
@@ -101,13 +100,27 @@ MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const
             const DeviceGBuffer device_gbuffer = upload_gbuffer(compute, gbuffer);
             PathTracer tracer(compute, scene, trace, scene.camera, device_gbuffer, settings);
             tracer.build();
+            std::call_once(clock_started, [&] { began = std::chrono::steady_clock::now(); });
             const auto start = std::chrono::steady_clock::now();
             SampleRange next;
             // Chunks sized as render_progressive sizes its passes: from 1 sample, doubled while a
             // chunk takes under half the target time, halved when it takes over twice that, so
-            // a stop or the time limit is honoured within a fraction of a second.
+            // a stop is honoured within a fraction of a second. Under a time limit a device's
+            // chunk is cut to what the time left holds at its last chunk's seconds per sample
+            // (samples_within), or not taken; while the frame has no sample yet, a device's
+            // first chunk is taken whatever the clock says, so a short limit still gives an image.
             uint32_t want = 1;
-            while (!stop && !time_is_up() && queue.take(want, next)) {
+            double seconds_per_sample = 0;  // of this device's last chunk; 0 before its first
+            while (!stop) {
+                uint32_t ask = want;
+                if (options.time_limit > 0 && done > 0) {
+                    ask = samples_within(want, seconds_per_sample, seconds_left());
+                    if (ask == 0) {
+                        out_of_time = true;
+                        break;
+                    }
+                }
+                if (!queue.take(ask, next)) break;
                 const auto chunk_start = std::chrono::steady_clock::now();
                 tracer.continue_at_sample(next.first);
                 tracer.add_samples(next.end - next.first);
@@ -117,6 +130,7 @@ MultiDeviceFrame render_on_devices(const std::vector<cl::Device>& devices, const
                 done += next.end - next.first;
                 const double seconds =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - chunk_start).count();
+                seconds_per_sample = seconds / (next.end - next.first);
                 if (seconds < kTargetPassSeconds / 2 && next.end - next.first == want)
                     want = std::min(want * 2, kMaxPassSamples);
                 if (seconds > kTargetPassSeconds * 2 && want > 1) want /= 2;

@@ -45,7 +45,10 @@ struct MultiDeviceOptions {
     // Name/value pairs that make the parts one frame (PartialFrame::settings).
     std::vector<std::pair<std::string, std::string>> settings;
     std::ostream* progress = nullptr;  // a line per second while rendering, if given
-    double time_limit = 0;             // seconds: no chunk is started after this long; 0: none
+    // Seconds of sampling, from the first device ready; 0: none. The frame's first chunk is
+    // always rendered; after it, no device starts a chunk that its last chunk's pace says would
+    // end past the limit, and chunks shrink (by halves) to end within it.
+    double time_limit = 0;
 };
 
 // Renders options.range on `devices` (at least one; the same device twice is allowed) and

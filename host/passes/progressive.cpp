@@ -14,6 +14,12 @@ constexpr uint32_t max_pass_samples = kMaxPassSamples;
 
 }  // namespace
 
+uint32_t samples_within(uint32_t samples, double seconds_per_sample, double seconds_left) {
+    if (!(seconds_left > 0) || seconds_per_sample > seconds_left) return 0;
+    while (samples > 1 && seconds_per_sample * samples > seconds_left) samples /= 2;
+    return samples;
+}
+
 ProgressiveResult render_progressive(PathTracer& tracer, const ProgressiveOptions& options,
                                      const std::atomic<bool>& stop_requested) {
     using clock = std::chrono::steady_clock;
@@ -26,13 +32,10 @@ ProgressiveResult render_progressive(PathTracer& tracer, const ProgressiveOption
     ProgressiveResult result;
     std::vector<uint32_t> passes;  // per slot: consecutive convergence tests passed
     uint32_t pass = 1;
+    double seconds_per_sample = 0;  // of the last pass; 0 before the first
     while (tracer.samples_done() < options.samples) {
         if (stop_requested.load()) {
             result.stopped = true;
-            break;
-        }
-        if (options.time_limit > 0 && elapsed() >= options.time_limit) {
-            result.out_of_time = true;
             break;
         }
         const double pass_start = elapsed();
@@ -45,9 +48,19 @@ ProgressiveResult render_progressive(PathTracer& tracer, const ProgressiveOption
         // Land on the first test exactly: a power-of-two count keeps Sobol' nets whole.
         if (judge && tracer.samples_done() < options.adaptive.min_samples)
             samples = std::min(samples, options.adaptive.min_samples - tracer.samples_done());
+        // The first sample is always taken, however short the limit: an image of none would
+        // be black. After it, a pass is cut to what the time left holds, or not started.
+        if (options.time_limit > 0 && tracer.samples_done() > 0) {
+            samples = samples_within(samples, seconds_per_sample, options.time_limit - pass_start);
+            if (samples == 0) {
+                result.out_of_time = true;
+                break;
+            }
+        }
         tracer.add_samples(samples);
         tracer.finish();
         const double pass_seconds = elapsed() - pass_start;
+        seconds_per_sample = pass_seconds / samples;
         if (pass_seconds < target_pass_seconds / 2) pass = std::min(pass * 2, max_pass_samples);
         if (pass_seconds > target_pass_seconds * 2 && pass > 1) pass /= 2;
 

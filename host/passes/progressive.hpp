@@ -1,8 +1,8 @@
 // Progressive rendering: passes of k samples per pixel until the sample count is reached,
-// the time limit passes, the image's estimated error falls below a target, every pixel has
-// converged (adaptive sampling), or a stop is requested (Ctrl-C). The pass size grows while
-// passes are short, so the device stays busy and a stop is honoured within a fraction of a
-// second.
+// the time limit would be passed, the image's estimated error falls below a target, every
+// pixel has converged (adaptive sampling), or a stop is requested (Ctrl-C). The pass size
+// grows while passes are short, so the device stays busy and a stop is honoured within a
+// fraction of a second; under a time limit it shrinks so that the last pass ends within it.
 #pragma once
 
 #include <atomic>
@@ -23,7 +23,10 @@ constexpr uint32_t kMaxPassSamples = 256;
 
 struct ProgressiveOptions {
     uint32_t samples = 64;       // per pixel, at most
-    double time_limit = 0;       // seconds; 0: none
+    // Seconds of sampling (build and first launch not counted); 0: none. The first sample is
+    // always taken; after it, no pass starts that the last pass's seconds per sample say would
+    // end past the limit, and passes shrink (by halves) to end within it.
+    double time_limit = 0;
     double target_error = 0;     // stop once the estimated relative RMSE is below this; 0: none
     AdaptiveSettings adaptive;   // noise_threshold 0: no adaptive sampling
     bool show_progress = true;
@@ -42,6 +45,12 @@ struct ProgressiveResult {
     size_t live_pixels = 0;          // pixels still sampling at the end
     double seconds = 0;
 };
+
+// The samples of the next pass or chunk under a time limit, from `samples` (a power of two
+// dividing the samples done): halved while a pass at `seconds_per_sample` (the last pass's) is
+// predicted to end after `seconds_left`, so the count stays a power of two dividing the samples
+// done; 0 where even one sample would end after it (the render stops within its limit).
+uint32_t samples_within(uint32_t samples, double seconds_per_sample, double seconds_left);
 
 ProgressiveResult render_progressive(PathTracer& tracer, const ProgressiveOptions& options,
                                      const std::atomic<bool>& stop_requested);
