@@ -126,6 +126,8 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         {"scene escaping its folder", "render " + in_dir("escape.gltf") + keep, "escape.gltf"},
         {"unsupported output format", "render -o " + in_dir("out.bmp"), "unsupported format"},
         {"missing output folder", "render -o " + in_dir("no/such/folder/out.png"), "does not exist"},
+        {"one output named twice", "render" + keep + " -o " + quoted(dir / "." / "keep.png"),
+         "is named twice"},
         {"no such device", "render --device no-such-device" + keep, "no OpenCL device matches"},
         // The device is found beside the scene's load; a scene that fails is what gets reported.
         {"a malformed scene and no such device",
