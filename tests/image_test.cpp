@@ -388,6 +388,7 @@ TEST(ImageFiles, OutputFilesAreAllOrNothing) {
     EXPECT_EQ(file_names(dir.path()), std::vector<std::string>{"a.png"});
     EXPECT_THROW(OutputFiles({png, dir / "missing" / "c.exr"}), InputError);
     EXPECT_THROW(OutputFiles({png, dir.path()}), InputError);  // a folder
+    EXPECT_THROW(OutputFiles({png, exr, dir.path() / "." / png.filename()}), InputError);  // png named twice
     EXPECT_EQ(file_names(dir.path()), std::vector<std::string>{"a.png"});
     OutputFiles outputs({png, exr});
     outputs.write(image);

@@ -29,8 +29,8 @@ void run_merge(const MergeOptions& options) {
     outputs.write(frame.mean(background), partial_write_options(frame));
     uint64_t total = 0;
     for (const SampleRange& r : frame.ranges) total += r.end - r.first;
-    std::cout << "merged " << parts.size() << " parts: samples " << to_string(frame.ranges) << " (" << total
-              << " per pixel)\n";
+    std::cout << "merged " << parts.size() << (parts.size() == 1 ? " part" : " parts") << ": samples "
+              << to_string(frame.ranges) << " (" << total << " per pixel)\n";
     for (const auto& output : options.outputs) std::cout << "wrote " << output << '\n';
 }
 

@@ -75,16 +75,6 @@ void check_outputs(const std::vector<std::string>& outputs) {
         if (!std::filesystem::is_directory(folder))
             throw InputError("output " + output + ": folder " + folder.string() + " does not exist");
     }
-    // One file named twice (a.png and ./a.png alike) would be written twice, the second write
-    // over the first: a slip in the command line, said before any work.
-    for (size_t i = 0; i < outputs.size(); ++i)
-        for (size_t j = 0; j < i; ++j) {
-            std::error_code a_error, b_error;
-            const auto a = std::filesystem::weakly_canonical(outputs[i], a_error);
-            const auto b = std::filesystem::weakly_canonical(outputs[j], b_error);
-            if (!a_error && !b_error && a == b)
-                throw InputError("output " + outputs[i] + " is named twice (as " + outputs[j] + ")");
-        }
 }
 
 // Says which stale temporaries (left by a killed run) reserving the outputs removed.

@@ -60,6 +60,17 @@ void write_image(const std::filesystem::path& path, const Image& image,
 }
 
 OutputFiles::OutputFiles(const std::vector<std::filesystem::path>& paths) : paths_(paths) {
+    // One file named twice (a.png and ./a.png alike) would be written twice, the second write
+    // over the first: a slip in the command line, said before any file is created.
+    for (size_t i = 0; i < paths.size(); ++i)
+        for (size_t j = 0; j < i; ++j) {
+            std::error_code i_error, j_error;
+            const auto a = std::filesystem::weakly_canonical(paths[i], i_error);
+            const auto b = std::filesystem::weakly_canonical(paths[j], j_error);
+            if (!i_error && !j_error && a == b)
+                throw InputError("output " + paths[i].string() + " is named twice (as " + paths[j].string() +
+                                 ")");
+        }
     for (const auto& path : paths) {
         image_format_for(path);
         try {
