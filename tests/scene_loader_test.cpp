@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -449,6 +450,131 @@ TEST(SceneLoader, StrideOffsetSparseAndZeroAccessors) {
     expect_near(s.positions[1], glm::vec3(2, 0, 0));
     expect_near(s.positions[2], glm::vec3(0, 2, 0));
     for (const auto& n : s.normals) expect_near(n, glm::vec3(0, 0, 1));
+}
+
+// Morph targets at the default weights, as a viewer shows an unanimated file: POSITION and
+// NORMAL displaced by the weighted sum of the targets, the mesh's weights unless the node has
+// its own, a sparse target moving only the vertices it lists.
+TEST(SceneLoader, MorphTargetsAtTheDefaultWeights) {
+    Gltf g;
+    const int pos = g.vec3(kTriangle);
+    const int nrm = g.vec3({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}});
+    const int lift = g.vec3({{0, 0, 0}, {0, 0, 0}, {0, 0, 1}});              // vertex 2 up by 1
+    const int push = g.vec3({{0.25f, 0, 0}, {0.25f, 0, 0}, {0.25f, 0, 0}});  // all along x
+    const int tilt = g.vec3({{1, 0, -1}, {1, 0, -1}, {1, 0, -1}});           // (0,0,1) -> (1,0,0)
+    // Vertex 1 alone, by sparse substitution over zeros (how exporters often store targets).
+    const int sparse_idx = g.view(std::vector<std::uint8_t>{1, 0, 0, 0});
+    const int sparse_val = g.view(std::vector<float>{0, 3, 0});
+    const int bump = g.accessor({{"componentType", kFloat},
+                                 {"count", 3},
+                                 {"type", "VEC3"},
+                                 {"sparse",
+                                  {{"count", 1},
+                                   {"indices", {{"bufferView", sparse_idx}, {"componentType", kUByte}}},
+                                   {"values", {{"bufferView", sparse_val}}}}}});
+    json prim = {
+        {"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}},
+        {"targets",
+         json::array({{{"POSITION", lift}}, {{"POSITION", push}, {"NORMAL", tilt}}, {{"POSITION", bump}}})}};
+    const int mesh = g.mesh(prim);
+    g.doc["meshes"][mesh]["weights"] = {0.5, 0.0, 1.0};
+    const int by_mesh = g.node({{"mesh", mesh}});
+    const int by_node = g.node({{"mesh", mesh}, {"weights", {0.0, 1.0, 0.0}}, {"translation", {10, 0, 0}}});
+    g.scene({by_mesh, by_node});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    ASSERT_EQ(s.positions.size(), 6u);
+    // The mesh's weights: half of the lift, all of the bump, none of the push or tilt.
+    expect_near(s.positions[0], {0, 0, 0});
+    expect_near(s.positions[1], {1, 3, 0});
+    expect_near(s.positions[2], {0, 1, 0.5f});
+    for (int v = 0; v < 3; ++v) expect_near(s.normals[v], {0, 0, 1});
+    // The node's: the push and the tilt alone (the tilted normal (1,0,0), renormalised).
+    expect_near(s.positions[3], {10.25f, 0, 0});
+    expect_near(s.positions[4], {11.25f, 0, 0});
+    expect_near(s.positions[5], {10.25f, 1, 0});
+    for (int v = 3; v < 6; ++v) expect_near(s.normals[v], {1, 0, 0});
+    EXPECT_TRUE(s.warnings.empty());
+}
+
+// Targets clshade does not apply are named where their weight is not 0, once for a mesh drawn
+// twice; a weight of 0 needs no warning.
+TEST(SceneLoader, MorphTargetsOfOtherAttributesAreWarnedOnce) {
+    for (const double weight : {0.0, 0.5}) {
+        Gltf g;
+        const int pos = g.vec3(kTriangle);
+        const std::vector<float> uv = {0, 0, 1, 0, 0, 1};
+        const int uv0 = g.accessor(
+            {{"bufferView", g.view(uv)}, {"componentType", kFloat}, {"count", 3}, {"type", "VEC2"}});
+        const int duv = g.accessor(
+            {{"bufferView", g.view(uv)}, {"componentType", kFloat}, {"count", 3}, {"type", "VEC2"}});
+        const int mesh = g.mesh({{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv0}}},
+                                 {"targets", json::array({{{"TEXCOORD_0", duv}}})}});
+        g.doc["meshes"][mesh]["weights"] = {weight};
+        g.scene({g.node({{"mesh", mesh}}), g.node({{"mesh", mesh}})});
+        TempDir dir;
+        const Scene s = load_text(dir, g.gltf());
+        if (weight == 0.0) {
+            EXPECT_TRUE(s.warnings.empty());
+        } else {
+            ASSERT_EQ(s.warnings.size(), 1u);
+            EXPECT_NE(s.warnings[0].find("morph targets of TEXCOORD_0 are not applied"), std::string::npos)
+                << s.warnings[0];
+        }
+    }
+}
+
+TEST(SceneLoaderErrors, BadMorphTargets) {
+    struct Case {
+        const char* name;
+        std::function<void(Gltf&, json& prim, int pos)> edit;
+        const char* message;
+    };
+    const Case cases[] = {
+        {"mesh weights of the wrong count",
+         [](Gltf& g, json&, int) {
+             g.doc["meshes"][0]["weights"] = {1.0, 2.0};
+         },
+         "weights has 2 entries but the mesh has 1 morph targets"},
+        {"node weights of the wrong count",
+         [](Gltf& g, json&, int) {
+             g.doc["nodes"][0]["weights"] = {1.0, 1.0, 1.0};
+         },
+         "node 0: weights has 3 entries"},
+        {"a target of a missing attribute",
+         [](Gltf& g, json& prim, int) { prim["targets"][0]["NORMAL"] = g.vec3(kTriangle); },
+         "morph target 0 NORMAL: the primitive has no NORMAL"},
+        {"a target of too few elements",
+         [](Gltf& g, json& prim, int) {
+             prim["targets"][0]["POSITION"] = g.vec3({{0, 0, 0}, {0, 0, 0}});
+         },
+         "morph target 0 POSITION has 2 elements but POSITION has 3"},
+        {"a target of the wrong type",
+         [](Gltf& g, json& prim, int) {
+             prim["targets"][0]["POSITION"] = g.accessor({{"bufferView", g.view(std::vector<float>(12))},
+                                                          {"componentType", kFloat},
+                                                          {"count", 3},
+                                                          {"type", "VEC4"}});
+         },
+         "morph target 0 POSITION must be float VEC3"},
+        {"primitives with different target counts",
+         [](Gltf& g, json&, int pos) {
+             g.doc["meshes"][0]["primitives"].push_back({{"attributes", {{"POSITION", pos}}}});
+         },
+         "primitive 1 has 0 morph targets but primitive 0 has 1"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        Gltf g;
+        const int pos = g.vec3(kTriangle);
+        json prim = {{"attributes", {{"POSITION", pos}}},
+                     {"targets", json::array({{{"POSITION", g.vec3({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}})}}})}};
+        g.mesh(prim);
+        g.scene({g.node({{"mesh", 0}})});
+        c.edit(g, prim, pos);
+        g.doc["meshes"][0]["primitives"][0] = prim;
+        expect_error_text(g.gltf(), c.message);
+    }
 }
 
 TEST(SceneLoader, TexcoordsForAllVerticesWhenAnyPrimitiveHasThem) {

@@ -11,7 +11,11 @@
 //    children in order), perspective or orthographic; Scene::cameras lists them all in that
 //    order (--camera N). With none, has_camera is false and the camera frames the bounds
 //    (frame_bounds, aspect 0).
-//  - Skins and morph targets are ignored: meshes are drawn in their base pose.
+//  - Morph targets are applied at the default weights (the node's `weights`, else the mesh's;
+//    none: 0), as a viewer shows the file unanimated: POSITION, NORMAL and TANGENT targets
+//    displace their attributes; targets of other attributes are left out with a warning where
+//    their weight is not 0.
+//  - Skins are ignored: skinned meshes are drawn in their bind pose.
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -19,6 +23,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
 #include <numeric>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -70,7 +75,10 @@ public:
 
 private:
     void visit(int node, const glm::dmat4& world);
-    void add_primitive(int mesh, int prim, const glm::dmat4& world);
+    void add_primitive(int mesh, int prim, const glm::dmat4& world, const std::vector<double>& weights);
+    std::vector<glm::dvec3> morph_displacement(const tinygltf::Primitive& prim,
+                                               const std::vector<double>& weights,
+                                               const std::string& attribute, const std::string& what);
     std::uint32_t material_for(int gltf_material);
     std::vector<int> root_nodes(int& scene_index) const;
 
@@ -82,6 +90,7 @@ private:
     bool any_texcoords_[2] = {false, false};                  // some primitive has TEXCOORD_0, TEXCOORD_1
     std::map<std::uint32_t, std::size_t> cut_out_triangles_;  // per cut-out material: triangles left out
     std::vector<glm::vec4> tangents_;  // per vertex: TANGENT in world space, or w = 0 where none is given
+    std::set<std::string> warned_;     // warnings given, so an instanced mesh gives each once
 };
 
 std::vector<int> SceneBuilder::root_nodes(int& scene_index) const {
@@ -107,7 +116,33 @@ std::uint32_t SceneBuilder::material_for(int gltf_material) {
     return static_cast<std::uint32_t>(default_material_);
 }
 
-void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat4& world) {
+// The sum over the primitive's morph targets of weight times the target's displacement of
+// `attribute` (POSITION, NORMAL or TANGENT: float VEC3, one per vertex, gltf_validate.cpp), in
+// double; empty where no target with a weight other than 0 displaces it.
+std::vector<glm::dvec3> SceneBuilder::morph_displacement(const tinygltf::Primitive& prim,
+                                                         const std::vector<double>& weights,
+                                                         const std::string& attribute,
+                                                         const std::string& what) {
+    std::vector<glm::dvec3> sum;
+    for (std::size_t t = 0; t < prim.targets.size() && t < weights.size(); ++t) {
+        if (weights[t] == 0.0) continue;
+        for (const auto& [name, accessor] : prim.targets[t]) {
+            if (name == attribute) {
+                const std::vector<glm::dvec3> d = gltf::read_float_vec3(
+                    m_, accessor, ctx_, what + " morph target " + std::to_string(t) + " " + name);
+                if (sum.empty()) sum.assign(d.size(), glm::dvec3(0.0));
+                for (std::size_t i = 0; i < d.size(); ++i) sum[i] += weights[t] * d[i];
+            } else if (name != "POSITION" && name != "NORMAL" && name != "TANGENT") {
+                const std::string warning = what + ": morph targets of " + name + " are not applied";
+                if (warned_.insert(warning).second) scene_.warnings.push_back(warning);
+            }
+        }
+    }
+    return sum;
+}
+
+void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat4& world,
+                                 const std::vector<double>& weights) {
     const tinygltf::Mesh& mesh = m_.meshes[static_cast<std::size_t>(mesh_index)];
     const tinygltf::Primitive& prim = mesh.primitives[static_cast<std::size_t>(prim_index)];
     const std::string mesh_name =
@@ -121,9 +156,10 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
         ctx_.fail("scene has more than " + std::to_string(gltf::kMaxVertices) + " vertices");
     }
 
-    // Positions to world space.
-    const std::vector<glm::dvec3> local =
-        gltf::read_float_vec3(m_, pos_accessor, ctx_, what + " POSITION");
+    // Positions, morphed, to world space.
+    std::vector<glm::dvec3> local = gltf::read_float_vec3(m_, pos_accessor, ctx_, what + " POSITION");
+    const std::vector<glm::dvec3> moved = morph_displacement(prim, weights, "POSITION", what);
+    for (std::size_t i = 0; i < moved.size(); ++i) local[i] += moved[i];
     std::vector<glm::vec3> positions(count);
     for (std::size_t i = 0; i < count; ++i) {
         const glm::dvec3 p = glm::dvec3(world * glm::dvec4(local[i], 1.0));
@@ -166,8 +202,10 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
     bool need_generated = true;
     auto normal_it = prim.attributes.find("NORMAL");
     if (normal_it != prim.attributes.end()) {
-        const std::vector<glm::dvec3> n_local =
+        std::vector<glm::dvec3> n_local =
             gltf::read_float_vec3(m_, normal_it->second, ctx_, what + " NORMAL");
+        const std::vector<glm::dvec3> turned = morph_displacement(prim, weights, "NORMAL", what);
+        for (std::size_t i = 0; i < turned.size(); ++i) n_local[i] += turned[i];
         const glm::dmat3 cof(glm::cross(linear[1], linear[2]), glm::cross(linear[2], linear[0]),
                              glm::cross(linear[0], linear[1]));
         const double sign = det < 0.0 ? -1.0 : 1.0;
@@ -201,8 +239,10 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
     std::vector<glm::vec4> tangents(count, glm::vec4(0.0f));
     auto tangent_it = prim.attributes.find("TANGENT");
     if (tangent_it != prim.attributes.end()) {
-        const std::vector<glm::dvec4> t_local =
+        std::vector<glm::dvec4> t_local =
             gltf::read_float_vec4(m_, tangent_it->second, ctx_, what + " TANGENT");
+        const std::vector<glm::dvec3> turned = morph_displacement(prim, weights, "TANGENT", what);
+        for (std::size_t i = 0; i < turned.size(); ++i) t_local[i] += glm::dvec4(turned[i], 0.0);
         for (std::size_t i = 0; i < count; ++i) {
             const glm::dvec3 t = linear * glm::dvec3(t_local[i]);
             const double len = glm::length(t);
@@ -250,8 +290,9 @@ void SceneBuilder::visit(int node_index, const glm::dmat4& world) {
     if (!finite(world)) ctx_.fail(what + " world transform is not finite");
     if (node.mesh >= 0) {
         const auto& mesh = m_.meshes[static_cast<std::size_t>(node.mesh)];
+        const std::vector<double>& weights = node.weights.empty() ? mesh.weights : node.weights;
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-            add_primitive(node.mesh, static_cast<int>(p), world);
+            add_primitive(node.mesh, static_cast<int>(p), world, weights);
         }
     }
     if (node.camera >= 0) {

@@ -165,11 +165,36 @@ void expect_accessor(const Model& m, int index, const std::string& what, const C
     }
 }
 
+// The morph targets clshade applies (POSITION, NORMAL, TANGENT: float VEC3 displacements of an
+// attribute the primitive has, one per vertex); others (TEXCOORD_n, COLOR_n) are left out with
+// a warning by the loader where their weight is not 0.
+void validate_morph_targets(const Model& m, const tinygltf::Primitive& p, std::size_t vertices,
+                            const std::string& what, const Context& ctx) {
+    for (std::size_t t = 0; t < p.targets.size(); ++t)
+        for (const auto& [name, index] : p.targets[t]) {
+            if (name != "POSITION" && name != "NORMAL" && name != "TANGENT") continue;
+            const std::string target = what + " morph target " + std::to_string(t) + " " + name;
+            if (!p.attributes.count(name))
+                ctx.fail(target + ": the primitive has no " + name + " to displace");
+            const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
+            if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_VEC3)
+                ctx.fail(target + " must be float VEC3 (wrong component type or type)");
+            if (a.count != vertices)
+                ctx.fail(target + " has " + std::to_string(a.count) + " elements but POSITION has " +
+                         std::to_string(vertices));
+        }
+}
+
 void validate_meshes(const Model& m, const Context& ctx) {
     for (std::size_t mi = 0; mi < m.meshes.size(); ++mi) {
         const tinygltf::Mesh& mesh = m.meshes[mi];
         const std::string mesh_what =
             "mesh " + std::to_string(mi) + (mesh.name.empty() ? "" : " '" + mesh.name + "'");
+        const std::size_t targets = mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();
+        if (!mesh.weights.empty() && mesh.weights.size() != targets)
+            ctx.fail(mesh_what + ": weights has " + std::to_string(mesh.weights.size()) +
+                     " entries but the mesh has " + std::to_string(targets) + " morph targets");
+        for (double w : mesh.weights) to_finite_float(w, ctx, mesh_what + " weights");
         for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
             const tinygltf::Primitive& p = mesh.primitives[pi];
             const std::string what = mesh_what + " primitive " + std::to_string(pi);
@@ -195,7 +220,13 @@ void validate_meshes(const Model& m, const Context& ctx) {
                     expect_accessor(m, index, what + " morph target " + name, ctx);
                 }
             }
+            if (p.targets.size() != mesh.primitives[0].targets.size())
+                ctx.fail(what + " has " + std::to_string(p.targets.size()) +
+                         " morph targets but primitive 0 has " +
+                         std::to_string(mesh.primitives[0].targets.size()) +
+                         " (every primitive of a mesh has as many)");
             const tinygltf::Accessor& pa = m.accessors[static_cast<std::size_t>(pos->second)];
+            validate_morph_targets(m, p, pa.count, what, ctx);
             // Compressed geometry clshade cannot decode: without an uncompressed fallback its
             // accessors have no data (they would read as zeros, an empty mesh).
             for (const char* compression : {"KHR_draco_mesh_compression", "EXT_meshopt_compression"})
@@ -269,6 +300,16 @@ void validate_nodes(const LoadedFile& file, const Context& ctx) {
         }
         if (node.skin != -1 && !in_range(node.skin, m.skins.size())) {
             ctx.fail(what + ": skin index " + std::to_string(node.skin) + " out of range");
+        }
+        if (!node.weights.empty()) {
+            const tinygltf::Mesh* mesh =
+                node.mesh >= 0 ? &m.meshes[static_cast<std::size_t>(node.mesh)] : nullptr;
+            const std::size_t targets =
+                mesh && !mesh->primitives.empty() ? mesh->primitives[0].targets.size() : 0;
+            if (node.weights.size() != targets)
+                ctx.fail(what + ": weights has " + std::to_string(node.weights.size()) +
+                         " entries but its mesh has " + std::to_string(targets) + " morph targets");
+            for (double w : node.weights) to_finite_float(w, ctx, what + " weights");
         }
         auto ext = node.extensions.find("KHR_lights_punctual");
         if (ext != node.extensions.end()) {
