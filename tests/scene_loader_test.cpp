@@ -577,6 +577,183 @@ TEST(SceneLoaderErrors, BadMorphTargets) {
     }
 }
 
+// A skinned triangle for the skin tests: vertex 0 on joint 0, vertex 1 on joint 1, vertex 2
+// half on each (JOINTS_0 unsigned bytes, WEIGHTS_0 `weights` as given); joint 0 a node moved
+// to z = 5, joint 1 a node at (1, 0, 0) turned 90 degrees about z, bound there (its inverse
+// bind matrix moves it back to the origin). The mesh's node is moved by 100 along x, which a
+// skinned mesh does not apply.
+struct SkinnedTriangle {
+    Gltf g;
+    json prim, skin;
+    int joint0 = -1, joint1 = -1, mesh_node = -1;
+};
+
+SkinnedTriangle skinned_triangle(int weight_type = kFloat) {
+    SkinnedTriangle t;
+    Gltf& g = t.g;
+    const int pos = g.vec3({{0, 0, 0}, {2, 0, 0}, {0, 1, 0}});
+    const int nrm = g.vec3({{0, 0, 1}, {1, 0, 0}, {0, 0, 1}});
+    const int joints =
+        g.accessor({{"bufferView", g.view(std::vector<std::uint8_t>{0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0})},
+                    {"componentType", kUByte},
+                    {"count", 3},
+                    {"type", "VEC4"}});
+    int weights = -1;
+    if (weight_type == kFloat) {
+        weights =
+            g.accessor({{"bufferView", g.view(std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 0.5f, 0.5f, 0, 0})},
+                        {"componentType", kFloat},
+                        {"count", 3},
+                        {"type", "VEC4"}});
+    } else {  // quantised: 127/255 twice sums to 254/255, not 1
+        weights = g.accessor(
+            {{"bufferView", g.view(std::vector<std::uint8_t>{255, 0, 0, 0, 255, 0, 0, 0, 127, 127, 0, 0})},
+             {"componentType", kUByte},
+             {"normalized", true},
+             {"count", 3},
+             {"type", "VEC4"}});
+    }
+    t.prim = {
+        {"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}}}};
+    g.mesh(t.prim);
+    const float r = std::sqrt(0.5f);
+    t.joint0 = g.node({{"translation", {0, 0, 5}}});
+    t.joint1 = g.node({{"translation", {1, 0, 0}}, {"rotation", {0, 0, r, r}}});
+    // Column-major: translation (-1, 0, 0), joint 0's identity.
+    const std::vector<float> inverse_bind = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0,  0, 0, 1,
+                                             1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1};
+    t.skin = {{"joints", {t.joint0, t.joint1}},
+              {"inverseBindMatrices", g.accessor({{"bufferView", g.view(inverse_bind)},
+                                                  {"componentType", kFloat},
+                                                  {"count", 2},
+                                                  {"type", "MAT4"}})}};
+    g.doc["skins"] = json::array({t.skin});
+    t.mesh_node = g.node({{"mesh", 0}, {"skin", 0}, {"translation", {100, 0, 0}}});
+    return t;
+}
+
+// Each vertex by its joints' world matrices times their inverse bind matrices, blended by its
+// weights (quantised ones over their sum), normals by the blend's inverse transpose; the mesh
+// node's own transform is not applied.
+TEST(SceneLoader, SkinnedMeshesArePosedByTheirJoints) {
+    for (const int weight_type : {kFloat, kUByte}) {
+        SCOPED_TRACE(weight_type == kFloat ? "float weights" : "normalized unsigned byte weights");
+        SkinnedTriangle t = skinned_triangle(weight_type);
+        t.g.scene({t.joint0, t.joint1, t.mesh_node});
+        TempDir dir;
+        const Scene s = load_text(dir, t.g.gltf());
+        ASSERT_EQ(s.positions.size(), 3u);
+        expect_near(s.positions[0], {0, 0, 5});  // joint 0 moves it up
+        // (2,0,0) -> bind space (1,0,0) -> turned (0,1,0) -> at the joint (1,1,0)
+        expect_near(s.positions[1], {1, 1, 0});
+        // halfway between joint 0's (0,1,5) and joint 1's (0,-1,0)
+        expect_near(s.positions[2], {0, 0, 2.5f});
+        expect_near(s.normals[0], {0, 0, 1});
+        expect_near(s.normals[1], {0, 1, 0});  // (1,0,0) turned
+        expect_near(s.normals[2], {0, 0, 1});
+    }
+}
+
+// A joint that mirrors (scale -1) flips the winding of the triangles it carries, as a mirroring
+// node does, so front faces stay front.
+TEST(SceneLoader, AMirroringJointKeepsFrontFacesFront) {
+    SkinnedTriangle t = skinned_triangle();
+    t.g.doc["nodes"][t.joint0] = {{"scale", {-1, 1, 1}}};  // both joints alike: every vertex mirrored in x
+    t.g.doc["nodes"][t.joint1] = {{"scale", {-1, 1, 1}}};
+    t.g.doc["skins"][0].erase("inverseBindMatrices");  // identity
+    t.g.scene({t.joint0, t.joint1, t.mesh_node});
+    TempDir dir;
+    const Scene s = load_text(dir, t.g.gltf());
+    // The triangle's face normal agrees with its vertices' shading normal, (0,0,1) at vertex 0.
+    EXPECT_GT(glm::dot(geometric_normal(s, 0), s.normals[0]), 0.99f);
+}
+
+TEST(SceneLoaderErrors, BadSkins) {
+    struct Case {
+        const char* name;
+        std::function<void(SkinnedTriangle&)> edit;
+        const char* message;
+    };
+    const Case cases[] = {
+        {"no joints", [](SkinnedTriangle& t) { t.g.doc["skins"][0]["joints"] = json::array(); },
+         "skin 0 has no joints"},
+        {"a joint that is no node", [](SkinnedTriangle& t) { t.g.doc["skins"][0]["joints"][1] = 99; },
+         "joint node 99 out of range"},
+        {"a joint outside the scene drawn",
+         [](SkinnedTriangle& t) {
+             t.g.doc["scenes"][0]["nodes"] = {t.joint0, t.mesh_node};
+         },
+         "is not in the scene drawn"},
+        {"inverse bind matrices of the wrong type",
+         [](SkinnedTriangle& t) {
+             t.g.doc["accessors"][t.g.doc["skins"][0]["inverseBindMatrices"].get<int>()]["type"] = "MAT3";
+         },
+         "inverseBindMatrices must be float MAT4"},
+        {"too few inverse bind matrices",
+         [](SkinnedTriangle& t) {
+             t.g.doc["accessors"][t.g.doc["skins"][0]["inverseBindMatrices"].get<int>()]["count"] = 1;
+         },
+         "inverseBindMatrices has 1 matrices for 2 joints"},
+        {"a skin on a mesh without joints",
+         [](SkinnedTriangle& t) { t.g.doc["meshes"][0]["primitives"][0]["attributes"].erase("JOINTS_0"); },
+         "has a skin but its mesh 0 has a primitive without JOINTS_0 and WEIGHTS_0"},
+        {"float joints",
+         [](SkinnedTriangle& t) {
+             t.g.doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] =
+                 t.g.accessor({{"bufferView", t.g.view(std::vector<float>(12))},
+                               {"componentType", kFloat},
+                               {"count", 3},
+                               {"type", "VEC4"}});
+         },
+         "JOINTS_0 must be VEC4 of unsigned byte or short"},
+        {"unnormalized byte weights",
+         [](SkinnedTriangle& t) {
+             t.g.doc["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] =
+                 t.g.accessor({{"bufferView", t.g.view(std::vector<std::uint8_t>(12, 1))},
+                               {"componentType", kUByte},
+                               {"count", 3},
+                               {"type", "VEC4"}});
+         },
+         "WEIGHTS_0 must be VEC4 of float or normalized"},
+        {"a joint index past the skin's joints",
+         [](SkinnedTriangle& t) {
+             t.g.doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = t.g.accessor(
+                 {{"bufferView", t.g.view(std::vector<std::uint8_t>{0, 0, 0, 0, 5, 0, 0, 0, 0, 1, 0, 0})},
+                  {"componentType", kUByte},
+                  {"count", 3},
+                  {"type", "VEC4"}});
+         },
+         "JOINTS_0 element 1: joint 5 out of range (the skin has 2)"},
+        {"a vertex of no weight",
+         [](SkinnedTriangle& t) {
+             t.g.doc["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] = t.g.accessor(
+                 {{"bufferView", t.g.view(std::vector<float>{1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0})},
+                  {"componentType", kFloat},
+                  {"count", 3},
+                  {"type", "VEC4"}});
+         },
+         "WEIGHTS_0 element 1: every weight is 0"},
+        {"a projective inverse bind matrix",
+         [](SkinnedTriangle& t) {
+             t.g.doc["skins"][0]["inverseBindMatrices"] =
+                 t.g.accessor({{"bufferView",
+                                t.g.view(std::vector<float>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 1,
+                                                            1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1})},
+                               {"componentType", kFloat},
+                               {"count", 2},
+                               {"type", "MAT4"}});
+         },
+         "inverse bind matrix 0 is not affine"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        SkinnedTriangle t = skinned_triangle();
+        t.g.scene({t.joint0, t.joint1, t.mesh_node});
+        c.edit(t);
+        expect_error_text(t.g.gltf(), c.message);
+    }
+}
+
 TEST(SceneLoader, TexcoordsForAllVerticesWhenAnyPrimitiveHasThem) {
     Gltf g;
     const int m0 = g.triangle_mesh(kTriangle);

@@ -134,6 +134,11 @@ std::vector<glm::dvec3> read_float_vec3(const tinygltf::Model& model, int access
     return out;
 }
 
+std::vector<double> read_float_matrices(const tinygltf::Model& model, int accessor, const Context& ctx,
+                                        const std::string& what) {
+    return read_finite(model, accessor, 16, ctx, what);
+}
+
 std::vector<glm::dvec4> read_float_vec4(const tinygltf::Model& model, int accessor, const Context& ctx,
                                         const std::string& what) {
     const std::vector<double> raw = read_finite(model, accessor, 4, ctx, what);

@@ -61,6 +61,9 @@ std::uint64_t accessor_element_size(int component_type, int type);
 // substitution and bufferView-less accessors handled). `what` names the data in messages.
 std::vector<glm::dvec3> read_float_vec3(const tinygltf::Model& model, int accessor,
                                         const Context& ctx, const std::string& what);
+// A MAT4 accessor's matrices, 16 column-major numbers each, every one finite.
+std::vector<double> read_float_matrices(const tinygltf::Model& model, int accessor, const Context& ctx,
+                                        const std::string& what);
 std::vector<glm::dvec4> read_float_vec4(const tinygltf::Model& model, int accessor, const Context& ctx,
                                         const std::string& what);
 std::vector<glm::vec2> read_texcoords(const tinygltf::Model& model, int accessor,

@@ -15,7 +15,9 @@
 //    none: 0), as a viewer shows the file unanimated: POSITION, NORMAL and TANGENT targets
 //    displace their attributes; targets of other attributes are left out with a warning where
 //    their weight is not 0.
-//  - Skins are ignored: skinned meshes are drawn in their bind pose.
+//  - Skinned meshes are posed by their joints as the file's node transforms place them (glTF's
+//    skinning: each vertex by the weighted sum of its joints' world matrix times inverse bind
+//    matrix; the mesh node's own transform is not applied), after any morph targets.
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -75,7 +77,12 @@ public:
 
 private:
     void visit(int node, const glm::dmat4& world);
-    void add_primitive(int mesh, int prim, const glm::dmat4& world, const std::vector<double>& weights);
+    void add_primitive(int mesh, int prim, const glm::dmat4& world, const std::vector<double>& weights,
+                       const std::vector<glm::dmat4>* joints);
+    std::vector<glm::dmat4> joint_matrices(int node) const;
+    std::vector<glm::dmat4> skinned_vertex_matrices(const tinygltf::Primitive& prim,
+                                                    const std::vector<glm::dmat4>& joints, std::size_t count,
+                                                    const std::string& what) const;
     std::vector<glm::dvec3> morph_displacement(const tinygltf::Primitive& prim,
                                                const std::vector<double>& weights,
                                                const std::string& attribute, const std::string& what);
@@ -91,6 +98,8 @@ private:
     std::map<std::uint32_t, std::size_t> cut_out_triangles_;  // per cut-out material: triangles left out
     std::vector<glm::vec4> tangents_;  // per vertex: TANGENT in world space, or w = 0 where none is given
     std::set<std::string> warned_;     // warnings given, so an instanced mesh gives each once
+    std::vector<glm::dmat4> world_;    // per node of the scene drawn: its world matrix
+    std::vector<bool> placed_;         // per node: in the scene drawn (world_ is set)
 };
 
 std::vector<int> SceneBuilder::root_nodes(int& scene_index) const {
@@ -141,8 +150,78 @@ std::vector<glm::dvec3> SceneBuilder::morph_displacement(const tinygltf::Primiti
     return sum;
 }
 
+// A skinned node's joint matrices: each joint's world matrix times its inverse bind matrix
+// (identity where the skin gives none), in the order of skin.joints.
+std::vector<glm::dmat4> SceneBuilder::joint_matrices(int node_index) const {
+    const int skin_index = m_.nodes[static_cast<std::size_t>(node_index)].skin;
+    const tinygltf::Skin& skin = m_.skins[static_cast<std::size_t>(skin_index)];
+    const std::string what =
+        "skin " + std::to_string(skin_index) + (skin.name.empty() ? "" : " '" + skin.name + "'");
+    std::vector<glm::dmat4> inverse_bind(skin.joints.size(), glm::dmat4(1.0));
+    if (skin.inverseBindMatrices >= 0) {
+        const std::vector<double> raw =
+            gltf::read_float_matrices(m_, skin.inverseBindMatrices, ctx_, what + " inverseBindMatrices");
+        for (std::size_t j = 0; j < inverse_bind.size(); ++j) {
+            inverse_bind[j] = glm::make_mat4(raw.data() + 16 * j);
+            const glm::dvec4 bottom(inverse_bind[j][0][3], inverse_bind[j][1][3], inverse_bind[j][2][3],
+                                    inverse_bind[j][3][3]);
+            if (glm::any(glm::greaterThan(glm::abs(bottom - glm::dvec4(0, 0, 0, 1)), glm::dvec4(1e-6))))
+                ctx_.fail(what + " inverse bind matrix " + std::to_string(j) +
+                          " is not affine (bottom row must be 0 0 0 1)");
+        }
+    }
+    std::vector<glm::dmat4> joints(skin.joints.size());
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+        const auto joint = static_cast<std::size_t>(skin.joints[j]);
+        if (!placed_[joint])
+            ctx_.fail(what + " joint " + std::to_string(j) + " (node " + std::to_string(joint) +
+                      ") is not in the scene drawn");
+        joints[j] = world_[joint] * inverse_bind[j];
+    }
+    return joints;
+}
+
+// Each vertex's skinning matrix: the sum over its JOINTS_n / WEIGHTS_n pairs of weight times
+// that joint's matrix, over the weights' sum (gltf_validate.cpp checked the accessors' types
+// and counts).
+std::vector<glm::dmat4> SceneBuilder::skinned_vertex_matrices(const tinygltf::Primitive& prim,
+                                                              const std::vector<glm::dmat4>& joints,
+                                                              std::size_t count,
+                                                              const std::string& what) const {
+    std::vector<glm::dmat4> out(count, glm::dmat4(0.0));
+    std::vector<double> total(count, 0.0);  // each vertex's weights, summed
+    for (int set = 0;; ++set) {
+        const auto j = prim.attributes.find("JOINTS_" + std::to_string(set));
+        const auto w = prim.attributes.find("WEIGHTS_" + std::to_string(set));
+        if (j == prim.attributes.end() || w == prim.attributes.end()) break;
+        const std::vector<glm::dvec4> index =
+            gltf::read_float_vec4(m_, j->second, ctx_, what + " " + j->first);
+        const std::vector<glm::dvec4> weight =
+            gltf::read_float_vec4(m_, w->second, ctx_, what + " " + w->first);
+        for (std::size_t v = 0; v < count; ++v)
+            for (int k = 0; k < 4; ++k) {
+                if (weight[v][k] == 0.0) continue;
+                if (!(index[v][k] < double(joints.size())))
+                    ctx_.fail(what + " " + j->first + " element " + std::to_string(v) + ": joint " +
+                              std::to_string(static_cast<std::uint64_t>(index[v][k])) +
+                              " out of range (the skin has " + std::to_string(joints.size()) + ")");
+                out[v] += weight[v][k] * joints[static_cast<std::size_t>(index[v][k])];
+                total[v] += weight[v][k];
+            }
+    }
+    // glTF asks for weights that sum to 1; quantised ones miss it by a rounding, and viewers
+    // divide by the sum, as here (exact where it is 1).
+    for (std::size_t v = 0; v < count; ++v) {
+        if (!(total[v] > 0.0))
+            ctx_.fail(what + " WEIGHTS_0 element " + std::to_string(v) +
+                      ": every weight is 0 (a skinned vertex needs one)");
+        out[v] /= total[v];
+    }
+    return out;
+}
+
 void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat4& world,
-                                 const std::vector<double>& weights) {
+                                 const std::vector<double>& weights, const std::vector<glm::dmat4>* joints) {
     const tinygltf::Mesh& mesh = m_.meshes[static_cast<std::size_t>(mesh_index)];
     const tinygltf::Primitive& prim = mesh.primitives[static_cast<std::size_t>(prim_index)];
     const std::string mesh_name =
@@ -160,9 +239,13 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
     std::vector<glm::dvec3> local = gltf::read_float_vec3(m_, pos_accessor, ctx_, what + " POSITION");
     const std::vector<glm::dvec3> moved = morph_displacement(prim, weights, "POSITION", what);
     for (std::size_t i = 0; i < moved.size(); ++i) local[i] += moved[i];
+    // Where each vertex goes: the node's world matrix, or a skinned vertex's blend of its joints.
+    const std::vector<glm::dmat4> skinned =
+        joints ? skinned_vertex_matrices(prim, *joints, count, what) : std::vector<glm::dmat4>{};
+    auto placement = [&](std::size_t i) -> const glm::dmat4& { return skinned.empty() ? world : skinned[i]; };
     std::vector<glm::vec3> positions(count);
     for (std::size_t i = 0; i < count; ++i) {
-        const glm::dvec3 p = glm::dvec3(world * glm::dvec4(local[i], 1.0));
+        const glm::dvec3 p = glm::dvec3(placement(i) * glm::dvec4(local[i], 1.0));
         for (int c = 0; c < 3; ++c) {
             positions[i][c] = gltf::to_finite_float(p[c], ctx_, what + " world-space position");
         }
@@ -189,12 +272,9 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
     }
 
     // A mirroring transform turns counter-clockwise into clockwise: swap two vertices so
-    // front faces stay front.
-    const glm::dmat3 linear(world);
-    const double det = glm::determinant(linear);
-    if (det < 0.0) {
-        for (glm::uvec3& t : triangles) std::swap(t.y, t.z);
-    }
+    // front faces stay front (a skinned triangle goes by its first vertex's matrix).
+    for (glm::uvec3& t : triangles)
+        if (glm::determinant(glm::dmat3(placement(t.x))) < 0.0) std::swap(t.y, t.z);
 
     // Normals: by the inverse transpose, computed as the cofactor matrix (= det · M^-T)
     // times sign(det), which needs no division and stays defined for singular M.
@@ -206,12 +286,13 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
             gltf::read_float_vec3(m_, normal_it->second, ctx_, what + " NORMAL");
         const std::vector<glm::dvec3> turned = morph_displacement(prim, weights, "NORMAL", what);
         for (std::size_t i = 0; i < turned.size(); ++i) n_local[i] += turned[i];
-        const glm::dmat3 cof(glm::cross(linear[1], linear[2]), glm::cross(linear[2], linear[0]),
-                             glm::cross(linear[0], linear[1]));
-        const double sign = det < 0.0 ? -1.0 : 1.0;
         normals.resize(count);
         need_generated = false;
         for (std::size_t i = 0; i < count; ++i) {
+            const glm::dmat3 linear(placement(i));
+            const glm::dmat3 cof(glm::cross(linear[1], linear[2]), glm::cross(linear[2], linear[0]),
+                                 glm::cross(linear[0], linear[1]));
+            const double sign = glm::determinant(linear) < 0.0 ? -1.0 : 1.0;
             const glm::dvec3 n = sign * (cof * n_local[i]);
             const double len = glm::length(n);
             if (len > 0.0 && std::isfinite(len)) {
@@ -244,10 +325,11 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
         const std::vector<glm::dvec3> turned = morph_displacement(prim, weights, "TANGENT", what);
         for (std::size_t i = 0; i < turned.size(); ++i) t_local[i] += glm::dvec4(turned[i], 0.0);
         for (std::size_t i = 0; i < count; ++i) {
+            const glm::dmat3 linear(placement(i));
             const glm::dvec3 t = linear * glm::dvec3(t_local[i]);
             const double len = glm::length(t);
             if (!(len > 0.0) || !std::isfinite(len)) continue;  // left to the generator
-            const float w = (t_local[i].w < 0.0) != (det < 0.0) ? -1.0f : 1.0f;
+            const float w = (t_local[i].w < 0.0) != (glm::determinant(linear) < 0.0) ? -1.0f : 1.0f;
             tangents[i] = glm::vec4(glm::vec3(t / len), w);
         }
     }
@@ -291,8 +373,11 @@ void SceneBuilder::visit(int node_index, const glm::dmat4& world) {
     if (node.mesh >= 0) {
         const auto& mesh = m_.meshes[static_cast<std::size_t>(node.mesh)];
         const std::vector<double>& weights = node.weights.empty() ? mesh.weights : node.weights;
+        // A skinned mesh is placed by its joints alone (glTF: the node's transform is not applied).
+        const std::vector<glm::dmat4> joints =
+            node.skin >= 0 ? joint_matrices(node_index) : std::vector<glm::dmat4>{};
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-            add_primitive(node.mesh, static_cast<int>(p), world, weights);
+            add_primitive(node.mesh, static_cast<int>(p), world, weights, node.skin >= 0 ? &joints : nullptr);
         }
     }
     if (node.camera >= 0) {
@@ -336,7 +421,12 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
         int node;
         glm::dmat4 parent;
     };
+    // Every node's world matrix first (a skin's joints may come after the mesh they pose),
+    // then the nodes visited in that depth-first order.
     std::vector<Item> stack;
+    std::vector<int> order;
+    world_.assign(m_.nodes.size(), glm::dmat4(1.0));
+    placed_.assign(m_.nodes.size(), false);
     for (auto it = roots.rbegin(); it != roots.rend(); ++it)
         stack.push_back({*it, glm::dmat4(1.0)});
     while (!stack.empty()) {
@@ -344,11 +434,14 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
         stack.pop_back();
         const tinygltf::Node& node = m_.nodes[static_cast<std::size_t>(item.node)];
         const glm::dmat4 world = item.parent * local_matrix(node);
-        visit(item.node, world);
+        world_[static_cast<std::size_t>(item.node)] = world;
+        placed_[static_cast<std::size_t>(item.node)] = true;
+        order.push_back(item.node);
         for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) {
             stack.push_back({*it, world});
         }
     }
+    for (int node : order) visit(node, world_[static_cast<std::size_t>(node)]);
 
     std::size_t cut_out = 0;
     for (const auto& [material, count] : cut_out_triangles_) {

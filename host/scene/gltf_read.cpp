@@ -383,6 +383,14 @@ LoadedFile read_gltf_bytes(const std::vector<unsigned char>& bytes, bool binary,
     if (!box.refused.empty()) {
         ctx.fail("external file '" + box.refused + "' is outside the scene's folder");
     }
+    // tinygltf requires a skin's inverseBindMatrices, which glTF leaves optional (identity
+    // matrices); it reads such a skin as -1 (none) all the same, so that complaint is dropped.
+    for (const std::string missing = "'inverseBindMatrices' property is missing in Skin.";;) {
+        const std::size_t at = err.find(missing);
+        if (at == std::string::npos) break;
+        const std::size_t end = at + missing.size();
+        err.erase(at, end - at + (end < err.size() && err[end] == '\n' ? 1 : 0));
+    }
     // tinygltf reports some problems (e.g. a buffer without a URI in a .gltf) in `err`
     // while still returning true; treat them as failures too.
     if (!ok || !err.empty()) {

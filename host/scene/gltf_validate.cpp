@@ -245,6 +245,19 @@ void validate_meshes(const Model& m, const Context& ctx) {
                     ctx.fail(what + ": attribute " + name +
                              " must be float VEC3 (wrong component type or type)");
                 }
+                const bool unsigned_byte_or_short =
+                    a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                    a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+                if (name.rfind("JOINTS_", 0) == 0 &&
+                    (a.type != TINYGLTF_TYPE_VEC4 || !unsigned_byte_or_short || a.normalized))
+                    ctx.fail(what + ": attribute " + name +
+                             " must be VEC4 of unsigned byte or short, not normalized (wrong component type "
+                             "or type)");
+                if (name.rfind("WEIGHTS_", 0) == 0 &&
+                    (a.type != TINYGLTF_TYPE_VEC4 || !(is_float || (a.normalized && unsigned_byte_or_short))))
+                    ctx.fail(what + ": attribute " + name +
+                             " must be VEC4 of float or normalized unsigned byte/short (wrong component type "
+                             "or type)");
                 if (name == "TANGENT" && (!is_float || a.type != TINYGLTF_TYPE_VEC4))
                     ctx.fail(what + ": attribute TANGENT must be float VEC4 (wrong component type or type)");
                 if (name == "TEXCOORD_0" || name == "TEXCOORD_1") {
@@ -275,6 +288,28 @@ void validate_meshes(const Model& m, const Context& ctx) {
     }
 }
 
+// Skins: joints that are nodes, inverse bind matrices (float MAT4, one per joint at least).
+void validate_skins(const Model& m, const Context& ctx) {
+    for (std::size_t si = 0; si < m.skins.size(); ++si) {
+        const tinygltf::Skin& skin = m.skins[si];
+        const std::string what =
+            "skin " + std::to_string(si) + (skin.name.empty() ? "" : " '" + skin.name + "'");
+        if (skin.joints.empty()) ctx.fail(what + " has no joints");
+        for (int joint : skin.joints)
+            if (!in_range(joint, m.nodes.size()))
+                ctx.fail(what + ": joint node " + std::to_string(joint) + " out of range");
+        if (skin.inverseBindMatrices >= 0) {
+            expect_accessor(m, skin.inverseBindMatrices, what + " inverseBindMatrices", ctx);
+            const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(skin.inverseBindMatrices)];
+            if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_MAT4)
+                ctx.fail(what + " inverseBindMatrices must be float MAT4 (wrong component type or type)");
+            if (a.count < skin.joints.size())
+                ctx.fail(what + " inverseBindMatrices has " + std::to_string(a.count) + " matrices for " +
+                         std::to_string(skin.joints.size()) + " joints");
+        }
+    }
+}
+
 void check_finite(const std::vector<double>& values, std::size_t expected, const std::string& what,
                   const Context& ctx) {
     if (values.empty()) return;
@@ -301,6 +336,11 @@ void validate_nodes(const LoadedFile& file, const Context& ctx) {
         if (node.skin != -1 && !in_range(node.skin, m.skins.size())) {
             ctx.fail(what + ": skin index " + std::to_string(node.skin) + " out of range");
         }
+        if (node.skin != -1 && node.mesh != -1)
+            for (const tinygltf::Primitive& p : m.meshes[static_cast<std::size_t>(node.mesh)].primitives)
+                if (!p.attributes.count("JOINTS_0") || !p.attributes.count("WEIGHTS_0"))
+                    ctx.fail(what + " has a skin but its mesh " + std::to_string(node.mesh) +
+                             " has a primitive without JOINTS_0 and WEIGHTS_0");
         if (!node.weights.empty()) {
             const tinygltf::Mesh* mesh =
                 node.mesh >= 0 ? &m.meshes[static_cast<std::size_t>(node.mesh)] : nullptr;
@@ -424,6 +464,7 @@ void validate_model(const LoadedFile& file, const Context& ctx) {
     validate_buffer_views(m, ctx);
     validate_accessors(m, ctx);
     validate_meshes(m, ctx);
+    validate_skins(m, ctx);
     validate_nodes(file, ctx);
     validate_textures(m, ctx);
     for (std::size_t i = 0; i < m.lights.size(); ++i) {
