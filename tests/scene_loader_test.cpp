@@ -754,6 +754,27 @@ TEST(SceneLoaderErrors, BadSkins) {
     }
 }
 
+// Points and lines beside triangles (a CAD file's edge lines) are left out with one warning
+// that counts them; the triangles are drawn.
+TEST(SceneLoader, PointsAndLinesBesideTrianglesAreLeftOutWithAWarning) {
+    Gltf g;
+    const int pos = g.vec3(kTriangle);
+    json mesh = {{"primitives", json::array({{{"attributes", {{"POSITION", pos}}}},
+                                             {{"attributes", {{"POSITION", pos}}}, {"mode", 1}},
+                                             {{"attributes", {{"POSITION", pos}}}, {"mode", 3}},
+                                             {{"attributes", {{"POSITION", pos}}}, {"mode", 1}}})}};
+    g.doc["meshes"].push_back(mesh);
+    g.scene({g.node({{"mesh", 0}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    EXPECT_EQ(s.triangles.size(), 1u);
+    EXPECT_EQ(s.positions.size(), 3u);
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_EQ(
+        s.warnings[0],
+        "1 primitive of line strips, 2 of lines left out: clshade draws triangles, strips and fans only");
+}
+
 TEST(SceneLoader, TexcoordsForAllVerticesWhenAnyPrimitiveHasThem) {
     Gltf g;
     const int m0 = g.triangle_mesh(kTriangle);
@@ -1692,7 +1713,8 @@ TEST(SceneLoaderErrors, WrongComponentTypes) {
     }
 }
 
-TEST(SceneLoaderErrors, NonTrianglePrimitivesNameTheMesh) {
+// A file of points or lines alone has nothing to draw: the error says what it has.
+TEST(SceneLoaderErrors, PointsAndLinesAloneAreNoTriangles) {
     const std::pair<int, const char*> modes[] = {
         {0, "points"}, {1, "lines"}, {2, "line loops"}, {3, "line strips"}};
     for (const auto& [mode, name] : modes) {
@@ -1700,8 +1722,8 @@ TEST(SceneLoaderErrors, NonTrianglePrimitivesNameTheMesh) {
         const int mesh =
             g.mesh({{"attributes", {{"POSITION", g.vec3(kTriangle)}}}, {"mode", mode}}, "wire");
         g.scene({g.node({{"mesh", mesh}})});
-        expect_error_text(g.gltf(),
-                          std::string("mesh 0 'wire' primitive 0: ") + name + " are not supported");
+        expect_error_text(g.gltf(), std::string("no triangles to render: the file has 1 primitive of ") +
+                                        name + ", which clshade does not draw");
     }
     Gltf g = one_triangle();
     g.doc["meshes"][0]["primitives"][0]["mode"] = 9;

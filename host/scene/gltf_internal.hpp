@@ -53,6 +53,10 @@ std::vector<std::string> unsupported_optional_extensions(const nlohmann::json& r
 // buffers big enough, node graph a forest, finite numbers, supported primitive modes).
 void validate_model(const LoadedFile& file, const Context& ctx);
 
+// "points", "lines", "line loops" or "line strips" for a primitive mode clshade does not draw
+// (the loader leaves such primitives out with a warning); nullptr for the triangle modes.
+const char* mode_name(int mode);
+
 // Bytes per element of an accessor, including the column padding glTF requires for
 // small-component matrices; 0 for an unknown component type or type.
 std::uint64_t accessor_element_size(int component_type, int type);

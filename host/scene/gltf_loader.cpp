@@ -98,6 +98,7 @@ private:
     std::map<std::uint32_t, std::size_t> cut_out_triangles_;  // per cut-out material: triangles left out
     std::vector<glm::vec4> tangents_;  // per vertex: TANGENT in world space, or w = 0 where none is given
     std::set<std::string> warned_;     // warnings given, so an instanced mesh gives each once
+    std::map<std::string, std::size_t> left_out_;  // primitives of points and lines, by mode_name
     std::vector<glm::dmat4> world_;    // per node of the scene drawn: its world matrix
     std::vector<bool> placed_;         // per node: in the scene drawn (world_ is set)
 };
@@ -228,6 +229,11 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
         mesh.name.empty() ? "mesh" + std::to_string(mesh_index) : mesh.name;
     const std::string what = "mesh " + std::to_string(mesh_index) + " '" + mesh_name +
                              "' primitive " + std::to_string(prim_index);
+    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (const char* name = gltf::mode_name(mode)) {
+        ++left_out_[name];  // clshade draws triangles (a CAD file's edge lines beside its faces)
+        return;
+    }
 
     const int pos_accessor = prim.attributes.at("POSITION");
     const std::size_t count = m_.accessors[static_cast<std::size_t>(pos_accessor)].count;
@@ -265,7 +271,6 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
         indices.resize(count);
         std::iota(indices.begin(), indices.end(), 0u);
     }
-    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     std::vector<glm::uvec3> triangles = gltf::triangulate(mode, indices, ctx_, what);
     if (scene_.triangles.size() + triangles.size() > gltf::kMaxTriangles) {
         ctx_.fail("scene has more than " + std::to_string(gltf::kMaxTriangles) + " triangles");
@@ -450,10 +455,20 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
                                   " triangles are left out");
         cut_out += count;
     }
+    std::string not_drawn;  // "2 primitives of lines, 1 of points"
+    for (const auto& [mode, count] : left_out_)
+        not_drawn +=
+            (not_drawn.empty() ? std::to_string(count) + (count == 1 ? " primitive of " : " primitives of ")
+                               : ", " + std::to_string(count) + " of ") +
+            mode;
     if (scene_.triangles.empty())
         ctx_.fail(cut_out > 0 ? "no triangles to render: all " + std::to_string(cut_out) +
                                     " are cut out by their materials' alphaMode"
-                              : std::string("no triangles to render"));
+                  : !not_drawn.empty() ? "no triangles to render: the file has " + not_drawn +
+                                             ", which clshade does not draw (only triangles, strips and fans)"
+                                       : std::string("no triangles to render"));
+    if (!not_drawn.empty())
+        scene_.warnings.push_back(not_drawn + " left out: clshade draws triangles, strips and fans only");
     if (!any_texcoords_[0]) scene_.texcoords.clear();
     if (!any_texcoords_[1]) scene_.texcoords1.clear();
     gltf::load_material_textures(m_, scene_);  // a texture whose set no primitive has: a warning

@@ -144,21 +144,6 @@ void validate_accessors(const Model& m, const Context& ctx) {
     }
 }
 
-const char* mode_name(int mode) {
-    switch (mode) {
-        case TINYGLTF_MODE_POINTS:
-            return "points";
-        case TINYGLTF_MODE_LINE:
-            return "lines";
-        case TINYGLTF_MODE_LINE_LOOP:
-            return "line loops";
-        case TINYGLTF_MODE_LINE_STRIP:
-            return "line strips";
-        default:
-            return nullptr;
-    }
-}
-
 void expect_accessor(const Model& m, int index, const std::string& what, const Context& ctx) {
     if (!in_range(index, m.accessors.size())) {
         ctx.fail(what + ": accessor index " + std::to_string(index) + " out of range");
@@ -199,10 +184,7 @@ void validate_meshes(const Model& m, const Context& ctx) {
             const tinygltf::Primitive& p = mesh.primitives[pi];
             const std::string what = mesh_what + " primitive " + std::to_string(pi);
             const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
-            if (const char* name = mode_name(mode)) {
-                ctx.fail(what + ": " + name +
-                         " are not supported (only triangles, strips and fans)");
-            }
+            if (mode_name(mode)) continue;  // points and lines: never read, left out by the loader
             if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
                 mode != TINYGLTF_MODE_TRIANGLE_FAN) {
                 ctx.fail(what + ": invalid primitive mode " + std::to_string(mode));
@@ -445,6 +427,21 @@ void validate_textures(const Model& m, const Context& ctx) {
 }
 
 }  // namespace
+
+const char* mode_name(int mode) {
+    switch (mode) {
+        case TINYGLTF_MODE_POINTS:
+            return "points";
+        case TINYGLTF_MODE_LINE:
+            return "lines";
+        case TINYGLTF_MODE_LINE_LOOP:
+            return "line loops";
+        case TINYGLTF_MODE_LINE_STRIP:
+            return "line strips";
+        default:
+            return nullptr;
+    }
+}
 
 std::uint64_t accessor_element_size(int component_type, int type) {
     const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(component_type));
