@@ -497,8 +497,7 @@ Command add_render_command(CLI::App& app) {
     render
         ->add_option("--time-limit", options->time_limit,
                      "Path tracing: seconds of sampling; no pass starts that would end past them, but the "
-                     "first sample is "
-                     "always taken (0: none)")
+                     "first sample is always taken (0: none)")
         ->check(finite_non_negative());
     render->add_option("--environment", options->environment,
                        "Path tracing: uniform environment radiance, one value or R,G,B")

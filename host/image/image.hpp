@@ -71,9 +71,9 @@ void write_image(const std::filesystem::path& path, const Image& image,
                  const WriteOptions& options = {});
 
 // Several outputs of one image, all or nothing. The constructor checks each path (format,
-// folder, not a directory, not named twice) and creates its temporary file, so an unwritable output fails
-// (InputError) before any work is done; write() fills every temporary and only then renames
-// them all into place. Destroyed without write(), it removes the temporaries.
+// folder, not a directory, not named twice) and creates its temporary file, so an unwritable
+// output fails (InputError) before any work is done; write() fills every temporary and only
+// then renames them all into place. Destroyed without write(), it removes the temporaries.
 class OutputFiles {
 public:
     explicit OutputFiles(const std::vector<std::filesystem::path>& paths);

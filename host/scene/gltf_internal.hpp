@@ -50,7 +50,7 @@ void check_raw_json(const nlohmann::json& root, const Context& ctx);
 std::vector<std::string> unsupported_optional_extensions(const nlohmann::json& root);
 
 // gltf_validate.cpp: every structural check tinygltf does not do (indices in range,
-// buffers big enough, node graph a forest, finite numbers, supported primitive modes).
+// buffers big enough, node graph a forest, finite numbers, known primitive modes, skins).
 void validate_model(const LoadedFile& file, const Context& ctx);
 
 // "points", "lines", "line loops" or "line strips" for a primitive mode clshade does not draw
