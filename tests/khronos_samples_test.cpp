@@ -51,6 +51,8 @@ const std::map<std::string, size_t> kMustLoad = {
     // Base colour (PNG), metallic-roughness and the labels' emissive texture, and the six
     // glTF textures its normal maps use (one image a JPEG; each texture decoded once).
     {"ClearCoat-glTF/ClearCoatTest.gltf", 9},
+    {"simple_skin/simple_skin.gltf", 0},                                      // a skin (two joints)
+    {"glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf", 0},  // morph targets, weights 0
 };
 
 // Files that must be refused, and a phrase the refusal must contain.
@@ -60,7 +62,8 @@ const std::map<std::string, std::string> kMustRefuse = {
     {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "not finite"},
     {"IndexOutOfRange/IndexOutOfRange.gltf", "out of range"},
     {"RecursiveNodes/RecursiveNodes.gltf", "node cycle"},
-    {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", "points are not supported"},
+    {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf",
+     "primitive of points, which clshade does not draw"},
     {"MissingBin/BoxTextured.gltf", "File not found"},
 };
 
@@ -88,6 +91,19 @@ TEST(KhronosSamples, EveryFileLoadsOrIsRefusedClearly) {
         }
     }
     EXPECT_GE(loaded, kMustLoad.size());
+}
+
+// The glTF tutorial's SimpleSkin: a strip of 1 x 2 (x in 0..1, y in 0..2) whose two joints at
+// rest, each with inverse bind matrix translate(-0.5, -1, 0) under the joint at (0, 1, 0), pose
+// it translated by (-0.5, 0, 0), centred on the y axis as the tutorial shows it.
+TEST(KhronosSamples, SimpleSkinIsPosedByItsJoints) {
+    const Scene s = load_scene(kSamples / "simple_skin/simple_skin.gltf");
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    constexpr float kTolerance = 1e-6f;  // the file's floats, moved by exact halves
+    EXPECT_NEAR(s.bounds_min.x, -0.5f, kTolerance);
+    EXPECT_NEAR(s.bounds_max.x, 0.5f, kTolerance);
+    EXPECT_NEAR(s.bounds_min.y, 0.0f, kTolerance);
+    EXPECT_NEAR(s.bounds_max.y, 2.0f, kTolerance);
 }
 
 // The texture transform sample needs only what it uses: no warning but the unlit one the CLI
