@@ -754,6 +754,22 @@ TEST(SceneLoaderErrors, BadSkins) {
     }
 }
 
+// Vertex colours are not applied, and one warning says so for the whole file (instanced or not).
+TEST(SceneLoader, VertexColoursAreNamedAsNotApplied) {
+    Gltf g;
+    const int pos = g.vec3(kTriangle);
+    const int colour = g.vec3({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
+    const int mesh = g.mesh({{"attributes", {{"POSITION", pos}, {"COLOR_0", colour}}}});
+    g.scene({g.node({{"mesh", mesh}}), g.node({{"mesh", mesh}, {"translation", {2, 0, 0}}})});
+    TempDir dir;
+    const Scene s = load_text(dir, g.gltf());
+    EXPECT_EQ(s.triangles.size(), 2u);
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_EQ(
+        s.warnings[0],
+        "vertex colours (COLOR_0) of 2 primitives are not applied: the materials' colours are used alone");
+}
+
 // Points and lines beside triangles (a CAD file's edge lines) are left out with one warning
 // that counts them; the triangles are drawn.
 TEST(SceneLoader, PointsAndLinesBesideTrianglesAreLeftOutWithAWarning) {

@@ -15,6 +15,7 @@
 //    none: 0), as a viewer shows the file unanimated: POSITION, NORMAL and TANGENT targets
 //    displace their attributes; targets of other attributes are left out with a warning where
 //    their weight is not 0.
+//  - Vertex colours (COLOR_0) are not applied; one warning counts the primitives that have them.
 //  - Skinned meshes are posed by their joints as the file's node transforms place them (glTF's
 //    skinning: each vertex by the weighted sum of its joints' world matrix times inverse bind
 //    matrix; the mesh node's own transform is not applied), after any morph targets.
@@ -99,6 +100,7 @@ private:
     std::vector<glm::vec4> tangents_;  // per vertex: TANGENT in world space, or w = 0 where none is given
     std::set<std::string> warned_;     // warnings given, so an instanced mesh gives each once
     std::map<std::string, std::size_t> left_out_;  // primitives of points and lines, by mode_name
+    std::size_t coloured_primitives_ = 0;          // primitives with COLOR_0, which is not applied
     std::vector<glm::dmat4> world_;    // per node of the scene drawn: its world matrix
     std::vector<bool> placed_;         // per node: in the scene drawn (world_ is set)
 };
@@ -235,6 +237,7 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
         return;
     }
 
+    coloured_primitives_ += prim.attributes.count("COLOR_0");
     const int pos_accessor = prim.attributes.at("POSITION");
     const std::size_t count = m_.accessors[static_cast<std::size_t>(pos_accessor)].count;
     if (scene_.positions.size() + count > gltf::kMaxVertices) {
@@ -469,6 +472,10 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
                                        : std::string("no triangles to render"));
     if (!not_drawn.empty())
         scene_.warnings.push_back(not_drawn + " left out: clshade draws triangles, strips and fans only");
+    if (coloured_primitives_ > 0)
+        scene_.warnings.push_back("vertex colours (COLOR_0) of " + std::to_string(coloured_primitives_) +
+                                  (coloured_primitives_ == 1 ? " primitive are" : " primitives are") +
+                                  " not applied: the materials' colours are used alone");
     if (!any_texcoords_[0]) scene_.texcoords.clear();
     if (!any_texcoords_[1]) scene_.texcoords1.clear();
     gltf::load_material_textures(m_, scene_);  // a texture whose set no primitive has: a warning
