@@ -29,7 +29,7 @@ using test::base64;
 using test::TempDir;
 
 constexpr int kUByte = 5121, kUShort = 5123, kUInt = 5125, kFloat = 5126;
-
+constexpr int kByte = 5120, kShort = 5122;
 
 // Builds small glTF documents: binary data goes into one buffer, written as a data: URI
 // (gltf()), as a side file, or as the BIN chunk of a .glb (glb()).
@@ -752,6 +752,55 @@ TEST(SceneLoaderErrors, BadSkins) {
         c.edit(t);
         expect_error_text(t.g.gltf(), c.message);
     }
+}
+
+// KHR_mesh_quantization (what gltfpack writes): integer positions, normalized byte normals,
+// unsigned byte texture coordinates and a normalized short morph target read as the numbers
+// they stand for; without the extension declared, the same file is refused and told why.
+TEST(SceneLoader, QuantisedAttributesWithKhrMeshQuantization) {
+    auto quantised = [](bool declared) {
+        Gltf g;
+        const int pos =
+            g.accessor({{"bufferView", g.view(std::vector<std::uint16_t>{0, 0, 0, 2, 0, 0, 0, 2, 0})},
+                        {"componentType", kUShort},
+                        {"count", 3},
+                        {"type", "VEC3"}});
+        const int nrm = g.accessor(
+            {{"bufferView", g.view(std::vector<std::int8_t>{0, 0, 127, 0, 0, 127, 0, 0, 127, 0, 0, 0})},
+             {"componentType", kByte},
+             {"normalized", true},
+             {"count", 3},
+             {"type", "VEC3"}});
+        const int uv = g.accessor({{"bufferView", g.view(std::vector<std::uint8_t>{0, 0, 4, 0, 0, 4, 0, 0})},
+                                   {"componentType", kUByte},
+                                   {"count", 3},
+                                   {"type", "VEC2"}});
+        // Vertex 2 up by 0.5: 16384 / 32767 of the unit, as a normalized short.
+        const int lift =
+            g.accessor({{"bufferView", g.view(std::vector<std::int16_t>{0, 0, 0, 0, 0, 0, 0, 0, 16384, 0})},
+                        {"componentType", kShort},
+                        {"normalized", true},
+                        {"count", 3},
+                        {"type", "VEC3"}});
+        const int mesh = g.mesh({{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv}}},
+                                 {"targets", json::array({{{"POSITION", lift}}})}});
+        g.doc["meshes"][mesh]["weights"] = {1.0};
+        g.scene({g.node({{"mesh", mesh}})});
+        if (declared) g.doc["extensionsUsed"] = g.doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+        return g;
+    };
+    TempDir dir;
+    const Scene s = load_text(dir, quantised(true).gltf());
+    expect_near(s.positions[0], {0, 0, 0});
+    expect_near(s.positions[1], {2, 0, 0});
+    expect_near(s.positions[2], {0, 2, 16384.0f / 32767.0f});
+    for (const glm::vec3& n : s.normals) expect_near(n, {0, 0, 1});
+    ASSERT_EQ(s.texcoords.size(), 3u);
+    EXPECT_EQ(s.texcoords[1], glm::vec2(4, 0));
+    EXPECT_EQ(s.texcoords[2], glm::vec2(0, 4));
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    expect_error_text(quantised(false).gltf(),
+                      "quantised attributes need KHR_mesh_quantization in extensionsUsed");
 }
 
 // Vertex colours are not applied, and one warning says so for the whole file (instanced or not).

@@ -3,6 +3,7 @@
 // every accessor lies inside its buffer, the node graph is a forest, and the numbers the
 // loader turns into floats are finite. Reads of the data itself (index values, NaN in
 // vertex data) are checked where they are read (gltf_accessors.cpp).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -150,11 +151,95 @@ void expect_accessor(const Model& m, int index, const std::string& what, const C
     }
 }
 
-// The morph targets clshade applies (POSITION, NORMAL, TANGENT: float VEC3 displacements of an
-// attribute the primitive has, one per vertex); others (TEXCOORD_n, COLOR_n) are left out with
-// a warning by the loader where their weight is not 0.
+// An accessor's component type as one bit of a set: float, or an integer type, normalized or not.
+enum ComponentBits : unsigned {
+    kFloatBit = 1u << 0,
+    kByteBit = 1u << 1,
+    kByteNormBit = 1u << 2,
+    kUByteBit = 1u << 3,
+    kUByteNormBit = 1u << 4,
+    kShortBit = 1u << 5,
+    kShortNormBit = 1u << 6,
+    kUShortBit = 1u << 7,
+    kUShortNormBit = 1u << 8,
+};
+
+unsigned component_bit(const tinygltf::Accessor& a) {
+    switch (a.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return a.normalized ? 0u : kFloatBit;
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+            return a.normalized ? kByteNormBit : kByteBit;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return a.normalized ? kUByteNormBit : kUByteBit;
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+            return a.normalized ? kShortNormBit : kShortBit;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return a.normalized ? kUShortNormBit : kUShortBit;
+        default:
+            return 0u;
+    }
+}
+
+// "" where accessor `a` may hold attribute `name` (or, with `target`, a morph target's
+// displacement of it), else the rule it breaks, for the message: core glTF's types, and with
+// `quantized` (KHR_mesh_quantization in extensionsUsed) the extension's integer ones, which
+// the accessor reads already turn into numbers (normalized or not). Other attributes (COLOR_n,
+// a target's TEXCOORD_n: not read) have no rule here.
+std::string attribute_type_rule(const std::string& name, const tinygltf::Accessor& a, bool quantized,
+                                bool target) {
+    constexpr unsigned any_integer = kByteBit | kByteNormBit | kUByteBit | kUByteNormBit | kShortBit |
+                                     kShortNormBit | kUShortBit | kUShortNormBit;
+    constexpr unsigned signed_integer = kByteBit | kByteNormBit | kShortBit | kShortNormBit;
+    constexpr unsigned signed_normalized = kByteNormBit | kShortNormBit;
+    constexpr const char* need_extension =
+        " (quantised attributes need KHR_mesh_quantization in extensionsUsed)";
+    int type = -1;
+    unsigned allowed = 0;
+    std::string rule;
+    if (name == "POSITION" || name == "NORMAL" || (name == "TANGENT" && target)) {
+        type = TINYGLTF_TYPE_VEC3;
+        const bool position = name == "POSITION";
+        allowed = kFloatBit |
+                  (quantized ? (position ? (target ? signed_integer : any_integer) : signed_normalized) : 0u);
+        rule = !quantized ? std::string("float VEC3 (wrong component type or type)") + need_extension
+               : position
+                   ? std::string("VEC3 of float, byte") + (target ? "" : ", unsigned byte") + ", short" +
+                         (target ? "" : " or unsigned short") + " (normalized or not; KHR_mesh_quantization)"
+                   : std::string("VEC3 of float or normalized byte/short (KHR_mesh_quantization)");
+    } else if (name == "TANGENT") {
+        type = TINYGLTF_TYPE_VEC4;
+        allowed = kFloatBit | (quantized ? signed_normalized : 0u);
+        rule = quantized ? "VEC4 of float or normalized byte/short (KHR_mesh_quantization)"
+                         : std::string("float VEC4 (wrong component type or type)") + need_extension;
+    } else if ((name == "TEXCOORD_0" || name == "TEXCOORD_1") && !target) {
+        type = TINYGLTF_TYPE_VEC2;
+        allowed = kFloatBit | kUByteNormBit | kUShortNormBit | (quantized ? any_integer : 0u);
+        rule = quantized
+                   ? "VEC2 of float, byte, unsigned byte, short or unsigned short (normalized or not; "
+                     "KHR_mesh_quantization)"
+                   : std::string("VEC2 of float or normalized unsigned byte/short (wrong component type)") +
+                         need_extension;
+    } else if (name.rfind("JOINTS_", 0) == 0 && !target) {
+        type = TINYGLTF_TYPE_VEC4;
+        allowed = kUByteBit | kUShortBit;
+        rule = "VEC4 of unsigned byte or short, not normalized (wrong component type or type)";
+    } else if (name.rfind("WEIGHTS_", 0) == 0 && !target) {
+        type = TINYGLTF_TYPE_VEC4;
+        allowed = kFloatBit | kUByteNormBit | kUShortNormBit;
+        rule = "VEC4 of float or normalized unsigned byte/short (wrong component type or type)";
+    } else {
+        return "";
+    }
+    return a.type == type && (component_bit(a) & allowed) ? "" : rule;
+}
+
+// The morph targets clshade applies (POSITION, NORMAL, TANGENT: VEC3 displacements of an
+// attribute the primitive has, one per vertex, float or as KHR_mesh_quantization allows);
+// others (TEXCOORD_n, COLOR_n) are left out with a warning by the loader where their weight is
+// not 0.
 void validate_morph_targets(const Model& m, const tinygltf::Primitive& p, std::size_t vertices,
-                            const std::string& what, const Context& ctx) {
+                            bool quantized, const std::string& what, const Context& ctx) {
     for (std::size_t t = 0; t < p.targets.size(); ++t)
         for (const auto& [name, index] : p.targets[t]) {
             if (name != "POSITION" && name != "NORMAL" && name != "TANGENT") continue;
@@ -162,8 +247,8 @@ void validate_morph_targets(const Model& m, const tinygltf::Primitive& p, std::s
             if (!p.attributes.count(name))
                 ctx.fail(target + ": the primitive has no " + name + " to displace");
             const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
-            if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.type != TINYGLTF_TYPE_VEC3)
-                ctx.fail(target + " must be float VEC3 (wrong component type or type)");
+            const std::string rule = attribute_type_rule(name, a, quantized, true);
+            if (!rule.empty()) ctx.fail(target + " must be " + rule);
             if (a.count != vertices)
                 ctx.fail(target + " has " + std::to_string(a.count) + " elements but POSITION has " +
                          std::to_string(vertices));
@@ -171,6 +256,8 @@ void validate_morph_targets(const Model& m, const tinygltf::Primitive& p, std::s
 }
 
 void validate_meshes(const Model& m, const Context& ctx) {
+    const bool quantized = std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(),
+                                     "KHR_mesh_quantization") != m.extensionsUsed.end();
     for (std::size_t mi = 0; mi < m.meshes.size(); ++mi) {
         const tinygltf::Mesh& mesh = m.meshes[mi];
         const std::string mesh_what =
@@ -208,7 +295,7 @@ void validate_meshes(const Model& m, const Context& ctx) {
                          std::to_string(mesh.primitives[0].targets.size()) +
                          " (every primitive of a mesh has as many)");
             const tinygltf::Accessor& pa = m.accessors[static_cast<std::size_t>(pos->second)];
-            validate_morph_targets(m, p, pa.count, what, ctx);
+            validate_morph_targets(m, p, pa.count, quantized, what, ctx);
             // Compressed geometry clshade cannot decode: without an uncompressed fallback its
             // accessors have no data (they would read as zeros, an empty mesh).
             for (const char* compression : {"KHR_draco_mesh_compression", "EXT_meshopt_compression"})
@@ -221,37 +308,8 @@ void validate_meshes(const Model& m, const Context& ctx) {
                     ctx.fail(what + ": attribute " + name + " has " + std::to_string(a.count) +
                              " elements but POSITION has " + std::to_string(pa.count));
                 }
-                const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-                if ((name == "POSITION" || name == "NORMAL") &&
-                    (!is_float || a.type != TINYGLTF_TYPE_VEC3)) {
-                    ctx.fail(what + ": attribute " + name +
-                             " must be float VEC3 (wrong component type or type)");
-                }
-                const bool unsigned_byte_or_short =
-                    a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                    a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-                if (name.rfind("JOINTS_", 0) == 0 &&
-                    (a.type != TINYGLTF_TYPE_VEC4 || !unsigned_byte_or_short || a.normalized))
-                    ctx.fail(what + ": attribute " + name +
-                             " must be VEC4 of unsigned byte or short, not normalized (wrong component type "
-                             "or type)");
-                if (name.rfind("WEIGHTS_", 0) == 0 &&
-                    (a.type != TINYGLTF_TYPE_VEC4 || !(is_float || (a.normalized && unsigned_byte_or_short))))
-                    ctx.fail(what + ": attribute " + name +
-                             " must be VEC4 of float or normalized unsigned byte/short (wrong component type "
-                             "or type)");
-                if (name == "TANGENT" && (!is_float || a.type != TINYGLTF_TYPE_VEC4))
-                    ctx.fail(what + ": attribute TANGENT must be float VEC4 (wrong component type or type)");
-                if (name == "TEXCOORD_0" || name == "TEXCOORD_1") {
-                    const bool normalized_int =
-                        a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                         a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
-                    if (a.type != TINYGLTF_TYPE_VEC2 || !(is_float || normalized_int)) {
-                        ctx.fail(what + ": attribute " + name +
-                                 " must be VEC2 of float or normalized unsigned byte/short (wrong component "
-                                 "type)");
-                    }
-                }
+                const std::string rule = attribute_type_rule(name, a, quantized, false);
+                if (!rule.empty()) ctx.fail(what + ": attribute " + name + " must be " + rule);
             }
             if (p.indices != -1) {
                 expect_accessor(m, p.indices, what + " indices", ctx);
