@@ -695,7 +695,11 @@ TEST(SceneLoaderErrors, BadSkins) {
          },
          "inverseBindMatrices has 1 matrices for 2 joints"},
         {"a skin on a mesh without joints",
-         [](SkinnedTriangle& t) { t.g.doc["meshes"][0]["primitives"][0]["attributes"].erase("JOINTS_0"); },
+         [](SkinnedTriangle& t) {
+             auto& attributes = t.g.doc["meshes"][0]["primitives"][0]["attributes"];
+             attributes.erase("JOINTS_0");
+             attributes.erase("WEIGHTS_0");
+         },
          "has a skin but its mesh 0 has a primitive without JOINTS_0 and WEIGHTS_0"},
         {"float joints",
          [](SkinnedTriangle& t) {
@@ -724,6 +728,12 @@ TEST(SceneLoaderErrors, BadSkins) {
                   {"type", "VEC4"}});
          },
          "JOINTS_0 element 1: joint 5 out of range (the skin has 2)"},
+        {"joints without weights",
+         [](SkinnedTriangle& t) {
+             auto& attributes = t.g.doc["meshes"][0]["primitives"][0]["attributes"];
+             attributes["JOINTS_1"] = attributes["JOINTS_0"];
+         },
+         "attribute JOINTS_1 has no WEIGHTS_1 beside it"},
         {"a vertex of no weight",
          [](SkinnedTriangle& t) {
              t.g.doc["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] = t.g.accessor(

@@ -310,6 +310,13 @@ void validate_meshes(const Model& m, const Context& ctx) {
                 }
                 const std::string rule = attribute_type_rule(name, a, quantized, false);
                 if (!rule.empty()) ctx.fail(what + ": attribute " + name + " must be " + rule);
+                // Skinning reads JOINTS_n with WEIGHTS_n: one without the other would be skipped unsaid.
+                for (const auto& [set, other] :
+                     {std::pair{"JOINTS_", "WEIGHTS_"}, std::pair{"WEIGHTS_", "JOINTS_"}})
+                    if (name.rfind(set, 0) == 0 &&
+                        !p.attributes.count(other + name.substr(std::string(set).size())))
+                        ctx.fail(what + ": attribute " + name + " has no " + other +
+                                 name.substr(std::string(set).size()) + " beside it");
             }
             if (p.indices != -1) {
                 expect_accessor(m, p.indices, what + " indices", ctx);
