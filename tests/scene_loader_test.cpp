@@ -192,6 +192,12 @@ void expect_near(glm::vec3 a, glm::vec3 b, float tol = 1e-5f) {
     EXPECT_NEAR(a.z, b.z, tol) << "z";
 }
 
+// The scene's warnings are exactly `text`.
+void expect_only_warning(const Scene& s, const std::string& text) {
+    ASSERT_EQ(s.warnings.size(), 1u) << ::testing::PrintToString(s.warnings);
+    EXPECT_EQ(s.warnings[0], text);
+}
+
 glm::vec3 geometric_normal(const Scene& s, std::size_t t) {
     const glm::uvec3 tri = s.triangles[t];
     return glm::normalize(glm::cross(s.positions[tri.y] - s.positions[tri.x],
@@ -823,10 +829,8 @@ TEST(SceneLoader, VertexColoursAreNamedAsNotApplied) {
     TempDir dir;
     const Scene s = load_text(dir, g.gltf());
     EXPECT_EQ(s.triangles.size(), 2u);
-    ASSERT_EQ(s.warnings.size(), 1u);
-    EXPECT_EQ(
-        s.warnings[0],
-        "vertex colours (COLOR_0) of 2 primitives are not applied: the materials' colours are used alone");
+    expect_only_warning(
+        s, "vertex colours (COLOR_0) of 2 primitives are not applied: the materials' colours are used alone");
 }
 
 // Points and lines beside triangles (a CAD file's edge lines) are left out with one warning
@@ -844,10 +848,8 @@ TEST(SceneLoader, PointsAndLinesBesideTrianglesAreLeftOutWithAWarning) {
     const Scene s = load_text(dir, g.gltf());
     EXPECT_EQ(s.triangles.size(), 1u);
     EXPECT_EQ(s.positions.size(), 3u);
-    ASSERT_EQ(s.warnings.size(), 1u);
-    EXPECT_EQ(
-        s.warnings[0],
-        "1 primitive of line strips, 2 of lines left out: clshade draws triangles, strips and fans only");
+    expect_only_warning(
+        s, "1 primitive of line strips, 2 of lines left out: clshade draws triangles, strips and fans only");
 }
 
 TEST(SceneLoader, TexcoordsForAllVerticesWhenAnyPrimitiveHasThem) {
