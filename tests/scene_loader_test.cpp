@@ -817,6 +817,16 @@ TEST(SceneLoader, QuantisedAttributesWithKhrMeshQuantization) {
     EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
     expect_error_text(quantised(false).gltf(),
                       "quantised attributes need KHR_mesh_quantization in extensionsUsed");
+    // A float attribute of the wrong type is not sent to the extension, which would not help.
+    Gltf wrong = one_triangle();
+    wrong.doc["accessors"][0]["type"] = "VEC2";
+    try {
+        load_text(dir, wrong.gltf(), "wrong.gltf");
+        ADD_FAILURE() << "a VEC2 POSITION loaded";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("must be float VEC3"), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()).find("KHR_mesh_quantization"), std::string::npos) << e.what();
+    }
 }
 
 // Vertex colours are not applied, and one warning says so for the whole file (instanced or not).

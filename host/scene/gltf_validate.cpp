@@ -231,7 +231,11 @@ std::string attribute_type_rule(const std::string& name, const tinygltf::Accesso
     } else {
         return "";
     }
-    return a.type == type && (component_bit(a) & allowed) ? "" : rule;
+    if (a.type == type && (component_bit(a) & allowed)) return "";
+    // The hint only where the file's type is one the extension would allow.
+    const std::size_t hint = rule.find(need_extension);
+    if (hint != std::string::npos && !(component_bit(a) & any_integer)) rule.erase(hint);
+    return rule;
 }
 
 // The morph targets clshade applies (POSITION, NORMAL, TANGENT: VEC3 displacements of an
