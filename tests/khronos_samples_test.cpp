@@ -44,6 +44,7 @@ const std::map<std::string, size_t> kMustLoad = {
     {"BoxTextured-glTF/BoxTextured.gltf", 1},
     {"BoxTextured-glTF-Binary/BoxTextured.glb", 1},
     {"BoxTextured-glTF-Embedded/BoxTextured.gltf", 1},
+    {"BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf", 1},  // its diffuseTexture
     // One image as base colour (sRGB, TEXCOORD_0) and metallic-roughness (linear, TEXCOORD_1).
     {"BoxTexcoords-glTF/boxTexcoords.gltf", 2},
     {"cameras/Cameras.gltf", 0},
@@ -104,6 +105,22 @@ TEST(KhronosSamples, SimpleSkinIsPosedByItsJoints) {
     EXPECT_NEAR(s.bounds_max.x, 0.5f, kTolerance);
     EXPECT_NEAR(s.bounds_min.y, 0.0f, kTolerance);
     EXPECT_NEAR(s.bounds_max.y, 2.0f, kTolerance);
+}
+
+// The specular-glossiness box: its diffuse texture is the base colour texture, its factors
+// give kd = 1 - 0.2 and ks = 0.2 (glossiness 1: the sharpest lobe), and nothing is warned of.
+TEST(KhronosSamples, SpecularGlossinessBoxUsesItsDiffuseTexture) {
+    const Scene s = load_scene(kSamples / "BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf");
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    ASSERT_EQ(s.materials.size(), 1u);
+    const Material& m = s.materials[0];
+    EXPECT_EQ(m.base_color_texture.index, 0);
+    constexpr float kTolerance = 1e-6f;  // the file's 0.2 as a float, and 1 - it
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(m.kd[c], 0.8f, kTolerance);
+        EXPECT_NEAR(m.ks[c], 0.2f, kTolerance);
+    }
+    EXPECT_EQ(m.ns, CLS_MAX_DERIVED_NS);
 }
 
 // The texture transform sample needs only what it uses: no warning but the unlit one the CLI

@@ -977,6 +977,44 @@ TEST(SceneLoader, MapsMetalAndExtensions) {
     EXPECT_FALSE(f.double_sided);
 }
 
+// KHR_materials_pbrSpecularGlossiness in place of metallic-roughness, as its specification
+// splits the lobes: kd = diffuse (1 - max(specular)), ks = specular, roughness = 1 - glossiness;
+// the diffuse factor's alpha is the material's; a specular-glossiness texture is named as not
+// applied. (Its diffuse texture: KhronosSamples, the specular-glossiness box.)
+TEST(SceneLoader, MapsSpecularGlossiness) {
+    TempDir dir;
+    Gltf g;
+    g.doc["textures"] = json::array({{{"source", 0}}});
+    g.doc["images"] = json::array({{{"uri", "missing.png"}}});
+    g.doc["materials"] = json::array(
+        {{{"name", "old"},
+          {"pbrMetallicRoughness", {{"baseColorFactor", {0.1, 0.1, 0.1, 1.0}}, {"metallicFactor", 1.0}}},
+          {"alphaMode", "MASK"},
+          {"extensions",
+           {{"KHR_materials_pbrSpecularGlossiness",
+             {{"diffuseFactor", {0.5, 0.4, 0.3, 0.25}},
+              {"specularFactor", {0.2, 0.1, 0.05}},
+              {"glossinessFactor", 0.6},
+              {"specularGlossinessTexture", {{"index", 0}}}}}}}}});
+    g.scene({g.node({{"mesh", g.triangle_mesh(kTriangle, {}, 0)}}),
+             g.node({{"mesh", g.triangle_mesh(kTriangle)}})});
+    const Scene s = load_text(dir, g.gltf());
+    const Material& m = s.materials[0];
+    expect_near(m.kd, glm::vec3(0.5f, 0.4f, 0.3f) * 0.8f);  // 1 - max(0.2, 0.1, 0.05)
+    expect_near(m.ka, m.kd);
+    expect_near(m.ks, glm::vec3(0.2f, 0.1f, 0.05f));
+    expect_near(m.ks_base, glm::vec3(0.0f));
+    EXPECT_EQ(m.metallic, 0.0f);
+    EXPECT_NEAR(m.roughness, 0.4f, 1e-6f);
+    EXPECT_NEAR(m.ns, 2.0f / (0.4f * 0.4f * 0.4f * 0.4f) - 2.0f,
+                1e-3f);      // the Blinn-Phong match of roughness 0.4
+    EXPECT_TRUE(m.cut_out);  // alpha 0.25 below MASK's 0.5
+    bool named = false;
+    for (const std::string& w : s.warnings)
+        named = named || w.find("specularGlossinessTexture is not applied") != std::string::npos;
+    EXPECT_TRUE(named) << ::testing::PrintToString(s.warnings);
+}
+
 // glTF's metallic-roughness as the textbook's coefficients: kd = base (1 - m),
 // ks = mix(0.04, base, m) (so kd + ks never exceeds base + 0.04), and the exponent from
 // roughness, never below 1.

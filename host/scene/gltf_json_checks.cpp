@@ -20,9 +20,10 @@ namespace {
 // The extensions whose meaning clshade implements (host/scene/lights.cpp, materials.cpp;
 // KHR_mesh_quantization: gltf_validate.cpp's attribute types, read by gltf_accessors.cpp).
 const std::set<std::string>& supported_extensions() {
-    static const std::set<std::string> names{"KHR_lights_punctual",   "KHR_materials_emissive_strength",
-                                             "KHR_materials_ior",     "KHR_materials_specular",
-                                             "KHR_mesh_quantization", "KHR_texture_transform"};
+    static const std::set<std::string> names{"KHR_lights_punctual",    "KHR_materials_emissive_strength",
+                                             "KHR_materials_ior",      "KHR_materials_pbrSpecularGlossiness",
+                                             "KHR_materials_specular", "KHR_mesh_quantization",
+                                             "KHR_texture_transform"};
     return names;
 }
 

@@ -1,4 +1,6 @@
-// glTF PBR metallic-roughness material -> clshade::Material (Phong-style coefficients).
+// glTF PBR metallic-roughness material -> clshade::Material (Phong-style coefficients);
+// KHR_materials_pbrSpecularGlossiness in its place where a material has it
+// (apply_specular_glossiness, below).
 //
 // Mapping (the factors; of the textures, baseColorTexture multiplies the base colour,
 // metallicRoughnessTexture the metallic and roughness factors, emissiveTexture the emission
@@ -157,6 +159,67 @@ TextureRef texture_ref(int index, int tex_coord, const tinygltf::ExtensionMap& e
     return ref;
 }
 
+// A colour of an extension object: `n` numbers (3 or 4), each finite and non-negative; the
+// fourth, if any, in *alpha. `fallback` where absent.
+glm::vec3 ext_colour(const tinygltf::Value& ext, const char* key, int n, glm::vec3 fallback, float* alpha,
+                     const Context& ctx, const std::string& what) {
+    if (!ext.Has(key)) return fallback;
+    const tinygltf::Value& v = ext.Get(key);
+    if (!v.IsArray() || v.ArrayLen() != static_cast<std::size_t>(n))
+        ctx.fail(what + "." + key + " must be an array of " + std::to_string(n) + " numbers");
+    float c[4];
+    for (int i = 0; i < n; ++i) {
+        if (!v.Get(i).IsNumber()) ctx.fail(what + "." + key + " must be numbers");
+        c[i] = factor(v.Get(i).GetNumberAsDouble(), true, ctx, what + "." + key);
+    }
+    if (n == 4 && alpha) *alpha = c[3];
+    return {c[0], c[1], c[2]};
+}
+
+// KHR_materials_pbrSpecularGlossiness (archived by Khronos, common in older files) in place of
+// the metallic-roughness model, as its specification computes the lobes:
+//   kd = diffuseFactor.rgb · (1 - max(specularFactor)),  ks = specularFactor,
+//   roughness = 1 - glossinessFactor,
+// with diffuseTexture (sRGB) as the base colour texture: it multiplies kd and ka, and ks
+// keeps no base-colour share (ks_base 0), as a dielectric's. specularGlossinessTexture is not
+// applied (a warning says so): the factors stand for it.
+void apply_specular_glossiness(const tinygltf::Value& ext, const tinygltf::Model& model, const Context& ctx,
+                               const std::string& material, std::vector<std::string>& warnings, Material& m,
+                               float& alpha) {
+    const std::string what = material + " KHR_materials_pbrSpecularGlossiness";
+    alpha = 1.0f;
+    const glm::vec3 diffuse = ext_colour(ext, "diffuseFactor", 4, glm::vec3(1.0f), &alpha, ctx, what);
+    const glm::vec3 specular = ext_colour(ext, "specularFactor", 3, glm::vec3(1.0f), nullptr, ctx, what);
+    const float glossiness = std::clamp(ext_number(ext, "glossinessFactor", 1.0f, ctx, what), 0.0f, 1.0f);
+    const glm::vec3 f0 = glm::min(specular, glm::vec3(1.0f));
+    m.kd = diffuse * (1.0f - std::max({f0.x, f0.y, f0.z}));
+    m.ka = m.kd;
+    m.ks = f0;
+    m.ks_base = glm::vec3(0.0f);
+    m.base_color = diffuse;
+    m.metallic = 0.0f;
+    m.f0_dielectric = f0;
+    m.roughness = 1.0f - glossiness;
+    m.ns = roughness_to_ns(m.roughness);
+    m.metallic_roughness_texture = TextureRef{};
+    m.base_color_texture = TextureRef{};
+    if (ext.Has("diffuseTexture")) {
+        const tinygltf::Value& info = ext.Get("diffuseTexture");
+        if (!info.IsObject() || !info.Get("index").IsInt())
+            ctx.fail(what + ".diffuseTexture must be an object with an integer index");
+        if (info.Has("texCoord") && !info.Get("texCoord").IsInt())
+            ctx.fail(what + ".diffuseTexture.texCoord must be an integer");
+        const int tex_coord = info.Has("texCoord") ? info.Get("texCoord").GetNumberAsInt() : 0;
+        tinygltf::ExtensionMap extensions;
+        if (info.Has("extensions") && info.Get("extensions").Has("KHR_texture_transform"))
+            extensions["KHR_texture_transform"] = info.Get("extensions").Get("KHR_texture_transform");
+        m.base_color_texture = texture_ref(info.Get("index").GetNumberAsInt(), tex_coord, extensions, model,
+                                           ctx, what + ".diffuseTexture");
+    }
+    if (ext.Has("specularGlossinessTexture"))
+        warnings.push_back(what + ".specularGlossinessTexture is not applied: its factors stand for it");
+}
+
 }  // namespace
 
 Material default_material() {
@@ -254,9 +317,11 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     m.occlusion_strength = std::clamp(
         factor(src.occlusionTexture.strength, false, ctx, what + " occlusionTexture.strength"), 0.0f, 1.0f);
 
-    // Alpha: only baseColorFactor's (textures are not sampled), so a MASK material is either
-    // wholly kept or wholly cut out.
-    const float alpha = pbr.baseColorFactor.size() == 4 ? static_cast<float>(pbr.baseColorFactor[3]) : 1.0f;
+    float alpha = pbr.baseColorFactor.size() == 4 ? static_cast<float>(pbr.baseColorFactor[3]) : 1.0f;
+    const tinygltf::Value& gloss = extension(src, "KHR_materials_pbrSpecularGlossiness");
+    if (gloss.IsObject()) apply_specular_glossiness(gloss, model, ctx, what, warnings, m, alpha);
+
+    // Alpha: the base colour's factor (its texture's too, per fragment, below).
     if (src.alphaMode == "MASK" || src.alphaMode == "BLEND") {
         float cutoff = 0.5f;
         if (src.alphaMode == "MASK") {
