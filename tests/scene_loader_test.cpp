@@ -1005,9 +1005,11 @@ TEST(SceneLoader, MapsSpecularGlossiness) {
     expect_near(m.ks, glm::vec3(0.2f, 0.1f, 0.05f));
     expect_near(m.ks_base, glm::vec3(0.0f));
     EXPECT_EQ(m.metallic, 0.0f);
-    EXPECT_NEAR(m.roughness, 0.4f, 1e-6f);
-    EXPECT_NEAR(m.ns, 2.0f / (0.4f * 0.4f * 0.4f * 0.4f) - 2.0f,
-                1e-3f);      // the Blinn-Phong match of roughness 0.4
+    // roughness is 1 - 0.6 in float, 0.4 within 1e-7, which moves ns = 2 / r^4 - 2 = 76.1 by
+    // under 1e-4 (r^4 moves by 4 times r's relative error).
+    constexpr float kRoughnessRounding = 1e-7f, kExponentRounding = 1e-4f;
+    EXPECT_NEAR(m.roughness, 0.4f, kRoughnessRounding);
+    EXPECT_NEAR(m.ns, 2.0f / (0.4f * 0.4f * 0.4f * 0.4f) - 2.0f, kExponentRounding);  // roughness 0.4's lobe
     EXPECT_TRUE(m.cut_out);  // alpha 0.25 below MASK's 0.5
     bool named = false;
     for (const std::string& w : s.warnings)

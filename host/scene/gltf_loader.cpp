@@ -69,6 +69,20 @@ bool finite(const glm::dmat4& m) {
     return true;
 }
 
+// How a vertex's placement matrix moves directions: its linear part (tangents), the cofactor
+// matrix times the sign of the determinant (normals: det · M^-T up to a positive factor, with
+// no division, defined for a singular M), and whether it mirrors (winding, tangent sign).
+struct DirectionMap {
+    glm::dmat3 linear, normal;
+    bool mirrors = false;
+    explicit DirectionMap(const glm::dmat4& placement) : linear(placement) {
+        mirrors = glm::determinant(linear) < 0.0;
+        const glm::dmat3 cofactor(glm::cross(linear[1], linear[2]), glm::cross(linear[2], linear[0]),
+                                  glm::cross(linear[0], linear[1]));
+        normal = mirrors ? -cofactor : cofactor;
+    }
+};
+
 class SceneBuilder {
 public:
     SceneBuilder(const LoadedFile& file, const Context& ctx)
@@ -252,6 +266,14 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
     const std::vector<glm::dmat4> skinned =
         joints ? skinned_vertex_matrices(prim, *joints, count, what) : std::vector<glm::dmat4>{};
     auto placement = [&](std::size_t i) -> const glm::dmat4& { return skinned.empty() ? world : skinned[i]; };
+    // Their direction maps: the node's one, or each skinned vertex's (computed once either way).
+    const DirectionMap node_directions(world);
+    std::vector<DirectionMap> vertex_directions;
+    vertex_directions.reserve(skinned.size());
+    for (const glm::dmat4& m : skinned) vertex_directions.emplace_back(m);
+    auto directions = [&](std::size_t i) -> const DirectionMap& {
+        return skinned.empty() ? node_directions : vertex_directions[i];
+    };
     std::vector<glm::vec3> positions(count);
     for (std::size_t i = 0; i < count; ++i) {
         const glm::dvec3 p = glm::dvec3(placement(i) * glm::dvec4(local[i], 1.0));
@@ -282,10 +304,9 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
     // A mirroring transform turns counter-clockwise into clockwise: swap two vertices so
     // front faces stay front (a skinned triangle goes by its first vertex's matrix).
     for (glm::uvec3& t : triangles)
-        if (glm::determinant(glm::dmat3(placement(t.x))) < 0.0) std::swap(t.y, t.z);
+        if (directions(t.x).mirrors) std::swap(t.y, t.z);
 
-    // Normals: by the inverse transpose, computed as the cofactor matrix (= det · M^-T)
-    // times sign(det), which needs no division and stays defined for singular M.
+    // Normals: by the inverse transpose (DirectionMap::normal).
     std::vector<glm::vec3> normals;
     bool need_generated = true;
     auto normal_it = prim.attributes.find("NORMAL");
@@ -297,11 +318,7 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
         normals.resize(count);
         need_generated = false;
         for (std::size_t i = 0; i < count; ++i) {
-            const glm::dmat3 linear(placement(i));
-            const glm::dmat3 cof(glm::cross(linear[1], linear[2]), glm::cross(linear[2], linear[0]),
-                                 glm::cross(linear[0], linear[1]));
-            const double sign = glm::determinant(linear) < 0.0 ? -1.0 : 1.0;
-            const glm::dvec3 n = sign * (cof * n_local[i]);
+            const glm::dvec3 n = directions(i).normal * n_local[i];
             const double len = glm::length(n);
             if (len > 0.0 && std::isfinite(len)) {
                 normals[i] = glm::vec3(n / len);
@@ -333,11 +350,11 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
         const std::vector<glm::dvec3> turned = morph_displacement(prim, weights, "TANGENT", what);
         for (std::size_t i = 0; i < turned.size(); ++i) t_local[i] += glm::dvec4(turned[i], 0.0);
         for (std::size_t i = 0; i < count; ++i) {
-            const glm::dmat3 linear(placement(i));
-            const glm::dvec3 t = linear * glm::dvec3(t_local[i]);
+            const DirectionMap& d = directions(i);
+            const glm::dvec3 t = d.linear * glm::dvec3(t_local[i]);
             const double len = glm::length(t);
             if (!(len > 0.0) || !std::isfinite(len)) continue;  // left to the generator
-            const float w = (t_local[i].w < 0.0) != (glm::determinant(linear) < 0.0) ? -1.0f : 1.0f;
+            const float w = (t_local[i].w < 0.0) != d.mirrors ? -1.0f : 1.0f;
             tangents[i] = glm::vec4(glm::vec3(t / len), w);
         }
     }

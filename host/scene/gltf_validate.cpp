@@ -192,8 +192,11 @@ std::string attribute_type_rule(const std::string& name, const tinygltf::Accesso
                                      kShortNormBit | kUShortBit | kUShortNormBit;
     constexpr unsigned signed_integer = kByteBit | kByteNormBit | kShortBit | kShortNormBit;
     constexpr unsigned signed_normalized = kByteNormBit | kShortNormBit;
-    constexpr const char* need_extension =
-        " (quantised attributes need KHR_mesh_quantization in extensionsUsed)";
+    // The hint only where the accessor's type is one the extension would allow.
+    const std::string need_extension =
+        component_bit(a) & any_integer
+            ? " (quantised attributes need KHR_mesh_quantization in extensionsUsed)"
+            : "";
     int type = -1;
     unsigned allowed = 0;
     std::string rule;
@@ -231,11 +234,7 @@ std::string attribute_type_rule(const std::string& name, const tinygltf::Accesso
     } else {
         return "";
     }
-    if (a.type == type && (component_bit(a) & allowed)) return "";
-    // The hint only where the file's type is one the extension would allow.
-    const std::size_t hint = rule.find(need_extension);
-    if (hint != std::string::npos && !(component_bit(a) & any_integer)) rule.erase(hint);
-    return rule;
+    return a.type == type && (component_bit(a) & allowed) ? "" : rule;
 }
 
 // The morph targets clshade applies (POSITION, NORMAL, TANGENT: VEC3 displacements of an
