@@ -109,6 +109,10 @@ typedef struct ClsMaterial {
      * base_texture texel's alpha (finest level, magnification filter) is below alpha_cutoff;
      * alpha_cutoff < 0: no test (host/scene/alpha_mask.hpp; kernels/alpha_mask.h). */
     cls_f32 alpha_cutoff, base_alpha;
+    /* 1: the interpolated vertex colour c (COLOR_0) multiplies the base colour after the
+     * base_texture texel t, as t c would (its alpha too, in the alpha test); 0: none
+     * (host/scene/scene.hpp, Material::vertex_coloured; kernels/texture.h). */
+    cls_u32 vertex_coloured;
 } ClsMaterial;
 
 /* The specular exponent glTF roughness r in [0, 1] maps to (host/scene/materials.cpp):
@@ -316,6 +320,7 @@ typedef struct ClsTraceParams {
     X(ClsMaterial, normal_scale, 30)   \
     X(ClsMaterial, alpha_cutoff, 31)   \
     X(ClsMaterial, base_alpha, 32)     \
+    X(ClsMaterial, vertex_coloured, 33) \
     X(ClsTexture, width, 0)            \
     X(ClsTexture, height, 1)           \
     X(ClsTexture, wrap_s, 2)           \
@@ -443,7 +448,7 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, forward_z, 31)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 33) S(ClsTexture, 17) S(ClsShadeParams, 22) \
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 34) S(ClsTexture, 17) S(ClsShadeParams, 22) \
     S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 18) \
     S(ClsTraceParams, 32)
 

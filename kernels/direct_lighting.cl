@@ -13,14 +13,14 @@
 #include "texture.h"
 
 /* The G-buffer's triangle and barycentrics and the scene's textures, for textured materials,
- * with the vertex positions for their footprints and the vertex tangents for normal textures
- * (bound unused without CLS_HAS_TEXTURES). */
+ * with the vertex positions for their footprints, the vertex tangents for normal textures and
+ * the vertex colours (bound unused without CLS_HAS_TEXTURES). */
 #define CLS_TEXTURE_ARGS                                                                              \
     global const uint *restrict triangle, global const float *restrict b1, global const float *restrict b2, \
         global const uint *restrict triangles, global const float *restrict positions,                   \
         global const float *restrict texcoords,                                                          \
         global const ClsTexture *restrict texture_list, CLS_TEXELS texels,            \
-        global const float4 *restrict tangents
+        global const float4 *restrict tangents, global const float4 *restrict colours
 
 #if CLS_HAS_TEXTURES
 /* Where the footprint of G-buffer sample P (geometric normal G) comes from: it and the pixel rays. */
@@ -356,7 +356,7 @@ kernel void shade_fragment_lanes(const ClsShadeParams params,
     /* Both groups lie in this tile: CLS_CULL_TILE is a multiple of CLS_GBUFFER_PADDING. */
     global const uint* tile_mask = light_masks + (CLS_LANES * first / CLS_CULL_TILE) * mask_words;
     const ClsFragmentInputs in = {px, py, pz, nx, ny, nz, gx, gy, gz, material, materials, triangle, b1, b2};
-    const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents, colours};
 #if CLS_SHADOWS
     CLS_DECLARE_OCCLUDERS(textures);
     const ClsOccluders* lane_occluders = &occluders;
@@ -399,17 +399,18 @@ kernel void shade_vertices(const ClsShadeParams params,
                            global const CLS_BVH_NODE* restrict nodes,
                            global const CLS_BVH_TRIANGLES* restrict tris,
                            /* for the alpha test of shadow rays: each scene triangle's material
-                            * and vertices, the texture coordinates and the textures */
+                            * and vertices, the texture coordinates, the textures and the
+                            * vertex colours */
                            global const uint* restrict triangle_material, global const uint* restrict triangles,
                            global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
-                           CLS_TEXELS texels,
+                           CLS_TEXELS texels, global const float4* restrict colours,
                            const uint split_light,
                            global float4* restrict out)
 {
     const uint v = get_global_id(0);
     if (v >= params.count) return;
 #if CLS_HAS_ALPHA_MASK
-    const ClsTextures textures = {triangles, 0, texcoords, texture_list, 0};
+    const ClsTextures textures = {triangles, 0, texcoords, texture_list, 0, colours};
 #endif
     CLS_DECLARE_OCCLUDERS(textures);
     const float3 eye = (float3)(params.eye_x, params.eye_y, params.eye_z);
@@ -519,7 +520,7 @@ kernel void interpolate_vertex_light(const ClsShadeParams params,
 #endif
     const float3 G = (float3)(gx[i], gy[i], gz[i]);
     const ClsFootprintSource fp = cls_fragment_footprint(&params, (float3)(px[i], py[i], pz[i]), G);
-    const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents, colours};
     ClsMaterial m = materials[material[i]];
     cls_texture_material(&textures, texels, &m, triangle[i], b1[i], b2[i], &fp, 0);
     /* (Each interpolated value clamped: 3 values of FLT_MAX may sum past it.) */

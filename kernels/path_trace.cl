@@ -157,15 +157,16 @@ kernel void path_trace(const ClsTraceParams params,
                        global const uint* restrict triangle, global const float* restrict b1,
                        global const float* restrict b2, global const float* restrict texcoords,
                        global const ClsTexture* restrict texture_list, CLS_TEXELS texels,
-                       /* the vertex positions and tangents, for normal textures */
+                       /* the vertex positions and tangents, for normal textures, and the vertex colours */
                        global const float* restrict positions, global const float4* restrict tangents,
+                       global const float4* restrict colours,
                        global float4* restrict sum, global float4* restrict sum_compensation,
                        global float4* restrict squares, global float4* restrict squares_compensation)
 {
     const uint work = get_global_id(0);
     if (work >= params.count) return;
     const uint i = live[work];
-    const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
+    const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents, colours};
 #if CLS_HAS_ALPHA_MASK
     const ClsAlphaMask alpha_mask = {materials, triangle_material, &textures};
     const ClsAlphaMask* mask = &alpha_mask;

@@ -106,7 +106,7 @@ kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, 
                             global const ClsMaterial* restrict materials, global const uint* restrict triangles,
                             global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
                             CLS_TEXELS texels, global const float* restrict positions,
-                            global const float4* restrict tangents,
+                            global const float4* restrict tangents, global const float4* restrict colours,
                             global float4* restrict path_P, global float4* restrict path_N,
                             global float4* restrict path_Ng, global float4* restrict path_V,
                             global float4* restrict path_beta, global float4* restrict path_L,
@@ -136,7 +136,7 @@ kernel void wavefront_start(const ClsTraceParams params, const uint wave_first, 
         }
         path_ids[w] = (uint4)(0u, 0u, 0u, queued ? CLS_WF_CAMERA_RAY : CLS_WF_UNSEEN);
 #else
-        const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
+        const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents, colours};
         float3 V, Le;
         const ClsVertex x = cls_gbuffer_vertex(&params, i, px, py, pz, nx, ny, nz, gx, gy, gz, material, triangle, b1,
                                                b2, materials, &textures, texels, &V, &Le);
@@ -276,7 +276,7 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
                             global const uint* restrict triangle_material, global const float* restrict texcoords,
                             global const ClsTexture* restrict texture_list, CLS_TEXELS texels,
                             global const float* restrict positions, global const float4* restrict tangents,
-                            global float4* restrict path_P, global float4* restrict path_N,
+                            global const float4* restrict colours, global float4* restrict path_P, global float4* restrict path_N,
                             global float4* restrict path_Ng, global float4* restrict path_V,
                             global float4* restrict path_beta, global float4* restrict path_L,
                             global float4* restrict path_Le, global uint4* restrict path_ids,
@@ -291,7 +291,7 @@ kernel void wavefront_shade(const ClsTraceParams params, const uint wave_first, 
     uint w = 0u, joins = 0u;
     if (q < count) {
         w = queue[q];
-        const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents};
+        const ClsTextures textures = {triangles, positions, texcoords, texture_list, tangents, colours};
         const ClsWavefrontState s = {path_P, path_N, path_Ng, path_V, path_beta, path_L, path_Le, path_ids,
                                      ray_origin, ray_dir, ray_hit, shadow_ray, shadow_scale, shadow_value};
         joins = cls_wf_shade(&params, w, pixel[live[wave_first + w]], sample, &s, materials, lights, emitters,
@@ -307,7 +307,7 @@ kernel void wavefront_trace(const uint count, const uint rays, global const uint
                             global const ClsMaterial* restrict materials,
                             global const uint* restrict triangle_material, global const uint* restrict triangles,
                             global const float* restrict texcoords, global const ClsTexture* restrict texture_list,
-                            CLS_TEXELS texels,
+                            CLS_TEXELS texels, global const float4* restrict colours,
                             global const uint4* restrict path_ids, global const float4* restrict ray_origin,
                             global const float4* restrict ray_dir, global float4* restrict ray_hit,
                             global const float4* restrict shadow_ray, global const float4* restrict shadow_scale,
@@ -319,7 +319,7 @@ kernel void wavefront_trace(const uint count, const uint rays, global const uint
     const uint where = path_ids[w].w;
     const float4 o = ray_origin[w];
 #if CLS_HAS_ALPHA_MASK
-    const ClsTextures textures = {triangles, 0, texcoords, texture_list, 0};
+    const ClsTextures textures = {triangles, 0, texcoords, texture_list, 0, colours};
     const ClsAlphaMask alpha_mask = {materials, triangle_material, &textures};
     const ClsAlphaMask* mask = &alpha_mask;
 #else

@@ -190,6 +190,7 @@ typedef struct ClsTextures {
     global const float* texcoords; /* 2 per vertex: TEXCOORD_0, then TEXCOORD_1 (ClsTexture.texcoord_first) */
     global const ClsTexture* textures;  /* the texels travel beside (texel_source.h) */
     global const float4* tangents; /* 1 per vertex (Scene::tangents), for normal textures */
+    global const float4* colours;  /* 1 per vertex (Scene::vertex_colours), for vertex_coloured materials */
 } ClsTextures;
 
 /* glTF roughness r to the specular exponent (CLS_MIN_DERIVED_NS's rule, in float). */
@@ -229,6 +230,16 @@ inline int cls_texture_minifies(const ClsTextures* x, uint texture) {
     if (texture == CLS_NO_TEXTURE) return 0;
     global const ClsTexture* t = &x->textures[texture];
     return t->levels > 1u || t->min_filter != t->filter;
+}
+
+/* What multiplies a material's base colour at barycentrics (b1, b2) of triangle `tri`: the base
+ * colour texture's texel t (1 without the texture) times the vertex colour there where the
+ * material is vertex_coloured. */
+inline float4 cls_base_multiplier(const ClsTextures* x, uint vertex_coloured, float4 t, uint tri, float b1,
+                                  float b2) {
+    if (!vertex_coloured) return t;
+    const uint3 v = vload3(tri, x->triangles);
+    return t * ((1.0f - b1 - b2) * x->colours[v.x] + b1 * x->colours[v.y] + b2 * x->colours[v.z]);
 }
 
 /* The texel of texture use `texture` at barycentrics (b1, b2) of triangle `tri`: over
@@ -283,7 +294,8 @@ inline void cls_texture_material(const ClsTextures* x, CLS_TEXELS texels, ClsMat
                                  const ClsFootprintSource* source, float3* N) {
     const int normal_mapped = N && source && m->normal_texture != CLS_NO_TEXTURE;
     if (m->base_texture == CLS_NO_TEXTURE && m->emissive_texture == CLS_NO_TEXTURE &&
-        m->occlusion_texture == CLS_NO_TEXTURE && m->metallic_roughness_texture == CLS_NO_TEXTURE && !normal_mapped)
+        m->occlusion_texture == CLS_NO_TEXTURE && m->metallic_roughness_texture == CLS_NO_TEXTURE &&
+        !m->vertex_coloured && !normal_mapped)
         return;
     ClsFootprint footprint;
     const ClsFootprint* fp = 0;
@@ -297,10 +309,11 @@ inline void cls_texture_material(const ClsTextures* x, CLS_TEXELS texels, ClsMat
     }
     float4 base_texel = (float4)(1.0f);
     if (m->base_texture != CLS_NO_TEXTURE) base_texel = cls_texel_at(x, texels, m->base_texture, tri, b1, b2, fp);
+    base_texel = cls_base_multiplier(x, m->vertex_coloured, base_texel, tri, b1, b2);
     if (m->metallic_roughness_texture != CLS_NO_TEXTURE)
         cls_apply_metallic_roughness(m, (float3)(m->base_r, m->base_g, m->base_b) * base_texel.xyz,
                                      cls_texel_at(x, texels, m->metallic_roughness_texture, tri, b1, b2, fp));
-    else if (m->base_texture != CLS_NO_TEXTURE)
+    else if (m->base_texture != CLS_NO_TEXTURE || m->vertex_coloured)
         cls_apply_base_texel(m, base_texel);
     if (m->emissive_texture != CLS_NO_TEXTURE)
         cls_apply_emissive_texel(m, cls_texel_at(x, texels, m->emissive_texture, tri, b1, b2, fp));

@@ -40,10 +40,11 @@ class PathTrace : public testing::TestWithParam<Param> {};
 // the viewer in the same direction from every point).
 enum class Projection { Perspective, Orthographic };
 void PrintTo(Projection v, std::ostream* out) { *out << (v == Projection::Perspective ? "perspective" : "orthographic"); }
-// The scene's materials as they are, or textured (test::add_random_textures and
-// add_random_normal_textures, and the lamp panel's emission through a texture, so that light
-// sampling meets it), or textured with alpha masks (test::add_random_alpha_masks, the lamp
-// panel's too: every kind of ray passes cut-out points, and light sampling meets them).
+// The scene's materials as they are, or textured (test::add_random_textures,
+// add_random_normal_textures and add_random_vertex_colours, and the lamp panel's emission
+// through a texture, so that light sampling meets it), or textured with alpha masks
+// (test::add_random_alpha_masks, the lamp panel's too, and vertex alpha: every kind of ray
+// passes cut-out points, and light sampling meets them).
 enum class Texturing { None, Textured, AlphaMasked };
 const char* to_string(Texturing v) {
     return v == Texturing::None ? "untextured" : v == Texturing::Textured ? "textured" : "alpha_masked";
@@ -66,11 +67,15 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
     if (texturing == Texturing::Textured) {
         test::add_random_textures(scene, 23, 0.1f);
         test::add_random_normal_textures(scene, 31);
+        test::add_random_vertex_colours(scene, 41);
         scene.materials.back().emissive_texture.index = 3;
     }
     if (texturing == Texturing::AlphaMasked) {
         test::add_random_textures(scene, 23, 0.1f);
         test::add_random_alpha_masks(scene, 37, int(scene.materials.size() - 1));
+        // Vertex alpha: alone on material 1, times the texture's on the ground (5).
+        test::add_random_vertex_colours(scene, 43);
+        scene.materials[1].alpha_cutoff = 0.4f;
     }
     if (projection == Projection::Orthographic) {
         scene.camera.orthographic = true;
@@ -146,6 +151,10 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
         Scene untilted = scene;
         for (Material& m : untilted.materials) m.normal_texture.index = -1;
         EXPECT_GT(pixels_moved_by(untilted), 4 * divergent_pixel_fraction * double(pixels.size()));
+        // So did the vertex colours, at the first hit and the traced ones.
+        Scene uncoloured = scene;
+        for (Material& m : uncoloured.materials) m.vertex_coloured = false;
+        EXPECT_GT(pixels_moved_by(uncoloured), 4 * divergent_pixel_fraction * double(pixels.size()));
     }
     if (texturing == Texturing::AlphaMasked) {
         // The masks mattered to the traced rays: with every triangle whole, the reference

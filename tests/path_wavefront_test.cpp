@@ -22,8 +22,10 @@ struct WavefrontCase {
     unsigned lights = 3;        // random punctual lights of every kind
     bool emitters = true;       // the scene's emissive panel (an area light)
     bool camera_rays = false;   // a pixel filter: first hits found by camera rays
-    bool textured = false;      // test::add_random_(normal_)textures, the lamp's emission through a texture
-    bool alpha_masked = false;  // test::add_random_textures and add_random_alpha_masks (the lamp's too)
+    bool textured = false;      // test::add_random_(normal_)textures and vertex colours, the lamp's emission
+                                // through a texture
+    bool alpha_masked =
+        false;  // test::add_random_textures, add_random_alpha_masks (the lamp's too) and vertex alpha
     bool orthographic = false;  // an orthographic camera in the scene's place
     LightingModel model = LightingModel::BlinnPhong;
     uint32_t bounces = 4;
@@ -87,11 +89,15 @@ TEST_P(Wavefront, GivesTheMegakernelsSamplesBitForBit) {
     if (c.textured) {
         test::add_random_textures(scene, 23, 0.1f);
         test::add_random_normal_textures(scene, 31);
+        test::add_random_vertex_colours(scene, 41);
         scene.materials.back().emissive_texture.index = 3;
     }
     if (c.alpha_masked) {
         test::add_random_textures(scene, 23, 0.1f);
         test::add_random_alpha_masks(scene, 37, int(scene.materials.size() - 1));
+        // Vertex alpha: alone on material 1, times the texture's on the ground (5).
+        test::add_random_vertex_colours(scene, 43);
+        scene.materials[1].alpha_cutoff = 0.4f;
     }
     if (c.orthographic) {
         scene.camera.orthographic = true;

@@ -829,18 +829,91 @@ TEST(SceneLoader, QuantisedAttributesWithKhrMeshQuantization) {
     }
 }
 
-// Vertex colours are not applied, and one warning says so for the whole file (instanced or not).
-TEST(SceneLoader, VertexColoursAreNamedAsNotApplied) {
+// Vertex colours (COLOR_0) are read as linear multipliers of the material's base colour: float
+// VEC3 (alpha 1) and normalized unsigned byte VEC4; a primitive of the same material without them
+// gets white; the scene has no colours when no material uses them.
+TEST(SceneLoader, VertexColoursAreReadForTheirMaterial) {
     Gltf g;
+    g.doc["materials"] = json::array({{{"name", "painted"}}, {{"name", "plain"}}});
     const int pos = g.vec3(kTriangle);
-    const int colour = g.vec3({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
-    const int mesh = g.mesh({{"attributes", {{"POSITION", pos}, {"COLOR_0", colour}}}});
-    g.scene({g.node({{"mesh", mesh}}), g.node({{"mesh", mesh}, {"translation", {2, 0, 0}}})});
+    const int rgb = g.vec3({{1, 0, 0}, {0, 0.5f, 0}, {0.25f, 0, 4}});  // no upper bound in glTF
+    const int rgba = g.accessor(
+        {{"bufferView", g.view(std::vector<std::uint8_t>{255, 0, 0, 255, 0, 128, 0, 51, 0, 0, 255, 0})},
+         {"componentType", kUByte},
+         {"normalized", true},
+         {"count", 3},
+         {"type", "VEC4"}});
+    json mesh = {
+        {"primitives", json::array({{{"attributes", {{"POSITION", pos}, {"COLOR_0", rgb}}}, {"material", 0}},
+                                    {{"attributes", {{"POSITION", pos}}}, {"material", 0}},
+                                    {{"attributes", {{"POSITION", pos}, {"COLOR_0", rgba}}}, {"material", 0}},
+                                    {{"attributes", {{"POSITION", pos}}}, {"material", 1}}})}};
+    g.doc["meshes"].push_back(mesh);
+    g.scene({g.node({{"mesh", 0}})});
     TempDir dir;
     const Scene s = load_text(dir, g.gltf());
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    ASSERT_EQ(s.positions.size(), 12u);
+    ASSERT_EQ(s.vertex_colours.size(), 12u);
+    EXPECT_TRUE(s.materials[0].vertex_coloured);
+    EXPECT_FALSE(s.materials[1].vertex_coloured);
+    EXPECT_EQ(s.vertex_colours[0], glm::vec4(1, 0, 0, 1));
+    EXPECT_EQ(s.vertex_colours[1], glm::vec4(0, 0.5f, 0, 1));
+    EXPECT_EQ(s.vertex_colours[2], glm::vec4(0.25f, 0, 4, 1));
+    for (size_t v = 3; v < 6; ++v) EXPECT_EQ(s.vertex_colours[v], glm::vec4(1.0f)) << v;
+    EXPECT_EQ(s.vertex_colours[6], glm::vec4(1, 0, 0, 1));
+    EXPECT_EQ(s.vertex_colours[7], glm::vec4(0, 128 / 255.0f, 0, 51 / 255.0f));
+    EXPECT_EQ(s.vertex_colours[8], glm::vec4(0, 0, 1, 0));
+    for (size_t v = 9; v < 12; ++v) EXPECT_EQ(s.vertex_colours[v], glm::vec4(1.0f)) << v;
+
+    // No COLOR_0 anywhere: no colours kept.
+    const Scene plain = load_text(dir, one_triangle().gltf(), "plain.gltf");
+    EXPECT_TRUE(plain.vertex_colours.empty());
+    EXPECT_FALSE(plain.materials[0].vertex_coloured);
+}
+
+// A colour accessor of the wrong type, or a negative component (a negative reflectance), is an
+// error that names it; a material whose extras give its coefficients keeps them, and one warning
+// says its primitives' colours are not applied.
+TEST(SceneLoader, VertexColoursOfTheWrongKindAreRefusedOrWarnedOf) {
+    auto coloured = [](std::function<int(Gltf&)> colours, json material = json::object()) {
+        Gltf g;
+        g.doc["materials"] = json::array({material});
+        const int pos = g.vec3(kTriangle);
+        const int mesh =
+            g.mesh({{"attributes", {{"POSITION", pos}, {"COLOR_0", colours(g)}}}, {"material", 0}});
+        g.scene({g.node({{"mesh", mesh}}), g.node({{"mesh", mesh}, {"translation", {2, 0, 0}}})});
+        return g;
+    };
+    const auto negative = [](Gltf& g) { return g.vec3({{1, 0, 0}, {0, -0.5f, 0}, {0, 0, 1}}); };
+    expect_error_text(coloured(negative).gltf(), "COLOR_0 element 1 has a negative component");
+    const auto two_channels = [](Gltf& g) {
+        return g.accessor({{"bufferView", g.view(std::vector<float>{1, 0, 0, 1, 1, 1})},
+                           {"componentType", kFloat},
+                           {"count", 3},
+                           {"type", "VEC2"}});
+    };
+    expect_error_text(coloured(two_channels).gltf(), "COLOR_0 must be VEC3 or VEC4 of float or normalized");
+    const auto raw_bytes = [](Gltf& g) {
+        return g.accessor(
+            {{"bufferView", g.view(std::vector<std::uint8_t>{255, 0, 0, 0, 255, 0, 0, 0, 255, 0, 0, 0})},
+             {"componentType", kUByte},
+             {"count", 3},
+             {"type", "VEC3"}});
+    };
+    expect_error_text(coloured(raw_bytes).gltf(), "COLOR_0 must be VEC3 or VEC4 of float or normalized");
+
+    const auto red = [](Gltf& g) { return g.vec3({{1, 0, 0}, {1, 0, 0}, {1, 0, 0}}); };
+    TempDir dir;
+    const Scene s = load_text(dir, coloured(red, {{"name", "lab"}, {"extras", {{"kd", 0.6}}}}).gltf());
     EXPECT_EQ(s.triangles.size(), 2u);
+    EXPECT_FALSE(s.materials[0].vertex_coloured);
+    EXPECT_TRUE(s.vertex_colours.empty());
+    expect_near(s.materials[0].kd, glm::vec3(0.6f));
     expect_only_warning(
-        s, "vertex colours (COLOR_0) of 2 primitives are not applied: the materials' colours are used alone");
+        s,
+        "material 'lab' takes its coefficients from extras: the vertex colours (COLOR_0) of its primitives "
+        "are not applied");
 }
 
 // Points and lines beside triangles (a CAD file's edge lines) are left out with one warning

@@ -2,8 +2,8 @@
 // against the double reference on every device, for each wrap mode and filter, on
 // coordinates far outside [0, 1] and on high-contrast texels, with base colour,
 // metallic-roughness, emissive and occlusion textures through both coordinate sets and
-// KHR_texture_transforms; and the texels changing the material as Material's texture rules
-// say, and the transform as the extension's examples say.
+// KHR_texture_transforms, and with vertex colours; and the texels changing the material as
+// Material's texture rules say, and the transform as the extension's examples say.
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -104,6 +104,32 @@ TEST_P(TextureShading, VertexShadingMatchesTheReferenceForEveryModel) {
             reference_direct_lighting(plain, s.camera, g, settings).image, check.reference);
         EXPECT_GT(untextured.over_tolerance, check.comparison.values / 8) << untextured.describe();
     });
+}
+
+// Vertex colours (COLOR_0) on the textured scene: alone on one material, times a base colour
+// texture on two (one of them half metal), tinting a metal's specular colour on another; in both
+// shadings and every model, against the reference, which interpolates them in double; and the
+// colours made a difference the check could see.
+TEST_P(TextureShading, VertexColoursMatchTheReferenceInBothShadings) {
+    Scene s = textured_scene();
+    test::add_random_vertex_colours(s, 19);
+    const GBuffer g = rasterize(s, s.camera, 128, 72);
+    const DeviceScene ds = upload_scene(compute(), s, s.camera);
+    const DeviceGBuffer dg = upload_gbuffer(compute(), g);
+    Scene uncoloured = s;
+    for (Material& m : uncoloured.materials) m.vertex_coloured = false;
+    for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
+        LightingSettings base;
+        base.shading = shading;
+        base.background[0] = -7.0f;  // unwritten pixels show
+        test::for_every_model_and_normalization(base, [&](LightingSettings settings) {
+            const test::DirectPassCheck check =
+                test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
+            const test::LightingComparison left_out = test::compare_lighting(
+                reference_direct_lighting(uncoloured, s.camera, g, settings).image, check.reference);
+            EXPECT_GT(left_out.over_tolerance, check.comparison.values / 8) << left_out.describe();
+        });
+    }
 }
 
 // A ground plane to the horizon, seen from just above it, under a 64 x 64 texture repeated

@@ -39,7 +39,7 @@ std::vector<float> flatten(const std::vector<T>& vectors) {
 int set_texture_args(cl::Kernel& kernel, int first, const DeviceGBuffer& g, const DeviceScene& scene) {
     return set_buffer_args(kernel, first,
                            {&g.triangle, &g.b1, &g.b2, &scene.triangles, &scene.positions, &scene.texcoords,
-                            &scene.textures, &scene.texels.source, &scene.tangents});
+                            &scene.textures, &scene.texels.source, &scene.tangents, &scene.vertex_colours});
 }
 
 }  // namespace
@@ -69,6 +69,7 @@ DeviceScene upload_scene(ComputeContext& compute, const Scene& scene, const Came
     d.texels = upload_texels(compute, packed.texels, d.features.textures, texel_storage);
     d.texcoords = compute.upload(packed.texcoords);
     d.tangents = compute.upload(packed.tangents);
+    d.vertex_colours = compute.upload(packed.vertex_colours);
     d.has_bvh = bvh != nullptr;
     // Shadow rays alone read the triangles' materials (their alpha test): no shadows, no upload.
     d.triangle_material = bvh ? compute.upload(scene.triangle_material) : compute.allocate(sizeof(cl_uint));
@@ -180,11 +181,11 @@ void enqueue_pass(ComputeContext& compute, const DeviceScene& scene, const Devic
             compute.allocate(size_t(scene.vertex_count) * sides * (split_light ? 2 : 1) * sizeof(cl_float4));
         cl::Kernel shade(program, "shade_vertices");
         shade.setArg(0, shade_params(scene, g, scene.vertex_count));
-        const int next =
-            set_buffer_args(shade, 1,
-                            {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials,
-                             &scene.lights, &scene.bvh_nodes, &scene.bvh_triangles, &scene.triangle_material,
-                             &scene.triangles, &scene.texcoords, &scene.textures, &scene.texels.source});
+        const int next = set_buffer_args(
+            shade, 1,
+            {&scene.positions, &scene.normals, &scene.vertex_material, &scene.materials, &scene.lights,
+             &scene.bvh_nodes, &scene.bvh_triangles, &scene.triangle_material, &scene.triangles,
+             &scene.texcoords, &scene.textures, &scene.texels.source, &scene.vertex_colours});
         shade.setArg(next, cl_uint(split_light));
         shade.setArg(next + 1, vertex_values);
         compute.launch_1d(shade, scene.vertex_count);

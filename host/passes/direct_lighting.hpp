@@ -27,8 +27,8 @@ struct DeviceScene {
     cl::Buffer triangle_material;
     // The materials' textures (kernels/texture.h): coordinates of both sets, one ClsTexture per use, texels
     // (in a buffer or an image: texel_storage.hpp), the vertex tangents (float4, Scene::tangents) for normal
-    // textures; placeholders when the scene has none.
-    cl::Buffer texcoords, textures, tangents;
+    // textures, the vertex colours (float4, Scene::vertex_colours); placeholders when the scene has none.
+    cl::Buffer texcoords, textures, tangents, vertex_colours;
     DeviceTexels texels;
     bool has_bvh = false;
     cl::Buffer bvh_nodes, bvh_triangles;  // the occluders' 8-wide BVH, when given (else placeholders)

@@ -16,6 +16,7 @@ struct PathBuffers {
     DeviceTexels texels;  // in a buffer or an image (PathTraceSettings::texels)
     cl::Buffer positions,
         tangents;  // 3 floats and a float4 per vertex, for normal textures (placeholders without)
+    cl::Buffer vertex_colours;  // a float4 per vertex, for vertex_coloured materials (a placeholder without)
     // The per-pixel running sums (compensated): radiance and coverage, squares.
     cl::Buffer sum, sum_compensation, squares, squares_compensation;
 };

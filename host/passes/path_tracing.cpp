@@ -119,6 +119,7 @@ PathTracer::PathTracer(ComputeContext& compute, const Scene& scene, const TraceS
     buffers_.texels = upload_texels(compute, packed.texels, features_.textures, settings.texels);
     buffers_.texcoords = compute.upload(packed.texcoords);
     buffers_.tangents = compute.upload(packed.tangents);
+    buffers_.vertex_colours = compute.upload(packed.vertex_colours);
     // Normal textures need the vertex positions (which side of a triangle a vertex sees); the
     // BVH's triangles hold them otherwise.
     buffers_.positions = scene.tangents.empty() ? compute.allocate(3 * sizeof(cl_float))
@@ -184,6 +185,7 @@ void PathTracer::build() {
                          &buffers_.texels.source,
                          &buffers_.positions,
                          &buffers_.tangents,
+                         &buffers_.vertex_colours,
                          &buffers_.sum,
                          &buffers_.sum_compensation,
                          &buffers_.squares,

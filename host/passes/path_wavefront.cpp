@@ -59,20 +59,20 @@ WavefrontPaths::WavefrontPaths(ComputeContext& compute, const cl::Program& progr
                                 &g.px, &g.py, &g.pz, &g.nx, &g.ny, &g.nz, &g.gx, &g.gy, &g.gz,
                                 &g.material, &g.triangle, &g.b1, &g.b2, &b.filter,
                                 &b.materials, &b.triangles, &b.texcoords, &b.textures, &b.texels.source,
-                                &b.positions, &b.tangents,
+                                &b.positions, &b.tangents, &b.vertex_colours,
                                 &path_P_, &path_N_, &path_Ng_, &path_V_, &path_beta_, &path_L_, &path_Le_, &path_ids_,
                                 &ray_origin_, &ray_dir_, &pass_sums_, &queue_[0], &counters_});
     shade_next_queue_arg_ =
         set_buffer_args(shade_, 5, {&b.live, &b.pixel, &b.materials, &b.lights, &b.emitters, &b.triangle_emitter,
                                     &b.triangles_bvh, &b.normals, &b.triangles, &b.triangle_material,
                                     &b.texcoords, &b.textures, &b.texels.source, &b.positions, &b.tangents,
-                                    &path_P_, &path_N_, &path_Ng_, &path_V_, &path_beta_, &path_L_, &path_Le_,
+                                    &b.vertex_colours, &path_P_, &path_N_, &path_Ng_, &path_V_, &path_beta_, &path_L_, &path_Le_,
                                     &path_ids_, &ray_origin_, &ray_dir_, &ray_hit_, &shadow_ray_, &shadow_scale_,
                                     &shadow_value_});
     // The next queue (shade_next_queue_arg_) alternates; the trace queue and counters follow it.
     set_buffer_args(shade_, shade_next_queue_arg_ + 1, {&trace_queue_, &counters_});
     set_buffer_args(trace_, 3, {&b.nodes, &b.triangles_bvh, &b.materials, &b.triangle_material, &b.triangles,
-                                &b.texcoords, &b.textures, &b.texels.source, &path_ids_, &ray_origin_, &ray_dir_,
+                                &b.texcoords, &b.textures, &b.texels.source, &b.vertex_colours, &path_ids_, &ray_origin_, &ray_dir_,
                                 &ray_hit_, &shadow_ray_, &shadow_scale_, &shadow_value_, &path_L_});
     // clang-format on
     set_buffer_args(finish_, 3,

@@ -93,6 +93,7 @@ PackedMaterials pack_materials(const Scene& scene) {
         out.normal_scale = m.normal_scale;
         out.alpha_cutoff = m.alpha_tested() ? m.alpha_cutoff : -1.0f;
         out.base_alpha = m.base_alpha;
+        out.vertex_coloured = m.vertex_coloured ? 1u : 0u;
         packed.materials.push_back(out);
     }
     for (const auto* set : {&scene.texcoords, &scene.texcoords1})
@@ -108,6 +109,8 @@ PackedMaterials pack_materials(const Scene& scene) {
     if (packed.texcoords.empty()) packed.texcoords = {0.0f, 0.0f};
     for (const glm::vec4& t : scene.tangents) packed.tangents.push_back({{t.x, t.y, t.z, t.w}});
     if (packed.tangents.empty()) packed.tangents.push_back({{1.0f, 0.0f, 0.0f, 1.0f}});
+    for (const glm::vec4& c : scene.vertex_colours) packed.vertex_colours.push_back({{c.r, c.g, c.b, c.a}});
+    if (packed.vertex_colours.empty()) packed.vertex_colours.push_back({{1.0f, 1.0f, 1.0f, 1.0f}});
     return packed;
 }
 

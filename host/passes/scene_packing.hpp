@@ -19,14 +19,16 @@ PackedLights pack_lights(const std::vector<Light>& lights);
 // The materials and what their textures need on the device: every texture's texels in one
 // buffer; one ClsTexture per texture a material uses (its texels, sampler, coordinate set and
 // transform), which the ClsMaterial texture fields index; the texture coordinates, TEXCOORD_0
-// for every vertex and then TEXCOORD_1 if the scene has it; the vertex tangents. None is empty
-// (placeholders where the scene has no textures or no normal textures).
+// for every vertex and then TEXCOORD_1 if the scene has it; the vertex tangents; the vertex
+// colours. None is empty (placeholders where the scene has no textures, no normal textures or no
+// vertex colours).
 struct PackedMaterials {
     std::vector<ClsMaterial> materials;
     std::vector<ClsTexture> textures;
     std::vector<cl_float4> texels;
     std::vector<float> texcoords;
     std::vector<cl_float4> tangents;  // Scene::tangents, for normal textures
+    std::vector<cl_float4> vertex_colours;  // Scene::vertex_colours, for vertex_coloured materials
 };
 PackedMaterials pack_materials(const Scene& scene);
 

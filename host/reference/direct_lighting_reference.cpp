@@ -199,22 +199,26 @@ MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t t
         t.roughness = mr.y;
     }
     if (has_texture(scene, m.normal_texture.index)) t.normal = dvec3(sample(m.normal_texture));
+    if (m.vertex_coloured) t.vertex_colour = dvec3(vertex_colour(scene, triangle, b1, b2));
     return t;
 }
 
 Material textured_material(const Scene& scene, const Material& m, const MaterialTexels& t) {
     Material out = m;
+    // What multiplies the base colour: its texel, then the vertex colour.
+    const bool base_textured = has_texture(scene, m.base_color_texture.index);
+    const dvec3 base_factor =
+        (base_textured ? t.base : dvec3(1.0)) * (m.vertex_coloured ? t.vertex_colour : dvec3(1.0));
     if (has_texture(scene, m.metallic_roughness_texture.index)) {
-        const dvec3 base =
-            dvec3(m.base_color) * (has_texture(scene, m.base_color_texture.index) ? t.base : dvec3(1.0));
+        const dvec3 base = dvec3(m.base_color) * base_factor;
         const double metal = double(m.metallic) * t.metallic;
         out.kd = out.ka = glm::vec3(base * (1.0 - metal));
         out.ks = glm::vec3(dvec3(m.f0_dielectric) * (1.0 - metal) + base * metal);
         out.ns = float(exponent_of_roughness(double(m.roughness) * t.roughness));
-    } else if (has_texture(scene, m.base_color_texture.index)) {
-        out.kd = glm::vec3(dvec3(m.kd) * t.base);
-        out.ka = glm::vec3(dvec3(m.ka) * t.base);
-        out.ks = glm::vec3(dvec3(m.ks) + dvec3(m.ks_base) * (t.base - 1.0));
+    } else if (base_textured || m.vertex_coloured) {
+        out.kd = glm::vec3(dvec3(m.kd) * base_factor);
+        out.ka = glm::vec3(dvec3(m.ka) * base_factor);
+        out.ks = glm::vec3(dvec3(m.ks) + dvec3(m.ks_base) * (base_factor - 1.0));
     }
     if (has_texture(scene, m.emissive_texture.index))
         out.emission = glm::vec3(dvec3(m.emission) * t.emissive);

@@ -148,6 +148,26 @@ std::vector<glm::dvec4> read_float_vec4(const tinygltf::Model& model, int access
     return out;
 }
 
+std::vector<glm::vec4> read_colours(const tinygltf::Model& model, int accessor, const Context& ctx,
+                                    const std::string& what) {
+    const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(accessor)];
+    const int components = a.type == TINYGLTF_TYPE_VEC3 ? 3 : 4;  // the type rule allows VEC3 and VEC4
+    const std::vector<double> raw = read_finite(model, accessor, components, ctx, what);
+    std::vector<glm::vec4> out(raw.size() / std::size_t(components));
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        for (int c = 0; c < components; ++c) {
+            const double v = raw[i * std::size_t(components) + std::size_t(c)];
+            // A negative factor would make a negative reflectance; glTF gives no upper bound.
+            if (v < 0.0)
+                ctx.fail(what + " element " + std::to_string(i) + " has a negative component (" +
+                         std::to_string(v) + "): a colour multiplies the base colour");
+            out[i][c] = to_finite_float(v, ctx, what);
+        }
+        if (components == 3) out[i].a = 1.0f;
+    }
+    return out;
+}
+
 std::vector<glm::vec2> read_texcoords(const tinygltf::Model& model, int accessor,
                                       const Context& ctx, const std::string& what) {
     const std::vector<double> raw = read_finite(model, accessor, 2, ctx, what);

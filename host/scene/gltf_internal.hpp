@@ -70,6 +70,10 @@ std::vector<double> read_float_matrices(const tinygltf::Model& model, int access
                                         const std::string& what);
 std::vector<glm::dvec4> read_float_vec4(const tinygltf::Model& model, int accessor, const Context& ctx,
                                         const std::string& what);
+// COLOR_n (float or normalized unsigned byte/short, VEC3 or VEC4): linear RGBA, alpha 1 for
+// VEC3; a negative component is an error (it would make a negative reflectance).
+std::vector<glm::vec4> read_colours(const tinygltf::Model& model, int accessor, const Context& ctx,
+                                    const std::string& what);
 std::vector<glm::vec2> read_texcoords(const tinygltf::Model& model, int accessor,
                                       const Context& ctx, const std::string& what);
 std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor,

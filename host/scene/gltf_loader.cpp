@@ -15,7 +15,9 @@
 //    none: 0), as a viewer shows the file unanimated: POSITION, NORMAL and TANGENT targets
 //    displace their attributes; targets of other attributes are left out with a warning where
 //    their weight is not 0.
-//  - Vertex colours (COLOR_0) are not applied; one warning counts the primitives that have them.
+//  - Vertex colours (COLOR_0) multiply the base colour of the primitive's material
+//    (Material::vertex_coloured), unless the material's extras give its coefficients (a
+//    warning says so); COLOR_1 and up are not read.
 //  - Skinned meshes are posed by their joints as the file's node transforms place them (glTF's
 //    skinning: each vertex by the weighted sum of its joints' world matrix times inverse bind
 //    matrix; the mesh node's own transform is not applied), after any morph targets.
@@ -114,7 +116,7 @@ private:
     std::vector<glm::vec4> tangents_;  // per vertex: TANGENT in world space, or w = 0 where none is given
     std::set<std::string> warned_;     // warnings given, so an instanced mesh gives each once
     std::map<std::string, std::size_t> left_out_;  // primitives of points and lines, by mode_name
-    std::size_t coloured_primitives_ = 0;          // primitives with COLOR_0, which is not applied
+    std::vector<glm::vec4> vertex_colours_;        // per vertex: COLOR_0, or (1, 1, 1, 1) where none
     std::vector<glm::dmat4> world_;    // per node of the scene drawn: its world matrix
     std::vector<bool> placed_;         // per node: in the scene drawn (world_ is set)
 };
@@ -251,7 +253,6 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
         return;
     }
 
-    coloured_primitives_ += prim.attributes.count("COLOR_0");
     const int pos_accessor = prim.attributes.at("POSITION");
     const std::size_t count = m_.accessors[static_cast<std::size_t>(pos_accessor)].count;
     if (scene_.positions.size() + count > gltf::kMaxVertices) {
@@ -372,10 +373,27 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
 
     const auto base = static_cast<std::uint32_t>(scene_.positions.size());
     const std::uint32_t material = material_for(prim.material);
-    if (scene_.materials[material].cut_out) {
+    Material& mat = scene_.materials[material];
+    if (mat.cut_out) {
         // Every fragment is cut out (alphaMode MASK below the cutoff): nothing to raster or hit.
         cut_out_triangles_[material] += triangles.size();
         return;
+    }
+
+    // Vertex colours: linear multipliers of the base colour (glTF 2.0, 3.7.2.1), unless the
+    // material's extras replace the base colour.
+    std::vector<glm::vec4> colours(count, glm::vec4(1.0f));
+    auto colour_it = prim.attributes.find("COLOR_0");
+    if (colour_it != prim.attributes.end()) {
+        if (mat.coefficients_from_extras) {
+            const std::string warning = "material '" + mat.name +
+                                        "' takes its coefficients from extras: the vertex colours (COLOR_0) "
+                                        "of its primitives are not applied";
+            if (warned_.insert(warning).second) scene_.warnings.push_back(warning);
+        } else {
+            colours = gltf::read_colours(m_, colour_it->second, ctx_, what + " COLOR_0");
+            mat.vertex_coloured = true;
+        }
     }
     MeshRange range;
     range.name = mesh_name + "[" + std::to_string(prim_index) + "]";
@@ -385,6 +403,7 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
     scene_.positions.insert(scene_.positions.end(), positions.begin(), positions.end());
     scene_.normals.insert(scene_.normals.end(), normals.begin(), normals.end());
     tangents_.insert(tangents_.end(), tangents.begin(), tangents.end());
+    vertex_colours_.insert(vertex_colours_.end(), colours.begin(), colours.end());
     scene_.texcoords.insert(scene_.texcoords.end(), texcoords[0].begin(), texcoords[0].end());
     scene_.texcoords1.insert(scene_.texcoords1.end(), texcoords[1].begin(), texcoords[1].end());
     for (const glm::uvec3& t : triangles) scene_.triangles.push_back(t + glm::uvec3(base));
@@ -489,10 +508,9 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
                                        : std::string("no triangles to render"));
     if (!not_drawn.empty())
         scene_.warnings.push_back(not_drawn + " left out: clshade draws triangles, strips and fans only");
-    if (coloured_primitives_ > 0)
-        scene_.warnings.push_back("vertex colours (COLOR_0) of " + std::to_string(coloured_primitives_) +
-                                  (coloured_primitives_ == 1 ? " primitive are" : " primitives are") +
-                                  " not applied: the materials' colours are used alone");
+    if (std::any_of(scene_.materials.begin(), scene_.materials.end(),
+                    [](const Material& m) { return m.vertex_coloured; }))
+        scene_.vertex_colours = std::move(vertex_colours_);
     if (!any_texcoords_[0]) scene_.texcoords.clear();
     if (!any_texcoords_[1]) scene_.texcoords1.clear();
     gltf::load_material_textures(m_, scene_);  // a texture whose set no primitive has: a warning

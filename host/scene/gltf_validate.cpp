@@ -184,8 +184,8 @@ unsigned component_bit(const tinygltf::Accessor& a) {
 // "" where accessor `a` may hold attribute `name` (or, with `target`, a morph target's
 // displacement of it), else the rule it breaks, for the message: core glTF's types, and with
 // `quantized` (KHR_mesh_quantization in extensionsUsed) the extension's integer ones, which
-// the accessor reads already turn into numbers (normalized or not). Other attributes (COLOR_n,
-// a target's TEXCOORD_n: not read) have no rule here.
+// the accessor reads already turn into numbers (normalized or not). Other attributes (COLOR_1 and
+// up, a target's TEXCOORD_n or COLOR_n: not read) have no rule here.
 std::string attribute_type_rule(const std::string& name, const tinygltf::Accessor& a, bool quantized,
                                 bool target) {
     constexpr unsigned any_integer = kByteBit | kByteNormBit | kUByteBit | kUByteNormBit | kShortBit |
@@ -223,6 +223,12 @@ std::string attribute_type_rule(const std::string& name, const tinygltf::Accesso
                      "KHR_mesh_quantization)"
                    : std::string("VEC2 of float or normalized unsigned byte/short (wrong component type)") +
                          need_extension;
+    } else if (name == "COLOR_0" && !target) {
+        // VEC3 or VEC4 (glTF 2.0 3.7.2.1); KHR_mesh_quantization adds no colour types.
+        const bool shape = a.type == TINYGLTF_TYPE_VEC3 || a.type == TINYGLTF_TYPE_VEC4;
+        return shape && (component_bit(a) & (kFloatBit | kUByteNormBit | kUShortNormBit))
+                   ? ""
+                   : "VEC3 or VEC4 of float or normalized unsigned byte/short (wrong component type or type)";
     } else if (name.rfind("JOINTS_", 0) == 0 && !target) {
         type = TINYGLTF_TYPE_VEC4;
         allowed = kUByteBit | kUShortBit;

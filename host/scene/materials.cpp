@@ -58,9 +58,11 @@
 // fragments whose alpha is below alphaCutoff (default 0.5); BLEND is rendered as MASK at 0.5,
 // with a warning. A material whose baseColorFactor alpha is below the cutoff is cut out wholly
 // (Material::cut_out: the loader leaves its triangles out of the scene, hence out of the
-// raster, shadow and path rays alike; texels are at most 1). With a baseColorTexture, each
-// fragment is tested with the texture's alpha too (Material::alpha_cutoff, base_alpha; the
-// rasteriser tests, host/scene/alpha_mask.hpp). Another alphaMode is an InputError.
+// raster, shadow and path rays alike; texels are at most 1, and so is a vertex colour's alpha
+// but for a float one above 1, which does not bring such a material back). With a
+// baseColorTexture or vertex colours, each fragment is tested with their alpha too
+// (Material::alpha_cutoff, base_alpha; the rasteriser tests, host/scene/alpha_mask.hpp).
+// Another alphaMode is an InputError.
 //
 // A primitive without a material uses default_material(): kd 0.8, ka = kd, ks 0, ns 1.
 #include <algorithm>
@@ -330,10 +332,9 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
             warnings.push_back(what + " has alphaMode BLEND, rendered as MASK with cutoff 0.5 (no blending)");
         }
         m.cut_out = alpha < cutoff;
-        if (m.base_color_texture.index >= 0) {  // the texture's alpha decides per fragment
-            m.alpha_cutoff = cutoff;
-            m.base_alpha = alpha;
-        }
+        // A texture's or vertex colours' alpha decides per fragment (Material::alpha_tested).
+        m.alpha_cutoff = cutoff;
+        m.base_alpha = alpha;
     } else if (src.alphaMode != "OPAQUE" && !src.alphaMode.empty()) {
         ctx.fail(what + " alphaMode '" + src.alphaMode + "' is none of OPAQUE, MASK, BLEND");
     }
@@ -349,6 +350,7 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
         m.metallic_roughness_texture.index = -1;  // the exponent is given: roughness no longer makes it
     }
     if (overridden) {
+        m.coefficients_from_extras = true;
         m.base_color_texture.index = m.metallic_roughness_texture.index = -1;
         m.ks_base = glm::vec3(0.0f);
     }

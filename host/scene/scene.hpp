@@ -69,19 +69,29 @@ struct Material {
     // (docs/ARCHITECTURE.md, "Normal textures"). The direct pass's fragment shading uses it.
     TextureRef normal_texture;
     float normal_scale = 1.0f;  // normalTexture.scale
+    // Vertex colours (glTF's COLOR_0, Scene::vertex_colours): true where a primitive with them
+    // uses the material and its coefficients come from its base colour (not from extras, which
+    // replace the base colour, texture and vertex colours and all). The interpolated colour c
+    // multiplies the base colour as a base colour texel does, after it (base · t · c), alpha
+    // included (glTF 2.0, 3.9.2); it is compiled and traced with the texture code.
+    bool vertex_coloured = false;
+    bool coefficients_from_extras = false;  // extras ka, kd or ks gave the coefficients
     bool textured() const {
         return base_color_texture.index >= 0 || emissive_texture.index >= 0 || occlusion_texture.index >= 0 ||
-               metallic_roughness_texture.index >= 0 || normal_texture.index >= 0;
+               metallic_roughness_texture.index >= 0 || normal_texture.index >= 0 || vertex_coloured;
     }
     // alphaMode MASK (or BLEND, taken as MASK at 0.5) with a baseColorFactor alpha below the
     // cutoff: every fragment is cut out, so the loader leaves its triangles out.
     bool cut_out = false;
-    // alphaMode MASK (or BLEND) with a base colour texture: a fragment is cut out where
-    // base_alpha (baseColorFactor's alpha) times the texture's alpha there (its finest level,
-    // magFilter) is below alpha_cutoff (host/scene/alpha_mask.hpp). Negative: no such test.
+    // alphaMode MASK (or BLEND) with a base colour texture or vertex colours: a fragment is cut
+    // out where base_alpha (baseColorFactor's alpha) times the texture's alpha there (its finest
+    // level, magFilter) times the vertex colours' alpha is below alpha_cutoff
+    // (host/scene/alpha_mask.hpp). Negative: not alphaMode MASK or BLEND.
     float alpha_cutoff = -1.0f;
     float base_alpha = 1.0f;
-    bool alpha_tested() const { return alpha_cutoff >= 0.0f && base_color_texture.index >= 0; }
+    bool alpha_tested() const {
+        return alpha_cutoff >= 0.0f && (base_color_texture.index >= 0 || vertex_coloured);
+    }
 };
 
 // A contiguous run of triangles that came from one glTF mesh primitive.
@@ -140,6 +150,9 @@ struct Scene {
     // w = +-1, the bitangent being w cross(normal, xyz) (glTF's TANGENT, transformed to world
     // space, or generated where a primitive has none: host/scene/tangents.cpp).
     std::vector<glm::vec4> tangents;
+    // Vertex colours (COLOR_0, linear RGBA): empty when no material is vertex_coloured, else one
+    // per position, (1, 1, 1, 1) for vertices of primitives without them.
+    std::vector<glm::vec4> vertex_colours;
     std::vector<glm::uvec3> triangles;
     std::vector<uint32_t> triangle_material;
 

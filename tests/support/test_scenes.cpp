@@ -159,6 +159,19 @@ void add_random_normal_textures(Scene& s, uint32_t seed) {
     generate_tangents(s);
 }
 
+void add_random_vertex_colours(Scene& s, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    s.vertex_colours.clear();
+    for (size_t v = 0; v < s.positions.size(); ++v) {
+        const bool black = unit(rng) < 0.125f;
+        const glm::vec3 rgb = black ? glm::vec3(0.0f) : glm::vec3(unit(rng), unit(rng), unit(rng));
+        const float alpha = unit(rng) < 0.25f ? unit(rng) : 1.0f;
+        s.vertex_colours.push_back(glm::vec4(rgb, alpha));
+    }
+    for (uint32_t m : {1u, 2u, 4u, 5u}) s.materials[m].vertex_coloured = true;
+}
+
 std::vector<Light> random_lights(std::mt19937& rng, unsigned count, unsigned kinds) {
     std::vector<LightType> allowed;
     if (kinds & Directional) allowed.push_back(LightType::Directional);

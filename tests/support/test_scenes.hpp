@@ -60,6 +60,14 @@ void add_random_normal_textures(Scene& s, uint32_t seed);
 // that light sampling meets cut-out points.
 void add_random_alpha_masks(Scene& s, uint32_t seed, int lamp = -1);
 
+// Vertex colours (COLOR_0) on lighting_test_scene() (or a scene built on it): every vertex a
+// random colour, each channel in [0, 1] with one vertex in eight black, and alpha 1 but at one
+// vertex in four, a random alpha in [0, 1] there (patches cut out, not a sieve); materials 1 (untextured), 2
+// (a base colour texture times the colour, half of ks metal), 4 (the near-mirror metal, whose specular colour
+// the vertex colour tints) and 5 (the ground, textured) made vertex_coloured. Only alpha-tested materials see
+// the alpha.
+void add_random_vertex_colours(Scene& s, uint32_t seed);
+
 // lighting_test_scene() with `lights` random lights of every kind and an emissive panel
 // above the spheres, facing down (an area light): the path tracer's test scene.
 Scene stochastic_test_scene(unsigned lights);
