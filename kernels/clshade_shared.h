@@ -113,6 +113,11 @@ typedef struct ClsMaterial {
      * base_texture texel t, as t c would (its alpha too, in the alpha test); 0: none
      * (host/scene/scene.hpp, Material::vertex_coloured; kernels/texture.h). */
     cls_u32 vertex_coloured;
+    /* specular_glossiness_texture (texel t; KHR_materials_pbrSpecularGlossiness): spec = f0
+     * t.xyz, rough = 1 - (1 - roughness) t.w, base as above; then kd = ka = base (1 - the
+     * largest channel of spec), ks = spec, ns = CLS_ROUGHNESS_TO_NS(rough). Never with a
+     * metallic_roughness_texture. */
+    cls_u32 specular_glossiness_texture;
 } ClsMaterial;
 
 /* The specular exponent glTF roughness r in [0, 1] maps to (host/scene/materials.cpp):
@@ -321,6 +326,7 @@ typedef struct ClsTraceParams {
     X(ClsMaterial, alpha_cutoff, 31)   \
     X(ClsMaterial, base_alpha, 32)     \
     X(ClsMaterial, vertex_coloured, 33) \
+    X(ClsMaterial, specular_glossiness_texture, 34) \
     X(ClsTexture, width, 0)            \
     X(ClsTexture, height, 1)           \
     X(ClsTexture, wrap_s, 2)           \
@@ -448,7 +454,7 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, forward_z, 31)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 34) S(ClsTexture, 17) S(ClsShadeParams, 22) \
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 35) S(ClsTexture, 17) S(ClsShadeParams, 22) \
     S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 18) \
     S(ClsTraceParams, 32)
 

@@ -212,6 +212,17 @@ inline void cls_apply_metallic_roughness(ClsMaterial* m, float3 base, float4 t) 
     m->ns = cls_roughness_to_ns(rough);
 }
 
+/* The coefficients the specular-glossiness texel t makes at a point whose base colour is
+ * `base` (ClsMaterial's specular_glossiness_texture rule). */
+inline void cls_apply_specular_glossiness(ClsMaterial* m, float3 base, float4 t) {
+    const float3 spec = (float3)(m->f0_r, m->f0_g, m->f0_b) * t.xyz;
+    const float rough = 1.0f - (1.0f - m->roughness) * t.w;
+    const float3 kd = base * (1.0f - fmax(spec.x, fmax(spec.y, spec.z)));
+    m->kd_r = m->ka_r = kd.x, m->kd_g = m->ka_g = kd.y, m->kd_b = m->ka_b = kd.z;
+    m->ks_r = spec.x, m->ks_g = spec.y, m->ks_b = spec.z;
+    m->ns = cls_roughness_to_ns(rough);
+}
+
 /* The emission texel t makes: e t (ClsMaterial's emissive_texture rule). */
 inline void cls_apply_emissive_texel(ClsMaterial* m, float4 t) {
     m->e_r *= t.x, m->e_g *= t.y, m->e_b *= t.z;
@@ -295,13 +306,14 @@ inline void cls_texture_material(const ClsTextures* x, CLS_TEXELS texels, ClsMat
     const int normal_mapped = N && source && m->normal_texture != CLS_NO_TEXTURE;
     if (m->base_texture == CLS_NO_TEXTURE && m->emissive_texture == CLS_NO_TEXTURE &&
         m->occlusion_texture == CLS_NO_TEXTURE && m->metallic_roughness_texture == CLS_NO_TEXTURE &&
-        !m->vertex_coloured && !normal_mapped)
+        m->specular_glossiness_texture == CLS_NO_TEXTURE && !m->vertex_coloured && !normal_mapped)
         return;
     ClsFootprint footprint;
     const ClsFootprint* fp = 0;
     if (source && (cls_texture_minifies(x, m->base_texture) || cls_texture_minifies(x, m->emissive_texture) ||
                    cls_texture_minifies(x, m->occlusion_texture) ||
                    cls_texture_minifies(x, m->metallic_roughness_texture) ||
+                   cls_texture_minifies(x, m->specular_glossiness_texture) ||
                    (normal_mapped && cls_texture_minifies(x, m->normal_texture)))) {
         footprint = cls_barycentric_footprint(source->P, source->G, source->eye, source->step_x, source->step_y,
                                               source->forward, x->positions, x->triangles, tri);
@@ -313,6 +325,9 @@ inline void cls_texture_material(const ClsTextures* x, CLS_TEXELS texels, ClsMat
     if (m->metallic_roughness_texture != CLS_NO_TEXTURE)
         cls_apply_metallic_roughness(m, (float3)(m->base_r, m->base_g, m->base_b) * base_texel.xyz,
                                      cls_texel_at(x, texels, m->metallic_roughness_texture, tri, b1, b2, fp));
+    else if (m->specular_glossiness_texture != CLS_NO_TEXTURE)
+        cls_apply_specular_glossiness(m, (float3)(m->base_r, m->base_g, m->base_b) * base_texel.xyz,
+                                      cls_texel_at(x, texels, m->specular_glossiness_texture, tri, b1, b2, fp));
     else if (m->base_texture != CLS_NO_TEXTURE || m->vertex_coloured)
         cls_apply_base_texel(m, base_texel);
     if (m->emissive_texture != CLS_NO_TEXTURE)

@@ -468,7 +468,9 @@ TEST(Cli, VertexShadingSaysWhichTexturesStayPerVertex) {
     auto r = run_clshade("render " + textured + " --width 32 --height 18 --shading vertex -o " +
                          quoted(dir / "v.exr"));
     ASSERT_EQ(r.status, 0) << r.output;
-    EXPECT_NE(r.output.find("roughness textures do not shape the highlight"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("roughness (or glossiness) textures do not shape the highlight"),
+              std::string::npos)
+        << r.output;
     r = run_clshade("render " + textured + " --width 32 --height 18 -o " + quoted(dir / "f.exr"));
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output.find("roughness textures"), std::string::npos) << r.output;

@@ -41,8 +41,8 @@ class PathTrace : public testing::TestWithParam<Param> {};
 enum class Projection { Perspective, Orthographic };
 void PrintTo(Projection v, std::ostream* out) { *out << (v == Projection::Perspective ? "perspective" : "orthographic"); }
 // The scene's materials as they are, or textured (test::add_random_textures,
-// add_random_normal_textures and add_random_vertex_colours, and the lamp panel's emission
-// through a texture, so that light sampling meets it), or textured with alpha masks
+// add_random_normal_textures, add_random_vertex_colours and add_random_specular_glossiness, and the lamp
+// panel's emission through a texture, so that light sampling meets it), or textured with alpha masks
 // (test::add_random_alpha_masks, the lamp panel's too, and vertex alpha: every kind of ray
 // passes cut-out points, and light sampling meets them).
 enum class Texturing { None, Textured, AlphaMasked };
@@ -68,6 +68,7 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
         test::add_random_textures(scene, 23, 0.1f);
         test::add_random_normal_textures(scene, 31);
         test::add_random_vertex_colours(scene, 41);
+        test::add_random_specular_glossiness(scene, 47);
         scene.materials.back().emissive_texture.index = 3;
     }
     if (texturing == Texturing::AlphaMasked) {
@@ -155,6 +156,10 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
         Scene uncoloured = scene;
         for (Material& m : uncoloured.materials) m.vertex_coloured = false;
         EXPECT_GT(pixels_moved_by(uncoloured), 4 * divergent_pixel_fraction * double(pixels.size()));
+        // And the specular-glossiness texture.
+        Scene factors_alone = scene;
+        for (Material& m : factors_alone.materials) m.specular_glossiness_texture.index = -1;
+        EXPECT_GT(pixels_moved_by(factors_alone), 4 * divergent_pixel_fraction * double(pixels.size()));
     }
     if (texturing == Texturing::AlphaMasked) {
         // The masks mattered to the traced rays: with every triangle whole, the reference

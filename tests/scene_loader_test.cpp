@@ -1052,8 +1052,9 @@ TEST(SceneLoader, MapsMetalAndExtensions) {
 
 // KHR_materials_pbrSpecularGlossiness in place of metallic-roughness, as its specification
 // splits the lobes: kd = diffuse (1 - max(specular)), ks = specular, roughness = 1 - glossiness;
-// the diffuse factor's alpha is the material's; a specular-glossiness texture is named as not
-// applied. (Its diffuse texture: KhronosSamples, the specular-glossiness box.)
+// the diffuse factor's alpha is the material's; a specular-glossiness texture that cannot be
+// read is named, the factors standing for it. (Its diffuse texture: KhronosSamples, the
+// specular-glossiness box; its textures applied: TextureLoading.SpecularGlossinessTextures.)
 TEST(SceneLoader, MapsSpecularGlossiness) {
     TempDir dir;
     Gltf g;
@@ -1084,9 +1085,12 @@ TEST(SceneLoader, MapsSpecularGlossiness) {
     EXPECT_NEAR(m.roughness, 0.4f, kRoughnessRounding);
     EXPECT_NEAR(m.ns, 2.0f / (0.4f * 0.4f * 0.4f * 0.4f) - 2.0f, kExponentRounding);  // roughness 0.4's lobe
     EXPECT_TRUE(m.cut_out);  // alpha 0.25 below MASK's 0.5
+    EXPECT_EQ(m.specular_glossiness_texture.index, -1);
     bool named = false;
     for (const std::string& w : s.warnings)
-        named = named || w.find("specularGlossinessTexture is not applied") != std::string::npos;
+        named = named || w.find(
+                             "specularGlossinessTexture with TEXCOORD_0, which no primitive has; it uses its "
+                             "specular and glossiness factors alone") != std::string::npos;
     EXPECT_TRUE(named) << ::testing::PrintToString(s.warnings);
 }
 

@@ -390,6 +390,57 @@ TEST(TextureLoading, MetallicRoughnessTexture) {
     EXPECT_GE(given.materials[0].base_color_texture.index, 0);
 }
 
+// KHR_materials_pbrSpecularGlossiness's textures: the diffuse texture as the base colour's,
+// the specular-glossiness texture's rgb decoded from sRGB and its alpha linearly (the same
+// decoding, so one texture serves both here); a white texel gives the factors' coefficients,
+// and another remakes the lobes from the product (by hand); extras "ns" drops the texture.
+TEST(TextureLoading, SpecularGlossinessTextures) {
+    test::TempDir dir;
+    json material = {{"name", "old"},
+                     {"extensions",
+                      {{"KHR_materials_pbrSpecularGlossiness",
+                        {{"diffuseFactor", {0.5, 0.25, 1.0, 1.0}},
+                         {"specularFactor", {0.8, 0.4, 0.2}},
+                         {"glossinessFactor", 0.7},
+                         {"diffuseTexture", {{"index", 0}}},
+                         {"specularGlossinessTexture", {{"index", 0}}}}}}}};
+    const Scene s =
+        load_scene(dir.write("t.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    const Material& m = s.materials[0];
+    ASSERT_GE(m.specular_glossiness_texture.index, 0);
+    EXPECT_EQ(m.specular_glossiness_texture.index, m.base_color_texture.index);
+    expect_test_image(s.textures[size_t(m.specular_glossiness_texture.index)]);
+    EXPECT_EQ(m.metallic_roughness_texture.index, -1);
+    ASSERT_TRUE(m.textured());
+    const Material white = textured_material(s, m, {});
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_FLOAT_EQ(white.kd[c], m.kd[c]);
+        EXPECT_FLOAT_EQ(white.ks[c], m.ks[c]);
+    }
+    EXPECT_FLOAT_EQ(white.ns, m.ns);
+    MaterialTexels texel;
+    texel.base = {0.5, 1.0, 0.25};
+    texel.specular = {0.25, 0.5, 1.0};
+    texel.glossiness = 0.5;
+    const Material half = textured_material(s, m, texel);
+    // specular (0.8, 0.4, 0.2) (0.25, 0.5, 1) = (0.2, 0.2, 0.2); kd = diffuse t (1 - 0.2);
+    // glossiness 0.7 * 0.5, so roughness 0.65 and ns = 2 / 0.65^4 - 2.
+    for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(half.ks[c], 0.2f) << c;
+    EXPECT_FLOAT_EQ(half.kd.r, 0.5f * 0.5f * 0.8f);
+    EXPECT_FLOAT_EQ(half.kd.g, 0.25f * 1.0f * 0.8f);
+    EXPECT_FLOAT_EQ(half.kd.b, 1.0f * 0.25f * 0.8f);
+    EXPECT_EQ(half.ka, half.kd);
+    EXPECT_FLOAT_EQ(half.ns, float(2.0 / std::pow(0.65, 4) - 2.0));
+
+    material["extras"] = {{"ns", 40}};
+    const Scene given =
+        load_scene(dir.write("n.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
+    EXPECT_EQ(given.materials[0].specular_glossiness_texture.index, -1);
+    EXPECT_EQ(given.materials[0].ns, 40.0f);
+    EXPECT_GE(given.materials[0].base_color_texture.index, 0);
+}
+
 // TEXCOORD_1 is read, and a texture may sample through it; KHR_texture_transform's offset,
 // rotation and scale are kept, and its texCoord replaces the textureInfo's. A set no
 // primitive has, or one past TEXCOORD_1, is a warning; a malformed transform an error.

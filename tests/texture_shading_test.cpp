@@ -2,8 +2,8 @@
 // against the double reference on every device, for each wrap mode and filter, on
 // coordinates far outside [0, 1] and on high-contrast texels, with base colour,
 // metallic-roughness, emissive and occlusion textures through both coordinate sets and
-// KHR_texture_transforms, and with vertex colours; and the texels changing the material as
-// Material's texture rules say, and the transform as the extension's examples say.
+// KHR_texture_transforms, with vertex colours, and with specular-glossiness textures; and the texels changing
+// the material as Material's texture rules say, and the transform as the extension's examples say.
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -128,6 +128,32 @@ TEST_P(TextureShading, VertexColoursMatchTheReferenceInBothShadings) {
             const test::LightingComparison left_out = test::compare_lighting(
                 reference_direct_lighting(uncoloured, s.camera, g, settings).image, check.reference);
             EXPECT_GT(left_out.over_tolerance, check.comparison.values / 8) << left_out.describe();
+        });
+    }
+}
+
+// KHR_materials_pbrSpecularGlossiness's texture on the textured scene (one material through the
+// second coordinate set, one with a diffuse texture and a transform): its specular colour and
+// glossiness remake the lobes per point, in both shadings and every model, against the
+// reference; and the texture made a difference the check could see.
+TEST_P(TextureShading, SpecularGlossinessTexturesMatchTheReferenceInBothShadings) {
+    Scene s = textured_scene();
+    test::add_random_specular_glossiness(s, 29);
+    const GBuffer g = rasterize(s, s.camera, 128, 72);
+    const DeviceScene ds = upload_scene(compute(), s, s.camera);
+    const DeviceGBuffer dg = upload_gbuffer(compute(), g);
+    Scene factors_alone = s;
+    for (Material& m : factors_alone.materials) m.specular_glossiness_texture.index = -1;
+    for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
+        LightingSettings base;
+        base.shading = shading;
+        base.background[0] = -7.0f;  // unwritten pixels show
+        test::for_every_model_and_normalization(base, [&](LightingSettings settings) {
+            const test::DirectPassCheck check =
+                test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
+            const test::LightingComparison left_out = test::compare_lighting(
+                reference_direct_lighting(factors_alone, s.camera, g, settings).image, check.reference);
+            EXPECT_GT(left_out.over_tolerance, kSeenTextureValues) << left_out.describe();
         });
     }
 }

@@ -357,12 +357,14 @@ void run_render(const RenderOptions& options) {
         light_if_unlit(scene, lit_options, leader);
         if (leader && options.view == "lit" && !path && options.shading == "vertex" &&
             std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) {
-                return m.normal_texture.index >= 0 || m.metallic_roughness_texture.index >= 0;
+                return m.normal_texture.index >= 0 || m.metallic_roughness_texture.index >= 0 ||
+                       m.specular_glossiness_texture.index >= 0;
             }))
             std::cerr
                 << "clshade: warning: " << scene_name(options)
                 << ": per-vertex shading lights the vertices with each material's factors: its textures "
-                   "colour every pixel, but roughness textures do not shape the highlight and normal "
+                   "colour every pixel, but roughness (or glossiness) textures do not shape the highlight "
+                   "and normal "
                    "textures do not tilt the normal (--shading fragment applies both)\n";
 
         gbuffer = timer.time("raster", [&] {

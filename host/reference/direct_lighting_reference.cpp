@@ -68,8 +68,8 @@ double coordinate_error_texels(double error, uint32_t size) {
 // (wrapped) texels next to the sample point in each direction, times the coordinate error in
 // texels of that direction (for nearest filtering, the whole difference to the neighbour where
 // the error can cross a texel edge).
-dvec3 texel_change_bound(const Scene& scene, const TextureRef& ref, uint32_t triangle, glm::dvec2 uv,
-                         uint32_t level_index, TextureFilter filter) {
+glm::dvec4 texel_change_bound(const Scene& scene, const TextureRef& ref, uint32_t triangle, glm::dvec2 uv,
+                              uint32_t level_index, TextureFilter filter) {
     const Texture& texture = scene.textures[size_t(ref.index)];
     const TextureLevelView t = texture.level(level_index);
     const TextureWrap wrap_s = texture.wrap_s, wrap_t = texture.wrap_t;
@@ -81,14 +81,14 @@ dvec3 texel_change_bound(const Scene& scene, const TextureRef& ref, uint32_t tri
     const double ru = reduce_texture_coordinate(uv.x, wrap_s), rv = reduce_texture_coordinate(uv.y, wrap_t);
     const double x = ru * t.width - 0.5, y = rv * t.height - 0.5;
     const auto cx = int64_t(std::floor(x)), cy = int64_t(std::floor(y));
-    dvec3 along_x(0.0), along_y(0.0);
+    glm::dvec4 along_x(0.0), along_y(0.0);
     for (int64_t j = cy - 1; j <= cy + 2; ++j)
         for (int64_t i = cx - 1; i <= cx + 2; ++i) {
-            const dvec3 here(
+            const glm::dvec4 here(
                 t.texel(wrap_texel_index(i, t.width, wrap_s), wrap_texel_index(j, t.height, wrap_t)));
-            const dvec3 right(
+            const glm::dvec4 right(
                 t.texel(wrap_texel_index(i + 1, t.width, wrap_s), wrap_texel_index(j, t.height, wrap_t)));
-            const dvec3 below(
+            const glm::dvec4 below(
                 t.texel(wrap_texel_index(i, t.width, wrap_s), wrap_texel_index(j + 1, t.height, wrap_t)));
             along_x = glm::max(along_x, glm::abs(right - here));
             along_y = glm::max(along_y, glm::abs(below - here));
@@ -98,7 +98,7 @@ dvec3 texel_change_bound(const Scene& scene, const TextureRef& ref, uint32_t tri
         const double px = ru * t.width, py = rv * t.height;
         const bool near_x = std::fabs(px - std::round(px)) <= ex,
                    near_y = std::fabs(py - std::round(py)) <= ey;
-        return (near_x ? along_x : dvec3(0.0)) + (near_y ? along_y : dvec3(0.0));
+        return (near_x ? along_x : glm::dvec4(0.0)) + (near_y ? along_y : glm::dvec4(0.0));
     }
     return along_x * ex + along_y * ey;
 }
@@ -122,8 +122,8 @@ std::vector<double> lod_breakpoints(const Texture& t) {
 // plus the most the value moves over that window of lambda. The value is linear in lambda
 // between breakpoints, or constant, so the window's ends and each breakpoint inside it from
 // both sides (1e-9 of a level away, a change below the texels' float rounding) find that most.
-dvec3 texture_change_bound(const Scene& scene, const TextureRef& ref, uint32_t triangle, glm::dvec2 uv,
-                           const TextureFootprint* fp) {
+glm::dvec4 texture_change_bound(const Scene& scene, const TextureRef& ref, uint32_t triangle, glm::dvec2 uv,
+                                const TextureFootprint* fp) {
     const Texture& t = scene.textures[size_t(ref.index)];
     if (!fp) return texel_change_bound(scene, ref, triangle, uv, 0, t.filter);
     const TextureLod lod = reference_texture_lod(scene, ref, triangle, *fp);
@@ -131,16 +131,16 @@ dvec3 texture_change_bound(const Scene& scene, const TextureRef& ref, uint32_t t
     const double lo = anywhere ? -INFINITY : lod.lambda - lod.error,
                  hi = anywhere ? INFINITY : lod.lambda + lod.error;
     const glm::dvec4 here = sample_texture_lod(t, uv, lod.lambda);
-    dvec3 moves(0.0);
+    glm::dvec4 moves(0.0);
     auto try_at = [&](double lambda) {
-        moves = glm::max(moves, dvec3(glm::abs(sample_texture_lod(t, uv, lambda) - here)));
+        moves = glm::max(moves, glm::abs(sample_texture_lod(t, uv, lambda) - here));
     };
     try_at(lo);
     try_at(hi);
     for (double b : lod_breakpoints(t))
         if (b >= lo && b <= hi)
             for (double x : {b - 1e-9, b, b + 1e-9}) try_at(x);
-    dvec3 coordinates(0.0);
+    glm::dvec4 coordinates(0.0);
     if (!(lo > 0)) coordinates = texel_change_bound(scene, ref, triangle, uv, 0, t.filter);
     if (hi > 0) {
         const uint32_t last = t.mip_filter == MipFilter::None ? 0 : t.levels() - 1;  // None minifies level 0
@@ -198,6 +198,11 @@ MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t t
         t.metallic = mr.z;
         t.roughness = mr.y;
     }
+    if (has_texture(scene, m.specular_glossiness_texture.index)) {
+        const glm::dvec4 sg = sample(m.specular_glossiness_texture);
+        t.specular = dvec3(sg);
+        t.glossiness = sg.w;
+    }
     if (has_texture(scene, m.normal_texture.index)) t.normal = dvec3(sample(m.normal_texture));
     if (m.vertex_coloured) t.vertex_colour = dvec3(vertex_colour(scene, triangle, b1, b2));
     return t;
@@ -215,6 +220,15 @@ Material textured_material(const Scene& scene, const Material& m, const Material
         out.kd = out.ka = glm::vec3(base * (1.0 - metal));
         out.ks = glm::vec3(dvec3(m.f0_dielectric) * (1.0 - metal) + base * metal);
         out.ns = float(exponent_of_roughness(double(m.roughness) * t.roughness));
+    } else if (has_texture(scene, m.specular_glossiness_texture.index)) {
+        // KHR_materials_pbrSpecularGlossiness's lobes from the point's specular colour and
+        // glossiness, as the loader makes them from the factors.
+        const dvec3 specular = dvec3(m.f0_dielectric) * t.specular;
+        const double glossiness = (1.0 - double(m.roughness)) * t.glossiness;
+        const dvec3 diffuse = dvec3(m.base_color) * base_factor;
+        out.kd = out.ka = glm::vec3(diffuse * (1.0 - std::max({specular.x, specular.y, specular.z})));
+        out.ks = glm::vec3(specular);
+        out.ns = float(exponent_of_roughness(1.0 - glossiness));
     } else if (base_textured || m.vertex_coloured) {
         out.kd = glm::vec3(dvec3(m.kd) * base_factor);
         out.ka = glm::vec3(dvec3(m.ka) * base_factor);
@@ -236,21 +250,27 @@ glm::dvec2 reference_texcoord(const Scene& scene, const TextureRef& ref, uint32_
 // giving `colour`) can move when each texel moves by its change bound (`change`). The colour
 // grows with the base colour, emissive and occlusion channels, so those move up; metallic and
 // roughness move it either way, so both signs of each are tried (the corners of the box of
-// texel errors, where a change linear in them is largest).
+// texel errors, where a change linear in them is largest), as are both signs of each channel
+// of a specular-glossiness texel (its specular colour raises ks and lowers kd).
 double texel_change_colour_bound(const Scene& scene, const Material& m, const MaterialTexels& t,
-                                 const std::function<dvec3(const TextureRef&)>& change,
+                                 const std::function<glm::dvec4(const TextureRef&)>& change,
                                  const std::function<dvec3(const Material&)>& shade, dvec3 colour) {
     MaterialTexels up = t;
-    up.base += change(m.base_color_texture);
-    up.emissive += change(m.emissive_texture);
+    up.base += dvec3(change(m.base_color_texture));
+    up.emissive += dvec3(change(m.emissive_texture));
     up.occlusion += change(m.occlusion_texture).x;
-    const dvec3 mr_change = change(m.metallic_roughness_texture);
+    const glm::dvec4 mr_change = change(m.metallic_roughness_texture);
+    const glm::dvec4 sg_change = change(m.specular_glossiness_texture);
     double bound = 0;
-    const int corners = m.metallic_roughness_texture.index >= 0 ? 4 : 1;
+    const int corners = m.metallic_roughness_texture.index >= 0    ? 4
+                        : m.specular_glossiness_texture.index >= 0 ? 16
+                                                                   : 1;
     for (int k = 0; k < corners; ++k) {
         MaterialTexels corner = up;
         corner.metallic += (k & 1 ? -1.0 : 1.0) * mr_change.z;
         corner.roughness += (k & 2 ? -1.0 : 1.0) * mr_change.y;
+        for (int c = 0; c < 3; ++c) corner.specular[c] += (k & (1 << c) ? -1.0 : 1.0) * sg_change[c];
+        corner.glossiness += (k & 8 ? -1.0 : 1.0) * sg_change.w;
         const dvec3 d = glm::abs(shade(textured_material(scene, m, corner)) - colour);
         bound = std::max({bound, d.x, d.y, d.z});
     }
@@ -368,7 +388,7 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                     // corners of the box of texel errors, where a change linear in them is
                     // largest).
                     auto change = [&](const TextureRef& ref) {
-                        if (ref.index < 0) return dvec3(0.0);
+                        if (ref.index < 0) return glm::dvec4(0.0);
                         return texture_change_bound(
                             scene, ref, g.triangle[i],
                             reference_texcoord(scene, ref, g.triangle[i], g.b1[i], g.b2[i]), &fp);
@@ -382,7 +402,7 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                     if (m.normal_texture.index >= 0) {
                         const MappedNormal mapped =
                             reference_normal_mapped(scene, m, g.triangle[i], g.b1[i], g.b2[i], N, G, t.normal,
-                                                    change(m.normal_texture));
+                                                    dvec3(change(m.normal_texture)));
                         shading_normal = mapped.normal;
                         normal_error = mapped.error;
                         frame.normal_error[g.pixel[i]] = float(mapped.error);
@@ -440,7 +460,7 @@ ReferenceFrame reference_direct_lighting(const Scene& scene, const Camera& camer
                         c.colour = weigh(textured, false);
                         c.error_scale = weigh(textured, true);
                         const auto change = [&](const TextureRef& ref) {
-                            if (ref.index < 0) return dvec3(0.0);
+                            if (ref.index < 0) return glm::dvec4(0.0);
                             return texture_change_bound(scene, ref, g.triangle[i],
                                                         reference_texcoord(scene, ref, g.triangle[i], b1, b2),
                                                         &fp);

@@ -56,6 +56,8 @@ struct MaterialTexels {
     double occlusion = 1.0;
     double metallic = 1.0, roughness = 1.0;
     glm::dvec3 vertex_colour{1.0};  // COLOR_0's rgb, interpolated (a vertex_coloured material's)
+    glm::dvec3 specular{1.0};       // the specular-glossiness texture's rgb
+    double glossiness = 1.0;        // and its alpha
 };
 
 // The texels of m's textures at barycentrics (b1, b2) of `triangle`, each texture through its
@@ -66,8 +68,9 @@ MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t t
                                const TextureFootprint* footprint = nullptr);
 
 // `m` with the texels of its textures applied (Material's rules for base_color_texture,
-// vertex_coloured, metallic_roughness_texture, emissive_texture and occlusion_texture, in double, the
-// coefficients rounded to float as every coefficient is); the texels of textures m does not have are ignored.
+// vertex_coloured, metallic_roughness_texture, specular_glossiness_texture, emissive_texture and
+// occlusion_texture, in double, the coefficients rounded to float as every coefficient is); the texels of
+// textures m does not have are ignored.
 Material textured_material(const Scene& scene, const Material& m, const MaterialTexels& texels);
 
 // A fragment's texture coordinates for texture use `ref` in double, from its G-buffer triangle

@@ -51,7 +51,8 @@ void set_minification(int gl, Texture& t) {
 }
 
 // How an image's 8-bit codes become linear values: glTF stores colour textures (base colour,
-// emissive) in sRGB and data textures (metallic-roughness, occlusion) linearly.
+// emissive, specular-glossiness's rgb) in sRGB and data textures (metallic-roughness,
+// occlusion, normal) linearly; alpha is linear in every one.
 enum class Encoding { Srgb, Linear };
 
 // The code-to-value table: the sRGB transfer function's inverse (IEC 61966-2-1), in double,
@@ -80,6 +81,9 @@ constexpr Slot kOcclusion{"occlusionTexture", Encoding::Linear, "no ambient occl
 constexpr Slot kNormal{"normalTexture", Encoding::Linear, "its interpolated vertex normals"};
 constexpr Slot kMetallicRoughness{"metallicRoughnessTexture", Encoding::Linear,
                                   "its metallic and roughness factors alone"};
+// Its rgb is a colour (sRGB), its alpha the glossiness (linear, as every alpha is read).
+constexpr Slot kSpecularGlossiness{"specularGlossinessTexture", Encoding::Srgb,
+                                   "its specular and glossiness factors alone"};
 
 // Scene::textures index for glTF texture `index` decoded with an encoding, decoded on first
 // use; -1 with a warning when it cannot be used.
@@ -181,6 +185,7 @@ void load_material_textures(const tinygltf::Model& model, Scene& scene) {
         resolve(cache, scene, m, m.emissive_texture, kEmissive);
         resolve(cache, scene, m, m.occlusion_texture, kOcclusion);
         resolve(cache, scene, m, m.metallic_roughness_texture, kMetallicRoughness);
+        resolve(cache, scene, m, m.specular_glossiness_texture, kSpecularGlossiness);
         resolve(cache, scene, m, m.normal_texture, kNormal);
     }
 }

@@ -51,8 +51,8 @@
 // non-negative): "kd", "ka", "ks" and "ns". ka follows an overridden kd unless "ka" is
 // given too. An "ns" above 1e6 is clamped to 1e6 like a derived one. Any of kd, ka, ks given
 // replaces the base colour, texture and all: the material then has no base colour texture
-// and no metallic-roughness texture (the emissive and occlusion textures stay); "ns" given
-// drops the metallic-roughness texture too.
+// and no metallic-roughness or specular-glossiness texture (the emissive and occlusion
+// textures stay); "ns" given drops those two textures too.
 //
 // Alpha (alphaMode, alphaCutoff; docs/ARCHITECTURE.md): OPAQUE ignores alpha; MASK cuts out
 // fragments whose alpha is below alphaCutoff (default 0.5); BLEND is rendered as MASK at 0.5,
@@ -178,16 +178,34 @@ glm::vec3 ext_colour(const tinygltf::Value& ext, const char* key, int n, glm::ve
     return {c[0], c[1], c[2]};
 }
 
+// An extension's textureInfo object `key` (index, texCoord, KHR_texture_transform), as
+// texture_ref reads a core one; none where absent.
+TextureRef extension_texture_ref(const tinygltf::Value& ext, const char* key, const tinygltf::Model& model,
+                                 const Context& ctx, const std::string& what) {
+    if (!ext.Has(key)) return TextureRef{};
+    const std::string info_what = what + "." + key;
+    const tinygltf::Value& info = ext.Get(key);
+    if (!info.IsObject() || !info.Get("index").IsInt())
+        ctx.fail(info_what + " must be an object with an integer index");
+    if (info.Has("texCoord") && !info.Get("texCoord").IsInt())
+        ctx.fail(info_what + ".texCoord must be an integer");
+    const int tex_coord = info.Has("texCoord") ? info.Get("texCoord").GetNumberAsInt() : 0;
+    tinygltf::ExtensionMap extensions;
+    if (info.Has("extensions") && info.Get("extensions").Has("KHR_texture_transform"))
+        extensions["KHR_texture_transform"] = info.Get("extensions").Get("KHR_texture_transform");
+    return texture_ref(info.Get("index").GetNumberAsInt(), tex_coord, extensions, model, ctx, info_what);
+}
+
 // KHR_materials_pbrSpecularGlossiness (archived by Khronos, common in older files) in place of
 // the metallic-roughness model, as its specification computes the lobes:
 //   kd = diffuseFactor.rgb · (1 - max(specularFactor)),  ks = specularFactor,
 //   roughness = 1 - glossinessFactor,
 // with diffuseTexture (sRGB) as the base colour texture: it multiplies kd and ka, and ks
-// keeps no base-colour share (ks_base 0), as a dielectric's. specularGlossinessTexture is not
-// applied (a warning says so): the factors stand for it.
+// keeps no base-colour share (ks_base 0), as a dielectric's; and specularGlossinessTexture
+// (Material::specular_glossiness_texture) multiplying specularFactor by its rgb and
+// glossinessFactor by its alpha at each point, the rules above made again from them.
 void apply_specular_glossiness(const tinygltf::Value& ext, const tinygltf::Model& model, const Context& ctx,
-                               const std::string& material, std::vector<std::string>& warnings, Material& m,
-                               float& alpha) {
+                               const std::string& material, Material& m, float& alpha) {
     const std::string what = material + " KHR_materials_pbrSpecularGlossiness";
     alpha = 1.0f;
     const glm::vec3 diffuse = ext_colour(ext, "diffuseFactor", 4, glm::vec3(1.0f), &alpha, ctx, what);
@@ -204,22 +222,8 @@ void apply_specular_glossiness(const tinygltf::Value& ext, const tinygltf::Model
     m.roughness = 1.0f - glossiness;
     m.ns = roughness_to_ns(m.roughness);
     m.metallic_roughness_texture = TextureRef{};
-    m.base_color_texture = TextureRef{};
-    if (ext.Has("diffuseTexture")) {
-        const tinygltf::Value& info = ext.Get("diffuseTexture");
-        if (!info.IsObject() || !info.Get("index").IsInt())
-            ctx.fail(what + ".diffuseTexture must be an object with an integer index");
-        if (info.Has("texCoord") && !info.Get("texCoord").IsInt())
-            ctx.fail(what + ".diffuseTexture.texCoord must be an integer");
-        const int tex_coord = info.Has("texCoord") ? info.Get("texCoord").GetNumberAsInt() : 0;
-        tinygltf::ExtensionMap extensions;
-        if (info.Has("extensions") && info.Get("extensions").Has("KHR_texture_transform"))
-            extensions["KHR_texture_transform"] = info.Get("extensions").Get("KHR_texture_transform");
-        m.base_color_texture = texture_ref(info.Get("index").GetNumberAsInt(), tex_coord, extensions, model,
-                                           ctx, what + ".diffuseTexture");
-    }
-    if (ext.Has("specularGlossinessTexture"))
-        warnings.push_back(what + ".specularGlossinessTexture is not applied: its factors stand for it");
+    m.base_color_texture = extension_texture_ref(ext, "diffuseTexture", model, ctx, what);
+    m.specular_glossiness_texture = extension_texture_ref(ext, "specularGlossinessTexture", model, ctx, what);
 }
 
 }  // namespace
@@ -321,7 +325,7 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
 
     float alpha = pbr.baseColorFactor.size() == 4 ? static_cast<float>(pbr.baseColorFactor[3]) : 1.0f;
     const tinygltf::Value& gloss = extension(src, "KHR_materials_pbrSpecularGlossiness");
-    if (gloss.IsObject()) apply_specular_glossiness(gloss, model, ctx, what, warnings, m, alpha);
+    if (gloss.IsObject()) apply_specular_glossiness(gloss, model, ctx, what, m, alpha);
 
     // Alpha: the base colour's factor (its texture's too, per fragment, below).
     if (src.alphaMode == "MASK" || src.alphaMode == "BLEND") {
@@ -347,11 +351,13 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     float ns = 0.0f;
     if (read_extras_number(src.extras, "ns", ns, ctx, what)) {
         m.ns = std::min(ns, kMaxNs);
-        m.metallic_roughness_texture.index = -1;  // the exponent is given: roughness no longer makes it
+        // The exponent is given: roughness (or glossiness) no longer makes it.
+        m.metallic_roughness_texture.index = m.specular_glossiness_texture.index = -1;
     }
     if (overridden) {
         m.coefficients_from_extras = true;
-        m.base_color_texture.index = m.metallic_roughness_texture.index = -1;
+        m.base_color_texture.index = m.metallic_roughness_texture.index =
+            m.specular_glossiness_texture.index = -1;
         m.ks_base = glm::vec3(0.0f);
     }
     return m;

@@ -63,6 +63,14 @@ struct Material {
     float metallic = 0.0f;           // metallicFactor, in [0, 1]
     float roughness = 1.0f;          // roughnessFactor, in [0, 1]
     glm::vec3 f0_dielectric{0.04f};  // the dielectric F0 (KHR_materials_specular and _ior)
+    // Scene::textures entry of KHR_materials_pbrSpecularGlossiness's specularGlossinessTexture
+    // (rgb sRGB, alpha linear; -1: none). Its texel t makes the point's specular colour
+    // f0_dielectric · t.rgb (f0_dielectric is then the specularFactor) and glossiness
+    // (1 - roughness) · t.a, and from them, as the loader makes the factors' coefficients,
+    // ks = the specular colour, ns from roughness 1 - glossiness, and kd = ka = base_color
+    // (diffuseFactor) times the base colour texel times (1 - the specular colour's largest
+    // channel). A material has this or metallic_roughness_texture, never both.
+    TextureRef specular_glossiness_texture;
     // Scene::textures entry of the normalTexture (linear; -1: none): its texel t gives the
     // tangent-space normal ((2 t.r - 1) s, (2 t.g - 1) s, 2 t.b - 1), s = normal_scale, in the
     // frame of the vertex tangents (Scene::tangents), the shading normal and their bitangent
@@ -78,7 +86,8 @@ struct Material {
     bool coefficients_from_extras = false;  // extras ka, kd or ks gave the coefficients
     bool textured() const {
         return base_color_texture.index >= 0 || emissive_texture.index >= 0 || occlusion_texture.index >= 0 ||
-               metallic_roughness_texture.index >= 0 || normal_texture.index >= 0 || vertex_coloured;
+               metallic_roughness_texture.index >= 0 || specular_glossiness_texture.index >= 0 ||
+               normal_texture.index >= 0 || vertex_coloured;
     }
     // alphaMode MASK (or BLEND, taken as MASK at 0.5) with a baseColorFactor alpha below the
     // cutoff: every fragment is cut out, so the loader leaves its triangles out.

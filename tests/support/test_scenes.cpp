@@ -1,5 +1,6 @@
 #include "support/test_scenes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
@@ -157,6 +158,44 @@ void add_random_normal_textures(Scene& s, uint32_t seed) {
         s.tangents[v] = glm::vec4(glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng))),
                                   rng() % 2 ? 1.0f : -1.0f);
     generate_tangents(s);
+}
+
+void add_random_specular_glossiness(Scene& s, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    Texture t;
+    t.width = 6, t.height = 5;
+    for (uint32_t i = 0; i < t.width * t.height; ++i) {
+        const float pick = unit(rng);
+        const float glossiness = pick < 0.125f ? 0.0f : pick < 0.25f ? 1.0f : unit(rng);
+        const glm::vec3 rgb =
+            unit(rng) < 0.125f ? glm::vec3(0.0f) : glm::vec3(unit(rng), unit(rng), unit(rng));
+        t.texels.push_back(glm::vec4(rgb, glossiness));
+    }
+    t.wrap_s = TextureWrap::MirroredRepeat, t.wrap_t = TextureWrap::Repeat;
+    t.filter = t.min_filter = TextureFilter::Linear;
+    t.mip_filter = MipFilter::Linear;
+    build_mip_levels(t);
+    s.textures.push_back(t);
+    const auto index = int(s.textures.size() - 1);
+    auto convert = [&](uint32_t material, glm::vec3 diffuse, glm::vec3 specular, float glossiness) {
+        Material& m = s.materials[material];
+        m.base_color = diffuse;
+        m.f0_dielectric = specular;
+        m.metallic = 0.0f;
+        m.roughness = 1.0f - glossiness;
+        m.kd = m.ka = diffuse * (1.0f - std::max({specular.x, specular.y, specular.z}));
+        m.ks = specular;
+        m.ks_base = glm::vec3(0.0f);
+        const double r = m.roughness;
+        m.ns = float(std::clamp(2.0 / (r * r * r * r) - 2.0, 1.0, 1e6));
+        m.metallic_roughness_texture.index = -1;
+        m.specular_glossiness_texture.index = index;
+    };
+    convert(1, {0.2f, 0.6f, 0.3f}, {0.3f, 0.5f, 0.9f}, 0.8f);
+    s.materials[1].specular_glossiness_texture.texcoord = 1;
+    convert(6, {0.5f, 0.2f, 0.6f}, {0.9f, 0.8f, 0.7f}, 0.95f);
+    s.materials[6].specular_glossiness_texture.transform = {{0.2f, 0.1f}, 0.5f, {1.3f, 0.9f}};
 }
 
 void add_random_vertex_colours(Scene& s, uint32_t seed) {

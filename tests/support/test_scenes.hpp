@@ -68,6 +68,14 @@ void add_random_alpha_masks(Scene& s, uint32_t seed, int lamp = -1);
 // the alpha.
 void add_random_vertex_colours(Scene& s, uint32_t seed);
 
+// KHR_materials_pbrSpecularGlossiness on a scene add_random_textures made: materials 1 (through
+// the second coordinate set; its occlusion texture stays) and 6 (the double-sided panel, with
+// its base colour texture as the diffuse texture; through a rotating transform) made
+// specular-glossiness materials, as the loader makes them from their factors, with a random
+// specular-glossiness texture: rgb in [0, 1] with one texel in eight black, alpha (the
+// glossiness) in [0, 1] with one in eight 0 (roughness 1) and one in eight 1.
+void add_random_specular_glossiness(Scene& s, uint32_t seed);
+
 // lighting_test_scene() with `lights` random lights of every kind and an emissive panel
 // above the spheres, facing down (an area light): the path tracer's test scene.
 Scene stochastic_test_scene(unsigned lights);
