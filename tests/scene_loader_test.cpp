@@ -1019,16 +1019,17 @@ TEST(SceneLoader, MapsMetalAndExtensions) {
     Gltf g;
     g.doc["images"] = json::array({{{"uri", "missing.png"}}});  // unreadable: the factor alone
     g.doc["textures"] = json::array({{{"source", 0}}});
-    g.doc["materials"] =
-        json::array({{{"pbrMetallicRoughness",
-                       {{"baseColorFactor", {0.9, 0.6, 0.3, 1.0}},
-                        {"baseColorTexture", {{"index", 0}}}}}},  // metallic 1
-                     {{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.0}}},
-                      {"emissiveFactor", {1.0, 0.5, 0.0}},
-                      {"extensions",
-                       {{"KHR_materials_specular",
-                         {{"specularFactor", 0.5}, {"specularColorFactor", {1.0, 0.5, 0.25}}}},
-                        {"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}}});
+    g.doc["materials"] = json::array(
+        {{{"pbrMetallicRoughness",
+           {{"baseColorFactor", {0.9, 0.6, 0.3, 1.0}}, {"baseColorTexture", {{"index", 0}}}}}},  // metallic 1
+         {{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.0}}},
+          {"emissiveFactor", {1.0, 0.5, 0.0}},
+          {"extensions",
+           {{"KHR_materials_specular",
+             {{"specularFactor", 0.5},
+              {"specularColorFactor", {1.0, 0.5, 0.25}},
+              {"specularColorTexture", {{"index", 0}}}}},
+            {"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}}});
     const int m0 = g.triangle_mesh(kTriangle, {}, 0);
     const int m1 = g.triangle_mesh(kTriangle, {}, 1);
     g.scene({g.node({{"mesh", m0}}), g.node({{"mesh", m1}})});
@@ -1048,6 +1049,13 @@ TEST(SceneLoader, MapsMetalAndExtensions) {
     EXPECT_TRUE(f.emission);
     EXPECT_TRUE(f.specular);
     EXPECT_FALSE(f.double_sided);
+    // KHR_materials_specular's textures are not read, and a warning says so.
+    bool named = false;
+    for (const std::string& w : s.warnings)
+        named =
+            named || w == "material 1 KHR_materials_specular.specularColorTexture is not applied: its factor "
+                          "stands for it";
+    EXPECT_TRUE(named) << ::testing::PrintToString(s.warnings);
 }
 
 // KHR_materials_pbrSpecularGlossiness in place of metallic-roughness, as its specification

@@ -272,6 +272,10 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
                 factor(c.Get(i).GetNumberAsDouble(), true, ctx, spec_what + ".specularColorFactor");
         }
     }
+    // Its textures (the factors' per-point multipliers) are not read: one warning each.
+    for (const char* texture : {"specularTexture", "specularColorTexture"})
+        if (spec.IsObject() && spec.Has(texture))
+            warnings.push_back(spec_what + "." + texture + " is not applied: its factor stands for it");
     const std::string ior_what = what + " KHR_materials_ior";
     const float ior = ext_number(extension(src, "KHR_materials_ior"), "ior", 1.5f, ctx, ior_what);
     if (!(ior == 0.0f || ior >= 1.0f)) ctx.fail(ior_what + ".ior must be 0 or at least 1");
