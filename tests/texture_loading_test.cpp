@@ -135,6 +135,16 @@ void expect_test_image(const Texture& t) {
     }
 }
 
+// White texels everywhere give material m the coefficients the loader made from its factors.
+void expect_white_texels_keep_the_factors(const Scene& s, const Material& m) {
+    const Material white = textured_material(s, m, {});
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_FLOAT_EQ(white.kd[c], m.kd[c]);
+        EXPECT_FLOAT_EQ(white.ks[c], m.ks[c]);
+    }
+    EXPECT_FLOAT_EQ(white.ns, m.ns);
+}
+
 TEST(TextureLoading, DataUriPngDecodedFromSrgbWithItsSampler) {
     test::TempDir dir;
     const json sampler = {{"wrapS", 33071}, {"wrapT", 33648}, {"magFilter", 9728}};
@@ -375,12 +385,7 @@ TEST(TextureLoading, MetallicRoughnessTexture) {
     EXPECT_EQ(m.roughness, 0.6f);
     for (int c = 0; c < 3; ++c)
         EXPECT_FLOAT_EQ(m.f0_dielectric[c], 0.04f);  // ((1.5 - 1) / (1.5 + 1))^2 in float
-    const Material white = textured_material(s, m, {});
-    for (int c = 0; c < 3; ++c) {
-        EXPECT_FLOAT_EQ(white.kd[c], m.kd[c]);
-        EXPECT_FLOAT_EQ(white.ks[c], m.ks[c]);
-    }
-    EXPECT_FLOAT_EQ(white.ns, m.ns);
+    expect_white_texels_keep_the_factors(s, m);
 
     material["extras"] = {{"ns", 40}};
     const Scene given =
@@ -413,12 +418,7 @@ TEST(TextureLoading, SpecularGlossinessTextures) {
     expect_test_image(s.textures[size_t(m.specular_glossiness_texture.index)]);
     EXPECT_EQ(m.metallic_roughness_texture.index, -1);
     ASSERT_TRUE(m.textured());
-    const Material white = textured_material(s, m, {});
-    for (int c = 0; c < 3; ++c) {
-        EXPECT_FLOAT_EQ(white.kd[c], m.kd[c]);
-        EXPECT_FLOAT_EQ(white.ks[c], m.ks[c]);
-    }
-    EXPECT_FLOAT_EQ(white.ns, m.ns);
+    expect_white_texels_keep_the_factors(s, m);
     MaterialTexels texel;
     texel.base = {0.5, 1.0, 0.25};
     texel.specular = {0.25, 0.5, 1.0};

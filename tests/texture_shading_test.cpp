@@ -106,6 +106,32 @@ TEST_P(TextureShading, VertexShadingMatchesTheReferenceForEveryModel) {
     });
 }
 
+// Scene s in both shadings and every model against the reference, and the part under test
+// seen: the reference of `without` (s with that part left out; the same G-buffer) is outside
+// the bound in more than `seen` values of every frame.
+void expect_both_shadings_match_and_see(ComputeContext& compute, const Scene& s, const Scene& without,
+                                        size_t seen) {
+    const GBuffer g = rasterize(s, s.camera, 128, 72);
+    const DeviceScene ds = upload_scene(compute, s, s.camera);
+    const DeviceGBuffer dg = upload_gbuffer(compute, g);
+    for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
+        LightingSettings base;
+        base.shading = shading;
+        base.background[0] = -7.0f;  // unwritten pixels show
+        test::for_every_model_and_normalization(base, [&](LightingSettings settings) {
+            const test::DirectPassCheck check =
+                test::expect_direct_pass_matches_reference(compute, s, ds, dg, g, settings);
+            const test::LightingComparison left_out = test::compare_lighting(
+                reference_direct_lighting(without, s.camera, g, settings).image, check.reference);
+            EXPECT_GT(left_out.over_tolerance, seen) << to_string(shading) << ": " << left_out.describe();
+        });
+    }
+}
+
+// Values vertex colours must move past the bound when left out: an eighth of the frame's 36864.
+// They colour four materials, the ground among them, so nearly every covered value moves.
+constexpr size_t kSeenVertexColourValues = 36864 / 8;
+
 // Vertex colours (COLOR_0) on the textured scene: alone on one material, times a base colour
 // texture on two (one of them half metal), tinting a metal's specular colour on another; in both
 // shadings and every model, against the reference, which interpolates them in double; and the
@@ -113,23 +139,9 @@ TEST_P(TextureShading, VertexShadingMatchesTheReferenceForEveryModel) {
 TEST_P(TextureShading, VertexColoursMatchTheReferenceInBothShadings) {
     Scene s = textured_scene();
     test::add_random_vertex_colours(s, 19);
-    const GBuffer g = rasterize(s, s.camera, 128, 72);
-    const DeviceScene ds = upload_scene(compute(), s, s.camera);
-    const DeviceGBuffer dg = upload_gbuffer(compute(), g);
     Scene uncoloured = s;
     for (Material& m : uncoloured.materials) m.vertex_coloured = false;
-    for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
-        LightingSettings base;
-        base.shading = shading;
-        base.background[0] = -7.0f;  // unwritten pixels show
-        test::for_every_model_and_normalization(base, [&](LightingSettings settings) {
-            const test::DirectPassCheck check =
-                test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
-            const test::LightingComparison left_out = test::compare_lighting(
-                reference_direct_lighting(uncoloured, s.camera, g, settings).image, check.reference);
-            EXPECT_GT(left_out.over_tolerance, check.comparison.values / 8) << left_out.describe();
-        });
-    }
+    expect_both_shadings_match_and_see(compute(), s, uncoloured, kSeenVertexColourValues);
 }
 
 // KHR_materials_pbrSpecularGlossiness's texture on the textured scene (one material through the
@@ -139,23 +151,9 @@ TEST_P(TextureShading, VertexColoursMatchTheReferenceInBothShadings) {
 TEST_P(TextureShading, SpecularGlossinessTexturesMatchTheReferenceInBothShadings) {
     Scene s = textured_scene();
     test::add_random_specular_glossiness(s, 29);
-    const GBuffer g = rasterize(s, s.camera, 128, 72);
-    const DeviceScene ds = upload_scene(compute(), s, s.camera);
-    const DeviceGBuffer dg = upload_gbuffer(compute(), g);
     Scene factors_alone = s;
     for (Material& m : factors_alone.materials) m.specular_glossiness_texture.index = -1;
-    for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
-        LightingSettings base;
-        base.shading = shading;
-        base.background[0] = -7.0f;  // unwritten pixels show
-        test::for_every_model_and_normalization(base, [&](LightingSettings settings) {
-            const test::DirectPassCheck check =
-                test::expect_direct_pass_matches_reference(compute(), s, ds, dg, g, settings);
-            const test::LightingComparison left_out = test::compare_lighting(
-                reference_direct_lighting(factors_alone, s.camera, g, settings).image, check.reference);
-            EXPECT_GT(left_out.over_tolerance, kSeenTextureValues) << left_out.describe();
-        });
-    }
+    expect_both_shadings_match_and_see(compute(), s, factors_alone, kSeenTextureValues);
 }
 
 // A ground plane to the horizon, seen from just above it, under a 64 x 64 texture repeated
