@@ -118,6 +118,13 @@ typedef struct ClsMaterial {
      * largest channel of spec), ks = spec, ns = CLS_ROUGHNESS_TO_NS(rough). Never with a
      * metallic_roughness_texture. */
     cls_u32 specular_glossiness_texture;
+    /* KHR_materials_specular's specular_texture (texel s) and specular_colour_texture (texel c):
+     * the point's f0 = min(f0c c.xyz, 1) specular_factor s.w (1 for a texture it lacks), which
+     * takes the place of (f0_r, f0_g, f0_b) in the metallic-roughness rule; without that rule,
+     * ks + (f0 - (f0_r, f0_g, f0_b)) (1 - metallic). */
+    cls_u32 specular_texture, specular_colour_texture;
+    cls_f32 f0c_r, f0c_g, f0c_b;
+    cls_f32 specular_factor;
 } ClsMaterial;
 
 /* The specular exponent glTF roughness r in [0, 1] maps to (host/scene/materials.cpp):
@@ -327,6 +334,12 @@ typedef struct ClsTraceParams {
     X(ClsMaterial, base_alpha, 32)     \
     X(ClsMaterial, vertex_coloured, 33) \
     X(ClsMaterial, specular_glossiness_texture, 34) \
+    X(ClsMaterial, specular_texture, 35) \
+    X(ClsMaterial, specular_colour_texture, 36) \
+    X(ClsMaterial, f0c_r, 37) \
+    X(ClsMaterial, f0c_g, 38) \
+    X(ClsMaterial, f0c_b, 39) \
+    X(ClsMaterial, specular_factor, 40) \
     X(ClsTexture, width, 0)            \
     X(ClsTexture, height, 1)           \
     X(ClsTexture, wrap_s, 2)           \
@@ -454,7 +467,7 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, forward_z, 31)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 35) S(ClsTexture, 17) S(ClsShadeParams, 22) \
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 41) S(ClsTexture, 17) S(ClsShadeParams, 22) \
     S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 18) \
     S(ClsTraceParams, 32)
 

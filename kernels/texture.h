@@ -223,6 +223,17 @@ inline void cls_apply_specular_glossiness(ClsMaterial* m, float3 base, float4 t)
     m->ns = cls_roughness_to_ns(rough);
 }
 
+/* The point's f0 that KHR_materials_specular's texels make (s: the strength's, c: the
+ * colour's; ClsMaterial's specular_texture rule): ks moved by its change and f0 replaced, so
+ * that a metallic-roughness rule after this mixes the point's f0. */
+inline void cls_apply_specular_texels(ClsMaterial* m, float4 s, float4 c) {
+    const float3 f0 = fmin((float3)(m->f0c_r, m->f0c_g, m->f0c_b) * c.xyz, 1.0f) * (m->specular_factor * s.w);
+    const float dielectric = 1.0f - m->metallic;
+    m->ks_r += (f0.x - m->f0_r) * dielectric, m->ks_g += (f0.y - m->f0_g) * dielectric,
+        m->ks_b += (f0.z - m->f0_b) * dielectric;
+    m->f0_r = f0.x, m->f0_g = f0.y, m->f0_b = f0.z;
+}
+
 /* The emission texel t makes: e t (ClsMaterial's emissive_texture rule). */
 inline void cls_apply_emissive_texel(ClsMaterial* m, float4 t) {
     m->e_r *= t.x, m->e_g *= t.y, m->e_b *= t.z;
@@ -306,7 +317,8 @@ inline void cls_texture_material(const ClsTextures* x, CLS_TEXELS texels, ClsMat
     const int normal_mapped = N && source && m->normal_texture != CLS_NO_TEXTURE;
     if (m->base_texture == CLS_NO_TEXTURE && m->emissive_texture == CLS_NO_TEXTURE &&
         m->occlusion_texture == CLS_NO_TEXTURE && m->metallic_roughness_texture == CLS_NO_TEXTURE &&
-        m->specular_glossiness_texture == CLS_NO_TEXTURE && !m->vertex_coloured && !normal_mapped)
+        m->specular_glossiness_texture == CLS_NO_TEXTURE && m->specular_texture == CLS_NO_TEXTURE &&
+        m->specular_colour_texture == CLS_NO_TEXTURE && !m->vertex_coloured && !normal_mapped)
         return;
     ClsFootprint footprint;
     const ClsFootprint* fp = 0;
@@ -314,6 +326,8 @@ inline void cls_texture_material(const ClsTextures* x, CLS_TEXELS texels, ClsMat
                    cls_texture_minifies(x, m->occlusion_texture) ||
                    cls_texture_minifies(x, m->metallic_roughness_texture) ||
                    cls_texture_minifies(x, m->specular_glossiness_texture) ||
+                   cls_texture_minifies(x, m->specular_texture) ||
+                   cls_texture_minifies(x, m->specular_colour_texture) ||
                    (normal_mapped && cls_texture_minifies(x, m->normal_texture)))) {
         footprint = cls_barycentric_footprint(source->P, source->G, source->eye, source->step_x, source->step_y,
                                               source->forward, x->positions, x->triangles, tri);
@@ -322,6 +336,13 @@ inline void cls_texture_material(const ClsTextures* x, CLS_TEXELS texels, ClsMat
     float4 base_texel = (float4)(1.0f);
     if (m->base_texture != CLS_NO_TEXTURE) base_texel = cls_texel_at(x, texels, m->base_texture, tri, b1, b2, fp);
     base_texel = cls_base_multiplier(x, m->vertex_coloured, base_texel, tri, b1, b2);
+    if (m->specular_texture != CLS_NO_TEXTURE || m->specular_colour_texture != CLS_NO_TEXTURE) {
+        float4 s = (float4)(1.0f), c = (float4)(1.0f);
+        if (m->specular_texture != CLS_NO_TEXTURE) s = cls_texel_at(x, texels, m->specular_texture, tri, b1, b2, fp);
+        if (m->specular_colour_texture != CLS_NO_TEXTURE)
+            c = cls_texel_at(x, texels, m->specular_colour_texture, tri, b1, b2, fp);
+        cls_apply_specular_texels(m, s, c);
+    }
     if (m->metallic_roughness_texture != CLS_NO_TEXTURE)
         cls_apply_metallic_roughness(m, (float3)(m->base_r, m->base_g, m->base_b) * base_texel.xyz,
                                      cls_texel_at(x, texels, m->metallic_roughness_texture, tri, b1, b2, fp));

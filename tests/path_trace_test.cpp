@@ -41,7 +41,8 @@ class PathTrace : public testing::TestWithParam<Param> {};
 enum class Projection { Perspective, Orthographic };
 void PrintTo(Projection v, std::ostream* out) { *out << (v == Projection::Perspective ? "perspective" : "orthographic"); }
 // The scene's materials as they are, or textured (test::add_random_textures,
-// add_random_normal_textures, add_random_vertex_colours and add_random_specular_glossiness, and the lamp
+// add_random_normal_textures, add_random_vertex_colours, add_random_specular_glossiness and
+// add_random_specular_textures, and the lamp
 // panel's emission through a texture, so that light sampling meets it), or textured with alpha masks
 // (test::add_random_alpha_masks, the lamp panel's too, and vertex alpha: every kind of ray
 // passes cut-out points, and light sampling meets them).
@@ -69,6 +70,7 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
         test::add_random_normal_textures(scene, 31);
         test::add_random_vertex_colours(scene, 41);
         test::add_random_specular_glossiness(scene, 47);
+        test::add_random_specular_textures(scene, 53);
         scene.materials.back().emissive_texture.index = 3;
     }
     if (texturing == Texturing::AlphaMasked) {

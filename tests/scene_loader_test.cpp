@@ -1049,12 +1049,15 @@ TEST(SceneLoader, MapsMetalAndExtensions) {
     EXPECT_TRUE(f.emission);
     EXPECT_TRUE(f.specular);
     EXPECT_FALSE(f.double_sided);
-    // KHR_materials_specular's textures are not read, and a warning says so.
+    // KHR_materials_specular's colour texture is read; one it cannot sample is named, the factor
+    // standing for it (its texels: TextureLoading.SpecularTextures).
+    EXPECT_EQ(coated.specular_colour_texture.index, -1);
     bool named = false;
     for (const std::string& w : s.warnings)
         named =
-            named || w == "material 1 KHR_materials_specular.specularColorTexture is not applied: its factor "
-                          "stands for it";
+            named || w.find(
+                         "samples its specularColorTexture with TEXCOORD_0, which no primitive has; it uses "
+                         "its specular colour factor alone") != std::string::npos;
     EXPECT_TRUE(named) << ::testing::PrintToString(s.warnings);
 }
 

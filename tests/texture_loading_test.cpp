@@ -441,6 +441,53 @@ TEST(TextureLoading, SpecularGlossinessTextures) {
     EXPECT_GE(given.materials[0].base_color_texture.index, 0);
 }
 
+// KHR_materials_specular's textures: the strength's alpha read linearly, the colour's rgb from
+// sRGB (two decodings of one image); white texels give the factors' coefficients, and others
+// make the point's F0 = min(F0_ior colour factor texel, 1) factor strength (by hand, past the
+// clamp); extras coefficients drop them.
+TEST(TextureLoading, SpecularTextures) {
+    test::TempDir dir;
+    json material = {
+        {"name", "coated"},
+        {"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.4, 0.2, 1.0}}, {"metallicFactor", 0.25}}},
+        {"extensions",
+         {{"KHR_materials_ior", {{"ior", 0}}},  // F0_ior = 1
+          {"KHR_materials_specular",
+           {{"specularFactor", 0.5},
+            {"specularColorFactor", {2.0, 0.5, 1.0}},
+            {"specularTexture", {{"index", 0}}},
+            {"specularColorTexture", {{"index", 0}}}}}}}};
+    const Scene s =
+        load_scene(dir.write("t.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    const Material& m = s.materials[0];
+    ASSERT_GE(m.specular_texture.index, 0);
+    ASSERT_GE(m.specular_colour_texture.index, 0);
+    EXPECT_NE(m.specular_texture.index, m.specular_colour_texture.index);  // linear and sRGB
+    expect_test_image(s.textures[size_t(m.specular_colour_texture.index)]);
+    EXPECT_NEAR(s.textures[size_t(m.specular_texture.index)].texels[0].g, 128 / 255.0, kDecodeTolerance);
+    EXPECT_EQ(m.f0_colour, glm::vec3(2.0f, 0.5f, 1.0f));
+    EXPECT_EQ(m.specular_factor, 0.5f);
+    EXPECT_EQ(m.f0_dielectric, glm::vec3(0.5f, 0.25f, 0.5f));  // red clamped to 1 first
+    expect_white_texels_keep_the_factors(s, m);
+    MaterialTexels texel;
+    texel.specular_strength = 0.5;
+    texel.specular_colour = {0.25, 1.0, 0.5};
+    const Material point = textured_material(s, m, texel);
+    // F0 = min((0.5, 0.5, 0.5), 1) 0.5 0.5 = 0.125; ks = F0 0.75 + base 0.25; kd as before.
+    EXPECT_FLOAT_EQ(point.ks.r, 0.125f * 0.75f + 0.8f * 0.25f);
+    EXPECT_FLOAT_EQ(point.ks.g, 0.125f * 0.75f + 0.4f * 0.25f);
+    EXPECT_FLOAT_EQ(point.ks.b, 0.125f * 0.75f + 0.2f * 0.25f);
+    EXPECT_EQ(point.kd, m.kd);
+
+    material["extras"] = {{"ks", 0.3}};
+    const Scene given =
+        load_scene(dir.write("k.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
+    EXPECT_EQ(given.materials[0].specular_texture.index, -1);
+    EXPECT_EQ(given.materials[0].specular_colour_texture.index, -1);
+    EXPECT_FALSE(given.materials[0].textured());
+}
+
 // TEXCOORD_1 is read, and a texture may sample through it; KHR_texture_transform's offset,
 // rotation and scale are kept, and its texCoord replaces the textureInfo's. A set no
 // primitive has, or one past TEXCOORD_1, is a warning; a malformed transform an error.

@@ -2,8 +2,8 @@
 // against the double reference on every device, for each wrap mode and filter, on
 // coordinates far outside [0, 1] and on high-contrast texels, with base colour,
 // metallic-roughness, emissive and occlusion textures through both coordinate sets and
-// KHR_texture_transforms, with vertex colours, and with specular-glossiness textures; and the texels changing
-// the material as Material's texture rules say, and the transform as the extension's examples say.
+// KHR_texture_transforms, with vertex colours, specular-glossiness and specular textures; and the texels
+// changing the material as Material's texture rules say, and the transform as the extension's examples say.
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -108,9 +108,11 @@ TEST_P(TextureShading, VertexShadingMatchesTheReferenceForEveryModel) {
 
 // Scene s in both shadings and every model against the reference, and the part under test
 // seen: the reference of `without` (s with that part left out; the same G-buffer) is outside
-// the bound in more than `seen` values of every frame.
+// the bound in more than `seen` values of every frame (but Lambert's, where the part changes
+// the specular lobe alone, which Lambert does not have).
+enum class Seen { EveryModel, SpecularModels };
 void expect_both_shadings_match_and_see(ComputeContext& compute, const Scene& s, const Scene& without,
-                                        size_t seen) {
+                                        size_t seen, Seen where = Seen::EveryModel) {
     const GBuffer g = rasterize(s, s.camera, 128, 72);
     const DeviceScene ds = upload_scene(compute, s, s.camera);
     const DeviceGBuffer dg = upload_gbuffer(compute, g);
@@ -121,6 +123,7 @@ void expect_both_shadings_match_and_see(ComputeContext& compute, const Scene& s,
         test::for_every_model_and_normalization(base, [&](LightingSettings settings) {
             const test::DirectPassCheck check =
                 test::expect_direct_pass_matches_reference(compute, s, ds, dg, g, settings);
+            if (where == Seen::SpecularModels && settings.model == LightingModel::Lambert) return;
             const test::LightingComparison left_out = test::compare_lighting(
                 reference_direct_lighting(without, s.camera, g, settings).image, check.reference);
             EXPECT_GT(left_out.over_tolerance, seen) << to_string(shading) << ": " << left_out.describe();
@@ -154,6 +157,18 @@ TEST_P(TextureShading, SpecularGlossinessTexturesMatchTheReferenceInBothShadings
     Scene factors_alone = s;
     for (Material& m : factors_alone.materials) m.specular_glossiness_texture.index = -1;
     expect_both_shadings_match_and_see(compute(), s, factors_alone, kSeenTextureValues);
+}
+
+// KHR_materials_specular's textures on the textured scene (strength and colour on a dielectric,
+// the colour on a textured half-metal, whose metallic mix takes the point's F0), in both
+// shadings and every model, against the reference; and the textures made a difference.
+TEST_P(TextureShading, SpecularTexturesMatchTheReferenceInBothShadings) {
+    Scene s = textured_scene();
+    test::add_random_specular_textures(s, 31);
+    Scene factors_alone = s;
+    for (Material& m : factors_alone.materials)
+        m.specular_texture.index = m.specular_colour_texture.index = -1;
+    expect_both_shadings_match_and_see(compute(), s, factors_alone, kSeenTextureValues, Seen::SpecularModels);
 }
 
 // A ground plane to the horizon, seen from just above it, under a 64 x 64 texture repeated

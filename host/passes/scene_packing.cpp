@@ -87,6 +87,10 @@ PackedMaterials pack_materials(const Scene& scene) {
         out.occlusion_strength = m.occlusion_strength;
         out.metallic_roughness_texture = use(m.metallic_roughness_texture);
         out.specular_glossiness_texture = use(m.specular_glossiness_texture);
+        out.specular_texture = use(m.specular_texture);
+        out.specular_colour_texture = use(m.specular_colour_texture);
+        out.f0c_r = m.f0_colour.r, out.f0c_g = m.f0_colour.g, out.f0c_b = m.f0_colour.b;
+        out.specular_factor = m.specular_factor;
         out.base_r = m.base_color.r, out.base_g = m.base_color.g, out.base_b = m.base_color.b;
         out.metallic = m.metallic, out.roughness = m.roughness;
         out.f0_r = m.f0_dielectric.r, out.f0_g = m.f0_dielectric.g, out.f0_b = m.f0_dielectric.b;

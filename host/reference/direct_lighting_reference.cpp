@@ -203,6 +203,9 @@ MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t t
         t.specular = dvec3(sg);
         t.glossiness = sg.w;
     }
+    if (has_texture(scene, m.specular_texture.index)) t.specular_strength = sample(m.specular_texture).w;
+    if (has_texture(scene, m.specular_colour_texture.index))
+        t.specular_colour = dvec3(sample(m.specular_colour_texture));
     if (has_texture(scene, m.normal_texture.index)) t.normal = dvec3(sample(m.normal_texture));
     if (m.vertex_coloured) t.vertex_colour = dvec3(vertex_colour(scene, triangle, b1, b2));
     return t;
@@ -214,11 +217,17 @@ Material textured_material(const Scene& scene, const Material& m, const Material
     const bool base_textured = has_texture(scene, m.base_color_texture.index);
     const dvec3 base_factor =
         (base_textured ? t.base : dvec3(1.0)) * (m.vertex_coloured ? t.vertex_colour : dvec3(1.0));
+    // The point's dielectric F0: KHR_materials_specular's factors times its texels.
+    const bool specular_textured =
+        has_texture(scene, m.specular_texture.index) || has_texture(scene, m.specular_colour_texture.index);
+    const dvec3 f0 = specular_textured ? glm::min(dvec3(m.f0_colour) * t.specular_colour, dvec3(1.0)) *
+                                             (double(m.specular_factor) * t.specular_strength)
+                                       : dvec3(m.f0_dielectric);
     if (has_texture(scene, m.metallic_roughness_texture.index)) {
         const dvec3 base = dvec3(m.base_color) * base_factor;
         const double metal = double(m.metallic) * t.metallic;
         out.kd = out.ka = glm::vec3(base * (1.0 - metal));
-        out.ks = glm::vec3(dvec3(m.f0_dielectric) * (1.0 - metal) + base * metal);
+        out.ks = glm::vec3(f0 * (1.0 - metal) + base * metal);
         out.ns = float(exponent_of_roughness(double(m.roughness) * t.roughness));
     } else if (has_texture(scene, m.specular_glossiness_texture.index)) {
         // KHR_materials_pbrSpecularGlossiness's lobes from the point's specular colour and
@@ -229,10 +238,15 @@ Material textured_material(const Scene& scene, const Material& m, const Material
         out.kd = out.ka = glm::vec3(diffuse * (1.0 - std::max({specular.x, specular.y, specular.z})));
         out.ks = glm::vec3(specular);
         out.ns = float(exponent_of_roughness(1.0 - glossiness));
-    } else if (base_textured || m.vertex_coloured) {
-        out.kd = glm::vec3(dvec3(m.kd) * base_factor);
-        out.ka = glm::vec3(dvec3(m.ka) * base_factor);
-        out.ks = glm::vec3(dvec3(m.ks) + dvec3(m.ks_base) * (base_factor - 1.0));
+    } else {
+        // ks = f0 (1 - metallic) + base colour metallic, each part at the point.
+        dvec3 ks = dvec3(m.ks) + (f0 - dvec3(m.f0_dielectric)) * (1.0 - double(m.metallic));
+        if (base_textured || m.vertex_coloured) {
+            out.kd = glm::vec3(dvec3(m.kd) * base_factor);
+            out.ka = glm::vec3(dvec3(m.ka) * base_factor);
+            ks += dvec3(m.ks_base) * (base_factor - 1.0);
+        }
+        out.ks = glm::vec3(ks);
     }
     if (has_texture(scene, m.emissive_texture.index))
         out.emission = glm::vec3(dvec3(m.emission) * t.emissive);
@@ -248,7 +262,8 @@ glm::dvec2 reference_texcoord(const Scene& scene, const TextureRef& ref, uint32_
 
 // The most any channel of the colour `shade` makes of m's textured material (its texels t,
 // giving `colour`) can move when each texel moves by its change bound (`change`). The colour
-// grows with the base colour, emissive and occlusion channels, so those move up; metallic and
+// grows with the base colour, emissive, occlusion and KHR_materials_specular channels, so
+// those move up; metallic and
 // roughness move it either way, so both signs of each are tried (the corners of the box of
 // texel errors, where a change linear in them is largest), as are both signs of each channel
 // of a specular-glossiness texel (its specular colour raises ks and lowers kd).
@@ -258,6 +273,8 @@ double texel_change_colour_bound(const Scene& scene, const Material& m, const Ma
     MaterialTexels up = t;
     up.base += dvec3(change(m.base_color_texture));
     up.emissive += dvec3(change(m.emissive_texture));
+    up.specular_strength += change(m.specular_texture).w;  // F0 grows with both: up
+    up.specular_colour += dvec3(change(m.specular_colour_texture));
     up.occlusion += change(m.occlusion_texture).x;
     const glm::dvec4 mr_change = change(m.metallic_roughness_texture);
     const glm::dvec4 sg_change = change(m.specular_glossiness_texture);

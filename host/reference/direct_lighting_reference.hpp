@@ -58,6 +58,8 @@ struct MaterialTexels {
     glm::dvec3 vertex_colour{1.0};  // COLOR_0's rgb, interpolated (a vertex_coloured material's)
     glm::dvec3 specular{1.0};       // the specular-glossiness texture's rgb
     double glossiness = 1.0;        // and its alpha
+    double specular_strength = 1.0;   // KHR_materials_specular's specularTexture's alpha
+    glm::dvec3 specular_colour{1.0};  // and its specularColorTexture's rgb
 };
 
 // The texels of m's textures at barycentrics (b1, b2) of `triangle`, each texture through its
@@ -68,7 +70,8 @@ MaterialTexels material_texels(const Scene& scene, const Material& m, uint32_t t
                                const TextureFootprint* footprint = nullptr);
 
 // `m` with the texels of its textures applied (Material's rules for base_color_texture,
-// vertex_coloured, metallic_roughness_texture, specular_glossiness_texture, emissive_texture and
+// vertex_coloured, metallic_roughness_texture, specular_glossiness_texture, specular_texture
+// and specular_colour_texture, emissive_texture and
 // occlusion_texture, in double, the coefficients rounded to float as every coefficient is); the texels of
 // textures m does not have are ignored.
 Material textured_material(const Scene& scene, const Material& m, const MaterialTexels& texels);

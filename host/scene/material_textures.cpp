@@ -82,6 +82,9 @@ constexpr Slot kNormal{"normalTexture", Encoding::Linear, "its interpolated vert
 constexpr Slot kMetallicRoughness{"metallicRoughnessTexture", Encoding::Linear,
                                   "its metallic and roughness factors alone"};
 // Its rgb is a colour (sRGB), its alpha the glossiness (linear, as every alpha is read).
+// KHR_materials_specular's: the strength in alpha (linear), the colour in rgb (sRGB).
+constexpr Slot kSpecular{"specularTexture", Encoding::Linear, "its specular factor alone"};
+constexpr Slot kSpecularColour{"specularColorTexture", Encoding::Srgb, "its specular colour factor alone"};
 constexpr Slot kSpecularGlossiness{"specularGlossinessTexture", Encoding::Srgb,
                                    "its specular and glossiness factors alone"};
 
@@ -186,6 +189,8 @@ void load_material_textures(const tinygltf::Model& model, Scene& scene) {
         resolve(cache, scene, m, m.occlusion_texture, kOcclusion);
         resolve(cache, scene, m, m.metallic_roughness_texture, kMetallicRoughness);
         resolve(cache, scene, m, m.specular_glossiness_texture, kSpecularGlossiness);
+        resolve(cache, scene, m, m.specular_texture, kSpecular);
+        resolve(cache, scene, m, m.specular_colour_texture, kSpecularColour);
         resolve(cache, scene, m, m.normal_texture, kNormal);
     }
 }

@@ -17,7 +17,9 @@
 //              specularFactor, specularColorFactor from KHR_materials_specular (defaults 1
 //              and [1,1,1]); ior from KHR_materials_ior (default 1.5, so F0_ior = 0.04).
 //              This is the glTF F0 (reflectance at normal incidence): without either
-//              extension ks = 0.04·(1 - metallic) + baseColor·metallic.
+//              extension ks = 0.04·(1 - metallic) + baseColor·metallic. The extension's
+//              specularTexture (alpha) and specularColorTexture (rgb, sRGB) multiply the two
+//              factors per point (Material::specular_texture, specular_colour_texture).
 //   ns       = max(2/α² - 2, 1) with α = roughness² (the Blinn-Phong exponent whose lobe
 //              matches a Beckmann distribution of roughness α, Walter et al. 2007), at least 1:
 //              roughness from 0.904 to 1 gives the broad cos¹ lobe rather than n = 0, which
@@ -51,8 +53,8 @@
 // non-negative): "kd", "ka", "ks" and "ns". ka follows an overridden kd unless "ka" is
 // given too. An "ns" above 1e6 is clamped to 1e6 like a derived one. Any of kd, ka, ks given
 // replaces the base colour, texture and all: the material then has no base colour texture
-// and no metallic-roughness or specular-glossiness texture (the emissive and occlusion
-// textures stay); "ns" given drops those two textures too.
+// and no metallic-roughness, specular-glossiness or KHR_materials_specular texture (the
+// emissive and occlusion textures stay); "ns" given drops those two textures too.
 //
 // Alpha (alphaMode, alphaCutoff; docs/ARCHITECTURE.md): OPAQUE ignores alpha; MASK cuts out
 // fragments whose alpha is below alphaCutoff (default 0.5); BLEND is rendered as MASK at 0.5,
@@ -221,7 +223,7 @@ void apply_specular_glossiness(const tinygltf::Value& ext, const tinygltf::Model
     m.f0_dielectric = f0;
     m.roughness = 1.0f - glossiness;
     m.ns = roughness_to_ns(m.roughness);
-    m.metallic_roughness_texture = TextureRef{};
+    m.metallic_roughness_texture = m.specular_texture = m.specular_colour_texture = TextureRef{};
     m.base_color_texture = extension_texture_ref(ext, "diffuseTexture", model, ctx, what);
     m.specular_glossiness_texture = extension_texture_ref(ext, "specularGlossinessTexture", model, ctx, what);
 }
@@ -272,16 +274,18 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
                 factor(c.Get(i).GetNumberAsDouble(), true, ctx, spec_what + ".specularColorFactor");
         }
     }
-    // Its textures (the factors' per-point multipliers) are not read: one warning each.
-    for (const char* texture : {"specularTexture", "specularColorTexture"})
-        if (spec.IsObject() && spec.Has(texture))
-            warnings.push_back(spec_what + "." + texture + " is not applied: its factor stands for it");
+    if (spec.IsObject()) {  // its textures: the factors' multipliers per point
+        m.specular_texture = extension_texture_ref(spec, "specularTexture", model, ctx, spec_what);
+        m.specular_colour_texture =
+            extension_texture_ref(spec, "specularColorTexture", model, ctx, spec_what);
+    }
     const std::string ior_what = what + " KHR_materials_ior";
     const float ior = ext_number(extension(src, "KHR_materials_ior"), "ior", 1.5f, ctx, ior_what);
     if (!(ior == 0.0f || ior >= 1.0f)) ctx.fail(ior_what + ".ior must be 0 or at least 1");
     const float f0_ior = ((ior - 1.0f) / (ior + 1.0f)) * ((ior - 1.0f) / (ior + 1.0f));
-    const glm::vec3 f0_dielectric =
-        glm::min(glm::vec3(f0_ior) * specular_colour, glm::vec3(1.0f)) * specular;
+    m.f0_colour = glm::vec3(f0_ior) * specular_colour;
+    m.specular_factor = specular;
+    const glm::vec3 f0_dielectric = glm::min(m.f0_colour, glm::vec3(1.0f)) * specular;
 
     m.kd = base * (1.0f - metallic);
     m.ka = m.kd;
@@ -362,6 +366,7 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
         m.coefficients_from_extras = true;
         m.base_color_texture.index = m.metallic_roughness_texture.index =
             m.specular_glossiness_texture.index = -1;
+        m.specular_texture.index = m.specular_colour_texture.index = -1;
         m.ks_base = glm::vec3(0.0f);
     }
     return m;

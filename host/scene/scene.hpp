@@ -71,6 +71,17 @@ struct Material {
     // (diffuseFactor) times the base colour texel times (1 - the specular colour's largest
     // channel). A material has this or metallic_roughness_texture, never both.
     TextureRef specular_glossiness_texture;
+    // KHR_materials_specular's textures (-1: none): specularTexture's alpha scales
+    // specular_factor and specularColorTexture's rgb (sRGB) the specular colour, so that at each
+    // point f0_dielectric = min(f0_colour · t_colour.rgb, 1) · specular_factor · t_specular.a
+    // (the factors' rule, per point), from which ks (and, with a metallic-roughness texture,
+    // the point's mix) is made as from the factors' f0_dielectric.
+    TextureRef specular_texture, specular_colour_texture;
+    glm::vec3 f0_colour{0.04f};    // F0 of the ior times specularColorFactor, before the clamp
+    float specular_factor = 1.0f;  // specularFactor
+    bool specular_textured() const {
+        return specular_texture.index >= 0 || specular_colour_texture.index >= 0;
+    }
     // Scene::textures entry of the normalTexture (linear; -1: none): its texel t gives the
     // tangent-space normal ((2 t.r - 1) s, (2 t.g - 1) s, 2 t.b - 1), s = normal_scale, in the
     // frame of the vertex tangents (Scene::tangents), the shading normal and their bitangent
@@ -87,7 +98,7 @@ struct Material {
     bool textured() const {
         return base_color_texture.index >= 0 || emissive_texture.index >= 0 || occlusion_texture.index >= 0 ||
                metallic_roughness_texture.index >= 0 || specular_glossiness_texture.index >= 0 ||
-               normal_texture.index >= 0 || vertex_coloured;
+               specular_textured() || normal_texture.index >= 0 || vertex_coloured;
     }
     // alphaMode MASK (or BLEND, taken as MASK at 0.5) with a baseColorFactor alpha below the
     // cutoff: every fragment is cut out, so the loader leaves its triangles out.

@@ -198,6 +198,34 @@ void add_random_specular_glossiness(Scene& s, uint32_t seed) {
     s.materials[6].specular_glossiness_texture.transform = {{0.2f, 0.1f}, 0.5f, {1.3f, 0.9f}};
 }
 
+void add_random_specular_textures(Scene& s, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    Texture t;
+    t.width = 5, t.height = 7;
+    for (uint32_t i = 0; i < t.width * t.height; ++i)
+        t.texels.push_back(unit(rng) < 0.125f ? glm::vec4(0.0f)
+                                              : glm::vec4(unit(rng), unit(rng), unit(rng), unit(rng)));
+    t.wrap_s = t.wrap_t = TextureWrap::Repeat;
+    t.filter = t.min_filter = TextureFilter::Linear;
+    t.mip_filter = MipFilter::Linear;
+    build_mip_levels(t);
+    s.textures.push_back(t);
+    const auto index = int(s.textures.size() - 1);
+    auto specular = [&](uint32_t material, glm::vec3 f0_colour, float factor) {
+        Material& m = s.materials[material];
+        m.f0_colour = f0_colour;
+        m.specular_factor = factor;
+        m.f0_dielectric = glm::min(f0_colour, glm::vec3(1.0f)) * factor;
+    };
+    specular(0, {1.6f, 0.9f, 0.3f}, 0.8f);
+    s.materials[0].specular_texture.index = index;
+    s.materials[0].specular_colour_texture.index = index;
+    s.materials[0].specular_colour_texture.texcoord = 1;
+    specular(2, {0.1f, 0.2f, 0.4f}, 1.0f);
+    s.materials[2].specular_colour_texture.index = index;
+}
+
 void add_random_vertex_colours(Scene& s, uint32_t seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);

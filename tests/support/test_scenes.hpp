@@ -76,6 +76,13 @@ void add_random_vertex_colours(Scene& s, uint32_t seed);
 // glossiness) in [0, 1] with one in eight 0 (roughness 1) and one in eight 1.
 void add_random_specular_glossiness(Scene& s, uint32_t seed);
 
+// KHR_materials_specular's textures on a scene add_random_textures made: one random texture
+// (rgb and alpha in [0, 1], one texel in eight black, alpha 0) as the specular strength (its
+// alpha) and, through the second coordinate set, the specular colour of material 0 (its colour
+// factor past 1 in red, so the clamp bites), and as the specular colour of material 2 (the
+// textured half-metal: the point's F0 enters its metallic mix).
+void add_random_specular_textures(Scene& s, uint32_t seed);
+
 // lighting_test_scene() with `lights` random lights of every kind and an emissive panel
 // above the spheres, facing down (an area light): the path tracer's test scene.
 Scene stochastic_test_scene(unsigned lights);
