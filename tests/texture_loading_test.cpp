@@ -145,6 +145,17 @@ void expect_white_texels_keep_the_factors(const Scene& s, const Material& m) {
     EXPECT_FLOAT_EQ(white.ns, m.ns);
 }
 
+// extras "ns" on `material` (over the test image): the texture that would make the exponent
+// (`kind`) is dropped, the exponent is the given one, and the base colour texture stays.
+void expect_given_exponent_drops(const test::TempDir& dir, json material, TextureRef Material::*kind) {
+    material["extras"] = {{"ns", 40}};
+    const Scene given =
+        load_scene(dir.write("n.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
+    EXPECT_EQ((given.materials[0].*kind).index, -1);
+    EXPECT_EQ(given.materials[0].ns, 40.0f);
+    EXPECT_GE(given.materials[0].base_color_texture.index, 0);
+}
+
 TEST(TextureLoading, DataUriPngDecodedFromSrgbWithItsSampler) {
     test::TempDir dir;
     const json sampler = {{"wrapS", 33071}, {"wrapT", 33648}, {"magFilter", 9728}};
@@ -387,12 +398,7 @@ TEST(TextureLoading, MetallicRoughnessTexture) {
         EXPECT_FLOAT_EQ(m.f0_dielectric[c], 0.04f);  // ((1.5 - 1) / (1.5 + 1))^2 in float
     expect_white_texels_keep_the_factors(s, m);
 
-    material["extras"] = {{"ns", 40}};
-    const Scene given =
-        load_scene(dir.write("n.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
-    EXPECT_EQ(given.materials[0].metallic_roughness_texture.index, -1);
-    EXPECT_EQ(given.materials[0].ns, 40.0f);
-    EXPECT_GE(given.materials[0].base_color_texture.index, 0);
+    expect_given_exponent_drops(dir, material, &Material::metallic_roughness_texture);
 }
 
 // KHR_materials_pbrSpecularGlossiness's textures: the diffuse texture as the base colour's,
@@ -433,12 +439,7 @@ TEST(TextureLoading, SpecularGlossinessTextures) {
     EXPECT_EQ(half.ka, half.kd);
     EXPECT_FLOAT_EQ(half.ns, float(2.0 / std::pow(0.65, 4) - 2.0));
 
-    material["extras"] = {{"ns", 40}};
-    const Scene given =
-        load_scene(dir.write("n.gltf", textured_scene(material, data_uri_image(png_bytes(2, 1, kCodes)))));
-    EXPECT_EQ(given.materials[0].specular_glossiness_texture.index, -1);
-    EXPECT_EQ(given.materials[0].ns, 40.0f);
-    EXPECT_GE(given.materials[0].base_color_texture.index, 0);
+    expect_given_exponent_drops(dir, material, &Material::specular_glossiness_texture);
 }
 
 // KHR_materials_specular's textures: the strength's alpha read linearly, the colour's rgb from

@@ -54,7 +54,8 @@
 // given too. An "ns" above 1e6 is clamped to 1e6 like a derived one. Any of kd, ka, ks given
 // replaces the base colour, texture and all: the material then has no base colour texture
 // and no metallic-roughness, specular-glossiness or KHR_materials_specular texture (the
-// emissive and occlusion textures stay); "ns" given drops those two textures too.
+// emissive and occlusion textures stay); "ns" given drops the metallic-roughness and
+// specular-glossiness textures too (they make the exponent).
 //
 // Alpha (alphaMode, alphaCutoff; docs/ARCHITECTURE.md): OPAQUE ignores alpha; MASK cuts out
 // fragments whose alpha is below alphaCutoff (default 0.5); BLEND is rendered as MASK at 0.5,
@@ -262,18 +263,8 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
     const std::string spec_what = what + " KHR_materials_specular";
     const float specular = ext_number(spec, "specularFactor", 1.0f, ctx, spec_what);
     if (specular < 0.0f) ctx.fail(spec_what + ".specularFactor must not be negative");
-    glm::vec3 specular_colour(1.0f);
-    if (spec.IsObject() && spec.Has("specularColorFactor")) {
-        const tinygltf::Value& c = spec.Get("specularColorFactor");
-        if (!c.IsArray() || c.ArrayLen() != 3) {
-            ctx.fail(spec_what + ".specularColorFactor must be an array of 3 numbers");
-        }
-        for (int i = 0; i < 3; ++i) {
-            if (!c.Get(i).IsNumber()) ctx.fail(spec_what + ".specularColorFactor must be numbers");
-            specular_colour[i] =
-                factor(c.Get(i).GetNumberAsDouble(), true, ctx, spec_what + ".specularColorFactor");
-        }
-    }
+    const glm::vec3 specular_colour =
+        ext_colour(spec, "specularColorFactor", 3, glm::vec3(1.0f), nullptr, ctx, spec_what);
     if (spec.IsObject()) {  // its textures: the factors' multipliers per point
         m.specular_texture = extension_texture_ref(spec, "specularTexture", model, ctx, spec_what);
         m.specular_colour_texture =
