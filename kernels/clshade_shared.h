@@ -125,6 +125,10 @@ typedef struct ClsMaterial {
     cls_u32 specular_texture, specular_colour_texture;
     cls_f32 f0c_r, f0c_g, f0c_b;
     cls_f32 specular_factor;
+    /* 1: KHR_materials_unlit (host/scene/scene.hpp, Material::unlit): ka = kd = ks = 0 and the
+     * emission (e_r, e_g, e_b) is the base colour factor, which the base_texture texel and the
+     * vertex colour multiply at each point as they multiply a lit material's base colour. */
+    cls_u32 unlit;
 } ClsMaterial;
 
 /* The specular exponent glTF roughness r in [0, 1] maps to (host/scene/materials.cpp):
@@ -340,6 +344,7 @@ typedef struct ClsTraceParams {
     X(ClsMaterial, f0c_g, 38) \
     X(ClsMaterial, f0c_b, 39) \
     X(ClsMaterial, specular_factor, 40) \
+    X(ClsMaterial, unlit, 41) \
     X(ClsTexture, width, 0)            \
     X(ClsTexture, height, 1)           \
     X(ClsTexture, wrap_s, 2)           \
@@ -467,7 +472,7 @@ typedef struct ClsTraceParams {
     X(ClsTraceParams, forward_z, 31)
 
 /* Every shared struct with its number of fields: S(struct, fields). */
-#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 41) S(ClsTexture, 17) S(ClsShadeParams, 22) \
+#define CLS_SHARED_STRUCTS(S) S(ClsViewParams, 4) S(ClsLight, 13) S(ClsMaterial, 42) S(ClsTexture, 17) S(ClsShadeParams, 22) \
     S(ClsBvhNode, 8) S(ClsWideNode, 64) S(ClsTriangleBlock, 40) S(ClsTriangle, 10) S(ClsEmitter, 18) \
     S(ClsTraceParams, 32)
 

@@ -351,6 +351,7 @@ inline void cls_texture_material(const ClsTextures* x, CLS_TEXELS texels, ClsMat
                                       cls_texel_at(x, texels, m->specular_glossiness_texture, tri, b1, b2, fp));
     else if (m->base_texture != CLS_NO_TEXTURE || m->vertex_coloured)
         cls_apply_base_texel(m, base_texel);
+    if (m->unlit) cls_apply_emissive_texel(m, base_texel); /* its emission is the base colour */
     if (m->emissive_texture != CLS_NO_TEXTURE)
         cls_apply_emissive_texel(m, cls_texel_at(x, texels, m->emissive_texture, tri, b1, b2, fp));
     if (m->occlusion_texture != CLS_NO_TEXTURE)
@@ -359,9 +360,16 @@ inline void cls_texture_material(const ClsTextures* x, CLS_TEXELS texels, ClsMat
 }
 
 /* The emitted radiance `le` of an emitter's point at barycentrics (b1, b2) of triangle `tri`
- * whose material is m: times its emissive texture's texel there, if it has one. */
+ * whose material is m: times its emissive texture's texel there, if it has one; for an unlit
+ * material, times what multiplies its base colour there (cls_texture_material's rules, at the
+ * finest levels). */
 inline float3 cls_textured_emission(const ClsTextures* x, CLS_TEXELS texels, global const ClsMaterial* m, float3 le,
                                     uint tri, float b1, float b2) {
+    if (m->unlit) {
+        float4 t = (float4)(1.0f);
+        if (m->base_texture != CLS_NO_TEXTURE) t = cls_texel_at(x, texels, m->base_texture, tri, b1, b2, 0);
+        return le * cls_base_multiplier(x, m->vertex_coloured, t, tri, b1, b2).xyz;
+    }
     if (m->emissive_texture == CLS_NO_TEXTURE) return le;
     return le * cls_texel_at(x, texels, m->emissive_texture, tri, b1, b2, 0).xyz;
 }

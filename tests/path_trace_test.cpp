@@ -41,9 +41,9 @@ class PathTrace : public testing::TestWithParam<Param> {};
 enum class Projection { Perspective, Orthographic };
 void PrintTo(Projection v, std::ostream* out) { *out << (v == Projection::Perspective ? "perspective" : "orthographic"); }
 // The scene's materials as they are, or textured (test::add_random_textures,
-// add_random_normal_textures, add_random_vertex_colours, add_random_specular_glossiness and
-// add_random_specular_textures, and the lamp
-// panel's emission through a texture, so that light sampling meets it), or textured with alpha masks
+// add_random_normal_textures, add_random_vertex_colours, add_random_specular_glossiness,
+// add_random_specular_textures and add_unlit_materials (two unlit emitters, textured and coloured), and the
+// lamp panel's emission through a texture, so that light sampling meets it), or textured with alpha masks
 // (test::add_random_alpha_masks, the lamp panel's too, and vertex alpha: every kind of ray
 // passes cut-out points, and light sampling meets them).
 enum class Texturing { None, Textured, AlphaMasked };
@@ -71,6 +71,7 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
         test::add_random_vertex_colours(scene, 41);
         test::add_random_specular_glossiness(scene, 47);
         test::add_random_specular_textures(scene, 53);
+        test::add_unlit_materials(scene);
         scene.materials.back().emissive_texture.index = 3;
     }
     if (texturing == Texturing::AlphaMasked) {
@@ -162,6 +163,11 @@ TEST_P(PathTraceSampleExact, MatchesReferenceSampleForSample) {
         Scene factors_alone = scene;
         for (Material& m : factors_alone.materials) m.specular_glossiness_texture.index = -1;
         EXPECT_GT(pixels_moved_by(factors_alone), 4 * divergent_pixel_fraction * double(pixels.size()));
+        // And the unlit emitters' texels and colours, seen directly and by the light they give.
+        Scene unlit_factors = scene;
+        for (Material& m : unlit_factors.materials)
+            if (m.unlit) m.base_color_texture.index = -1, m.vertex_coloured = false;
+        EXPECT_GT(pixels_moved_by(unlit_factors), 4 * divergent_pixel_fraction * double(pixels.size()));
     }
     if (texturing == Texturing::AlphaMasked) {
         // The masks mattered to the traced rays: with every triangle whole, the reference

@@ -22,8 +22,8 @@ struct WavefrontCase {
     unsigned lights = 3;        // random punctual lights of every kind
     bool emitters = true;       // the scene's emissive panel (an area light)
     bool camera_rays = false;   // a pixel filter: first hits found by camera rays
-    bool textured = false;  // test::add_random_(normal_)textures, vertex colours and both specular textures,
-                            // the lamp's emission through a texture
+    bool textured = false;  // test::add_random_(normal_)textures, vertex colours, both specular textures and
+                            // unlit materials, the lamp's emission through a texture
     bool alpha_masked =
         false;  // test::add_random_textures, add_random_alpha_masks (the lamp's too) and vertex alpha
     bool orthographic = false;  // an orthographic camera in the scene's place
@@ -92,6 +92,7 @@ TEST_P(Wavefront, GivesTheMegakernelsSamplesBitForBit) {
         test::add_random_vertex_colours(scene, 41);
         test::add_random_specular_glossiness(scene, 47);
         test::add_random_specular_textures(scene, 53);
+        test::add_unlit_materials(scene);
         scene.materials.back().emissive_texture.index = 3;
     }
     if (c.alpha_masked) {

@@ -489,6 +489,91 @@ TEST(TextureLoading, SpecularTextures) {
     EXPECT_FALSE(given.materials[0].textured());
 }
 
+// KHR_materials_unlit, required by the file: the material emits its base colour factor (not its
+// emissive factor or strength) and reflects nothing; of its textures only the base colour's
+// stays, its texel (and a vertex colour) multiplying the emission by hand; alpha and
+// double-sidedness stay. Extras coefficients are not applied (a warning); an extension that is
+// not an object is an error.
+TEST(TextureLoading, UnlitMaterials) {
+    test::TempDir dir;
+    json material = textured_material({{"baseColorFactor", {0.5, 0.25, 1.0, 0.9}},
+                                       {"metallicFactor", 1.0},
+                                       {"roughnessFactor", 0.2},
+                                       {"metallicRoughnessTexture", {{"index", 0}}}});
+    material["emissiveTexture"] = {{"index", 0}};
+    material["emissiveFactor"] = {1.0, 1.0, 1.0};
+    material["occlusionTexture"] = {{"index", 0}};
+    material["normalTexture"] = {{"index", 0}};
+    material["doubleSided"] = true;
+    material["alphaMode"] = "MASK";
+    material["alphaCutoff"] = 0.3;
+    material["extensions"] = {{"KHR_materials_unlit", json::object()},
+                              {"KHR_materials_emissive_strength", {{"emissiveStrength", 5.0}}}};
+    auto scene_with = [&](const json& m, const char* name) {
+        json doc = json::parse(textured_scene(m, data_uri_image(png_bytes(2, 1, kCodes))));
+        doc["extensionsUsed"] = {"KHR_materials_unlit", "KHR_materials_emissive_strength"};
+        doc["extensionsRequired"] = {"KHR_materials_unlit"};
+        return dir.write(name, doc.dump());
+    };
+    const Scene s = load_scene(scene_with(material, "u.gltf"));
+    EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+    const Material& m = s.materials[0];
+    EXPECT_TRUE(m.unlit);
+    EXPECT_EQ(m.emission, glm::vec3(0.5f, 0.25f, 1.0f));
+    EXPECT_EQ(m.kd, glm::vec3(0.0f));
+    EXPECT_EQ(m.ka, glm::vec3(0.0f));
+    EXPECT_EQ(m.ks, glm::vec3(0.0f));
+    EXPECT_EQ(m.ks_base, glm::vec3(0.0f));
+    ASSERT_GE(m.base_color_texture.index, 0);
+    expect_test_image(s.textures[size_t(m.base_color_texture.index)]);
+    for (const TextureRef* t :
+         {&m.emissive_texture, &m.occlusion_texture, &m.metallic_roughness_texture, &m.normal_texture})
+        EXPECT_EQ(t->index, -1);
+    EXPECT_TRUE(m.double_sided);
+    EXPECT_TRUE(m.alpha_tested());
+    EXPECT_EQ(m.alpha_cutoff, 0.3f);
+    EXPECT_EQ(m.base_alpha, 0.9f);
+    const FeatureSet f = features_of(s);
+    EXPECT_TRUE(f.emission);
+    EXPECT_FALSE(f.specular);
+    EXPECT_TRUE(f.textures);
+    // At a point: the factor times the texel times the vertex colour; still no reflection.
+    MaterialTexels texel;
+    texel.base = {0.5, 1.0, 0.25};
+    texel.vertex_colour = {1.0, 0.5, 2.0};
+    Material coloured = m;
+    coloured.vertex_coloured = true;
+    const Material point = textured_material(s, coloured, texel);
+    EXPECT_EQ(point.emission, glm::vec3(0.25f, 0.125f, 0.5f));
+    EXPECT_EQ(point.kd, glm::vec3(0.0f));
+    EXPECT_EQ(point.ks, glm::vec3(0.0f));
+    EXPECT_EQ(point.ka, glm::vec3(0.0f));
+
+    json given = material;
+    given["extras"] = {{"kd", 0.3}};
+    const Scene g = load_scene(scene_with(given, "g.gltf"));
+    EXPECT_TRUE(g.materials[0].unlit);
+    EXPECT_EQ(g.materials[0].kd, glm::vec3(0.0f));
+    EXPECT_TRUE(warned(g, "is KHR_materials_unlit: its extras kd, ka, ks and ns are not applied"))
+        << ::testing::PrintToString(g.warnings);
+
+    json broken = material;
+    broken["extensions"]["KHR_materials_unlit"] = true;
+    EXPECT_THROW(
+        {
+            try {
+                load_scene(scene_with(broken, "b.gltf"));
+            } catch (const InputError& e) {
+                EXPECT_NE(std::string(e.what()).find(
+                              "materials[0].extensions.KHR_materials_unlit is not a JSON object"),
+                          std::string::npos)
+                    << e.what();
+                throw;
+            }
+        },
+        InputError);
+}
+
 // TEXCOORD_1 is read, and a texture may sample through it; KHR_texture_transform's offset,
 // rotation and scale are kept, and its texCoord replaces the textureInfo's. A set no
 // primitive has, or one past TEXCOORD_1, is a warning; a malformed transform an error.

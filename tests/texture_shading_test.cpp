@@ -171,6 +171,42 @@ TEST_P(TextureShading, SpecularTexturesMatchTheReferenceInBothShadings) {
     expect_both_shadings_match_and_see(compute(), s, factors_alone, kSeenTextureValues, Seen::SpecularModels);
 }
 
+// KHR_materials_unlit on the textured scene (a sphere, its base colour texture times its vertex
+// colours; a metal with its vertex colours alone): each shows its base colour, textured and
+// coloured, whatever the lights, in both shadings and every model, against the reference; and
+// the texture and colours made a difference the check could see.
+// The two unlit spheres cover about 450 of the frame's samples at 128 x 72; fewer than half of
+// that would mean the check compared too little to say anything.
+constexpr size_t kFewestUnlitSamples = 200;
+
+TEST_P(TextureShading, UnlitMaterialsMatchTheReferenceInBothShadings) {
+    Scene s = textured_scene();
+    test::add_random_vertex_colours(s, 19);
+    test::add_unlit_materials(s);
+    ASSERT_TRUE(s.materials[3].unlit && s.materials[3].base_color_texture.index >= 0);
+    Scene factors_alone = s;
+    for (Material& m : factors_alone.materials)
+        if (m.unlit) m.base_color_texture.index = -1, m.vertex_coloured = false;
+    expect_both_shadings_match_and_see(compute(), s, factors_alone, kSeenTextureValues);
+    // The lights do not reach an unlit point: without them, its colour is the same to the bit.
+    const GBuffer g = rasterize(s, s.camera, 128, 72);
+    Scene unlit_alone = s;
+    unlit_alone.lights.clear();
+    LightingSettings settings;
+    const Image lit = reference_direct_lighting(s, s.camera, g, settings).image;
+    const Image dark = reference_direct_lighting(unlit_alone, s.camera, g, settings).image;
+    size_t unlit_samples = 0;
+    for (size_t i = 0; i < g.pixel.size(); ++i) {
+        if (!s.materials[g.material[i]].unlit) continue;
+        ++unlit_samples;
+        for (int c = 0; c < 3; ++c) {
+            const size_t value = size_t(g.pixel[i]) * 4 + size_t(c);
+            ASSERT_EQ(lit.rgba[value], dark.rgba[value]) << "sample " << i;
+        }
+    }
+    EXPECT_GT(unlit_samples, kFewestUnlitSamples);
+}
+
 // A ground plane to the horizon, seen from just above it, under a 64 x 64 texture repeated
 // many times: levels of detail from magnification up past the last level and to footprints
 // whose next ray misses the plane (the rows just below the horizon), at grazing angles; with

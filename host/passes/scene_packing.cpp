@@ -99,6 +99,7 @@ PackedMaterials pack_materials(const Scene& scene) {
         out.alpha_cutoff = m.alpha_tested() ? m.alpha_cutoff : -1.0f;
         out.base_alpha = m.base_alpha;
         out.vertex_coloured = m.vertex_coloured ? 1u : 0u;
+        out.unlit = m.unlit ? 1u : 0u;
         packed.materials.push_back(out);
     }
     for (const auto* set : {&scene.texcoords, &scene.texcoords1})

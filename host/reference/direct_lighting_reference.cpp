@@ -250,6 +250,7 @@ Material textured_material(const Scene& scene, const Material& m, const Material
     }
     if (has_texture(scene, m.emissive_texture.index))
         out.emission = glm::vec3(dvec3(m.emission) * t.emissive);
+    if (m.unlit) out.emission = glm::vec3(dvec3(m.emission) * base_factor);  // the base colour, shown
     if (has_texture(scene, m.occlusion_texture.index))
         out.ka = glm::vec3(dvec3(out.ka) * (1.0 + double(m.occlusion_strength) * (t.occlusion - 1.0)));
     return out;

@@ -2,6 +2,7 @@
 //  - asset.version (and minVersion) must name glTF 2.0: a "3.0" file would otherwise load;
 //  - every extensionsRequired entry must be one clshade implements: the spec says a loader
 //    that does not support a required extension must refuse the file;
+//  - a material's extension that clshade implements must be a JSON object;
 //  - every integer-valued property (indices, offsets, counts, enums) must be a whole number
 //    in 0 .. 2^31 - 1. tinygltf stores them in `int`, so 2^32 silently became 0, 2^31 wrapped
 //    negative, 2^64 was dropped, and -1 or 0.5 were read as "absent".
@@ -22,8 +23,8 @@ namespace {
 const std::set<std::string>& supported_extensions() {
     static const std::set<std::string> names{"KHR_lights_punctual",    "KHR_materials_emissive_strength",
                                              "KHR_materials_ior",      "KHR_materials_pbrSpecularGlossiness",
-                                             "KHR_materials_specular", "KHR_mesh_quantization",
-                                             "KHR_texture_transform"};
+                                             "KHR_materials_specular", "KHR_materials_unlit",
+                                             "KHR_mesh_quantization",  "KHR_texture_transform"};
     return names;
 }
 
@@ -117,6 +118,23 @@ void check_required_extensions(const nlohmann::json& root, const Context& ctx) {
     }
 }
 
+// A material's extension objects: tinygltf drops one that is not a JSON object (say `true`),
+// which would leave, for instance, an unlit material lit without a word.
+void check_material_extensions(const nlohmann::json& root, const Context& ctx) {
+    auto materials = root.find("materials");
+    if (materials == root.end() || !materials->is_array()) return;
+    for (std::size_t i = 0; i < materials->size(); ++i) {
+        const nlohmann::json& m = (*materials)[i];
+        if (!m.is_object()) continue;  // tinygltf's to report
+        auto extensions = m.find("extensions");
+        if (extensions == m.end() || !extensions->is_object()) continue;
+        for (auto e = extensions->begin(); e != extensions->end(); ++e)
+            if (supported_extensions().count(e.key()) && !e->is_object())
+                ctx.fail("materials[" + std::to_string(i) + "].extensions." + e.key() +
+                         " is not a JSON object");
+    }
+}
+
 }  // namespace
 
 std::vector<std::string> unsupported_optional_extensions(const nlohmann::json& root) {
@@ -134,6 +152,7 @@ void check_raw_json(const nlohmann::json& root, const Context& ctx) {
     if (!root.is_object()) ctx.fail("the top level is not a JSON object");
     check_version(root, ctx);
     check_required_extensions(root, ctx);
+    check_material_extensions(root, ctx);
     check_integers(root, "", ctx, 0);
 }
 

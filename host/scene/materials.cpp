@@ -67,6 +67,12 @@
 // (Material::alpha_cutoff, base_alpha; the rasteriser tests, host/scene/alpha_mask.hpp).
 // Another alphaMode is an InputError.
 //
+// KHR_materials_unlit (make_unlit, applied after the rules above but for the extras, which it
+// does not read): emission = baseColorFactor.rgb (diffuseFactor's for a specular-glossiness
+// material), times the base colour texel and vertex colour at each point; ka = kd = ks = 0; no
+// texture but the base colour's; emissiveFactor and KHR_materials_emissive_strength unused, as
+// the extension says every property but the base colour, alpha and double-sidedness is.
+//
 // A primitive without a material uses default_material(): kd 0.8, ka = kd, ks 0, ns 1.
 #include <algorithm>
 #include <cmath>
@@ -342,6 +348,16 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
         ctx.fail(what + " alphaMode '" + src.alphaMode + "' is none of OPAQUE, MASK, BLEND");
     }
 
+    // KHR_materials_unlit: the base colour shown as it is (make_unlit). It leaves nothing for
+    // extras coefficients to set, so they are not read.
+    if (extension(src, "KHR_materials_unlit").IsObject()) {  // (one of another type: check_raw_json)
+        if (src.extras.IsObject() &&
+            (src.extras.Has("kd") || src.extras.Has("ka") || src.extras.Has("ks") || src.extras.Has("ns")))
+            warnings.push_back(what +
+                               " is KHR_materials_unlit: its extras kd, ka, ks and ns are not applied");
+        return make_unlit(m);
+    }
+
     // extras overrides.
     bool overridden = false;
     if (read_extras_vec3(src.extras, "kd", m.kd, ctx, what)) m.ka = m.kd, overridden = true;
@@ -364,3 +380,21 @@ Material convert_material(const tinygltf::Model& model, int index, const Context
 }
 
 }  // namespace clshade::gltf
+
+namespace clshade {
+
+Material make_unlit(Material m) {
+    m.unlit = true;
+    m.emission = m.base_color;
+    m.ka = m.kd = m.ks = m.ks_base = glm::vec3(0.0f);
+    m.ns = 1.0f;
+    m.metallic = 0.0f;
+    m.f0_dielectric = m.f0_colour = glm::vec3(0.0f);
+    for (TextureRef* t :
+         {&m.emissive_texture, &m.occlusion_texture, &m.metallic_roughness_texture,
+          &m.specular_glossiness_texture, &m.specular_texture, &m.specular_colour_texture, &m.normal_texture})
+        *t = TextureRef{};
+    return m;
+}
+
+}  // namespace clshade

@@ -94,6 +94,13 @@ struct Material {
     // multiplies the base colour as a base colour texel does, after it (base · t · c), alpha
     // included (glTF 2.0, 3.9.2); it is compiled and traced with the texture code.
     bool vertex_coloured = false;
+    // KHR_materials_unlit (make_unlit): the surface shows its base colour, lit or not. It
+    // reflects nothing (ka, kd, ks 0) and emits the base colour: `emission` holds the factor,
+    // and at each point the base colour texture's texel and the vertex colour multiply it as
+    // they multiply a lit material's base colour. Every pass draws it through its emission
+    // rule: the direct pass shows the colour; the path tracer sees it on every ray and samples
+    // it as an area light (it lights what faces it, docs/ARCHITECTURE.md, "Materials").
+    bool unlit = false;
     bool coefficients_from_extras = false;  // extras ka, kd or ks gave the coefficients
     bool textured() const {
         return base_color_texture.index >= 0 || emissive_texture.index >= 0 || occlusion_texture.index >= 0 ||
@@ -229,6 +236,11 @@ Scene load_scene_from_memory(const std::vector<unsigned char>& bytes, SceneEncod
                              const std::filesystem::path& folder, const std::string& name);
 
 FeatureSet features_of(const Scene& scene);
+
+// m made a KHR_materials_unlit material (Material::unlit): its emission the base colour factor
+// (base_color), no reflection, and of its textures the base colour texture alone (its texel
+// and alpha still apply); the alpha mode, double-sidedness and vertex colours stay.
+Material make_unlit(Material m);
 
 // A camera that looks at the bounds from the front (+z side, slightly above) and
 // frames them whole at the given aspect ratio.

@@ -226,6 +226,13 @@ void add_random_specular_textures(Scene& s, uint32_t seed) {
     s.materials[2].specular_colour_texture.index = index;
 }
 
+void add_unlit_materials(Scene& s) {
+    s.materials[3].base_color = {0.7f, 0.55f, 0.3f};
+    s.materials[3].vertex_coloured = true;
+    s.materials[4].base_color = {0.2f, 0.9f, 0.6f};
+    for (uint32_t m : {3u, 4u}) s.materials[m] = make_unlit(s.materials[m]);
+}
+
 void add_random_vertex_colours(Scene& s, uint32_t seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);

@@ -83,6 +83,13 @@ void add_random_specular_glossiness(Scene& s, uint32_t seed);
 // textured half-metal: the point's F0 enters its metallic mix).
 void add_random_specular_textures(Scene& s, uint32_t seed);
 
+// KHR_materials_unlit (make_unlit) on a scene add_random_textures and add_random_vertex_colours
+// made: material 3 (the glowing sphere: its base colour texture times vertex colours; its
+// emissive texture dropped) and material 4 (the near-mirror metal: its vertex colours alone; its
+// metallic-roughness texture dropped), each with a base colour of its own, so that they emit it,
+// textured and coloured at each point, and reflect nothing.
+void add_unlit_materials(Scene& s);
+
 // lighting_test_scene() with `lights` random lights of every kind and an emissive panel
 // above the spheres, facing down (an area light): the path tracer's test scene.
 Scene stochastic_test_scene(unsigned lights);
