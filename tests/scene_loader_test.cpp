@@ -638,6 +638,138 @@ SkinnedTriangle skinned_triangle(int weight_type = kFloat) {
     return t;
 }
 
+// A node carrying EXT_mesh_gpu_instancing: `mesh` with the given instance attributes (an
+// attribute's accessor index, or -1 to leave it out), translated by (0, 0, 100) itself.
+Gltf instanced(Gltf g, int mesh, int translation, int rotation, int scale) {
+    json attributes = json::object();
+    if (translation >= 0) attributes["TRANSLATION"] = translation;
+    if (rotation >= 0) attributes["ROTATION"] = rotation;
+    if (scale >= 0) attributes["SCALE"] = scale;
+    g.scene({g.node({{"mesh", mesh},
+                     {"translation", {0, 0, 100}},
+                     {"extensions", {{"EXT_mesh_gpu_instancing", {{"attributes", attributes}}}}}})});
+    g.doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+    g.doc["extensionsRequired"] = {"EXT_mesh_gpu_instancing"};
+    return g;
+}
+
+// Instance quaternions (x, y, z, w): none, 90 degrees about z, none; as float or normalized shorts.
+int instance_rotations(Gltf& g, int component_type) {
+    const double h = std::sqrt(0.5);
+    if (component_type == kFloat)
+        return g.accessor(
+            {{"bufferView", g.view(std::vector<float>{0, 0, 0, 1, 0, 0, float(h), float(h), 0, 0, 0, 1})},
+             {"componentType", kFloat},
+             {"count", 3},
+             {"type", "VEC4"}});
+    const auto q = std::int16_t(std::lround(h * 32767));
+    return g.accessor(
+        {{"bufferView", g.view(std::vector<std::int16_t>{0, 0, 0, 32767, 0, 0, q, q, 0, 0, 0, 32767})},
+         {"componentType", kShort},
+         {"normalized", true},
+         {"count", 3},
+         {"type", "VEC4"}});
+}
+
+// EXT_mesh_gpu_instancing, required by the file: the node's mesh is drawn once per instance,
+// each placed by the node's world matrix times the instance's T x R x S (by hand), and not at
+// the node itself; rotations as floats or as normalized shorts (normalised, as node rotations are).
+TEST(SceneLoader, GpuInstancesArePlacedAfterTheNodeTransform) {
+    for (const int rotation_type : {kFloat, kShort}) {
+        SCOPED_TRACE(rotation_type == kFloat ? "float rotations" : "normalized short rotations");
+        Gltf g;
+        const int mesh = g.triangle_mesh(kTriangle, {}, -1, "tri");
+        const int t = g.vec3({{0, 0, 0}, {10, 0, 0}, {0, 5, 0}});
+        const int r = instance_rotations(g, rotation_type);
+        const int s = g.vec3({{1, 1, 1}, {2, 1, 1}, {1, 1, 3}});
+        TempDir dir;
+        const Scene scene = load_text(dir, instanced(g, mesh, t, r, s).gltf());
+        EXPECT_TRUE(scene.warnings.empty()) << ::testing::PrintToString(scene.warnings);
+        ASSERT_EQ(scene.triangles.size(), 3u);
+        ASSERT_EQ(scene.positions.size(), 9u);
+        // Instance 0, the identity: the triangle where the node puts it.
+        expect_near(scene.positions[0], {0, 0, 100});
+        expect_near(scene.positions[1], {1, 0, 100});
+        expect_near(scene.positions[2], {0, 1, 100});
+        // Instance 1: x scaled by 2, turned 90 degrees about z, moved by (10, 0, 0).
+        expect_near(scene.positions[3], {10, 0, 100});
+        expect_near(scene.positions[4], {10, 2, 100});  // (1,0,0) -> (2,0,0) -> (0,2,0)
+        expect_near(scene.positions[5], {9, 0, 100});   // (0,1,0) -> (-1,0,0)
+        // Instance 2: z scaled (the triangle lies in z = 0), moved by (0, 5, 0).
+        expect_near(scene.positions[6], {0, 5, 100});
+        expect_near(scene.positions[7], {1, 5, 100});
+        expect_near(scene.positions[8], {0, 6, 100});
+    }
+    // One attribute alone: the others are the identity.
+    Gltf g;
+    const int mesh = g.triangle_mesh(kTriangle, {}, -1, "tri");
+    const int s = g.vec3({{2, 2, 2}, {3, 3, 3}});
+    TempDir dir;
+    const Scene scene = load_text(dir, instanced(g, mesh, -1, -1, s).gltf());
+    ASSERT_EQ(scene.positions.size(), 6u);
+    expect_near(scene.positions[1], {2, 0, 100});
+    expect_near(scene.positions[5], {0, 3, 100});
+}
+
+TEST(SceneLoaderErrors, BadGpuInstances) {
+    auto with = [](int translation_count, const char* translation_type, bool bad_index, int rotation_type) {
+        Gltf g;
+        const int mesh = g.triangle_mesh(kTriangle, {}, -1, "tri");
+        const int components = std::string(translation_type) == "VEC4" ? 4 : 3;
+        const int t = g.accessor(
+            {{"bufferView", g.view(std::vector<float>(std::size_t(translation_count * components), 1.0f))},
+             {"componentType", kFloat},
+             {"count", translation_count},
+             {"type", translation_type}});
+        int r = -1;
+        if (rotation_type == kUByte)  // not a rotation type
+            r = g.accessor({{"bufferView", g.view(std::vector<std::uint8_t>(12, 255))},
+                            {"componentType", kUByte},
+                            {"normalized", true},
+                            {"count", 3},
+                            {"type", "VEC4"}});
+        if (rotation_type == 0)  // a quaternion of length 0
+            r = g.accessor({{"bufferView", g.view(std::vector<float>(12, 0.0f))},
+                            {"componentType", kFloat},
+                            {"count", 3},
+                            {"type", "VEC4"}});
+        const int s = g.vec3({{1, 1, 1}, {1, 1, 1}, {1, 1, 1}});
+        return instanced(g, mesh, bad_index ? 99 : t, r, s).gltf();
+    };
+    expect_error_text(with(2, "VEC3", false, -1),
+                      "node 0 EXT_mesh_gpu_instancing SCALE has 3 elements, another attribute 2");
+    expect_error_text(with(3, "VEC4", false, -1), "EXT_mesh_gpu_instancing TRANSLATION must be float VEC3");
+    expect_error_text(with(3, "VEC3", true, -1),
+                      "EXT_mesh_gpu_instancing TRANSLATION: accessor index out of range");
+    expect_error_text(with(3, "VEC3", false, kUByte),
+                      "EXT_mesh_gpu_instancing ROTATION must be VEC4 of float or normalized byte/short");
+    expect_error_text(with(3, "VEC3", false, 0), "ROTATION element 0 is a quaternion of length 0");
+    Gltf empty =
+        one_triangle({{"extensions", {{"EXT_mesh_gpu_instancing", {{"attributes", json::object()}}}}}});
+    expect_error_text(empty.gltf(), "has none of TRANSLATION, ROTATION and SCALE");
+    Gltf none = one_triangle({{"extensions", {{"EXT_mesh_gpu_instancing", json::object()}}}});
+    expect_error_text(none.gltf(), "EXT_mesh_gpu_instancing has none of TRANSLATION, ROTATION and SCALE");
+    Gltf not_object = one_triangle({{"extensions", {{"EXT_mesh_gpu_instancing", true}}}});
+    expect_error_text(not_object.gltf(), "nodes[0].extensions.EXT_mesh_gpu_instancing is not a JSON object");
+}
+
+// A skinned node's joints pose its mesh: instances on it are left out with a warning, the mesh
+// drawn once.
+TEST(SceneLoader, GpuInstancesOnASkinnedNodeAreLeftOutWithAWarning) {
+    SkinnedTriangle t = skinned_triangle();
+    const int translations = t.g.vec3({{0, 0, 0}, {10, 0, 0}});
+    t.g.doc["nodes"][std::size_t(t.mesh_node)]["extensions"] = {
+        {"EXT_mesh_gpu_instancing", {{"attributes", {{"TRANSLATION", translations}}}}}};
+    t.g.scene({t.joint0, t.joint1, t.mesh_node});
+    TempDir dir;
+    const Scene s = load_text(dir, t.g.gltf());
+    EXPECT_EQ(s.positions.size(), 3u);
+    expect_only_warning(s,
+                        "node " + std::to_string(t.mesh_node) +
+                            " has a skin and EXT_mesh_gpu_instancing: its joints pose the mesh, drawn once; "
+                            "the instances are left out");
+}
+
 // Each vertex by its joints' world matrices times their inverse bind matrices, blended by its
 // weights (quantised ones over their sum), normals by the blend's inverse transpose; the mesh
 // node's own transform is not applied.

@@ -104,6 +104,12 @@ Light convert_light(const LoadedFile& file, int index, const glm::dmat4& world,
 // Index of the light a node carries, or -1.
 int node_light_index(const tinygltf::Node& node);
 
+// instancing.cpp: the node's EXT_mesh_gpu_instancing instances as matrices (translation x
+// rotation x scale, each to follow the node's world matrix); empty without the extension.
+// `quantized`: KHR_mesh_quantization is used (it widens the translation and scale types).
+std::vector<glm::dmat4> instance_matrices(const tinygltf::Model& model, const tinygltf::Node& node,
+                                          bool quantized, const Context& ctx, const std::string& what);
+
 // camera.cpp: a glTF perspective camera placed by the node's world matrix.
 Camera convert_camera(const tinygltf::Camera& camera, const glm::dmat4& world, const Context& ctx,
                       const std::string& what);

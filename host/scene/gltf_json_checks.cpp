@@ -2,7 +2,7 @@
 //  - asset.version (and minVersion) must name glTF 2.0: a "3.0" file would otherwise load;
 //  - every extensionsRequired entry must be one clshade implements: the spec says a loader
 //    that does not support a required extension must refuse the file;
-//  - a material's extension that clshade implements must be a JSON object;
+//  - a material's or node's extension that clshade implements must be a JSON object;
 //  - every integer-valued property (indices, offsets, counts, enums) must be a whole number
 //    in 0 .. 2^31 - 1. tinygltf stores them in `int`, so 2^32 silently became 0, 2^31 wrapped
 //    negative, 2^64 was dropped, and -1 or 0.5 were read as "absent".
@@ -18,13 +18,18 @@
 namespace clshade::gltf {
 namespace {
 
-// The extensions whose meaning clshade implements (host/scene/lights.cpp, materials.cpp;
-// KHR_mesh_quantization: gltf_validate.cpp's attribute types, read by gltf_accessors.cpp).
+// The extensions whose meaning clshade implements (host/scene/lights.cpp, materials.cpp,
+// instancing.cpp; KHR_mesh_quantization: gltf_validate.cpp's attribute types, read by gltf_accessors.cpp).
 const std::set<std::string>& supported_extensions() {
-    static const std::set<std::string> names{"KHR_lights_punctual",    "KHR_materials_emissive_strength",
-                                             "KHR_materials_ior",      "KHR_materials_pbrSpecularGlossiness",
-                                             "KHR_materials_specular", "KHR_materials_unlit",
-                                             "KHR_mesh_quantization",  "KHR_texture_transform"};
+    static const std::set<std::string> names{"EXT_mesh_gpu_instancing",
+                                             "KHR_lights_punctual",
+                                             "KHR_materials_emissive_strength",
+                                             "KHR_materials_ior",
+                                             "KHR_materials_pbrSpecularGlossiness",
+                                             "KHR_materials_specular",
+                                             "KHR_materials_unlit",
+                                             "KHR_mesh_quantization",
+                                             "KHR_texture_transform"};
     return names;
 }
 
@@ -118,19 +123,20 @@ void check_required_extensions(const nlohmann::json& root, const Context& ctx) {
     }
 }
 
-// A material's extension objects: tinygltf drops one that is not a JSON object (say `true`),
-// which would leave, for instance, an unlit material lit without a word.
-void check_material_extensions(const nlohmann::json& root, const Context& ctx) {
-    auto materials = root.find("materials");
-    if (materials == root.end() || !materials->is_array()) return;
-    for (std::size_t i = 0; i < materials->size(); ++i) {
-        const nlohmann::json& m = (*materials)[i];
-        if (!m.is_object()) continue;  // tinygltf's to report
-        auto extensions = m.find("extensions");
-        if (extensions == m.end() || !extensions->is_object()) continue;
+// The extension objects of materials and nodes: tinygltf drops one that is not a JSON object
+// (say `true`), which would leave an unlit material lit, or an instanced mesh drawn once,
+// without a word.
+void check_extension_objects(const nlohmann::json& root, const char* array, const Context& ctx) {
+    auto items = root.find(array);
+    if (items == root.end() || !items->is_array()) return;
+    for (std::size_t i = 0; i < items->size(); ++i) {
+        const nlohmann::json& item = (*items)[i];
+        if (!item.is_object()) continue;  // tinygltf's to report
+        auto extensions = item.find("extensions");
+        if (extensions == item.end() || !extensions->is_object()) continue;
         for (auto e = extensions->begin(); e != extensions->end(); ++e)
             if (supported_extensions().count(e.key()) && !e->is_object())
-                ctx.fail("materials[" + std::to_string(i) + "].extensions." + e.key() +
+                ctx.fail(std::string(array) + "[" + std::to_string(i) + "].extensions." + e.key() +
                          " is not a JSON object");
     }
 }
@@ -152,7 +158,8 @@ void check_raw_json(const nlohmann::json& root, const Context& ctx) {
     if (!root.is_object()) ctx.fail("the top level is not a JSON object");
     check_version(root, ctx);
     check_required_extensions(root, ctx);
-    check_material_extensions(root, ctx);
+    check_extension_objects(root, "materials", ctx);
+    check_extension_objects(root, "nodes", ctx);
     check_integers(root, "", ctx, 0);
 }
 

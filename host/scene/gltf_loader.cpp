@@ -18,6 +18,9 @@
 //  - Vertex colours (COLOR_0) multiply the base colour of the primitive's material
 //    (Material::vertex_coloured), unless the material's extras give its coefficients (a
 //    warning says so); COLOR_1 and up are not read.
+//  - EXT_mesh_gpu_instancing draws a node's mesh once per instance, each placed by the node's
+//    world matrix times the instance's translation, rotation and scale (instancing.cpp); every
+//    instance is flattened into the Scene as its own copy.
 //  - Skinned meshes are posed by their joints as the file's node transforms place them (glTF's
 //    skinning: each vertex by the weighted sum of its joints' world matrix times inverse bind
 //    matrix; the mesh node's own transform is not applied), after any morph targets.
@@ -420,8 +423,23 @@ void SceneBuilder::visit(int node_index, const glm::dmat4& world) {
         // A skinned mesh is placed by its joints alone (glTF: the node's transform is not applied).
         const std::vector<glm::dmat4> joints =
             node.skin >= 0 ? joint_matrices(node_index) : std::vector<glm::dmat4>{};
-        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-            add_primitive(node.mesh, static_cast<int>(p), world, weights, node.skin >= 0 ? &joints : nullptr);
+        // EXT_mesh_gpu_instancing: the mesh once per instance, placed after the node's transform.
+        const bool quantized = std::find(m_.extensionsUsed.begin(), m_.extensionsUsed.end(),
+                                         "KHR_mesh_quantization") != m_.extensionsUsed.end();
+        std::vector<glm::dmat4> placements = gltf::instance_matrices(m_, node, quantized, ctx_, what);
+        if (!placements.empty() && node.skin >= 0) {
+            scene_.warnings.push_back(what +
+                                      " has a skin and EXT_mesh_gpu_instancing: its joints pose the mesh, "
+                                      "drawn once; the instances are left out");
+            placements.clear();
+        }
+        if (placements.empty()) placements.push_back(glm::dmat4(1.0));
+        for (const glm::dmat4& instance : placements) {
+            const glm::dmat4 placed = world * instance;
+            if (!finite(placed)) ctx_.fail(what + " world transform of an instance is not finite");
+            for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+                add_primitive(node.mesh, static_cast<int>(p), placed, weights,
+                              node.skin >= 0 ? &joints : nullptr);
         }
     }
     if (node.camera >= 0) {
