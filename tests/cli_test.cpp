@@ -129,6 +129,8 @@ TEST(Cli, BadInputExitsTwoWithAMessageAndKeepsOldOutputs) {
         {"one output named twice", "render" + keep + " -o " + quoted(dir / "." / "keep.png"),
          "is named twice"},
         {"no such device", "render --device no-such-device" + keep, "no OpenCL device matches"},
+        {"a material variant the scene lacks", "render --variant dusk" + keep,
+         "no material variant 'dusk' (KHR_materials_variants): the file has none"},
         // The device is found beside the scene's load; a scene that fails is what gets reported.
         {"a malformed scene and no such device",
          "render " + in_dir("broken.gltf") + " --device no-such-device" + keep, "broken.gltf"},

@@ -770,6 +770,75 @@ TEST(SceneLoader, GpuInstancesOnASkinnedNodeAreLeftOutWithAWarning) {
                             "the instances are left out");
 }
 
+// Three materials, the variants "day" and "night", and one mesh of two triangles: the first
+// (default material 0) takes material 1 by day and 2 by night, the second (default 2) takes 0 by
+// night; `mappings` replaces the first primitive's mappings where given.
+Gltf variant_scene(json mappings = nullptr) {
+    Gltf g;
+    g.doc["materials"] = json::array({{{"name", "red"}}, {{"name", "green"}}, {{"name", "blue"}}});
+    g.doc["extensionsUsed"] = {"KHR_materials_variants"};
+    g.doc["extensions"]["KHR_materials_variants"]["variants"] = {{{"name", "day"}}, {{"name", "night"}}};
+    if (mappings.is_null())
+        mappings = json::parse(R"([{"material": 1, "variants": [0]}, {"material": 2, "variants": [1]}])");
+    auto primitive = [&](int material, json maps) {
+        return json{{"attributes", {{"POSITION", g.vec3(kTriangle)}}},
+                    {"material", material},
+                    {"extensions", {{"KHR_materials_variants", {{"mappings", maps}}}}}};
+    };
+    g.doc["meshes"].push_back(
+        {{"primitives",
+          {primitive(0, mappings), primitive(2, json::parse(R"([{"material": 0, "variants": [1]}])"))}}});
+    g.scene({g.node({{"mesh", 0}})});
+    return g;
+}
+
+// KHR_materials_variants: the file's variants are listed; each primitive draws its default
+// material unless a variant is named, then its mapping's material for that variant, or its
+// default where no mapping names the variant.
+TEST(SceneLoader, MaterialVariantsPickEachPrimitivesMaterial) {
+    TempDir dir;
+    const fs::path file = dir.write("v.gltf", variant_scene().gltf());
+    auto materials = [&](const std::string& variant) {
+        const Scene s = load_scene(file, LoadOptions{variant});
+        EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+        EXPECT_EQ(s.variants, (std::vector<std::string>{"day", "night"}));
+        EXPECT_EQ(s.variant, variant);
+        return std::vector<std::uint32_t>(s.triangle_material.begin(), s.triangle_material.end());
+    };
+    EXPECT_EQ(materials(""), (std::vector<std::uint32_t>{0, 2}));
+    EXPECT_EQ(materials("day"), (std::vector<std::uint32_t>{1, 2}));
+    EXPECT_EQ(materials("night"), (std::vector<std::uint32_t>{2, 0}));
+}
+
+TEST(SceneLoaderErrors, BadMaterialVariants) {
+    TempDir dir;
+    auto expect_variant_error = [&](const Gltf& g, const std::string& variant, const std::string& needle) {
+        try {
+            load_scene(dir.write("v.gltf", g.gltf()), LoadOptions{variant});
+            ADD_FAILURE() << "no error (expected '" << needle << "')";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+        }
+    };
+    expect_variant_error(variant_scene(), "dusk",
+                         "no material variant 'dusk' (KHR_materials_variants): the file has 'day', 'night'");
+    expect_variant_error(one_triangle(), "day",
+                         "no material variant 'day' (KHR_materials_variants): the file has none");
+    expect_variant_error(variant_scene(json::parse(R"([{"material": 5, "variants": [0]}])")), "",
+                         "primitive 0 KHR_materials_variants mapping 0 material out of range");
+    expect_variant_error(variant_scene(json::parse(R"([{"material": 1, "variants": [7]}])")), "",
+                         "KHR_materials_variants mapping 0 variant out of range");
+    expect_variant_error(
+        variant_scene(json::parse(R"([{"material": 1, "variants": [0]}, {"material": 2, "variants": [0]}])")),
+        "day", "KHR_materials_variants maps variant 0 twice");
+    Gltf unnamed = variant_scene();
+    unnamed.doc["extensions"]["KHR_materials_variants"]["variants"][1] = {{"name", 5}};
+    expect_variant_error(unnamed, "", "KHR_materials_variants variant 1 has no name");
+    // A variant index past 2^31 (tinygltf would wrap 2^32 to variant 0).
+    expect_variant_error(variant_scene(json::parse(R"([{"material": 1, "variants": [4294967296]}])")), "",
+                         "variants[0]: 4294967296 is not a whole number in 0 .. 2147483647");
+}
+
 // Each vertex by its joints' world matrices times their inverse bind matrices, blended by its
 // weights (quantised ones over their sum), normals by the blend's inverse transpose; the mesh
 // node's own transform is not applied.

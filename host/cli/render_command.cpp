@@ -334,8 +334,9 @@ void run_render(const RenderOptions& options) {
         };
         timer.time("load + device", [&] {
             std::future<Scene> loading = std::async(std::launch::async, [&] {
-                return load_scene(options.scene.empty() ? default_scene_path()
-                                                        : std::filesystem::path(options.scene));
+                return load_scene(
+                    options.scene.empty() ? default_scene_path() : std::filesystem::path(options.scene),
+                    LoadOptions{options.variant});
             });
             try {
                 find_devices();
@@ -447,6 +448,13 @@ void run_render(const RenderOptions& options) {
     std::cout << "rendered " << scene.source.filename().string() << " (" << describe_pass(options) << ") at " << options.width << "x"
               << options.height << " on " << device_names << ": " << gbuffer.covered()
               << " covered pixels, " << scene.triangles.size() << " triangles\n";
+    if (!scene.variant.empty()) {
+        std::cout << "material variant: " << scene.variant << '\n';
+    } else if (!scene.variants.empty()) {
+        std::cout << "material variants (--variant NAME draws one; the default materials drawn):";
+        for (const std::string& v : scene.variants) std::cout << " '" << v << "'";
+        std::cout << '\n';
+    }
     for (const auto& output : options.outputs) std::cout << "wrote " << output << '\n';
     std::cout << "stages: ";
     timer.print(std::cout);
@@ -525,6 +533,11 @@ Command add_render_command(CLI::App& app) {
                        "Which of the file's cameras (perspective or orthographic) to look through, by its place in a depth-first walk "
                        "of the scene (default: the first; the error lists them)")
         ->check(CLI::Range(0, 1 << 20));
+    render->add_option(
+        "--variant", options->variant,
+        "KHR_materials_variants: draw the materials of the file's variant NAME (default: the default "
+        "materials; the render's summary lists the variants, and an unknown name is an error that lists "
+        "them)");
     render->add_option("--sample-range", options->sample_range,
                        "Path tracing: render only samples A to B-1 of every pixel (A:B) and write them as a partial "
                        "frame (.exr) for clshade merge; parts of one frame can render anywhere (docs/SCALING.md)");

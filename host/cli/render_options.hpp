@@ -33,6 +33,7 @@ struct RenderOptions {
     std::string default_light = "headlight";
     std::string sample_range;  // "A:B": only samples A .. B-1, written as a partial frame
     int camera = -1;           // index into the file's cameras; -1: the first
+    std::string variant;       // KHR_materials_variants: the variant drawn; empty: the default materials
     std::string falloff = "inverse-square";
     std::vector<float> background;  // R,G,B[,A]: composite every output over it
     std::vector<std::string> aovs;

@@ -110,6 +110,13 @@ int node_light_index(const tinygltf::Node& node);
 std::vector<glm::dmat4> instance_matrices(const tinygltf::Model& model, const tinygltf::Node& node,
                                           bool quantized, const Context& ctx, const std::string& what);
 
+// variants.cpp: KHR_materials_variants' variant names, in the file's order (none without the
+// extension); and the glTF material primitive `prim` draws in variant `variant` (its mapping's,
+// else its default `material`; -1 for the default materials), of `variant_count` in the file.
+std::vector<std::string> material_variants(const tinygltf::Model& model, const Context& ctx);
+int variant_material(const tinygltf::Model& model, const tinygltf::Primitive& prim, int variant,
+                     std::size_t variant_count, const Context& ctx, const std::string& what);
+
 // camera.cpp: a glTF perspective camera placed by the node's world matrix.
 Camera convert_camera(const tinygltf::Camera& camera, const glm::dmat4& world, const Context& ctx,
                       const std::string& what);

@@ -19,7 +19,8 @@ namespace clshade::gltf {
 namespace {
 
 // The extensions whose meaning clshade implements (host/scene/lights.cpp, materials.cpp,
-// instancing.cpp; KHR_mesh_quantization: gltf_validate.cpp's attribute types, read by gltf_accessors.cpp).
+// instancing.cpp, variants.cpp; KHR_mesh_quantization: gltf_validate.cpp's attribute types, read by
+// gltf_accessors.cpp).
 const std::set<std::string>& supported_extensions() {
     static const std::set<std::string> names{"EXT_mesh_gpu_instancing",
                                              "KHR_lights_punctual",
@@ -28,13 +29,15 @@ const std::set<std::string>& supported_extensions() {
                                              "KHR_materials_pbrSpecularGlossiness",
                                              "KHR_materials_specular",
                                              "KHR_materials_unlit",
+                                             "KHR_materials_variants",
                                              "KHR_mesh_quantization",
                                              "KHR_texture_transform"};
     return names;
 }
 
 // glTF 2.0 properties whose values are integers (schema type "integer"), wherever they
-// appear; under "children", "nodes" and "joints" as array elements, under "attributes" and
+// appear; under "children", "nodes", "joints" and "variants" (KHR_materials_variants' mappings)
+// as array elements, under "attributes" and
 // "targets" as object members. Keys that hold objects in some places ("indices" of a sparse
 // accessor, "nodes" at the top level) are only checked where they hold numbers.
 const std::set<std::string>& integer_properties() {
@@ -46,7 +49,8 @@ const std::set<std::string>& integer_properties() {
     return names;
 }
 const std::set<std::string>& integer_containers() {
-    static const std::set<std::string> names{"children", "nodes", "joints", "attributes", "targets"};
+    static const std::set<std::string> names{"children",   "nodes",   "joints",
+                                             "attributes", "targets", "variants"};
     return names;
 }
 

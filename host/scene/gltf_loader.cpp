@@ -21,6 +21,8 @@
 //  - EXT_mesh_gpu_instancing draws a node's mesh once per instance, each placed by the node's
 //    world matrix times the instance's translation, rotation and scale (instancing.cpp); every
 //    instance is flattened into the Scene as its own copy.
+//  - KHR_materials_variants: each primitive draws its default material unless
+//    LoadOptions::variant names one of the file's variants (variants.cpp).
 //  - Skinned meshes are posed by their joints as the file's node transforms place them (glTF's
 //    skinning: each vertex by the weighted sum of its joints' world matrix times inverse bind
 //    matrix; the mesh node's own transform is not applied), after any morph targets.
@@ -90,8 +92,8 @@ struct DirectionMap {
 
 class SceneBuilder {
 public:
-    SceneBuilder(const LoadedFile& file, const Context& ctx)
-        : file_(file), m_(file.model), ctx_(ctx) {}
+    SceneBuilder(const LoadedFile& file, const Context& ctx, const LoadOptions& options)
+        : file_(file), m_(file.model), ctx_(ctx), options_(options) {}
 
     Scene build(const std::filesystem::path& path);
 
@@ -112,6 +114,8 @@ private:
     const LoadedFile& file_;
     const tinygltf::Model& m_;
     const Context& ctx_;
+    const LoadOptions& options_;
+    int variant_ = -1;  // the KHR_materials_variants variant drawn (-1: the default materials)
     Scene scene_;
     int default_material_ = -1;
     bool any_texcoords_[2] = {false, false};                  // some primitive has TEXCOORD_0, TEXCOORD_1
@@ -375,7 +379,8 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
     }
 
     const auto base = static_cast<std::uint32_t>(scene_.positions.size());
-    const std::uint32_t material = material_for(prim.material);
+    const std::uint32_t material =
+        material_for(gltf::variant_material(m_, prim, variant_, scene_.variants.size(), ctx_, what));
     Material& mat = scene_.materials[material];
     if (mat.cut_out) {
         // Every fragment is cut out (alphaMode MASK below the cutoff): nothing to raster or hit.
@@ -467,6 +472,18 @@ Scene SceneBuilder::build(const std::filesystem::path& path) {
         scene_.warnings.push_back("extension " + name + " is not supported; what it adds is ignored");
     for (std::size_t i = 0; i < m_.materials.size(); ++i) {
         scene_.materials.push_back(gltf::convert_material(m_, static_cast<int>(i), ctx_, scene_.warnings));
+    }
+    scene_.variants = gltf::material_variants(m_, ctx_);
+    if (!options_.variant.empty()) {
+        const auto found = std::find(scene_.variants.begin(), scene_.variants.end(), options_.variant);
+        if (found == scene_.variants.end()) {
+            std::string names;
+            for (const std::string& v : scene_.variants) names += (names.empty() ? "'" : ", '") + v + "'";
+            ctx_.fail("no material variant '" + options_.variant + "' (KHR_materials_variants): " +
+                      (names.empty() ? "the file has none" : "the file has " + names));
+        }
+        variant_ = int(found - scene_.variants.begin());
+        scene_.variant = options_.variant;
     }
 
     int scene_index = -1;
@@ -561,11 +578,12 @@ namespace {
 // Validates and converts what read_gltf* returned; every failure becomes an InputError
 // naming the file.
 template <class Read>
-Scene load_with(const Context& ctx, const std::filesystem::path& source, Read read) {
+Scene load_with(const Context& ctx, const std::filesystem::path& source, const LoadOptions& options,
+                Read read) {
     try {
         const LoadedFile file = read();
         gltf::validate_model(file, ctx);
-        return SceneBuilder(file, ctx).build(source);
+        return SceneBuilder(file, ctx, options).build(source);
     } catch (const InputError&) {
         throw;
     } catch (const std::bad_alloc&) {
@@ -580,15 +598,15 @@ Scene load_with(const Context& ctx, const std::filesystem::path& source, Read re
 
 }  // namespace
 
-Scene load_scene(const std::filesystem::path& path) {
+Scene load_scene(const std::filesystem::path& path, const LoadOptions& options) {
     const Context ctx{path.string()};
-    return load_with(ctx, path, [&] { return gltf::read_gltf(path, ctx); });
+    return load_with(ctx, path, options, [&] { return gltf::read_gltf(path, ctx); });
 }
 
 Scene load_scene_from_memory(const std::vector<unsigned char>& bytes, SceneEncoding encoding,
                              const std::filesystem::path& folder, const std::string& name) {
     const Context ctx{name};
-    return load_with(ctx, std::filesystem::path(), [&] {
+    return load_with(ctx, std::filesystem::path(), LoadOptions{}, [&] {
         return gltf::read_gltf_bytes(bytes, encoding == SceneEncoding::Binary, std::filesystem::absolute(folder), ctx);
     });
 }

@@ -199,6 +199,11 @@ struct Scene {
     };
     std::vector<NamedCamera> cameras;
 
+    // KHR_materials_variants: the file's variant names in its order, and the one drawn (empty:
+    // the default materials; LoadOptions::variant).
+    std::vector<std::string> variants;
+    std::string variant;
+
     glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
 
     // What the loader accepted but cannot honour (an optional extension it does not
@@ -224,9 +229,16 @@ struct FeatureSet {
     bool operator==(const FeatureSet&) const = default;
 };
 
+// What the loader is asked to draw beyond the file's defaults.
+struct LoadOptions {
+    // KHR_materials_variants: the variant (by name) whose materials the primitives take; empty:
+    // each primitive's default material. A name the file lacks is an InputError listing its own.
+    std::string variant;
+};
+
 // Loads a .gltf or .glb file. Throws InputError naming the file and the problem for
 // anything malformed; never crashes or hangs on bad input.
-Scene load_scene(const std::filesystem::path& path);
+Scene load_scene(const std::filesystem::path& path, const LoadOptions& options = {});
 
 // The same for a file's bytes in memory (the fuzz target, fuzz/): JSON text or a GLB
 // container; external files are looked up in `folder`; `name` stands for the file in
