@@ -753,6 +753,18 @@ TEST(SceneLoaderErrors, BadGpuInstances) {
     expect_error_text(not_object.gltf(), "nodes[0].extensions.EXT_mesh_gpu_instancing is not a JSON object");
 }
 
+// Instances are drawn as copies: a small file whose instances would copy more vertices than
+// kMaxInstancedVertices is refused before any is copied (zero accessors: no bytes behind them).
+TEST(SceneLoaderErrors, GpuInstancesPastTheCopyLimitAreRefused) {
+    Gltf g;
+    const int positions = g.accessor({{"componentType", kFloat}, {"count", 3 << 18}, {"type", "VEC3"}});
+    const int mesh = g.mesh({{"attributes", {{"POSITION", positions}}}});
+    const int translations = g.accessor({{"componentType", kFloat}, {"count", 32}, {"type", "VEC3"}});
+    expect_error_text(instanced(g, mesh, translations, -1, -1).gltf(),
+                      "node 0: 32 EXT_mesh_gpu_instancing instances of 786432 vertices each take the scene's "
+                      "instance copies past 16777216 vertices");
+}
+
 // A skinned node's joints pose its mesh: instances on it are left out with a warning, the mesh
 // drawn once.
 TEST(SceneLoader, GpuInstancesOnASkinnedNodeAreLeftOutWithAWarning) {

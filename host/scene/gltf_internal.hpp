@@ -22,6 +22,10 @@ inline constexpr std::uint64_t kMaxFileBytes = 0x7fffffffull;       // 2 GiB - 1
 inline constexpr std::uint64_t kMaxVertices = 1ull << 27;           // 134 M, whole scene
 inline constexpr std::uint64_t kMaxTriangles = 1ull << 27;          // 134 M, whole scene
 inline constexpr std::uint64_t kMaxZeroAccessorCount = 1ull << 20;  // accessor w/o bufferView
+// Vertices EXT_mesh_gpu_instancing's instances may copy, over the whole scene. The loader draws
+// each instance as a copy of its mesh, so a file of a few kilobytes could otherwise ask for
+// kMaxVertices (about 10 GB of vertex arrays); 16 M copied vertices are about 1.2 GB.
+inline constexpr std::uint64_t kMaxInstancedVertices = 1ull << 24;
 inline constexpr std::size_t kMaxJsonDepth = 128;                   // nesting of [ and {
 
 // Names the file in every message: "<file>: <problem>".

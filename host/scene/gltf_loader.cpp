@@ -109,6 +109,7 @@ private:
                                                const std::vector<double>& weights,
                                                const std::string& attribute, const std::string& what);
     std::uint32_t material_for(int gltf_material);
+    void count_instanced_vertices(const tinygltf::Mesh& mesh, std::size_t instances, const std::string& what);
     std::vector<int> root_nodes(int& scene_index) const;
 
     const LoadedFile& file_;
@@ -122,6 +123,7 @@ private:
     std::map<std::uint32_t, std::size_t> cut_out_triangles_;  // per cut-out material: triangles left out
     std::vector<glm::vec4> tangents_;  // per vertex: TANGENT in world space, or w = 0 where none is given
     std::set<std::string> warned_;     // warnings given, so an instanced mesh gives each once
+    std::uint64_t instanced_vertices_ = 0;         // vertices EXT_mesh_gpu_instancing's copies add so far
     std::map<std::string, std::size_t> left_out_;  // primitives of points and lines, by mode_name
     std::vector<glm::vec4> vertex_colours_;        // per vertex: COLOR_0, or (1, 1, 1, 1) where none
     std::vector<glm::dmat4> world_;    // per node of the scene drawn: its world matrix
@@ -418,6 +420,23 @@ void SceneBuilder::add_primitive(int mesh_index, int prim_index, const glm::dmat
     scene_.triangle_material.insert(scene_.triangle_material.end(), triangles.size(), material);
 }
 
+// Adds what `instances` copies of `mesh` add to instanced_vertices_, failing before anything is
+// copied where that passes kMaxInstancedVertices.
+void SceneBuilder::count_instanced_vertices(const tinygltf::Mesh& mesh, std::size_t instances,
+                                            const std::string& what) {
+    std::uint64_t per_copy = 0;
+    for (const tinygltf::Primitive& p : mesh.primitives) {
+        auto position = p.attributes.find("POSITION");
+        if (position != p.attributes.end()) per_copy += m_.accessors[std::size_t(position->second)].count;
+    }
+    instanced_vertices_ += per_copy * instances;  // both below 2^32: no overflow
+    if (instanced_vertices_ > gltf::kMaxInstancedVertices)
+        ctx_.fail(what + ": " + std::to_string(instances) + " EXT_mesh_gpu_instancing instances of " +
+                  std::to_string(per_copy) + " vertices each take the scene's instance copies past " +
+                  std::to_string(gltf::kMaxInstancedVertices) +
+                  " vertices (each instance is drawn as a copy)");
+}
+
 void SceneBuilder::visit(int node_index, const glm::dmat4& world) {
     const tinygltf::Node& node = m_.nodes[static_cast<std::size_t>(node_index)];
     const std::string what = "node " + std::to_string(node_index);
@@ -439,6 +458,7 @@ void SceneBuilder::visit(int node_index, const glm::dmat4& world) {
             placements.clear();
         }
         if (placements.empty()) placements.push_back(glm::dmat4(1.0));
+        if (placements.size() > 1) count_instanced_vertices(mesh, placements.size(), what);
         for (const glm::dmat4& instance : placements) {
             const glm::dmat4 placed = world * instance;
             if (!finite(placed)) ctx_.fail(what + " world transform of an instance is not finite");

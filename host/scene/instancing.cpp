@@ -3,8 +3,9 @@
 // one element per instance; an absent one is the identity) after the node's world transform:
 // world x T x R x S, as the extension defines it. The node's mesh is drawn at the instances
 // only, not also at the node. The loader flattens every instance into its own copy of the mesh
-// (the BVH has no instance level), so each instance costs its triangles, and the scene's vertex
-// and triangle limits (kMaxVertices, kMaxTriangles) bound what a file can ask for.
+// (the BVH has no instance level), so each instance costs its triangles, and the copies are
+// bounded on their own (kMaxInstancedVertices, checked by the loader before it copies): a small
+// file could otherwise ask for gigabytes.
 //
 // Types (the extension's): TRANSLATION and SCALE float VEC3, or with KHR_mesh_quantization also
 // byte or short, normalized or not; ROTATION a VEC4 quaternion (x, y, z, w) of float or
