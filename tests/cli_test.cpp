@@ -461,6 +461,37 @@ TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
     EXPECT_EQ(pixel(vertex, 0.6, 0.6), glm::vec3(1, 1, 1));
 }
 
+// KHR_materials_unlit on the textured quad, in a file without lights: each quarter shows its
+// texel times the base colour factor as it is, in both shadings and in the path tracer's first
+// hits (a white texel times (0.5, 0.25, 1)), and a scene of nothing but unlit surfaces gets no
+// default light and no warning.
+TEST(Cli, UnlitMaterialsShowTheirColourWithoutLight) {
+    test::TempDir dir;
+    nlohmann::json material = {{"extensions", {{"KHR_materials_unlit", nlohmann::json::object()}}}};
+    const auto scene =
+        textured_quad(dir, {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255}, material);
+    // textured_quad sets the base colour texture; the factor goes beside it.
+    nlohmann::json doc = nlohmann::json::parse(read_file(scene));
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {0.5, 0.25, 1.0, 1.0};
+    const auto unlit = dir.write("unlit.gltf", doc.dump());
+    auto pixel = [](const Image& image, double fx, double fy) {
+        const size_t at = (size_t(fy * 64) * 64 + size_t(fx * 64)) * 4;
+        return glm::vec3(image.rgba[at], image.rgba[at + 1], image.rgba[at + 2]);
+    };
+    for (const char* pass : {"", "--shading vertex", "--method path --spp 4 --filter none"}) {
+        SCOPED_TRACE(pass);
+        auto r = run_clshade("render " + quoted(unlit) + " --width 64 --height 64 " + pass + " -o " +
+                             quoted(dir / "out.exr"));
+        ASSERT_EQ(r.status, 0) << r.output;
+        EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+        const Image image = read_image(dir / "out.exr");
+        EXPECT_EQ(pixel(image, 0.4, 0.4), glm::vec3(0.5f, 0, 0));
+        EXPECT_EQ(pixel(image, 0.6, 0.4), glm::vec3(0, 0.25f, 0));
+        EXPECT_EQ(pixel(image, 0.4, 0.6), glm::vec3(0, 0, 1));
+        EXPECT_EQ(pixel(image, 0.6, 0.6), glm::vec3(0.5f, 0.25f, 1));
+    }
+}
+
 // What per-vertex shading leaves per vertex is said where it matters: scenes/textured.gltf's
 // metallic-roughness texture shapes fragment highlights, not vertex ones. Textures in both
 // passes and both storages give the same image bit for bit (tests/texel_storage_test.cpp).

@@ -32,6 +32,24 @@ TEST(DefaultLight, LightSourcesAreLightsEmissionOrAmbient) {
     Scene emission_and_ambient = with_emission;
     emission_and_ambient.ambient = glm::vec3(0.1f);
     EXPECT_FALSE(lit_only_by_emission(emission_and_ambient));
+    // An unlit material emits for the path tracer only: the direct pass shows it and lights
+    // nothing with it, so its other surfaces still need light (and get no emission warning).
+    Scene with_unlit = scene;
+    with_unlit.materials.push_back(make_unlit(with_unlit.materials[0]));
+    EXPECT_FALSE(has_light_sources(with_unlit));
+    EXPECT_TRUE(has_light_sources(with_unlit, false));
+    EXPECT_FALSE(lit_only_by_emission(with_unlit));
+}
+
+// A scene whose every triangle is unlit looks the same lit or not: it needs no default light.
+TEST(DefaultLight, OnlyScenesWithALitTriangleNeedLight) {
+    Scene scene = test::lighting_test_scene();
+    EXPECT_TRUE(needs_light(scene));
+    for (size_t m = 0; m + 1 < scene.materials.size(); ++m)
+        scene.materials[m] = make_unlit(scene.materials[m]);
+    EXPECT_TRUE(needs_light(scene));  // the last material is still lit
+    scene.materials.back() = make_unlit(scene.materials.back());
+    EXPECT_FALSE(needs_light(scene));
 }
 
 TEST(DefaultLight, HeadlightTravelsAlongTheView) {

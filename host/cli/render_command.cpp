@@ -206,7 +206,8 @@ void light_if_unlit(Scene& scene, RenderOptions& options, bool say_so) {
                   << ": its only light is emissive materials, which in the direct pass light nothing but "
                      "themselves (--method path lights the scene with them; --ambient adds ambient light)\n";
     // The path tracer has no ambient term: ambient light alone leaves its image black.
-    if (options.view != "lit" || has_light_sources(scene, !path) || environment) return;
+    if (options.view != "lit" || has_light_sources(scene, !path) || environment || !needs_light(scene))
+        return;
     const DefaultLight light = parse_default_light(options.default_light);
     const std::string name = scene_name(options);
     std::ostream& out = say_so ? std::cerr : null_stream();

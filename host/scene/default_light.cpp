@@ -22,11 +22,18 @@ std::string to_string(DefaultLight light) {
     return "?";
 }
 
-bool has_light_sources(const Scene& scene, bool ambient_counts) {
+bool has_light_sources(const Scene& scene, bool for_direct_pass) {
     if (!scene.lights.empty()) return true;
-    if (ambient_counts && (scene.ambient.r > 0 || scene.ambient.g > 0 || scene.ambient.b > 0)) return true;
+    if (for_direct_pass && (scene.ambient.r > 0 || scene.ambient.g > 0 || scene.ambient.b > 0)) return true;
     for (const Material& m : scene.materials)
-        if (m.emission.r > 0 || m.emission.g > 0 || m.emission.b > 0) return true;
+        if ((m.emission.r > 0 || m.emission.g > 0 || m.emission.b > 0) && !(m.unlit && for_direct_pass))
+            return true;
+    return false;
+}
+
+bool needs_light(const Scene& scene) {
+    for (uint32_t material : scene.triangle_material)
+        if (!scene.materials[material].unlit) return true;
     return false;
 }
 

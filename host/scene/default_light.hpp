@@ -19,9 +19,15 @@ enum class DefaultLight { None, Headlight, Environment };
 DefaultLight parse_default_light(const std::string& name);  // InputError for other names
 std::string to_string(DefaultLight light);
 
-// True when the scene has a punctual light, an emissive material or (where it counts: not
-// for the path tracer, which has no ambient term) an ambient term.
-bool has_light_sources(const Scene& scene, bool ambient_counts = true);
+// True when the scene has a punctual light or an emissive material, or, for the direct pass,
+// an ambient term (the path tracer has none). An unlit material (KHR_materials_unlit) counts for
+// the path tracer alone: it emits its colour there and lights what faces it, while the direct
+// pass only shows it, so a scene whose other surfaces have no light still gets a default light.
+bool has_light_sources(const Scene& scene, bool for_direct_pass = true);
+
+// False when every triangle's material is unlit: the scene looks the same with light or without,
+// so it needs no default light and no warning.
+bool needs_light(const Scene& scene);
 
 // True when emissive materials are the scene's only light (no punctual light, no ambient
 // term): the direct pass then shows the emitters and lights nothing else.
