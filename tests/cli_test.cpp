@@ -410,6 +410,22 @@ std::filesystem::path textured_quad(const test::TempDir& dir, const std::vector<
     return dir.write("textured.gltf", doc.dump());
 }
 
+// The colour at (fx, fy) of a 64 x 64 image, as fractions of its width and height.
+glm::vec3 pixel_at(const Image& image, double fx, double fy) {
+    const size_t at = (size_t(fy * 64) * 64 + size_t(fx * 64)) * 4;
+    return glm::vec3(image.rgba[at], image.rgba[at + 1], image.rgba[at + 2]);
+}
+
+// The textured quad's four quarters in a 64 x 64 image (it fills the middle of the frame;
+// sampled well inside each quarter): top left, top right, bottom left, bottom right.
+void expect_quarters(const Image& image, glm::vec3 top_left, glm::vec3 top_right, glm::vec3 bottom_left,
+                     glm::vec3 bottom_right) {
+    EXPECT_EQ(pixel_at(image, 0.4, 0.4), top_left);
+    EXPECT_EQ(pixel_at(image, 0.6, 0.4), top_right);
+    EXPECT_EQ(pixel_at(image, 0.4, 0.6), bottom_left);
+    EXPECT_EQ(pixel_at(image, 0.6, 0.6), bottom_right);
+}
+
 // The quad with red | green over blue | white: the direct pass and the path tracer show the four
 // colours in the four quarters, and so does per-vertex shading (the light per vertex, the
 // texture per pixel), without a warning: the quad has no roughness or normal texture.
@@ -421,18 +437,8 @@ TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
                          "--default-light none -o " + quoted(dir / "out.exr"));
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output.find("textures"), std::string::npos) << r.output;
-    // The colour at (fx, fy) of a 64 x 64 image, as fractions of its width and height.
-    auto pixel = [](const Image& image, double fx, double fy) {
-        const size_t at = (size_t(fy * 64) * 64 + size_t(fx * 64)) * 4;
-        return glm::vec3(image.rgba[at], image.rgba[at + 1], image.rgba[at + 2]);
-    };
-    const Image direct = read_image(dir / "out.exr");
     // Ambient 1 and k_a = k_d = the texel (linear 1 or 0): each quarter's centre is its colour.
-    // The quad fills the middle of the frame; sample well inside each quarter of it.
-    EXPECT_EQ(pixel(direct, 0.4, 0.4), glm::vec3(1, 0, 0));
-    EXPECT_EQ(pixel(direct, 0.6, 0.4), glm::vec3(0, 1, 0));
-    EXPECT_EQ(pixel(direct, 0.4, 0.6), glm::vec3(0, 0, 1));
-    EXPECT_EQ(pixel(direct, 0.6, 0.6), glm::vec3(1, 1, 1));
+    expect_quarters(read_image(dir / "out.exr"), {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1});
     // The path tracer's G-buffer first hits under a uniform environment: each quarter's colour
     // again (a texel of 0 reflects nothing), with no warning.
     r = run_clshade("render " + quoted(scene) +
@@ -441,7 +447,7 @@ TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output.find("textures"), std::string::npos) << r.output;
     const Image path = read_image(dir / "path.exr");
-    const auto path_pixel = [&](double fx, double fy) { return pixel(path, fx, fy); };
+    const auto path_pixel = [&](double fx, double fy) { return pixel_at(path, fx, fy); };
     EXPECT_GT(path_pixel(0.4, 0.4).r, 0.1f);
     EXPECT_EQ(path_pixel(0.4, 0.4).g, 0.0f);
     EXPECT_EQ(path_pixel(0.6, 0.4).r, 0.0f);
@@ -454,11 +460,7 @@ TEST(Cli, BaseColourTextureShowsInTheDirectPass) {
                     quoted(dir / "vertex.exr"));
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output.find("textures"), std::string::npos) << r.output;
-    const Image vertex = read_image(dir / "vertex.exr");
-    EXPECT_EQ(pixel(vertex, 0.4, 0.4), glm::vec3(1, 0, 0));
-    EXPECT_EQ(pixel(vertex, 0.6, 0.4), glm::vec3(0, 1, 0));
-    EXPECT_EQ(pixel(vertex, 0.4, 0.6), glm::vec3(0, 0, 1));
-    EXPECT_EQ(pixel(vertex, 0.6, 0.6), glm::vec3(1, 1, 1));
+    expect_quarters(read_image(dir / "vertex.exr"), {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1});
 }
 
 // KHR_materials_unlit on the textured quad, in a file without lights: each quarter shows its
@@ -474,21 +476,14 @@ TEST(Cli, UnlitMaterialsShowTheirColourWithoutLight) {
     nlohmann::json doc = nlohmann::json::parse(read_file(scene));
     doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {0.5, 0.25, 1.0, 1.0};
     const auto unlit = dir.write("unlit.gltf", doc.dump());
-    auto pixel = [](const Image& image, double fx, double fy) {
-        const size_t at = (size_t(fy * 64) * 64 + size_t(fx * 64)) * 4;
-        return glm::vec3(image.rgba[at], image.rgba[at + 1], image.rgba[at + 2]);
-    };
     for (const char* pass : {"", "--shading vertex", "--method path --spp 4 --filter none"}) {
         SCOPED_TRACE(pass);
         auto r = run_clshade("render " + quoted(unlit) + " --width 64 --height 64 " + pass + " -o " +
                              quoted(dir / "out.exr"));
         ASSERT_EQ(r.status, 0) << r.output;
         EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
-        const Image image = read_image(dir / "out.exr");
-        EXPECT_EQ(pixel(image, 0.4, 0.4), glm::vec3(0.5f, 0, 0));
-        EXPECT_EQ(pixel(image, 0.6, 0.4), glm::vec3(0, 0.25f, 0));
-        EXPECT_EQ(pixel(image, 0.4, 0.6), glm::vec3(0, 0, 1));
-        EXPECT_EQ(pixel(image, 0.6, 0.6), glm::vec3(0.5f, 0.25f, 1));
+        expect_quarters(read_image(dir / "out.exr"), {0.5f, 0, 0}, {0, 0.25f, 0}, {0, 0, 1},
+                        {0.5f, 0.25f, 1});
     }
 }
 
@@ -522,15 +517,8 @@ TEST(Cli, MaskTextureAlphaCutsFragmentsOut) {
                          quoted(dir / "out.exr"));
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output.find("alpha"), std::string::npos) << r.output;
-    const Image image = read_image(dir / "out.exr");
-    auto pixel = [&](double fx, double fy) {
-        const size_t at = (size_t(fy * 64) * 64 + size_t(fx * 64)) * 4;
-        return glm::vec3(image.rgba[at], image.rgba[at + 1], image.rgba[at + 2]);
-    };
-    EXPECT_EQ(pixel(0.4, 0.4), glm::vec3(1, 0, 0));
-    EXPECT_EQ(pixel(0.6, 0.4), glm::vec3(0.25f, 0.5f, 0.75f));  // cut out: the background
-    EXPECT_EQ(pixel(0.4, 0.6), glm::vec3(0, 0, 1));
-    EXPECT_EQ(pixel(0.6, 0.6), glm::vec3(1, 1, 1));
+    // The top right quarter is cut out: the background shows.
+    expect_quarters(read_image(dir / "out.exr"), {1, 0, 0}, {0.25f, 0.5f, 0.75f}, {0, 0, 1}, {1, 1, 1});
     r = run_clshade("render " + quoted(scene) + " --width 16 --height 16 --shadows -o " +
                     quoted(dir / "s.exr"));
     EXPECT_EQ(r.status, 0) << r.output;
