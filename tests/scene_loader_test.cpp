@@ -846,6 +846,8 @@ TEST(SceneLoaderErrors, BadMaterialVariants) {
     Gltf unnamed = variant_scene();
     unnamed.doc["extensions"]["KHR_materials_variants"]["variants"][1] = {{"name", 5}};
     expect_variant_error(unnamed, "", "KHR_materials_variants variant 1 has no name");
+    expect_variant_error(variant_scene(json::parse("[3]")), "",
+                         "KHR_materials_variants mapping 0 is not an object");
     // A variant index past 2^31 (tinygltf would wrap 2^32 to variant 0).
     expect_variant_error(variant_scene(json::parse(R"([{"material": 1, "variants": [4294967296]}])")), "",
                          "variants[0]: 4294967296 is not a whole number in 0 .. 2147483647");

@@ -4,6 +4,7 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -107,6 +108,12 @@ Light convert_light(const LoadedFile& file, int index, const glm::dmat4& world,
                     const std::string& node_name, const Context& ctx);
 // Index of the light a node carries, or -1.
 int node_light_index(const tinygltf::Node& node);
+
+// Whether the file lists extension `name` in extensionsUsed.
+inline bool extension_used(const tinygltf::Model& model, const std::string& name) {
+    return std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), name) !=
+           model.extensionsUsed.end();
+}
 
 // instancing.cpp: the node's EXT_mesh_gpu_instancing instances as matrices (translation x
 // rotation x scale, each to follow the node's world matrix); empty without the extension.

@@ -93,7 +93,11 @@ struct DirectionMap {
 class SceneBuilder {
 public:
     SceneBuilder(const LoadedFile& file, const Context& ctx, const LoadOptions& options)
-        : file_(file), m_(file.model), ctx_(ctx), options_(options) {}
+        : file_(file),
+          m_(file.model),
+          ctx_(ctx),
+          options_(options),
+          quantized_(gltf::extension_used(m_, "KHR_mesh_quantization")) {}
 
     Scene build(const std::filesystem::path& path);
 
@@ -116,6 +120,7 @@ private:
     const tinygltf::Model& m_;
     const Context& ctx_;
     const LoadOptions& options_;
+    const bool quantized_;  // KHR_mesh_quantization is used (instancing's types)
     int variant_ = -1;  // the KHR_materials_variants variant drawn (-1: the default materials)
     Scene scene_;
     int default_material_ = -1;
@@ -448,9 +453,7 @@ void SceneBuilder::visit(int node_index, const glm::dmat4& world) {
         const std::vector<glm::dmat4> joints =
             node.skin >= 0 ? joint_matrices(node_index) : std::vector<glm::dmat4>{};
         // EXT_mesh_gpu_instancing: the mesh once per instance, placed after the node's transform.
-        const bool quantized = std::find(m_.extensionsUsed.begin(), m_.extensionsUsed.end(),
-                                         "KHR_mesh_quantization") != m_.extensionsUsed.end();
-        std::vector<glm::dmat4> placements = gltf::instance_matrices(m_, node, quantized, ctx_, what);
+        std::vector<glm::dmat4> placements = gltf::instance_matrices(m_, node, quantized_, ctx_, what);
         if (!placements.empty() && node.skin >= 0) {
             scene_.warnings.push_back(what +
                                       " has a skin and EXT_mesh_gpu_instancing: its joints pose the mesh, "

@@ -265,8 +265,7 @@ void validate_morph_targets(const Model& m, const tinygltf::Primitive& p, std::s
 }
 
 void validate_meshes(const Model& m, const Context& ctx) {
-    const bool quantized = std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(),
-                                     "KHR_mesh_quantization") != m.extensionsUsed.end();
+    const bool quantized = extension_used(m, "KHR_mesh_quantization");
     for (std::size_t mi = 0; mi < m.meshes.size(); ++mi) {
         const tinygltf::Mesh& mesh = m.meshes[mi];
         const std::string mesh_what =

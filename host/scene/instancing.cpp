@@ -57,7 +57,8 @@ std::vector<glm::dmat4> instance_matrices(const tinygltf::Model& model, const ti
     auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
     if (ext == node.extensions.end()) return {};
     // (tinygltf keeps an empty object as no value: absent, empty and not an object read alike.)
-    const tinygltf::Value& attributes = ext->second.Get("attributes");
+    static const tinygltf::Value none;
+    const tinygltf::Value& attributes = ext->second.IsObject() ? ext->second.Get("attributes") : none;
     const int translation = instance_attribute(model, attributes, "TRANSLATION", quantized, ctx, what);
     const int rotation = instance_attribute(model, attributes, "ROTATION", quantized, ctx, what);
     const int scale = instance_attribute(model, attributes, "SCALE", quantized, ctx, what);

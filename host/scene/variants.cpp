@@ -36,10 +36,10 @@ std::vector<std::string> material_variants(const tinygltf::Model& model, const C
     const tinygltf::Value& variants = ext.Get("variants");
     if (!variants.IsArray()) ctx.fail("KHR_materials_variants has no variants array");
     for (std::size_t i = 0; i < variants.ArrayLen(); ++i) {
-        const tinygltf::Value& name = variants.Get(int(i)).Get("name");
-        if (!name.IsString())
+        const tinygltf::Value& entry = variants.Get(int(i));
+        if (!entry.IsObject() || !entry.Get("name").IsString())
             ctx.fail("KHR_materials_variants variant " + std::to_string(i) + " has no name");
-        names.push_back(name.Get<std::string>());
+        names.push_back(entry.Get("name").Get<std::string>());
     }
     return names;
 }
@@ -56,6 +56,7 @@ int variant_material(const tinygltf::Model& model, const tinygltf::Primitive& pr
     for (std::size_t k = 0; k < mappings.ArrayLen(); ++k) {
         const tinygltf::Value& mapping = mappings.Get(int(k));
         const std::string entry = here + " mapping " + std::to_string(k);
+        if (!mapping.IsObject()) ctx.fail(entry + " is not an object");
         const std::size_t material =
             index_in(mapping.Get("material"), model.materials.size(), ctx, entry + " material");
         const tinygltf::Value& variants = mapping.Get("variants");
